@@ -1,0 +1,1 @@
+# analysis: targets are added here as the room grows.

@@ -1,0 +1,10 @@
+# The `bagnold` command line: one source file per subcommand.
+add_executable(bagnold
+  src/main.cpp
+  src/cli_support.cpp
+  src/cmd_theory.cpp
+  src/cmd_contact.cpp)
+target_link_libraries(bagnold PRIVATE bagnold::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}")
+bagnold_warnings(bagnold)
+install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

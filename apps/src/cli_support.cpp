@@ -1,0 +1,71 @@
+#include "cli_support.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace bagnold::apps {
+
+OutputFormat parse_format(const std::string& flag, const std::string& value,
+                          const std::vector<OutputFormat>& allowed) {
+  static const char* names[] = {"table", "csv", "json"};
+  std::string valid;
+  for (auto f : allowed) {
+    const char* name = names[static_cast<int>(f)];
+    if (value == name) return f;
+    valid += (valid.empty() ? "" : "|") + std::string(name);
+  }
+  throw UsageError(flag + " = '" + value + "' is not a known format (valid: " + valid + ")");
+}
+
+double parse_number(const std::string& flag, const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw UsageError(flag + " = '" + text + "' is not a finite number");
+  return v;
+}
+
+double parse_ratio(const std::string& flag, const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return parse_number(flag, text);
+  const double num = parse_number(flag, text.substr(0, slash));
+  const double den = parse_number(flag, text.substr(slash + 1));
+  if (den == 0.0) throw UsageError(flag + " = '" + text + "' divides by zero");
+  return num / den;
+}
+
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text) {
+  std::vector<double> out;
+  if (text.empty()) throw UsageError(flag + " is empty (expected a number, a list a,b,c or a range start:stop:step)");
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t pos; (pos = text.find(':', start)) != std::string::npos; start = pos + 1)
+      parts.push_back(text.substr(start, pos - start));
+    parts.push_back(text.substr(start));
+    if (parts.size() != 3)
+      throw UsageError(flag + " = '" + text + "': a range is start:stop:step");
+    const double a = parse_number(flag, parts[0]);
+    const double b = parse_number(flag, parts[1]);
+    const double step = parse_number(flag, parts[2]);
+    if (!(step > 0.0)) throw UsageError(flag + " = '" + text + "': the step must be > 0");
+    if (b < a) throw UsageError(flag + " = '" + text + "': stop must be >= start");
+    const double count = std::floor((b - a) / step + 1e-9);
+    if (count > 1e6) throw UsageError(flag + " = '" + text + "' has more than 1e6 points");
+    for (long i = 0; i <= static_cast<long>(count); ++i) out.push_back(a + static_cast<double>(i) * step);
+    return out;
+  }
+  std::size_t start = 0;
+  for (;;) {
+    const auto pos = text.find(',', start);
+    out.push_back(parse_number(flag, text.substr(start, pos == std::string::npos ? pos : pos - start)));
+    if (pos == std::string::npos) break;
+    start = pos + 1;
+  }
+  return out;
+}
+
+}  // namespace bagnold::apps

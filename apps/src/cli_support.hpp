@@ -1,0 +1,27 @@
+#pragma once
+// Small helpers shared by the subcommands: value parsing with messages that
+// name the flag and its valid range, and output formats.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bagnold::apps {
+
+// A user error: printed as "bagnold <cmd>: error: <what>", exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class OutputFormat { table, csv, json };
+OutputFormat parse_format(const std::string& flag, const std::string& value,
+                          const std::vector<OutputFormat>& allowed);
+
+// "0.52:0.58:0.01" (inclusive range), "0.52,0.55" (list) or "0.56".
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text);
+// A fraction such as "2/7" or a plain number.
+double parse_ratio(const std::string& flag, const std::string& text);
+// A plain number; the whole text must parse.
+double parse_number(const std::string& flag, const std::string& text);
+
+}  // namespace bagnold::apps

@@ -1,0 +1,39 @@
+// bagnold: kinetic theory vs dense granular flow. Each subcommand registers
+// itself (commands.hpp); this file only owns the top-level app and the
+// mapping of errors to exit codes: 0 ok, 2 bad input, 1 anything else.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "bagnold/theory/error.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"bagnold: does kinetic theory hold for dense granular flow?\n"
+               "Three routes to the Bagnold coefficients B_ij = sigma_ij/gammadot^2:\n"
+               "theory (this library), event-driven hard spheres, LAMMPS chute flows."};
+  app.set_version_flag("--version", std::string("bagnold ") + BAGNOLD_VERSION);
+  app.require_subcommand(1);
+  bagnold::apps::register_theory(app);
+  bagnold::apps::register_contact(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const bagnold::theory::InvalidInput& e) {
+    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    return 2;
+  } catch (const bagnold::apps::UsageError& e) {
+    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bagnold: failed: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

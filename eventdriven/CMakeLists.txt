@@ -1,0 +1,1 @@
+# eventdriven: targets are added here as the room grows.

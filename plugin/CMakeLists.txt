@@ -1,0 +1,1 @@
+# plugin: targets are added here as the room grows.

@@ -1,0 +1,33 @@
+# GoogleTest suites, one executable per room. Labels (ctest -L / -LE):
+#   unit      fast, no external engine
+#   ed        event-driven engine physics (seconds to a few minutes)
+#   lammps    drives bagnold-lmp (needs the plugin build)
+#   liggghts  drives bagnold-liggghts
+#   slow      long runs, skipped by the default suite (ctest -LE slow)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# bagnold_add_gtest(NAME SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
+# One executable; every TEST() becomes its own ctest entry carrying LABELS.
+function(bagnold_add_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BAGNOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BAGNOLD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  bagnold_warnings(${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bagnold_add_gtest(theory_tests
+  SOURCES theory/test_kinetic.cpp theory/test_pair_distribution.cpp theory/test_enskog.cpp
+          theory/test_contact.cpp
+  LIBS bagnold::theory
+  LABELS unit)
+
+# Command-line tests: run the built `bagnold` and check its output and exit codes.
+add_subdirectory(cli)

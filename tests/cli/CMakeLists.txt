@@ -1,0 +1,1 @@
+# CLI tests are added in tests/cli/CMakeLists.txt
