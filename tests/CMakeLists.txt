@@ -31,3 +31,9 @@ bagnold_add_gtest(theory_tests
 
 # Command-line tests: run the built `bagnold` and check its output and exit codes.
 add_subdirectory(cli)
+
+bagnold_add_gtest(analysis_tests
+  SOURCES analysis/test_result_file.cpp
+  LIBS bagnold::analysis ${HDF5_C_LIBRARIES}
+  LABELS unit)
+target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

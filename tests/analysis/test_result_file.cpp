@@ -1,0 +1,134 @@
+// Result files: round trip, atomicity, and clear errors on foreign, truncated
+// or version-mismatched files (shared/DESIGN.md "Data flow").
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "bagnold/analysis/result_file.hpp"
+
+namespace a = bagnold::analysis;
+namespace fs = std::filesystem;
+
+class ResultFileTest : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::path(::testing::TempDir()) / ("bagnold_rf_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string file(const char* name) const { return (dir / name).string(); }
+
+  void expect_error_mentions(const std::string& path, const std::string& needle) {
+    try {
+      a::ResultFile::read(path);
+      FAIL() << "no error reading " << path;
+    } catch (const a::ResultFileError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(needle), std::string::npos) << what;
+    }
+  }
+};
+
+TEST_F(ResultFileTest, RoundTrip) {
+  const auto path = file("run.h5");
+  {
+    a::ResultWriter w(path, "ed");
+    w.set_status(a::status::complete);
+    w.parameter("phi", 0.55);
+    w.parameter("n", std::int64_t{500});
+    w.parameter("boundary", std::string("lees-edwards"));
+    w.summary("Bxy", 3.25);
+    w.series("T", {1.0, 2.0, 3.0});
+    w.matrix("profile", 2, 3, {1, 2, 3, 4, 5, 6}, "y,ux,phi");
+    w.commit();
+  }
+  const auto r = a::ResultFile::read(path);
+  EXPECT_EQ(r.kind(), "ed");
+  EXPECT_EQ(r.status(), "complete");
+  EXPECT_EQ(r.status_reason(), "");
+  EXPECT_DOUBLE_EQ(r.parameter_number("phi"), 0.55);
+  EXPECT_DOUBLE_EQ(r.parameter_number("n"), 500.0);
+  EXPECT_EQ(r.parameter_string("boundary"), "lees-edwards");
+  EXPECT_DOUBLE_EQ(r.summary_number("Bxy"), 3.25);
+  EXPECT_FALSE(r.summary_number_if("Byy").has_value());
+  EXPECT_EQ(r.series_named("T").data, (std::vector<double>{1, 2, 3}));
+  const auto& p = r.series_named("profile");
+  EXPECT_EQ(p.rows, 2u);
+  EXPECT_EQ(p.cols, 3u);
+  EXPECT_EQ(p.columns, "y,ux,phi");
+  EXPECT_DOUBLE_EQ(p.data[5], 6.0);
+  EXPECT_FALSE(r.provenance().code_version.empty());
+  EXPECT_THROW(r.summary_number("nope"), a::ResultFileError);
+  EXPECT_THROW(r.parameter_string("phi"), a::ResultFileError);
+}
+
+TEST_F(ResultFileTest, UncommittedWriterLeavesNothing) {
+  const auto path = file("never.h5");
+  {
+    a::ResultWriter w(path, "ed");
+    w.summary("x", 1.0);
+  }
+  EXPECT_FALSE(fs::exists(path));
+  for (const auto& entry : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << entry.path();
+}
+
+TEST_F(ResultFileTest, FailedStatusKeepsReason) {
+  const auto path = file("failed.h5");
+  a::ResultWriter w(path, "chute");
+  w.set_status(a::status::failed, "bagnold-lmp exited with status 1");
+  w.commit();
+  const auto r = a::ResultFile::read(path);
+  EXPECT_EQ(r.status(), "failed");
+  EXPECT_EQ(r.status_reason(), "bagnold-lmp exited with status 1");
+  EXPECT_THROW(w.set_status("finished-ish"), a::ResultFileError);
+}
+
+TEST_F(ResultFileTest, ForeignTruncatedAndMissingFiles) {
+  const auto text = file("foreign.h5");
+  std::ofstream(text) << "this is not HDF5\n";
+  expect_error_mentions(text, "not an HDF5 file");
+  expect_error_mentions(file("missing.h5"), "cannot read");
+
+  const auto good = file("good.h5");
+  {
+    a::ResultWriter w(good, "ed");
+    w.set_status(a::status::complete);
+    w.series("x", std::vector<double>(2000, 1.0));
+    w.commit();
+  }
+  const auto cut = file("cut.h5");
+  fs::copy_file(good, cut);
+  fs::resize_file(cut, fs::file_size(good) / 2);
+  try {
+    a::ResultFile::read(cut);
+    FAIL() << "truncated file was read";
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ResultFileTest, OtherHdf5FilesAndVersionsAreRefused) {
+  const auto plain = file("plain.h5");
+  H5Fclose(H5Fcreate(plain.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  expect_error_mentions(plain, "not a bagnold result file");
+
+  const auto future = file("future.h5");
+  {
+    a::ResultWriter w(future, "ed");
+    w.set_status(a::status::complete);
+    w.commit();
+  }
+  hid_t f = H5Fopen(future.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t attr = H5Aopen(f, "format_version", H5P_DEFAULT);
+  const std::int64_t v2 = 2;
+  H5Awrite(attr, H5T_NATIVE_INT64, &v2);
+  H5Aclose(attr);
+  H5Fclose(f);
+  expect_error_mentions(future, "version 2");
+}

@@ -1,0 +1,83 @@
+// Kinetic-theory Bagnold coefficients (Kumaran, J. Fluid Mech. 561, 2006;
+// Table I as corrected in shared/SPEC.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bagnold/theory/error.hpp"
+#include "bagnold/theory/kinetic.hpp"
+#include "bagnold/theory/pair_distribution.hpp"
+
+namespace t = bagnold::theory;
+
+// SPEC reference row, printed to 4 significant figures: tolerance is half a
+// unit in the last printed digit.
+TEST(Kinetic, ReferenceRowAtPhi056Torquato) {
+  const auto b = t::bagnold_coefficients(0.56, t::gc_torquato(0.56), 0.9, 0.9);
+  EXPECT_NEAR(b.T, 0.6316, 0.00005);
+  EXPECT_NEAR(b.Byy, 19.63, 0.005);
+  EXPECT_NEAR(b.Bzz, 16.94, 0.005);
+  EXPECT_NEAR(b.Bxy, 8.689, 0.0005);
+  EXPECT_DOUBLE_EQ(b.Bxx, b.Byy);
+}
+
+// Closed forms at one point, recomputed by hand from Table I: guards against
+// a transposed coefficient that the reference row alone might hide.
+TEST(Kinetic, TableFunctionsAtOnePoint) {
+  const double phi = 0.5, chi = 4.0;
+  EXPECT_NEAR(t::pressure_phi(phi, chi, 0.9), (3.0 / t::kPi) * (1.0 + 2.0 * 1.9 * 0.5 * 4.0), 1e-12);
+  EXPECT_NEAR(t::viscosity_phi(phi, chi), 0.195 / 4 + 0.892 * 0.5 + 3.112 * 0.25 * 4, 1e-12);
+  EXPECT_NEAR(t::dissipation_phi(phi, chi, 0.9, 0.9), 144.0 / std::pow(t::kPi, 1.5) * 0.25 * 4 * 2, 1e-12);
+  EXPECT_NEAR(t::conductivity_phi(phi, chi), 1.014 / 4 + 5.015 * 0.5 + 19.27 * 0.25 * 4, 1e-12);
+  EXPECT_NEAR(t::b_xx_phi(phi, chi), 0.04094 / 4 + 0.00433 / 8 - 0.191 * 0.5 - 1.05, 1e-12);
+  EXPECT_NEAR(t::b_zz_phi(phi, chi), 0.0300698 / 4 + 0.00132835 / 8 + 0.0212626 * 0.5 - 0.280498, 1e-12);
+}
+
+// SPEC: dense limit T -> 0.602, B_xy/B_yy -> 0.446 (3 significant figures).
+TEST(Kinetic, DenseLimitAsymptotes) {
+  const auto d = t::dense_limit(0.9, 0.9);
+  EXPECT_NEAR(d.T, 0.602, 0.0005);
+  EXPECT_NEAR(d.Bxy_over_Byy, 0.446, 0.0005);
+  // The finite-chi coefficients approach it: relative gap ~ O(1/chi).
+  const auto b = t::bagnold_coefficients(0.6, 1e6, 0.9, 0.9);
+  EXPECT_NEAR(b.T, d.T, 1e-5);
+  EXPECT_NEAR(b.Bxy / b.Byy, d.Bxy_over_Byy, 1e-5);
+}
+
+TEST(Kinetic, BzzBelowByyEverywhere) {
+  for (double phi = 0.30; phi < 0.64; phi += 0.0025) {
+    const auto b = t::bagnold_coefficients(phi, t::gc_torquato(phi), 0.9, 0.9);
+    EXPECT_LT(b.Bzz, b.Byy) << "phi = " << phi;
+  }
+}
+
+// B ~ 1/eps^2 as e_n -> 1 at fixed a_t: eps^2 B converges.
+TEST(Kinetic, NearlyElasticScaling) {
+  const double phi = 0.55, chi = t::gc_torquato(phi);
+  double prev = 0;
+  for (double eps2 : {1e-2, 1e-3, 1e-4}) {
+    const double en = 1 - eps2, et = 1 - eps2;  // a_t = 1 held fixed
+    const auto b = t::bagnold_coefficients(phi, chi, en, et);
+    const double scaled = eps2 * b.Byy;
+    if (prev > 0) {
+      EXPECT_NEAR(scaled / prev, 1.0, 0.02);
+    }
+    prev = scaled;
+  }
+}
+
+TEST(Kinetic, SingularAndOutOfRangeInputsThrow) {
+  EXPECT_THROW(t::bagnold_coefficients(0.55, 10, 1.0, 0.9), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.64, 10, 0.9, 0.9), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.0, 10, 0.9, 0.9), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.55, 0.0, 0.9, 0.9), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.55, NAN, 0.9, 0.9), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.55, 10, 0.9, 1.5), t::InvalidInput);
+  EXPECT_THROW(t::bagnold_coefficients(0.55, 10, 0.0, 0.9), t::InvalidInput);
+  try {
+    t::bagnold_coefficients(0.55, 10, 1.0, 0.9);
+  } catch (const t::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("e_n = 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0 < e_n < 1"), std::string::npos) << e.what();
+  }
+}
