@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace bagnold::apps {
@@ -55,7 +56,12 @@ std::vector<double> parse_number_list(const std::string& flag, const std::string
     if (b < a) throw UsageError(flag + " = '" + text + "': stop must be >= start");
     const double count = std::floor((b - a) / step + 1e-9);
     if (count > 1e6) throw UsageError(flag + " = '" + text + "' has more than 1e6 points");
-    for (long i = 0; i <= static_cast<long>(count); ++i) out.push_back(a + static_cast<double>(i) * step);
+    for (long i = 0; i <= static_cast<long>(count); ++i) {
+      // Round away the representation noise of a + i*step (0.5800000000000001).
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.12g", a + static_cast<double>(i) * step);
+      out.push_back(std::strtod(buf, nullptr));
+    }
     return out;
   }
   std::size_t start = 0;

@@ -1,1 +1,54 @@
-# CLI tests are added in tests/cli/CMakeLists.txt
+# Command-line tests: exit codes and messages of the built `bagnold`.
+# bagnold_cli_test(NAME RC REGEX ARGS...) runs `bagnold ARGS...` through
+# expect.sh: the exit status must be RC and the output must match REGEX.
+function(bagnold_cli_test name rc regex)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh ${rc} ${regex} $<TARGET_FILE:bagnold> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS unit TIMEOUT 60)
+endfunction()
+
+# bagnold theory: SPEC reference row (phi = 0.56, Torquato, e_n = e_t = 0.9).
+bagnold_cli_test(theory_reference_row 0 "0\\.5600 +10\\.6718 +0\\.6316 +19\\.6332 +19\\.6332 +16\\.9401 +8\\.6886"
+                 theory --phi 0.56 --gc torquato)
+bagnold_cli_test(theory_json_keys 0 "\"Bxy\": 8\\.68"
+                 theory --phi 0.56 --format json)
+bagnold_cli_test(theory_csv_range 0 "^0\\.58,"
+                 theory --phi 0.52:0.58:0.02 --format csv)
+bagnold_cli_test(theory_constant_gc 0 "0\\.5500 +30\\.0000"
+                 theory --phi 0.55 --gc 30)
+bagnold_cli_test(theory_phi_at_rcp 2 "phi = 0\\.64 is outside the valid range"
+                 theory --phi 0.60,0.64)
+bagnold_cli_test(theory_en_one 2 "e_n = 1 is outside the valid range 0 < e_n < 1"
+                 theory --phi 0.55 --en 1)
+bagnold_cli_test(theory_et_range 2 "e_t = 1\\.5 is outside the valid range -1 <= e_t <= 1"
+                 theory --phi 0.55 --et 1.5)
+bagnold_cli_test(theory_bad_phi_text 2 "--phi = 'abc' is not a finite number"
+                 theory --phi abc)
+bagnold_cli_test(theory_bad_range 2 "stop must be >= start"
+                 theory --phi 0.58:0.52:0.01)
+bagnold_cli_test(theory_bad_gc 2 "neither 'torquato', a number, nor a readable table file"
+                 theory --phi 0.55 --gc nonsense)
+bagnold_cli_test(theory_bad_format 2 "--format = 'xml' is not a known format \\(valid: table\\|csv\\|json\\)"
+                 theory --format xml)
+bagnold_cli_test(unknown_flag 2 "--frobnicate"
+                 theory --frobnicate 3)
+bagnold_cli_test(no_subcommand 2 "subcommand"
+                 )
+
+# bagnold contact: SPEC table row k_n = 2e8.
+bagnold_cli_test(contact_2e8 0 "gamma_n  = 1340\\.74"
+                 contact --kn 2e8 --en 0.9 --et 0.9)
+bagnold_cli_test(contact_2e8_gamma_t 0 "gamma_t  = 383\\.068"
+                 contact --kn 2e8 --en 0.9 --et 0.9)
+bagnold_cli_test(contact_json 0 "\"gamma_t\": 12\\.11"
+                 contact --kn 2e5 --format json)
+bagnold_cli_test(contact_pair_style 0 "pair_style gran/hooke/history 200000 57142\\.85714 42\\.39785"
+                 contact --kn 2e5)
+bagnold_cli_test(contact_negative_kn 2 "k_n = -5 is outside the valid range"
+                 contact --kn -5)
+bagnold_cli_test(contact_unreachable_et 2 "e_t = 1 cannot be reached"
+                 contact --kn 2e5 --et 1)
+bagnold_cli_test(contact_bad_ratio 2 "--kt-ratio = '2/0' divides by zero"
+                 contact --kt-ratio 2/0)
+bagnold_cli_test(contact_bad_dt_fraction 2 "t_c/dt = 0\\.5 is outside the valid range"
+                 contact --dt-fraction 0.5)
