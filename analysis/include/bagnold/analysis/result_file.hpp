@@ -5,7 +5,12 @@
 //                    kind ("ed", "chute", ...), status, status_reason,
 //                    code_version, git_commit, host, created (UTC ISO 8601)
 //   /parameters      one attribute per input parameter (double, int64 or string)
-//   /summary         one attribute per summary value (double or string)
+//   /summary         one attribute per summary value (double or string); the
+//                    names are exactly the keys of the command's `--format json`
+//                    summary (ED: phi, n, en, et, shear, T, Trot, Bxx, Bxx_err, ...,
+//                    gc_collision, gc_rdf, gc_rdf_err, Q6, q6, overlaps; chute:
+//                    theta, kn, phi, gammadot, B.., B.._err, Z, force_ratio,
+//                    tan_theta_check), so `bagnold report` reads every route alike
 //   /series/<name>   1-D or 2-D double datasets (time series, profiles),
 //                    optional string attribute "columns" (comma-separated)
 //
