@@ -9,7 +9,10 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
 endif()
 
 add_library(bagnold_analysis
-  src/result_file.cpp)
+  src/result_file.cpp
+  src/statistics.cpp
+  src/study.cpp
+  src/report.cpp)
 add_library(bagnold::analysis ALIAS bagnold_analysis)
 target_include_directories(bagnold_analysis PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -17,6 +20,7 @@ target_include_directories(bagnold_analysis PUBLIC
 target_include_directories(bagnold_analysis PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(bagnold_analysis PUBLIC bagnold::theory Eigen3::Eigen PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(bagnold_analysis PRIVATE ${HDF5_DEFINITIONS}
-  BAGNOLD_VERSION="${PROJECT_VERSION}" BAGNOLD_GIT_COMMIT="${BAGNOLD_GIT_COMMIT}")
+  BAGNOLD_VERSION="${PROJECT_VERSION}" BAGNOLD_GIT_COMMIT="${BAGNOLD_GIT_COMMIT}"
+  BAGNOLD_PLOTS_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots/figures.py")
 target_compile_features(bagnold_analysis PUBLIC cxx_std_17)
 bagnold_warnings(bagnold_analysis)

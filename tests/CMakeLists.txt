@@ -33,7 +33,7 @@ bagnold_add_gtest(theory_tests
 add_subdirectory(cli)
 
 bagnold_add_gtest(analysis_tests
-  SOURCES analysis/test_result_file.cpp
+  SOURCES analysis/test_result_file.cpp analysis/test_study.cpp
   LIBS bagnold::analysis ${HDF5_C_LIBRARIES}
   LABELS unit)
 target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

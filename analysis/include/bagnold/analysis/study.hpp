@@ -1,0 +1,71 @@
+#pragma once
+// A study: every result file of one campaign folder, and the cross-route
+// comparison the project exists for (shared/SPEC.md): theory vs ED at the ED
+// volume fractions, DE vs ED at the DE volume fractions, LIGGGHTS vs LAMMPS at
+// equal (theta, k_n), and the published verdicts held / not held / not measured.
+#include <string>
+#include <vector>
+
+#include "bagnold/analysis/statistics.hpp"
+
+namespace bagnold::analysis {
+
+struct Bagnold {
+  Estimate xx, yy, zz, xy;
+};
+
+struct EdRun {
+  std::string file, status;
+  double phi = 0, en = 0, et = 0, shear = 0;
+  int n = 0;
+  Bagnold B;
+  double T = 0, gc_collision = 0;
+  Estimate gc_rdf;
+  double Q6 = 0, q6 = 0;
+  double overlaps = 0;
+};
+
+struct ChuteRun {
+  std::string file, status, engine;  // engine: "lammps" or "liggghts"
+  double theta = 0, kn = 0, phi = 0, gammadot = 0;
+  Bagnold B;
+  Estimate Z, force_ratio, tan_theta_check;
+};
+
+struct Study {
+  std::string dir;
+  std::vector<EdRun> ed;
+  std::vector<ChuteRun> chute;
+  std::vector<std::string> skipped;  // files that are not run results, with why
+};
+
+// Reads every *.h5 in dir except summary.h5. A file that is not a bagnold
+// result, or of another format version, is an error naming it (ResultFileError).
+Study load_study(const std::string& dir);
+
+// Theory rows for each ED run: with the ED collision-rate g_c and with Torquato's.
+struct TheoryRow {
+  double phi, gc;
+  std::string gc_source;  // "ed-collision", "ed-rdf", "torquato"
+  double T, Bxx, Byy, Bzz, Bxy;
+};
+std::vector<TheoryRow> theory_rows(const Study& s);
+
+struct Agreement {
+  std::string comparison;  // "theory/ED", "DE/ED", "LIGGGHTS/LAMMPS"
+  std::string at;          // e.g. "phi=0.550" or "theta=24 kn=2e5"
+  std::string quantity;    // "Bxx", "Byy", "Bzz", "Bxy"
+  Estimate ratio;          // numerator / denominator
+};
+std::vector<Agreement> agreements(const Study& s);
+
+enum class Verdict { held, not_held, not_measured };
+struct Claim {
+  std::string statement;
+  Verdict verdict;
+  std::string evidence;
+};
+std::vector<Claim> verdicts(const Study& s);
+const char* to_string(Verdict v);
+
+}  // namespace bagnold::analysis

@@ -1,0 +1,48 @@
+// bagnold report DIR: rebuild every table and figure from the result files in DIR.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/result_file.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+struct ReportCliOptions {
+  std::string dir;
+  bool no_figures = false;
+};
+
+void run_report(const ReportCliOptions& o) {
+  if (!std::filesystem::is_directory(o.dir))
+    throw UsageError("DIR = '" + o.dir + "' is not a directory of result files");
+  analysis::ReportOptions opts;
+  opts.dir = o.dir;
+  opts.figures = !o.no_figures;
+  const auto files = analysis::write_report(opts);
+  const auto study = analysis::load_study(o.dir);
+  fmt::print("report: {} ED runs, {} chute runs\n", study.ed.size(), study.chute.size());
+  for (const auto& c : analysis::verdicts(study))
+    fmt::print("  [{}] {}\n", analysis::to_string(c.verdict), c.statement);
+  fmt::print("wrote {}\nwrote {}\nwrote {}\n", files.summary_csv, files.summary_h5, files.report_md);
+  for (const auto& f : files.figures) fmt::print("wrote {}\n", f);
+  if (!files.figure_warning.empty() && opts.figures)
+    fmt::print(stderr, "bagnold report: warning: {}\n", files.figure_warning);
+}
+
+}  // namespace
+
+void register_report(CLI::App& app) {
+  auto opts = std::make_shared<ReportCliOptions>();
+  auto* cmd = app.add_subcommand("report", "Rebuild summary tables, figures and report.md from the result files in DIR");
+  cmd->add_option("DIR", opts->dir, "folder of result files (*.h5), e.g. results/validate")->required();
+  cmd->add_flag("--no-figures", opts->no_figures, "skip the matplotlib figures");
+  cmd->callback([opts] { run_report(*opts); });
+}
+
+}  // namespace bagnold::apps

@@ -1,0 +1,205 @@
+// Cross-route comparison and report on hand-built result files whose
+// expected ratios are computed here independently from the theory library.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/statistics.hpp"
+#include "bagnold/analysis/study.hpp"
+#include "bagnold/theory/kinetic.hpp"
+#include "bagnold/theory/pair_distribution.hpp"
+
+namespace a = bagnold::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_ed(const fs::path& dir, double phi, double gc, double scale, const char* status = "complete") {
+  const auto th = bagnold::theory::bagnold_coefficients(phi, gc, 0.9, 0.9);
+  a::ResultWriter w((dir / ("ed_" + std::to_string(phi) + ".h5")).string(), "ed");
+  w.set_status(status);
+  w.parameter("phi", phi);
+  w.parameter("n", std::int64_t{500});
+  w.parameter("en", 0.9);
+  w.parameter("et", 0.9);
+  // "Measured" values: theory times a known factor, so theory/ED = 1/scale.
+  w.summary("Bxx", th.Bxx * scale);
+  w.summary("Bxx_err", 0.01 * th.Bxx);
+  w.summary("Byy", th.Byy * scale);
+  w.summary("Byy_err", 0.01 * th.Byy);
+  w.summary("Bzz", th.Bzz * scale);
+  w.summary("Bzz_err", 0.01 * th.Bzz);
+  w.summary("Bxy", th.Bxy * scale);
+  w.summary("Bxy_err", 0.01 * th.Bxy);
+  w.summary("gc_collision", gc);
+  w.summary("gc_rdf", gc * 1.05);
+  w.summary("gc_rdf_err", 0.5);
+  w.summary("Q6", 0.02);
+  w.commit();
+}
+
+void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
+                 double Z, double fr) {
+  a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + ".h5")).string(), "chute");
+  w.set_status(a::status::steady);
+  w.parameter("engine", std::string(engine));
+  w.parameter("theta", theta);
+  w.parameter("kn", kn);
+  w.summary("phi", phi);
+  w.summary("Byy", byy);
+  w.summary("Byy_err", 0.02 * byy);
+  w.summary("Bxx", byy);
+  w.summary("Bxx_err", 0.02 * byy);
+  w.summary("Bzz", 0.9 * byy);
+  w.summary("Bzz_err", 0.02 * byy);
+  const double t = std::tan(theta * M_PI / 180);
+  w.summary("Bxy", t * byy);
+  w.summary("Bxy_err", 0.02 * t * byy);
+  w.summary("Z", Z);
+  w.summary("Z_err", 0.01);
+  w.summary("force_ratio", fr);
+  w.summary("force_ratio_err", 0.005);
+  w.summary("tan_theta_check", 1.0);
+  w.summary("tan_theta_check_err", 0.03);
+  w.commit();
+}
+
+class StudyTest : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::path(::testing::TempDir()) / ("bagnold_study_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+}  // namespace
+
+TEST(Statistics, BlockAverageOfWhiteNoiseMatchesNaiveError) {
+  // Deterministic pseudo-random series (LCG): uncorrelated, unit variance.
+  std::vector<double> x(1 << 14);
+  unsigned long s = 12345;
+  for (auto& v : x) {
+    s = s * 6364136223846793005ul + 1442695040888963407ul;
+    v = static_cast<double>((s >> 11) % 1000000) / 1e6 * std::sqrt(12.0);
+  }
+  const auto b = a::block_average(x);
+  // Naive error 1/sqrt(N) = 0.0078; its own relative error ~ 1/sqrt(2 N_blocks).
+  EXPECT_TRUE(b.plateau);
+  EXPECT_NEAR(b.err, 1.0 / std::sqrt(double(x.size())), 0.25 / std::sqrt(double(x.size())));
+}
+
+TEST(Statistics, BlockAverageSeesCorrelation) {
+  // AR(1) with rho = 0.9: error inflated by sqrt((1+rho)/(1-rho)) = 4.36.
+  std::vector<double> x(1 << 16);
+  unsigned long s = 99;
+  double y = 0;
+  for (auto& v : x) {
+    s = s * 6364136223846793005ul + 1442695040888963407ul;
+    const double u = (static_cast<double>((s >> 11) % 1000000) / 1e6 - 0.5) * std::sqrt(12.0);
+    y = 0.9 * y + std::sqrt(1 - 0.81) * u;
+    v = y;
+  }
+  const auto b = a::block_average(x);
+  const double expected = std::sqrt(1.9 / 0.1) / std::sqrt(double(x.size()));
+  EXPECT_NEAR(b.err / expected, 1.0, 0.25);
+  EXPECT_GT(b.block_size, 8u);
+  EXPECT_THROW(a::block_average({1.0}), std::invalid_argument);
+}
+
+TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
+  write_ed(dir, 0.54, 60.0, 1.2);
+  write_ed(dir, 0.56, 150.0, 1.2);
+  write_ed(dir, 0.58, 400.0, 1.0, "collapsed");  // not used in comparisons
+  const auto s = a::load_study(dir.string());
+  ASSERT_EQ(s.ed.size(), 3u);
+  int n = 0;
+  for (const auto& g : a::agreements(s)) {
+    if (g.comparison != "theory/ED") continue;
+    ++n;
+    EXPECT_NEAR(g.ratio.mean, 1 / 1.2, 1e-12) << g.at << " " << g.quantity;
+    EXPECT_NEAR(g.ratio.err, 0.01 / 1.2 / 1.2, 1e-9);
+  }
+  EXPECT_EQ(n, 8);
+  const auto claims = a::verdicts(s);
+  auto find = [&](const std::string& needle) {
+    for (const auto& c : claims)
+      if (c.statement.find(needle) != std::string::npos) return c;
+    ADD_FAILURE() << "no claim " << needle;
+    return claims.front();
+  };
+  // theory/ED = 0.833: 17 % off, within both 40 % (normal) and 20 % (shear).
+  EXPECT_EQ(find("40 %").verdict, a::Verdict::held);
+  // g_c/Torquato: 60/8.54 = 7.0 < 10: not held.
+  EXPECT_EQ(find("10-100x").verdict, a::Verdict::not_held);
+  EXPECT_EQ(find("Z < 1").verdict, a::Verdict::not_measured);
+}
+
+TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
+  write_ed(dir, 0.54, 60.0, 1.0);
+  write_ed(dir, 0.56, 150.0, 1.0);
+  const auto lo = bagnold::theory::bagnold_coefficients(0.54, 60.0, 0.9, 0.9);
+  const auto hi = bagnold::theory::bagnold_coefficients(0.56, 150.0, 0.9, 0.9);
+  const double ed_at_055 = std::exp(0.5 * (std::log(lo.Byy) + std::log(hi.Byy)));
+  write_chute(dir, "lammps", 24, 2e5, 0.55, 2 * ed_at_055, 1.5, 0.2);
+  write_chute(dir, "liggghts", 24, 2e5, 0.55, 2.2 * ed_at_055, 1.5, 0.2);
+  write_chute(dir, "lammps", 24, 2e8, 0.55, ed_at_055, 0.5, 0.05);
+  const auto s = a::load_study(dir.string());
+  bool de = false, lg = false;
+  for (const auto& g : a::agreements(s)) {
+    if (g.comparison == "DE/ED" && g.quantity == "Byy" && g.at.find("kn=2e+05") != std::string::npos) {
+      EXPECT_NEAR(g.ratio.mean, 2.0, 1e-9);
+      de = true;
+    }
+    if (g.comparison == "LIGGGHTS/LAMMPS" && g.quantity == "Byy") {
+      EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);
+      lg = true;
+    }
+  }
+  EXPECT_TRUE(de);
+  EXPECT_TRUE(lg);
+  const auto claims = a::verdicts(s);
+  EXPECT_EQ(claims[0].verdict, a::Verdict::held) << claims[0].evidence;      // Z = 0.5 < 1 at 2e8, 24 deg
+  EXPECT_EQ(claims[1].verdict, a::Verdict::held) << claims[1].evidence;      // force ratio 0.2 at 2e5
+}
+
+TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {
+  write_ed(dir, 0.55, 90.0, 1.1);
+  write_chute(dir, "lammps", 22, 2e5, 0.56, 30, 2.0, 0.21);
+  a::ReportOptions o;
+  o.dir = dir.string();
+  o.plots_script = std::string(BAGNOLD_SOURCE_DIR) + "/analysis/plots/figures.py";
+  const auto files = a::write_report(o);
+  EXPECT_TRUE(fs::exists(files.summary_csv));
+  EXPECT_TRUE(fs::exists(files.report_md));
+  EXPECT_EQ(a::ResultFile::read(files.summary_h5).kind(), "summary");
+  EXPECT_EQ(files.figure_warning, "");
+  EXPECT_EQ(files.figures.size(), 4u);
+  for (const auto& f : files.figures) EXPECT_GT(fs::file_size(f), 1000u) << f;
+  std::ifstream md(files.report_md);
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("theory/ED"), std::string::npos);
+  EXPECT_NE(text.find("not measured"), std::string::npos);
+  // Re-running over the same folder ignores summary.h5 and gives the same study.
+  EXPECT_EQ(a::load_study(dir.string()).ed.size(), 1u);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(StudyTest, ForeignFileInFolderIsNamed) {
+  write_ed(dir, 0.55, 90.0, 1.1);
+  std::ofstream(dir / "junk.h5") << "garbage";
+  try {
+    a::load_study(dir.string());
+    FAIL();
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("junk.h5"), std::string::npos);
+  }
+}
