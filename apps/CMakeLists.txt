@@ -3,8 +3,9 @@ add_executable(bagnold
   src/main.cpp
   src/cli_support.cpp
   src/cmd_theory.cpp
-  src/cmd_contact.cpp)
-target_link_libraries(bagnold PRIVATE bagnold::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  src/cmd_contact.cpp
+  src/cmd_report.cpp)
+target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}")
 bagnold_warnings(bagnold)
 install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,5 +7,6 @@ namespace bagnold::apps {
 
 void register_theory(CLI::App& app);
 void register_contact(CLI::App& app);
+void register_report(CLI::App& app);
 
 }  // namespace bagnold::apps

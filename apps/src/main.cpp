@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "bagnold/analysis/result_file.hpp"
 #include "bagnold/theory/error.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   bagnold::apps::register_theory(app);
   bagnold::apps::register_contact(app);
+  bagnold::apps::register_report(app);
 
   try {
     app.parse(argc, argv);
@@ -29,6 +31,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "bagnold: error: {}\n", e.what());
     return 2;
   } catch (const bagnold::apps::UsageError& e) {
+    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    return 2;
+  } catch (const bagnold::analysis::ResultFileError& e) {
     fmt::print(stderr, "bagnold: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
