@@ -1,1 +1,66 @@
-# plugin: targets are added here as the room grows.
+# plugin/: the engine-independent diagnostic core (bagnold_diagnostics) and the
+# LAMMPS adapter: our styles compiled into the `bagnold-lmp` executable.
+#
+# Debian's liblammps-dev ships only part of LAMMPS' headers (no bundled fmt
+# v7, command.h, neigh_request.h, GRANULAR/*). The headers of exactly the
+# installed version come from Debian's source package, fetched by
+# scripts/setup.sh (cmake/fetch_lammps_source.sh) into .cache/lammps-src.
+# They are read from there, never copied into the repository.
+
+add_library(bagnold_diagnostics
+  core/src/contacts.cpp
+  core/src/slab.cpp
+  core/src/statistics.cpp
+  core/src/verlet_collision.cpp)
+add_library(bagnold::diagnostics ALIAS bagnold_diagnostics)
+target_include_directories(bagnold_diagnostics PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(bagnold_diagnostics PUBLIC cxx_std_17)
+set_target_properties(bagnold_diagnostics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+bagnold_warnings(bagnold_diagnostics)
+
+find_package(LAMMPS REQUIRED CONFIG)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+set(BAGNOLD_LAMMPS_SOURCE_DIR "${PROJECT_SOURCE_DIR}/.cache/lammps-src/src" CACHE PATH
+    "LAMMPS source tree (src/) of exactly the installed liblammps-dev version")
+get_filename_component(_lammps_src_root "${BAGNOLD_LAMMPS_SOURCE_DIR}" DIRECTORY)
+if(NOT EXISTS "${BAGNOLD_LAMMPS_SOURCE_DIR}/fmt/format.h"
+   OR NOT EXISTS "${BAGNOLD_LAMMPS_SOURCE_DIR}/command.h"
+   OR NOT EXISTS "${BAGNOLD_LAMMPS_SOURCE_DIR}/GRANULAR/pair_gran_hooke_history.h")
+  message(FATAL_ERROR
+    "LAMMPS internal headers not found in BAGNOLD_LAMMPS_SOURCE_DIR=${BAGNOLD_LAMMPS_SOURCE_DIR}.\n"
+    "Run scripts/setup.sh (it fetches Debian's lammps source package of the installed version), "
+    "or configure with -DBAGNOLD_LAMMPS_SOURCE_DIR=<lammps-src>/src, or -DBAGNOLD_BUILD_PLUGIN=OFF.")
+endif()
+execute_process(COMMAND dpkg-query -W -f=\${Version} liblammps-dev
+                OUTPUT_VARIABLE _lammps_installed_version RESULT_VARIABLE _dpkg_rc ERROR_QUIET)
+if(EXISTS "${_lammps_src_root}/VERSION")
+  file(STRINGS "${_lammps_src_root}/VERSION" _lammps_source_version LIMIT_COUNT 1)
+else()
+  set(_lammps_source_version "")
+endif()
+if(_dpkg_rc EQUAL 0 AND NOT _lammps_source_version STREQUAL _lammps_installed_version)
+  message(FATAL_ERROR
+    "LAMMPS headers in ${_lammps_src_root} are version '${_lammps_source_version}' but the installed "
+    "liblammps-dev is '${_lammps_installed_version}'. Re-run scripts/setup.sh to fetch the matching source.")
+endif()
+message(STATUS "bagnold plugin: LAMMPS ${_lammps_installed_version}, headers from ${BAGNOLD_LAMMPS_SOURCE_DIR}")
+
+add_executable(bagnold-lmp
+  main.cpp
+  register_styles.cpp
+  lammps_adapter.cpp
+  bagnold_silbert.cpp
+  compute_bagnold_contact_base.cpp
+  compute_bagnold_coord.cpp
+  compute_bagnold_forceratio.cpp
+  fix_bagnold_slab.cpp)
+# LAMMPS' own headers (with their bundled fmt v7) come first, so Debian's fmt 9 is never seen.
+target_include_directories(bagnold-lmp BEFORE PRIVATE
+  "${BAGNOLD_LAMMPS_SOURCE_DIR}" "${BAGNOLD_LAMMPS_SOURCE_DIR}/GRANULAR" "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(bagnold-lmp PRIVATE bagnold::diagnostics bagnold::theory LAMMPS::lammps MPI::MPI_CXX)
+target_compile_definitions(bagnold-lmp PRIVATE LAMMPS_SMALLBIG)
+target_compile_options(bagnold-lmp PRIVATE -Wall -Wextra -Wno-unused-parameter)
+install(TARGETS bagnold-lmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,26 @@
+#ifndef LMP_COMPUTE_BAGNOLD_FORCERATIO_H
+#define LMP_COMPUTE_BAGNOLD_FORCERATIO_H
+
+#include <vector>
+
+#include "compute_bagnold_contact_base.h"
+
+namespace LAMMPS_NS {
+
+// compute ID group bagnold/forceratio [ylo Y] [yhi Y]
+// Mean over group particles (ylo <= y < yhi) of |F|_2nd / |F|_max of their
+// contact forces (0 with fewer than two contacts), and the mean over those
+// with >= 2 contacts. docs/styles/compute_bagnold_forceratio.md
+class ComputeBagnoldForceRatio : public ComputeBagnoldContactBase {
+ public:
+  ComputeBagnoldForceRatio(class LAMMPS *lmp, int narg, char **arg);
+  double compute_scalar() override;
+  void compute_vector() override;
+
+ private:
+  std::vector<double> values;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

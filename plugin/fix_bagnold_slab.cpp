@@ -1,0 +1,308 @@
+#include "fix_bagnold_slab.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "fmt/format.h"
+#include "lammps_adapter.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace bd = bagnold::diagnostics;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+int status_code(bd::FlowStatus s)
+{
+  switch (s) {
+    case bd::FlowStatus::steady: return 0;
+    case bd::FlowStatus::no_flow: return 1;
+    case bd::FlowStatus::accelerating: return 2;
+    case bd::FlowStatus::too_short: return 3;
+  }
+  return -1;
+}
+
+std::string json_number(double v)
+{
+  return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string("null");
+}
+}    // namespace
+
+FixBagnoldSlab::FixBagnoldSlab(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), style_name(std::string("fix ") + arg[2])
+{
+  if (narg < 7)
+    error->all(FLERR, "{}: expected 'fix ID group bagnold/slab Nevery ylo yhi nslab [keywords]', got {} arguments",
+               style_name, narg);
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery < 1) error->all(FLERR, "{}: Nevery = {} must be >= 1", style_name, arg[3]);
+  grid.y_lo = utils::numeric(FLERR, arg[4], false, lmp);
+  grid.y_hi = utils::numeric(FLERR, arg[5], false, lmp);
+  if (!(grid.y_lo < grid.y_hi)) error->all(FLERR, "{}: ylo = {} must be below yhi = {}", style_name, arg[4], arg[5]);
+  const int nslab = utils::inumeric(FLERR, arg[6], false, lmp);
+  if (nslab < 1) error->all(FLERR, "{}: nslab = {} must be >= 1", style_name, arg[6]);
+  grid.slabs = static_cast<std::size_t>(nslab);
+
+  for (int iarg = 7; iarg < narg;) {
+    const std::string key = arg[iarg];
+    auto need = [&](int n, const char *what) {
+      if (iarg + n >= narg) error->all(FLERR, "{}: keyword {} needs {}", style_name, key, what);
+    };
+    if (key == "bulk") {
+      need(2, "two values (lo hi)");
+      bulk.lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      bulk.hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(bulk.lo < bulk.hi))
+        error->all(FLERR, "{}: bulk lo = {} must be below bulk hi = {}", style_name, arg[iarg + 1], arg[iarg + 2]);
+      bulk_given = true;
+      iarg += 3;
+    } else if (key == "exclude") {
+      need(1, "a value (distance in d, >= 0)");
+      exclude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(exclude >= 0.0)) error->all(FLERR, "{}: exclude = {} must be >= 0", style_name, arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "block") {
+      need(1, "a value (samples per block, >= 1)");
+      block_size = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (block_size < 1) error->all(FLERR, "{}: block = {} must be >= 1", style_name, arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "coord" || key == "forceratio") {
+      need(1, "a compute ID");
+      std::string id = arg[iarg + 1];
+      if (utils::strmatch(id, "^c_")) id = id.substr(2);
+      (key == "coord" ? coord_id : forceratio_id) = id;
+      iarg += 2;
+    } else if (key == "file") {
+      need(1, "a file name");
+      file = arg[iarg + 1];
+      iarg += 2;
+    } else {
+      error->all(FLERR, "{}: unknown keyword {} (valid: bulk exclude block coord forceratio file)", style_name, key);
+    }
+  }
+
+  averager = std::make_unique<bd::SlabAverager>(grid, bulk, static_cast<std::size_t>(block_size));
+  z_series = bd::BlockSeries(static_cast<std::size_t>(block_size));
+  fr_series = bd::BlockSeries(static_cast<std::size_t>(block_size));
+  fr_multi_series = bd::BlockSeries(static_cast<std::size_t>(block_size));
+
+  vector_flag = 1;
+  size_vector = kVector;
+  array_flag = 1;
+  size_array_rows = nslab;
+  size_array_cols = kColumns;
+  extvector = 0;
+  extarray = 0;
+  global_freq = nevery;
+  bulk_vector.assign(kVector, 0.0);
+}
+
+int FixBagnoldSlab::setmask()
+{
+  return END_OF_STEP | POST_RUN;
+}
+
+void FixBagnoldSlab::init()
+{
+  BagnoldAdapter::require_granular(lmp, style_name);
+  BagnoldAdapter::require_orthogonal(lmp, style_name);
+  grid.area = domain->xprd * domain->zprd;
+  grid.y_period = domain->yperiodic ? domain->yprd : 0.0;
+  for (const auto &id : {coord_id, forceratio_id}) {
+    if (id.empty()) continue;
+    const int icompute = modify->find_compute(id);
+    if (icompute < 0) error->all(FLERR, "{}: compute ID {} does not exist", style_name, id);
+    Compute *c = modify->compute[icompute];
+    const std::string wanted = id == coord_id ? "bagnold/coord" : "bagnold/forceratio";
+    if (wanted != c->style)
+      error->all(FLERR, "{}: compute {} is style {}, expected {}", style_name, id, c->style, wanted);
+  }
+  // The grid's area enters the averager's slab volume: rebuild it if the box
+  // changed before any sample was taken.
+  if (averager->samples() == 0)
+    averager = std::make_unique<bd::SlabAverager>(grid, bulk, static_cast<std::size_t>(block_size));
+}
+
+void FixBagnoldSlab::end_of_step()
+{
+  BagnoldAdapter::gather_particles(lmp, groupbit, true, particles);
+  BagnoldAdapter::gather_contacts(lmp, contacts);
+  bd::SlabSums local = bd::sample_slabs(grid, particles, static_cast<std::size_t>(atom->nlocal), contacts);
+  bd::SlabSums global(grid.slabs);
+  MPI_Allreduce(local.data().data(), global.data().data(), static_cast<int>(local.data().size()), MPI_DOUBLE,
+                MPI_SUM, world);
+  averager->add(global);
+
+  auto vector_of = [&](const std::string &id) -> double * {
+    Compute *c = modify->compute[modify->find_compute(id)];
+    if (c->invoked_vector != update->ntimestep) c->compute_vector();
+    return c->vector;
+  };
+  modify->clearstep_compute();
+  if (!coord_id.empty()) {
+    const double *v = vector_of(coord_id);
+    z_series.add(v[0]);
+    const int nz = modify->compute[modify->find_compute(coord_id)]->size_vector - 2;
+    if (pz_sum.empty()) pz_sum.assign(nz, 0.0);
+    for (int k = 0; k < nz; ++k) pz_sum[k] += v[2 + k];
+  }
+  if (!forceratio_id.empty()) {
+    const double *v = vector_of(forceratio_id);
+    fr_series.add(v[0]);
+    if (v[3] > 0) fr_multi_series.add(v[1]);
+  }
+  modify->addstep_compute(update->ntimestep + nevery);
+  if (first_step < 0) first_step = update->ntimestep;
+  last_step = update->ntimestep;
+}
+
+bd::YRange FixBagnoldSlab::bulk_range(const std::vector<bd::SlabProfile> &p) const
+{
+  if (bulk_given) return bulk;
+  const double surface = bd::free_surface(p);
+  bd::YRange r;
+  r.lo = grid.y_lo + exclude;
+  r.hi = std::isfinite(surface) ? surface - exclude : grid.y_hi - exclude;
+  return r;
+}
+
+void FixBagnoldSlab::refresh()
+{
+  if (cached_samples == static_cast<long>(averager->samples())) return;
+  cached_samples = static_cast<long>(averager->samples());
+  profile = averager->profile();
+  averager->set_bulk(bulk_range(profile));
+  const auto s = averager->summary();
+  bulk_vector = {s.phi.mean, s.ux.mean, s.gammadot.mean, s.bxx.mean, s.byy.mean, s.bzz.mean, s.bxy.mean,
+                 s.stress_ratio.mean, static_cast<double>(averager->samples()),
+                 static_cast<double>(status_code(s.status))};
+  if (averager->blocks() == 0) {
+    // No completed block: point values from the running mean, flagged too-short.
+    const auto b = bd::bulk_values(profile, averager->bulk());
+    bulk_vector = {b.phi, b.ux, b.gammadot, b.bxx, b.byy, b.bzz, b.bxy, b.stress_ratio,
+                   static_cast<double>(averager->samples()), static_cast<double>(status_code(s.status))};
+  }
+}
+
+double FixBagnoldSlab::compute_vector(int i)
+{
+  refresh();
+  return bulk_vector[i];
+}
+
+double FixBagnoldSlab::compute_array(int i, int j)
+{
+  refresh();
+  const auto &s = profile[i];
+  const auto &f = s.fields;
+  switch (j) {
+    case 0: return s.y;
+    case 1: return f.phi;
+    case 2: return f.density;
+    case 3: return f.u[0];
+    case 4: return f.u[1];
+    case 5: return f.u[2];
+    case 6: return s.gammadot;
+    case 19: return s.bxx;
+    case 20: return s.byy;
+    case 21: return s.bzz;
+    case 22: return s.bxy;
+    default: break;
+  }
+  if (j >= 7 && j < 13) return f.p_kin[j - 7];
+  return f.p_con[j - 13];
+}
+
+void FixBagnoldSlab::post_run()
+{
+  if (!file.empty()) write_json();
+}
+
+void FixBagnoldSlab::write_json() const
+{
+  if (comm->me != 0) return;
+  const auto prof = averager->profile();
+  bd::SlabAverager copy = *averager;
+  copy.set_bulk(bulk_range(prof));
+  const auto s = copy.summary();
+  const double surface = bd::free_surface(prof);
+  const double dt = update->dt;
+  auto est = [](const bd::Estimate &e) {
+    return fmt::format("{{\"mean\": {}, \"err\": {}, \"blocks\": {}}}", json_number(e.mean), json_number(e.error),
+                       e.blocks);
+  };
+  std::string out = "{\n";
+  out += fmt::format("  \"style\": \"bagnold/slab\",\n  \"status\": \"{}\",\n", bd::to_string(s.status));
+  out += fmt::format("  \"samples\": {},\n  \"blocks\": {},\n  \"block_size\": {},\n  \"nevery\": {},\n",
+                     copy.samples(), copy.blocks(), block_size, nevery);
+  out += fmt::format("  \"dt\": {},\n  \"first_step\": {},\n  \"last_step\": {},\n  \"time_sampled\": {},\n",
+                     json_number(dt), first_step, last_step,
+                     json_number(first_step >= 0 ? (last_step - first_step + nevery) * dt : 0.0));
+  out += fmt::format("  \"ylo\": {},\n  \"yhi\": {},\n  \"nslab\": {},\n  \"surface\": {},\n", json_number(grid.y_lo),
+                     json_number(grid.y_hi), grid.slabs, json_number(surface));
+  out += fmt::format("  \"bulk\": [{}, {}],\n", json_number(copy.bulk().lo), json_number(copy.bulk().hi));
+  out += fmt::format("  \"phi\": {},\n  \"ux\": {},\n  \"gammadot\": {},\n", est(s.phi), est(s.ux), est(s.gammadot));
+  out += fmt::format("  \"Bxx\": {},\n  \"Byy\": {},\n  \"Bzz\": {},\n  \"Bxy\": {},\n", est(s.bxx), est(s.byy),
+                     est(s.bzz), est(s.bxy));
+  out += fmt::format("  \"stress_ratio\": {},\n", est(s.stress_ratio));
+  out += fmt::format("  \"ux_trend_per_block\": {{\"slope\": {}, \"err\": {}}},\n", json_number(s.ux_trend.slope),
+                     json_number(s.ux_trend.error));
+  out += fmt::format("  \"P\": [{}, {}, {}, {}, {}, {}],\n", json_number(s.mean.p[0]), json_number(s.mean.p[1]),
+                     json_number(s.mean.p[2]), json_number(s.mean.p[3]), json_number(s.mean.p[4]),
+                     json_number(s.mean.p[5]));
+  if (!coord_id.empty()) {
+    out += fmt::format("  \"Z\": {},\n", est(z_series.result()));
+    std::string pz;
+    for (std::size_t k = 0; k < pz_sum.size(); ++k)
+      pz += (k ? ", " : "") + json_number(pz_sum[k] / static_cast<double>(z_series.samples()));
+    out += fmt::format("  \"P_Z\": [{}],\n", pz);
+  }
+  if (!forceratio_id.empty()) {
+    out += fmt::format("  \"force_ratio\": {},\n", est(fr_series.result()));
+    out += fmt::format("  \"force_ratio_multi\": {},\n", est(fr_multi_series.result()));
+  }
+  auto column = [&](auto get) {
+    std::string c;
+    for (std::size_t k = 0; k < prof.size(); ++k) c += (k ? ", " : "") + json_number(get(prof[k]));
+    return "[" + c + "]";
+  };
+  out += "  \"profile\": {\n";
+  out += fmt::format("    \"y\": {},\n", column([](const bd::SlabProfile &p) { return p.y; }));
+  out += fmt::format("    \"phi\": {},\n", column([](const bd::SlabProfile &p) { return p.fields.phi; }));
+  out += fmt::format("    \"ux\": {},\n", column([](const bd::SlabProfile &p) { return p.fields.u[0]; }));
+  out += fmt::format("    \"gammadot\": {},\n", column([](const bd::SlabProfile &p) { return p.gammadot; }));
+  const char *names[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  for (int k = 0; k < 6; ++k) {
+    out += fmt::format("    \"Pkin_{}\": {},\n", names[k],
+                       column([k](const bd::SlabProfile &p) { return p.fields.p_kin[k]; }));
+    out += fmt::format("    \"Pcon_{}\": {},\n", names[k],
+                       column([k](const bd::SlabProfile &p) { return p.fields.p_con[k]; }));
+  }
+  out += fmt::format("    \"Byy\": {},\n", column([](const bd::SlabProfile &p) { return p.byy; }));
+  out += fmt::format("    \"Bxy\": {}\n", column([](const bd::SlabProfile &p) { return p.bxy; }));
+  out += "  }\n}\n";
+
+  const std::string tmp = file + ".tmp";
+  FILE *fp = fopen(tmp.c_str(), "w");
+  if (fp == nullptr) {
+    error->warning(FLERR, "{}: cannot write {}", style_name, tmp);
+    return;
+  }
+  fputs(out.c_str(), fp);
+  fclose(fp);
+  if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    error->warning(FLERR, "{}: cannot rename {} to {}", style_name, tmp, file);
+}

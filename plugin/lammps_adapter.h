@@ -1,0 +1,40 @@
+#ifndef LMP_BAGNOLD_LAMMPS_ADAPTER_H
+#define LMP_BAGNOLD_LAMMPS_ADAPTER_H
+
+// The LAMMPS side of the engine-independent diagnostics: turns LAMMPS'
+// atoms and the granular pair's own neighbor list into the particles and
+// contacts of bagnold::diagnostics. Everything measured is computed there.
+
+#include <string>
+#include <vector>
+
+#include "bagnold/diagnostics/particles.hpp"
+
+namespace LAMMPS_NS {
+class LAMMPS;
+
+namespace BagnoldAdapter {
+
+// error->all unless the pair style is a gran/* style with single() and the
+// atom style has radius, rmass and omega. `who` names the calling style.
+void require_granular(LAMMPS *lmp, const std::string &who);
+// error->all unless the box is orthogonal.
+void require_orthogonal(LAMMPS *lmp, const std::string &who);
+
+// Owned atoms first (atom->nlocal of them), then ghosts when with_ghosts;
+// selected = in the group given by groupbit.
+void gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts,
+                      std::vector<bagnold::diagnostics::Particle> &out);
+
+// Every touching pair (r < R_i + R_j) of the pair style's half neighbor
+// list, once per process; force from pair->single() (normal + tangential,
+// with the stored shear history: exact for the forces of the last force
+// evaluation except that the damping term uses the current, end-of-step
+// velocities). tally_j is false for a ghost j when newton_pair is off (its
+// owner lists the same pair).
+void gather_contacts(LAMMPS *lmp, std::vector<bagnold::diagnostics::Contact> &out);
+
+}    // namespace BagnoldAdapter
+}    // namespace LAMMPS_NS
+
+#endif
