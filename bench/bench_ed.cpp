@@ -1,0 +1,91 @@
+// bench_ed: collisions per second of the ED engine (issue 3 "Performance").
+// Two cases per N: elastic smooth spheres at phi = 0.50 without shear, and
+// sheared rough inelastic spheres (e_n = e_t = 0.9, gammadot = 1) at
+// phi = 0.55. Each case: random packing, a warm-up of W collisions per
+// particle (untimed), then at least C collisions timed on one core.
+//
+//   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/initial_state.hpp"
+
+namespace ed = bagnold::ed;
+
+namespace {
+
+struct Case {
+  const char* name;
+  double phi, en, et, shear;
+};
+
+void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::QueueKind queue) {
+  const auto t_setup = std::chrono::steady_clock::now();
+  const ed::Vec3 box = ed::box_for(n, c.phi);
+  ed::Random rng(12345);
+  const auto pos = ed::random_packing(n, box, rng);
+  const auto state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
+  ed::EngineConfig cfg;
+  cfg.shear = c.shear;
+  cfg.restitution = {c.en, c.et};
+  cfg.box = box;
+  cfg.queue = queue;
+  ed::Engine e(cfg, state);
+  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
+  const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events(), cr0 = e.cell_crossings();
+  const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
+  const auto t0 = std::chrono::steady_clock::now();
+  e.run(target);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double coll = static_cast<double>(e.collisions() - c0);
+  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %s\n", c.name, n, c.phi, coll / s,
+              coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
+              static_cast<double>(e.stale_events() - st0) / coll,
+              setup_s, e.collapsed() ? "COLLAPSED" : "");
+  (void)cr0;
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes{500, 2048, 16384, 131072};
+  double warmup = 20, timed = 3e6;
+  ed::QueueKind queue = ed::QueueKind::tournament_tree;
+  std::string only;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    const std::string flag = argv[a], value = argv[a + 1];
+    if (flag == "--n") {
+      sizes.clear();
+      std::stringstream ss(value);
+      std::string item;
+      while (std::getline(ss, item, ',')) sizes.push_back(std::stoul(item));
+    } else if (flag == "--warmup") {
+      warmup = std::stod(value);
+    } else if (flag == "--collisions") {
+      timed = std::stod(value);
+    } else if (flag == "--queue") {
+      queue = ed::parse_queue_kind(value);
+    } else if (flag == "--case") {
+      only = value;
+    } else {
+      std::fprintf(stderr, "bench_ed: unknown flag %s\n", flag.c_str());
+      return 2;
+    }
+  }
+  const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
+  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
+              "ev/coll", "stale/c", "setup_s");
+  for (const auto& c : cases) {
+    if (!only.empty() && only != c.name) continue;
+    for (auto n : sizes) run_case(c, n, warmup, timed, queue);
+  }
+  return 0;
+}

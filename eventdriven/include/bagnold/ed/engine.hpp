@@ -1,0 +1,170 @@
+#pragma once
+// The event-driven engine for identical rough inelastic hard spheres in a
+// periodic box, optionally sheared with Lees–Edwards boundaries in y.
+//
+// Units: d = 1, m = 1, I = 1/10. Axes: x flow, y gradient, z vorticity. The
+// streaming velocity is u_x(y) = gammadot (y - L_y/2); the image of the box
+// above is displaced by delta(t) = gammadot L_y t (mod L_x) in x and moves
+// gammadot L_y faster.
+//
+// Data structures (docs/ed.md has the reasons):
+// - lazy particles: each stores (r, v) at its own time t_i and is advanced
+//   only when it takes part in an event;
+// - one pending event per particle (collision partner + the partner's
+//   collision count when predicted, or a cell crossing); a stale event is
+//   detected by that count and triggers a re-prediction;
+// - a tournament tree over the particles' event times (+1 global slot for the
+//   Lees–Edwards cell-phase change);
+// - cells of side >= d in doubly linked lists; across the sheared boundary
+//   four cells in x are neighbours, valid until the offset has moved by one
+//   cell width, which is the global "phase" event.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bagnold/ed/binary_io.hpp"
+#include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/event_queue.hpp"
+#include "bagnold/ed/observer.hpp"
+#include "bagnold/ed/vec3.hpp"
+
+namespace bagnold::ed {
+
+struct EngineConfig {
+  double shear = 0.0;          // gammadot >= 0; 0 = plain periodic box
+  Restitution restitution;     // e_n, e_t
+  double tc = 0.0;             // TC model duration (0 = off)
+  Vec3 box{0, 0, 0};           // L_x, L_y, L_z
+  QueueKind queue = QueueKind::tournament_tree;
+  // Inelastic collapse: a particle with this many consecutive collisions less
+  // than collapse_interval apart ends the run (status "collapsed").
+  double collapse_interval = 1e-9;
+  std::uint32_t collapse_count = 1000;
+};
+
+// Checks the parameters; throws InvalidInput naming the bad value and range.
+void check_config(const EngineConfig& c, std::size_t n);
+
+struct ParticleState {
+  Vec3 r, v, w;
+};
+
+struct ValidationReport {
+  std::vector<std::string> problems;
+  std::size_t overlaps = 0;
+  double max_overlap = 0.0;  // max (d - r_ij) over overlapping pairs
+  bool ok() const { return problems.empty(); }
+  std::string describe() const;
+};
+
+enum class EventKind : std::uint8_t { none, collision, cell_crossing };
+
+class Engine {
+ public:
+  Engine(const EngineConfig& config, const std::vector<ParticleState>& particles);
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // Observers are not owned and must outlive the run.
+  void add_observer(CollisionObserver* o) { observers_.push_back(o); }
+
+  // Processes events until `collisions()` reaches max_collisions, the next
+  // event lies beyond t_stop, or the run collapsed. Returns false on collapse.
+  bool run(std::uint64_t max_collisions, double t_stop = kNever);
+
+  // Current state, computed without modifying the lazy store.
+  std::size_t size() const { return p_.size(); }
+  double time() const { return now_; }
+  Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
+  Vec3 velocity(std::size_t i) const { return p_[i].v; }
+  Vec3 spin(std::size_t i) const { return w_[i]; }
+  Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
+  // r_i - r_j at time(), with the Lees–Edwards minimum image.
+  Vec3 separation(std::size_t i, std::size_t j) const;
+
+  const EngineConfig& config() const { return config_; }
+  const Vec3& box() const { return config_.box; }
+  double volume() const { return config_.box.x * config_.box.y * config_.box.z; }
+  double lees_edwards_offset() const;
+
+  std::uint64_t collisions() const { return collisions_; }
+  std::uint64_t events() const { return events_; }
+  std::uint64_t stale_events() const { return stale_; }
+  std::uint64_t cell_crossings() const { return crossings_; }
+  // Total x momentum given to the particles by Lees–Edwards crossings (the
+  // wall's momentum flux); collisions conserve momentum exactly.
+  double boundary_momentum_x() const { return boundary_px_; }
+  std::uint64_t overlaps_at_contact() const { return overlaps_; }
+  double max_overlap_at_contact() const { return max_overlap_; }
+  bool collapsed() const { return collapsed_; }
+  const std::string& collapse_reason() const { return collapse_reason_; }
+
+  // Invariants: finite state, particles in their cells, cell lists consistent,
+  // queue consistent with the stored events, no overlaps (r_ij < d - tol) and,
+  // if check_predictions, no pair that would collide before both of its
+  // particles' pending events (the invariant that makes lazy invalidation
+  // correct).
+  ValidationReport validate_state(double overlap_tol = 1e-9, bool check_predictions = true) const;
+
+  void save(BinaryWriter& w) const;
+  static std::unique_ptr<Engine> load(BinaryReader& r);
+
+ private:
+  struct Particle {
+    Vec3 r, v;
+    double t;
+  };
+  struct Pending {
+    double time = kNever;
+    std::uint32_t partner = 0;
+    std::uint32_t partner_count = 0;
+    EventKind kind = EventKind::none;
+    std::int8_t face = 0;  // cell crossing: 2*axis + (positive ? 1 : 0)
+  };
+
+  Engine() = default;
+  void build_cells();
+  void insert_in_cell(std::size_t i, int cell);
+  void remove_from_cell(std::size_t i);
+  int cell_index(int cx, int cy, int cz) const { return (cx * nc_[1] + cy) * nc_[2] + cz; }
+  void advance(std::size_t i) {
+    Particle& q = p_[i];
+    q.r += q.v * (now_ - q.t);
+    q.t = now_;
+  }
+  double pair_time(std::size_t i, std::size_t j) const;  // i at now_
+  template <class F>
+  void for_each_neighbor(std::size_t i, F&& f) const;
+  void predict(std::size_t i);
+  void schedule_phase_event();
+  void process_collision(std::size_t i);
+  void process_crossing(std::size_t i);
+  void process_phase_change();
+  void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
+
+  EngineConfig config_;
+  std::vector<Particle> p_;
+  std::vector<Vec3> w_;
+  std::vector<std::uint32_t> count_;   // collisions of each particle
+  std::vector<double> last_collision_;
+  std::vector<std::uint32_t> rapid_;   // consecutive collisions closer than collapse_interval
+  std::vector<Pending> ev_;
+  std::vector<std::int32_t> cell_, next_, prev_, head_;
+  std::vector<std::array<std::int32_t, 3>> cc_;
+  int nc_[3] = {0, 0, 0};
+  Vec3 cw_;  // cell widths
+  std::unique_ptr<EventQueue> queue_;
+  std::vector<CollisionObserver*> observers_;
+
+  double now_ = 0.0;
+  std::int64_t phase_count_ = 0;  // cell widths the LE offset has moved
+  std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
+  double max_overlap_ = 0.0, boundary_px_ = 0.0;
+  bool collapsed_ = false;
+  std::string collapse_reason_;
+};
+
+}  // namespace bagnold::ed

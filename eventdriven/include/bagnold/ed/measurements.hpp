@@ -1,0 +1,95 @@
+#pragma once
+// Measurements: a collision observer (collisional stress, collision count,
+// dissipation, collision-normal order parameters) and samplers of the current
+// state (kinetic stress and temperatures, g(r)). Units: d = m = 1.
+#include <array>
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+#include "bagnold/ed/binary_io.hpp"
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/observer.hpp"
+
+namespace bagnold::ed {
+
+using Tensor3 = std::array<double, 9>;  // row-major a_xx, a_xy, ..., a_zz
+
+// Sums over collisions since the last reset().
+class CollisionAccumulator final : public CollisionObserver {
+ public:
+  void on_collision(const CollisionRecord& c) override;
+  void reset() { *this = CollisionAccumulator(); }
+
+  std::uint64_t collisions() const { return collisions_; }
+  std::uint64_t tc_collisions() const { return tc_collisions_; }
+  const Tensor3& virial() const { return virial_; }  // sum of r_ij (x) J_ij
+  double energy_loss() const { return energy_loss_; }
+  // Steinhardt Q_6 of the collision normals: sqrt(4 pi/13 sum_m |<Y_6m(n)>|^2);
+  // 0 for isotropic normals (plus a sampling floor ~ 1/sqrt(collisions)).
+  double Q6() const;
+  // In-plane (x-z, the flow-vorticity plane where sheared spheres order into
+  // hexagonal layers) bond order: |<exp(6 i phi_xz)>| over the projected normals.
+  double q6() const;
+
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
+
+ private:
+  std::uint64_t collisions_ = 0, tc_collisions_ = 0;
+  Tensor3 virial_{};
+  double energy_loss_ = 0.0;
+  std::array<std::complex<double>, 7> y6_{};  // sums of Y_6m, m = 0..6 (without K_m)
+  std::complex<double> psi6_{};
+  double psi6_weight_ = 0.0;
+};
+
+struct KineticSample {
+  Tensor3 momentum_flux{};  // sum over particles of c (x) c, c = v - u(y)
+  double spin_energy = 0.0;  // sum of I |w|^2
+  double temperature() const;  // per component, needs n
+  std::size_t n = 0;
+};
+KineticSample sample_kinetic(const Engine& e);
+
+// Radial distribution g(r) in 60 bins on d < r < 3d (shared/SPEC.md), averaged
+// over samples of the current state.
+class RadialDistribution {
+ public:
+  static constexpr int kBins = 60;
+  static constexpr double kRmin = 1.0, kRmax = 3.0;
+  // Uses all pairs for n <= 2048, else 512 reference particles (fixed stride).
+  void sample(const Engine& e);
+  void reset() { *this = RadialDistribution(); }
+  std::vector<double> g() const;
+  std::size_t samples() const { return samples_; }
+  const std::vector<double>& counts() const { return counts_; }
+
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
+
+ private:
+  std::vector<double> counts_ = std::vector<double>(kBins, 0.0);
+  double normalisation_ = 0.0;  // sum over samples of (reference particles) * n
+  std::size_t samples_ = 0;
+};
+
+// Contact value of g(r) from its first bins. g falls steeply from contact in
+// dense sheared states, so the first bins are fitted by an exponential
+// g(r) = g_c exp(-(r - 1)/lambda) integrated over each bin (exact for that
+// form; a straight line through the bins underestimates a steep decay).
+// Weighted least squares on ln(bin value) with Poisson weights; `error` is the
+// fit's standard error.
+struct ContactFit {
+  double value = 0.0, error = 0.0, decay_length = 0.0;
+  int bins_used = 0;
+};
+ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins = 4);
+
+// Mean and standard error of the mean of block values.
+struct MeanError {
+  double mean = 0.0, error = 0.0;
+};
+MeanError block_mean(const std::vector<double>& blocks);
+
+}  // namespace bagnold::ed

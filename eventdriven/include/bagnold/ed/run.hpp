@@ -1,0 +1,119 @@
+#pragma once
+// A complete ED run as in the study (shared/SPEC.md "ED model"): random
+// packing, equilibration, averaging over blocks, summary with error bars;
+// checkpoint and resume. Lengths are in collisions per particle, i.e. total
+// collisions / N.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/initial_state.hpp"
+#include "bagnold/ed/measurements.hpp"
+
+namespace bagnold::ed {
+
+struct RunConfig {
+  std::size_t n = 500;
+  double phi = 0.55;
+  double en = 0.9, et = 0.9;
+  double shear = 1.0;           // gammadot; 0 = no shear (equilibrium or cooling)
+  double tc = 0.0;              // TC model duration, in units of 1/gammadot (0 = off)
+  std::uint64_t seed = 1;
+  double equilibrate = 2e4;     // collisions per particle
+  double average = 2e4;         // collisions per particle
+  int blocks = 20;              // for the error bars
+  double temperature0 = 0.0;    // initial T; 0 = gammadot^2 (sheared) or 1
+  Vec3 aspect{1, 1, 1};         // L_y/L_x in .y, L_z/L_x in .z
+  QueueKind queue = QueueKind::tournament_tree;
+  bool rdf = true;              // sample g(r) (all pairs up to N = 2048)
+};
+
+// Throws InvalidInput naming the bad value and its range.
+void check_run_config(const RunConfig& c);
+
+struct Estimate {
+  double value = 0.0, error = 0.0;
+};
+
+struct RunSummary {
+  std::string status;  // "complete" or "collapsed"
+  std::string reason;
+  RunConfig config;
+  Vec3 box;
+  std::uint64_t collisions = 0;  // whole run
+  std::uint64_t events = 0;
+  double time = 0.0;
+  double collisions_per_s = 0.0;  // this process only (a resumed run counts from the resume)
+  double wall_seconds = 0.0;
+  // Averages over the averaging window with block errors. Stresses as Bagnold
+  // coefficients (B_ii = P_ii / gammadot^2, B_xy = -P_xy / gammadot^2) when
+  // sheared; T, Trot in gammadot^2 d^2 when sheared.
+  Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
+  Estimate gc_collision, gc_rdf;
+  double gc_rdf_decay_length = 0.0;
+  double Q6 = 0.0, q6 = 0.0;
+  bool ordered = false;
+  std::uint64_t overlaps = 0;
+  double max_overlap = 0.0;
+  double tc_fraction = 0.0;       // fraction of collisions made elastic by the TC model
+  double averaged_collisions_per_particle = 0.0;
+  std::vector<double> rdf_r, rdf_g;
+  // Time series, one row per 10 collisions per particle: time, collisions per
+  // particle, T, Trot (raw units).
+  std::vector<double> series;
+};
+
+class Run {
+ public:
+  explicit Run(const RunConfig& config);
+  ~Run();
+  // Reads a checkpoint; throws CheckpointError naming the file on anything
+  // missing, truncated, corrupt or foreign.
+  static std::unique_ptr<Run> resume(const std::string& path);
+
+  // Processes up to `chunk` collisions; returns true when the run is finished
+  // (complete or collapsed).
+  bool advance(std::uint64_t chunk);
+  bool finished() const;
+  double progress() const;  // 0..1
+  RunSummary summary() const;
+  // Atomic: writes <path>.tmp then renames.
+  void save_checkpoint(const std::string& path) const;
+
+  const Engine& engine() const { return *engine_; }
+  const RunConfig& config() const { return config_; }
+  std::uint64_t total_collisions() const { return end_; }
+
+ private:
+  Run() = default;
+  struct Block {
+    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf;
+  };
+  void attach();
+  void take_sample();
+  void close_block();
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
+
+  RunConfig config_;
+  std::unique_ptr<Engine> engine_;
+  CollisionAccumulator window_;   // whole averaging window
+  CollisionAccumulator block_;    // current block
+  RadialDistribution rdf_, rdf_block_;
+  KineticSample kin_sum_;         // sum of samples in the current block
+  std::uint64_t kin_samples_ = 0;
+  std::vector<Block> blocks_;
+  std::vector<double> series_;
+  std::uint64_t sample_every_ = 1, rdf_every_ = 1, series_every_ = 1;
+  std::uint64_t equilibrate_end_ = 0, end_ = 0, next_block_ = 0;
+  std::uint64_t next_sample_ = 0, next_rdf_ = 0, next_series_ = 0;
+  double block_start_time_ = 0.0, average_start_time_ = 0.0;
+  bool averaging_ = false;
+  // Timing of this process (not checkpointed).
+  double wall_seconds_ = 0.0;
+  std::uint64_t collisions_this_process_ = 0;
+};
+
+}  // namespace bagnold::ed

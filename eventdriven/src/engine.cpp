@@ -1,0 +1,580 @@
+#include "bagnold/ed/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "bagnold/ed/error.hpp"
+
+namespace bagnold::ed {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+int wrap_index(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
+
+}  // namespace
+
+void check_config(const EngineConfig& c, std::size_t n) {
+  const auto& e = c.restitution;
+  if (!(e.en > 0.0 && e.en <= 1.0))
+    throw InvalidInput("e_n = " + num(e.en) + " is outside the valid range 0 < e_n <= 1");
+  if (!(e.et >= -1.0 && e.et <= 1.0))
+    throw InvalidInput("e_t = " + num(e.et) + " is outside the valid range -1 <= e_t <= 1");
+  if (!(c.shear >= 0.0 && std::isfinite(c.shear)))
+    throw InvalidInput("shear rate = " + num(c.shear) + " is outside the valid range >= 0");
+  if (!(c.tc >= 0.0 && std::isfinite(c.tc)))
+    throw InvalidInput("TC duration = " + num(c.tc) + " is outside the valid range >= 0");
+  if (n < 2) throw InvalidInput("n = " + std::to_string(n) + " particles: need at least 2");
+  if (n > (std::size_t(1) << 31)) throw InvalidInput("n = " + std::to_string(n) + " is above 2^31");
+  // Cells of side >= d; the neighbour search needs >= 4 cells per side so no
+  // pair is seen through two images, and >= 6 in x under shear (four shifted
+  // cells across the sheared boundary).
+  const char* axis[3] = {"L_x", "L_y", "L_z"};
+  for (int k = 0; k < 3; ++k) {
+    const double minimum = (k == 0 && c.shear > 0.0) ? 6.0 : 4.0;
+    if (!(c.box[k] >= minimum) || !std::isfinite(c.box[k]))
+      throw InvalidInput(std::string("box side ") + axis[k] + " = " + num(c.box[k]) +
+                         " d is too small for the cell lists (valid: >= " + num(minimum) +
+                         " d); use more particles");
+  }
+}
+
+std::string ValidationReport::describe() const {
+  std::string s;
+  for (const auto& p : problems) s += p + "; ";
+  if (s.empty()) s = "ok";
+  return s;
+}
+
+Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& particles)
+    : config_(config) {
+  check_config(config_, particles.size());
+  const std::size_t n = particles.size();
+  p_.resize(n);
+  w_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 r = particles[i].r;
+    for (int k = 0; k < 3; ++k) {
+      r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
+      if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
+    }
+    p_[i] = {r, particles[i].v, 0.0};
+    w_[i] = particles[i].w;
+  }
+  count_.assign(n, 0);
+  last_collision_.assign(n, -kNever);
+  rapid_.assign(n, 0);
+  ev_.assign(n, Pending{});
+  build_cells();
+  queue_ = make_event_queue(config_.queue);
+  queue_->reset(n + 1);
+  for (std::size_t i = 0; i < n; ++i) predict(i);
+  schedule_phase_event();
+}
+
+void Engine::build_cells() {
+  const std::size_t n = p_.size();
+  for (int k = 0; k < 3; ++k) {
+    nc_[k] = std::max(1, static_cast<int>(std::floor(config_.box[k])));
+    cw_[k] = config_.box[k] / nc_[k];
+  }
+  head_.assign(static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2], -1);
+  next_.assign(n, -1);
+  prev_.assign(n, -1);
+  cell_.assign(n, -1);
+  cc_.assign(n, {0, 0, 0});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k)
+      cc_[i][k] = std::clamp(static_cast<int>(std::floor(p_[i].r[k] / cw_[k])), 0, nc_[k] - 1);
+    insert_in_cell(i, cell_index(cc_[i][0], cc_[i][1], cc_[i][2]));
+  }
+}
+
+void Engine::insert_in_cell(std::size_t i, int cell) {
+  const auto ii = static_cast<std::int32_t>(i);
+  cell_[i] = cell;
+  prev_[i] = -1;
+  next_[i] = head_[cell];
+  if (head_[cell] >= 0) prev_[head_[cell]] = ii;
+  head_[cell] = ii;
+}
+
+void Engine::remove_from_cell(std::size_t i) {
+  if (prev_[i] >= 0)
+    next_[prev_[i]] = next_[i];
+  else
+    head_[cell_[i]] = next_[i];
+  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  next_[i] = prev_[i] = -1;
+}
+
+double Engine::lees_edwards_offset() const {
+  if (config_.shear == 0.0) return 0.0;
+  return std::fmod(config_.shear * config_.box.y * now_, config_.box.x);
+}
+
+Vec3 Engine::position(std::size_t i) const { return p_[i].r + p_[i].v * (now_ - p_[i].t); }
+
+Vec3 Engine::peculiar_velocity(std::size_t i) const {
+  Vec3 c = p_[i].v;
+  c.x -= config_.shear * (position(i).y - 0.5 * config_.box.y);
+  return c;
+}
+
+void Engine::relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const {
+  const Particle& a = p_[i];
+  const Particle& b = p_[j];
+  dr = (a.r + a.v * (t - a.t)) - (b.r + b.v * (t - b.t));
+  dv = a.v - b.v;
+  const Vec3& L = config_.box;
+  if (dr.y > 0.5 * L.y) {
+    dr.y -= L.y;
+    if (config_.shear != 0.0) {
+      dr.x -= std::fmod(config_.shear * L.y * t, L.x);
+      dv.x -= config_.shear * L.y;
+    }
+  } else if (dr.y < -0.5 * L.y) {
+    dr.y += L.y;
+    if (config_.shear != 0.0) {
+      dr.x += std::fmod(config_.shear * L.y * t, L.x);
+      dv.x += config_.shear * L.y;
+    }
+  }
+  dr.x -= L.x * std::nearbyint(dr.x / L.x);
+  dr.z -= L.z * std::nearbyint(dr.z / L.z);
+}
+
+Vec3 Engine::separation(std::size_t i, std::size_t j) const {
+  Vec3 dr, dv;
+  relative(i, j, now_, dr, dv);
+  return dr;
+}
+
+double Engine::pair_time(std::size_t i, std::size_t j) const {
+  Vec3 dr, dv;
+  relative(i, j, now_, dr, dv);
+  const double b = dot(dr, dv);
+  if (b >= 0.0) return kNever;
+  const double c = norm2(dr) - 1.0;
+  if (c <= 0.0) return 0.0;  // touching (round-off) and approaching
+  const double v2 = norm2(dv);
+  const double disc = b * b - v2 * c;
+  if (disc <= 0.0) return kNever;
+  return c / (-b + std::sqrt(disc));  // the stable root of v2 t^2 + 2 b t + c = 0
+}
+
+template <class F>
+void Engine::for_each_neighbor(std::size_t i, F&& f) const {
+  const int cx = cc_[i][0], cy = cc_[i][1], cz = cc_[i][2];
+  const bool sheared = config_.shear != 0.0;
+  const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    int ny = cy + dy;
+    int first_x = cx - 1, nx_count = 3;
+    if (ny < 0) {
+      ny += nc_[1];
+      if (sheared) first_x = cx + phase - 1, nx_count = 4;  // lower image, shifted by -delta
+    } else if (ny >= nc_[1]) {
+      ny -= nc_[1];
+      if (sheared) first_x = cx - phase - 2, nx_count = 4;  // upper image, shifted by +delta
+    }
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int nz = wrap_index(cz + dz, nc_[2]);
+      for (int a = 0; a < nx_count; ++a) {
+        int nx = (first_x + a) % nc_[0];
+        if (nx < 0) nx += nc_[0];
+        for (std::int32_t j = head_[cell_index(nx, ny, nz)]; j >= 0; j = next_[j])
+          if (static_cast<std::size_t>(j) != i) f(static_cast<std::size_t>(j));
+      }
+    }
+  }
+}
+
+void Engine::predict(std::size_t i) {
+  const Particle& q = p_[i];
+  Pending best;
+  double best_dt = kNever;
+  for (int k = 0; k < 3; ++k) {
+    const double v = q.v[k];
+    double dt = kNever;
+    if (v > 0.0)
+      dt = ((cc_[i][k] + 1) * cw_[k] - q.r[k]) / v;
+    else if (v < 0.0)
+      dt = (cc_[i][k] * cw_[k] - q.r[k]) / v;
+    if (dt < 0.0) dt = 0.0;
+    if (dt < best_dt) {
+      best_dt = dt;
+      best.kind = EventKind::cell_crossing;
+      best.face = static_cast<std::int8_t>(2 * k + (v > 0.0 ? 1 : 0));
+    }
+  }
+  std::size_t partner = i;
+  for_each_neighbor(i, [&](std::size_t j) {
+    const double dt = pair_time(i, j);
+    if (dt < best_dt) {
+      best_dt = dt;
+      partner = j;
+    }
+  });
+  if (partner != i) {
+    best.kind = EventKind::collision;
+    best.partner = static_cast<std::uint32_t>(partner);
+    best.partner_count = count_[partner];
+  }
+  best.time = now_ + best_dt;
+  ev_[i] = best;
+  queue_->update(i, best.time);
+}
+
+void Engine::schedule_phase_event() {
+  const std::size_t slot = p_.size();
+  if (config_.shear == 0.0) {
+    queue_->update(slot, kNever);
+    return;
+  }
+  queue_->update(slot, static_cast<double>(phase_count_ + 1) * cw_[0] / (config_.shear * config_.box.y));
+}
+
+void Engine::process_phase_change() {
+  ++phase_count_;
+  // Every particle in the two boundary rows sees a new set of cells across the
+  // boundary: re-predict them all.
+  std::vector<std::size_t> boundary;
+  for (int row : {0, nc_[1] - 1})
+    for (int x = 0; x < nc_[0]; ++x)
+      for (int z = 0; z < nc_[2]; ++z)
+        for (std::int32_t j = head_[cell_index(x, row, z)]; j >= 0; j = next_[j])
+          boundary.push_back(static_cast<std::size_t>(j));
+  for (std::size_t i : boundary) {
+    advance(i);
+    predict(i);
+  }
+  schedule_phase_event();
+}
+
+void Engine::process_crossing(std::size_t i) {
+  advance(i);
+  Particle& q = p_[i];
+  const int axis = ev_[i].face / 2;
+  const int dir = (ev_[i].face % 2) ? 1 : -1;
+  auto& c = cc_[i];
+  c[axis] += dir;
+  const Vec3& L = config_.box;
+  if (c[axis] == nc_[axis] || c[axis] < 0) {
+    const double s = c[axis] < 0 ? 1.0 : -1.0;  // +1: re-enter at the top
+    c[axis] = c[axis] < 0 ? nc_[axis] - 1 : 0;
+    q.r[axis] += s * L[axis];
+    if (axis == 1 && config_.shear != 0.0) {
+      // Leaving through the top (s = -1) puts the particle into the lower
+      // image frame: x -= delta, v_x -= gammadot L_y.
+      q.r.x += s * lees_edwards_offset();
+      q.v.x += s * config_.shear * L.y;
+      boundary_px_ += s * config_.shear * L.y;
+      q.r.x -= L.x * std::floor(q.r.x / L.x);
+      if (q.r.x >= L.x) q.r.x -= L.x;
+      c[0] = std::clamp(static_cast<int>(std::floor(q.r.x / cw_[0])), 0, nc_[0] - 1);
+    }
+  }
+  remove_from_cell(i);
+  insert_in_cell(i, cell_index(c[0], c[1], c[2]));
+  ++crossings_;
+  predict(i);
+}
+
+void Engine::process_collision(std::size_t i) {
+  const std::size_t j = ev_[i].partner;
+  if (count_[j] != ev_[i].partner_count) {  // j has collided since: re-predict
+    ++stale_;
+    advance(i);
+    predict(i);
+    return;
+  }
+  advance(i);
+  advance(j);
+  Vec3 dr, dv;
+  relative(i, j, now_, dr, dv);
+  const double r = norm(dr);
+  const Vec3 n = dr * (1.0 / r);
+  if (r < 1.0 - 1e-9) {
+    ++overlaps_;
+    max_overlap_ = std::max(max_overlap_, 1.0 - r);
+  }
+  Restitution e = config_.restitution;
+  bool tc = false;
+  if (config_.tc > 0.0 &&
+      (now_ - last_collision_[i] < config_.tc || now_ - last_collision_[j] < config_.tc)) {
+    e = Restitution{1.0, -1.0};
+    tc = true;
+  }
+  Vec3& wi = w_[i];
+  Vec3& wj = w_[j];
+  const Vec3 J = collision_impulse(n, e, dv, wi, wj);
+  const Vec3 dw = spin_change(n, J);
+  const Vec3 dv_after = dv + 2.0 * J;
+  const double energy_loss =
+      0.25 * (norm2(dv) - norm2(dv_after)) +
+      0.5 * kMomentOfInertia * (norm2(wi) + norm2(wj) - norm2(wi + dw) - norm2(wj + dw));
+  p_[i].v += J;
+  p_[j].v -= J;
+  wi += dw;
+  wj += dw;
+  for (std::size_t k : {i, j}) {
+    rapid_[k] = (now_ - last_collision_[k] < config_.collapse_interval) ? rapid_[k] + 1 : 0;
+    last_collision_[k] = now_;
+    ++count_[k];
+    if (rapid_[k] >= config_.collapse_count && !collapsed_) {
+      collapsed_ = true;
+      collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
+                         std::to_string(rapid_[k]) + " consecutive collisions less than " +
+                         num(config_.collapse_interval) + " apart at t = " + num(now_);
+    }
+  }
+  ++collisions_;
+  if (!observers_.empty()) {
+    const CollisionRecord rec{now_, i, j, dr, n, J, energy_loss, tc};
+    for (auto* o : observers_) o->on_collision(rec);
+  }
+  predict(i);
+  predict(j);
+}
+
+bool Engine::run(std::uint64_t max_collisions, double t_stop) {
+  const std::size_t phase_slot = p_.size();
+  while (!collapsed_ && collisions_ < max_collisions) {
+    const std::size_t slot = queue_->top();
+    const double t = queue_->time(slot);
+    if (t > t_stop) {
+      if (std::isfinite(t_stop)) now_ = t_stop;
+      break;
+    }
+    if (!std::isfinite(t)) {
+      collapsed_ = true;
+      collapse_reason_ = "no further event (all particles at rest?) at t = " + num(now_);
+      break;
+    }
+    now_ = t;
+    ++events_;
+    if (slot == phase_slot) {
+      process_phase_change();
+      continue;
+    }
+    switch (ev_[slot].kind) {
+      case EventKind::collision: process_collision(slot); break;
+      case EventKind::cell_crossing: process_crossing(slot); break;
+      case EventKind::none:
+        advance(slot);
+        predict(slot);
+        break;
+    }
+  }
+  return !collapsed_;
+}
+
+ValidationReport Engine::validate_state(double overlap_tol, bool check_predictions) const {
+  ValidationReport rep;
+  const std::size_t n = p_.size();
+  auto problem = [&](const std::string& s) {
+    if (rep.problems.size() < 20) rep.problems.push_back(s);
+  };
+  // Cell lists: every particle exactly once, in the list of its cell.
+  std::vector<int> seen(n, 0);
+  for (std::size_t c = 0; c < head_.size(); ++c)
+    for (std::int32_t j = head_[c]; j >= 0; j = next_[j]) {
+      if (seen[j]++) problem("particle " + std::to_string(j) + " listed twice");
+      if (cell_[j] != static_cast<int>(c)) problem("particle " + std::to_string(j) + " in the wrong cell list");
+      if (seen[j] > 1) break;
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (seen[i] != 1) problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cell lists");
+    const Vec3 r = position(i);
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(r[k]) || !std::isfinite(p_[i].v[k]) || !std::isfinite(w_[i][k]))
+        problem("particle " + std::to_string(i) + " has a non-finite state");
+      const double lo = cc_[i][k] * cw_[k], hi = lo + cw_[k], slack = 1e-9 * config_.box[k];
+      if (r[k] < lo - slack || r[k] > hi + slack)
+        problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
+                " (" + num(r[k]) + " not in [" + num(lo) + ", " + num(hi) + "])");
+    }
+    if (cell_index(cc_[i][0], cc_[i][1], cc_[i][2]) != cell_[i])
+      problem("particle " + std::to_string(i) + " cell index inconsistent");
+    if (queue_->time(i) != ev_[i].time) problem("queue time of particle " + std::to_string(i) + " differs from its event");
+    if (ev_[i].time < now_) problem("particle " + std::to_string(i) + " has an event in the past");
+    if (p_[i].t > now_) problem("particle " + std::to_string(i) + " lives in the future");
+  }
+  if (!check_predictions) {  // overlaps only, through the cell lists: O(N)
+    for (std::size_t i = 0; i < n; ++i)
+      for_each_neighbor(i, [&](std::size_t j) {
+        if (j < i) return;
+        const double r = norm(separation(i, j));
+        if (r < 1.0 - overlap_tol) {
+          ++rep.overlaps;
+          rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
+        }
+      });
+    if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + num(rep.max_overlap));
+    return rep;
+  }
+  // Overlaps and the prediction invariant over all pairs, independent of the
+  // cell lists (O(N^2): for tests).
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Vec3 dr, dv;
+      relative(i, j, now_, dr, dv);
+      const double r2 = norm2(dr);
+      const double r = std::sqrt(r2);
+      if (r < 1.0 - overlap_tol) {
+        ++rep.overlaps;
+        rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
+      }
+      {
+        const double b = dot(dr, dv);
+        if (b >= 0.0) continue;
+        const double c = r2 - 1.0, v2 = norm2(dv), disc = b * b - v2 * c;
+        if (disc <= 0.0) continue;
+        const double t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
+        const double earliest = std::min(ev_[i].time, ev_[j].time);
+        if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
+          problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + num(t) +
+                  " before either pending event (" + num(earliest) + ")");
+      }
+    }
+  if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + num(rep.max_overlap));
+  return rep;
+}
+
+void Engine::save(BinaryWriter& out) const {
+  out.put(config_.shear);
+  out.put(config_.restitution.en);
+  out.put(config_.restitution.et);
+  out.put(config_.tc);
+  out.put(config_.box);
+  out.put(static_cast<std::uint8_t>(config_.queue));
+  out.put(config_.collapse_interval);
+  out.put(config_.collapse_count);
+  out.put_vector(p_);
+  out.put_vector(w_);
+  out.put_vector(count_);
+  out.put_vector(last_collision_);
+  out.put_vector(rapid_);
+  std::vector<double> ev_time;
+  std::vector<std::uint32_t> ev_partner, ev_count;
+  std::vector<std::uint8_t> ev_kind;
+  std::vector<std::int8_t> ev_face;
+  for (const auto& e : ev_) {
+    ev_time.push_back(e.time);
+    ev_partner.push_back(e.partner);
+    ev_count.push_back(e.partner_count);
+    ev_kind.push_back(static_cast<std::uint8_t>(e.kind));
+    ev_face.push_back(e.face);
+  }
+  out.put_vector(ev_time);
+  out.put_vector(ev_partner);
+  out.put_vector(ev_count);
+  out.put_vector(ev_kind);
+  out.put_vector(ev_face);
+  out.put_vector(cell_);
+  out.put_vector(next_);
+  out.put_vector(prev_);
+  out.put_vector(head_);
+  out.put_vector(cc_);
+  out.put(now_);
+  out.put(phase_count_);
+  out.put(collisions_);
+  out.put(events_);
+  out.put(stale_);
+  out.put(crossings_);
+  out.put(overlaps_);
+  out.put(max_overlap_);
+  out.put(boundary_px_);
+  out.put(static_cast<std::uint8_t>(collapsed_));
+  out.put_string(collapse_reason_);
+}
+
+std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
+  std::unique_ptr<Engine> e(new Engine());
+  auto& c = e->config_;
+  c.shear = in.get<double>();
+  c.restitution.en = in.get<double>();
+  c.restitution.et = in.get<double>();
+  c.tc = in.get<double>();
+  c.box = in.get<Vec3>();
+  const auto q = in.get<std::uint8_t>();
+  if (q > 1) throw CheckpointError("checkpoint names an unknown event queue");
+  c.queue = static_cast<QueueKind>(q);
+  c.collapse_interval = in.get<double>();
+  c.collapse_count = in.get<std::uint32_t>();
+  constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
+  e->p_ = in.get_vector<Particle>(kMax);
+  const std::size_t n = e->p_.size();
+  try {
+    check_config(c, n);
+  } catch (const InvalidInput& err) {
+    throw CheckpointError(std::string("checkpoint holds invalid parameters: ") + err.what());
+  }
+  e->w_ = in.get_vector<Vec3>(kMax);
+  e->count_ = in.get_vector<std::uint32_t>(kMax);
+  e->last_collision_ = in.get_vector<double>(kMax);
+  e->rapid_ = in.get_vector<std::uint32_t>(kMax);
+  const auto ev_time = in.get_vector<double>(kMax);
+  const auto ev_partner = in.get_vector<std::uint32_t>(kMax);
+  const auto ev_count = in.get_vector<std::uint32_t>(kMax);
+  const auto ev_kind = in.get_vector<std::uint8_t>(kMax);
+  const auto ev_face = in.get_vector<std::int8_t>(kMax);
+  e->cell_ = in.get_vector<std::int32_t>(kMax);
+  e->next_ = in.get_vector<std::int32_t>(kMax);
+  e->prev_ = in.get_vector<std::int32_t>(kMax);
+  e->head_ = in.get_vector<std::int32_t>(kMax);
+  e->cc_ = in.get_vector<std::array<std::int32_t, 3>>(kMax);
+  for (std::size_t s : {e->w_.size(), e->count_.size(), e->last_collision_.size(), e->rapid_.size(),
+                        ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
+                        ev_face.size(), e->cell_.size(), e->next_.size(), e->prev_.size(), e->cc_.size()})
+    if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
+  for (int k = 0; k < 3; ++k) {
+    e->nc_[k] = std::max(1, static_cast<int>(std::floor(c.box[k])));
+    e->cw_[k] = c.box[k] / e->nc_[k];
+  }
+  if (e->head_.size() != static_cast<std::size_t>(e->nc_[0]) * e->nc_[1] * e->nc_[2])
+    throw CheckpointError("checkpoint cell grid does not match its box");
+  e->ev_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ev_kind[i] > 2 || ev_partner[i] >= n || ev_face[i] < 0 || ev_face[i] > 5)
+      throw CheckpointError("checkpoint holds an invalid event");
+    e->ev_[i] = Pending{ev_time[i], ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
+  }
+  auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid_link(e->next_[i]) || !valid_link(e->prev_[i]) || e->cell_[i] < 0 ||
+        e->cell_[i] >= static_cast<std::int32_t>(e->head_.size()))
+      throw CheckpointError("checkpoint cell lists are corrupt");
+    for (int k = 0; k < 3; ++k)
+      if (e->cc_[i][k] < 0 || e->cc_[i][k] >= e->nc_[k]) throw CheckpointError("checkpoint cell lists are corrupt");
+  }
+  for (auto h : e->head_)
+    if (!valid_link(h)) throw CheckpointError("checkpoint cell lists are corrupt");
+  e->now_ = in.get<double>();
+  e->phase_count_ = in.get<std::int64_t>();
+  e->collisions_ = in.get<std::uint64_t>();
+  e->events_ = in.get<std::uint64_t>();
+  e->stale_ = in.get<std::uint64_t>();
+  e->crossings_ = in.get<std::uint64_t>();
+  e->overlaps_ = in.get<std::uint64_t>();
+  e->max_overlap_ = in.get<double>();
+  e->boundary_px_ = in.get<double>();
+  e->collapsed_ = in.get<std::uint8_t>() != 0;
+  e->collapse_reason_ = in.get_string();
+  e->queue_ = make_event_queue(c.queue);
+  e->queue_->reset(n + 1);
+  for (std::size_t i = 0; i < n; ++i) e->queue_->update(i, e->ev_[i].time);
+  e->schedule_phase_event();
+  const auto rep = e->validate_state(1e-6, false);
+  if (!rep.ok()) throw CheckpointError("checkpoint state fails validation: " + rep.describe());
+  return e;
+}
+
+}  // namespace bagnold::ed

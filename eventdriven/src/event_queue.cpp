@@ -1,0 +1,57 @@
+#include "bagnold/ed/event_queue.hpp"
+
+#include "bagnold/ed/error.hpp"
+
+namespace bagnold::ed {
+
+std::size_t LinearScanQueue::top() const {
+  std::size_t best = 0;
+  for (std::size_t s = 1; s < times_.size(); ++s)
+    if (times_[s] < times_[best]) best = s;  // strict: the lowest index wins ties
+  return best;
+}
+
+void TournamentTreeQueue::reset(std::size_t slots) {
+  slots_ = slots;
+  leaves_ = 1;
+  while (leaves_ < slots) leaves_ *= 2;
+  times_.assign(leaves_, kNever);
+  winner_.assign(2 * leaves_, 0);
+  for (std::size_t l = 0; l < leaves_; ++l) winner_[leaves_ + l] = l;
+  for (std::size_t node = leaves_ - 1; node >= 1; --node) {
+    const std::size_t a = winner_[2 * node], b = winner_[2 * node + 1];
+    winner_[node] = earlier(b, a) ? b : a;
+  }
+  if (leaves_ == 1) winner_[1] = 0;
+}
+
+void TournamentTreeQueue::update(std::size_t slot, double t) {
+  times_[slot] = t;
+  std::size_t node = (leaves_ + slot) >> 1;
+  std::size_t w = slot;
+  std::size_t child = leaves_ + slot;
+  while (node >= 1) {
+    const std::size_t sibling = winner_[child ^ 1];
+    w = earlier(sibling, w) ? sibling : w;
+    if (winner_[node] == w && w != slot) break;  // nothing above can change
+    winner_[node] = w;
+    child = node;
+    node >>= 1;
+  }
+}
+
+std::unique_ptr<EventQueue> make_event_queue(QueueKind kind) {
+  switch (kind) {
+    case QueueKind::linear_scan: return std::make_unique<LinearScanQueue>();
+    case QueueKind::tournament_tree: break;
+  }
+  return std::make_unique<TournamentTreeQueue>();
+}
+
+QueueKind parse_queue_kind(const std::string& name) {
+  if (name == "tree") return QueueKind::tournament_tree;
+  if (name == "linear") return QueueKind::linear_scan;
+  throw InvalidInput("event queue '" + name + "' is not known (valid: tree|linear)");
+}
+
+}  // namespace bagnold::ed

@@ -1,0 +1,198 @@
+#include "bagnold/ed/measurements.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bagnold::ed {
+namespace {
+
+// d^m/dx^m P_6(x), m = 0..6 (P_6 = (231x^6 - 315x^4 + 105x^2 - 5)/16).
+std::array<double, 7> legendre6_derivatives(double x) {
+  const double x2 = x * x;
+  return {(((231.0 * x2 - 315.0) * x2 + 105.0) * x2 - 5.0) / 16.0,
+          (((1386.0 * x2 - 1260.0) * x2 + 210.0) * x) / 16.0,
+          ((6930.0 * x2 - 3780.0) * x2 + 210.0) / 16.0,
+          ((27720.0 * x2 - 7560.0) * x) / 16.0,
+          (83160.0 * x2 - 7560.0) / 16.0,
+          166320.0 * x / 16.0,
+          166320.0 / 16.0};
+}
+
+// K_m^2 = (13/4pi) (6-m)!/(6+m)!
+double ylm_norm2(int m) {
+  double f = 1.0;
+  for (int k = 6 - m + 1; k <= 6 + m; ++k) f *= k;
+  return 13.0 / (4.0 * M_PI) / f;
+}
+
+}  // namespace
+
+void CollisionAccumulator::on_collision(const CollisionRecord& c) {
+  ++collisions_;
+  if (c.elastic_by_tc) ++tc_collisions_;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) virial_[3 * a + b] += c.separation[a] * c.impulse[b];
+  energy_loss_ += c.energy_loss;
+  // Y_6m(n) = K_m P_6^(m)(n_z) (n_x + i n_y)^m (|n| = 1; Condon–Shortley sign
+  // irrelevant for |<Y_6m>|).
+  const auto d = legendre6_derivatives(c.normal.z);
+  const std::complex<double> e(c.normal.x, c.normal.y);
+  std::complex<double> p(1.0, 0.0);
+  for (int m = 0; m <= 6; ++m) {
+    y6_[m] += d[m] * p;
+    p *= e;
+  }
+  const std::complex<double> s(c.normal.x, c.normal.z);
+  const double s2 = std::norm(s);
+  if (s2 > 1e-12) {
+    const std::complex<double> u = s / std::sqrt(s2);
+    const std::complex<double> u2 = u * u;
+    psi6_ += u2 * u2 * u2;
+    psi6_weight_ += 1.0;
+  }
+}
+
+double CollisionAccumulator::Q6() const {
+  if (collisions_ == 0) return 0.0;
+  const double inv = 1.0 / static_cast<double>(collisions_);
+  double sum = ylm_norm2(0) * std::norm(y6_[0] * inv);
+  for (int m = 1; m <= 6; ++m) sum += 2.0 * ylm_norm2(m) * std::norm(y6_[m] * inv);
+  return std::sqrt(4.0 * M_PI / 13.0 * sum);
+}
+
+double CollisionAccumulator::q6() const {
+  return psi6_weight_ > 0.0 ? std::abs(psi6_) / psi6_weight_ : 0.0;
+}
+
+void CollisionAccumulator::save(BinaryWriter& w) const {
+  w.put(collisions_);
+  w.put(tc_collisions_);
+  w.put(virial_);
+  w.put(energy_loss_);
+  for (const auto& y : y6_) {
+    w.put(y.real());
+    w.put(y.imag());
+  }
+  w.put(psi6_.real());
+  w.put(psi6_.imag());
+  w.put(psi6_weight_);
+}
+
+void CollisionAccumulator::load(BinaryReader& r) {
+  collisions_ = r.get<std::uint64_t>();
+  tc_collisions_ = r.get<std::uint64_t>();
+  virial_ = r.get<Tensor3>();
+  energy_loss_ = r.get<double>();
+  for (auto& y : y6_) {
+    const double re = r.get<double>();
+    y = {re, r.get<double>()};
+  }
+  const double re = r.get<double>();
+  psi6_ = {re, r.get<double>()};
+  psi6_weight_ = r.get<double>();
+}
+
+double KineticSample::temperature() const {
+  return n ? (momentum_flux[0] + momentum_flux[4] + momentum_flux[8]) / (3.0 * static_cast<double>(n)) : 0.0;
+}
+
+KineticSample sample_kinetic(const Engine& e) {
+  KineticSample s;
+  s.n = e.size();
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    const Vec3 c = e.peculiar_velocity(i);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) s.momentum_flux[3 * a + b] += c[a] * c[b];
+    s.spin_energy += kMomentOfInertia * norm2(e.spin(i));
+  }
+  return s;
+}
+
+void RadialDistribution::sample(const Engine& e) {
+  const std::size_t n = e.size();
+  const std::size_t stride = n <= 2048 ? 1 : n / 512;
+  const double dr = (kRmax - kRmin) / kBins;
+  const double rmax2 = kRmax * kRmax;
+  std::size_t refs = 0;
+  for (std::size_t i = 0; i < n; i += stride) {
+    ++refs;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || (stride == 1 && j < i)) continue;
+      const double r2 = norm2(e.separation(i, j));
+      if (r2 >= rmax2 || r2 < kRmin * kRmin) continue;
+      const int bin = static_cast<int>((std::sqrt(r2) - kRmin) / dr);
+      if (bin >= 0 && bin < kBins) counts_[bin] += (stride == 1) ? 2.0 : 1.0;
+    }
+  }
+  normalisation_ += static_cast<double>(refs) * static_cast<double>(n) / e.volume();
+  ++samples_;
+}
+
+std::vector<double> RadialDistribution::g() const {
+  std::vector<double> g(kBins, 0.0);
+  if (normalisation_ <= 0.0) return g;
+  const double dr = (kRmax - kRmin) / kBins;
+  for (int b = 0; b < kBins; ++b) {
+    const double lo = kRmin + b * dr, hi = lo + dr;
+    const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
+    g[b] = counts_[b] / (normalisation_ * shell);
+  }
+  return g;
+}
+
+void RadialDistribution::save(BinaryWriter& w) const {
+  w.put_vector(counts_);
+  w.put(normalisation_);
+  w.put<std::uint64_t>(samples_);
+}
+
+void RadialDistribution::load(BinaryReader& r) {
+  counts_ = r.get_vector<double>(kBins);
+  if (counts_.size() != static_cast<std::size_t>(kBins)) throw CheckpointError("checkpoint g(r) has the wrong bin count");
+  normalisation_ = r.get<double>();
+  samples_ = r.get<std::uint64_t>();
+}
+
+ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins) {
+  ContactFit fit;
+  const int k_max = std::min<int>(bins, static_cast<int>(g.size()));
+  // Weighted line ln(g_k) = a + s k; var(ln g_k) = 1/count_k.
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int used = 0;
+  for (int k = 0; k < k_max; ++k) {
+    if (g[k] <= 0.0 || counts[k] <= 0.0) continue;
+    const double w = counts[k], x = k, y = std::log(g[k]);
+    sw += w; sx += w * x; sy += w * y; sxx += w * x * x; sxy += w * x * y;
+    ++used;
+  }
+  fit.bins_used = used;
+  if (used < 2) return fit;
+  const double det = sw * sxx - sx * sx;
+  const double a = (sxx * sy - sx * sxy) / det, s = (sw * sxy - sx * sy) / det;
+  const double var_a = sxx / det, var_s = sw / det, cov = -sx / det;
+  // Bin 0 averages g_c exp(-x/lambda) over x in [0, dr): mean = g_c (1 - e^s)/(-s),
+  // with s = -dr/lambda the slope per bin. Hence g_c = exp(a) * (-s)/(1 - e^s).
+  auto factor = [](double slope) { return std::abs(slope) < 1e-8 ? 1.0 - 0.5 * slope : -slope / -std::expm1(slope); };
+  fit.value = std::exp(a) * factor(s);
+  const double h = 1e-6;
+  const double dfds = (factor(s + h) - factor(s - h)) / (2 * h) * std::exp(a);
+  const double dfda = fit.value;
+  fit.error = std::sqrt(std::max(0.0, dfda * dfda * var_a + dfds * dfds * var_s + 2 * dfda * dfds * cov));
+  fit.decay_length = s < 0 ? -(RadialDistribution::kRmax - RadialDistribution::kRmin) / RadialDistribution::kBins / s : kNever;
+  return fit;
+}
+
+MeanError block_mean(const std::vector<double>& b) {
+  MeanError m;
+  if (b.empty()) return m;
+  for (double x : b) m.mean += x;
+  m.mean /= static_cast<double>(b.size());
+  if (b.size() < 2) return m;
+  double var = 0;
+  for (double x : b) var += (x - m.mean) * (x - m.mean);
+  var /= static_cast<double>(b.size() - 1);
+  m.error = std::sqrt(var / static_cast<double>(b.size()));
+  return m;
+}
+
+}  // namespace bagnold::ed

@@ -1,0 +1,402 @@
+#include "bagnold/ed/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "bagnold/ed/error.hpp"
+
+namespace bagnold::ed {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
+constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kEndianMarker = 0x01020304u;
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+void check_run_config(const RunConfig& c) {
+  check_phi(c.phi);
+  if (c.n < 2 || c.n > (std::size_t(1) << 31))
+    throw InvalidInput("n = " + std::to_string(c.n) + " is outside the valid range 2 <= n <= 2^31");
+  if (!(c.en > 0.0 && c.en <= 1.0)) throw InvalidInput("e_n = " + num(c.en) + " is outside the valid range 0 < e_n <= 1");
+  if (!(c.et >= -1.0 && c.et <= 1.0)) throw InvalidInput("e_t = " + num(c.et) + " is outside the valid range -1 <= e_t <= 1");
+  if (!(c.shear >= 0.0 && c.shear <= 1e6))
+    throw InvalidInput("shear rate = " + num(c.shear) + " is outside the valid range 0 <= gammadot <= 1e6");
+  if (!(c.tc >= 0.0 && c.tc < 1.0)) throw InvalidInput("t_c = " + num(c.tc) + " is outside the valid range 0 <= t_c < 1");
+  if (!(c.equilibrate >= 0.0 && c.equilibrate <= 1e9))
+    throw InvalidInput("equilibration = " + num(c.equilibrate) + " collisions per particle is outside the valid range 0 .. 1e9");
+  if (!(c.average > 0.0 && c.average <= 1e9))
+    throw InvalidInput("averaging = " + num(c.average) + " collisions per particle is outside the valid range 0 < .. <= 1e9");
+  if (c.blocks < 2 || c.blocks > 1000)
+    throw InvalidInput("blocks = " + std::to_string(c.blocks) + " is outside the valid range 2 .. 1000");
+  if (static_cast<double>(c.n) * c.average < 10.0 * c.blocks)
+    throw InvalidInput("averaging = " + num(c.average) + " collisions per particle is too short for " +
+                       std::to_string(c.blocks) + " blocks");
+  if (!(c.temperature0 >= 0.0 && std::isfinite(c.temperature0)))
+    throw InvalidInput("initial temperature = " + num(c.temperature0) + " is outside the valid range >= 0");
+  if (!(c.aspect.y > 0.1 && c.aspect.y < 10 && c.aspect.z > 0.1 && c.aspect.z < 10))
+    throw InvalidInput("box aspect ratios must lie in (0.1, 10)");
+  const Vec3 box = box_for(c.n, c.phi, c.aspect);
+  EngineConfig ec;
+  ec.shear = c.shear;
+  ec.restitution = {c.en, c.et};
+  ec.box = box;
+  check_config(ec, c.n);
+}
+
+Run::Run(const RunConfig& config) : config_(config) {
+  check_run_config(config_);
+  const Vec3 box = box_for(config_.n, config_.phi, config_.aspect);
+  Random rng(config_.seed);
+  const auto positions = random_packing(config_.n, box, rng);
+  const double t0 = config_.temperature0 > 0.0 ? config_.temperature0
+                                                : (config_.shear > 0.0 ? config_.shear * config_.shear : 1.0);
+  const auto state = thermal_state(positions, box, t0, config_.shear, rng);
+  EngineConfig ec;
+  ec.shear = config_.shear;
+  ec.restitution = {config_.en, config_.et};
+  ec.tc = config_.shear > 0.0 ? config_.tc / config_.shear : config_.tc;
+  ec.box = box;
+  ec.queue = config_.queue;
+  // Collapse: consecutive collisions closer than 1e-9 mean free times.
+  ec.collapse_interval = 1e-9 / (config_.shear > 0.0 ? config_.shear : std::sqrt(t0));
+  engine_ = std::make_unique<Engine>(ec, state);
+  const auto n = static_cast<std::uint64_t>(config_.n);
+  equilibrate_end_ = static_cast<std::uint64_t>(std::llround(config_.equilibrate * static_cast<double>(n)));
+  end_ = equilibrate_end_ + static_cast<std::uint64_t>(std::llround(config_.average * static_cast<double>(n)));
+  sample_every_ = std::max<std::uint64_t>(1, n / 4);
+  rdf_every_ = std::max<std::uint64_t>(1, 10 * n);
+  series_every_ = std::max<std::uint64_t>(1, 10 * n);
+  next_series_ = 0;
+  attach();
+}
+
+Run::~Run() = default;
+
+void Run::attach() {
+  engine_->add_observer(&window_);
+  engine_->add_observer(&block_);
+}
+
+bool Run::finished() const { return engine_->collapsed() || engine_->collisions() >= end_; }
+
+double Run::progress() const {
+  return end_ ? std::min(1.0, static_cast<double>(engine_->collisions()) / static_cast<double>(end_)) : 1.0;
+}
+
+void Run::take_sample() {
+  const KineticSample s = sample_kinetic(*engine_);
+  for (int k = 0; k < 9; ++k) kin_sum_.momentum_flux[k] += s.momentum_flux[k];
+  kin_sum_.spin_energy += s.spin_energy;
+  kin_sum_.n = s.n;
+  ++kin_samples_;
+}
+
+void Run::close_block() {
+  const double dt = engine_->time() - block_start_time_;
+  const double V = engine_->volume();
+  const double N = static_cast<double>(config_.n);
+  Block b{};
+  const auto& vir = block_.virial();
+  const double ks = kin_samples_ ? 1.0 / static_cast<double>(kin_samples_) : 0.0;
+  const auto& kf = kin_sum_.momentum_flux;
+  auto P = [&](int a, int c) { return (kf[3 * a + c] * ks + (dt > 0 ? vir[3 * a + c] / dt : 0.0)) / V; };
+  b.pxx = P(0, 0);
+  b.pyy = P(1, 1);
+  b.pzz = P(2, 2);
+  b.pxy = 0.5 * (P(0, 1) + P(1, 0));
+  b.T = (kf[0] + kf[4] + kf[8]) * ks / (3.0 * N);
+  b.Trot = kin_sum_.spin_energy * ks / (3.0 * N);
+  b.nu = dt > 0 ? 2.0 * static_cast<double>(block_.collisions()) / (N * dt) : 0.0;
+  const auto fit = contact_value(rdf_block_.g(), rdf_block_.counts());
+  b.gc_rdf = fit.value;
+  blocks_.push_back(b);
+  block_.reset();
+  rdf_block_.reset();
+  kin_sum_ = KineticSample{};
+  kin_samples_ = 0;
+  block_start_time_ = engine_->time();
+}
+
+bool Run::advance(std::uint64_t chunk) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t c0 = engine_->collisions();
+  const std::uint64_t target = std::min(end_, c0 + chunk);
+  const double n = static_cast<double>(config_.n);
+  while (!finished() && engine_->collisions() < target) {
+    std::uint64_t next = std::min(target, next_series_);
+    if (averaging_)
+      next = std::min({next, next_sample_, next_block_, config_.rdf ? next_rdf_ : end_});
+    else
+      next = std::min(next, equilibrate_end_);
+    if (!engine_->run(next)) break;
+    const std::uint64_t c = engine_->collisions();
+    if (!averaging_ && c >= equilibrate_end_) {
+      averaging_ = true;
+      window_.reset();
+      block_.reset();
+      rdf_.reset();
+      rdf_block_.reset();
+      kin_sum_ = KineticSample{};
+      kin_samples_ = 0;
+      average_start_time_ = block_start_time_ = engine_->time();
+      next_block_ = equilibrate_end_ + (end_ - equilibrate_end_) / static_cast<std::uint64_t>(config_.blocks);
+      take_sample();
+      next_sample_ = c + sample_every_;
+      next_rdf_ = c + rdf_every_ / 2;
+    }
+    if (averaging_) {
+      if (c >= next_sample_) {
+        take_sample();
+        next_sample_ += sample_every_;
+      }
+      if (config_.rdf && c >= next_rdf_) {
+        rdf_.sample(*engine_);
+        rdf_block_.sample(*engine_);
+        next_rdf_ += rdf_every_;
+      }
+      if (c >= next_block_ && static_cast<int>(blocks_.size()) < config_.blocks) {
+        close_block();
+        const auto k = static_cast<std::uint64_t>(blocks_.size()) + 1;
+        next_block_ = equilibrate_end_ +
+                      (end_ - equilibrate_end_) * k / static_cast<std::uint64_t>(config_.blocks);
+      }
+    }
+    if (c >= next_series_) {
+      const KineticSample s = sample_kinetic(*engine_);
+      series_.insert(series_.end(), {engine_->time(), static_cast<double>(c) / n, s.temperature(),
+                                     s.spin_energy / (3.0 * n)});
+      next_series_ += series_every_;
+    }
+  }
+  wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  collisions_this_process_ += engine_->collisions() - c0;
+  return finished();
+}
+
+RunSummary Run::summary() const {
+  RunSummary s;
+  s.config = config_;
+  s.box = engine_->box();
+  s.collisions = engine_->collisions();
+  s.events = engine_->events();
+  s.time = engine_->time();
+  s.wall_seconds = wall_seconds_;
+  s.collisions_per_s = wall_seconds_ > 0 ? static_cast<double>(collisions_this_process_) / wall_seconds_ : 0.0;
+  if (engine_->collapsed()) {
+    s.status = "collapsed";
+    s.reason = engine_->collapse_reason();
+  } else if (engine_->collisions() >= end_) {
+    s.status = "complete";
+  } else {
+    s.status = "running";
+  }
+  const double g2 = config_.shear > 0 ? config_.shear * config_.shear : 1.0;
+  const double n_density = static_cast<double>(config_.n) / engine_->volume();
+  auto collect = [&](auto f) {
+    std::vector<double> v;
+    for (const auto& b : blocks_) v.push_back(f(b));
+    const auto m = block_mean(v);
+    return Estimate{m.mean, m.error};
+  };
+  s.T = collect([&](const Block& b) { return b.T / g2; });
+  s.Trot = collect([&](const Block& b) { return b.Trot / g2; });
+  s.Bxx = collect([&](const Block& b) { return b.pxx / g2; });
+  s.Byy = collect([&](const Block& b) { return b.pyy / g2; });
+  s.Bzz = collect([&](const Block& b) { return b.pzz / g2; });
+  s.Bxy = collect([&](const Block& b) { return -b.pxy / g2; });
+  s.pressure = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0; });
+  s.Z = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0 / (n_density * b.T); });
+  s.collision_rate = collect([&](const Block& b) { return b.nu; });
+  s.gc_collision = collect([&](const Block& b) { return b.nu / (4.0 * n_density * std::sqrt(M_PI * b.T)); });
+  const auto fit = contact_value(rdf_.g(), rdf_.counts());
+  const auto gc_blocks = collect([&](const Block& b) { return b.gc_rdf; });
+  s.gc_rdf = {fit.value, std::max(fit.error, gc_blocks.error)};
+  s.gc_rdf_decay_length = fit.decay_length;
+  s.Q6 = window_.Q6();
+  s.q6 = window_.q6();
+  s.ordered = s.Q6 > 0.05 || s.q6 > 0.01;
+  s.overlaps = engine_->overlaps_at_contact();
+  s.max_overlap = engine_->max_overlap_at_contact();
+  const auto rep = engine_->validate_state(1e-9, false);
+  s.overlaps += rep.overlaps;
+  s.max_overlap = std::max(s.max_overlap, rep.max_overlap);
+  s.tc_fraction = window_.collisions() ? static_cast<double>(window_.tc_collisions()) /
+                                             static_cast<double>(window_.collisions())
+                                       : 0.0;
+  s.averaged_collisions_per_particle = averaging_ ? static_cast<double>(engine_->collisions() - equilibrate_end_) /
+                                                        static_cast<double>(config_.n)
+                                                  : 0.0;
+  const auto g = rdf_.g();
+  const double dr = (RadialDistribution::kRmax - RadialDistribution::kRmin) / RadialDistribution::kBins;
+  for (int b = 0; b < RadialDistribution::kBins; ++b) {
+    s.rdf_r.push_back(RadialDistribution::kRmin + (b + 0.5) * dr);
+    s.rdf_g.push_back(g[b]);
+  }
+  s.series = series_;
+  return s;
+}
+
+void Run::save(BinaryWriter& w) const {
+  const auto& c = config_;
+  w.put<std::uint64_t>(c.n);
+  w.put(c.phi);
+  w.put(c.en);
+  w.put(c.et);
+  w.put(c.shear);
+  w.put(c.tc);
+  w.put(c.seed);
+  w.put(c.equilibrate);
+  w.put(c.average);
+  w.put<std::int32_t>(c.blocks);
+  w.put(c.temperature0);
+  w.put(c.aspect);
+  w.put(static_cast<std::uint8_t>(c.queue));
+  w.put(static_cast<std::uint8_t>(c.rdf));
+  window_.save(w);
+  block_.save(w);
+  rdf_.save(w);
+  rdf_block_.save(w);
+  w.put(kin_sum_.momentum_flux);
+  w.put(kin_sum_.spin_energy);
+  w.put<std::uint64_t>(kin_sum_.n);
+  w.put(kin_samples_);
+  w.put_vector(blocks_);
+  w.put_vector(series_);
+  for (auto v : {sample_every_, rdf_every_, series_every_, equilibrate_end_, end_, next_block_, next_sample_,
+                 next_rdf_, next_series_})
+    w.put(v);
+  w.put(block_start_time_);
+  w.put(average_start_time_);
+  w.put(static_cast<std::uint8_t>(averaging_));
+  engine_->save(w);
+}
+
+void Run::load(BinaryReader& r) {
+  auto& c = config_;
+  c.n = r.get<std::uint64_t>();
+  c.phi = r.get<double>();
+  c.en = r.get<double>();
+  c.et = r.get<double>();
+  c.shear = r.get<double>();
+  c.tc = r.get<double>();
+  c.seed = r.get<std::uint64_t>();
+  c.equilibrate = r.get<double>();
+  c.average = r.get<double>();
+  c.blocks = r.get<std::int32_t>();
+  c.temperature0 = r.get<double>();
+  c.aspect = r.get<Vec3>();
+  const auto q = r.get<std::uint8_t>();
+  if (q > 1) throw CheckpointError("checkpoint names an unknown event queue");
+  c.queue = static_cast<QueueKind>(q);
+  c.rdf = r.get<std::uint8_t>() != 0;
+  try {
+    check_run_config(c);
+  } catch (const InvalidInput& e) {
+    throw CheckpointError(std::string("checkpoint holds invalid parameters: ") + e.what());
+  }
+  window_.load(r);
+  block_.load(r);
+  rdf_.load(r);
+  rdf_block_.load(r);
+  kin_sum_.momentum_flux = r.get<Tensor3>();
+  kin_sum_.spin_energy = r.get<double>();
+  kin_sum_.n = r.get<std::uint64_t>();
+  kin_samples_ = r.get<std::uint64_t>();
+  blocks_ = r.get_vector<Block>(1000);
+  series_ = r.get_vector<double>(std::uint64_t(1) << 32);
+  for (auto* v : {&sample_every_, &rdf_every_, &series_every_, &equilibrate_end_, &end_, &next_block_,
+                  &next_sample_, &next_rdf_, &next_series_})
+    *v = r.get<std::uint64_t>();
+  block_start_time_ = r.get<double>();
+  average_start_time_ = r.get<double>();
+  averaging_ = r.get<std::uint8_t>() != 0;
+  engine_ = Engine::load(r);
+  if (engine_->size() != c.n) throw CheckpointError("checkpoint particle count differs from its parameters");
+  if (!r.at_end()) throw CheckpointError("checkpoint has trailing data");
+  attach();
+}
+
+void Run::save_checkpoint(const std::string& path) const {
+  BinaryWriter payload;
+  save(payload);
+  BinaryWriter file;
+  for (char ch : kMagic) file.put(ch);
+  file.put(kCheckpointVersion);
+  file.put(kEndianMarker);
+  file.put<std::uint64_t>(payload.bytes().size());
+  std::string bytes = file.bytes() + payload.bytes();
+  BinaryWriter tail;
+  tail.put(fnv1a(payload.bytes()));
+  bytes += tail.bytes();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw CheckpointError("cannot write checkpoint '" + tmp + "'");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw CheckpointError("writing checkpoint '" + tmp + "' failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw CheckpointError("cannot rename checkpoint onto '" + path + "'");
+  }
+}
+
+std::unique_ptr<Run> Run::resume(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("checkpoint '" + path + "' cannot be opened");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t header = sizeof(kMagic) + 4 + 4 + 8;
+  if (bytes.size() < header + 8 || bytes.compare(0, sizeof(kMagic), std::string(kMagic, sizeof(kMagic))) != 0)
+    throw CheckpointError("'" + path + "' is not a bagnold ED checkpoint");
+  BinaryReader head(bytes);
+  for (std::size_t k = 0; k < sizeof(kMagic); ++k) head.get<char>();
+  const auto version = head.get<std::uint32_t>();
+  const auto endian = head.get<std::uint32_t>();
+  const auto length = head.get<std::uint64_t>();
+  if (endian != kEndianMarker) throw CheckpointError("checkpoint '" + path + "' was written on a machine of other byte order");
+  if (version != kCheckpointVersion)
+    throw CheckpointError("checkpoint '" + path + "' has format version " + std::to_string(version) +
+                          "; this build reads version " + std::to_string(kCheckpointVersion));
+  if (length != bytes.size() - header - 8)
+    throw CheckpointError("checkpoint '" + path + "' is truncated (payload " + std::to_string(bytes.size() - header - 8) +
+                          " of " + std::to_string(length) + " bytes)");
+  const std::string payload = bytes.substr(header, length);
+  std::uint64_t stored;
+  std::memcpy(&stored, bytes.data() + header + length, 8);
+  if (stored != fnv1a(payload)) throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
+  std::unique_ptr<Run> run(new Run());
+  BinaryReader r(payload);
+  try {
+    run->load(r);
+  } catch (const CheckpointError& e) {
+    throw CheckpointError("checkpoint '" + path + "': " + e.what());
+  }
+  return run;
+}
+
+}  // namespace bagnold::ed
