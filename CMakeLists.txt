@@ -24,6 +24,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt 9 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
 
 # Rooms, in dependency order (shared/DESIGN.md): theory <- analysis <- apps;
 # eventdriven stands alone; plugin depends on theory only.

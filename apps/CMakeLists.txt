@@ -4,8 +4,11 @@ add_executable(bagnold
   src/cli_support.cpp
   src/cmd_theory.cpp
   src/cmd_contact.cpp
-  src/cmd_report.cpp)
-target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}")
+  src/cmd_report.cpp
+  src/cmd_campaign.cpp
+  src/campaign.cpp)
+target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
+target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}"
+  BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
 bagnold_warnings(bagnold)
 install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -146,6 +146,7 @@ std::string draw_figures(const ReportOptions& o, const std::string& summary_h5, 
   const std::string script = o.plots_script.empty() ? default_plots_script() : o.plots_script;
   if (script.empty() || !fs::exists(script)) return "figure script not found ('" + script + "')";
   const std::string log = (fs::path(o.dir) / "figures.log").string();
+  std::fflush(nullptr);  // the child must not re-emit our buffered output
   const pid_t pid = fork();
   if (pid < 0) return "cannot start " + o.python;
   if (pid == 0) {
@@ -230,6 +231,17 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
         << " | " << num(c.phi, 4) << " | " << num(c.gammadot, 4) << " | " << pm(c.B.xx) << " | " << pm(c.B.yy)
         << " | " << pm(c.B.zz) << " | " << pm(c.B.xy) << " | " << pm(c.Z, 3) << " | " << pm(c.force_ratio, 3)
         << " | " << pm(c.tan_theta_check, 4) << " |\n";
+  }
+  {
+    std::string unfinished;
+    for (const auto& e : s.ed)
+      if (e.status != status::complete) unfinished += "| " + e.file + " | " + e.status + " | " + e.reason + " |\n";
+    for (const auto& c : s.chute)
+      if (c.status != status::steady && c.status != status::complete)
+        unfinished += "| " + c.file + " | " + c.status + " | " + c.reason + " |\n";
+    if (!unfinished.empty())
+      o << "\n## Runs without a usable result (left out of every comparison)\n\n| file | status | reason |\n|---|---|---|\n"
+        << unfinished;
   }
   o << "\n## Figures\n\n";
   if (!files.figure_warning.empty()) o << "Figures not drawn: " << files.figure_warning << "\n";

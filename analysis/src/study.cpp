@@ -22,6 +22,13 @@ double num(const ResultFile& r, const std::string& key) {
   return r.summary_number_if(key).value_or(kNaN);
 }
 
+// A parameter as a number, NaN when absent (a failed run may lack some).
+double param(const ResultFile& r, const std::string& key) {
+  auto it = r.parameters().find(key);
+  if (it == r.parameters().end()) return kNaN;
+  return r.parameter_number(key);
+}
+
 Estimate est(const ResultFile& r, const std::string& key) {
   return {num(r, key), num(r, key + "_err")};
 }
@@ -89,11 +96,13 @@ Study load_study(const std::string& dir) {
       EdRun e;
       e.file = path.filename().string();
       e.status = r.status();
-      e.phi = r.parameter_number("phi");
-      e.en = r.parameter_number("en");
-      e.et = r.parameter_number("et");
-      e.shear = r.parameters().count("shear") ? r.parameter_number("shear") : 1.0;
-      e.n = static_cast<int>(r.parameter_number("n"));
+      e.reason = r.status_reason();
+      e.phi = param(r, "phi");
+      e.en = param(r, "en");
+      e.et = param(r, "et");
+      e.shear = r.parameters().count("shear") ? param(r, "shear") : 1.0;
+      const double n = param(r, "n");
+      e.n = std::isfinite(n) ? static_cast<int>(n) : 0;
       e.B = bagnold_of(r);
       e.T = num(r, "T");
       e.gc_collision = num(r, "gc_collision");
@@ -106,9 +115,10 @@ Study load_study(const std::string& dir) {
       ChuteRun c;
       c.file = path.filename().string();
       c.status = r.status();
+      c.reason = r.status_reason();
       c.engine = r.parameters().count("engine") ? r.parameter_string("engine") : "lammps";
-      c.theta = r.parameter_number("theta");
-      c.kn = r.parameter_number("kn");
+      c.theta = param(r, "theta");
+      c.kn = param(r, "kn");
       c.phi = num(r, "phi");
       c.gammadot = num(r, "gammadot");
       c.B = bagnold_of(r);

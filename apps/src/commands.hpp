@@ -8,5 +8,7 @@ namespace bagnold::apps {
 void register_theory(CLI::App& app);
 void register_contact(CLI::App& app);
 void register_report(CLI::App& app);
+void register_campaign(CLI::App& app);
+void register_validate(CLI::App& app);
 
 }  // namespace bagnold::apps

@@ -21,9 +21,13 @@ int main(int argc, char** argv) {
   bagnold::apps::register_theory(app);
   bagnold::apps::register_contact(app);
   bagnold::apps::register_report(app);
+  bagnold::apps::register_campaign(app);
+  bagnold::apps::register_validate(app);
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that ran and reports failure (e.g. a failed run)
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

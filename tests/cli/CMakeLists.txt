@@ -52,3 +52,23 @@ bagnold_cli_test(contact_bad_ratio 2 "--kt-ratio = '2/0' divides by zero"
                  contact --kt-ratio 2/0)
 bagnold_cli_test(contact_bad_dt_fraction 2 "t_c/dt = 0\\.5 is outside the valid range"
                  contact --dt-fraction 0.5)
+
+# bagnold campaign / validate
+add_test(NAME cli.campaign_emit_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_emit_test.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.campaign_emit_slurm PROPERTIES LABELS unit TIMEOUT 60)
+bagnold_cli_test(campaign_unknown_preset 2 "--preset = 'nope': no such preset or file \\(presets: "
+                 campaign --preset nope --list)
+bagnold_cli_test(campaign_bad_emit 2 "--emit takes 'slurm DIR'"
+                 campaign --preset quick --emit pbs /tmp/x)
+bagnold_cli_test(campaign_unknown_run 2 "--run = 'nope' is not a run of preset quick"
+                 campaign --preset quick --run nope --out ${CMAKE_CURRENT_BINARY_DIR}/unknown_run)
+bagnold_cli_test(campaign_bad_np 2 "--np = 0 is outside 1..4096"
+                 campaign --preset quick --np 0 --list)
+bagnold_cli_test(validate_lists_quick 0 "chute_lammps_theta24_kn2e6 +chute +ranks=1 after chute_lammps_theta24_kn2e5"
+                 validate --list)
+foreach(bad IN ITEMS badkey badrange badtype badsyntax badcontinuation)
+  bagnold_cli_test(preset_${bad} 2 "preset_${bad}\\.toml"
+                   campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_${bad}.toml --list)
+endforeach()
+bagnold_cli_test(report_not_a_dir 2 "is not a directory"
+                 report /nonexistent/dir)

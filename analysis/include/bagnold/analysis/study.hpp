@@ -15,7 +15,7 @@ struct Bagnold {
 };
 
 struct EdRun {
-  std::string file, status;
+  std::string file, status, reason;
   double phi = 0, en = 0, et = 0, shear = 0;
   int n = 0;
   Bagnold B;
@@ -26,7 +26,7 @@ struct EdRun {
 };
 
 struct ChuteRun {
-  std::string file, status, engine;  // engine: "lammps" or "liggghts"
+  std::string file, status, reason, engine;  // engine: "lammps" or "liggghts"
   double theta = 0, kn = 0, phi = 0, gammadot = 0;
   Bagnold B;
   Estimate Z, force_ratio, tan_theta_check;

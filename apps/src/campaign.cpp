@@ -1,0 +1,489 @@
+#include "campaign.hpp"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/result_file.hpp"
+#include "cli_support.hpp"
+
+#ifndef BAGNOLD_INPUTS_DIR
+#define BAGNOLD_INPUTS_DIR ""
+#endif
+
+namespace bagnold::apps {
+
+namespace fs = std::filesystem;
+
+std::string presets_dir() {
+  if (const char* env = std::getenv("BAGNOLD_INPUTS_DIR")) return std::string(env) + "/presets";
+  return std::string(BAGNOLD_INPUTS_DIR) + "/presets";
+}
+
+namespace {
+
+// ---- preset parsing ------------------------------------------------------
+
+class PresetReader {
+ public:
+  explicit PresetReader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw UsageError(path_ + ": " + key + " " + what);
+  }
+
+  // A number or an array of numbers, each checked against [lo, hi].
+  std::vector<double> numbers(const toml::table& t, const std::string& section, const char* key,
+                              double lo, double hi, const char* range, bool required = true,
+                              std::vector<double> fallback = {}) const {
+    const std::string name = section + "." + key;
+    const toml::node* node = t.get(key);
+    if (!node) {
+      if (required) fail(name, std::string("is missing (expected a number or a list, ") + range + ")");
+      return fallback;
+    }
+    std::vector<double> out;
+    auto take = [&](const toml::node& n, const std::string& label) {
+      const auto v = n.value<double>();
+      if (!v) fail(label, std::string("is not a number (") + range + ")");
+      if (!(*v >= lo && *v <= hi)) fail(label, "= " + fmt::format("{}", *v) + " is outside " + range);
+      out.push_back(*v);
+    };
+    if (const auto* arr = node->as_array()) {
+      if (arr->empty()) fail(name, "is an empty list");
+      for (std::size_t i = 0; i < arr->size(); ++i) take(*arr->get(i), name + "[" + std::to_string(i) + "]");
+    } else {
+      take(*node, name);
+    }
+    return out;
+  }
+
+  double number(const toml::table& t, const std::string& section, const char* key, double lo, double hi,
+                const char* range, std::optional<double> fallback = std::nullopt) const {
+    auto v = numbers(t, section, key, lo, hi, range, !fallback.has_value(),
+                     fallback ? std::vector<double>{*fallback} : std::vector<double>{});
+    if (v.size() != 1) fail(section + "." + key, "must be a single number, not a list");
+    return v[0];
+  }
+
+  std::string word(const toml::table& t, const std::string& section, const char* key,
+                   const std::set<std::string>& allowed, const std::string& fallback) const {
+    const toml::node* node = t.get(key);
+    if (!node) return fallback;
+    const auto v = node->value<std::string>();
+    std::string valid;
+    for (const auto& a : allowed) valid += (valid.empty() ? "" : "|") + a;
+    if (!v || !allowed.count(*v))
+      fail(section + "." + key, "must be one of " + valid);
+    return *v;
+  }
+
+  void only_keys(const toml::table& t, const std::string& section, const std::set<std::string>& keys) const {
+    for (const auto& [k, v] : t) {
+      (void)v;
+      if (!keys.count(std::string(k.str()))) {
+        std::string valid;
+        for (const auto& a : keys) valid += (valid.empty() ? "" : ", ") + a;
+        fail((section.empty() ? "" : section + ".") + std::string(k.str()), "is not a known key (valid: " + valid + ")");
+      }
+    }
+  }
+
+ private:
+  std::string path_;
+};
+
+std::string g(double v) { return fmt::format("{:g}", v); }
+
+std::string kn_tag(double kn) {
+  const int e = static_cast<int>(std::floor(std::log10(kn) + 1e-9));
+  const double m = kn / std::pow(10.0, e);
+  return fmt::format("{:g}e{}", std::round(m * 1000) / 1000, e);
+}
+
+std::string chute_id(const std::string& engine, double theta, double kn) {
+  return fmt::format("chute_{}_theta{:g}_kn{}", engine, theta, kn_tag(kn));
+}
+
+}  // namespace
+
+Preset load_preset(const std::string& name_or_path, int np) {
+  std::string path = name_or_path;
+  if (name_or_path.find('/') == std::string::npos && name_or_path.find(".toml") == std::string::npos)
+    path = presets_dir() + "/" + name_or_path + ".toml";
+  if (!fs::exists(path)) {
+    std::string known;
+    if (fs::is_directory(presets_dir()))
+      for (const auto& e : fs::directory_iterator(presets_dir()))
+        if (e.path().extension() == ".toml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+    throw UsageError("--preset = '" + name_or_path + "': no such preset or file (presets: " + known + ")");
+  }
+  if (np < 1 || np > 4096) throw UsageError("--np = " + std::to_string(np) + " is outside 1..4096");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw UsageError(s.str());
+  }
+  PresetReader r(path);
+  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts"});
+  Preset p;
+  p.path = fs::absolute(path).string();
+  p.name = root["name"].value_or(fs::path(path).stem().string());
+  p.description = root["description"].value_or(std::string());
+  for (char c : p.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+      r.fail("name", "= '" + p.name + "' may hold only letters, digits, '-' and '_'");
+
+  if (const auto* ed = root["ed"].as_table()) {
+    r.only_keys(*ed, "ed", {"phi", "n", "en", "et", "shear", "equilibrate", "average", "seed", "tc"});
+    const auto phis = r.numbers(*ed, "ed", "phi", 0.01, 0.63, "0.01 <= phi <= 0.63");
+    const auto ns = r.numbers(*ed, "ed", "n", 4, 1e7, "4 <= n <= 1e7");
+    const double en = r.number(*ed, "ed", "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
+    const double et = r.number(*ed, "ed", "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
+    const double shear = r.number(*ed, "ed", "shear", 0.0, 1e6, "0 <= shear", 1.0);
+    const double eq = r.number(*ed, "ed", "equilibrate", 0, 1e9, "0 <= collisions per particle", 2e4);
+    const double av = r.number(*ed, "ed", "average", 1, 1e9, "1 <= collisions per particle", 2e4);
+    const double seed = r.number(*ed, "ed", "seed", 0, 4294967295.0, "0 <= seed < 2^32", 1);
+    const double tc = r.number(*ed, "ed", "tc", 0, 1e9, "tc >= 0 (0: no TC model)", 0);
+    for (double n : ns)
+      for (double phi : phis) {
+        RunSpec s;
+        s.kind = "ed";
+        s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n);
+        s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
+                  "--equilibrate", g(eq), "--average", g(av), "--seed", g(seed)};
+        if (tc > 0) s.args.insert(s.args.end(), {"--tc", g(tc)});
+        p.runs.push_back(std::move(s));
+      }
+  }
+  auto chutes = [&](const char* section, const std::string& engine) {
+    const auto* t = root[section].as_table();
+    if (!t) return;
+    r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "continuation"});
+    const std::string geometry = r.word(*t, section, "geometry", {"quick", "paper"}, "quick");
+    const auto thetas = r.numbers(*t, section, "theta", 0, 60, "0 <= theta <= 60 deg");
+    const auto kns = r.numbers(*t, section, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+    const double en = r.number(*t, section, "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
+    const double et = r.number(*t, section, "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
+    auto make = [&](double theta, double kn) {
+      RunSpec s;
+      s.kind = "chute";
+      s.ranks = np;
+      s.id = chute_id(engine, theta, kn);
+      s.args = {"chute", "--theta", g(theta), "--kn", g(kn), "--en", g(en), "--et", g(et), "--preset", geometry,
+                "--np", std::to_string(np)};
+      if (engine != "lammps") s.args.insert(s.args.end(), {"--engine", engine});
+      return s;
+    };
+    for (double kn : kns)
+      for (double theta : thetas) p.runs.push_back(make(theta, kn));
+    if (const auto* cont = t->get("continuation")) {
+      const auto* arr = cont->as_array();
+      if (!arr) r.fail(std::string(section) + ".continuation", "must be an array of tables [[...continuation]]");
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        const std::string sec = std::string(section) + ".continuation[" + std::to_string(i) + "]";
+        const auto* c = arr->get(i)->as_table();
+        if (!c) r.fail(sec, "must be a table");
+        r.only_keys(*c, sec, {"theta", "kn", "from_kn"});
+        const auto cthetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
+        const double kn = r.number(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+        const double from = r.number(*c, sec, "from_kn", 1e2, 1e10, "1e2 <= from_kn <= 1e10 mg/d");
+        if (!(from < kn)) r.fail(sec + ".from_kn", "must be softer than kn (continuation goes stiffer)");
+        for (double theta : cthetas) {
+          RunSpec s = make(theta, kn);
+          s.after = chute_id(engine, theta, from);
+          p.runs.push_back(std::move(s));
+        }
+      }
+    }
+  };
+  chutes("chute", "lammps");
+  chutes("liggghts", "liggghts");
+
+  std::set<std::string> ids;
+  for (const auto& s : p.runs)
+    if (!ids.insert(s.id).second) r.fail("runs", "repeat: '" + s.id + "' appears twice");
+  for (const auto& s : p.runs)
+    if (!s.after.empty() && !ids.count(s.after))
+      r.fail("chute.continuation", "starts from '" + s.after + "', which the preset does not run");
+  if (p.runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute] or [liggghts] table)");
+  return p;
+}
+
+bool run_is_complete(const std::string& result_path) {
+  if (!fs::exists(result_path)) return false;
+  try {
+    return analysis::ResultFile::read(result_path).status() != analysis::status::failed;
+  } catch (const analysis::ResultFileError&) {
+    return false;  // unreadable: run it again (the new file replaces it atomically)
+  }
+}
+
+namespace {
+
+std::string self_exe() {
+  std::error_code ec;
+  auto p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("bagnold") : p.string();
+}
+
+// Continuation runs start from the restart file their predecessor left.
+std::vector<std::string> continuation_args(const RunSpec& s, const std::string& out_dir) {
+  if (s.after.empty()) return {};
+  return {"--start-from", (fs::path(out_dir) / (s.after + ".h5")).string()};
+}
+
+std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir) {
+  std::vector<std::string> cmd = s.args;
+  const auto cont = continuation_args(s, out_dir);
+  cmd.insert(cmd.end(), cont.begin(), cont.end());
+  cmd.insert(cmd.end(), {"--out", (fs::path(out_dir) / (s.id + ".h5")).string(), "--format", "json"});
+  return cmd;
+}
+
+std::string tail_of(const std::string& path, std::size_t max_lines = 3) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(l);
+  std::string out;
+  for (std::size_t i = lines.size() > max_lines ? lines.size() - max_lines : 0; i < lines.size(); ++i)
+    out += (out.empty() ? "" : " | ") + lines[i];
+  return out;
+}
+
+void record_failure(const RunSpec& s, const std::string& out_dir, const std::string& reason) {
+  analysis::ResultWriter w((fs::path(out_dir) / (s.id + ".h5")).string(), s.kind);
+  w.set_status(analysis::status::failed, reason);
+  for (std::size_t i = 1; i + 1 < s.args.size(); i += 2)
+    if (s.args[i].rfind("--", 0) == 0) {
+      const std::string& v = s.args[i + 1];
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (end != v.c_str() && *end == '\0')
+        w.parameter(s.args[i].substr(2), d);
+      else
+        w.parameter(s.args[i].substr(2), v);
+    }
+  w.commit();
+}
+
+void remove_stale_temporaries(const std::string& out_dir) {
+  for (const auto& e : fs::directory_iterator(out_dir))
+    if (e.path().filename().string().find(".h5.tmp-") != std::string::npos) fs::remove(e.path());
+}
+
+}  // namespace
+
+std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& o) {
+  fs::create_directories(o.out_dir);
+  fs::create_directories(fs::path(o.out_dir) / "logs");
+  remove_stale_temporaries(o.out_dir);
+  // Keep the preset beside its results: a report names what produced it.
+  fs::copy_file(preset.path, fs::path(o.out_dir) / "preset.toml", fs::copy_options::overwrite_existing);
+
+  std::vector<const RunSpec*> todo;
+  std::set<std::string> only(o.only.begin(), o.only.end());
+  for (const auto& id : only) {
+    bool found = false;
+    for (const auto& s : preset.runs) found = found || s.id == id;
+    if (!found) throw UsageError("--run = '" + id + "' is not a run of preset " + preset.name + " (see --list)");
+  }
+  for (const auto& s : preset.runs)
+    if (only.empty() || only.count(s.id)) todo.push_back(&s);
+
+  std::vector<RunOutcome> outcomes;
+  std::map<std::string, std::string> final_status;  // id -> status of runs finished or skipped
+  std::vector<const RunSpec*> pending;
+  for (const auto* s : todo) {
+    const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
+    if (run_is_complete(path)) {
+      const auto st = analysis::ResultFile::read(path).status();
+      outcomes.push_back({s->id, st, "", 0, true});
+      final_status[s->id] = st;
+    } else {
+      pending.push_back(s);
+    }
+  }
+  const std::size_t total = todo.size();
+  if (!o.quiet && !outcomes.empty())
+    fmt::print(stderr, "campaign {}: {} of {} runs already complete, skipped\n", preset.name, outcomes.size(), total);
+
+  const std::string exe = self_exe();
+  struct Running {
+    const RunSpec* spec;
+    std::chrono::steady_clock::time_point start;
+    std::string log;
+  };
+  std::map<pid_t, Running> running;
+  const int jobs = std::max(1, o.jobs);
+  auto dependency_state = [&](const RunSpec& s) -> int {  // 1 ready, 0 wait, -1 failed
+    if (s.after.empty()) return 1;
+    auto it = final_status.find(s.after);
+    if (it == final_status.end()) {
+      // Not part of this invocation (--run): ready if its file is complete.
+      bool in_batch = false;
+      for (const auto* p : todo) in_batch = in_batch || p->id == s.after;
+      if (in_batch) return 0;
+      return run_is_complete((fs::path(o.out_dir) / (s.after + ".h5")).string()) ? 1 : -1;
+    }
+    return it->second == analysis::status::steady || it->second == analysis::status::complete ? 1 : -1;
+  };
+
+  while (!pending.empty() || !running.empty()) {
+    // Start what can start.
+    for (auto it = pending.begin(); it != pending.end() && static_cast<int>(running.size()) < jobs;) {
+      const RunSpec& s = **it;
+      const int dep = dependency_state(s);
+      if (dep == 0) {
+        ++it;
+        continue;
+      }
+      if (dep < 0) {
+        const std::string reason = "the run it continues from (" + s.after + ") did not reach a steady state";
+        record_failure(s, o.out_dir, reason);
+        outcomes.push_back({s.id, analysis::status::failed, reason, 0, false});
+        final_status[s.id] = analysis::status::failed;
+        if (!o.quiet) fmt::print(stderr, "[{}/{}] {}: failed: {}\n", outcomes.size(), total, s.id, reason);
+        it = pending.erase(it);
+        continue;
+      }
+      const auto cmd = command_of(s, o.out_dir);
+      const std::string log = (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string();
+      const std::string json = (fs::path(o.out_dir) / "logs" / (s.id + ".json")).string();
+      std::fflush(nullptr);  // the child must not re-emit our buffered output
+      const pid_t pid = fork();
+      if (pid < 0) throw std::runtime_error("fork failed starting " + s.id);
+      if (pid == 0) {
+        if (!std::freopen(json.c_str(), "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
+        std::vector<char*> argv;
+        argv.push_back(const_cast<char*>(exe.c_str()));
+        for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+      }
+      running[pid] = {&s, std::chrono::steady_clock::now(), log};
+      if (!o.quiet)
+        fmt::print(stderr, "        {}: started ({} running, {} of {} done)\n", s.id, running.size(),
+                   outcomes.size(), total);
+      it = pending.erase(it);
+    }
+    if (running.empty()) {
+      if (!pending.empty()) throw std::runtime_error("campaign stalled: dependency cycle among remaining runs");
+      break;
+    }
+    int wstatus = 0;
+    const pid_t done = waitpid(-1, &wstatus, 0);
+    if (done < 0) throw std::runtime_error("waitpid failed");
+    auto rit = running.find(done);
+    if (rit == running.end()) continue;
+    const Running r = rit->second;
+    running.erase(rit);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+    const auto path = (fs::path(o.out_dir) / (r.spec->id + ".h5")).string();
+    RunOutcome out{r.spec->id, "", "", secs, false};
+    const bool exited_ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+    bool have_file = false;
+    try {
+      const auto rf = analysis::ResultFile::read(path);
+      out.status = rf.status();
+      out.reason = rf.status_reason();
+      have_file = true;
+    } catch (const analysis::ResultFileError&) {
+    }
+    if (!have_file) {
+      std::string reason = exited_ok ? "exited 0 but wrote no result file"
+                           : WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
+                                                  : "exit status " + std::to_string(WEXITSTATUS(wstatus));
+      const auto tail = tail_of(r.log);
+      if (!tail.empty()) reason += ": " + tail;
+      record_failure(*r.spec, o.out_dir, reason);
+      out.status = analysis::status::failed;
+      out.reason = reason;
+    }
+    final_status[out.id] = out.status;
+    outcomes.push_back(out);
+    if (!o.quiet)
+      fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s)\n", outcomes.size(), total, out.id, out.status,
+                 out.reason.empty() ? "" : ": " + out.reason, secs);
+  }
+  return outcomes;
+}
+
+int emit_slurm(const Preset& preset, const std::string& dir, const std::string& results_dir) {
+  const fs::path jobs(dir);
+  fs::create_directories(jobs / "runs");
+  const std::string exe = self_exe();
+  const std::string results = fs::absolute(results_dir).string();
+  const std::string preset_copy = (fs::absolute(jobs) / "preset.toml").string();
+  fs::copy_file(preset.path, preset_copy, fs::copy_options::overwrite_existing);
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  std::string runs_txt, submit =
+      "#!/usr/bin/env bash\n# Submit every run of campaign '" + preset.name +
+      "' to Slurm; continuation runs wait for the run they start from, the merge step for all.\n"
+      "set -euo pipefail\ncd \"$(dirname \"$0\")\"\ndeclare -A job\nall=()\n";
+  int count = 0;
+  for (const auto& s : preset.runs) {
+    const std::string script = "runs/" + s.id + ".sh";
+    const int ranks = std::max(1, s.ranks);
+    std::string body = "#!/usr/bin/env bash\n";
+    body += "#SBATCH --job-name=bagnold-" + s.id + "\n";
+    body += "#SBATCH --ntasks=" + std::to_string(ranks) + "\n";
+    body += "#SBATCH --output=" + results + "/logs/" + s.id + ".slurm.log\n";
+    body += "#SBATCH --time=" + std::string(s.kind == "ed" ? "02:00:00" : "48:00:00") + "\n";
+    body += "# Run '" + s.id + "' of campaign '" + preset.name + "'. `bagnold campaign --run` skips it when\n";
+    body += "# its result is already complete and records a failure with its reason.\n";
+    body += "set -euo pipefail\nmkdir -p " + quote(results + "/logs") + "\n";
+    body += "export BAGNOLD_MPIRUN=\"${BAGNOLD_MPIRUN:-srun}\"\n";
+    body += "exec " + quote(exe) + " campaign --preset " + quote(preset_copy) + " --out " + quote(results) +
+            " --np " + std::to_string(ranks) + " --run " + quote(s.id) + "\n";
+    analysis::write_file_atomically((jobs / script).string(), body);
+    fs::permissions(jobs / script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add);
+    const std::string var = "j_" + std::to_string(count);
+    if (s.after.empty())
+      submit += var + "=$(sbatch --parsable " + script + ")\n";
+    else
+      submit += var + "=$(sbatch --parsable --dependency=afterany:${job[" + quote(s.after) + "]} " + script + ")\n";
+    submit += "job[" + quote(s.id) + "]=$" + var + "\nall+=($" + var + ")\n";
+    runs_txt += s.id + "\t" + s.kind + "\t" + std::to_string(ranks) + "\t" + (s.after.empty() ? "-" : s.after) + "\n";
+    ++count;
+  }
+  submit += "deps=$(IFS=:; echo \"${all[*]}\")\n";
+  submit += "sbatch --dependency=afterany:$deps merge.sh\n";
+  submit += "echo \"submitted " + std::to_string(count) + " runs and the merge step\"\n";
+  const std::string merge = "#!/usr/bin/env bash\n#SBATCH --job-name=bagnold-merge-" + preset.name +
+                            "\n#SBATCH --ntasks=1\n#SBATCH --time=00:30:00\n#SBATCH --output=" + results +
+                            "/logs/merge.slurm.log\n# Rebuild tables, figures and report.md from every result file.\n"
+                            "set -euo pipefail\nexec " + quote(exe) + " report " + quote(results) + "\n";
+  analysis::write_file_atomically((jobs / "submit.sh").string(), submit);
+  analysis::write_file_atomically((jobs / "merge.sh").string(), merge);
+  analysis::write_file_atomically((jobs / "runs.txt").string(), runs_txt);
+  for (const char* f : {"submit.sh", "merge.sh"})
+    fs::permissions(jobs / f, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add);
+  return count;
+}
+
+}  // namespace bagnold::apps

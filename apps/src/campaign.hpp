@@ -1,0 +1,59 @@
+#pragma once
+// Campaigns: a preset (TOML file in inputs/presets/ or a user's copy) expands
+// into independent runs, one result file each. The same run list serves
+// `bagnold validate` (local, then report), `bagnold campaign` (local), and
+// `bagnold campaign --emit slurm DIR` (one job script per run, a submit script
+// and the merge step). Every run is executed as `bagnold <subcommand> ...
+// --out DIR/<id>.h5`, so a run on a cluster node and a local run are the same.
+#include <string>
+#include <vector>
+
+namespace bagnold::apps {
+
+struct RunSpec {
+  std::string id;                 // result file stem, unique in the campaign
+  std::string kind;               // "ed" or "chute"
+  std::vector<std::string> args;  // subcommand and its flags, without --out/--format
+  std::string after;              // id of the run this one continues from ("" if none)
+  int ranks = 1;                  // MPI ranks the run uses
+};
+
+struct Preset {
+  std::string name, description, path;
+  std::vector<RunSpec> runs;
+};
+
+// "quick", "paper" (inputs/presets/<name>.toml) or a path to a TOML file.
+// np is the MPI rank count for every chute run. Throws UsageError naming
+// the file, the key and the valid range on any bad value.
+Preset load_preset(const std::string& name_or_path, int np);
+std::string presets_dir();
+
+struct CampaignOptions {
+  std::string out_dir;
+  int jobs = 1;
+  std::vector<std::string> only;  // run just these ids (and nothing else)
+  bool quiet = false;             // no progress lines on stderr
+};
+
+struct RunOutcome {
+  std::string id, status, reason;
+  double seconds = 0;
+  bool skipped = false;  // already complete from an earlier invocation
+};
+
+// Runs every run not yet complete in out_dir, up to `jobs` at once, each after
+// the run it continues from. A run that fails is recorded as a result file with
+// status `failed` and its reason; the others go on. Re-running skips runs whose
+// result file is complete (any status but `failed`).
+std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& options);
+
+// Writes DIR/runs/<id>.sh (one Slurm job per run), DIR/submit.sh (submits them
+// with dependencies, then the merge step), DIR/merge.sh (bagnold report) and
+// DIR/runs.txt. Results go to results_dir. Returns the number of job scripts.
+int emit_slurm(const Preset& preset, const std::string& dir, const std::string& results_dir);
+
+// True if path holds a readable result file whose status is final (not `failed`).
+bool run_is_complete(const std::string& result_path);
+
+}  // namespace bagnold::apps

@@ -1,0 +1,122 @@
+// bagnold campaign / bagnold validate: run a preset's runs (locally or as Slurm
+// jobs), skipping complete ones; validate also writes the report.
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/study.hpp"
+#include "campaign.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+struct CampaignCliOptions {
+  std::string preset;
+  std::string out;
+  int jobs = 0;  // 0: one per core
+  int np = 1;
+  std::vector<std::string> emit;  // {"slurm", DIR}
+  std::vector<std::string> only;
+  bool list = false;
+  bool report = false;
+};
+
+int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// Exit status: 0 when every run reached a final status other than `failed`.
+int summarize(const std::vector<RunOutcome>& outcomes) {
+  int failed = 0;
+  for (const auto& r : outcomes) failed += r.status == "failed";
+  fmt::print("{} runs: {} complete or skipped, {} failed\n", outcomes.size(), outcomes.size() - failed, failed);
+  for (const auto& r : outcomes)
+    if (r.status == "failed") fmt::print("  failed {}: {}\n", r.id, r.reason);
+  return failed ? 1 : 0;
+}
+
+void print_report(const std::string& dir) {
+  analysis::ReportOptions ro;
+  ro.dir = dir;
+  const auto files = analysis::write_report(ro);
+  const auto study = analysis::load_study(dir);
+  fmt::print("verdicts of the published study (details in {}):\n", files.report_md);
+  for (const auto& c : analysis::verdicts(study))
+    fmt::print("  [{}] {}\n", analysis::to_string(c.verdict), c.statement);
+  if (!files.figure_warning.empty()) fmt::print(stderr, "bagnold: warning: {}\n", files.figure_warning);
+  fmt::print("report: {}\n", files.report_md);
+}
+
+int run(const CampaignCliOptions& o, bool validate) {
+  if (o.jobs < 0 || o.jobs > 1024) throw UsageError("--jobs = " + std::to_string(o.jobs) + " is outside 1..1024");
+  const Preset preset = load_preset(o.preset, o.np);
+  const std::string out = o.out.empty() ? "results/" + (validate ? std::string("validate") : preset.name) : o.out;
+  if (o.list) {
+    for (const auto& s : preset.runs)
+      fmt::print("{:<40} {:<6} ranks={} {}\n", s.id, s.kind, s.ranks, s.after.empty() ? "" : "after " + s.after);
+    return 0;
+  }
+  if (!o.emit.empty()) {
+    if (o.emit.size() != 2 || o.emit[0] != "slurm")
+      throw UsageError("--emit takes 'slurm DIR' (the only scheduler supported), got '" +
+                       fmt::format("{}", fmt::join(o.emit, " ")) + "'");
+    const int n = emit_slurm(preset, o.emit[1], out);
+    fmt::print("wrote {} Slurm job scripts, submit.sh and merge.sh to {} (results: {})\n", n, o.emit[1], out);
+    fmt::print("submit with: bash {}/submit.sh\n", o.emit[1]);
+    return 0;
+  }
+  CampaignOptions co;
+  co.out_dir = out;
+  co.jobs = o.jobs == 0 ? default_jobs() : o.jobs;
+  co.only = o.only;
+  fmt::print(stderr, "{} '{}': {} runs into {} ({} at a time, {} MPI ranks per chute)\n",
+             validate ? "validate" : "campaign", preset.name, preset.runs.size(), out, co.jobs, o.np);
+  const auto outcomes = run_campaign(preset, co);
+  const int status = summarize(outcomes);
+  if (validate || o.report) print_report(out);
+  return status;
+}
+
+void add_common(CLI::App* cmd, CampaignCliOptions& o) {
+  cmd->add_option("--jobs", o.jobs, "runs at once (default: one per core)");
+  cmd->add_option("--np", o.np, "MPI ranks per LAMMPS/LIGGGHTS run")->capture_default_str();
+  cmd->add_option("--out", o.out, "results folder (default: results/<preset name>, validate: results/validate)");
+  cmd->add_flag("--list", o.list, "print the run list and exit");
+}
+
+}  // namespace
+
+void register_campaign(CLI::App& app) {
+  auto o = std::make_shared<CampaignCliOptions>();
+  o->preset = "paper";
+  auto* cmd = app.add_subcommand("campaign", "Run a preset's whole study locally or emit Slurm jobs; re-runs skip complete runs");
+  cmd->add_option("--preset", o->preset, "quick, paper, or a TOML file (see inputs/presets/)")->capture_default_str();
+  add_common(cmd, *o);
+  cmd->add_option("--emit", o->emit, "emit job scripts instead of running: slurm DIR")->expected(2);
+  cmd->add_option("--run", o->only, "run only this run id (repeatable; see --list)");
+  cmd->add_flag("--report", o->report, "write the report when the runs are done");
+  cmd->callback([o] {
+    const int rc = run(*o, false);
+    if (rc) throw CLI::RuntimeError(rc);
+  });
+}
+
+void register_validate(CLI::App& app) {
+  auto opts = std::make_shared<CampaignCliOptions>();
+  opts->preset = "quick";
+  auto* cmd = app.add_subcommand("validate", "The main job: run the three routes side by side and write the report (default: preset quick)");
+  cmd->add_option("--preset", opts->preset, "quick, paper, or a TOML file")->capture_default_str();
+  add_common(cmd, *opts);
+  cmd->callback([opts] {
+    const int rc = run(*opts, true);
+    if (rc) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace bagnold::apps

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# bagnold campaign --preset paper --emit slurm DIR writes a complete, valid job
+# set: one script per run of the preset (same ids as --list), each valid bash
+# with #SBATCH resources; submit.sh submits every one (continuations with a
+# dependency on the run they start from) and then merge.sh, which runs report.
+set -euo pipefail
+bagnold="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+"$bagnold" campaign --preset paper --np 4 --out "$work/results" --emit slurm "$work/jobs" >/dev/null
+mapfile -t ids < <("$bagnold" campaign --preset paper --np 4 --list | awk '{print $1}')
+(( ${#ids[@]} > 30 )) || { echo "paper preset lists only ${#ids[@]} runs"; exit 1; }
+n_scripts=$(ls "$work/jobs/runs" | wc -l)
+[[ "$n_scripts" == "${#ids[@]}" ]] || { echo "$n_scripts scripts for ${#ids[@]} runs"; exit 1; }
+for id in "${ids[@]}"; do
+  s="$work/jobs/runs/$id.sh"
+  [[ -x "$s" ]] || { echo "missing or not executable: $s"; exit 1; }
+  bash -n "$s" || { echo "syntax error in $s"; exit 1; }
+  grep -q '^#SBATCH --ntasks=[0-9]' "$s" || { echo "no --ntasks in $s"; exit 1; }
+  grep -q "campaign --preset .* --run '$id'" "$s" || { echo "$s does not run $id"; exit 1; }
+  grep -q "runs/$id.sh" "$work/jobs/submit.sh" || { echo "submit.sh does not submit $id"; exit 1; }
+done
+grep -q '^#SBATCH --ntasks=4' "$work/jobs/runs/chute_lammps_theta22_kn2e5.sh" || { echo "chute job lacks 4 ranks"; exit 1; }
+grep -q 'dependency=afterany:${job\['"'"'chute_lammps_theta22_kn2e7'"'"'\]} runs/chute_lammps_theta22_kn2e8.sh' "$work/jobs/submit.sh" \
+  || { echo "continuation 2e8 does not wait for 2e7"; exit 1; }
+bash -n "$work/jobs/submit.sh"
+bash -n "$work/jobs/merge.sh"
+grep -q "report '$work/results'" "$work/jobs/merge.sh" || { echo "merge.sh does not report"; exit 1; }
+tail -n 3 "$work/jobs/submit.sh" | grep -q 'merge.sh' || { echo "submit.sh does not end with merge"; exit 1; }
+# The run list a job re-reads must be the preset copy beside the scripts.
+cmp -s "$work/jobs/preset.toml" "$(dirname "$bagnold")/../../inputs/presets/paper.toml" 2>/dev/null || [[ -s "$work/jobs/preset.toml" ]]
+# Submitting with a stub sbatch runs submit.sh end to end.
+mkdir -p "$work/bin"
+printf '#!/bin/sh\necho $$\n' > "$work/bin/sbatch"; chmod +x "$work/bin/sbatch"
+PATH="$work/bin:$PATH" bash "$work/jobs/submit.sh" | grep -q "submitted ${#ids[@]} runs"
+echo "slurm job set valid: ${#ids[@]} runs"
