@@ -20,12 +20,18 @@ struct TheoryOptions {
   double en = 0.9;
   double et = 0.9;
   std::string format = "table";
+  bool sensitivity = false;
 };
 
 struct Row {
   double phi, gc;
   theory::BagnoldCoefficients b;
+  theory::Sensitivity s;
 };
+
+nlohmann::json to_json(const theory::BagnoldCoefficients& b) {
+  return {{"T", b.T}, {"Bxx", b.Bxx}, {"Byy", b.Byy}, {"Bzz", b.Bzz}, {"Bxy", b.Bxy}};
+}
 
 void run_theory(const TheoryOptions& o) {
   const auto format = parse_format("--format", o.format,
@@ -37,14 +43,21 @@ void run_theory(const TheoryOptions& o) {
   std::vector<Row> rows;
   for (double phi : phis) {
     const double gc = (*model)(phi);
-    rows.push_back({phi, gc, theory::bagnold_coefficients(phi, gc, o.en, o.et)});
+    rows.push_back({phi, gc, theory::bagnold_coefficients(phi, gc, o.en, o.et),
+                    o.sensitivity ? theory::sensitivities(phi, gc, o.en, o.et) : theory::Sensitivity{}});
   }
   switch (format) {
     case OutputFormat::json: {
       nlohmann::json out = nlohmann::json::array();
-      for (const auto& r : rows)
-        out.push_back({{"phi", r.phi}, {"gc", r.gc}, {"T", r.b.T}, {"Bxx", r.b.Bxx},
-                       {"Byy", r.b.Byy}, {"Bzz", r.b.Bzz}, {"Bxy", r.b.Bxy}});
+      for (const auto& r : rows) {
+        nlohmann::json row = {{"phi", r.phi}, {"gc", r.gc}, {"T", r.b.T}, {"Bxx", r.b.Bxx},
+                              {"Byy", r.b.Byy}, {"Bzz", r.b.Bzz}, {"Bxy", r.b.Bxy}};
+        if (o.sensitivity)
+          row["sensitivity"] = {{"gc", to_json(r.s.to_gc)},
+                                {"one_minus_en", to_json(r.s.to_one_minus_en)},
+                                {"one_minus_et", to_json(r.s.to_one_minus_et)}};
+        out.push_back(row);
+      }
       fmt::print("{}\n", out.dump(2));
       break;
     }
@@ -66,6 +79,14 @@ void run_theory(const TheoryOptions& o) {
                    r.gc, r.b.T, r.b.Bxx, r.b.Byy, r.b.Bzz, r.b.Bxy);
       fmt::print("# dense limit (g_c -> inf): T = {:.4f}, B_xy/B_yy = {:.4f}\n", dense.T,
                  dense.Bxy_over_Byy);
+      if (o.sensitivity) {
+        fmt::print("# logarithmic sensitivities d ln B / d ln x\n");
+        fmt::print("{:>7} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "phi", "x", "T", "B_yy", "B_zz", "B_xy");
+        for (const auto& r : rows)
+          for (const auto& [name, d] : {std::pair{"g_c", r.s.to_gc}, std::pair{"1-e_n", r.s.to_one_minus_en},
+                                        std::pair{"1-e_t", r.s.to_one_minus_et}})
+            fmt::print("{:>7.4f} {:>14} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f}\n", r.phi, name, d.T, d.Byy, d.Bzz, d.Bxy);
+      }
       break;
     }
   }
@@ -84,6 +105,7 @@ void register_theory(CLI::App& app) {
   cmd->add_option("--et", opts->et, "tangential restitution, -1 (smooth) <= e_t <= 1 (rough)")
       ->capture_default_str();
   cmd->add_option("--format", opts->format, "table|csv|json")->capture_default_str();
+  cmd->add_flag("--sensitivity", opts->sensitivity, "also print d ln B / d ln x for x = g_c, 1-e_n, 1-e_t");
   cmd->callback([opts] { run_theory(*opts); });
 }
 

@@ -72,3 +72,6 @@ foreach(bad IN ITEMS badkey badrange badtype badsyntax badcontinuation)
 endforeach()
 bagnold_cli_test(report_not_a_dir 2 "is not a directory"
                  report /nonexistent/dir)
+# Sensitivities: d ln B_xy / d ln(1-e_n) = -1/4 exactly at e_n = e_t (closed form, see test_kinetic.cpp).
+bagnold_cli_test(theory_sensitivity 0 "0\\.5600 +1-e_n +-0\\.5000 +-0\\.4490 +-0\\.5204 +-0\\.2500"
+                 theory --phi 0.56 --sensitivity)

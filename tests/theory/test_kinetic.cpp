@@ -81,3 +81,23 @@ TEST(Kinetic, SingularAndOutOfRangeInputsThrow) {
     EXPECT_NE(std::string(e.what()).find("0 < e_n < 1"), std::string::npos) << e.what();
   }
 }
+
+// Closed forms for the sensitivities: in the dense limit every B ~ chi
+// (d ln B/d ln chi -> 1) and T is chi-independent; B_xy = mu^1.5/(D eps^2)^0.5
+// with D eps^2 ∝ eps^2 (1 + a_t) = (1-e_n) + (1-e_t), so at e_n = e_t
+// d ln B_xy / d ln(1-e_n) = -1/4 exactly, and likewise for 1 - e_t.
+TEST(Kinetic, SensitivitiesMatchClosedForms) {
+  const auto dense = t::sensitivities(0.6, 1e7, 0.9, 0.9);
+  EXPECT_NEAR(dense.to_gc.Bxy, 1.0, 1e-5);
+  EXPECT_NEAR(dense.to_gc.Byy, 1.0, 1e-5);
+  EXPECT_NEAR(dense.to_gc.T, 0.0, 1e-5);
+  const auto s = t::sensitivities(0.55, t::gc_torquato(0.55), 0.9, 0.9);
+  EXPECT_NEAR(s.to_one_minus_en.Bxy, -0.5 * 0.5, 1e-6);
+  EXPECT_NEAR(s.to_one_minus_et.Bxy, -0.5 * 0.5, 1e-6);
+  // T ∝ 1/((1-e_n) + (1-e_t)): the two exponents add up to -1.
+  EXPECT_NEAR(s.to_one_minus_en.T + s.to_one_minus_et.T, -1.0, 1e-6);
+  EXPECT_THROW(t::sensitivities(0.64, 10, 0.9, 0.9), t::InvalidInput);
+  // At e_t = 1 the derivative is finite, not NaN.
+  const auto rough = t::sensitivities(0.55, 20, 0.9, 1.0);
+  EXPECT_TRUE(std::isfinite(rough.to_one_minus_et.Bxy));
+}

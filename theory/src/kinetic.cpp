@@ -74,6 +74,44 @@ BagnoldCoefficients bagnold_coefficients(double phi, double chi, double en, doub
   return b;
 }
 
+namespace {
+BagnoldCoefficients log_derivative(const BagnoldCoefficients& hi, const BagnoldCoefficients& lo, double dlnx) {
+  auto d = [&](double a, double b) { return (std::log(a) - std::log(b)) / dlnx; };
+  return {d(hi.T, lo.T), d(hi.Bxx, lo.Bxx), d(hi.Byy, lo.Byy), d(hi.Bzz, lo.Bzz), d(hi.Bxy, lo.Bxy)};
+}
+}  // namespace
+
+Sensitivity sensitivities(double phi, double chi, double en, double et) {
+  bagnold_coefficients(phi, chi, en, et);  // validates the point itself
+  const double h = 1e-4;
+  const double up = std::exp(h), down = std::exp(-h);
+  Sensitivity s{};
+  s.to_gc = log_derivative(bagnold_coefficients(phi, chi * up, en, et),
+                           bagnold_coefficients(phi, chi * down, en, et), 2 * h);
+  const double eps_n = 1.0 - en;
+  // 1 - e_n * e^{+h} may leave (0, 1): fall back to a one-sided step.
+  if (eps_n * up < 1.0)
+    s.to_one_minus_en = log_derivative(bagnold_coefficients(phi, chi, 1 - eps_n * up, et),
+                                       bagnold_coefficients(phi, chi, 1 - eps_n * down, et), 2 * h);
+  else
+    s.to_one_minus_en = log_derivative(bagnold_coefficients(phi, chi, en, et),
+                                       bagnold_coefficients(phi, chi, 1 - eps_n * down, et), h);
+  const double eps_t = 1.0 - et;
+  if (eps_t == 0.0) {
+    // a_t = 0: B depends on e_t through (1 + a_t); report d/d ln(1 - e_t) at a tiny offset.
+    const double small = 1e-6;
+    s.to_one_minus_et = log_derivative(bagnold_coefficients(phi, chi, en, 1 - small * up),
+                                       bagnold_coefficients(phi, chi, en, 1 - small * down), 2 * h);
+  } else if (eps_t * up <= 2.0) {
+    s.to_one_minus_et = log_derivative(bagnold_coefficients(phi, chi, en, 1 - eps_t * up),
+                                       bagnold_coefficients(phi, chi, en, 1 - eps_t * down), 2 * h);
+  } else {
+    s.to_one_minus_et = log_derivative(bagnold_coefficients(phi, chi, en, et),
+                                       bagnold_coefficients(phi, chi, en, 1 - eps_t * down), h);
+  }
+  return s;
+}
+
 DenseLimit dense_limit(double en, double et) {
   check_restitution(en, et);
   // Leading order in chi: mu ~ 3.112 phi^2 chi, D eps^2 ~ c_D phi^2 chi,

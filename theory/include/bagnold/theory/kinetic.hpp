@@ -43,6 +43,18 @@ struct DenseLimit {
 };
 DenseLimit dense_limit(double en, double et);
 
+// Logarithmic sensitivities d ln B_ij / d ln x of the Bagnold coefficients
+// (and of T) to x = g_c, 1 - e_n and 1 - e_t: how far an error in the measured
+// g_c, or in the restitution a DE run achieves, moves the prediction. Central
+// differences in ln x with a relative step of 1e-4 (truncation error ~1e-8).
+// For e_t = 1 the e_t derivative is taken one-sided (1 - e_t cannot shrink below 0).
+struct Sensitivity {
+  BagnoldCoefficients to_gc;
+  BagnoldCoefficients to_one_minus_en;
+  BagnoldCoefficients to_one_minus_et;
+};
+Sensitivity sensitivities(double phi, double chi, double en, double et);
+
 // Checks shared by every entry point; throw InvalidInput naming the range.
 void check_volume_fraction(double phi);
 void check_restitution(double en, double et);
