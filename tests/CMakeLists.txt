@@ -29,6 +29,15 @@ bagnold_add_gtest(theory_tests
   LIBS bagnold::theory
   LABELS unit)
 
+# Event-driven engine (eventdriven/): collision rule, queue, invariants and
+# physics against the literature. Whole suite ~2-3 min on 2 cores (Release).
+bagnold_add_gtest(ed_tests
+  SOURCES ed/test_collision_rule.cpp ed/test_event_queue.cpp ed/test_engine.cpp
+          ed/test_equilibrium.cpp ed/test_cooling.cpp ed/test_shear.cpp ed/test_checkpoint.cpp
+  LIBS bagnold::ed
+  LABELS ed
+  TIMEOUT 300)
+
 # Command-line tests: run the built `bagnold` and check its output and exit codes.
 add_subdirectory(cli)
 
@@ -37,3 +46,17 @@ bagnold_add_gtest(analysis_tests
   LIBS bagnold::analysis ${HDF5_C_LIBRARIES}
   LABELS unit)
 target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+
+# Diagnostics core (plugin/core): engine-independent, hand-built particles and contacts.
+if(TARGET bagnold::diagnostics)
+  bagnold_add_gtest(diagnostics_tests
+    SOURCES diagnostics/test_contacts.cpp diagnostics/test_statistics.cpp diagnostics/test_slab.cpp
+            diagnostics/test_verlet_collision.cpp
+    LIBS bagnold::diagnostics bagnold::theory
+    LABELS unit)
+endif()
+
+# LAMMPS styles through bagnold-lmp (run as a subprocess, also under mpirun -np 2).
+if(TARGET bagnold-lmp)
+  add_subdirectory(plugin)
+endif()

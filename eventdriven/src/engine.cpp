@@ -146,8 +146,9 @@ void Engine::relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv
       dv.x += config_.shear * L.y;
     }
   }
-  dr.x -= L.x * std::nearbyint(dr.x / L.x);
-  dr.z -= L.z * std::nearbyint(dr.z / L.z);
+  // Minimum image (floor(x + 1/2) inlines; nearbyint is a libm call on baseline x86-64).
+  dr.x -= L.x * std::floor(dr.x / L.x + 0.5);
+  dr.z -= L.z * std::floor(dr.z / L.z + 0.5);
 }
 
 Vec3 Engine::separation(std::size_t i, std::size_t j) const {
@@ -196,6 +197,14 @@ void Engine::for_each_neighbor(std::size_t i, F&& f) const {
   }
 }
 
+double Engine::offset_for_cells() const {
+  // delta(now) unwrapped by whole periods of L_x in step with the phase count,
+  // so that it always lies in the phase's cell-width window [k w, (k+1) w)
+  // (a plain fmod could wrap early by round-off and misplace images by L_x).
+  const double unwrapped = config_.shear * config_.box.y * now_;
+  return unwrapped - static_cast<double>(phase_count_ / nc_[0]) * config_.box.x;
+}
+
 void Engine::predict(std::size_t i) {
   const Particle& q = p_[i];
   Pending best;
@@ -214,14 +223,69 @@ void Engine::predict(std::size_t i) {
       best.face = static_cast<std::int8_t>(2 * k + (v > 0.0 ? 1 : 0));
     }
   }
+  // Every neighbour cell is visited with the explicit image shift S of its
+  // particles (position r_j + S, velocity v_j + sv e_x): no minimum-image
+  // rounding in the inner loop.
+  const int cx = cc_[i][0], cy = cc_[i][1], cz = cc_[i][2];
+  const bool sheared = config_.shear != 0.0;
+  const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
+  const double delta = sheared ? offset_for_cells() : 0.0;
+  const double boundary_speed = config_.shear * config_.box.y;
+  const Vec3& L = config_.box;
+  const Vec3 ri = q.r, vi = q.v;
+  const double now = now_;
   std::size_t partner = i;
-  for_each_neighbor(i, [&](std::size_t j) {
-    const double dt = pair_time(i, j);
-    if (dt < best_dt) {
-      best_dt = dt;
-      partner = j;
+  for (int dy = -1; dy <= 1; ++dy) {
+    int ny = cy + dy;
+    int first_x = cx - 1, nx_count = 3;
+    double sy = 0.0, sx0 = 0.0, svx = 0.0;
+    if (ny < 0) {
+      ny += nc_[1];
+      sy = -L.y;
+      if (sheared) first_x = cx + phase - 1, nx_count = 4, sx0 = -delta, svx = -boundary_speed;
+    } else if (ny >= nc_[1]) {
+      ny -= nc_[1];
+      sy = L.y;
+      if (sheared) first_x = cx - phase - 2, nx_count = 4, sx0 = delta, svx = boundary_speed;
     }
-  });
+    for (int dz = -1; dz <= 1; ++dz) {
+      int nz = cz + dz;
+      double sz = 0.0;
+      if (nz < 0) nz += nc_[2], sz = -L.z;
+      else if (nz >= nc_[2]) nz -= nc_[2], sz = L.z;
+      for (int a = 0; a < nx_count; ++a) {
+        const int rx = first_x + a;
+        int nx = rx % nc_[0];
+        if (nx < 0) nx += nc_[0];
+        const double sx = sx0 + static_cast<double>(rx - nx) * cw_[0];
+        const Vec3 base{ri.x - sx, ri.y - sy, ri.z - sz};
+        const Vec3 vrel{vi.x - svx, vi.y, vi.z};
+        for (std::int32_t jj = head_[cell_index(nx, ny, nz)]; jj >= 0; jj = next_[jj]) {
+          const auto j = static_cast<std::size_t>(jj);
+          if (j == i) continue;
+          const Particle& b = p_[j];
+          const double tau = now - b.t;
+          const Vec3 dv = vrel - b.v;
+          const Vec3 dr{base.x - b.r.x - b.v.x * tau, base.y - b.r.y - b.v.y * tau, base.z - b.r.z - b.v.z * tau};
+          const double bb = dot(dr, dv);
+          if (bb >= 0.0) continue;
+          const double c = norm2(dr) - 1.0;
+          double dt = 0.0;
+          if (c > 0.0) {
+            // dt >= c / (-2 b): skip the square root when that bound already loses.
+            if (c >= -2.0 * bb * best_dt) continue;
+            const double disc = bb * bb - norm2(dv) * c;
+            if (disc <= 0.0) continue;
+            dt = c / (-bb + std::sqrt(disc));
+          }
+          if (dt < best_dt) {
+            best_dt = dt;
+            partner = j;
+          }
+        }
+      }
+    }
+  }
   if (partner != i) {
     best.kind = EventKind::collision;
     best.partner = static_cast<std::uint32_t>(partner);

@@ -139,6 +139,7 @@ class Engine {
   template <class F>
   void for_each_neighbor(std::size_t i, F&& f) const;
   void predict(std::size_t i);
+  double offset_for_cells() const;
   void schedule_phase_event();
   void process_collision(std::size_t i);
   void process_crossing(std::size_t i);

@@ -1,0 +1,183 @@
+// Engine invariants: validate_state() on healthy and broken states, energy
+// conservation for elastic spheres, momentum bookkeeping with Lees–Edwards
+// boundaries, the random packing, collapse detection, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/initial_state.hpp"
+#include "bagnold/ed/run.hpp"
+
+namespace ed = bagnold::ed;
+using ed::Vec3;
+
+namespace {
+
+std::unique_ptr<ed::Engine> make_engine(std::size_t n, double phi, double en, double et, double shear,
+                                        std::uint64_t seed, ed::QueueKind queue = ed::QueueKind::tournament_tree) {
+  const Vec3 box = ed::box_for(n, phi);
+  ed::Random rng(seed);
+  const auto pos = ed::random_packing(n, box, rng);
+  const auto state = ed::thermal_state(pos, box, 1.0, shear, rng);
+  ed::EngineConfig c;
+  c.shear = shear;
+  c.restitution = {en, et};
+  c.box = box;
+  c.queue = queue;
+  return std::make_unique<ed::Engine>(c, state);
+}
+
+double kinetic_energy(const ed::Engine& e) {
+  double k = 0;
+  for (std::size_t i = 0; i < e.size(); ++i)
+    k += 0.5 * ed::norm2(e.velocity(i)) + 0.5 * ed::kMomentOfInertia * ed::norm2(e.spin(i));
+  return k;
+}
+
+}  // namespace
+
+TEST(Packing, NoOverlapsUpToPhi062) {
+  for (double phi : {0.3, 0.55, 0.62}) {
+    const std::size_t n = 500;
+    const Vec3 box = ed::box_for(n, phi);
+    ed::Random rng(42);
+    const auto r = ed::random_packing(n, box, rng);
+    double closest = 10;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        Vec3 d = r[i] - r[j];
+        for (int k = 0; k < 3; ++k) d[k] -= box[k] * std::nearbyint(d[k] / box[k]);
+        closest = std::min(closest, ed::norm(d));
+      }
+    EXPECT_GE(closest, 1.0) << "phi " << phi;
+  }
+}
+
+TEST(Packing, PhiOutOfRangeIsRejected) {
+  ed::Random rng(1);
+  try {
+    ed::random_packing(500, ed::box_for(500, 0.65), rng);
+    FAIL() << "no error";
+  } catch (const ed::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("0 < phi <= 0.62"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ValidateState, DetectsAPlantedOverlap) {
+  const Vec3 box{8, 8, 8};
+  std::vector<ed::ParticleState> s;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) s.push_back({{2.0 * i + 0.5, 2.0 * j + 0.5, 2.0 * k + 0.5}, {0.1, 0, 0}, {}});
+  s[1].r = s[0].r + Vec3{0.9, 0, 0};  // overlap 0.1
+  ed::EngineConfig c;
+  c.box = box;
+  ed::Engine e(c, s);
+  const auto rep = e.validate_state();
+  EXPECT_FALSE(rep.ok());
+  EXPECT_EQ(rep.overlaps, 1u);
+  EXPECT_NEAR(rep.max_overlap, 0.1, 1e-12);
+  const auto fast = e.validate_state(1e-9, false);
+  EXPECT_EQ(fast.overlaps, 1u);
+}
+
+// Elastic smooth (e_t = -1) and elastic perfectly rough (e_t = +1) spheres:
+// total kinetic energy (translation + rotation) is conserved by every
+// collision, so over 1e6 collisions it may only drift by round-off
+// (~1e-16 per collision as a random walk: ~1e-13; bound 1e-10).
+TEST(EngineElastic, EnergyConservedOverAMillionCollisions) {
+  for (double et : {-1.0, 1.0}) {
+    auto e = make_engine(500, 0.45, 1.0, et, 0.0, 3);
+    const double e0 = kinetic_energy(*e);
+    for (int chunk = 1; chunk <= 10; ++chunk) {
+      ASSERT_TRUE(e->run(100000u * static_cast<unsigned>(chunk)));
+      const auto rep = e->validate_state();
+      ASSERT_TRUE(rep.ok()) << rep.describe();
+    }
+    EXPECT_EQ(e->collisions(), 1000000u);
+    EXPECT_NEAR(kinetic_energy(*e) / e0, 1.0, 1e-10) << "e_t = " << et;
+  }
+}
+
+// Lees–Edwards: collisions conserve momentum exactly; the only change of the
+// total momentum is the x momentum handed over at the sheared boundary
+// (gammadot L_y per crossing), which the engine books separately.
+TEST(EngineLeesEdwards, MomentumConservedAndInvariantsHold) {
+  auto e = make_engine(500, 0.5, 0.9, 0.9, 1.0, 4);
+  Vec3 p0;
+  for (std::size_t i = 0; i < e->size(); ++i) p0 += e->velocity(i);
+  for (int chunk = 1; chunk <= 20; ++chunk) {
+    ASSERT_TRUE(e->run(10000u * static_cast<unsigned>(chunk)));
+    const auto rep = e->validate_state();
+    ASSERT_TRUE(rep.ok()) << "after " << e->collisions() << " collisions: " << rep.describe();
+  }
+  Vec3 p1;
+  for (std::size_t i = 0; i < e->size(); ++i) p1 += e->velocity(i);
+  EXPECT_GT(std::abs(e->boundary_momentum_x()), 1.0);  // crossings did happen
+  EXPECT_NEAR(p1.x - e->boundary_momentum_x(), p0.x, 1e-9);
+  EXPECT_NEAR(p1.y, p0.y, 1e-9);
+  EXPECT_NEAR(p1.z, p0.z, 1e-9);
+  EXPECT_EQ(e->overlaps_at_contact(), 0u);
+}
+
+// Both queues give the same event sequence (bitwise identical state).
+TEST(EngineQueues, TreeAndLinearScanGiveIdenticalRuns) {
+  auto a = make_engine(500, 0.55, 0.9, 0.9, 1.0, 5, ed::QueueKind::tournament_tree);
+  auto b = make_engine(500, 0.55, 0.9, 0.9, 1.0, 5, ed::QueueKind::linear_scan);
+  a->run(50000);
+  b->run(50000);
+  EXPECT_EQ(a->time(), b->time());
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const Vec3 ra = a->position(i), rb = b->position(i);
+    ASSERT_EQ(ra.x, rb.x);
+    ASSERT_EQ(ra.y, rb.y);
+    ASSERT_EQ(ra.z, rb.z);
+  }
+}
+
+TEST(EngineCollapse, StronglyInelasticCoolingEndsAsCollapsedNotHang) {
+  ed::RunConfig c;
+  c.n = 500;
+  c.phi = 0.4;
+  c.en = 0.05;
+  c.et = -1.0;
+  c.shear = 0.0;
+  c.equilibrate = 0;
+  c.average = 2000;
+  c.blocks = 4;
+  c.rdf = false;
+  ed::Run run(c);
+  while (!run.advance(100000)) {
+  }
+  const auto s = run.summary();
+  EXPECT_EQ(s.status, "collapsed");
+  EXPECT_NE(s.reason.find("collapse"), std::string::npos) << s.reason;
+  EXPECT_TRUE(std::isfinite(s.T.value));
+}
+
+TEST(RunConfig, BadInputNamesValueAndRange) {
+  auto message = [](ed::RunConfig c) {
+    try {
+      ed::check_run_config(c);
+    } catch (const ed::InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  ed::RunConfig c;
+  c.phi = 0.7;
+  EXPECT_NE(message(c).find("phi = 0.7 is outside the valid range 0 < phi <= 0.62"), std::string::npos) << message(c);
+  c = {};
+  c.en = 0;
+  EXPECT_NE(message(c).find("e_n = 0 is outside"), std::string::npos) << message(c);
+  c = {};
+  c.et = 1.5;
+  EXPECT_NE(message(c).find("e_t = 1.5 is outside the valid range -1 <= e_t <= 1"), std::string::npos) << message(c);
+  c = {};
+  c.n = 50;
+  EXPECT_NE(message(c).find("too small"), std::string::npos) << message(c);
+  c = {};
+  c.shear = -1;
+  EXPECT_NE(message(c).find("shear rate = -1"), std::string::npos) << message(c);
+}

@@ -1,0 +1,53 @@
+// Elastic smooth hard spheres in equilibrium: the compressibility factor
+// Z = p/(nT) = 1 + 4 phi g_c against Carnahan & Starling (J. Chem. Phys. 51,
+// 635 (1969)), Z_CS = (1 + phi + phi^2 - phi^3)/(1 - phi)^3, within 1 %
+// (shared/SPEC.md), and the collision rate against Enskog,
+// nu = 4 n d^2 g_c sqrt(pi T/m) with the CS contact value
+// g_CS = (1 - phi/2)/(1 - phi)^3. The g(r) contact extrapolation is checked
+// against g_CS too.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bagnold/ed/run.hpp"
+
+namespace ed = bagnold::ed;
+
+namespace {
+double g_cs(double phi) { return (1 - phi / 2) / std::pow(1 - phi, 3); }
+}  // namespace
+
+class Equilibrium : public ::testing::TestWithParam<double> {};
+
+TEST_P(Equilibrium, CarnahanStarlingPressureAndEnskogCollisionRate) {
+  const double phi = GetParam();
+  ed::RunConfig c;
+  c.n = 500;
+  c.phi = phi;
+  c.en = 1.0;
+  c.et = -1.0;
+  c.shear = 0.0;
+  c.seed = 11;
+  c.equilibrate = 100;
+  c.average = 1500;
+  c.blocks = 20;
+  ed::Run run(c);
+  while (!run.advance(1u << 22)) {
+  }
+  const auto s = run.summary();
+  ASSERT_EQ(s.status, "complete");
+  EXPECT_EQ(s.overlaps, 0u);
+  const double z_cs = 1 + 4 * phi * g_cs(phi);
+  // The test can fail: the statistical error must be well below the 1 % band.
+  ASSERT_LT(s.Z.error / z_cs, 0.003) << "run too short for a 1 % test";
+  EXPECT_NEAR(s.Z.value / z_cs, 1.0, 0.01) << "Z = " << s.Z.value << " +- " << s.Z.error << ", CS " << z_cs;
+  EXPECT_NEAR(s.gc_collision.value / g_cs(phi), 1.0, 0.01)
+      << "g_c(collisions) = " << s.gc_collision.value << " +- " << s.gc_collision.error << ", CS " << g_cs(phi);
+  // g(r) from 60 bins of width d/30: the exponential contact fit is good to a few %.
+  EXPECT_NEAR(s.gc_rdf.value / g_cs(phi), 1.0, 0.04)
+      << "g_c(rdf) = " << s.gc_rdf.value << " +- " << s.gc_rdf.error << ", CS " << g_cs(phi);
+  // Elastic: equipartition is untouched and T stays at its initial value 1.
+  EXPECT_NEAR(s.T.value, 1.0, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Phi, Equilibrium, ::testing::Values(0.25, 0.45));
