@@ -64,3 +64,8 @@ target_link_libraries(bagnold-lmp PRIVATE bagnold::diagnostics bagnold::theory L
 target_compile_definitions(bagnold-lmp PRIVATE LAMMPS_SMALLBIG)
 target_compile_options(bagnold-lmp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS bagnold-lmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The LIGGGHTS 3.8 adapter (bagnold-liggghts): its own executable, never linked with LAMMPS.
+if(BAGNOLD_BUILD_LIGGGHTS)
+  add_subdirectory(liggghts)
+endif()

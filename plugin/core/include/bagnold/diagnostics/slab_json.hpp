@@ -1,0 +1,42 @@
+#pragma once
+// The JSON summary of fix bagnold/slab, engine-independent so that the LAMMPS
+// and LIGGGHTS adapters write byte-identical files for identical samples.
+// The layout (keys, order, number format %.10g, null for non-finite) is the
+// one fix bagnold/slab writes in LAMMPS (plugin/fix_bagnold_slab.cpp);
+// `bagnold chute` parses it for either engine.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "bagnold/diagnostics/slab.hpp"
+#include "bagnold/diagnostics/statistics.hpp"
+
+namespace bagnold::diagnostics {
+
+struct SlabRunInfo {
+  std::size_t block_size = 1;
+  long nevery = 1;
+  double dt = 0.0;
+  long long first_step = -1;  // -1: nothing sampled
+  long long last_step = -1;
+};
+
+// Contact diagnostics sampled alongside the slabs (absent ones are omitted).
+struct SlabContactSeries {
+  const BlockSeries* z = nullptr;          // mean Z per sample
+  const std::vector<double>* pz_sum = nullptr;  // sum over samples of P(Z)
+  const BlockSeries* force_ratio = nullptr;
+  const BlockSeries* force_ratio_multi = nullptr;
+};
+
+// "%.10g", or "null" when not finite.
+std::string json_number(double v);
+
+// The whole JSON document (ends with a newline). averager's bulk is used as
+// given: set it (e.g. from the free surface) before calling.
+std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, const SlabContactSeries& contacts);
+
+// Writes text to path atomically (path.tmp, then rename); false on failure.
+bool write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace bagnold::diagnostics

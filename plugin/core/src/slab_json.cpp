@@ -1,0 +1,106 @@
+#include "bagnold/diagnostics/slab_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace bagnold::diagnostics {
+
+namespace {
+
+std::string integer(long long v) { return std::to_string(v); }
+
+std::string estimate_json(const Estimate& e) {
+  return "{\"mean\": " + json_number(e.mean) + ", \"err\": " + json_number(e.error) +
+         ", \"blocks\": " + std::to_string(e.blocks) + "}";
+}
+
+template <class Get>
+std::string column(const std::vector<SlabProfile>& prof, Get get) {
+  std::string c;
+  for (std::size_t k = 0; k < prof.size(); ++k) c += (k ? ", " : "") + json_number(get(prof[k]));
+  return "[" + c + "]";
+}
+
+}  // namespace
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, const SlabContactSeries& contacts) {
+  const auto prof = averager.profile();
+  const auto s = averager.summary();
+  const double surface = free_surface(prof);
+  const SlabGrid& grid = averager.grid();
+  const double time_sampled =
+      run.first_step >= 0 ? static_cast<double>(run.last_step - run.first_step + run.nevery) * run.dt : 0.0;
+
+  std::string out = "{\n";
+  out += "  \"style\": \"bagnold/slab\",\n  \"status\": \"" + to_string(s.status) + "\",\n";
+  out += "  \"samples\": " + std::to_string(averager.samples()) + ",\n  \"blocks\": " +
+         std::to_string(averager.blocks()) + ",\n  \"block_size\": " + std::to_string(run.block_size) +
+         ",\n  \"nevery\": " + integer(run.nevery) + ",\n";
+  out += "  \"dt\": " + json_number(run.dt) + ",\n  \"first_step\": " + integer(run.first_step) +
+         ",\n  \"last_step\": " + integer(run.last_step) + ",\n  \"time_sampled\": " + json_number(time_sampled) +
+         ",\n";
+  out += "  \"ylo\": " + json_number(grid.y_lo) + ",\n  \"yhi\": " + json_number(grid.y_hi) + ",\n  \"nslab\": " +
+         std::to_string(grid.slabs) + ",\n  \"surface\": " + json_number(surface) + ",\n";
+  out += "  \"bulk\": [" + json_number(averager.bulk().lo) + ", " + json_number(averager.bulk().hi) + "],\n";
+  out += "  \"phi\": " + estimate_json(s.phi) + ",\n  \"ux\": " + estimate_json(s.ux) + ",\n  \"gammadot\": " +
+         estimate_json(s.gammadot) + ",\n";
+  out += "  \"Bxx\": " + estimate_json(s.bxx) + ",\n  \"Byy\": " + estimate_json(s.byy) + ",\n  \"Bzz\": " +
+         estimate_json(s.bzz) + ",\n  \"Bxy\": " + estimate_json(s.bxy) + ",\n";
+  out += "  \"stress_ratio\": " + estimate_json(s.stress_ratio) + ",\n";
+  out += "  \"ux_trend_per_block\": {\"slope\": " + json_number(s.ux_trend.slope) + ", \"err\": " +
+         json_number(s.ux_trend.error) + "},\n";
+  out += "  \"P\": [";
+  for (int k = 0; k < 6; ++k) out += (k ? ", " : "") + json_number(s.mean.p[k]);
+  out += "],\n";
+  if (contacts.z != nullptr) {
+    out += "  \"Z\": " + estimate_json(contacts.z->result()) + ",\n";
+    std::string pz;
+    if (contacts.pz_sum != nullptr)
+      for (std::size_t k = 0; k < contacts.pz_sum->size(); ++k)
+        pz += (k ? ", " : "") +
+              json_number((*contacts.pz_sum)[k] / static_cast<double>(contacts.z->samples()));
+    out += "  \"P_Z\": [" + pz + "],\n";
+  }
+  if (contacts.force_ratio != nullptr) {
+    out += "  \"force_ratio\": " + estimate_json(contacts.force_ratio->result()) + ",\n";
+    if (contacts.force_ratio_multi != nullptr)
+      out += "  \"force_ratio_multi\": " + estimate_json(contacts.force_ratio_multi->result()) + ",\n";
+  }
+  out += "  \"profile\": {\n";
+  out += "    \"y\": " + column(prof, [](const SlabProfile& p) { return p.y; }) + ",\n";
+  out += "    \"phi\": " + column(prof, [](const SlabProfile& p) { return p.fields.phi; }) + ",\n";
+  out += "    \"ux\": " + column(prof, [](const SlabProfile& p) { return p.fields.u[0]; }) + ",\n";
+  out += "    \"gammadot\": " + column(prof, [](const SlabProfile& p) { return p.gammadot; }) + ",\n";
+  const char* names[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  for (std::size_t k = 0; k < 6; ++k) {
+    out += std::string("    \"Pkin_") + names[k] + "\": " +
+           column(prof, [k](const SlabProfile& p) { return p.fields.p_kin[k]; }) + ",\n";
+    out += std::string("    \"Pcon_") + names[k] + "\": " +
+           column(prof, [k](const SlabProfile& p) { return p.fields.p_con[k]; }) + ",\n";
+  }
+  out += "    \"Byy\": " + column(prof, [](const SlabProfile& p) { return p.byy; }) + ",\n";
+  out += "    \"Bxy\": " + column(prof, [](const SlabProfile& p) { return p.bxy; }) + "\n";
+  out += "  }\n}\n";
+  return out;
+}
+
+bool write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* fp = std::fopen(tmp.c_str(), "w");
+  if (fp == nullptr) return false;
+  const bool ok = std::fputs(text.c_str(), fp) >= 0;
+  if (std::fclose(fp) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return std::rename(tmp.c_str(), path.c_str()) == 0;
+}
+
+}  // namespace bagnold::diagnostics

@@ -1,0 +1,25 @@
+#ifndef LMP_COMPUTE_BAGNOLD_FORCERATIO_H
+#define LMP_COMPUTE_BAGNOLD_FORCERATIO_H
+
+#include <vector>
+
+#include "compute_bagnold_contact_base.h"
+
+namespace LAMMPS_NS {
+
+// compute ID group bagnold/forceratio [ylo Y] [yhi Y]
+// Same style, arguments and output as in LAMMPS (docs/styles/compute_bagnold_forceratio.md):
+// scalar = mean |F|_2nd/|F|_max; vector = that, mean over Z >= 2, particles, particles with Z >= 2.
+class ComputeBagnoldForceRatio : public ComputeBagnoldContactBase {
+ public:
+  ComputeBagnoldForceRatio(class LAMMPS *lmp, int &iarg, int narg, char **arg);
+  double compute_scalar() override;
+  void compute_vector() override;
+
+ private:
+  std::vector<double> values;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
