@@ -1,0 +1,200 @@
+// Slab profiles and Bagnold coefficients on hand-built configurations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bagnold/diagnostics/slab.hpp"
+
+namespace bd = bagnold::diagnostics;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+bd::Particle particle(double y, bd::Vec3 v, double mass = 1.0) {
+  bd::Particle p;
+  p.x = {0.3, y, 0.2};
+  p.v = v;
+  p.mass = mass;
+  return p;
+}
+
+bd::SlabGrid grid(std::size_t n, double lo, double hi, double area) {
+  bd::SlabGrid g;
+  g.y_lo = lo;
+  g.y_hi = hi;
+  g.slabs = n;
+  g.area = area;
+  return g;
+}
+}  // namespace
+
+TEST(SlabGrid, IndexAndPeriodicWrap) {
+  auto g = grid(4, 0.0, 4.0, 1.0);
+  EXPECT_EQ(g.index(0.0), 0);
+  EXPECT_EQ(g.index(3.999), 3);
+  EXPECT_EQ(g.index(4.0), -1);
+  EXPECT_EQ(g.index(-0.1), -1);
+  g.y_period = 4.0;
+  EXPECT_EQ(g.index(-0.5), 3);  // ghost image below the box
+  EXPECT_EQ(g.index(4.5), 0);
+}
+
+TEST(Slab, KineticStressUsesPeculiarVelocities) {
+  // Slab 0 holds two particles moving with mean flow (2, 0, 0) plus +-(0, 1, 0).
+  auto g = grid(2, 0.0, 2.0, 5.0);
+  std::vector<bd::Particle> ps{particle(0.5, {2.0, 1.0, 0.0}), particle(0.7, {2.0, -1.0, 0.0}),
+                               particle(1.5, {3.0, 0.0, 0.0}, 2.0)};
+  const auto sums = bd::sample_slabs(g, ps, ps.size(), {});
+  const auto f = bd::to_fields(g, sums);
+  const double vol = 5.0;
+  EXPECT_DOUBLE_EQ(f[0].u[0], 2.0);
+  EXPECT_DOUBLE_EQ(f[0].u[1], 0.0);
+  EXPECT_DOUBLE_EQ(f[0].p_kin[1], 2.0 / vol);  // sum m c_y c_y = 2
+  EXPECT_NEAR(f[0].p_kin[0], 0.0, 1e-15);      // the mean flow does not count
+  EXPECT_DOUBLE_EQ(f[0].phi, 2 * (kPi / 6) / vol);
+  EXPECT_DOUBLE_EQ(f[1].density, 2.0 / vol);
+  EXPECT_NEAR(f[1].p_kin[0], 0.0, 1e-15);  // one particle: no fluctuation
+}
+
+TEST(Slab, ContactVirialSplitsHalvesAndSumsToTotal) {
+  // Contact between particles in slabs 0 and 1; branch x_i - x_j, force on i.
+  auto g = grid(3, 0.0, 3.0, 2.0);
+  std::vector<bd::Particle> ps{particle(1.2, {}), particle(0.4, {}), particle(2.5, {})};
+  bd::Contact c;
+  c.i = 0;
+  c.j = 1;
+  c.branch = {0.1, 0.8, -0.2};
+  c.force = {3.0, 50.0, 1.0};
+  bd::Contact c2;
+  c2.i = 2;
+  c2.j = 0;
+  c2.branch = {0.0, 1.3, 0.0};
+  c2.force = {-2.0, 20.0, 0.5};
+  const auto sums = bd::sample_slabs(g, ps, ps.size(), {c, c2});
+  const auto f = bd::to_fields(g, sums);
+  const double vol = g.volume();
+  // yy component: contact 1 gives 0.8*50 = 40 shared by slabs 1 (i) and 0 (j); contact 2 gives 26 shared by 2 and 1.
+  EXPECT_DOUBLE_EQ(f[0].p_con[1] * vol, 20.0);
+  EXPECT_DOUBLE_EQ(f[1].p_con[1] * vol, 20.0 + 13.0);
+  EXPECT_DOUBLE_EQ(f[2].p_con[1] * vol, 13.0);
+  // Sum over slabs = total virial sum_c b (x) F, every component (the LAMMPS pair virial).
+  const bd::Contact both[2] = {c, c2};
+  const int ia[6] = {0, 1, 2, 0, 0, 1}, ib[6] = {0, 1, 2, 1, 2, 2};
+  for (int k = 0; k < 6; ++k) {
+    double total = 0.0, slabs = 0.0;
+    for (const auto& cc : both) total += cc.branch[ia[k]] * cc.force[ib[k]];
+    for (const auto& ff : f) slabs += ff.p_con[k] * vol;
+    EXPECT_NEAR(slabs, total, 1e-12) << "component " << k;
+  }
+}
+
+TEST(Slab, UnselectedParticlesAndGhostFlagsContributeNothing) {
+  auto g = grid(1, 0.0, 1.0, 1.0);
+  std::vector<bd::Particle> ps{particle(0.5, {1, 0, 0}), particle(0.5, {1, 0, 0})};
+  ps[1].selected = false;
+  bd::Contact c;
+  c.i = 0;
+  c.j = 1;
+  c.branch = {0, 1, 0};
+  c.force = {0, 4, 0};
+  c.tally_i = false;
+  const auto f = bd::to_fields(g, bd::sample_slabs(g, ps, ps.size(), {c}));
+  EXPECT_DOUBLE_EQ(f[0].density, 1.0);
+  EXPECT_DOUBLE_EQ(f[0].p_con[1], 0.0);
+}
+
+TEST(Profile, UniformShearGivesBagnoldCoefficients) {
+  // u_x = 0.5 y, P_yy = 2, P_xy = -0.25 everywhere: gammadot = 0.5, B_yy = 8, B_xy = 1.
+  auto g = grid(10, 0.0, 10.0, 1.0);
+  std::vector<bd::SlabFields> fields(10);
+  for (std::size_t s = 0; s < 10; ++s) {
+    fields[s].phi = 0.55;
+    fields[s].u = {0.5 * g.center(s), 0, 0};
+    fields[s].p_con = {1.5, 1.8, 1.2, -0.2, 0, 0};
+    fields[s].p_kin = {0.3, 0.2, 0.2, -0.05, 0, 0};
+  }
+  const auto prof = bd::make_profile(g, fields);
+  for (const auto& p : prof) {
+    EXPECT_NEAR(p.gammadot, 0.5, 1e-12);
+    EXPECT_NEAR(p.byy, 8.0, 1e-10);
+    EXPECT_NEAR(p.bxy, 1.0, 1e-10);
+  }
+  const auto b = bd::bulk_values(prof, {2.0, 8.0});
+  EXPECT_NEAR(b.bxx, 7.2, 1e-10);
+  EXPECT_NEAR(b.bzz, 5.6, 1e-10);
+  EXPECT_NEAR(b.stress_ratio, 0.125, 1e-12);
+  EXPECT_NEAR(b.phi, 0.55, 1e-12);
+}
+
+TEST(Profile, BagnoldProfileGivesConstantB) {
+  // Bagnold: gammadot ∝ (h - y)^1/2 and P ∝ (h - y): B uniform, and the bulk B
+  // = <P>/<gammadot^2> recovers it (here to the finite-difference error, 1 %).
+  const double h = 40.0, a = 0.1, byy = 20.0;
+  auto g = grid(40, 0.0, 40.0, 1.0);
+  std::vector<bd::SlabFields> fields(40);
+  for (std::size_t s = 0; s < 40; ++s) {
+    const double y = g.center(s);
+    fields[s].u = {(2.0 / 3.0) * a * (std::pow(h, 1.5) - std::pow(h - y, 1.5)), 0, 0};
+    fields[s].p_con[1] = byy * a * a * (h - y);
+  }
+  const auto b = bd::bulk_values(bd::make_profile(g, fields), {10.0, 30.0});
+  EXPECT_NEAR(b.byy / byy, 1.0, 0.01);
+}
+
+TEST(Profile, NoShearGivesNaNNotInfinity) {
+  auto g = grid(3, 0.0, 3.0, 1.0);
+  std::vector<bd::SlabFields> fields(3);
+  const auto prof = bd::make_profile(g, fields);
+  EXPECT_TRUE(std::isnan(prof[1].byy));
+  EXPECT_TRUE(std::isnan(bd::bulk_values(prof, {}).byy));
+}
+
+TEST(Profile, FreeSurfaceAtHalfMaximum) {
+  auto g = grid(6, 0.0, 6.0, 1.0);
+  std::vector<bd::SlabFields> fields(6);
+  const double phi[6] = {0.6, 0.6, 0.6, 0.4, 0.2, 0.0};
+  for (int s = 0; s < 6; ++s) fields[s].phi = phi[s];
+  // 0.3 is crossed between centres 3.5 (0.4) and 4.5 (0.2): at 4.0.
+  EXPECT_NEAR(bd::free_surface(bd::make_profile(g, fields)), 4.0, 1e-12);
+}
+
+namespace {
+// One globally summed sample of a uniformly sheared slab pack with bulk velocity offset u0.
+bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate) {
+  std::vector<bd::Particle> ps;
+  for (std::size_t s = 0; s < g.slabs; ++s)
+    for (int k = 0; k < 4; ++k)
+      ps.push_back(particle(g.center(s), {u0 + rate * g.center(s) + (k % 2 ? 0.1 : -0.1), 0, 0}));
+  std::vector<bd::Contact> cs;
+  for (std::size_t k = 0; k + 4 < ps.size(); ++k) {
+    bd::Contact c;
+    c.i = static_cast<int>(k + 4);
+    c.j = static_cast<int>(k);
+    c.branch = {0.2, 1.0, 0.0};
+    c.force = {-1.0, 2.0, 0.0};
+    cs.push_back(c);
+  }
+  return bd::sample_slabs(g, ps, ps.size(), cs);
+}
+}  // namespace
+
+TEST(SlabAverager, StatusSteadyAcceleratingNoFlow) {
+  auto g = grid(10, 0.0, 10.0, 4.0);
+  bd::SlabAverager steady(g, {2.0, 8.0}, 5), accel(g, {2.0, 8.0}, 5), still(g, {2.0, 8.0}, 5);
+  for (int k = 0; k < 50; ++k) {
+    steady.add(sheared_sample(g, 1.0 + 0.01 * ((k * 7) % 3 - 1), 0.5));
+    accel.add(sheared_sample(g, 1.0 + 0.1 * k, 0.5));
+    still.add(sheared_sample(g, 0.0, 0.0));
+  }
+  EXPECT_EQ(steady.blocks(), 10u);
+  const auto s = steady.summary();
+  EXPECT_EQ(s.status, bd::FlowStatus::steady);
+  EXPECT_NEAR(s.gammadot.mean, 0.5, 1e-9);
+  EXPECT_TRUE(std::isfinite(s.byy.mean));
+  EXPECT_EQ(accel.summary().status, bd::FlowStatus::accelerating);
+  EXPECT_EQ(still.summary().status, bd::FlowStatus::no_flow);
+
+  bd::SlabAverager short_run(g, {2.0, 8.0}, 100);
+  short_run.add(sheared_sample(g, 1.0, 0.5));
+  EXPECT_EQ(short_run.summary().status, bd::FlowStatus::too_short);
+}

@@ -1,0 +1,24 @@
+#pragma once
+// Runs bagnold-lmp as a subprocess (optionally under mpirun) in a fresh
+// temporary directory and returns its exit code and combined output.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bagnold::test {
+
+struct LmpRun {
+  int exit_code = -1;
+  std::string output;
+  std::string dir;  // working directory (files written by the deck)
+};
+
+// vars: -var NAME VALUE pairs. ranks > 1 runs under mpirun --oversubscribe.
+LmpRun run_lmp(const std::string& deck, const std::vector<std::pair<std::string, std::string>>& vars,
+               int ranks = 1);
+
+// Whitespace-separated numbers on the last line starting with `tag` (words that are not numbers skipped).
+std::vector<double> numbers_after(const std::string& output, const std::string& tag);
+std::string read_text(const std::string& path);
+
+}  // namespace bagnold::test

@@ -1,0 +1,161 @@
+// The styles on a hand-built configuration with known contacts and forces
+// (tests/plugin/decks/static.lmp), on 1 and 2 MPI ranks, newton on and off,
+// and their argument errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lmp_runner.hpp"
+
+using bagnold::test::numbers_after;
+using bagnold::test::run_lmp;
+
+namespace {
+
+const std::string kStatic = std::string(BAGNOLD_DECKS) + "/static.lmp";
+const std::string kErrors = std::string(BAGNOLD_DECKS) + "/errors.lmp";
+
+struct StaticResult {
+  std::vector<double> result, press, slab2;
+  std::string output;
+};
+
+StaticResult run_static(int ranks, const std::string& newton, int moving, const std::string& ylo = "-1",
+                        const std::string& yhi = "10") {
+  const auto run = run_lmp(kStatic, {{"newton", newton}, {"moving", std::to_string(moving)}, {"ylo", ylo}, {"yhi", yhi}},
+                           ranks);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  return {numbers_after(run.output, "RESULT"), numbers_after(run.output, "PRESS"),
+          numbers_after(run.output, "SLAB2"), run.output};
+}
+
+}  // namespace
+
+// Contacts (overlaps): 1-2 0.1, 1-3 0.05, 4-5 0.02, 5-6 0.04, 7-8 0.05 (across
+// the periodic x boundary), 9 alone. At rest the forces are k_n * overlap.
+TEST(StaticConfiguration, CoordinationAndForceRatioByHand) {
+  const auto r = run_static(1, "on", 0);
+  ASSERT_EQ(r.result.size(), 9u) << r.output;
+  EXPECT_NEAR(r.result[0], 10.0 / 9.0, 1e-12);  // mean Z
+  EXPECT_EQ(r.result[1], 9.0);                  // particles
+  EXPECT_NEAR(r.result[2], 1.0 / 9.0, 1e-12);   // P(0)
+  EXPECT_NEAR(r.result[3], 6.0 / 9.0, 1e-12);   // P(1)
+  EXPECT_NEAR(r.result[4], 2.0 / 9.0, 1e-12);   // P(2)
+  // particles 1 and 5: forces in ratio 1:2 -> 0.5; all others have < 2 contacts
+  EXPECT_NEAR(r.result[5], 1.0 / 9.0, 1e-9);
+  EXPECT_NEAR(r.result[6], 0.5, 1e-9);
+  EXPECT_EQ(r.result[8], 2.0);
+}
+
+TEST(StaticConfiguration, HeightRangeSelectsParticles) {
+  // y in [2, 6): particles 5 (Z 2), 6 (1), 7 (1), 8 (1), 9 (0).
+  const auto r = run_static(1, "on", 0, "2", "6");
+  ASSERT_EQ(r.result.size(), 9u) << r.output;
+  EXPECT_NEAR(r.result[0], 1.0, 1e-12);
+  EXPECT_EQ(r.result[1], 5.0);
+  EXPECT_NEAR(r.result[5], 0.5 / 5.0, 1e-9);
+}
+
+TEST(StaticConfiguration, SlabContactStressByHand) {
+  // Slab 2 (1 <= y < 2) contains particles 1-4 (phi = 4 (pi/6) / 36); its
+  // contact P_yy gets half of the 4-5 virial (branch 0.98 * force 0.02 k_n),
+  // slab 3 the other half plus half of 5-6 (0.96 * 0.04 k_n).
+  const auto r = run_static(1, "on", 0);
+  ASSERT_EQ(r.slab2.size(), 4u) << r.output;
+  const double pi = 3.14159265358979323846, kn = 2e5, vol = 36.0;
+  EXPECT_NEAR(r.slab2[0], 4 * pi / 6 / vol, 1e-12);
+  EXPECT_NEAR(r.slab2[2], 0.5 * 0.98 * 0.02 * kn / vol, 1e-9);
+  EXPECT_NEAR(r.slab2[3], (0.5 * 0.98 * 0.02 + 0.5 * 0.96 * 0.04) * kn / vol, 1e-9);
+}
+
+TEST(StaticConfiguration, SlabSumEqualsGlobalPressureTensor) {
+  // With velocities (zero mean per slab, so peculiar = LAMMPS' full velocities)
+  // the forces include damping and tangential history; the slab average of
+  // P_kin + P_con must equal compute pressure's tensor.
+  for (int moving : {0, 1}) {
+    const auto r = run_static(1, "on", moving);
+    ASSERT_EQ(r.press.size(), 12u) << r.output;
+    for (int k = 0; k < 6; ++k)
+      EXPECT_NEAR(r.press[6 + k], r.press[k], 1e-9 * (1 + std::fabs(r.press[k])))
+          << "moving " << moving << " component " << k;
+  }
+}
+
+TEST(StaticConfiguration, SameOnOneAndTwoRanksNewtonOnAndOff) {
+  const auto ref = run_static(1, "on", 1);
+  ASSERT_EQ(ref.result.size(), 9u) << ref.output;
+  for (int ranks : {1, 2})
+    for (const char* newton : {"on", "off"}) {
+      const auto r = run_static(ranks, newton, 1);
+      ASSERT_EQ(r.result.size(), ref.result.size()) << r.output;
+      for (std::size_t k = 0; k < ref.result.size(); ++k)
+        EXPECT_NEAR(r.result[k], ref.result[k], 1e-12 * (1 + std::fabs(ref.result[k])))
+            << ranks << " ranks newton " << newton << " RESULT " << k;
+      ASSERT_EQ(r.press.size(), ref.press.size());
+      for (std::size_t k = 0; k < ref.press.size(); ++k)
+        EXPECT_NEAR(r.press[k], ref.press[k], 1e-10 * (1 + std::fabs(ref.press[k])))
+            << ranks << " ranks newton " << newton << " PRESS " << k;
+    }
+}
+
+namespace {
+struct ErrorCase {
+  std::string cmd;
+  std::string expected;
+  std::string silbert = "yes";
+  std::string pair = "gran";
+};
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.cmd; }
+class StyleErrors : public ::testing::TestWithParam<ErrorCase> {};
+}  // namespace
+
+TEST_P(StyleErrors, ClearMessageAndFailure) {
+  const auto& c = GetParam();
+  const auto run = run_lmp(kErrors, {{"cmd", c.cmd}, {"silbert", c.silbert}, {"pair", c.pair}});
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("DECK COMPLETED"), std::string::npos);
+  EXPECT_NE(run.output.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in\n" << run.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Arguments, StyleErrors,
+    ::testing::Values(
+        ErrorCase{"bagnold/silbert en 0.9", "missing required keyword kn", "no"},
+        ErrorCase{"bagnold/silbert kn -1 en 0.9", "kn = -1 must be > 0", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5", "missing required keyword en", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 1.5", "en = 1.5 must be in (0, 1]", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 et 2", "et = 2 must be in [-1, 1]", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 dt_fraction 0.5", "dt_fraction = 0.5 must be >= 1", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 calibrated maybe", "calibrated = maybe must be yes or no", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 xmu 2e4", "xmu = 2e4 must be in (0, 1e4]", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 frobnicate 1", "unknown keyword frobnicate", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 et", "keyword et needs a value", "no"},
+        ErrorCase{"compute c all bagnold/coord zmax 0", "zmax = 0 must be in [1, 100]"},
+        ErrorCase{"compute c all bagnold/coord ylo 5 yhi 1", "ylo = 5 must be below yhi = 1"},
+        ErrorCase{"compute c all bagnold/coord bogus 1", "unknown keyword bogus"},
+        ErrorCase{"compute c all bagnold/forceratio yhi", "keyword yhi needs a value"},
+        ErrorCase{"compute c all bagnold/forceratio zmax 3", "unknown keyword zmax"},
+        ErrorCase{"compute c all bagnold/coord", "requires pair style gran/hooke/history", "no", "soft"},
+        ErrorCase{"fix f all bagnold/slab 0 0 4 4", "Nevery = 0 must be >= 1"},
+        ErrorCase{"fix f all bagnold/slab 1 4 0 4", "ylo = 4 must be below yhi = 0"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 0", "nslab = 0 must be >= 1"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4", "expected 'fix ID group bagnold/slab Nevery ylo yhi nslab"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 block 0", "block = 0 must be >= 1"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3", "keyword bulk needs two values"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3 1", "bulk lo = 3 must be below bulk hi = 1"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude -1", "exclude = -1 must be >= 0"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 coord nope", "compute ID nope does not exist"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 wibble 2", "unknown keyword wibble"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4", "requires pair style gran/hooke/history", "no", "soft"},
+        ErrorCase{"bagnold/register now", "bagnold/register takes no arguments"}));
+
+TEST(Registration, StylesSurviveClear) {
+  // `clear` rebuilds LAMMPS' compute/fix maps; bagnold/register (or
+  // bagnold/silbert) makes our computes and fixes known again.
+  const std::string deck = std::string(BAGNOLD_DECKS) + "/clear.lmp";
+  const auto again = run_lmp(deck, {});
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("CLEAR OK"), std::string::npos) << again.output;
+}
