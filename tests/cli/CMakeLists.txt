@@ -75,3 +75,5 @@ bagnold_cli_test(report_not_a_dir 2 "is not a directory"
 # Sensitivities: d ln B_xy / d ln(1-e_n) = -1/4 exactly at e_n = e_t (closed form, see test_kinetic.cpp).
 bagnold_cli_test(theory_sensitivity 0 "0\\.5600 +1-e_n +-0\\.5000 +-0\\.4490 +-0\\.5204 +-0\\.2500"
                  theory --phi 0.56 --sensitivity)
+bagnold_cli_test(theory_nearly_elastic_note 0 "diverge at e_n = 1"
+                 theory --phi 0.55 --en 0.999 --et 0.999)
