@@ -60,3 +60,24 @@ endif()
 if(TARGET bagnold-lmp)
   add_subdirectory(plugin)
 endif()
+
+# LIGGGHTS adapter (plugin/liggghts): cross-engine static configuration,
+# binary collisions, short chutes. Runs bagnold-liggghts (and bagnold-lmp when
+# built) as subprocesses, under mpirun for the 2-rank cases.
+if(TARGET bagnold-liggghts)
+  if(TARGET bagnold-lmp)
+    set(_bagnold_lmp_exe "$<TARGET_FILE:bagnold-lmp>")
+  else()
+    set(_bagnold_lmp_exe "")
+  endif()
+  bagnold_add_gtest(liggghts_tests
+    SOURCES liggghts/test_liggghts.cpp
+    LABELS liggghts
+    TIMEOUT 300)
+  target_compile_definitions(liggghts_tests PRIVATE
+    BAGNOLD_LIGGGHTS_EXE="$<TARGET_FILE:bagnold-liggghts>" BAGNOLD_LMP_EXE="${_bagnold_lmp_exe}")
+  add_dependencies(liggghts_tests bagnold-liggghts)
+  if(TARGET bagnold-lmp)
+    add_dependencies(liggghts_tests bagnold-lmp)
+  endif()
+endif()

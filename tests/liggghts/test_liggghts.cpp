@@ -1,0 +1,252 @@
+// Cross-engine tests of the bagnold/ styles: the same hand-built configuration
+// through bagnold-lmp and bagnold-liggghts (every diagnostic identical to
+// round-off, 1 and 2 MPI ranks) and binary collisions in LIGGGHTS against the
+// restitution targets and against LAMMPS (docs/liggghts.md).
+//
+// Reduced units d = m = 1. Every run is a subprocess in its own scratch dir.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = BAGNOLD_SOURCE_DIR;
+const std::string kDecks = kSource + "/tests/liggghts/decks";
+const std::string kLiggghts = BAGNOLD_LIGGGHTS_EXE;
+const std::string kLammps = BAGNOLD_LMP_EXE;  // empty when bagnold-lmp is not built
+constexpr double kPi = 3.14159265358979323846;
+
+struct EngineRun {
+  int status = -1;
+  std::string output;
+};
+
+fs::path scratch(const std::string& name) {
+  fs::path dir = fs::path(BAGNOLD_BINARY_DIR) / "tests" / "liggghts_scratch" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string mpirun(int np) {
+  if (np <= 1) return "";
+  return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " ";
+}
+
+EngineRun run_in(const fs::path& dir, const std::string& command) {
+  const std::string full = "cd '" + dir.string() + "' && nice -n 5 " + command + " 2>&1";
+  EngineRun r;
+  FILE* p = popen(full.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
+  r.status = pclose(p);
+  return r;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Numbers of the thermo line that starts with `step` (the line after a "Step" header).
+std::vector<double> thermo_line(const std::string& output, long step) {
+  std::istringstream in(output);
+  std::string line;
+  bool after_header = false;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first == "Step") {
+      after_header = true;
+      continue;
+    }
+    if (!after_header) continue;
+    char* end = nullptr;
+    const long s = std::strtol(first.c_str(), &end, 10);
+    if (end == nullptr || *end != '\0' || first.empty()) {
+      after_header = false;
+      continue;
+    }
+    if (s != step) continue;
+    std::vector<double> v;
+    double x;
+    while (words >> x) v.push_back(x);
+    return v;
+  }
+  return {};
+}
+
+EngineRun static_run(const std::string& engine, int np, const fs::path& dir) {
+  const bool lig = engine == "liggghts";
+  const std::string exe = lig ? kLiggghts : kLammps;
+  const std::string deck = kDecks + (lig ? "/static_liggghts.in" : "/static_lammps.in");
+  return run_in(dir, mpirun(np) + exe + " -in " + deck + " -log none -var data " + kDecks +
+                         "/static.data -var body " + kDecks + "/static_body.in -var out static.json");
+}
+
+void expect_same_numbers(const std::vector<double>& a, const std::vector<double>& b, double rel) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_NEAR(a[k], b[k], rel * std::fmax(1.0, std::fabs(a[k]))) << "value " << k;
+}
+
+// ---- binary collision analysis ----
+
+struct Sphere {
+  std::array<double, 3> x{}, v{}, w{};
+};
+
+std::map<int, Sphere> read_dump(const fs::path& path) {
+  std::map<int, Sphere> out;
+  std::ifstream in(path);
+  std::string line;
+  bool atoms = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      atoms = true;
+      continue;
+    }
+    if (!atoms || line.empty()) continue;
+    std::istringstream w(line);
+    int id;
+    Sphere s;
+    w >> id;
+    for (auto* a : {&s.x, &s.v, &s.w})
+      for (double& c : *a) w >> c;
+    out[id] = s;
+  }
+  return out;
+}
+
+using V3 = std::array<double, 3>;
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3 scale(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 cross(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+struct Restitution {
+  double en = NAN, et = NAN;
+};
+
+// Sphere 2 (i) hits sphere 1 (j, at rest) with velocity (-speed, 0, 0),
+// touching at normal n = (cos a, sin a, 0), no spin. From the final free
+// flight, extrapolated back to the instant of leaving (|x_i - x_j| = d):
+// e_n = -(g'.n')/(g.n), e_t = -(g'_t . t)/|g_t|, with the contact-point
+// velocity g = v_i - v_j - (d/2)(w_i + w_j) x n (shared/SPEC.md).
+Restitution restitution(const std::map<int, Sphere>& s, double angle_deg, double speed) {
+  const double a = angle_deg * kPi / 180.0;
+  const V3 n0{std::cos(a), std::sin(a), 0.0};
+  const V3 g0{-speed, 0.0, 0.0};
+  const double gn0 = dot(g0, n0);
+  const V3 gt0 = sub(g0, scale(n0, gn0));
+  const Sphere& i = s.at(2);
+  const Sphere& j = s.at(1);
+  const V3 dx = sub(i.x, j.x), dv = sub(i.v, j.v);
+  // |dx - dv s|^2 = 1, smallest s > 0
+  const double A = dot(dv, dv), B = -2.0 * dot(dx, dv), C = dot(dx, dx) - 1.0;
+  const double root = std::sqrt(B * B - 4.0 * A * C);
+  double back = (-B - root) / (2.0 * A);
+  if (back < 0) back = (-B + root) / (2.0 * A);
+  V3 n1 = sub(dx, scale(dv, back));
+  n1 = scale(n1, 1.0 / std::sqrt(dot(n1, n1)));
+  const V3 wsum{i.w[0] + j.w[0], i.w[1] + j.w[1], i.w[2] + j.w[2]};
+  const V3 g1 = sub(dv, scale(cross(wsum, n1), 0.5));
+  Restitution r;
+  r.en = -dot(g1, n1) / gn0;
+  const double gt = std::sqrt(dot(gt0, gt0));
+  if (gt > 1e-12) {
+    const V3 t = scale(gt0, 1.0 / gt);
+    const V3 g1t = sub(g1, scale(n1, dot(g1, n1)));
+    r.et = -dot(g1t, t) / gt;
+  }
+  return r;
+}
+
+Restitution collide(const std::string& engine, double angle_deg, double kn, const std::string& extra = "") {
+  const bool lig = engine == "liggghts";
+  const fs::path dir = scratch("collision_" + engine + "_" + std::to_string(static_cast<int>(angle_deg)) + "_" +
+                               std::to_string(static_cast<long>(kn)));
+  const std::string deck = lig ? kDecks + "/collision_liggghts.in" : kSource + "/tests/plugin/decks/collision.lmp";
+  const EngineRun r = run_in(dir, (lig ? kLiggghts : kLammps) + " -in " + deck + " -log none -var angle " +
+                                std::to_string(angle_deg) + " -var kn " + std::to_string(kn) +
+                                " -var out after.txt " + extra);
+  EXPECT_EQ(r.status, 0) << r.output;
+  return restitution(read_dump(dir / "after.txt"), angle_deg, 1.0);
+}
+
+}  // namespace
+
+TEST(LiggghtsStatic, EveryDiagnosticIdenticalToLammps) {
+  if (kLammps.empty()) GTEST_SKIP() << "bagnold-lmp not built";
+  const fs::path dl = scratch("static_lmp"), dg = scratch("static_lig");
+  const EngineRun lmp = static_run("lammps", 1, dl);
+  const EngineRun lig = static_run("liggghts", 1, dg);
+  ASSERT_EQ(lmp.status, 0) << lmp.output;
+  ASSERT_EQ(lig.status, 0) << lig.output;
+  // Z, particles, P(0..2), force ratio (all, Z >= 2), particles, particles with Z >= 2;
+  // then slab-2 kinetic xx and contact xx, yy, xy, slab-3 contact yy, bulk phi, B_yy (thermo, %.15g).
+  const auto a = thermo_line(lmp.output, 1), b = thermo_line(lig.output, 1);
+  ASSERT_FALSE(a.empty()) << lmp.output;
+  expect_same_numbers(a, b, 1e-13);
+  EXPECT_NEAR(a[0], 10.0 / 9.0, 1e-14);  // 5 contacts among 9 particles
+  // The JSON summary (profiles, stresses, B_ij, Z, P(Z), force ratio): the same text.
+  const std::string ja = slurp(dl / "static.json"), jb = slurp(dg / "static.json");
+  ASSERT_FALSE(ja.empty());
+  EXPECT_EQ(ja, jb);
+}
+
+TEST(LiggghtsStatic, TwoRanksMatchOneRank) {
+  const fs::path d1 = scratch("static_lig_np1"), d2 = scratch("static_lig_np2");
+  const EngineRun one = static_run("liggghts", 1, d1);
+  const EngineRun two = static_run("liggghts", 2, d2);
+  ASSERT_EQ(one.status, 0) << one.output;
+  ASSERT_EQ(two.status, 0) << two.output;
+  expect_same_numbers(thermo_line(one.output, 1), thermo_line(two.output, 1), 1e-13);
+  EXPECT_EQ(slurp(d1 / "static.json"), slurp(d2 / "static.json"));
+}
+
+TEST(LiggghtsCollision, RestitutionAgainstTargetsAndLammps) {
+  // Targets e_n = e_t = 0.9 with the exact-integration damping at dt = t_c/50.
+  // The normal law and the integrator are the same in both engines: e_n agrees
+  // with LAMMPS to 1e-9 (round-off of two different codes). The tangential
+  // law differs by LIGGGHTS' lever arm R - delta/2 (LAMMPS: R), a measured,
+  // documented shift of e_t (docs/liggghts.md); it must stay below 0.005 and
+  // keep its sign.
+  for (double kn : {2e5, 2e8}) {
+    for (double angle : {0.0, 30.0, 60.0}) {
+      const Restitution g = collide("liggghts", angle, kn);
+      std::printf("LIGGGHTS kn %.0e angle %2.0f: e_n = %.6f e_t = %.6f\n", kn, angle, g.en, g.et);
+      EXPECT_NEAR(g.en, 0.9, 2e-3) << "angle " << angle;
+      if (angle > 0) {
+        EXPECT_NEAR(g.et, 0.9, 1e-2) << "angle " << angle;
+      }
+      if (kLammps.empty()) continue;
+      const Restitution l = collide("lammps", angle, kn);
+      std::printf("LAMMPS   kn %.0e angle %2.0f: e_n = %.6f e_t = %.6f\n", kn, angle, l.en, l.et);
+      if (angle == 0) {
+        EXPECT_NEAR(g.en, l.en, 1e-9);
+      } else {
+        EXPECT_NEAR(g.en, l.en, 1e-3);
+        EXPECT_GT(g.et, l.et);
+        EXPECT_LT(g.et - l.et, 5e-3);
+      }
+    }
+  }
+}
