@@ -73,7 +73,7 @@ void run_theory(const TheoryOptions& o) {
                  model->describe());
       fmt::print("# T in gammadot^2 d^2; B in m/d (normal: compression-positive)\n");
       if (o.en >= 0.99)
-        fmt::print("# note: nearly elastic (1 - e_n = {:g}): T and every B grow like 1/(1 - e_n) and diverge at e_n = 1\n",
+        fmt::print("# note: nearly elastic (1 - e_n = {:g}): T and the normal B grow like 1/(1 - e_n), B_xy like (1 - e_n)^-1/2; all diverge at e_n = 1\n",
                    1.0 - o.en);
       fmt::print("{:>7} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10}\n", "phi", "g_c", "T", "B_xx",
                  "B_yy", "B_zz", "B_xy");

@@ -51,18 +51,21 @@ TEST(Kinetic, BzzBelowByyEverywhere) {
   }
 }
 
-// B ~ 1/eps^2 as e_n -> 1 at fixed a_t: eps^2 B converges.
+// As e_n -> 1 at fixed a_t: B_yy ~ 1/eps^2 and B_xy ~ 1/eps (B_xy = mu^1.5/(D eps^2)^0.5).
 TEST(Kinetic, NearlyElasticScaling) {
   const double phi = 0.55, chi = t::gc_torquato(phi);
-  double prev = 0;
+  double prev = 0, prev_xy = 0;
   for (double eps2 : {1e-2, 1e-3, 1e-4}) {
     const double en = 1 - eps2, et = 1 - eps2;  // a_t = 1 held fixed
     const auto b = t::bagnold_coefficients(phi, chi, en, et);
     const double scaled = eps2 * b.Byy;
+    const double scaled_xy = std::sqrt(eps2) * b.Bxy;
     if (prev > 0) {
-      EXPECT_NEAR(scaled / prev, 1.0, 0.02);
+      EXPECT_NEAR(scaled / prev, 1.0, 0.02);  // the -b_xx term is O(eps^2) of p T
+      EXPECT_NEAR(scaled_xy / prev_xy, 1.0, 1e-12);  // exact: D eps^2 ∝ eps^2 at fixed a_t
     }
     prev = scaled;
+    prev_xy = scaled_xy;
   }
 }
 

@@ -8,7 +8,8 @@
 //
 // chi is the contact value of the pair distribution g_c. e_n in (0,1),
 // e_t in [-1,1]; eps^2 = 1 - e_n, a_t = (1 - e_t)/(1 - e_n). The theory is
-// singular as e_n -> 1 (every B ~ 1/eps^2): e_n = 1 is rejected, not returned as inf.
+// singular as e_n -> 1 at fixed a_t (T and the normal B ~ 1/eps^2, B_xy ~ 1/eps):
+// e_n = 1 is rejected, not returned as inf.
 
 namespace bagnold::theory {
 
