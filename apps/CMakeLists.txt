@@ -4,11 +4,17 @@ add_executable(bagnold
   src/cli_support.cpp
   src/cmd_theory.cpp
   src/cmd_contact.cpp
+  src/cmd_chute.cpp
+  src/cmd_ed.cpp
   src/cmd_report.cpp
   src/cmd_campaign.cpp
   src/campaign.cpp)
-target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
+target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis bagnold::ed CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}"
   BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
 bagnold_warnings(bagnold)
 install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# bagnold chute runs the build's bagnold-lmp by default.
+if(TARGET bagnold-lmp)
+  target_compile_definitions(bagnold PRIVATE BAGNOLD_LMP_PATH="$<TARGET_FILE:bagnold-lmp>")
+endif()

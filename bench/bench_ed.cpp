@@ -5,6 +5,8 @@
 // particle (untimed), then at least C collisions timed on one core.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +21,14 @@
 namespace ed = bagnold::ed;
 
 namespace {
+
+// CPU time of this process: the machine is shared, so wall time would
+// measure the neighbours' builds as well.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Case {
   const char* name;
@@ -42,13 +52,15 @@ void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::Que
   const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events(), cr0 = e.cell_crossings();
   const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_seconds();
   e.run(target);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = cpu_seconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double coll = static_cast<double>(e.collisions() - c0);
-  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %s\n", c.name, n, c.phi, coll / s,
+  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %s\n", c.name, n, c.phi, coll / s,
               coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
-              static_cast<double>(e.stale_events() - st0) / coll,
-              setup_s, e.collapsed() ? "COLLAPSED" : "");
+              static_cast<double>(e.stale_events() - st0) / coll, setup_s, s / wall,
+              e.collapsed() ? "COLLAPSED" : "");
   (void)cr0;
   std::fflush(stdout);
 }
@@ -81,8 +93,8 @@ int main(int argc, char** argv) {
     }
   }
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
-  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
-              "ev/coll", "stale/c", "setup_s");
+  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
+              "ev/coll", "stale/c", "setup_s", "cpu/wall");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
     for (auto n : sizes) run_case(c, n, warmup, timed, queue);

@@ -7,6 +7,8 @@ namespace bagnold::apps {
 
 void register_theory(CLI::App& app);
 void register_contact(CLI::App& app);
+void register_chute(CLI::App& app);
+void register_ed(CLI::App& app);
 void register_report(CLI::App& app);
 void register_campaign(CLI::App& app);
 void register_validate(CLI::App& app);

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   bagnold::apps::register_theory(app);
   bagnold::apps::register_contact(app);
+  bagnold::apps::register_chute(app);
+  bagnold::apps::register_ed(app);
   bagnold::apps::register_report(app);
   bagnold::apps::register_campaign(app);
   bagnold::apps::register_validate(app);

@@ -268,7 +268,7 @@ void Engine::predict(std::size_t i) {
           const Vec3 dv = vrel - b.v;
           const Vec3 dr{base.x - b.r.x - b.v.x * tau, base.y - b.r.y - b.v.y * tau, base.z - b.r.z - b.v.z * tau};
           const double bb = dot(dr, dv);
-          if (bb >= 0.0) continue;
+          if (bb >= 0.0) continue;  // receding
           const double c = norm2(dr) - 1.0;
           double dt = 0.0;
           if (c > 0.0) {

@@ -44,7 +44,7 @@ void CollisionAccumulator::on_collision(const CollisionRecord& c) {
   }
   const std::complex<double> s(c.normal.x, c.normal.z);
   const double s2 = std::norm(s);
-  if (s2 > 1e-12) {
+  if (std::abs(c.normal.y) < 0.25) {
     const std::complex<double> u = s / std::sqrt(s2);
     const std::complex<double> u2 = u * u;
     psi6_ += u2 * u2 * u2;
@@ -120,8 +120,12 @@ void RadialDistribution::sample(const Engine& e) {
       if (j == i || (stride == 1 && j < i)) continue;
       const double r2 = norm2(e.separation(i, j));
       if (r2 >= rmax2 || r2 < kRmin * kRmin) continue;
-      const int bin = static_cast<int>((std::sqrt(r2) - kRmin) / dr);
-      if (bin >= 0 && bin < kBins) counts_[bin] += (stride == 1) ? 2.0 : 1.0;
+      const double r = std::sqrt(r2);
+      const double weight = (stride == 1) ? 2.0 : 1.0;
+      const int bin = static_cast<int>((r - kRmin) / dr);
+      if (bin >= 0 && bin < kBins) counts_[bin] += weight;
+      const int fine = static_cast<int>((r - kRmin) / kFineWidth);
+      if (fine >= 0 && fine < kFineBins) fine_counts_[fine] += weight;
     }
   }
   normalisation_ += static_cast<double>(refs) * static_cast<double>(n) / e.volume();
@@ -140,20 +144,34 @@ std::vector<double> RadialDistribution::g() const {
   return g;
 }
 
+std::vector<double> RadialDistribution::fine_g() const {
+  std::vector<double> g(kFineBins, 0.0);
+  if (normalisation_ <= 0.0) return g;
+  for (int b = 0; b < kFineBins; ++b) {
+    const double lo = kRmin + b * kFineWidth, hi = lo + kFineWidth;
+    const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
+    g[b] = fine_counts_[b] / (normalisation_ * shell);
+  }
+  return g;
+}
+
 void RadialDistribution::save(BinaryWriter& w) const {
   w.put_vector(counts_);
+  w.put_vector(fine_counts_);
   w.put(normalisation_);
   w.put<std::uint64_t>(samples_);
 }
 
 void RadialDistribution::load(BinaryReader& r) {
   counts_ = r.get_vector<double>(kBins);
-  if (counts_.size() != static_cast<std::size_t>(kBins)) throw CheckpointError("checkpoint g(r) has the wrong bin count");
+  fine_counts_ = r.get_vector<double>(kFineBins);
+  if (counts_.size() != static_cast<std::size_t>(kBins) || fine_counts_.size() != static_cast<std::size_t>(kFineBins))
+    throw CheckpointError("checkpoint g(r) has the wrong bin count");
   normalisation_ = r.get<double>();
   samples_ = r.get<std::uint64_t>();
 }
 
-ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins) {
+ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins, double bin_width) {
   ContactFit fit;
   const int k_max = std::min<int>(bins, static_cast<int>(g.size()));
   // Weighted line ln(g_k) = a + s k; var(ln g_k) = 1/count_k.
@@ -178,7 +196,7 @@ ContactFit contact_value(const std::vector<double>& g, const std::vector<double>
   const double dfds = (factor(s + h) - factor(s - h)) / (2 * h) * std::exp(a);
   const double dfda = fit.value;
   fit.error = std::sqrt(std::max(0.0, dfda * dfda * var_a + dfds * dfds * var_s + 2 * dfda * dfds * cov));
-  fit.decay_length = s < 0 ? -(RadialDistribution::kRmax - RadialDistribution::kRmin) / RadialDistribution::kBins / s : kNever;
+  fit.decay_length = s < 0 ? -bin_width / s : kNever;
   return fit;
 }
 

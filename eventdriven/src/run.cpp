@@ -21,6 +21,7 @@ std::string num(double x) {
 
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
 
 std::uint64_t fnv1a(const std::string& s) {
@@ -130,6 +131,8 @@ void Run::close_block() {
   b.nu = dt > 0 ? 2.0 * static_cast<double>(block_.collisions()) / (N * dt) : 0.0;
   const auto fit = contact_value(rdf_block_.g(), rdf_block_.counts());
   b.gc_rdf = fit.value;
+  b.gc_rdf_fine = contact_value(rdf_block_.fine_g(), rdf_block_.fine_counts(), kFineFitBins,
+                                RadialDistribution::kFineWidth).value;
   blocks_.push_back(b);
   block_.reset();
   rdf_block_.reset();
@@ -233,9 +236,13 @@ RunSummary Run::summary() const {
   const auto gc_blocks = collect([&](const Block& b) { return b.gc_rdf; });
   s.gc_rdf = {fit.value, std::max(fit.error, gc_blocks.error)};
   s.gc_rdf_decay_length = fit.decay_length;
+  const auto fine = contact_value(rdf_.fine_g(), rdf_.fine_counts(), kFineFitBins, RadialDistribution::kFineWidth);
+  const auto fine_blocks = collect([&](const Block& b) { return b.gc_rdf_fine; });
+  s.gc_rdf_fine = {fine.value, std::max(fine.error, fine_blocks.error)};
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();
-  s.ordered = s.Q6 > 0.05 || s.q6 > 0.01;
+  // Flag on Q6 (SPEC: < 0.05 for a disordered state); q6 is reported, see docs/ed.md.
+  s.ordered = s.Q6 > 0.05;
   s.overlaps = engine_->overlaps_at_contact();
   s.max_overlap = engine_->max_overlap_at_contact();
   const auto rep = engine_->validate_state(1e-9, false);
@@ -252,6 +259,11 @@ RunSummary Run::summary() const {
   for (int b = 0; b < RadialDistribution::kBins; ++b) {
     s.rdf_r.push_back(RadialDistribution::kRmin + (b + 0.5) * dr);
     s.rdf_g.push_back(g[b]);
+  }
+  const auto gf = rdf_.fine_g();
+  for (int b = 0; b < RadialDistribution::kFineBins; ++b) {
+    s.rdf_fine_r.push_back(RadialDistribution::kRmin + (b + 0.5) * RadialDistribution::kFineWidth);
+    s.rdf_fine_g.push_back(gf[b]);
   }
   s.series = series_;
   return s;

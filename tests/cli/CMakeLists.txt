@@ -77,3 +77,4 @@ bagnold_cli_test(theory_sensitivity 0 "0\\.5600 +1-e_n +-0\\.5000 +-0\\.4490 +-0
                  theory --phi 0.56 --sensitivity)
 bagnold_cli_test(theory_nearly_elastic_note 0 "diverge at e_n = 1"
                  theory --phi 0.55 --en 0.999 --et 0.999)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ed_cli.cmake)

@@ -28,8 +28,9 @@ class CollisionAccumulator final : public CollisionObserver {
   // Steinhardt Q_6 of the collision normals: sqrt(4 pi/13 sum_m |<Y_6m(n)>|^2);
   // 0 for isotropic normals (plus a sampling floor ~ 1/sqrt(collisions)).
   double Q6() const;
-  // In-plane (x-z, the flow-vorticity plane where sheared spheres order into
-  // hexagonal layers) bond order: |<exp(6 i phi_xz)>| over the projected normals.
+  // In-plane bond order of the layers sheared spheres order into (normal to
+  // the gradient y): |<exp(6 i phi_xz)>| over collisions whose normal lies
+  // within the layer (|n_y| < 0.25), phi_xz the angle of (n_x, n_z).
   double q6() const;
 
   void save(BinaryWriter& w) const;
@@ -58,18 +59,26 @@ class RadialDistribution {
  public:
   static constexpr int kBins = 60;
   static constexpr double kRmin = 1.0, kRmax = 3.0;
+  // A second, fine histogram next to contact (50 bins of d/1000 on
+  // d < r < 1.05 d): in dense sheared states the contact peak is narrower
+  // than one of the 60 bins (docs/ed.md), which the coarse fit cannot see.
+  static constexpr int kFineBins = 50;
+  static constexpr double kFineWidth = 0.001;
   // Uses all pairs for n <= 2048, else 512 reference particles (fixed stride).
   void sample(const Engine& e);
   void reset() { *this = RadialDistribution(); }
   std::vector<double> g() const;
+  std::vector<double> fine_g() const;
   std::size_t samples() const { return samples_; }
   const std::vector<double>& counts() const { return counts_; }
+  const std::vector<double>& fine_counts() const { return fine_counts_; }
 
   void save(BinaryWriter& w) const;
   void load(BinaryReader& r);
 
  private:
   std::vector<double> counts_ = std::vector<double>(kBins, 0.0);
+  std::vector<double> fine_counts_ = std::vector<double>(kFineBins, 0.0);
   double normalisation_ = 0.0;  // sum over samples of (reference particles) * n
   std::size_t samples_ = 0;
 };
@@ -84,7 +93,9 @@ struct ContactFit {
   double value = 0.0, error = 0.0, decay_length = 0.0;
   int bins_used = 0;
 };
-ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins = 4);
+ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins = 4,
+                         double bin_width = (RadialDistribution::kRmax - RadialDistribution::kRmin) /
+                                            RadialDistribution::kBins);
 
 // Mean and standard error of the mean of block values.
 struct MeanError {

@@ -51,15 +51,16 @@ struct RunSummary {
   // coefficients (B_ii = P_ii / gammadot^2, B_xy = -P_xy / gammadot^2) when
   // sheared; T, Trot in gammadot^2 d^2 when sheared.
   Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
-  Estimate gc_collision, gc_rdf;
+  Estimate gc_collision, gc_rdf;  // gc_rdf: the 60-bin extrapolation of SPEC
+  Estimate gc_rdf_fine;            // from the d/1000 histogram next to contact
   double gc_rdf_decay_length = 0.0;
   double Q6 = 0.0, q6 = 0.0;
-  bool ordered = false;
+  bool ordered = false;  // Q6 > 0.05
   std::uint64_t overlaps = 0;
   double max_overlap = 0.0;
   double tc_fraction = 0.0;       // fraction of collisions made elastic by the TC model
   double averaged_collisions_per_particle = 0.0;
-  std::vector<double> rdf_r, rdf_g;
+  std::vector<double> rdf_r, rdf_g, rdf_fine_r, rdf_fine_g;
   // Time series, one row per 10 collisions per particle: time, collisions per
   // particle, T, Trot (raw units).
   std::vector<double> series;
@@ -89,7 +90,7 @@ class Run {
  private:
   Run() = default;
   struct Block {
-    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf;
+    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
   };
   void attach();
   void take_sample();

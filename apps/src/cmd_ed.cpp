@@ -1,0 +1,271 @@
+// bagnold ed: event-driven simulation of sheared rough inelastic hard spheres
+// (shared/SPEC.md "ED model"; engine in eventdriven/, design in docs/ed.md).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "bagnold/analysis/result_file.hpp"
+#include "bagnold/ed/error.hpp"
+#include "bagnold/ed/run.hpp"
+#include "bagnold/theory/pair_distribution.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+struct EdOptions {
+  std::string phi = "0.55", n = "500", en = "0.9", et = "0.9", shear = "1";
+  std::string equilibrate = "2e4", average = "2e4", seed = "1", tc = "0", blocks = "20";
+  std::string out, checkpoint, resume, queue = "tree";
+  std::string checkpoint_every = "0";
+  std::string format = "table";
+  bool no_rdf = false;
+  // Which physics flags were given (they may not be combined with --resume).
+  std::vector<std::string> given;
+};
+
+std::uint64_t parse_count(const std::string& flag, const std::string& text, double lo, double hi) {
+  const double v = parse_number(flag, text);
+  if (!(v >= lo && v <= hi) || std::floor(v) != v)
+    throw UsageError(fmt::format("{} = {} is outside the valid range: an integer {} <= {} <= {:g}", flag, text, lo,
+                                 flag, hi));
+  return static_cast<std::uint64_t>(v);
+}
+
+ed::RunConfig config_from(const EdOptions& o) {
+  ed::RunConfig c;
+  c.phi = parse_number("--phi", o.phi);
+  c.n = parse_count("--n", o.n, 2, 2147483648.0);
+  c.en = parse_number("--en", o.en);
+  c.et = parse_number("--et", o.et);
+  c.shear = parse_number("--shear", o.shear);
+  if (!(c.shear > 0.0))
+    throw UsageError(fmt::format("--shear = {} is outside the valid range gammadot > 0", o.shear));
+  c.equilibrate = parse_number("--equilibrate", o.equilibrate);
+  c.average = parse_number("--average", o.average);
+  c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
+  c.tc = parse_number("--tc", o.tc);
+  c.blocks = static_cast<int>(parse_count("--blocks", o.blocks, 2, 1000));
+  c.queue = ed::parse_queue_kind(o.queue);
+  c.rdf = !o.no_rdf;
+  ed::check_run_config(c);  // InvalidInput -> usage error
+  return c;
+}
+
+void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
+  analysis::ResultWriter w(path, "ed");
+  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  const auto& c = s.config;
+  w.parameter("phi", c.phi);
+  w.parameter("n", static_cast<std::int64_t>(c.n));
+  w.parameter("en", c.en);
+  w.parameter("et", c.et);
+  w.parameter("shear", c.shear);
+  w.parameter("tc", c.tc);
+  w.parameter("seed", static_cast<std::int64_t>(c.seed));
+  w.parameter("equilibrate", c.equilibrate);
+  w.parameter("average", c.average);
+  w.parameter("blocks", static_cast<std::int64_t>(c.blocks));
+  w.parameter("box_x", s.box.x);
+  w.parameter("box_y", s.box.y);
+  w.parameter("box_z", s.box.z);
+  auto est = [&](const std::string& name, const ed::Estimate& e) {
+    w.summary(name, e.value);
+    w.summary(name + "_err", e.error);
+  };
+  est("T", s.T);
+  est("Trot", s.Trot);
+  est("Bxx", s.Bxx);
+  est("Byy", s.Byy);
+  est("Bzz", s.Bzz);
+  est("Bxy", s.Bxy);
+  est("Z", s.Z);
+  est("collision_rate", s.collision_rate);
+  est("gc_collision", s.gc_collision);
+  est("gc_rdf", s.gc_rdf);
+  est("gc_rdf_fine", s.gc_rdf_fine);
+  w.summary("gc_torquato", gc_torquato);
+  w.summary("Q6", s.Q6);
+  w.summary("q6", s.q6);
+  w.summary("ordered", static_cast<std::int64_t>(s.ordered));
+  w.summary("overlaps", static_cast<std::int64_t>(s.overlaps));
+  w.summary("max_overlap", s.max_overlap);
+  w.summary("tc_fraction", s.tc_fraction);
+  w.summary("collisions", static_cast<std::int64_t>(s.collisions));
+  w.summary("time", s.time);
+  w.summary("collisions_per_s", s.collisions_per_s);
+  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
+  std::vector<double> rdf;
+  for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
+  w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
+  std::vector<double> fine;
+  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k) fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k]});
+  w.matrix("rdf_contact", s.rdf_fine_r.size(), 2, fine, "r,g");
+  w.commit();
+}
+
+nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
+  const auto& c = s.config;
+  nlohmann::json j = {{"status", s.status},
+                      {"phi", c.phi},
+                      {"n", c.n},
+                      {"en", c.en},
+                      {"et", c.et},
+                      {"shear", c.shear},
+                      {"tc", c.tc},
+                      {"seed", c.seed},
+                      {"equilibrate", c.equilibrate},
+                      {"average", c.average},
+                      {"collisions", s.collisions},
+                      {"collisions_per_s", s.collisions_per_s},
+                      {"time", s.time}};
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  auto est = [&](const std::string& name, const ed::Estimate& e) {
+    j[name] = e.value;
+    j[name + "_err"] = e.error;
+  };
+  est("T", s.T);
+  est("Trot", s.Trot);
+  est("Bxx", s.Bxx);
+  est("Byy", s.Byy);
+  est("Bzz", s.Bzz);
+  est("Bxy", s.Bxy);
+  est("Z", s.Z);
+  est("collision_rate", s.collision_rate);
+  est("gc_collision", s.gc_collision);
+  est("gc_rdf", s.gc_rdf);
+  est("gc_rdf_fine", s.gc_rdf_fine);
+  j["gc_torquato"] = gc_torquato;
+  j["gc_over_torquato"] = s.gc_collision.value / gc_torquato;
+  j["gc_agreement"] = s.gc_rdf.value / s.gc_collision.value - 1.0;
+  j["Q6"] = s.Q6;
+  j["q6"] = s.q6;
+  j["ordered"] = s.ordered;
+  j["overlaps"] = s.overlaps;
+  j["max_overlap"] = s.max_overlap;
+  j["tc_fraction"] = s.tc_fraction;
+  return j;
+}
+
+void print_table(const ed::RunSummary& s, double gc_torquato) {
+  const auto& c = s.config;
+  fmt::print("# bagnold ed: N = {}, phi = {}, e_n = {}, e_t = {}, gammadot = {}, t_c = {}, seed = {}\n", c.n, c.phi,
+             c.en, c.et, c.shear, c.tc, c.seed);
+  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("collisions      {}  ({:.3g} per second)\n", s.collisions, s.collisions_per_s);
+  fmt::print("T/gd^2          {:.5f} +- {:.5f}   Trot/gd^2 {:.5f} +- {:.5f}\n", s.T.value, s.T.error, s.Trot.value,
+             s.Trot.error);
+  fmt::print("B_xx            {:.4f} +- {:.4f}\n", s.Bxx.value, s.Bxx.error);
+  fmt::print("B_yy            {:.4f} +- {:.4f}\n", s.Byy.value, s.Byy.error);
+  fmt::print("B_zz            {:.4f} +- {:.4f}\n", s.Bzz.value, s.Bzz.error);
+  fmt::print("B_xy            {:.4f} +- {:.4f}\n", s.Bxy.value, s.Bxy.error);
+  fmt::print("g_c collisions  {:.3f} +- {:.3f}   Torquato {:.3f}\n", s.gc_collision.value, s.gc_collision.error,
+             gc_torquato);
+  fmt::print("g_c from g(r)   {:.3f} +- {:.3f} (60 bins)   {:.3f} +- {:.3f} (d/1000 bins)\n", s.gc_rdf.value,
+             s.gc_rdf.error, s.gc_rdf_fine.value, s.gc_rdf_fine.error);
+  fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6, s.ordered ? "  ORDERED: averages are not of a disordered state" : "");
+  fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
+  if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);
+}
+
+void run_ed(const EdOptions& o) {
+  const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
+  const double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
+  if (!(checkpoint_every >= 0.0))
+    throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range >= 0 collisions per particle",
+                                 o.checkpoint_every));
+  std::unique_ptr<ed::Run> run;
+  try {
+    if (!o.resume.empty()) {
+      for (const auto& flag : o.given)
+        throw UsageError(flag + " cannot be combined with --resume: the checkpoint fixes the run's parameters");
+      run = ed::Run::resume(o.resume);
+    } else {
+      run = std::make_unique<ed::Run>(config_from(o));
+    }
+  } catch (const ed::InvalidInput& e) {
+    throw UsageError(e.what());
+  } catch (const ed::CheckpointError& e) {
+    throw UsageError(e.what());
+  }
+  const auto& cfg = run->config();
+  std::string checkpoint_path = o.checkpoint;
+  if (checkpoint_path.empty()) checkpoint_path = !o.resume.empty() ? o.resume : (o.out.empty() ? "ed.ckpt" : o.out + ".ckpt");
+  const auto n = static_cast<double>(cfg.n);
+  const std::uint64_t ckpt_chunk = checkpoint_every > 0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(checkpoint_every * n)) : 0;
+  const bool progress = isatty(fileno(stderr)) != 0;
+  const std::uint64_t progress_chunk = std::max<std::uint64_t>(1, run->total_collisions() / 200);
+  std::uint64_t chunk = progress ? progress_chunk : run->total_collisions();
+  if (ckpt_chunk) chunk = std::min(chunk, ckpt_chunk);
+  std::uint64_t next_checkpoint = ckpt_chunk ? (run->engine().collisions() / ckpt_chunk + 1) * ckpt_chunk : 0;
+  while (!run->advance(chunk)) {
+    if (ckpt_chunk && run->engine().collisions() >= next_checkpoint) {
+      run->save_checkpoint(checkpoint_path);
+      next_checkpoint += ckpt_chunk;
+    }
+    if (progress) {
+      const int width = 40;
+      const double f = run->progress();
+      const int filled = static_cast<int>(f * width);
+      fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} collisions", std::string(filled, '#'),
+                 std::string(width - filled, ' '), 100 * f, static_cast<double>(run->engine().collisions()));
+      std::fflush(stderr);
+    }
+  }
+  if (progress) fmt::print(stderr, "\r{}\r", std::string(70, ' '));
+  const auto s = run->summary();
+  const double gc_t = theory::gc_torquato(cfg.phi);
+  if (!o.out.empty()) write_result(o.out, s, gc_t);
+  if (ckpt_chunk) run->save_checkpoint(checkpoint_path);  // the finished state
+  if (format == OutputFormat::json)
+    fmt::print("{}\n", to_json(s, gc_t).dump(2));
+  else
+    print_table(s, gc_t);
+}
+
+}  // namespace
+
+void register_ed(CLI::App& app) {
+  auto o = std::make_shared<EdOptions>();
+  auto* cmd = app.add_subcommand("ed", "Event-driven simple shear of rough inelastic hard spheres (Lees-Edwards)");
+  struct Flag {
+    const char* name;
+    std::string* value;
+    const char* help;
+  };
+  const Flag physics[] = {
+      {"--phi", &o->phi, "volume fraction, 0 < phi <= 0.62"},
+      {"--n", &o->n, "number of spheres (box side >= 6 d)"},
+      {"--en", &o->en, "normal restitution, 0 < e_n <= 1"},
+      {"--et", &o->et, "tangential restitution, -1 (smooth) <= e_t <= 1 (rough)"},
+      {"--shear", &o->shear, "shear rate gammadot > 0 (B and T are reported per gammadot^2)"},
+      {"--equilibrate", &o->equilibrate, "equilibration, collisions per particle"},
+      {"--average", &o->average, "averaging, collisions per particle"},
+      {"--seed", &o->seed, "random seed of the initial packing and velocities"},
+      {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off"},
+      {"--blocks", &o->blocks, "blocks for the error bars"},
+      {"--queue", &o->queue, "event queue: tree | linear (reference, slow)"},
+  };
+  for (const auto& f : physics) {
+    auto* opt = cmd->add_option(f.name, *f.value, f.help)->capture_default_str();
+    const std::string name = f.name;
+    opt->each([o, name](const std::string&) { o->given.push_back(name); });
+  }
+  cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (gc_rdf = 0)");
+  cmd->add_option("--out", o->out, "HDF5 result file (written atomically)");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "write a checkpoint every K collisions per particle (0 = never)")
+      ->capture_default_str();
+  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint path (default: the --resume file, else <out>.ckpt or ed.ckpt)");
+  cmd->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
+  cmd->add_option("--format", o->format, "table|json")->capture_default_str();
+  cmd->callback([o] { run_ed(*o); });
+}
+
+}  // namespace bagnold::apps

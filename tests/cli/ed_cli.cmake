@@ -1,0 +1,26 @@
+# bagnold ed: usage errors (exit 2, message naming the value and range) and a
+# tiny complete run. Included from tests/cli/CMakeLists.txt.
+bagnold_cli_test(ed_phi_range 2 "phi = 0\\.7 is outside the valid range 0 < phi <= 0\\.62"
+                 ed --phi 0.7)
+bagnold_cli_test(ed_en_range 2 "e_n = 1\\.2 is outside the valid range 0 < e_n <= 1"
+                 ed --en 1.2)
+bagnold_cli_test(ed_et_range 2 "e_t = -2 is outside the valid range -1 <= e_t <= 1"
+                 ed --et -2)
+bagnold_cli_test(ed_n_too_small 2 "too small for the cell lists"
+                 ed --n 50)
+bagnold_cli_test(ed_n_not_integer 2 "--n = 500\\.5 is outside the valid range"
+                 ed --n 500.5)
+bagnold_cli_test(ed_shear_zero 2 "--shear = 0 is outside the valid range gammadot > 0"
+                 ed --shear 0)
+bagnold_cli_test(ed_bad_number 2 "--average = 'lots' is not a finite number"
+                 ed --average lots)
+bagnold_cli_test(ed_bad_format 2 "--format = 'csv' is not a known format"
+                 ed --format csv)
+bagnold_cli_test(ed_foreign_checkpoint 2 "is not a bagnold ED checkpoint"
+                 ed --resume ${CMAKE_CURRENT_LIST_FILE})
+bagnold_cli_test(ed_missing_checkpoint 2 "cannot be opened"
+                 ed --resume /nonexistent/ed.ckpt)
+bagnold_cli_test(ed_resume_with_phi 2 "--phi cannot be combined with --resume"
+                 ed --resume x.ckpt --phi 0.5)
+bagnold_cli_test(ed_tiny_run_json 0 "\"status\": \"complete\""
+                 ed --phi 0.5 --n 500 --equilibrate 10 --average 20 --blocks 4 --format json)
