@@ -1,0 +1,323 @@
+// bagnold chute: one DE chute run through bagnold-lmp (inputs/lammps/chute.lmp),
+// summarised from the JSON that fix bagnold/slab writes at the end of the run.
+//
+//   bagnold chute --theta 24 --kn 2e5 --preset quick --np 2 --format json --out run.h5
+//
+// Presets (inputs/README.md): quick = 10 x 5 d, H = 20 d, bulk excludes 5 d,
+// 40 tau equilibration + 30 tau sampling; paper = 20 x 10 d, H = 40 d, bulk
+// excludes 10 d, 80 + 60 tau (shared/SPEC.md chute geometry).
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "bagnold/analysis/result_file.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+struct ChuteOptions {
+  double theta = 24.0;
+  double kn = 2e5;
+  double en = 0.9;
+  double et = 0.9;
+  int np = 1;
+  std::string preset = "paper";
+  std::string out;
+  std::string format = "table";
+  std::string lmp;     // bagnold-lmp path
+  std::string deck;    // chute deck
+  std::string workdir;
+  double t_equil = -1, t_sample = -1, dt_fraction = 50, u_surface = -1;
+  bool calibrated = false;
+  long seed = 52391;
+  bool keep = false;
+};
+
+struct Preset {
+  double Lx, Lz, H, exclude, t_equil, t_sample, block_tau;
+};
+
+Preset preset_named(const std::string& name) {
+  if (name == "quick") return {10, 5, 20, 5, 40, 30, 3};
+  if (name == "paper") return {20, 10, 40, 10, 80, 60, 5};
+  throw UsageError(fmt::format("--preset {}: expected quick or paper", name));
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string default_lmp() {
+  if (const char* env = std::getenv("BAGNOLD_LMP")) return env;
+#ifdef BAGNOLD_LMP_PATH
+  if (fs::exists(BAGNOLD_LMP_PATH)) return BAGNOLD_LMP_PATH;
+#endif
+  std::error_code ec;
+  const auto self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const auto& candidate : {self.parent_path() / "bagnold-lmp", self.parent_path() / ".." / "plugin" / "bagnold-lmp"})
+      if (fs::exists(candidate)) return candidate.string();
+  }
+  return "bagnold-lmp";  // from PATH
+}
+
+std::string default_deck() {
+#ifdef BAGNOLD_INPUTS_DIR
+  return std::string(BAGNOLD_INPUTS_DIR) + "/lammps/chute.lmp";
+#else
+  return "inputs/lammps/chute.lmp";
+#endif
+}
+
+double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+double mean_of(const nlohmann::json& doc, const char* key) {
+  return doc.contains(key) && doc[key].is_object() ? number(doc[key]["mean"]) : std::nan("");
+}
+double err_of(const nlohmann::json& doc, const char* key) {
+  return doc.contains(key) && doc[key].is_object() ? number(doc[key]["err"]) : std::nan("");
+}
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// fix bagnold/slab status -> result-file status (analysis/result_file.hpp).
+std::string result_status(const std::string& fix_status) {
+  if (fix_status == "steady") return analysis::status::steady;
+  if (fix_status == "no-flow") return analysis::status::no_flow;
+  if (fix_status == "accelerating") return analysis::status::accelerating;
+  return analysis::status::no_steady_state;  // too-short
+}
+
+void run_chute(const ChuteOptions& o) {
+  const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
+  const Preset p = preset_named(o.preset);
+  if (!(o.theta > 0 && o.theta < 90)) throw UsageError(fmt::format("--theta {}: expected 0 < theta < 90 (degrees)", o.theta));
+  if (!(o.kn > 0)) throw UsageError(fmt::format("--kn {}: expected k_n > 0 (mg/d)", o.kn));
+  if (!(o.en > 0 && o.en <= 1)) throw UsageError(fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
+  if (!(o.et >= -1 && o.et <= 1)) throw UsageError(fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
+  if (o.np < 1) throw UsageError(fmt::format("--np {}: expected >= 1", o.np));
+  if (!(o.dt_fraction >= 1)) throw UsageError(fmt::format("--dt-fraction {}: expected >= 1", o.dt_fraction));
+  const double t_equil = o.t_equil >= 0 ? o.t_equil : p.t_equil;
+  const double t_sample = o.t_sample > 0 ? o.t_sample : p.t_sample;
+  const std::string deck = o.deck.empty() ? default_deck() : o.deck;
+  if (!fs::exists(deck)) throw UsageError(fmt::format("--deck {}: no such file", deck));
+  const std::string lmp = o.lmp.empty() ? default_lmp() : o.lmp;
+
+  std::string dir = o.workdir;
+  if (dir.empty()) {
+    std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();
+    if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory");
+    dir = tmpl;
+  } else {
+    fs::create_directories(dir);
+  }
+  const std::string json_path = dir + "/chute.json";
+  fs::remove(json_path);
+
+  std::vector<std::pair<std::string, std::string>> vars = {
+      {"theta", fmt::format("{:.10g}", o.theta)}, {"kn", fmt::format("{:.10g}", o.kn)},
+      {"en", fmt::format("{:.10g}", o.en)},       {"et", fmt::format("{:.10g}", o.et)},
+      {"Lx", fmt::format("{:g}", p.Lx)},          {"Lz", fmt::format("{:g}", p.Lz)},
+      {"H", fmt::format("{:g}", p.H)},            {"exclude", fmt::format("{:g}", p.exclude)},
+      {"t_equil", fmt::format("{:g}", t_equil)},  {"t_sample", fmt::format("{:g}", t_sample)},
+      {"block_tau", fmt::format("{:g}", p.block_tau)},
+      {"dt_fraction", fmt::format("{:g}", o.dt_fraction)},
+      {"calibrated", o.calibrated ? "yes" : "no"},
+      {"u_surface", fmt::format("{:g}", o.u_surface)},
+      {"seed", std::to_string(o.seed)},
+      {"out", json_path},
+      {"restart_out", dir + "/chute.restart"}};
+  std::string cmd = "cd " + shell_quote(dir) + " && ";
+  if (o.np > 1) {
+    cmd += fmt::format("mpirun -np {} ", o.np);
+    if (geteuid() == 0) cmd += "--allow-run-as-root ";
+    cmd += "--oversubscribe ";
+  }
+  cmd += shell_quote(lmp) + " -in " + shell_quote(fs::absolute(deck).string()) + " -log log.lammps -echo none";
+  for (const auto& [k, v] : vars) cmd += " -var " + k + " " + shell_quote(v);
+  cmd += " > screen.txt 2>&1";
+
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = std::system(cmd.c_str());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+
+  std::unique_ptr<analysis::ResultWriter> writer;
+  if (!o.out.empty()) {
+    writer = std::make_unique<analysis::ResultWriter>(o.out, "chute");
+    writer->parameter("theta", o.theta);
+    writer->parameter("kn", o.kn);
+    writer->parameter("en", o.en);
+    writer->parameter("et", o.et);
+    writer->parameter("preset", o.preset);
+    writer->parameter("np", static_cast<std::int64_t>(o.np));
+    writer->parameter("Lx", p.Lx);
+    writer->parameter("Lz", p.Lz);
+    writer->parameter("H", p.H);
+    writer->parameter("exclude", p.exclude);
+    writer->parameter("t_equil", t_equil);
+    writer->parameter("t_sample", t_sample);
+    writer->parameter("dt_fraction", o.dt_fraction);
+    writer->parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
+    writer->parameter("seed", static_cast<std::int64_t>(o.seed));
+    writer->parameter("engine", std::string("lammps"));
+    writer->parameter("deck", fs::absolute(deck).string());
+  }
+
+  if (exit_code != 0 || !fs::exists(json_path)) {
+    std::string tail;
+    std::ifstream screen(dir + "/screen.txt");
+    std::string line;
+    while (std::getline(screen, line))
+      if (line.find("ERROR") != std::string::npos) tail = line;
+    const std::string reason = fmt::format("bagnold-lmp exited with {} ({}); see {}/screen.txt", exit_code,
+                                           tail.empty() ? "no fix bagnold/slab summary" : tail, dir);
+    if (writer) {
+      writer->set_status(analysis::status::failed, reason);
+      writer->commit();
+    }
+    throw std::runtime_error(reason);
+  }
+
+  std::ifstream in(json_path);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  const std::string fix_status = doc.value("status", "unknown");
+  const double tan_theta = std::tan(o.theta * kPi / 180.0);
+  const double ratio = mean_of(doc, "stress_ratio"), ratio_err = err_of(doc, "stress_ratio");
+
+  nlohmann::json out = nlohmann::json::object();
+  out["status"] = result_status(fix_status);
+  out["theta"] = o.theta;
+  out["kn"] = o.kn;
+  out["en"] = o.en;
+  out["et"] = o.et;
+  out["preset"] = o.preset;
+  out["np"] = o.np;
+  auto put = [&](const char* key, const char* src) {
+    out[key] = finite_or_null(mean_of(doc, src));
+    out[std::string(key) + "_err"] = finite_or_null(err_of(doc, src));
+  };
+  put("phi", "phi");
+  put("ux", "ux");
+  put("gammadot", "gammadot");
+  const bool flowing = fix_status != "no-flow";
+  for (const char* b : {"Bxx", "Byy", "Bzz", "Bxy"}) {
+    put(b, b);
+    if (!flowing) out[b] = out[std::string(b) + "_err"] = nullptr;  // gammadot -> 0: no B
+  }
+  put("Z", "Z");
+  put("force_ratio", "force_ratio");
+  put("force_ratio_multi", "force_ratio_multi");
+  out["stress_ratio"] = finite_or_null(ratio);
+  out["stress_ratio_err"] = finite_or_null(ratio_err);
+  out["tan_theta_check"] = finite_or_null(ratio / tan_theta);
+  out["tan_theta_check_err"] = finite_or_null(ratio_err / tan_theta);
+  out["surface"] = finite_or_null(number(doc.value("surface", nlohmann::json())));
+  out["bulk_lo"] = doc["bulk"][0];
+  out["bulk_hi"] = doc["bulk"][1];
+  out["samples"] = doc.value("samples", 0);
+  out["time_sampled"] = finite_or_null(number(doc.value("time_sampled", nlohmann::json())));
+  out["wall_seconds"] = wall;
+  out["workdir"] = dir;
+  if (fix_status == "too-short") out["status_reason"] = "fewer than 4 blocks sampled";
+
+  if (writer) {
+    writer->set_status(out["status"].get<std::string>(),
+                       fix_status == "too-short" ? "fewer than 4 blocks sampled" : "");
+    for (auto it = out.begin(); it != out.end(); ++it) {
+      if (it.value().is_number()) writer->summary(it.key(), it.value().get<double>());
+      else if (it.value().is_string()) writer->summary(it.key(), it.value().get<std::string>());
+      else if (it.value().is_null()) writer->summary(it.key(), std::nan(""));
+    }
+    const auto& prof = doc["profile"];
+    std::vector<std::string> cols;
+    for (auto it = prof.begin(); it != prof.end(); ++it) cols.push_back(it.key());
+    const std::size_t rows = prof["y"].size();
+    std::vector<double> data;
+    std::string names;
+    for (std::size_t r = 0; r < rows; ++r)
+      for (const auto& c : cols) data.push_back(number(prof[c][r]));
+    for (std::size_t c = 0; c < cols.size(); ++c) names += (c ? "," : "") + cols[c];
+    writer->matrix("profile", rows, cols.size(), data, names);
+    if (doc.contains("P_Z")) {
+      std::vector<double> pz;
+      for (const auto& v : doc["P_Z"]) pz.push_back(number(v));
+      writer->series("P_Z", pz);
+    }
+    writer->commit();
+    out["out"] = o.out;
+  }
+
+  if (!o.keep && o.workdir.empty()) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    out.erase("workdir");
+  }
+
+  if (format == OutputFormat::json) {
+    fmt::print("{}\n", out.dump(2));
+    return;
+  }
+  auto pm = [&](const char* k) {
+    const auto& v = out[k];
+    const auto& e = out[std::string(k) + "_err"];
+    if (v.is_null()) return std::string("n/a");
+    return e.is_null() ? fmt::format("{:.5g}", v.get<double>())
+                       : fmt::format("{:.5g} +- {:.2g}", v.get<double>(), e.get<double>());
+  };
+  fmt::print("# bagnold chute: theta = {} deg, k_n = {:g} mg/d, e_n = {}, e_t = {}, preset {}, {} rank(s)\n", o.theta,
+             o.kn, o.en, o.et, o.preset, o.np);
+  fmt::print("status           {}\n", out["status"].get<std::string>());
+  for (const char* k : {"phi", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Z", "force_ratio", "tan_theta_check"})
+    fmt::print("{:<16} {}\n", k, pm(k));
+  fmt::print("bulk             {:g} < y < {:g}; {} samples over {:.4g} tau; {:.1f} s wall\n",
+             out["bulk_lo"].get<double>(), out["bulk_hi"].get<double>(), out["samples"].get<long>(),
+             out["time_sampled"].is_null() ? 0.0 : out["time_sampled"].get<double>(), wall);
+}
+
+}  // namespace
+
+void register_chute(CLI::App& app) {
+  auto o = std::make_shared<ChuteOptions>();
+  auto* cmd = app.add_subcommand("chute", "Run a DE chute flow in bagnold-lmp and summarise its bulk (B_ij, Z, force ratio)");
+  cmd->add_option("--theta", o->theta, "incline angle in degrees (steady flow for ~21-25)")->capture_default_str();
+  cmd->add_option("--kn", o->kn, "normal stiffness k_n in mg/d (> 0)")->capture_default_str();
+  cmd->add_option("--en", o->en, "normal restitution, 0 < e_n <= 1")->capture_default_str();
+  cmd->add_option("--et", o->et, "tangential restitution, -1 <= e_t <= 1")->capture_default_str();
+  cmd->add_option("--np", o->np, "MPI ranks (mpirun -np N; 1 runs without mpirun)")->capture_default_str();
+  cmd->add_option("--preset", o->preset, "quick (10 x 5 x 20 d, ~2 min on 2 cores) | paper (20 x 10 x 40 d)")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "result file (HDF5, written atomically)");
+  cmd->add_option("--format", o->format, "table|json")->capture_default_str();
+  cmd->add_option("--t-equil", o->t_equil, "equilibration in tau (default: the preset's)");
+  cmd->add_option("--t-sample", o->t_sample, "measurement in tau (default: the preset's)");
+  cmd->add_option("--dt-fraction", o->dt_fraction, "dt = t_c / this")->capture_default_str();
+  cmd->add_flag("--calibrated", o->calibrated, "damping calibrated for the velocity-Verlet dt (bagnold/silbert)");
+  cmd->add_option("--u-surface", o->u_surface, "initial Bagnold-profile surface velocity (-1: deck's estimate)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random seed of the packing")->capture_default_str();
+  cmd->add_option("--lmp", o->lmp, "bagnold-lmp executable (default: $BAGNOLD_LMP, the build's, or PATH)");
+  cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");
+  cmd->add_option("--workdir", o->workdir, "run directory (kept; default: a temporary one, removed)");
+  cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");
+  cmd->callback([o] { run_chute(*o); });
+}
+
+}  // namespace bagnold::apps
