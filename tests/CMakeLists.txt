@@ -72,6 +72,7 @@ if(TARGET bagnold-liggghts)
   endif()
   bagnold_add_gtest(liggghts_tests
     SOURCES liggghts/test_liggghts.cpp
+    LIBS nlohmann_json::nlohmann_json
     LABELS liggghts
     TIMEOUT 300)
   target_compile_definitions(liggghts_tests PRIVATE

@@ -5,6 +5,7 @@
 //
 // Reduced units d = m = 1. Every run is a subprocess in its own scratch dir.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cmath>
@@ -103,6 +104,54 @@ void expect_same_numbers(const std::vector<double>& a, const std::vector<double>
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k)
     EXPECT_NEAR(a[k], b[k], rel * std::fmax(1.0, std::fabs(a[k]))) << "value " << k;
+}
+
+// ---- chute ----
+
+// The state both engines start from: inputs/liggghts/chute.liggghts in a small
+// geometry (10 d x 5 d, H = 10 d, theta = 24 deg, k_n = 2e5), 5 tau of flow
+// from the Bagnold-shaped start, written as a data file (base = type 2).
+const fs::path& chute_state() {
+  static const fs::path state = [] {
+    const fs::path dir = scratch("chute_state");
+    const EngineRun r = run_in(dir, kLiggghts + " -in " + kSource +
+                                        "/inputs/liggghts/chute.liggghts -log none -var Lx 10 -var Lz 5 -var H 10 "
+                                        "-var theta 24 -var kn 2e5 -var t_equil 5 -var t_sample 0.05 -var exclude 2 "
+                                        "-var write_state 1 -var state_out state.data -var out prep.json");
+    EXPECT_EQ(r.status, 0) << r.output;
+    return dir / "state.data";
+  }();
+  return state;
+}
+
+nlohmann::json chute_run(const std::string& engine, int np, double t_sample, const std::string& tag) {
+  const bool lig = engine == "liggghts";
+  const fs::path dir = scratch("chute_" + engine + "_np" + std::to_string(np) + "_" + tag);
+  const EngineRun r =
+      run_in(dir, mpirun(np) + (lig ? kLiggghts : kLammps) + " -in " + kDecks +
+                      (lig ? "/chute_liggghts.in" : "/chute_lammps.in") + " -log none -var body " + kDecks +
+                      "/chute_body.in -var state " + chute_state().string() +
+                      " -var theta 24 -var kn 2e5 -var H 10 -var exclude 2 -var sample_every 0.01 -var block_tau 1"
+                      " -var t_sample " + std::to_string(t_sample) + " -var out chute.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir / "chute.json");
+  if (!in) return nlohmann::json::object();
+  return nlohmann::json::parse(in);
+}
+
+// Two runs from the same state diverge chaotically but sample the same flow:
+// each bulk diagnostic must agree within `sigmas` combined block errors.
+void expect_statistically_equal(const nlohmann::json& a, const nlohmann::json& b, const std::string& what,
+                                double sigmas = 4.0) {
+  for (const char* key : {"phi", "ux", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "stress_ratio", "Z", "force_ratio"}) {
+    ASSERT_TRUE(a.contains(key) && b.contains(key)) << what << ": " << key;
+    const double ma = a[key]["mean"].get<double>(), mb = b[key]["mean"].get<double>();
+    const double ea = a[key]["err"].get<double>(), eb = b[key]["err"].get<double>();
+    const double tol = sigmas * std::sqrt(ea * ea + eb * eb);
+    std::printf("%-28s %-12s %10.5g +- %-9.3g vs %10.5g +- %-9.3g  (%.1f sigma)\n", what.c_str(), key, ma, ea, mb, eb,
+                std::fabs(ma - mb) / std::sqrt(ea * ea + eb * eb));
+    EXPECT_LE(std::fabs(ma - mb), tol) << what << ": " << key;
+  }
 }
 
 // ---- binary collision analysis ----
@@ -249,4 +298,22 @@ TEST(LiggghtsCollision, RestitutionAgainstTargetsAndLammps) {
       }
     }
   }
+}
+
+TEST(LiggghtsChute, SameStateSameStatisticsInBothEnginesOnOneAndTwoRanks) {
+  // 6 tau of sampling (6 blocks of 1 tau) per run, from the same state.
+  constexpr double kSample = 6.0;
+  const auto lig1 = chute_run("liggghts", 1, kSample, "short");
+  const auto lig2 = chute_run("liggghts", 2, kSample, "short");
+  ASSERT_TRUE(lig1.contains("status") && lig2.contains("status"));
+  // Same document layout in every run (the keys `bagnold chute` parses).
+  for (const auto& [key, value] : lig1.items()) EXPECT_TRUE(lig2.contains(key)) << key;
+  expect_statistically_equal(lig1, lig2, "LIGGGHTS 1 vs 2 ranks");
+  if (kLammps.empty()) GTEST_SKIP() << "bagnold-lmp not built: cross-engine part skipped";
+  const auto lmp1 = chute_run("lammps", 1, kSample, "short");
+  const auto lmp2 = chute_run("lammps", 2, kSample, "short");
+  for (const auto& [key, value] : lmp1.items()) EXPECT_TRUE(lig1.contains(key)) << key;
+  for (const auto& [key, value] : lig1.items()) EXPECT_TRUE(lmp1.contains(key)) << key;
+  expect_statistically_equal(lmp1, lig1, "LAMMPS vs LIGGGHTS, 1 rank");
+  expect_statistically_equal(lmp2, lig2, "LAMMPS vs LIGGGHTS, 2 ranks");
 }
