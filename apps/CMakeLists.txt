@@ -5,6 +5,7 @@ add_executable(bagnold
   src/cmd_theory.cpp
   src/cmd_contact.cpp
   src/cmd_chute.cpp
+  src/chute_liggghts.cpp
   src/cmd_ed.cpp
   src/cmd_report.cpp
   src/cmd_campaign.cpp
@@ -17,4 +18,8 @@ install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # bagnold chute runs the build's bagnold-lmp by default.
 if(TARGET bagnold-lmp)
   target_compile_definitions(bagnold PRIVATE BAGNOLD_LMP_PATH="$<TARGET_FILE:bagnold-lmp>")
+endif()
+# bagnold chute --engine liggghts runs the build's bagnold-liggghts by default.
+if(TARGET bagnold-liggghts)
+  target_compile_definitions(bagnold PRIVATE BAGNOLD_LIGGGHTS_PATH="$<TARGET_FILE:bagnold-liggghts>")
 endif()
