@@ -317,3 +317,34 @@ TEST(LiggghtsChute, SameStateSameStatisticsInBothEnginesOnOneAndTwoRanks) {
   expect_statistically_equal(lmp1, lig1, "LAMMPS vs LIGGGHTS, 1 rank");
   expect_statistically_equal(lmp2, lig2, "LAMMPS vs LIGGGHTS, 2 ranks");
 }
+
+// Each bad argument gets its own message naming the style, the argument and
+// its valid range, also on 2 ranks (where LIGGGHTS ends the job by MPI_Abort).
+TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
+  struct Case {
+    std::string line, message;
+  };
+  const std::vector<Case> cases = {
+      {"bagnold/silbert kn -1 en 0.9", "bagnold/silbert: kn = -1 must be > 0"},
+      {"bagnold/silbert kn 2e5 en 0.9 xmu 1e5", "xmu = 1e5 must be in (0, 1e4]"},
+      {"bagnold/silbert kn 2e5", "missing required keyword en"},
+      {"compute c all bagnold/coord zmax 0", "compute bagnold/coord: zmax = 0 must be in [1, 100]"},
+      {"compute c all bagnold/forceratio ylo 3 yhi 1", "ylo = 3 must be below yhi = 1"},
+      {"compute c all bagnold/coord frobnicate 1", "unknown keyword frobnicate (valid: ylo yhi zmax)"},
+      {"fix s all bagnold/slab 0 0 6 6", "fix bagnold/slab: Nevery = 0 must be >= 1"},
+      {"fix s all bagnold/slab 1 0 6 6 block x", "block = x is not an integer"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    const fs::path dir = scratch("bad_" + std::to_string(k++));
+    std::ofstream(dir / "bad.in") << "units lj\natom_style sphere\natom_modify map array\nboundary p f p\n"
+                                     "newton off\ncommunicate single vel yes\nread_data "
+                                  << kDecks << "/static.data\n"
+                                  << (c.line.rfind("bagnold/silbert", 0) == 0 ? "" : "bagnold/silbert kn 2e5 en 0.9\n")
+                                  << c.line << "\n";
+    const int np = k == 1 ? 2 : 1;
+    const EngineRun r = run_in(dir, mpirun(np) + kLiggghts + " -in bad.in -log none");
+    EXPECT_NE(r.status, 0) << c.line;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.line << "\n" << r.output;
+  }
+}
