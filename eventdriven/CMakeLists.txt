@@ -12,3 +12,5 @@ target_include_directories(bagnold_ed PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(bagnold_ed PUBLIC cxx_std_17)
 bagnold_warnings(bagnold_ed)
+# The engine never reads errno: let sqrt inline without its error branch.
+target_compile_options(bagnold_ed PRIVATE -fno-math-errno)

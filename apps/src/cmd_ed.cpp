@@ -101,6 +101,7 @@ void write_result(const std::string& path, const ed::RunSummary& s, double gc_to
   w.summary("collisions", static_cast<std::int64_t>(s.collisions));
   w.summary("time", s.time);
   w.summary("collisions_per_s", s.collisions_per_s);
+  w.summary("cpu_collisions_per_s", s.cpu_collisions_per_s);
   w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
   std::vector<double> rdf;
   for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
@@ -125,6 +126,7 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
                       {"average", c.average},
                       {"collisions", s.collisions},
                       {"collisions_per_s", s.collisions_per_s},
+                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},
                       {"time", s.time}};
   if (!s.reason.empty()) j["reason"] = s.reason;
   auto est = [&](const std::string& name, const ed::Estimate& e) {
@@ -159,7 +161,8 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   fmt::print("# bagnold ed: N = {}, phi = {}, e_n = {}, e_t = {}, gammadot = {}, t_c = {}, seed = {}\n", c.n, c.phi,
              c.en, c.et, c.shear, c.tc, c.seed);
   fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
-  fmt::print("collisions      {}  ({:.3g} per second)\n", s.collisions, s.collisions_per_s);
+  fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
+             s.cpu_collisions_per_s);
   fmt::print("T/gd^2          {:.5f} +- {:.5f}   Trot/gd^2 {:.5f} +- {:.5f}\n", s.T.value, s.T.error, s.Trot.value,
              s.Trot.error);
   fmt::print("B_xx            {:.4f} +- {:.4f}\n", s.Bxx.value, s.Bxx.error);

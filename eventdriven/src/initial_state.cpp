@@ -1,6 +1,7 @@
 #include "bagnold/ed/initial_state.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -109,7 +110,7 @@ std::vector<Vec3> random_packing(std::size_t n, const Vec3& box, Random& rng) {
     int sweeps = 0;
     for (;;) {
       const double worst = relax_sweep(r, box, diameter);
-      if (worst <= (last ? 0.5 * (margin - 1.0) : 1e-3 * diameter)) break;
+      if (worst <= (last ? 0.5 * (margin - 1.0) : 1e-2 * diameter)) break;
       if (++sweeps > 50000) {
         std::ostringstream s;
         s << "random packing did not converge at phi = " << phi_stage << " after " << sweeps << " sweeps";
@@ -117,9 +118,26 @@ std::vector<Vec3> random_packing(std::size_t n, const Vec3& box, Random& rng) {
       }
     }
     if (last) break;
-    phi_stage = std::min(phi_end, phi_stage + 0.01);
+    // Dilute stages relax in a few sweeps: grow faster there.
+    phi_stage = std::min(phi_end, phi_stage + (phi_stage < 0.45 ? 0.05 : 0.01));
   }
-  return r;
+  // Number the spheres cell by cell (x-major, cells of side ~d) so that
+  // neighbours sit close in memory: at N = 131072 the particle array is far
+  // larger than the caches.
+  std::vector<std::pair<std::int64_t, std::size_t>> key(n);
+  const int nx = std::max(1, static_cast<int>(box.x)), ny = std::max(1, static_cast<int>(box.y)),
+            nz = std::max(1, static_cast<int>(box.z));
+  for (std::size_t i = 0; i < n; ++i) {
+    auto cell = [&](double x, double L, int nc) {
+      return std::clamp(static_cast<std::int64_t>(std::floor((x - L * std::floor(x / L)) / L * nc)),
+                        std::int64_t{0}, static_cast<std::int64_t>(nc - 1));
+    };
+    key[i] = {(cell(r[i].x, box.x, nx) * ny + cell(r[i].y, box.y, ny)) * nz + cell(r[i].z, box.z, nz), i};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<Vec3> sorted(n);
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = r[key[k].second];
+  return sorted;
 }
 
 std::vector<ParticleState> thermal_state(const std::vector<Vec3>& positions, const Vec3& box,

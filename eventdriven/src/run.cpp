@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <time.h>
+
 #include "bagnold/ed/error.hpp"
 
 namespace bagnold::ed {
@@ -23,6 +25,12 @@ constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 constexpr std::uint32_t kCheckpointVersion = 1;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -143,6 +151,7 @@ void Run::close_block() {
 
 bool Run::advance(std::uint64_t chunk) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   const std::uint64_t c0 = engine_->collisions();
   const std::uint64_t target = std::min(end_, c0 + chunk);
   const double n = static_cast<double>(config_.n);
@@ -193,6 +202,7 @@ bool Run::advance(std::uint64_t chunk) {
     }
   }
   wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  cpu_seconds_ += process_cpu_seconds() - cpu_start;
   collisions_this_process_ += engine_->collisions() - c0;
   return finished();
 }
@@ -206,6 +216,7 @@ RunSummary Run::summary() const {
   s.time = engine_->time();
   s.wall_seconds = wall_seconds_;
   s.collisions_per_s = wall_seconds_ > 0 ? static_cast<double>(collisions_this_process_) / wall_seconds_ : 0.0;
+  s.cpu_collisions_per_s = cpu_seconds_ > 0 ? static_cast<double>(collisions_this_process_) / cpu_seconds_ : 0.0;
   if (engine_->collapsed()) {
     s.status = "collapsed";
     s.reason = engine_->collapse_reason();

@@ -47,6 +47,7 @@ struct RunSummary {
   double time = 0.0;
   double collisions_per_s = 0.0;  // this process only (a resumed run counts from the resume)
   double wall_seconds = 0.0;
+  double cpu_collisions_per_s = 0.0;  // the same per CPU second of this process (shared machines)
   // Averages over the averaging window with block errors. Stresses as Bagnold
   // coefficients (B_ii = P_ii / gammadot^2, B_xy = -P_xy / gammadot^2) when
   // sheared; T, Trot in gammadot^2 d^2 when sheared.
@@ -113,7 +114,7 @@ class Run {
   double block_start_time_ = 0.0, average_start_time_ = 0.0;
   bool averaging_ = false;
   // Timing of this process (not checkpointed).
-  double wall_seconds_ = 0.0;
+  double wall_seconds_ = 0.0, cpu_seconds_ = 0.0;
   std::uint64_t collisions_this_process_ = 0;
 };
 
