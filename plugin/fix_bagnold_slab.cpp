@@ -1,5 +1,7 @@
 #include "fix_bagnold_slab.h"
 
+#include "bagnold/diagnostics/slab_json.hpp"
+
 #include <mpi.h>
 
 #include <cmath>
@@ -35,10 +37,6 @@ int status_code(bd::FlowStatus s)
   return -1;
 }
 
-std::string json_number(double v)
-{
-  return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string("null");
-}
 }    // namespace
 
 FixBagnoldSlab::FixBagnoldSlab(LAMMPS *lmp, int narg, char **arg) :
@@ -234,75 +232,24 @@ void FixBagnoldSlab::post_run()
 void FixBagnoldSlab::write_json() const
 {
   if (comm->me != 0) return;
-  const auto prof = averager->profile();
+  // The same document as the LIGGGHTS adapter writes (core slab_json).
   bd::SlabAverager copy = *averager;
-  copy.set_bulk(bulk_range(prof));
-  const auto s = copy.summary();
-  const double surface = bd::free_surface(prof);
-  const double dt = update->dt;
-  auto est = [](const bd::Estimate &e) {
-    return fmt::format("{{\"mean\": {}, \"err\": {}, \"blocks\": {}}}", json_number(e.mean), json_number(e.error),
-                       e.blocks);
-  };
-  std::string out = "{\n";
-  out += fmt::format("  \"style\": \"bagnold/slab\",\n  \"status\": \"{}\",\n", bd::to_string(s.status));
-  out += fmt::format("  \"samples\": {},\n  \"blocks\": {},\n  \"block_size\": {},\n  \"nevery\": {},\n",
-                     copy.samples(), copy.blocks(), block_size, nevery);
-  out += fmt::format("  \"dt\": {},\n  \"first_step\": {},\n  \"last_step\": {},\n  \"time_sampled\": {},\n",
-                     json_number(dt), first_step, last_step,
-                     json_number(first_step >= 0 ? (last_step - first_step + nevery) * dt : 0.0));
-  out += fmt::format("  \"ylo\": {},\n  \"yhi\": {},\n  \"nslab\": {},\n  \"surface\": {},\n", json_number(grid.y_lo),
-                     json_number(grid.y_hi), grid.slabs, json_number(surface));
-  out += fmt::format("  \"bulk\": [{}, {}],\n", json_number(copy.bulk().lo), json_number(copy.bulk().hi));
-  out += fmt::format("  \"phi\": {},\n  \"ux\": {},\n  \"gammadot\": {},\n", est(s.phi), est(s.ux), est(s.gammadot));
-  out += fmt::format("  \"Bxx\": {},\n  \"Byy\": {},\n  \"Bzz\": {},\n  \"Bxy\": {},\n", est(s.bxx), est(s.byy),
-                     est(s.bzz), est(s.bxy));
-  out += fmt::format("  \"stress_ratio\": {},\n", est(s.stress_ratio));
-  out += fmt::format("  \"ux_trend_per_block\": {{\"slope\": {}, \"err\": {}}},\n", json_number(s.ux_trend.slope),
-                     json_number(s.ux_trend.error));
-  out += fmt::format("  \"P\": [{}, {}, {}, {}, {}, {}],\n", json_number(s.mean.p[0]), json_number(s.mean.p[1]),
-                     json_number(s.mean.p[2]), json_number(s.mean.p[3]), json_number(s.mean.p[4]),
-                     json_number(s.mean.p[5]));
+  copy.set_bulk(bulk_range(copy.profile()));
+  bd::SlabRunInfo info;
+  info.block_size = static_cast<std::size_t>(block_size);
+  info.nevery = nevery;
+  info.dt = update->dt;
+  info.first_step = first_step;
+  info.last_step = last_step;
+  bd::SlabContactSeries series;
   if (!coord_id.empty()) {
-    out += fmt::format("  \"Z\": {},\n", est(z_series.result()));
-    std::string pz;
-    for (std::size_t k = 0; k < pz_sum.size(); ++k)
-      pz += (k ? ", " : "") + json_number(pz_sum[k] / static_cast<double>(z_series.samples()));
-    out += fmt::format("  \"P_Z\": [{}],\n", pz);
+    series.z = &z_series;
+    series.pz_sum = &pz_sum;
   }
   if (!forceratio_id.empty()) {
-    out += fmt::format("  \"force_ratio\": {},\n", est(fr_series.result()));
-    out += fmt::format("  \"force_ratio_multi\": {},\n", est(fr_multi_series.result()));
+    series.force_ratio = &fr_series;
+    series.force_ratio_multi = &fr_multi_series;
   }
-  auto column = [&](auto get) {
-    std::string c;
-    for (std::size_t k = 0; k < prof.size(); ++k) c += (k ? ", " : "") + json_number(get(prof[k]));
-    return "[" + c + "]";
-  };
-  out += "  \"profile\": {\n";
-  out += fmt::format("    \"y\": {},\n", column([](const bd::SlabProfile &p) { return p.y; }));
-  out += fmt::format("    \"phi\": {},\n", column([](const bd::SlabProfile &p) { return p.fields.phi; }));
-  out += fmt::format("    \"ux\": {},\n", column([](const bd::SlabProfile &p) { return p.fields.u[0]; }));
-  out += fmt::format("    \"gammadot\": {},\n", column([](const bd::SlabProfile &p) { return p.gammadot; }));
-  const char *names[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-  for (int k = 0; k < 6; ++k) {
-    out += fmt::format("    \"Pkin_{}\": {},\n", names[k],
-                       column([k](const bd::SlabProfile &p) { return p.fields.p_kin[k]; }));
-    out += fmt::format("    \"Pcon_{}\": {},\n", names[k],
-                       column([k](const bd::SlabProfile &p) { return p.fields.p_con[k]; }));
-  }
-  out += fmt::format("    \"Byy\": {},\n", column([](const bd::SlabProfile &p) { return p.byy; }));
-  out += fmt::format("    \"Bxy\": {}\n", column([](const bd::SlabProfile &p) { return p.bxy; }));
-  out += "  }\n}\n";
-
-  const std::string tmp = file + ".tmp";
-  FILE *fp = fopen(tmp.c_str(), "w");
-  if (fp == nullptr) {
-    error->warning(FLERR, "{}: cannot write {}", style_name, tmp);
-    return;
-  }
-  fputs(out.c_str(), fp);
-  fclose(fp);
-  if (std::rename(tmp.c_str(), file.c_str()) != 0)
-    error->warning(FLERR, "{}: cannot rename {} to {}", style_name, tmp, file);
+  if (!bd::write_file_atomically(file, bd::slab_json(copy, info, series)))
+    error->warning(FLERR, "{}: cannot write {}", style_name, file);
 }

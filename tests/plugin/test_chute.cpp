@@ -1,45 +1,50 @@
-// A small chute (inputs/lammps/chute.lmp, quick geometry) runs to a steady
-// state and satisfies the momentum balance B_xy/B_yy = tan(theta) within its
-// error bar (3 sigma, plus 3 % for the residual acceleration a steady-state
-// test of this length cannot resolve). Label: lammps;slow (a few minutes on 2 ranks).
+// `bagnold chute --preset quick` (inputs/lammps/chute.lmp, 10 x 5 x 20 d at
+// 24 deg, k_n = 2e5, 2 ranks): runs to a steady state and satisfies the
+// momentum balance B_xy/B_yy = tan(theta) within its error bar (3 sigma plus
+// 3 % for a residual acceleration below what the trend test resolves), with
+// finite B_ij, Z and force ratio, and writes the HDF5 result file.
+// Label lammps;slow: a few minutes on 2 cores.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
-#include <regex>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "lmp_runner.hpp"
 
-using bagnold::test::read_text;
-using bagnold::test::run_lmp;
-
-namespace {
-// "key": {"mean": M, "err": E ...} -> (M, E)
-std::pair<double, double> estimate(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": \\{\"mean\": ([^,]+), \"err\": ([^,]+),");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) return {std::nan(""), std::nan("")};
-  auto num = [](const std::string& s) { return s == "null" ? std::nan("") : std::stod(s); };
-  return {num(m[1]), num(m[2])};
+TEST(ChuteCommand, QuickPresetIsSteadyAndBalancesMomentum) {
+  const std::string dir = std::filesystem::temp_directory_path() / "bagnold-chute-test";
+  std::filesystem::create_directories(dir);
+  const std::string h5 = dir + "/quick.h5";
+  std::filesystem::remove(h5);
+  const std::string cmd = std::string("'") + BAGNOLD_CLI +
+                          "' chute --theta 24 --kn 2e5 --preset quick --np 2 --format json --out '" + h5 +
+                          "' > '" + dir + "/out.json' 2> '" + dir + "/err.txt'";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << bagnold::test::read_text(dir + "/err.txt");
+  const auto j = nlohmann::json::parse(bagnold::test::read_text(dir + "/out.json"));
+  EXPECT_EQ(j["status"], "steady") << j.dump(2);
+  for (const char* key : {"theta", "kn", "phi", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Bxx_err", "Byy_err",
+                          "Bzz_err", "Bxy_err", "Z", "force_ratio", "tan_theta_check"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    ASSERT_TRUE(j[key].is_number()) << key << " = " << j[key];
+    EXPECT_TRUE(std::isfinite(j[key].get<double>())) << key;
+  }
+  EXPECT_NEAR(j["tan_theta_check"].get<double>(), 1.0, 3 * j["tan_theta_check_err"].get<double>() + 0.03);
+  EXPECT_GT(j["Bxy"].get<double>(), 0.0);
+  EXPECT_GT(j["Z"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::exists(h5));
 }
-}  // namespace
 
-TEST(Chute, QuickGeometryIsSteadyAndBalancesMomentum) {
-  const double theta = 24.0;
-  const auto run = run_lmp(std::string(BAGNOLD_INPUTS) + "/lammps/chute.lmp",
-                           {{"theta", "24"}, {"kn", "2e5"}, {"Lx", "10"}, {"Lz", "5"}, {"H", "20"},
-                            {"exclude", "5"}, {"t_equil", "40"}, {"t_sample", "30"}, {"block_tau", "3"}},
-                           2);
-  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 4000 ? run.output.size() - 4000 : 0);
-  const std::string json = read_text(run.dir + "/chute.json");
-  EXPECT_NE(json.find("\"status\": \"steady\""), std::string::npos) << json.substr(0, 400);
-  const auto ratio = estimate(json, "stress_ratio");
-  const double tan_theta = std::tan(theta * 3.14159265358979323846 / 180.0);
-  ASSERT_TRUE(std::isfinite(ratio.first) && std::isfinite(ratio.second));
-  EXPECT_NEAR(ratio.first, tan_theta, 3 * ratio.second + 0.03 * tan_theta);
-  for (const char* key : {"Bxx", "Byy", "Bzz", "Bxy", "Z", "force_ratio", "phi"}) {
-    const auto e = estimate(json, key);
-    EXPECT_TRUE(std::isfinite(e.first)) << key;
-    EXPECT_GT(e.first, 0.0) << key;
+TEST(ChuteCommand, BadArgumentsAreUsageErrors) {
+  for (const char* args : {"--preset huge", "--theta 95", "--kn -3", "--np 0", "--format csv"}) {
+    const std::string cmd = std::string("'") + BAGNOLD_CLI + "' chute " + args + " > /dev/null 2>&1";
+    const int rc = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << args;
   }
 }
