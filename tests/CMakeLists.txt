@@ -81,7 +81,7 @@ if(TARGET bagnold-liggghts)
   add_dependencies(liggghts_tests bagnold-liggghts)
   bagnold_add_gtest(chute_liggghts_tests
     SOURCES liggghts/test_chute_liggghts.cpp ${PROJECT_SOURCE_DIR}/apps/src/chute_liggghts.cpp
-    LABELS "unit;liggghts")
+    LABELS unit)
   target_include_directories(chute_liggghts_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
   target_compile_definitions(chute_liggghts_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
   if(TARGET bagnold-lmp)
