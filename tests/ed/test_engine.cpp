@@ -121,6 +121,32 @@ TEST(EngineLeesEdwards, MomentumConservedAndInvariantsHold) {
   EXPECT_EQ(e->overlaps_at_contact(), 0u);
 }
 
+// The smallest box the sheared cell lists allow (6 cells along x) and a
+// non-cubic box: the all-pairs prediction invariant and no overlaps.
+TEST(EngineLeesEdwards, SmallestAndNonCubicBoxesKeepInvariants) {
+  struct Case {
+    std::size_t n;
+    double phi;
+    Vec3 aspect;
+  };
+  for (const Case& k : {Case{250, 0.55, {1, 1, 1}}, Case{1000, 0.5, {1, 1.5, 0.8}}}) {
+    const Vec3 box = ed::box_for(k.n, k.phi, k.aspect);
+    ed::Random rng(6);
+    const auto pos = ed::random_packing(k.n, box, rng);
+    ed::EngineConfig c;
+    c.shear = 1.0;
+    c.restitution = {0.9, 0.9};
+    c.box = box;
+    ed::Engine e(c, ed::thermal_state(pos, box, 1.0, 1.0, rng));
+    for (int chunk = 1; chunk <= 10; ++chunk) {
+      ASSERT_TRUE(e.run(5000u * static_cast<unsigned>(chunk)));
+      const auto rep = e.validate_state();
+      ASSERT_TRUE(rep.ok()) << "N = " << k.n << " after " << e.collisions() << ": " << rep.describe();
+    }
+    EXPECT_EQ(e.overlaps_at_contact(), 0u);
+  }
+}
+
 // Both queues give the same event sequence (bitwise identical state).
 TEST(EngineQueues, TreeAndLinearScanGiveIdenticalRuns) {
   auto a = make_engine(500, 0.55, 0.9, 0.9, 1.0, 5, ed::QueueKind::tournament_tree);
