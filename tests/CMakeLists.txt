@@ -79,6 +79,11 @@ if(TARGET bagnold-liggghts)
   target_compile_definitions(liggghts_tests PRIVATE
     BAGNOLD_LIGGGHTS_EXE="$<TARGET_FILE:bagnold-liggghts>" BAGNOLD_LMP_EXE="${_bagnold_lmp_exe}")
   add_dependencies(liggghts_tests bagnold-liggghts)
+  # The full quick-preset LIGGGHTS chute on 2 ranks (~2-5 min): slow only.
+  add_test(NAME LiggghtsChuteDeck.QuickPresetTwoRanks_slow
+           COMMAND liggghts_tests --gtest_filter=LiggghtsChuteDeck.DISABLED_QuickPresetTwoRanks
+                   --gtest_also_run_disabled_tests)
+  set_tests_properties(LiggghtsChuteDeck.QuickPresetTwoRanks_slow PROPERTIES LABELS "liggghts;slow" TIMEOUT 1200)
   bagnold_add_gtest(chute_liggghts_tests
     SOURCES liggghts/test_chute_liggghts.cpp ${PROJECT_SOURCE_DIR}/apps/src/chute_liggghts.cpp
     LABELS unit)

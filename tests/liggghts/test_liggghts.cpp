@@ -348,3 +348,55 @@ TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.line << "\n" << r.output;
   }
 }
+
+namespace {
+// inputs/liggghts/chute.liggghts with the variables `bagnold chute` passes for
+// --preset quick (10 d x 5 d, H = 20 d, bulk excludes 5 d, block 3 tau).
+nlohmann::json production_chute(int np, double t_equil, double t_sample, const std::string& tag) {
+  const fs::path dir = scratch("deck_" + tag);
+  const EngineRun r = run_in(
+      dir, mpirun(np) + kLiggghts + " -in " + kSource + "/inputs/liggghts/chute.liggghts -log log.liggghts" +
+               " -var theta 24 -var kn 200000 -var en 0.9 -var et 0.9 -var Lx 10 -var Lz 5 -var H 20 -var exclude 5"
+               " -var block_tau 3 -var dt_fraction 50 -var calibrated no -var u_surface -1 -var t_equil " +
+               std::to_string(t_equil) + " -var t_sample " + std::to_string(t_sample) + " -var out chute.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir / "chute.json");
+  if (!in) return nlohmann::json::object();
+  return nlohmann::json::parse(in);
+}
+
+void expect_bagnold_chute_keys(const nlohmann::json& doc) {
+  // What apps/src/cmd_chute.cpp reads from the fix bagnold/slab summary.
+  for (const char* k : {"status", "phi", "ux", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Z", "force_ratio",
+                        "force_ratio_multi", "stress_ratio", "surface", "bulk", "samples", "time_sampled", "profile",
+                        "P_Z"})
+    EXPECT_TRUE(doc.contains(k)) << k;
+  for (const char* k : {"phi", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Z", "force_ratio"}) {
+    ASSERT_TRUE(doc[k]["mean"].is_number()) << k;
+    EXPECT_TRUE(std::isfinite(doc[k]["mean"].get<double>())) << k;
+  }
+  EXPECT_EQ(doc["profile"]["y"].size(), 28u);  // nslab = H + 8
+}
+}  // namespace
+
+TEST(LiggghtsChuteDeck, QuickGeometryWritesTheSummaryBagnoldChuteReads) {
+  // Shortened (10 + 12 tau, ~30 s): the deck's stages all run and the summary is complete.
+  const auto doc = production_chute(1, 10, 12, "quick_short");
+  expect_bagnold_chute_keys(doc);
+  const double phi = doc["phi"]["mean"].get<double>();
+  EXPECT_GT(phi, 0.45);
+  EXPECT_LT(phi, 0.62);
+  EXPECT_GT(doc["gammadot"]["mean"].get<double>(), 0.05);  // flowing at 24 deg
+}
+
+// Slow (ctest -L slow): the full quick preset on 2 ranks, 40 + 30 tau.
+TEST(LiggghtsChuteDeck, DISABLED_QuickPresetTwoRanks) {
+  const auto doc = production_chute(2, 40, 30, "quick_np2");
+  expect_bagnold_chute_keys(doc);
+  const std::string status = doc["status"].get<std::string>();
+  EXPECT_TRUE(status == "steady" || status == "accelerating") << status;
+  const double ratio = doc["stress_ratio"]["mean"].get<double>();
+  std::printf("quick preset, 2 ranks: status %s, B_xy/B_yy = %.4f +- %.4f (tan 24 = 0.4452)\n", status.c_str(),
+              ratio, doc["stress_ratio"]["err"].get<double>());
+  EXPECT_NEAR(ratio, std::tan(24.0 * kPi / 180.0), 0.1);
+}
