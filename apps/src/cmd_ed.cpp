@@ -25,6 +25,7 @@ struct EdOptions {
   std::string equilibrate = "2e4", average = "2e4", seed = "1", tc = "0", blocks = "20";
   std::string out, checkpoint, resume, queue = "tree";
   std::string checkpoint_every = "0";
+  std::string aspect = "1,1";
   std::string format = "table";
   bool no_rdf = false;
   // Which physics flags were given (they may not be combined with --resume).
@@ -55,6 +56,10 @@ ed::RunConfig config_from(const EdOptions& o) {
   c.blocks = static_cast<int>(parse_count("--blocks", o.blocks, 2, 1000));
   c.queue = ed::parse_queue_kind(o.queue);
   c.rdf = !o.no_rdf;
+  const auto ratios = parse_number_list("--aspect", o.aspect);
+  if (ratios.size() != 2)
+    throw UsageError(fmt::format("--aspect = '{}' must be two ratios L_y/L_x,L_z/L_x", o.aspect));
+  c.aspect = {1.0, ratios[0], ratios[1]};
   ed::check_run_config(c);  // InvalidInput -> usage error
   return c;
 }
@@ -255,6 +260,7 @@ void register_ed(CLI::App& app) {
       {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off"},
       {"--blocks", &o->blocks, "blocks for the error bars"},
       {"--queue", &o->queue, "event queue: tree | linear (reference, slow)"},
+      {"--aspect", &o->aspect, "box side ratios L_y/L_x,L_z/L_x (each in (0.1, 10))"},
   };
   for (const auto& f : physics) {
     auto* opt = cmd->add_option(f.name, *f.value, f.help)->capture_default_str();
