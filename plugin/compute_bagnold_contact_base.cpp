@@ -37,12 +37,23 @@ void ComputeBagnoldContactBase::init()
 
 void ComputeBagnoldContactBase::tally_contacts()
 {
+  // The merged tallies cover every atom whatever the group or range, so
+  // coord and forceratio computes sampling the same step share them.
+  static BagnoldAdapter::StepKey shared_key;
+  static std::vector<bd::ContactTally> shared_tallies;
   BagnoldAdapter::gather_particles(lmp, groupbit, false, particles);
-  BagnoldAdapter::gather_contacts(lmp, contacts);
+  const auto key = BagnoldAdapter::step_key(lmp);
+  if (key == shared_key) {
+    tallies = shared_tallies;
+    return;
+  }
+  const auto &step_contacts = BagnoldAdapter::step_contacts(lmp);
   const int nall = atom->nlocal + atom->nghost;
   tallies.assign(nall, bd::ContactTally{});
-  bd::tally_contacts(contacts, tallies);
+  bd::tally_contacts(step_contacts, tallies);
   if (force->newton_pair) comm->reverse_comm_compute(this);
+  shared_tallies = tallies;
+  shared_key = key;
 }
 
 int ComputeBagnoldContactBase::pack_reverse_comm(int n, int first, double *buf)

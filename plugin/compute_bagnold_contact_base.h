@@ -25,7 +25,6 @@ class ComputeBagnoldContactBase : public Compute {
   std::string style_name;
   bagnold::diagnostics::YRange range;
   std::vector<bagnold::diagnostics::Particle> particles;    // owned atoms
-  std::vector<bagnold::diagnostics::Contact> contacts;
   std::vector<bagnold::diagnostics::ContactTally> tallies;  // owned + ghost atoms
 
   // Parses ylo/yhi at arg[iarg]; returns true and advances iarg if it did.

@@ -137,7 +137,7 @@ void FixBagnoldSlab::init()
 void FixBagnoldSlab::end_of_step()
 {
   BagnoldAdapter::gather_particles(lmp, groupbit, true, particles);
-  BagnoldAdapter::gather_contacts(lmp, contacts);
+  const auto &contacts = BagnoldAdapter::step_contacts(lmp);
   bd::SlabSums local = bd::sample_slabs(grid, particles, static_cast<std::size_t>(atom->nlocal), contacts);
   bd::SlabSums global(grid.slabs);
   MPI_Allreduce(local.data().data(), global.data().data(), static_cast<int>(local.data().size()), MPI_DOUBLE,

@@ -43,7 +43,6 @@ class FixBagnoldSlab : public Fix {
   bigint first_step = -1, last_step = -1;
 
   std::vector<bagnold::diagnostics::Particle> particles;
-  std::vector<bagnold::diagnostics::Contact> contacts;
 
   // Cached outputs, refreshed when samples change.
   long cached_samples = -1;

@@ -8,6 +8,8 @@
 #include "force.h"
 #include "lammps.h"
 #include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
 #include "pair.h"
 #include "utils.h"
 
@@ -88,4 +90,27 @@ void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
       out.push_back(c);
     }
   }
+}
+
+BagnoldAdapter::StepKey BagnoldAdapter::step_key(LAMMPS *lmp)
+{
+  StepKey k;
+  k.lmp = lmp;
+  k.step = lmp->update->ntimestep;
+  k.lastcall = lmp->neighbor->lastcall;
+  k.nlocal = lmp->atom->nlocal;
+  k.nghost = lmp->atom->nghost;
+  return k;
+}
+
+const std::vector<bd::Contact> &BagnoldAdapter::step_contacts(LAMMPS *lmp)
+{
+  static StepKey key;
+  static std::vector<bd::Contact> contacts;
+  const StepKey now = step_key(lmp);
+  if (!(now == key)) {
+    gather_contacts(lmp, contacts);
+    key = now;
+  }
+  return contacts;
 }

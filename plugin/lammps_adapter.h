@@ -34,6 +34,24 @@ void gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts,
 // owner lists the same pair).
 void gather_contacts(LAMMPS *lmp, std::vector<bagnold::diagnostics::Contact> &out);
 
+// gather_contacts() evaluated at most once per timestep: fix bagnold/slab,
+// compute bagnold/coord and compute bagnold/forceratio sampling the same
+// step share one evaluation. The cache is keyed on this LAMMPS instance, the
+// timestep, the last neighbor-list build and the atom counts.
+const std::vector<bagnold::diagnostics::Contact> &step_contacts(LAMMPS *lmp);
+
+// Key of the current step for such caches.
+struct StepKey {
+  const LAMMPS *lmp = nullptr;
+  long long step = -1, lastcall = -1;
+  int nlocal = -1, nghost = -1;
+  bool operator==(const StepKey &o) const
+  {
+    return lmp == o.lmp && step == o.step && lastcall == o.lastcall && nlocal == o.nlocal && nghost == o.nghost;
+  }
+};
+StepKey step_key(LAMMPS *lmp);
+
 }    // namespace BagnoldAdapter
 }    // namespace LAMMPS_NS
 
