@@ -1,7 +1,6 @@
 #include "bagnold/ed/engine.hpp"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <sstream>
 
@@ -18,16 +17,6 @@ std::string num(double x) {
 }
 
 int wrap_index(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
-
-// Interleaves the bits of three cell coordinates (Morton / Z order).
-std::uint64_t morton(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  std::uint64_t key = 0;
-  for (int b = 0; b < 21; ++b)
-    key |= (static_cast<std::uint64_t>((x >> b) & 1u) << (3 * b + 2)) |
-           (static_cast<std::uint64_t>((y >> b) & 1u) << (3 * b + 1)) |
-           (static_cast<std::uint64_t>((z >> b) & 1u) << (3 * b));
-  return key;
-}
 
 }  // namespace
 
@@ -87,35 +76,6 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   queue_->reset(n + 1);
   for (std::size_t i = 0; i < n; ++i) predict(i);
   schedule_phase_event();
-  next_renumber_ = n >= kRenumberMinN ? kRenumberEvery * n : ~std::uint64_t{0};
-}
-
-void Engine::renumber() {
-  const std::size_t n = p_.size();
-  std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
-  for (std::size_t i = 0; i < n; ++i)
-    key[i] = {morton(static_cast<std::uint32_t>(cc_[i][0]), static_cast<std::uint32_t>(cc_[i][1]),
-                     static_cast<std::uint32_t>(cc_[i][2])),
-              i};
-  std::sort(key.begin(), key.end());
-  std::vector<std::uint32_t> new_index(n);
-  for (std::size_t k = 0; k < n; ++k) new_index[key[k].second] = static_cast<std::uint32_t>(k);
-  auto permute = [&](auto& v) {
-    auto old = v;
-    for (std::size_t k = 0; k < n; ++k) v[k] = old[key[k].second];
-  };
-  permute(p_);
-  permute(w_);
-  permute(count_);
-  permute(last_collision_);
-  permute(rapid_);
-  permute(ev_);
-  permute(cc_);
-  for (auto& e : ev_) e.partner = new_index[e.partner];
-  // Cell lists in the new order (each list ascending in index).
-  std::fill(head_.begin(), head_.end(), -1);
-  for (std::size_t k = n; k-- > 0;) insert_in_cell(k, cell_index(cc_[k][0], cc_[k][1], cc_[k][2]));
-  for (std::size_t k = 0; k < n; ++k) queue_->update(k, ev_[k].time);
 }
 
 void Engine::build_cells() {
@@ -464,12 +424,6 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
     }
     now_ = t;
     ++events_;
-    if (collisions_ >= next_renumber_) {
-      renumber();
-      next_renumber_ += kRenumberEvery * p_.size();
-      --events_;
-      continue;  // the top slot has a new number
-    }
     if (slot == phase_slot) {
       process_phase_change();
       continue;
@@ -602,7 +556,6 @@ void Engine::save(BinaryWriter& out) const {
   out.put(overlaps_);
   out.put(max_overlap_);
   out.put(boundary_px_);
-  out.put(next_renumber_);
   out.put(static_cast<std::uint8_t>(collapsed_));
   out.put_string(collapse_reason_);
 }
@@ -677,7 +630,6 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   e->overlaps_ = in.get<std::uint64_t>();
   e->max_overlap_ = in.get<double>();
   e->boundary_px_ = in.get<double>();
-  e->next_renumber_ = in.get<std::uint64_t>();
   e->collapsed_ = in.get<std::uint8_t>() != 0;
   e->collapse_reason_ = in.get_string();
   e->queue_ = make_event_queue(c.queue);

@@ -147,22 +147,6 @@ TEST(EngineLeesEdwards, SmallestAndNonCubicBoxesKeepInvariants) {
   }
 }
 
-// N >= 8192 is renumbered (Morton order of cells) every 20 collisions per
-// particle: the state must stay valid and momentum bookkeeping exact across it.
-TEST(EngineRenumber, LargeShearedSystemKeepsInvariantsAcrossRenumbering) {
-  auto e = make_engine(ed::Engine::kRenumberMinN, 0.5, 0.9, 0.9, 1.0, 8);
-  Vec3 p0;
-  for (std::size_t i = 0; i < e->size(); ++i) p0 += e->velocity(i);
-  ASSERT_TRUE(e->run(45 * e->size()));  // two renumberings
-  const auto rep = e->validate_state();
-  ASSERT_TRUE(rep.ok()) << rep.describe();
-  Vec3 p1;
-  for (std::size_t i = 0; i < e->size(); ++i) p1 += e->velocity(i);
-  EXPECT_NEAR(p1.x - e->boundary_momentum_x(), p0.x, 1e-8);
-  EXPECT_NEAR(p1.y, p0.y, 1e-8);
-  EXPECT_EQ(e->overlaps_at_contact(), 0u);
-}
-
 // Both queues give the same event sequence (bitwise identical state).
 TEST(EngineQueues, TreeAndLinearScanGiveIdenticalRuns) {
   auto a = make_engine(500, 0.55, 0.9, 0.9, 1.0, 5, ed::QueueKind::tournament_tree);

@@ -77,9 +77,6 @@ class Engine {
 
   // Current state, computed without modifying the lazy store.
   std::size_t size() const { return p_.size(); }
-  // Particles are renumbered (Morton order of cells) for N >= this.
-  static constexpr std::size_t kRenumberMinN = 8192;
-  static constexpr std::uint64_t kRenumberEvery = 20;  // collisions per particle
   double time() const { return now_; }
   Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
   Vec3 velocity(std::size_t i) const { return p_[i].v; }
@@ -148,7 +145,6 @@ class Engine {
   void process_crossing(std::size_t i);
   void process_phase_change();
   void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
-  void renumber();
 
   EngineConfig config_;
   std::vector<Particle> p_;
@@ -168,9 +164,6 @@ class Engine {
   std::int64_t phase_count_ = 0;  // cell widths the LE offset has moved
   std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
   double max_overlap_ = 0.0, boundary_px_ = 0.0;
-  // Large systems are renumbered in Morton order of their cells every
-  // kRenumberEvery * N collisions so that neighbours stay close in memory.
-  std::uint64_t next_renumber_ = 0;
   bool collapsed_ = false;
   std::string collapse_reason_;
 };
