@@ -12,7 +12,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=$(realpath "${1:-$here/build/plugin/bagnold-lmp}")
 [ $# -gt 0 ] && shift
 ranks=${*:-1 2}
-tau=${BENCH_TAU:-2}
+tau=${BENCH_TAU:-3}
+equil=${BENCH_EQUIL:-20}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 root=""
@@ -20,7 +21,7 @@ root=""
 for np in $ranks; do
   if [ "$np" = 1 ]; then run="$lmp"; else run="mpirun $root --oversubscribe -np $np $lmp"; fi
   (cd "$work" && $run -in "$here/inputs/lammps/chute.lmp" -log none -echo none \
-      -var t_equil "$tau" -var t_bare "$tau" -var t_sample "$tau" -var theta 24 -var kn 2e5 > "out$np.txt" 2>&1) ||
+      -var t_equil "$equil" -var t_bare "$tau" -var t_sample "$tau" -var theta 24 -var kn 2e5 > "out$np.txt" 2>&1) ||
     { echo "bagnold-lmp failed on $np ranks, see $work/out$np.txt"; tail -5 "$work/out$np.txt"; exit 1; }
   # The last two runs: the bare segment, the measurement (diagnostics). The
   # diagnostics run in end_of_step, i.e. in LAMMPS' "Modify" timer: its
