@@ -134,9 +134,10 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
                       {"cpu_collisions_per_s", s.cpu_collisions_per_s},
                       {"time", s.time}};
   if (!s.reason.empty()) j["reason"] = s.reason;
+  // No completed block (a run that collapsed early): no estimate, null.
   auto est = [&](const std::string& name, const ed::Estimate& e) {
-    j[name] = e.value;
-    j[name + "_err"] = e.error;
+    j[name] = s.blocks_done > 0 ? nlohmann::json(e.value) : nlohmann::json(nullptr);
+    j[name + "_err"] = s.blocks_done > 1 ? nlohmann::json(e.error) : nlohmann::json(nullptr);
   };
   est("T", s.T);
   est("Trot", s.Trot);
@@ -150,8 +151,9 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   est("gc_rdf", s.gc_rdf);
   est("gc_rdf_fine", s.gc_rdf_fine);
   j["gc_torquato"] = gc_torquato;
-  j["gc_over_torquato"] = s.gc_collision.value / gc_torquato;
-  j["gc_agreement"] = s.gc_rdf.value / s.gc_collision.value - 1.0;
+  j["blocks"] = s.blocks_done;
+  j["gc_over_torquato"] = s.blocks_done ? nlohmann::json(s.gc_collision.value / gc_torquato) : nlohmann::json(nullptr);
+  j["gc_agreement"] = s.blocks_done ? nlohmann::json(s.gc_rdf.value / s.gc_collision.value - 1.0) : nlohmann::json(nullptr);
   j["Q6"] = s.Q6;
   j["q6"] = s.q6;
   j["ordered"] = s.ordered;

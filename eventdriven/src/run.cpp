@@ -277,6 +277,7 @@ RunSummary Run::summary() const {
     s.rdf_fine_g.push_back(gf[b]);
   }
   s.series = series_;
+  s.blocks_done = static_cast<int>(blocks_.size());
   return s;
 }
 

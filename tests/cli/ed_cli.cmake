@@ -24,3 +24,7 @@ bagnold_cli_test(ed_resume_with_phi 2 "--phi cannot be combined with --resume"
                  ed --resume x.ckpt --phi 0.5)
 bagnold_cli_test(ed_tiny_run_json 0 "\"status\": \"complete\""
                  ed --phi 0.5 --n 500 --equilibrate 10 --average 20 --blocks 4 --format json)
+# Inelastic collapse beyond phi = 0.57 (as in the study) ends as status
+# "collapsed" with a reason, exit 0, no estimates - never a hang.
+bagnold_cli_test(ed_collapse_reported 0 "\"status\": \"collapsed\""
+                 ed --phi 0.60 --n 500 --format json)

@@ -7,6 +7,7 @@
 
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
+#include "bagnold/ed/measurements.hpp"
 #include "bagnold/ed/run.hpp"
 
 namespace ed = bagnold::ed;
@@ -206,4 +207,28 @@ TEST(RunConfig, BadInputNamesValueAndRange) {
   c = {};
   c.shear = -1;
   EXPECT_NE(message(c).find("shear rate = -1"), std::string::npos) << message(c);
+}
+
+// TC model (Luding & McNamara 1998): a collision less than t_c after either
+// partner's previous one is elastic and smooth. With t_c longer than the run
+// every particle's second and later collisions conserve energy exactly.
+TEST(EngineTc, CollisionsWithinTcAreElastic) {
+  const std::size_t n = 500;
+  const Vec3 box = ed::box_for(n, 0.3);
+  ed::Random rng(12);
+  const auto pos = ed::random_packing(n, box, rng);
+  ed::EngineConfig c;
+  c.box = box;
+  c.restitution = {0.5, 0.0};
+  c.tc = 1e6;
+  ed::Engine e(c, ed::thermal_state(pos, box, 1.0, 0.0, rng));
+  ed::CollisionAccumulator acc;
+  e.add_observer(&acc);
+  ASSERT_TRUE(e.run(20000));
+  const double e1 = kinetic_energy(e);
+  const auto first = acc.collisions() - acc.tc_collisions();  // at most one per particle pair start
+  EXPECT_LE(first, n);
+  ASSERT_TRUE(e.run(120000));
+  EXPECT_NEAR(kinetic_energy(e) / e1, 1.0, 1e-11);
+  EXPECT_EQ(acc.collisions() - acc.tc_collisions(), first);
 }

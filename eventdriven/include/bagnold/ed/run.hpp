@@ -61,6 +61,7 @@ struct RunSummary {
   double max_overlap = 0.0;
   double tc_fraction = 0.0;       // fraction of collisions made elastic by the TC model
   double averaged_collisions_per_particle = 0.0;
+  int blocks_done = 0;  // blocks behind the estimates (0: no estimate)
   std::vector<double> rdf_r, rdf_g, rdf_fine_r, rdf_fine_g;
   // Time series, one row per 10 collisions per particle: time, collisions per
   // particle, T, Trot (raw units).
