@@ -10,12 +10,19 @@ target_compile_definitions(lammps_tests PRIVATE
   BAGNOLD_INPUTS="${PROJECT_SOURCE_DIR}/inputs")
 add_dependencies(lammps_tests bagnold-lmp)
 
-# `bagnold chute` end to end (the quick preset takes minutes: lammps;slow).
-bagnold_add_gtest(lammps_chute_tests
-  SOURCES lmp_runner.cpp test_chute.cpp
-  LIBS nlohmann_json::nlohmann_json
-  LABELS "lammps;slow"
-  TIMEOUT 3600)
+# `bagnold chute` end to end (the quick preset takes minutes): labels lammps
+# and slow. Registered with add_test: through gtest_discover_tests (and so
+# bagnold_add_gtest) a two-label list reaches set_tests_properties split into
+# separate arguments ("LABELS lammps slow"), which drops the slow label.
+add_executable(lammps_chute_tests lmp_runner.cpp test_chute.cpp)
+target_link_libraries(lammps_chute_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(lammps_chute_tests PRIVATE
   BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_CLI="$<TARGET_FILE:bagnold>")
+bagnold_warnings(lammps_chute_tests)
 add_dependencies(lammps_chute_tests bagnold-lmp bagnold)
+add_test(NAME ChuteCommand.QuickPresetIsSteadyAndBalancesMomentum
+         COMMAND lammps_chute_tests --gtest_filter=ChuteCommand.QuickPresetIsSteadyAndBalancesMomentum)
+set_tests_properties(ChuteCommand.QuickPresetIsSteadyAndBalancesMomentum PROPERTIES LABELS "lammps;slow" TIMEOUT 3600)
+add_test(NAME ChuteCommand.BadArgumentsAreUsageErrors
+         COMMAND lammps_chute_tests --gtest_filter=ChuteCommand.BadArgumentsAreUsageErrors)
+set_tests_properties(ChuteCommand.BadArgumentsAreUsageErrors PROPERTIES LABELS "lammps" TIMEOUT 120)
