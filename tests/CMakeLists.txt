@@ -19,8 +19,17 @@ function(bagnold_add_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+  list(LENGTH T_LABELS n_labels)
+  if(n_labels GREATER 1)
+    # gtest_discover_tests splits a list-valued property into separate
+    # arguments (a test labelled "lammps;slow" got only "lammps"); scanning
+    # the sources keeps the whole list.
+    gtest_add_tests(TARGET ${name} SOURCES ${T_SOURCES} TEST_LIST discovered)
+    set_tests_properties(${discovered} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                         DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 bagnold_add_gtest(theory_tests

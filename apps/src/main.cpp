@@ -3,6 +3,7 @@
 // mapping of errors to exit codes: 0 ok, 2 bad input, 1 anything else.
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const bagnold::analysis::ResultFileError& e) {
     fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "bagnold: error: {}\n", e.what());  // bad input from any room
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "bagnold: failed: {}\n", e.what());
