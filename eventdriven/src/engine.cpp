@@ -73,6 +73,7 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   ev_.assign(n, Pending{});
   build_cells();
   queue_ = make_event_queue(config_.queue);
+  tree_ = dynamic_cast<TournamentTreeQueue*>(queue_.get());
   queue_->reset(n + 1);
   for (std::size_t i = 0; i < n; ++i) predict(i);
   schedule_phase_event();
@@ -84,9 +85,9 @@ void Engine::build_cells() {
     nc_[k] = std::max(1, static_cast<int>(std::floor(config_.box[k])));
     cw_[k] = config_.box[k] / nc_[k];
   }
-  head_.assign(static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2], -1);
-  next_.assign(n, -1);
-  prev_.assign(n, -1);
+  ncells_ = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
+  stride_ = 16;  // count + 15 members (one 64-byte line); grown if a cell fills up
+  cells_.assign(ncells_ * stride_, 0);
   cell_.assign(n, -1);
   cc_.assign(n, {0, 0, 0});
   for (std::size_t i = 0; i < n; ++i) {
@@ -96,22 +97,41 @@ void Engine::build_cells() {
   }
 }
 
+// A cell block holds its members newest first (insertion at the front): the
+// order of the head-inserted linked lists of the first version, so the event
+// sequence (including exact ties and the order of advances) is unchanged,
+// with contiguous members instead of a pointer chain.
+void Engine::grow_cells() {
+  const std::size_t stride = 2 * stride_;
+  std::vector<std::int32_t> grown(ncells_ * stride, 0);
+  for (std::size_t c = 0; c < ncells_; ++c)
+    std::copy(cells_.begin() + static_cast<std::ptrdiff_t>(c * stride_),
+              cells_.begin() + static_cast<std::ptrdiff_t>((c + 1) * stride_),
+              grown.begin() + static_cast<std::ptrdiff_t>(c * stride));
+  cells_.swap(grown);
+  stride_ = stride;
+}
+
 void Engine::insert_in_cell(std::size_t i, int cell) {
-  const auto ii = static_cast<std::int32_t>(i);
+  std::int32_t* b = cell_block(cell);
+  if (static_cast<std::size_t>(b[0]) + 1 >= stride_) {
+    grow_cells();
+    b = cell_block(cell);
+  }
+  for (std::int32_t k = b[0]; k >= 1; --k) b[k + 1] = b[k];
+  b[1] = static_cast<std::int32_t>(i);
+  ++b[0];
   cell_[i] = cell;
-  prev_[i] = -1;
-  next_[i] = head_[cell];
-  if (head_[cell] >= 0) prev_[head_[cell]] = ii;
-  head_[cell] = ii;
 }
 
 void Engine::remove_from_cell(std::size_t i) {
-  if (prev_[i] >= 0)
-    next_[prev_[i]] = next_[i];
-  else
-    head_[cell_[i]] = next_[i];
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
-  next_[i] = prev_[i] = -1;
+  std::int32_t* b = cell_block(cell_[i]);
+  const auto ii = static_cast<std::int32_t>(i);
+  const std::int32_t count = b[0];
+  std::int32_t k = 0;
+  while (k < count && b[1 + k] != ii) ++k;
+  for (; k + 1 < count; ++k) b[1 + k] = b[2 + k];
+  if (count > 0) --b[0];
 }
 
 double Engine::lees_edwards_offset() const {
@@ -190,8 +210,9 @@ void Engine::for_each_neighbor(std::size_t i, F&& f) const {
       for (int a = 0; a < nx_count; ++a) {
         int nx = (first_x + a) % nc_[0];
         if (nx < 0) nx += nc_[0];
-        for (std::int32_t j = head_[cell_index(nx, ny, nz)]; j >= 0; j = next_[j])
-          if (static_cast<std::size_t>(j) != i) f(static_cast<std::size_t>(j));
+        const std::int32_t* b = cell_block(cell_index(nx, ny, nz));
+        for (std::int32_t k = 1; k <= b[0]; ++k)
+          if (static_cast<std::size_t>(b[k]) != i) f(static_cast<std::size_t>(b[k]));
       }
     }
   }
@@ -235,6 +256,23 @@ void Engine::predict(std::size_t i) {
   const Vec3 ri = q.r, vi = q.v;
   const double now = now_;
   std::size_t partner = i;
+  // Pass 1: gather the candidates of the 27 (30 across the sheared boundary)
+  // cells into one array, with the cell's shifted base position and
+  // velocity; a fixed-length copy per cell, so no data-dependent branch.
+  const std::size_t need = 30 * stride_ + kGather;
+  if (cand_.size() < need) {
+    cand_.resize(need);
+    cand_cell_.resize(need);
+    surv_j_.resize(need);
+    surv_bb_.resize(need);
+    surv_c_.resize(need);
+    surv_v2_.resize(need);
+  }
+  std::uint32_t* cand = cand_.data();
+  std::uint8_t* cand_cell = cand_cell_.data();
+  Vec3 base_of[30], vrel_of[30];
+  std::size_t m = 0;
+  int ncell = 0;
   for (int dy = -1; dy <= 1; ++dy) {
     int ny = cy + dy;
     int first_x = cx - 1, nx_count = 3;
@@ -253,37 +291,69 @@ void Engine::predict(std::size_t i) {
       double sz = 0.0;
       if (nz < 0) nz += nc_[2], sz = -L.z;
       else if (nz >= nc_[2]) nz -= nc_[2], sz = L.z;
+      const Vec3 vrel{vi.x - svx, vi.y, vi.z};
+      const int ncx = nc_[0];
       for (int a = 0; a < nx_count; ++a) {
         const int rx = first_x + a;
-        int nx = rx % nc_[0];
-        if (nx < 0) nx += nc_[0];
+        // rx lies in [-ncx - 1, 2 ncx + 1): wrap without a division.
+        int nx = rx;
+        while (nx < 0) nx += ncx;
+        while (nx >= ncx) nx -= ncx;
         const double sx = sx0 + static_cast<double>(rx - nx) * cw_[0];
-        const Vec3 base{ri.x - sx, ri.y - sy, ri.z - sz};
-        const Vec3 vrel{vi.x - svx, vi.y, vi.z};
-        for (std::int32_t jj = head_[cell_index(nx, ny, nz)]; jj >= 0; jj = next_[jj]) {
-          const auto j = static_cast<std::size_t>(jj);
-          if (j == i) continue;
-          const Particle& b = p_[j];
-          const double tau = now - b.t;
-          const Vec3 dv = vrel - b.v;
-          const Vec3 dr{base.x - b.r.x - b.v.x * tau, base.y - b.r.y - b.v.y * tau, base.z - b.r.z - b.v.z * tau};
-          const double bb = dot(dr, dv);
-          if (bb >= 0.0) continue;  // receding
-          const double c = norm2(dr) - 1.0;
-          double dt = 0.0;
-          if (c > 0.0) {
-            // dt >= c / (-2 b): skip the square root when that bound already loses.
-            if (c >= -2.0 * bb * best_dt) continue;
-            const double disc = bb * bb - norm2(dv) * c;
-            if (disc <= 0.0) continue;
-            dt = c / (-bb + std::sqrt(disc));
-          }
-          if (dt < best_dt) {
-            best_dt = dt;
-            partner = j;
-          }
+        base_of[ncell] = Vec3{ri.x - sx, ri.y - sy, ri.z - sz};
+        vrel_of[ncell] = vrel;
+        const std::int32_t* blk = cell_block(cell_index(nx, ny, nz));
+        const auto count = static_cast<std::size_t>(blk[0]);
+        for (std::size_t k = 0; k < kGather; ++k) {
+          cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
+          cand_cell[m + k] = static_cast<std::uint8_t>(ncell);
         }
+        for (std::size_t k = kGather; k < count; ++k) {  // rare: a crowded cell
+          cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
+          cand_cell[m + k] = static_cast<std::uint8_t>(ncell);
+        }
+        m += count;
+        ++ncell;
       }
+    }
+  }
+  // Pass 2, branch-free: b = dr.dv, c = |dr|^2 - 1 for every candidate; keep
+  // the approaching ones that the bound dt >= c/(-2b) does not already rule
+  // out against the cell-crossing time. Everything this drops, the exact test
+  // below (with the running best, never larger) would drop too, so the
+  // result is the same as one exact pass.
+  const double bound_dt = best_dt;
+  std::size_t ns = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t j = cand[k];
+    const Particle& b = p_[j];
+    const Vec3& base = base_of[cand_cell[k]];
+    const double tau = now - b.t;
+    const Vec3 dv = vrel_of[cand_cell[k]] - b.v;
+    const Vec3 dr{base.x - b.r.x - b.v.x * tau, base.y - b.r.y - b.v.y * tau, base.z - b.r.z - b.v.z * tau};
+    const double bb = dot(dr, dv);
+    const double c = norm2(dr) - 1.0;
+    surv_j_[ns] = j;
+    surv_bb_[ns] = bb;
+    surv_c_[ns] = c;
+    surv_v2_[ns] = norm2(dv);
+    const bool keep = (j != i) & !(bb >= 0.0) & !((c > 0.0) & (c >= -2.0 * bb * bound_dt));
+    ns += keep ? 1 : 0;
+  }
+  // Pass 3: the exact prediction over the few survivors, in candidate order.
+  for (std::size_t k = 0; k < ns; ++k) {
+    const double bb = surv_bb_[k], c = surv_c_[k];
+    double dt = 0.0;
+    if (c > 0.0) {
+      // dt >= c / (-2 b): skip the square root when that bound already loses.
+      if (c >= -2.0 * bb * best_dt) continue;
+      const double disc = bb * bb - surv_v2_[k] * c;
+      if (disc <= 0.0) continue;
+      dt = c / (-bb + std::sqrt(disc));
+    }
+    if (dt < best_dt) {
+      best_dt = dt;
+      partner = surv_j_[k];
     }
   }
   if (partner != i) {
@@ -293,16 +363,16 @@ void Engine::predict(std::size_t i) {
   }
   best.time = now_ + best_dt;
   ev_[i] = best;
-  queue_->update(i, best.time);
+  queue_update(i, best.time);
 }
 
 void Engine::schedule_phase_event() {
   const std::size_t slot = p_.size();
   if (config_.shear == 0.0) {
-    queue_->update(slot, kNever);
+    queue_update(slot, kNever);
     return;
   }
-  queue_->update(slot, static_cast<double>(phase_count_ + 1) * cw_[0] / (config_.shear * config_.box.y));
+  queue_update(slot, static_cast<double>(phase_count_ + 1) * cw_[0] / (config_.shear * config_.box.y));
 }
 
 void Engine::process_phase_change() {
@@ -313,8 +383,8 @@ void Engine::process_phase_change() {
   for (int row : {0, nc_[1] - 1})
     for (int x = 0; x < nc_[0]; ++x)
       for (int z = 0; z < nc_[2]; ++z)
-        for (std::int32_t j = head_[cell_index(x, row, z)]; j >= 0; j = next_[j])
-          boundary.push_back(static_cast<std::size_t>(j));
+        for (const std::int32_t *b = cell_block(cell_index(x, row, z)), *m = b + 1; m <= b + b[0]; ++m)
+          boundary.push_back(static_cast<std::size_t>(*m));
   for (std::size_t i : boundary) {
     advance(i);
     predict(i);
@@ -448,12 +518,22 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
   };
   // Cell lists: every particle exactly once, in the list of its cell.
   std::vector<int> seen(n, 0);
-  for (std::size_t c = 0; c < head_.size(); ++c)
-    for (std::int32_t j = head_[c]; j >= 0; j = next_[j]) {
+  for (std::size_t c = 0; c < ncells_; ++c) {
+    const std::int32_t* b = cell_block(static_cast<int>(c));
+    if (b[0] < 0 || static_cast<std::size_t>(b[0]) >= stride_) {
+      problem("cell " + std::to_string(c) + " has an invalid count");
+      continue;
+    }
+    for (std::int32_t k = 1; k <= b[0]; ++k) {
+      const std::int32_t j = b[k];
+      if (j < 0 || static_cast<std::size_t>(j) >= n) {
+        problem("cell " + std::to_string(c) + " lists an invalid particle");
+        continue;
+      }
       if (seen[j]++) problem("particle " + std::to_string(j) + " listed twice");
       if (cell_[j] != static_cast<int>(c)) problem("particle " + std::to_string(j) + " in the wrong cell list");
-      if (seen[j] > 1) break;
     }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (seen[i] != 1) problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cell lists");
     const Vec3 r = position(i);
@@ -542,10 +622,25 @@ void Engine::save(BinaryWriter& out) const {
   out.put_vector(ev_count);
   out.put_vector(ev_kind);
   out.put_vector(ev_face);
-  out.put_vector(cell_);
-  out.put_vector(next_);
-  out.put_vector(prev_);
-  out.put_vector(head_);
+  // Cell lists in the format of version 1 (head-inserted doubly linked
+  // lists): head = first member of the block, next = the member after it.
+  {
+    const std::size_t n = p_.size();
+    std::vector<std::int32_t> next(n, -1), prev(n, -1), head(ncells_, -1);
+    for (std::size_t c = 0; c < ncells_; ++c) {
+      const std::int32_t* b = cell_block(static_cast<int>(c));
+      const std::int32_t count = b[0];
+      if (count > 0) head[c] = b[1];
+      for (std::int32_t k = 1; k <= count; ++k) {
+        next[b[k]] = k < count ? b[k + 1] : -1;
+        prev[b[k]] = k > 1 ? b[k - 1] : -1;
+      }
+    }
+    out.put_vector(cell_);
+    out.put_vector(next);
+    out.put_vector(prev);
+    out.put_vector(head);
+  }
   out.put_vector(cc_);
   out.put(now_);
   out.put(phase_count_);
@@ -591,19 +686,19 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   const auto ev_kind = in.get_vector<std::uint8_t>(kMax);
   const auto ev_face = in.get_vector<std::int8_t>(kMax);
   e->cell_ = in.get_vector<std::int32_t>(kMax);
-  e->next_ = in.get_vector<std::int32_t>(kMax);
-  e->prev_ = in.get_vector<std::int32_t>(kMax);
-  e->head_ = in.get_vector<std::int32_t>(kMax);
+  const auto next = in.get_vector<std::int32_t>(kMax);
+  const auto prev = in.get_vector<std::int32_t>(kMax);
+  const auto head = in.get_vector<std::int32_t>(kMax);
   e->cc_ = in.get_vector<std::array<std::int32_t, 3>>(kMax);
   for (std::size_t s : {e->w_.size(), e->count_.size(), e->last_collision_.size(), e->rapid_.size(),
                         ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
-                        ev_face.size(), e->cell_.size(), e->next_.size(), e->prev_.size(), e->cc_.size()})
+                        ev_face.size(), e->cell_.size(), next.size(), prev.size(), e->cc_.size()})
     if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
   for (int k = 0; k < 3; ++k) {
     e->nc_[k] = std::max(1, static_cast<int>(std::floor(c.box[k])));
     e->cw_[k] = c.box[k] / e->nc_[k];
   }
-  if (e->head_.size() != static_cast<std::size_t>(e->nc_[0]) * e->nc_[1] * e->nc_[2])
+  if (head.size() != static_cast<std::size_t>(e->nc_[0]) * e->nc_[1] * e->nc_[2])
     throw CheckpointError("checkpoint cell grid does not match its box");
   e->ev_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -613,14 +708,36 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   }
   auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
   for (std::size_t i = 0; i < n; ++i) {
-    if (!valid_link(e->next_[i]) || !valid_link(e->prev_[i]) || e->cell_[i] < 0 ||
-        e->cell_[i] >= static_cast<std::int32_t>(e->head_.size()))
+    if (!valid_link(next[i]) || !valid_link(prev[i]) || e->cell_[i] < 0 ||
+        e->cell_[i] >= static_cast<std::int32_t>(head.size()))
       throw CheckpointError("checkpoint cell lists are corrupt");
     for (int k = 0; k < 3; ++k)
       if (e->cc_[i][k] < 0 || e->cc_[i][k] >= e->nc_[k]) throw CheckpointError("checkpoint cell lists are corrupt");
   }
-  for (auto h : e->head_)
+  for (auto h : head)
     if (!valid_link(h)) throw CheckpointError("checkpoint cell lists are corrupt");
+  // Rebuild the cell blocks from the lists (walked from the head, at most n
+  // steps each; every particle exactly once, in the list of its own cell).
+  e->ncells_ = head.size();
+  e->stride_ = 16;
+  e->cells_.assign(e->ncells_ * e->stride_, 0);
+  {
+    std::vector<std::uint8_t> listed(n, 0);
+    std::vector<std::int32_t> members;
+    for (std::size_t cell = 0; cell < e->ncells_; ++cell) {
+      members.clear();
+      for (std::int32_t j = head[cell]; j >= 0; j = next[j]) {
+        if (listed[j] || e->cell_[j] != static_cast<std::int32_t>(cell))
+          throw CheckpointError("checkpoint cell lists are corrupt");
+        listed[j] = 1;
+        members.push_back(j);
+      }
+      for (auto m = members.rbegin(); m != members.rend(); ++m)
+        e->insert_in_cell(static_cast<std::size_t>(*m), static_cast<int>(cell));
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (!listed[i]) throw CheckpointError("checkpoint cell lists are corrupt");
+  }
   e->now_ = in.get<double>();
   e->phase_count_ = in.get<std::int64_t>();
   e->collisions_ = in.get<std::uint64_t>();
@@ -633,6 +750,7 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   e->collapsed_ = in.get<std::uint8_t>() != 0;
   e->collapse_reason_ = in.get_string();
   e->queue_ = make_event_queue(c.queue);
+  e->tree_ = dynamic_cast<TournamentTreeQueue*>(e->queue_.get());
   e->queue_->reset(n + 1);
   for (std::size_t i = 0; i < n; ++i) e->queue_->update(i, e->ev_[i].time);
   e->schedule_phase_event();

@@ -25,21 +25,6 @@ void TournamentTreeQueue::reset(std::size_t slots) {
   if (leaves_ == 1) winner_[1] = 0;
 }
 
-void TournamentTreeQueue::update(std::size_t slot, double t) {
-  times_[slot] = t;
-  std::size_t node = (leaves_ + slot) >> 1;
-  std::size_t w = slot;
-  std::size_t child = leaves_ + slot;
-  while (node >= 1) {
-    const std::size_t sibling = winner_[child ^ 1];
-    w = earlier(sibling, w) ? sibling : w;
-    if (winner_[node] == w && w != slot) break;  // nothing above can change
-    winner_[node] = w;
-    child = node;
-    node >>= 1;
-  }
-}
-
 std::unique_ptr<EventQueue> make_event_queue(QueueKind kind) {
   switch (kind) {
     case QueueKind::linear_scan: return std::make_unique<LinearScanQueue>();

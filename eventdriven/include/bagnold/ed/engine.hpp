@@ -15,7 +15,9 @@
 //   detected by that count and triggers a re-prediction;
 // - a tournament tree over the particles' event times (+1 global slot for the
 //   Lees–Edwards cell-phase change);
-// - cells of side >= d in doubly linked lists; across the sheared boundary
+// - cells of side >= d, each a fixed-stride block [count, members...] (one
+//   or two cache lines, no pointer chasing; the members keep the order a
+//   head-inserted linked list would have); across the sheared boundary
 //   four cells in x are neighbours, valid until the offset has moved by one
 //   cell width, which is the global "phase" event.
 #include <array>
@@ -127,6 +129,17 @@ class Engine {
 
   Engine() = default;
   void build_cells();
+  void grow_cells();  // doubles the per-cell capacity (rare; deterministic)
+  std::int32_t* cell_block(int cell) { return cells_.data() + static_cast<std::size_t>(cell) * stride_; }
+  const std::int32_t* cell_block(int cell) const {
+    return cells_.data() + static_cast<std::size_t>(cell) * stride_;
+  }
+  void queue_update(std::size_t slot, double t) {
+    if (tree_)
+      tree_->update_inline(slot, t);
+    else
+      queue_->update(slot, t);
+  }
   void insert_in_cell(std::size_t i, int cell);
   void remove_from_cell(std::size_t i);
   int cell_index(int cx, int cy, int cz) const { return (cx * nc_[1] + cy) * nc_[2] + cz; }
@@ -153,11 +166,20 @@ class Engine {
   std::vector<double> last_collision_;
   std::vector<std::uint32_t> rapid_;   // consecutive collisions closer than collapse_interval
   std::vector<Pending> ev_;
-  std::vector<std::int32_t> cell_, next_, prev_, head_;
+  std::vector<std::int32_t> cell_;    // cell of each particle
+  std::vector<std::int32_t> cells_;   // per cell: [count, member 0, member 1, ...], stride_ ints
+  std::size_t stride_ = 0, ncells_ = 0;
   std::vector<std::array<std::int32_t, 3>> cc_;
   int nc_[3] = {0, 0, 0};
   Vec3 cw_;  // cell widths
   std::unique_ptr<EventQueue> queue_;
+  TournamentTreeQueue* tree_ = nullptr;  // queue_ when it is the tree (direct, inlined calls)
+  // Scratch of predict() (not state): gathered candidates and the survivors
+  // of the branch-free first test.
+  static constexpr std::size_t kGather = 8;  // fixed-length copy per cell
+  std::vector<std::uint32_t> cand_, surv_j_;
+  std::vector<std::uint8_t> cand_cell_;
+  std::vector<double> surv_bb_, surv_c_, surv_v2_;
   std::vector<CollisionObserver*> observers_;
 
   double now_ = 0.0;

@@ -49,7 +49,22 @@ class LinearScanQueue final : public EventQueue {
 class TournamentTreeQueue final : public EventQueue {
  public:
   void reset(std::size_t slots) override;
-  void update(std::size_t slot, double t) override;
+  void update(std::size_t slot, double t) override { update_inline(slot, t); }
+  // Non-virtual, inlinable update (the engine calls it directly in its loop).
+  void update_inline(std::size_t slot, double t) {
+    times_[slot] = t;
+    std::size_t node = (leaves_ + slot) >> 1;
+    std::size_t w = slot;
+    std::size_t child = leaves_ + slot;
+    while (node >= 1) {
+      const std::size_t sibling = winner_[child ^ 1];
+      w = earlier(sibling, w) ? sibling : w;
+      if (winner_[node] == w && w != slot) break;  // nothing above can change
+      winner_[node] = w;
+      child = node;
+      node >>= 1;
+    }
+  }
   std::size_t top() const override { return winner_[1]; }
   double time(std::size_t slot) const override { return times_[slot]; }
   std::size_t size() const override { return slots_; }
