@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "bagnold/ed/error.hpp"
@@ -270,7 +271,9 @@ void Engine::predict(std::size_t i) {
   }
   std::uint32_t* cand = cand_.data();
   std::uint8_t* cand_cell = cand_cell_.data();
-  Vec3 base_of[30], vrel_of[30];
+  // Per visited cell: base = r_i - S and v_i,x - sv (v_y, v_z are v_i's).
+  // Plain arrays: no per-call zero initialisation.
+  double base_x[30], base_y[30], base_z[30], vrel_x[30];
   std::size_t m = 0;
   int ncell = 0;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -291,7 +294,7 @@ void Engine::predict(std::size_t i) {
       double sz = 0.0;
       if (nz < 0) nz += nc_[2], sz = -L.z;
       else if (nz >= nc_[2]) nz -= nc_[2], sz = L.z;
-      const Vec3 vrel{vi.x - svx, vi.y, vi.z};
+      const double vrelx = vi.x - svx;
       const int ncx = nc_[0];
       for (int a = 0; a < nx_count; ++a) {
         const int rx = first_x + a;
@@ -300,14 +303,14 @@ void Engine::predict(std::size_t i) {
         while (nx < 0) nx += ncx;
         while (nx >= ncx) nx -= ncx;
         const double sx = sx0 + static_cast<double>(rx - nx) * cw_[0];
-        base_of[ncell] = Vec3{ri.x - sx, ri.y - sy, ri.z - sz};
-        vrel_of[ncell] = vrel;
+        base_x[ncell] = ri.x - sx;
+        base_y[ncell] = ri.y - sy;
+        base_z[ncell] = ri.z - sz;
+        vrel_x[ncell] = vrelx;
         const std::int32_t* blk = cell_block(cell_index(nx, ny, nz));
         const auto count = static_cast<std::size_t>(blk[0]);
-        for (std::size_t k = 0; k < kGather; ++k) {
-          cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
-          cand_cell[m + k] = static_cast<std::uint8_t>(ncell);
-        }
+        std::memcpy(cand + m, blk + 1, kGather * sizeof(std::uint32_t));
+        std::memset(cand_cell + m, ncell, kGather);
         for (std::size_t k = kGather; k < count; ++k) {  // rare: a crowded cell
           cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
           cand_cell[m + k] = static_cast<std::uint8_t>(ncell);
@@ -327,10 +330,11 @@ void Engine::predict(std::size_t i) {
   for (std::size_t k = 0; k < m; ++k) {
     const std::uint32_t j = cand[k];
     const Particle& b = p_[j];
-    const Vec3& base = base_of[cand_cell[k]];
+    const std::uint8_t cell = cand_cell[k];
     const double tau = now - b.t;
-    const Vec3 dv = vrel_of[cand_cell[k]] - b.v;
-    const Vec3 dr{base.x - b.r.x - b.v.x * tau, base.y - b.r.y - b.v.y * tau, base.z - b.r.z - b.v.z * tau};
+    const Vec3 dv{vrel_x[cell] - b.v.x, vi.y - b.v.y, vi.z - b.v.z};
+    const Vec3 dr{base_x[cell] - b.r.x - b.v.x * tau, base_y[cell] - b.r.y - b.v.y * tau,
+                  base_z[cell] - b.r.z - b.v.z * tau};
     const double bb = dot(dr, dv);
     const double c = norm2(dr) - 1.0;
     surv_j_[ns] = j;
