@@ -175,7 +175,7 @@ Preset load_preset(const std::string& name_or_path, int np) {
   auto chutes = [&](const char* section, const std::string& engine) {
     const auto* t = root[section].as_table();
     if (!t) return;
-    r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "continuation"});
+    r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "point", "continuation"});
     const std::string geometry = r.word(*t, section, "geometry", {"quick", "paper"}, "quick");
     const auto thetas = r.numbers(*t, section, "theta", 0, 60, "0 <= theta <= 60 deg");
     const auto kns = r.numbers(*t, section, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
@@ -193,9 +193,25 @@ Preset load_preset(const std::string& name_or_path, int np) {
     };
     for (double kn : kns)
       for (double theta : thetas) p.runs.push_back(make(theta, kn));
+    // Single (theta, kn) points beside the grid, e.g. one stiff run.
+    if (const auto* pts = t->get("point")) {
+      const auto* arr = pts->as_array();
+      if (!arr) r.fail(std::string(section) + ".point", "must be an array of tables [[...point]]");
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        const std::string sec = std::string(section) + ".point[" + std::to_string(i) + "]";
+        const auto* c = arr->get(i)->as_table();
+        if (!c) r.fail(sec, "must be a table");
+        r.only_keys(*c, sec, {"theta", "kn"});
+        const auto pthetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
+        const double kn = r.number(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+        for (double theta : pthetas) p.runs.push_back(make(theta, kn));
+      }
+    }
+    // Stiffness continuation inside one run: equilibrate at from_kn, ramp to kn.
     if (const auto* cont = t->get("continuation")) {
       const auto* arr = cont->as_array();
       if (!arr) r.fail(std::string(section) + ".continuation", "must be an array of tables [[...continuation]]");
+      if (engine != "lammps") r.fail(std::string(section) + ".continuation", "exists only for LAMMPS ([chute])");
       for (std::size_t i = 0; i < arr->size(); ++i) {
         const std::string sec = std::string(section) + ".continuation[" + std::to_string(i) + "]";
         const auto* c = arr->get(i)->as_table();
@@ -207,7 +223,8 @@ Preset load_preset(const std::string& name_or_path, int np) {
         if (!(from < kn)) r.fail(sec + ".from_kn", "must be softer than kn (continuation goes stiffer)");
         for (double theta : cthetas) {
           RunSpec s = make(theta, kn);
-          s.after = chute_id(engine, theta, from);
+          s.id += "_from" + kn_tag(from);
+          s.args.insert(s.args.end(), {"--kn-start", g(from)});
           p.runs.push_back(std::move(s));
         }
       }
@@ -219,9 +236,6 @@ Preset load_preset(const std::string& name_or_path, int np) {
   std::set<std::string> ids;
   for (const auto& s : p.runs)
     if (!ids.insert(s.id).second) r.fail("runs", "repeat: '" + s.id + "' appears twice");
-  for (const auto& s : p.runs)
-    if (!s.after.empty() && !ids.count(s.after))
-      r.fail("chute.continuation", "starts from '" + s.after + "', which the preset does not run");
   if (p.runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute] or [liggghts] table)");
   return p;
 }
@@ -243,16 +257,23 @@ std::string self_exe() {
   return ec ? std::string("bagnold") : p.string();
 }
 
-// Continuation runs start from the restart file their predecessor left.
-std::vector<std::string> continuation_args(const RunSpec& s, const std::string& out_dir) {
-  if (s.after.empty()) return {};
-  return {"--start-from", (fs::path(out_dir) / (s.after + ".h5")).string()};
+// ED runs checkpoint into DIR/work/<id>.ckpt every kCheckpointEvery collisions
+// per particle; a run killed part-way resumes from it on the next invocation
+// (bitwise identical to an uninterrupted run, tests/ed/test_checkpoint.cpp).
+constexpr const char* kCheckpointEvery = "2000";
+
+std::string checkpoint_of(const RunSpec& s, const std::string& out_dir) {
+  return (fs::path(out_dir) / "work" / (s.id + ".ckpt")).string();
 }
 
 std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir) {
   std::vector<std::string> cmd = s.args;
-  const auto cont = continuation_args(s, out_dir);
-  cmd.insert(cmd.end(), cont.begin(), cont.end());
+  if (s.kind == "ed") {
+    const std::string ckpt = checkpoint_of(s, out_dir);
+    if (fs::exists(ckpt))
+      cmd = {"ed", "--resume", ckpt};  // the checkpoint fixes the run's parameters
+    cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kCheckpointEvery});
+  }
   cmd.insert(cmd.end(), {"--out", (fs::path(out_dir) / (s.id + ".h5")).string(), "--format", "json"});
   return cmd;
 }
@@ -294,6 +315,7 @@ void remove_stale_temporaries(const std::string& out_dir) {
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& o) {
   fs::create_directories(o.out_dir);
   fs::create_directories(fs::path(o.out_dir) / "logs");
+  fs::create_directories(fs::path(o.out_dir) / "work");
   remove_stale_temporaries(o.out_dir);
   // Keep the preset beside its results: a report names what produced it.
   fs::copy_file(preset.path, fs::path(o.out_dir) / "preset.toml", fs::copy_options::overwrite_existing);
@@ -309,14 +331,12 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
     if (only.empty() || only.count(s.id)) todo.push_back(&s);
 
   std::vector<RunOutcome> outcomes;
-  std::map<std::string, std::string> final_status;  // id -> status of runs finished or skipped
   std::vector<const RunSpec*> pending;
   for (const auto* s : todo) {
     const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
     if (run_is_complete(path)) {
       const auto st = analysis::ResultFile::read(path).status();
       outcomes.push_back({s->id, st, "", 0, true});
-      final_status[s->id] = st;
     } else {
       pending.push_back(s);
     }
@@ -333,37 +353,10 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
   };
   std::map<pid_t, Running> running;
   const int jobs = std::max(1, o.jobs);
-  auto dependency_state = [&](const RunSpec& s) -> int {  // 1 ready, 0 wait, -1 failed
-    if (s.after.empty()) return 1;
-    auto it = final_status.find(s.after);
-    if (it == final_status.end()) {
-      // Not part of this invocation (--run): ready if its file is complete.
-      bool in_batch = false;
-      for (const auto* p : todo) in_batch = in_batch || p->id == s.after;
-      if (in_batch) return 0;
-      return run_is_complete((fs::path(o.out_dir) / (s.after + ".h5")).string()) ? 1 : -1;
-    }
-    return it->second == analysis::status::steady || it->second == analysis::status::complete ? 1 : -1;
-  };
-
   while (!pending.empty() || !running.empty()) {
     // Start what can start.
-    for (auto it = pending.begin(); it != pending.end() && static_cast<int>(running.size()) < jobs;) {
-      const RunSpec& s = **it;
-      const int dep = dependency_state(s);
-      if (dep == 0) {
-        ++it;
-        continue;
-      }
-      if (dep < 0) {
-        const std::string reason = "the run it continues from (" + s.after + ") did not reach a steady state";
-        record_failure(s, o.out_dir, reason);
-        outcomes.push_back({s.id, analysis::status::failed, reason, 0, false});
-        final_status[s.id] = analysis::status::failed;
-        if (!o.quiet) fmt::print(stderr, "[{}/{}] {}: failed: {}\n", outcomes.size(), total, s.id, reason);
-        it = pending.erase(it);
-        continue;
-      }
+    while (!pending.empty() && static_cast<int>(running.size()) < jobs) {
+      const RunSpec& s = *pending.front();
       const auto cmd = command_of(s, o.out_dir);
       const std::string log = (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string();
       const std::string json = (fs::path(o.out_dir) / "logs" / (s.id + ".json")).string();
@@ -381,14 +374,12 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
       }
       running[pid] = {&s, std::chrono::steady_clock::now(), log};
       if (!o.quiet)
-        fmt::print(stderr, "        {}: started ({} running, {} of {} done)\n", s.id, running.size(),
+        fmt::print(stderr, "        {}: started{} ({} running, {} of {} done)\n", s.id,
+                   cmd.size() > 1 && cmd[1] == "--resume" ? " from its checkpoint" : "", running.size(),
                    outcomes.size(), total);
-      it = pending.erase(it);
+      pending.erase(pending.begin());
     }
-    if (running.empty()) {
-      if (!pending.empty()) throw std::runtime_error("campaign stalled: dependency cycle among remaining runs");
-      break;
-    }
+    if (running.empty()) break;
     int wstatus = 0;
     const pid_t done = waitpid(-1, &wstatus, 0);
     if (done < 0) throw std::runtime_error("waitpid failed");
@@ -408,6 +399,11 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
       have_file = true;
     } catch (const analysis::ResultFileError&) {
     }
+    if (!have_file || out.status == analysis::status::failed) {
+      // A checkpoint that could not be resumed must not block every later attempt.
+      const std::string ckpt = checkpoint_of(*r.spec, o.out_dir);
+      if (r.spec->kind == "ed" && fs::exists(ckpt)) fs::rename(ckpt, ckpt + ".failed");
+    }
     if (!have_file) {
       std::string reason = exited_ok ? "exited 0 but wrote no result file"
                            : WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
@@ -418,7 +414,6 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
       out.status = analysis::status::failed;
       out.reason = reason;
     }
-    final_status[out.id] = out.status;
     outcomes.push_back(out);
     if (!o.quiet)
       fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s)\n", outcomes.size(), total, out.id, out.status,
@@ -441,8 +436,8 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
   };
   std::string runs_txt, submit =
       "#!/usr/bin/env bash\n# Submit every run of campaign '" + preset.name +
-      "' to Slurm; continuation runs wait for the run they start from, the merge step for all.\n"
-      "set -euo pipefail\ncd \"$(dirname \"$0\")\"\ndeclare -A job\nall=()\n";
+      "' to Slurm; the merge step waits for all of them.\n"
+      "set -euo pipefail\ncd \"$(dirname \"$0\")\"\nall=()\n";
   int count = 0;
   for (const auto& s : preset.runs) {
     const std::string script = "runs/" + s.id + ".sh";
@@ -462,12 +457,8 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
     fs::permissions(jobs / script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::add);
     const std::string var = "j_" + std::to_string(count);
-    if (s.after.empty())
-      submit += var + "=$(sbatch --parsable " + script + ")\n";
-    else
-      submit += var + "=$(sbatch --parsable --dependency=afterany:${job[" + quote(s.after) + "]} " + script + ")\n";
-    submit += "job[" + quote(s.id) + "]=$" + var + "\nall+=($" + var + ")\n";
-    runs_txt += s.id + "\t" + s.kind + "\t" + std::to_string(ranks) + "\t" + (s.after.empty() ? "-" : s.after) + "\n";
+    submit += var + "=$(sbatch --parsable " + script + ")\nall+=($" + var + ")\n";
+    runs_txt += s.id + "\t" + s.kind + "\t" + std::to_string(ranks) + "\n";
     ++count;
   }
   submit += "deps=$(IFS=:; echo \"${all[*]}\")\n";

@@ -14,7 +14,6 @@ struct RunSpec {
   std::string id;                 // result file stem, unique in the campaign
   std::string kind;               // "ed" or "chute"
   std::vector<std::string> args;  // subcommand and its flags, without --out/--format
-  std::string after;              // id of the run this one continues from ("" if none)
   int ranks = 1;                  // MPI ranks the run uses
 };
 
@@ -42,14 +41,14 @@ struct RunOutcome {
   bool skipped = false;  // already complete from an earlier invocation
 };
 
-// Runs every run not yet complete in out_dir, up to `jobs` at once, each after
-// the run it continues from. A run that fails is recorded as a result file with
+// Runs every run not yet complete in out_dir, up to `jobs` at once. Runs are
+// independent (a stiffness continuation ramps k_n inside its own run). A run that fails is recorded as a result file with
 // status `failed` and its reason; the others go on. Re-running skips runs whose
 // result file is complete (any status but `failed`).
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& options);
 
-// Writes DIR/runs/<id>.sh (one Slurm job per run), DIR/submit.sh (submits them
-// with dependencies, then the merge step), DIR/merge.sh (bagnold report) and
+// Writes DIR/runs/<id>.sh (one Slurm job per run), DIR/submit.sh (submits them,
+// then the merge step once all have ended), DIR/merge.sh (bagnold report) and
 // DIR/runs.txt. Results go to results_dir. Returns the number of job scripts.
 int emit_slurm(const Preset& preset, const std::string& dir, const std::string& results_dir);
 

@@ -59,7 +59,7 @@ int run(const CampaignCliOptions& o, bool validate) {
   const std::string out = o.out.empty() ? "results/" + (validate ? std::string("validate") : preset.name) : o.out;
   if (o.list) {
     for (const auto& s : preset.runs)
-      fmt::print("{:<40} {:<6} ranks={} {}\n", s.id, s.kind, s.ranks, s.after.empty() ? "" : "after " + s.after);
+      fmt::print("{:<44} {:<6} ranks={}\n", s.id, s.kind, s.ranks);
     return 0;
   }
   if (!o.emit.empty()) {

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "chute_liggghts.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
@@ -41,10 +42,12 @@ struct ChuteOptions {
   std::string preset = "paper";
   std::string out;
   std::string format = "table";
-  std::string lmp;     // bagnold-lmp path
+  std::string engine = "lammps";  // lammps | liggghts
+  std::string lmp;     // bagnold-lmp (or bagnold-liggghts) path
   std::string deck;    // chute deck
   std::string workdir;
   double t_equil = -1, t_sample = -1, dt_fraction = 50, u_surface = -1;
+  double kn_start = 0;  // > 0: build and equilibrate at kn_start, then ramp to kn
   bool calibrated = false;
   long seed = 52391;
   bool keep = false;
@@ -116,9 +119,15 @@ void run_chute(const ChuteOptions& o) {
   if (!(o.dt_fraction >= 1)) throw UsageError(fmt::format("--dt-fraction {}: expected >= 1", o.dt_fraction));
   const double t_equil = o.t_equil >= 0 ? o.t_equil : p.t_equil;
   const double t_sample = o.t_sample > 0 ? o.t_sample : p.t_sample;
-  const std::string deck = o.deck.empty() ? default_deck() : o.deck;
+  if (o.engine != "lammps" && o.engine != "liggghts")
+    throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
+  const bool liggghts = o.engine == "liggghts";
+  const ChuteEngine engine = liggghts ? liggghts_engine(o.lmp, o.deck)
+                                      : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
+                                                    o.deck.empty() ? default_deck() : o.deck, "log.lammps"};
+  const std::string deck = engine.deck;
   if (!fs::exists(deck)) throw UsageError(fmt::format("--deck {}: no such file", deck));
-  const std::string lmp = o.lmp.empty() ? default_lmp() : o.lmp;
+  const std::string lmp = engine.executable;
 
   std::string dir = o.workdir;
   if (dir.empty()) {
@@ -144,13 +153,21 @@ void run_chute(const ChuteOptions& o) {
       {"seed", std::to_string(o.seed)},
       {"out", json_path},
       {"restart_out", dir + "/chute.restart"}};
+  if (o.kn_start > 0) {
+    if (liggghts) throw UsageError("--kn-start: stiffness continuation exists only in the LAMMPS deck");
+    if (!(o.kn_start < o.kn))
+      throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
+                                   o.kn_start, o.kn));
+    vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
+  }
+  if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   std::string cmd = "cd " + shell_quote(dir) + " && ";
   if (o.np > 1) {
     cmd += fmt::format("mpirun -np {} ", o.np);
     if (geteuid() == 0) cmd += "--allow-run-as-root ";
     cmd += "--oversubscribe ";
   }
-  cmd += shell_quote(lmp) + " -in " + shell_quote(fs::absolute(deck).string()) + " -log log.lammps -echo none";
+  cmd += shell_quote(lmp) + " -in " + shell_quote(fs::absolute(deck).string()) + " -log " + engine.log_file + " -echo none";
   for (const auto& [k, v] : vars) cmd += " -var " + k + " " + shell_quote(v);
   cmd += " > screen.txt 2>&1";
 
@@ -175,9 +192,10 @@ void run_chute(const ChuteOptions& o) {
     writer->parameter("t_equil", t_equil);
     writer->parameter("t_sample", t_sample);
     writer->parameter("dt_fraction", o.dt_fraction);
+    writer->parameter("kn_start", o.kn_start > 0 ? o.kn_start : o.kn);
     writer->parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
     writer->parameter("seed", static_cast<std::int64_t>(o.seed));
-    writer->parameter("engine", std::string("lammps"));
+    writer->parameter("engine", engine.name);
     writer->parameter("deck", fs::absolute(deck).string());
   }
 
@@ -187,7 +205,7 @@ void run_chute(const ChuteOptions& o) {
     std::string line;
     while (std::getline(screen, line))
       if (line.find("ERROR") != std::string::npos) tail = line;
-    const std::string reason = fmt::format("bagnold-lmp exited with {} ({}); see {}/screen.txt", exit_code,
+    const std::string reason = fmt::format("{} exited with {} ({}); see {}/screen.txt", fs::path(lmp).filename().string(), exit_code,
                                            tail.empty() ? "no fix bagnold/slab summary" : tail, dir);
     if (writer) {
       writer->set_status(analysis::status::failed, reason);
@@ -206,10 +224,12 @@ void run_chute(const ChuteOptions& o) {
   out["status"] = result_status(fix_status);
   out["theta"] = o.theta;
   out["kn"] = o.kn;
+  out["kn_start"] = o.kn_start > 0 ? o.kn_start : o.kn;
   out["en"] = o.en;
   out["et"] = o.et;
   out["preset"] = o.preset;
   out["np"] = o.np;
+  out["engine"] = engine.name;
   auto put = [&](const char* key, const char* src) {
     out[key] = finite_or_null(mean_of(doc, src));
     out[std::string(key) + "_err"] = finite_or_null(err_of(doc, src));
@@ -313,7 +333,12 @@ void register_chute(CLI::App& app) {
   cmd->add_option("--u-surface", o->u_surface, "initial Bagnold-profile surface velocity (-1: deck's estimate)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "random seed of the packing")->capture_default_str();
-  cmd->add_option("--lmp", o->lmp, "bagnold-lmp executable (default: $BAGNOLD_LMP, the build's, or PATH)");
+  cmd->add_option("--kn-start", o->kn_start,
+                  "stiffness continuation inside the run: equilibrate at this k_n, then ramp to --kn "
+                  "(experimental: measured to dilate the flow, see inputs/README.md)");
+  cmd->add_option("--engine", o->engine, "lammps (bagnold-lmp, inputs/lammps/chute.lmp) | liggghts (bagnold-liggghts, inputs/liggghts/chute.liggghts)")
+      ->capture_default_str();
+  cmd->add_option("--lmp", o->lmp, "engine executable (default: $BAGNOLD_LMP / $BAGNOLD_LIGGGHTS, the build's, or PATH)");
   cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");
   cmd->add_option("--workdir", o->workdir, "run directory (kept; default: a temporary one, removed)");
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");

@@ -64,7 +64,7 @@ bagnold_cli_test(campaign_unknown_run 2 "--run = 'nope' is not a run of preset q
                  campaign --preset quick --run nope --out ${CMAKE_CURRENT_BINARY_DIR}/unknown_run)
 bagnold_cli_test(campaign_bad_np 2 "--np = 0 is outside 1..4096"
                  campaign --preset quick --np 0 --list)
-bagnold_cli_test(validate_lists_quick 0 "chute_lammps_theta24_kn2e6 +chute +ranks=1 after chute_lammps_theta24_kn2e5"
+bagnold_cli_test(validate_lists_quick 0 "chute_lammps_theta24_kn2e6 +chute +ranks=1"
                  validate --list)
 foreach(bad IN ITEMS badkey badrange badtype badsyntax badcontinuation)
   bagnold_cli_test(preset_${bad} 2 "preset_${bad}\\.toml"
@@ -78,3 +78,6 @@ bagnold_cli_test(theory_sensitivity 0 "0\\.5600 +1-e_n +-0\\.5000 +-0\\.4490 +-0
 bagnold_cli_test(theory_nearly_elastic_note 0 "diverge at e_n = 1"
                  theory --phi 0.55 --en 0.999 --et 0.999)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ed_cli.cmake)
+# A killed campaign resumed loses nothing (runs the ED engine: label ed).
+add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume_test.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.campaign_kill_and_resume PROPERTIES LABELS ed TIMEOUT 300)

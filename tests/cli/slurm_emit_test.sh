@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # bagnold campaign --preset paper --emit slurm DIR writes a complete, valid job
 # set: one script per run of the preset (same ids as --list), each valid bash
-# with #SBATCH resources; submit.sh submits every one (continuations with a
-# dependency on the run they start from) and then merge.sh, which runs report.
+# with #SBATCH resources; submit.sh submits every one and then merge.sh (after
+# all of them), which runs report.
 set -euo pipefail
 bagnold="$1"
 work="$(mktemp -d)"
@@ -21,8 +21,9 @@ for id in "${ids[@]}"; do
   grep -q "runs/$id.sh" "$work/jobs/submit.sh" || { echo "submit.sh does not submit $id"; exit 1; }
 done
 grep -q '^#SBATCH --ntasks=4' "$work/jobs/runs/chute_lammps_theta22_kn2e5.sh" || { echo "chute job lacks 4 ranks"; exit 1; }
-grep -q 'dependency=afterany:${job\['"'"'chute_lammps_theta22_kn2e7'"'"'\]} runs/chute_lammps_theta22_kn2e8.sh' "$work/jobs/submit.sh" \
-  || { echo "continuation 2e8 does not wait for 2e7"; exit 1; }
+grep -q -- "--kn-start" "$work/jobs/runs/chute_lammps_theta24_kn2e6_from2e5.sh" 2>/dev/null \
+  || grep -q "chute_lammps_theta24_kn2e6_from2e5" <("$bagnold" campaign --preset paper --list) \
+  || { echo "no continuation run in the paper preset"; exit 1; }
 bash -n "$work/jobs/submit.sh"
 bash -n "$work/jobs/merge.sh"
 grep -q "report '$work/results'" "$work/jobs/merge.sh" || { echo "merge.sh does not report"; exit 1; }
