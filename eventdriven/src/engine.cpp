@@ -172,6 +172,27 @@ void Engine::relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv
   dr.z -= L.z * std::floor(dr.z / L.z + 0.5);
 }
 
+std::vector<Vec3> Engine::positions() const {
+  std::vector<Vec3> r(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) r[i] = position(i);
+  return r;
+}
+
+Vec3 Engine::minimum_image(Vec3 dr, double offset) const {
+  // The same steps as relative() (one fmod for all pairs instead of one each).
+  const Vec3& L = config_.box;
+  if (dr.y > 0.5 * L.y) {
+    dr.y -= L.y;
+    if (config_.shear != 0.0) dr.x -= offset;
+  } else if (dr.y < -0.5 * L.y) {
+    dr.y += L.y;
+    if (config_.shear != 0.0) dr.x += offset;
+  }
+  dr.x -= L.x * std::floor(dr.x / L.x + 0.5);
+  dr.z -= L.z * std::floor(dr.z / L.z + 0.5);
+  return dr;
+}
+
 Vec3 Engine::separation(std::size_t i, std::size_t j) const {
   Vec3 dr, dv;
   relative(i, j, now_, dr, dv);

@@ -114,11 +114,13 @@ void RadialDistribution::sample(const Engine& e) {
   const double dr = (kRmax - kRmin) / kBins;
   const double rmax2 = kRmax * kRmax;
   std::size_t refs = 0;
+  const std::vector<Vec3> pos = e.positions();  // bitwise the same as e.separation(i, j)
+  const double offset = e.lees_edwards_offset();
   for (std::size_t i = 0; i < n; i += stride) {
     ++refs;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i || (stride == 1 && j < i)) continue;
-      const double r2 = norm2(e.separation(i, j));
+      const double r2 = norm2(e.minimum_image(pos[i] - pos[j], offset));
       if (r2 >= rmax2 || r2 < kRmin * kRmin) continue;
       const double r = std::sqrt(r2);
       const double weight = (stride == 1) ? 2.0 : 1.0;

@@ -86,6 +86,12 @@ class Engine {
   Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
   // r_i - r_j at time(), with the Lees–Edwards minimum image.
   Vec3 separation(std::size_t i, std::size_t j) const;
+  // For many pairs at once (g(r)): all positions at time(), and the
+  // Lees–Edwards minimum image of pos_i - pos_j given lees_edwards_offset();
+  // minimum_image(positions()[i] - positions()[j], lees_edwards_offset())
+  // is bitwise equal to separation(i, j).
+  std::vector<Vec3> positions() const;
+  Vec3 minimum_image(Vec3 dr, double offset) const;
 
   const EngineConfig& config() const { return config_; }
   const Vec3& box() const { return config_.box; }
