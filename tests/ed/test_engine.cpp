@@ -232,3 +232,21 @@ TEST(EngineTc, CollisionsWithinTcAreElastic) {
   EXPECT_NEAR(kinetic_energy(e) / e1, 1.0, 1e-11);
   EXPECT_EQ(acc.collisions() - acc.tc_collisions(), first);
 }
+
+// The g(r) fast path (positions once, one Lees–Edwards offset) gives exactly
+// the pair separations of separation(i, j), across the sheared boundary too.
+TEST(EngineSeparation, BatchMinimumImageIsBitwiseEqualToSeparation) {
+  auto e = make_engine(500, 0.55, 0.9, 0.9, 1.0, 7);
+  e->run(20000);
+  const auto pos = e->positions();
+  const double offset = e->lees_edwards_offset();
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < e->size(); ++i)
+    for (std::size_t j = 0; j < e->size(); ++j) {
+      if (i == j) continue;
+      const Vec3 a = e->minimum_image(pos[i] - pos[j], offset), b = e->separation(i, j);
+      if (!(a.x == b.x && a.y == b.y && a.z == b.z)) ++mismatches;
+    }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_TRUE(e->validate_state().ok());
+}
