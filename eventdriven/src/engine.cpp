@@ -346,6 +346,14 @@ void Engine::predict(std::size_t i) {
   // out against the cell-crossing time. Everything this drops, the exact test
   // below (with the running best, never larger) would drop too, so the
   // result is the same as one exact pass.
+  // Large N: the candidates' records are scattered in memory; request them
+  // all before the arithmetic so the misses overlap.
+  if (p_.size() > kPrefetchAbove)
+    for (std::size_t k = 0; k < m; ++k) {
+      const char* rec = reinterpret_cast<const char*>(&p_[cand[k]]);
+      __builtin_prefetch(rec);
+      __builtin_prefetch(rec + sizeof(Particle) - 1);
+    }
   const double bound_dt = best_dt;
   std::size_t ns = 0;
   for (std::size_t k = 0; k < m; ++k) {

@@ -183,6 +183,7 @@ class Engine {
   // Scratch of predict() (not state): gathered candidates and the survivors
   // of the branch-free first test.
   static constexpr std::size_t kGather = 8;  // fixed-length copy per cell
+  static constexpr std::size_t kPrefetchAbove = 16384;  // particles (data beyond L2)
   std::vector<std::uint32_t> cand_, surv_j_;
   std::vector<std::uint8_t> cand_cell_;
   std::vector<double> surv_bb_, surv_c_, surv_v2_;
