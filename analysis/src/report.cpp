@@ -97,7 +97,9 @@ Table chute_table(const Study& s) {
            "Bzz_err", "Bxy", "Bxy_err", "Z", "Z_err", "force_ratio", "force_ratio_err", "tan_theta_check",
            "tan_theta_check_err"}, {}};
   for (const auto& c : s.chute)
-    t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn, status_code(c.status), c.phi,
+    // Status code 5: steady by its own test, but B_xy/B_yy != tan(theta) (not believed).
+    t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn,
+                      c.believed() || !(c.status == status::steady) ? status_code(c.status) : 5.0, c.phi,
                       c.gammadot, c.B.xx.mean, c.B.xx.err, c.B.yy.mean, c.B.yy.err, c.B.zz.mean, c.B.zz.err,
                       c.B.xy.mean, c.B.xy.err, c.Z.mean, c.Z.err, c.force_ratio.mean, c.force_ratio.err,
                       c.tan_theta_check.mean, c.tan_theta_check.err});
@@ -237,8 +239,8 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     for (const auto& e : s.ed)
       if (e.status != status::complete) unfinished += "| " + e.file + " | " + e.status + " | " + e.reason + " |\n";
     for (const auto& c : s.chute)
-      if (c.status != status::steady && c.status != status::complete)
-        unfinished += "| " + c.file + " | " + c.status + " | " + c.reason + " |\n";
+      if (!c.believed())
+        unfinished += "| " + c.file + " | " + c.status + " | " + (c.reason.empty() ? c.rejection() : c.reason) + " |\n";
     if (!unfinished.empty())
       o << "\n## Runs without a usable result (left out of every comparison)\n\n| file | status | reason |\n|---|---|---|\n"
         << unfinished;

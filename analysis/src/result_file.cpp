@@ -12,11 +12,9 @@
 #ifndef BAGNOLD_VERSION
 #define BAGNOLD_VERSION "unknown"
 #endif
-#ifndef BAGNOLD_GIT_COMMIT
-#define BAGNOLD_GIT_COMMIT "unknown"
-#endif
-
 namespace bagnold::analysis {
+
+const char* build_git_commit();  // generated at build time (cmake/git_commit.cmake)
 
 namespace {
 
@@ -151,7 +149,7 @@ bool is_known_status(const std::string& s) {
 Provenance current_provenance() {
   Provenance p;
   p.code_version = BAGNOLD_VERSION;
-  p.git_commit = BAGNOLD_GIT_COMMIT;
+  p.git_commit = build_git_commit();
   char host[256] = {0};
   if (gethostname(host, sizeof host - 1) == 0) p.host = host;
   std::time_t now = std::time(nullptr);

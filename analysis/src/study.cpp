@@ -71,6 +71,18 @@ Estimate ed_interpolate(const Study& s, double phi, Estimate Bagnold::*component
 
 }  // namespace
 
+bool ChuteRun::believed() const { return rejection().empty(); }
+
+std::string ChuteRun::rejection() const {
+  if (!usable(status)) return "status " + status;
+  const double m = tan_theta_check.mean, e = tan_theta_check.err;
+  if (!std::isfinite(m)) return "no B_xy/B_yy";
+  const double dev = std::fabs(m - 1.0);
+  if (dev > 0.05 && !(std::isfinite(e) && dev <= 3 * e))
+    return "(B_xy/B_yy)/tan(theta) = " + fmt_g(m, 3) + " +- " + fmt_g(e, 2) + ": not a steady bulk";
+  return "";
+}
+
 const char* to_string(Verdict v) {
   switch (v) {
     case Verdict::held: return "held";
@@ -164,7 +176,7 @@ std::vector<Agreement> agreements(const Study& s) {
   }
   // DE / ED at the chute's bulk phi
   for (const auto& c : s.chute) {
-    if (c.engine != "lammps" || !usable(c.status)) continue;
+    if (c.engine != "lammps" || !c.believed()) continue;
     for (const auto& [name, member] : components) {
       const Estimate ed = ed_interpolate(s, c.phi, member);
       if (!std::isfinite(ed.mean)) continue;
@@ -174,9 +186,9 @@ std::vector<Agreement> agreements(const Study& s) {
   }
   // LIGGGHTS / LAMMPS at equal theta, kn
   for (const auto& lg : s.chute) {
-    if (lg.engine != "liggghts" || !usable(lg.status)) continue;
+    if (lg.engine != "liggghts" || !lg.believed()) continue;
     for (const auto& lm : s.chute) {
-      if (lm.engine != "lammps" || !usable(lm.status) || lm.theta != lg.theta || lm.kn != lg.kn) continue;
+      if (lm.engine != "lammps" || !lm.believed() || lm.theta != lg.theta || lm.kn != lg.kn) continue;
       for (const auto& [name, member] : components)
         out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), name,
                        ratio(lg.B.*member, lm.B.*member)});
@@ -189,10 +201,10 @@ std::vector<Agreement> agreements(const Study& s) {
 
 std::vector<Claim> verdicts(const Study& s) {
   std::vector<Claim> claims;
-  auto chute_at = [&](auto pred) {
+  auto chute_at = [&](auto pred) {  // believed LAMMPS chutes
     std::vector<const ChuteRun*> v;
     for (const auto& c : s.chute)
-      if (c.engine == "lammps" && usable(c.status) && pred(c)) v.push_back(&c);
+      if (c.engine == "lammps" && c.believed() && pred(c)) v.push_back(&c);
     return v;
   };
   {
@@ -287,7 +299,9 @@ std::vector<Claim> verdicts(const Study& s) {
   {
     Claim c{"B_xy/B_yy = tan(theta) in the chute bulk (within 2 sigma)", Verdict::not_measured,
             "no steady chute"};
-    const auto runs = chute_at([](const ChuteRun&) { return true; });
+    std::vector<const ChuteRun*> runs;
+    for (const auto& run : s.chute)
+      if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
     if (!runs.empty()) {
       bool all = true;
       std::string ev;

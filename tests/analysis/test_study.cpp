@@ -44,7 +44,7 @@ void write_ed(const fs::path& dir, double phi, double gc, double scale, const ch
 }
 
 void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
-                 double Z, double fr) {
+                 double Z, double fr, double tan_check = 1.0) {
   a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + ".h5")).string(), "chute");
   w.set_status(a::status::steady);
   w.parameter("engine", std::string(engine));
@@ -64,7 +64,7 @@ void write_chute(const fs::path& dir, const char* engine, double theta, double k
   w.summary("Z_err", 0.01);
   w.summary("force_ratio", fr);
   w.summary("force_ratio_err", 0.005);
-  w.summary("tan_theta_check", 1.0);
+  w.summary("tan_theta_check", tan_check);
   w.summary("tan_theta_check_err", 0.03);
   w.commit();
 }
@@ -168,6 +168,30 @@ TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
   const auto claims = a::verdicts(s);
   EXPECT_EQ(claims[0].verdict, a::Verdict::held) << claims[0].evidence;      // Z = 0.5 < 1 at 2e8, 24 deg
   EXPECT_EQ(claims[1].verdict, a::Verdict::held) << claims[1].evidence;      // force ratio 0.2 at 2e5
+}
+
+// SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds in the bulk.
+TEST_F(StudyTest, SteadyChuteFailingTheTanThetaCheckIsNotCompared) {
+  write_ed(dir, 0.54, 60.0, 1.0);
+  write_ed(dir, 0.56, 150.0, 1.0);
+  write_chute(dir, "lammps", 24, 2e5, 0.55, 30, 1.5, 0.2, 0.96);  // 0.96 +- 0.03: within 3 sigma
+  write_chute(dir, "lammps", 24, 2e6, 0.55, 30, 0.5, 0.1, 0.57);  // 0.57 +- 0.03: rejected
+  const auto s = a::load_study(dir.string());
+  int de = 0;
+  for (const auto& g : a::agreements(s))
+    if (g.comparison == "DE/ED") {
+      ++de;
+      EXPECT_NE(g.at.find("kn=2e+05"), std::string::npos) << g.at;
+    }
+  EXPECT_EQ(de, 4);
+  for (const auto& c : s.chute) {
+    EXPECT_EQ(c.believed(), c.kn < 1e6) << c.file;
+    if (!c.believed()) {
+      EXPECT_NE(c.rejection().find("not a steady bulk"), std::string::npos) << c.rejection();
+    }
+  }
+  // The tan(theta) verdict still sees (and fails on) the rejected run.
+  EXPECT_EQ(a::verdicts(s).back().verdict, a::Verdict::not_held);
 }
 
 TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {

@@ -30,6 +30,11 @@ struct ChuteRun {
   double theta = 0, kn = 0, phi = 0, gammadot = 0;
   Bagnold B;
   Estimate Z, force_ratio, tan_theta_check;
+  // SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds. believed()
+  // is false when the status is not steady, or when (B_xy/B_yy)/tan(theta)
+  // misses 1 by more than 3 standard errors and 5 %; rejection says why.
+  bool believed() const;
+  std::string rejection() const;
 };
 
 struct Study {
