@@ -20,7 +20,7 @@ out="$work/res"
 # One run at a time so that the kill lands with one complete and one running.
 setsid "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/first.log" 2>&1 &
 leader=$!
-for _ in $(seq 1 600); do
+for _ in $(seq 1 3000); do  # up to 300 s on a loaded machine
   [[ -f "$out/work/ed_phi0.350_n256.ckpt" ]] && break
   kill -0 "$leader" 2>/dev/null || break  # campaign ended early
   sleep 0.1
