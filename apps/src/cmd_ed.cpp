@@ -64,59 +64,6 @@ ed::RunConfig config_from(const EdOptions& o) {
   return c;
 }
 
-void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
-  analysis::ResultWriter w(path, "ed");
-  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
-  const auto& c = s.config;
-  w.parameter("phi", c.phi);
-  w.parameter("n", static_cast<std::int64_t>(c.n));
-  w.parameter("en", c.en);
-  w.parameter("et", c.et);
-  w.parameter("shear", c.shear);
-  w.parameter("tc", c.tc);
-  w.parameter("seed", static_cast<std::int64_t>(c.seed));
-  w.parameter("equilibrate", c.equilibrate);
-  w.parameter("average", c.average);
-  w.parameter("blocks", static_cast<std::int64_t>(c.blocks));
-  w.parameter("box_x", s.box.x);
-  w.parameter("box_y", s.box.y);
-  w.parameter("box_z", s.box.z);
-  auto est = [&](const std::string& name, const ed::Estimate& e) {
-    w.summary(name, e.value);
-    w.summary(name + "_err", e.error);
-  };
-  est("T", s.T);
-  est("Trot", s.Trot);
-  est("Bxx", s.Bxx);
-  est("Byy", s.Byy);
-  est("Bzz", s.Bzz);
-  est("Bxy", s.Bxy);
-  est("Z", s.Z);
-  est("collision_rate", s.collision_rate);
-  est("gc_collision", s.gc_collision);
-  est("gc_rdf", s.gc_rdf);
-  est("gc_rdf_fine", s.gc_rdf_fine);
-  w.summary("gc_torquato", gc_torquato);
-  w.summary("Q6", s.Q6);
-  w.summary("q6", s.q6);
-  w.summary("ordered", static_cast<std::int64_t>(s.ordered));
-  w.summary("overlaps", static_cast<std::int64_t>(s.overlaps));
-  w.summary("max_overlap", s.max_overlap);
-  w.summary("tc_fraction", s.tc_fraction);
-  w.summary("collisions", static_cast<std::int64_t>(s.collisions));
-  w.summary("time", s.time);
-  w.summary("collisions_per_s", s.collisions_per_s);
-  w.summary("cpu_collisions_per_s", s.cpu_collisions_per_s);
-  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
-  std::vector<double> rdf;
-  for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
-  w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
-  std::vector<double> fine;
-  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k) fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k]});
-  w.matrix("rdf_contact", s.rdf_fine_r.size(), 2, fine, "r,g");
-  w.commit();
-}
-
 nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   const auto& c = s.config;
   nlohmann::json j = {{"status", s.status},
@@ -161,6 +108,43 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   j["max_overlap"] = s.max_overlap;
   j["tc_fraction"] = s.tc_fraction;
   return j;
+}
+
+void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
+  analysis::ResultWriter w(path, "ed");
+  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  const auto& c = s.config;
+  w.parameter("phi", c.phi);
+  w.parameter("n", static_cast<std::int64_t>(c.n));
+  w.parameter("en", c.en);
+  w.parameter("et", c.et);
+  w.parameter("shear", c.shear);
+  w.parameter("tc", c.tc);
+  w.parameter("seed", static_cast<std::int64_t>(c.seed));
+  w.parameter("equilibrate", c.equilibrate);
+  w.parameter("average", c.average);
+  w.parameter("blocks", static_cast<std::int64_t>(c.blocks));
+  w.parameter("box_x", s.box.x);
+  w.parameter("box_y", s.box.y);
+  w.parameter("box_z", s.box.z);
+  // The summary is the JSON summary, key for key (result_file.hpp), so the
+  // two can never disagree; null estimates (no completed block) are left out.
+  const nlohmann::json summary = to_json(s, gc_torquato);
+  for (const auto& [key, value] : summary.items()) {
+    if (key == "status" || key == "reason" || value.is_null()) continue;
+    if (value.is_boolean()) w.summary(key, static_cast<std::int64_t>(value.get<bool>()));
+    else if (value.is_number_integer()) w.summary(key, value.get<std::int64_t>());
+    else if (value.is_number()) w.summary(key, value.get<double>());
+    else if (value.is_string()) w.summary(key, value.get<std::string>());
+  }
+  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
+  std::vector<double> rdf;
+  for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
+  w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
+  std::vector<double> fine;
+  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k) fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k]});
+  w.matrix("rdf_contact", s.rdf_fine_r.size(), 2, fine, "r,g");
+  w.commit();
 }
 
 void print_table(const ed::RunSummary& s, double gc_torquato) {
