@@ -11,6 +11,7 @@ add_library(bagnold_diagnostics
   core/src/contacts.cpp
   core/src/slab.cpp
   core/src/slab_json.cpp
+  core/src/slab_output.cpp
   core/src/statistics.cpp
   core/src/verlet_collision.cpp)
 add_library(bagnold::diagnostics ALIAS bagnold_diagnostics)

@@ -29,12 +29,6 @@ add_executable(bagnold-liggghts
   compute_bagnold_coord.cpp
   compute_bagnold_forceratio.cpp
   fix_bagnold_slab.cpp)
-# The shared JSON writer belongs to the core library; until plugin/CMakeLists.txt
-# lists it there, compile it here.
-get_target_property(_bagnold_core_sources bagnold_diagnostics SOURCES)
-if(NOT "core/src/slab_json.cpp" IN_LIST _bagnold_core_sources)
-  target_sources(bagnold-liggghts PRIVATE ../core/src/slab_json.cpp)
-endif()
 target_include_directories(bagnold-liggghts BEFORE PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${BAGNOLD_LIGGGHTS_INCLUDE_DIR}")
 target_link_libraries(bagnold-liggghts PRIVATE bagnold::diagnostics bagnold::theory

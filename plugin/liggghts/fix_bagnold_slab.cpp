@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "bagnold/diagnostics/slab_json.hpp"
+#include "bagnold/diagnostics/slab_output.hpp"
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
@@ -19,19 +20,6 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace bd = bagnold::diagnostics;
-
-namespace {
-int status_code(bd::FlowStatus s)
-{
-  switch (s) {
-    case bd::FlowStatus::steady: return 0;
-    case bd::FlowStatus::no_flow: return 1;
-    case bd::FlowStatus::accelerating: return 2;
-    case bd::FlowStatus::too_short: return 3;
-  }
-  return -1;
-}
-}    // namespace
 
 FixBagnoldSlab::FixBagnoldSlab(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), style_name(std::string("fix ") + arg[2])
@@ -170,12 +158,7 @@ void FixBagnoldSlab::end_of_step()
 
 bd::YRange FixBagnoldSlab::bulk_range(const std::vector<bd::SlabProfile> &p) const
 {
-  if (bulk_given) return bulk;
-  const double surface = bd::free_surface(p);
-  bd::YRange r;
-  r.lo = grid.y_lo + exclude;
-  r.hi = std::isfinite(surface) ? surface - exclude : grid.y_hi - exclude;
-  return r;
+  return bd::slab_bulk_range(grid, bulk_given, bulk, exclude, p);
 }
 
 void FixBagnoldSlab::refresh()
@@ -184,15 +167,7 @@ void FixBagnoldSlab::refresh()
   cached_samples = static_cast<long>(averager->samples());
   profile = averager->profile();
   averager->set_bulk(bulk_range(profile));
-  const auto s = averager->summary();
-  bulk_vector = {s.phi.mean, s.ux.mean, s.gammadot.mean, s.bxx.mean, s.byy.mean, s.bzz.mean, s.bxy.mean,
-                 s.stress_ratio.mean, static_cast<double>(averager->samples()),
-                 static_cast<double>(status_code(s.status))};
-  if (averager->blocks() == 0) {
-    const auto b = bd::bulk_values(profile, averager->bulk());
-    bulk_vector = {b.phi, b.ux, b.gammadot, b.bxx, b.byy, b.bzz, b.bxy, b.stress_ratio,
-                   static_cast<double>(averager->samples()), static_cast<double>(status_code(s.status))};
-  }
+  bulk_vector = bd::slab_bulk_vector(*averager, profile);
 }
 
 double FixBagnoldSlab::compute_vector(int i)
@@ -204,24 +179,7 @@ double FixBagnoldSlab::compute_vector(int i)
 double FixBagnoldSlab::compute_array(int i, int j)
 {
   refresh();
-  const auto &s = profile[i];
-  const auto &f = s.fields;
-  switch (j) {
-    case 0: return s.y;
-    case 1: return f.phi;
-    case 2: return f.density;
-    case 3: return f.u[0];
-    case 4: return f.u[1];
-    case 5: return f.u[2];
-    case 6: return s.gammadot;
-    case 19: return s.bxx;
-    case 20: return s.byy;
-    case 21: return s.bzz;
-    case 22: return s.bxy;
-    default: break;
-  }
-  if (j >= 7 && j < 13) return f.p_kin[j - 7];
-  return f.p_con[j - 13];
+  return bd::slab_profile_column(profile[i], j);
 }
 
 void FixBagnoldSlab::post_run()

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bagnold/diagnostics/slab.hpp"
+#include "bagnold/diagnostics/slab_output.hpp"
 
 namespace bd = bagnold::diagnostics;
 
@@ -156,6 +157,24 @@ TEST(Profile, FreeSurfaceAtHalfMaximum) {
   for (int s = 0; s < 6; ++s) fields[s].phi = phi[s];
   // 0.3 is crossed between centres 3.5 (0.4) and 4.5 (0.2): at 4.0.
   EXPECT_NEAR(bd::free_surface(bd::make_profile(g, fields)), 4.0, 1e-12);
+}
+
+// fix bagnold/slab's bulk (slab_output.hpp): exclude above the base and below
+// the free surface, or the range the user gave.
+TEST(Profile, BulkRangeFromFreeSurfaceOrGiven) {
+  auto g = grid(6, 0.0, 6.0, 1.0);
+  std::vector<bd::SlabFields> fields(6);
+  const double phi[6] = {0.6, 0.6, 0.6, 0.4, 0.2, 0.0};
+  for (int s = 0; s < 6; ++s) fields[s].phi = phi[s];
+  const auto prof = bd::make_profile(g, fields);
+  const auto derived = bd::slab_bulk_range(g, false, {}, 1.0, prof);
+  EXPECT_NEAR(derived.lo, 1.0, 1e-12);
+  EXPECT_NEAR(derived.hi, 3.0, 1e-12);  // surface 4.0 - 1.0
+  const auto given = bd::slab_bulk_range(g, true, {0.5, 2.5}, 1.0, prof);
+  EXPECT_EQ(given.lo, 0.5);
+  EXPECT_EQ(given.hi, 2.5);
+  EXPECT_EQ(bd::slab_profile_column(prof[3], 1), 0.4);  // column 1 is phi
+  EXPECT_EQ(bd::flow_status_code(bd::FlowStatus::accelerating), 2);
 }
 
 namespace {
