@@ -129,6 +129,12 @@ void run_chute(const ChuteOptions& o) {
   if (!fs::exists(deck)) throw UsageError(fmt::format("--deck {}: no such file", deck));
   const std::string lmp = engine.executable;
 
+  if (o.kn_start > 0) {  // checked before any run directory exists
+    if (liggghts) throw UsageError("--kn-start: stiffness continuation exists only in the LAMMPS deck");
+    if (!(o.kn_start < o.kn))
+      throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
+                                   o.kn_start, o.kn));
+  }
   std::string dir = o.workdir;
   if (dir.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();
@@ -153,13 +159,7 @@ void run_chute(const ChuteOptions& o) {
       {"seed", std::to_string(o.seed)},
       {"out", json_path},
       {"restart_out", dir + "/chute.restart"}};
-  if (o.kn_start > 0) {
-    if (liggghts) throw UsageError("--kn-start: stiffness continuation exists only in the LAMMPS deck");
-    if (!(o.kn_start < o.kn))
-      throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
-                                   o.kn_start, o.kn));
-    vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
-  }
+  if (o.kn_start > 0) vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
   if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   std::string cmd = "cd " + shell_quote(dir) + " && ";
   if (o.np > 1) {
