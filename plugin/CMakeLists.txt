@@ -50,8 +50,8 @@ if(_dpkg_rc EQUAL 0 AND NOT _lammps_source_version STREQUAL _lammps_installed_ve
 endif()
 message(STATUS "bagnold plugin: LAMMPS ${_lammps_installed_version}, headers from ${BAGNOLD_LAMMPS_SOURCE_DIR}")
 
-add_executable(bagnold-lmp
-  main.cpp
+# The LAMMPS styles, compiled once for both bagnold-lmp and the loadable plugin.
+add_library(bagnold_lammps_styles OBJECT
   register_styles.cpp
   lammps_adapter.cpp
   bagnold_silbert.cpp
@@ -60,12 +60,41 @@ add_executable(bagnold-lmp
   compute_bagnold_forceratio.cpp
   fix_bagnold_slab.cpp)
 # LAMMPS' own headers (with their bundled fmt v7) come first, so Debian's fmt 9 is never seen.
-target_include_directories(bagnold-lmp BEFORE PRIVATE
+target_include_directories(bagnold_lammps_styles BEFORE PUBLIC
   "${BAGNOLD_LAMMPS_SOURCE_DIR}" "${BAGNOLD_LAMMPS_SOURCE_DIR}/GRANULAR" "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(bagnold-lmp PRIVATE bagnold::diagnostics bagnold::theory LAMMPS::lammps MPI::MPI_CXX)
-target_compile_definitions(bagnold-lmp PRIVATE LAMMPS_SMALLBIG)
+target_include_directories(bagnold_lammps_styles SYSTEM PUBLIC
+  $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(bagnold_lammps_styles PUBLIC LAMMPS_SMALLBIG)
+target_link_libraries(bagnold_lammps_styles PUBLIC bagnold::diagnostics bagnold::theory)
+target_compile_options(bagnold_lammps_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(bagnold_lammps_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(bagnold-lmp main.cpp)
+target_link_libraries(bagnold-lmp PRIVATE bagnold_lammps_styles LAMMPS::lammps MPI::MPI_CXX)
 target_compile_options(bagnold-lmp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS bagnold-lmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The loadable plugin (`plugin load bagnold_plugin.so` in a LAMMPS built with
+# the PLUGIN package; docs/styles/README.md). Built when LAMMPS' plugin header
+# is among the fetched sources. It links neither liblammps nor MPI: like
+# LAMMPS' own examples/plugins, it takes both from the LAMMPS that loads it,
+# so exactly one copy of LAMMPS is in the process.
+find_file(BAGNOLD_LAMMPSPLUGIN_HEADER lammpsplugin.h PATHS "${BAGNOLD_LAMMPS_SOURCE_DIR}" NO_DEFAULT_PATH)
+option(BAGNOLD_BUILD_LAMMPS_PLUGIN "Build bagnold_plugin.so for LAMMPS' `plugin load` (needs lammpsplugin.h)" ON)
+if(BAGNOLD_BUILD_LAMMPS_PLUGIN AND BAGNOLD_LAMMPSPLUGIN_HEADER)
+  add_library(bagnold_plugin MODULE lammps_plugin.cpp)
+  target_link_libraries(bagnold_plugin PRIVATE bagnold_lammps_styles)
+  target_compile_options(bagnold_plugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  set_target_properties(bagnold_plugin PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
+  install(TARGETS bagnold_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bagnold)
+  message(STATUS "bagnold plugin: building bagnold_plugin.so (header ${BAGNOLD_LAMMPSPLUGIN_HEADER})")
+elseif(BAGNOLD_BUILD_LAMMPS_PLUGIN)
+  message(STATUS "bagnold plugin: bagnold_plugin.so not built: lammpsplugin.h not found in "
+                 "${BAGNOLD_LAMMPS_SOURCE_DIR} (bagnold-lmp carries the same styles)")
+else()
+  message(STATUS "bagnold plugin: bagnold_plugin.so not built (BAGNOLD_BUILD_LAMMPS_PLUGIN=OFF)")
+endif()
 
 # The LIGGGHTS 3.8 adapter (bagnold-liggghts): its own executable, never linked with LAMMPS.
 if(BAGNOLD_BUILD_LIGGGHTS)

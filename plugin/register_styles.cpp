@@ -25,13 +25,50 @@ template <class T> Command *create_command(LAMMPS *lmp)
   return new T(lmp);
 }
 
+bool loaded_as_plugin = false;
+
 }    // namespace
+
+const std::vector<BagnoldStyle> &LAMMPS_NS::bagnold_styles()
+{
+  static const std::vector<BagnoldStyle> styles = {
+      {BagnoldStyle::command, "bagnold/silbert", "bagnold/silbert: Silbert contact for gran/hooke/history",
+       &create_command<BagnoldSilbert>, nullptr, nullptr},
+      {BagnoldStyle::command, "bagnold/register", "bagnold/register: re-register bagnold/ styles after clear",
+       &create_command<BagnoldRegister>, nullptr, nullptr},
+      {BagnoldStyle::compute, "bagnold/coord", "compute bagnold/coord: coordination number and P(Z)", nullptr,
+       &create_compute<ComputeBagnoldCoord>, nullptr},
+      {BagnoldStyle::compute, "bagnold/forceratio", "compute bagnold/forceratio: |F|_2nd / |F|_max", nullptr,
+       &create_compute<ComputeBagnoldForceRatio>, nullptr},
+      {BagnoldStyle::fix, "bagnold/slab", "fix bagnold/slab: Bagnold-stress slab profiles", nullptr, nullptr,
+       &create_fix<FixBagnoldSlab>},
+  };
+  return styles;
+}
+
+const char *LAMMPS_NS::bagnold_style_kind(BagnoldStyle::Kind kind)
+{
+  switch (kind) {
+    case BagnoldStyle::command: return "command";
+    case BagnoldStyle::compute: return "compute";
+    case BagnoldStyle::fix: return "fix";
+  }
+  return "";
+}
+
+void LAMMPS_NS::bagnold_styles_loaded_as_plugin()
+{
+  loaded_as_plugin = true;
+}
 
 void LAMMPS_NS::bagnold_register_styles(LAMMPS *lmp)
 {
-  (*lmp->input->command_map)["bagnold/silbert"] = &create_command<BagnoldSilbert>;
-  (*lmp->input->command_map)["bagnold/register"] = &create_command<BagnoldRegister>;
-  (*lmp->modify->compute_map)["bagnold/coord"] = &create_compute<ComputeBagnoldCoord>;
-  (*lmp->modify->compute_map)["bagnold/forceratio"] = &create_compute<ComputeBagnoldForceRatio>;
-  (*lmp->modify->fix_map)["bagnold/slab"] = &create_fix<FixBagnoldSlab>;
+  if (loaded_as_plugin) return;
+  for (const auto &s : bagnold_styles()) {
+    switch (s.kind) {
+      case BagnoldStyle::command: (*lmp->input->command_map)[s.name] = s.create_command; break;
+      case BagnoldStyle::compute: (*lmp->modify->compute_map)[s.name] = s.create_compute; break;
+      case BagnoldStyle::fix: (*lmp->modify->fix_map)[s.name] = s.create_fix; break;
+    }
+  }
 }

@@ -26,3 +26,22 @@ set_tests_properties(ChuteCommand.QuickPresetIsSteadyAndBalancesMomentum PROPERT
 add_test(NAME ChuteCommand.BadArgumentsAreUsageErrors
          COMMAND lammps_chute_tests --gtest_filter=ChuteCommand.BadArgumentsAreUsageErrors)
 set_tests_properties(ChuteCommand.BadArgumentsAreUsageErrors PROPERTIES LABELS "lammps" TIMEOUT 120)
+
+# The loadable plugin, loaded by a stand-in for LAMMPS' `plugin load` (Debian's
+# LAMMPS has no PLUGIN package) and compared with bagnold-lmp (test_plugin.cpp).
+if(TARGET bagnold_plugin)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(LAMMPS REQUIRED CONFIG)
+  add_executable(bagnold-plugin-host plugin_host.cpp)
+  target_include_directories(bagnold-plugin-host BEFORE PRIVATE "${BAGNOLD_LAMMPS_SOURCE_DIR}")
+  target_link_libraries(bagnold-plugin-host PRIVATE LAMMPS::lammps MPI::MPI_CXX ${CMAKE_DL_LIBS})
+  target_compile_definitions(bagnold-plugin-host PRIVATE LAMMPS_SMALLBIG)
+  bagnold_add_gtest(lammps_plugin_tests
+    SOURCES lmp_runner.cpp test_plugin.cpp
+    LABELS lammps
+    TIMEOUT 300)
+  target_compile_definitions(lammps_plugin_tests PRIVATE
+    BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
+    BAGNOLD_PLUGIN_HOST="$<TARGET_FILE:bagnold-plugin-host>" BAGNOLD_PLUGIN_SO="$<TARGET_FILE:bagnold_plugin>")
+  add_dependencies(lammps_plugin_tests bagnold-lmp bagnold-plugin-host bagnold_plugin)
+endif()

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -25,14 +26,25 @@ std::string read_text(const std::string& path) {
 }
 
 LmpRun run_lmp(const std::string& deck, const std::vector<std::pair<std::string, std::string>>& vars, int ranks) {
+  return run_program({BAGNOLD_LMP}, deck, vars, ranks);
+}
+
+LmpRun run_program(const std::vector<std::string>& program, const std::string& deck,
+                   const std::vector<std::pair<std::string, std::string>>& vars, int ranks) {
   char tmpl[] = "/tmp/bagnold-lmp-test-XXXXXX";
   const char* dir = mkdtemp(tmpl);
   if (dir == nullptr) throw std::runtime_error("mkdtemp failed");
   LmpRun run;
   run.dir = dir;
+  if (std::getenv("BAGNOLD_KEEP_TEST_DIRS") == nullptr)
+    run.cleanup = std::shared_ptr<void>(nullptr, [d = run.dir](void*) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    });
   std::string cmd = "cd " + quote(run.dir) + " && ";
   if (ranks > 1) cmd += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
-  cmd += quote(BAGNOLD_LMP) + " -in " + quote(deck) + " -log none -echo none";
+  for (const auto& word : program) cmd += quote(word) + " ";
+  cmd += "-in " + quote(deck) + " -log none -echo none";
   for (const auto& [name, value] : vars) cmd += " -var " + name + " " + quote(value);
   cmd += " > out.txt 2>&1";
   const int status = std::system(cmd.c_str());
