@@ -97,6 +97,9 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   est("gc_collision", s.gc_collision);
   est("gc_rdf", s.gc_rdf);
   est("gc_rdf_fine", s.gc_rdf_fine);
+  est("gc_flux", s.gc_flux);
+  est("contact_speed_ratio", s.contact_speed_ratio);
+  est("contact_approaching", s.contact_approaching);
   j["gc_torquato"] = gc_torquato;
   j["blocks"] = s.blocks_done;
   j["gc_over_torquato"] = s.blocks_done ? nlohmann::json(s.gc_collision.value / gc_torquato) : nlohmann::json(nullptr);
@@ -107,6 +110,10 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   j["overlaps"] = s.overlaps;
   j["max_overlap"] = s.max_overlap;
   j["tc_fraction"] = s.tc_fraction;
+  // Energy balance of steady shear (dissipation = B_xy) and the jamming diagnostic.
+  j["dissipation"] = s.blocks_done ? nlohmann::json(s.dissipation) : nlohmann::json(nullptr);
+  j["strain"] = s.strain;
+  j["collisions_per_strain"] = s.collisions_per_strain;
   return j;
 }
 
@@ -142,8 +149,9 @@ void write_result(const std::string& path, const ed::RunSummary& s, double gc_to
   for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
   w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
   std::vector<double> fine;
-  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k) fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k]});
-  w.matrix("rdf_contact", s.rdf_fine_r.size(), 2, fine, "r,g");
+  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k)
+    fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k], s.rdf_fine_approaching[k], s.rdf_fine_approach_speed[k]});
+  w.matrix("rdf_contact", s.rdf_fine_r.size(), 4, fine, "r,g,approaching_fraction,approach_speed");
   w.commit();
 }
 

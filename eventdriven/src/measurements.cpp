@@ -108,6 +108,10 @@ KineticSample sample_kinetic(const Engine& e) {
   return s;
 }
 
+namespace {
+constexpr double kJustCollided = 2e-9;  // in r^2: r < d (1 + 1e-9)
+}  // namespace
+
 void RadialDistribution::sample(const Engine& e) {
   const std::size_t n = e.size();
   const std::size_t stride = n <= 2048 ? 1 : n / 512;
@@ -116,18 +120,36 @@ void RadialDistribution::sample(const Engine& e) {
   std::size_t refs = 0;
   const std::vector<Vec3> pos = e.positions();  // bitwise the same as e.separation(i, j)
   const double offset = e.lees_edwards_offset();
+  const double Ly = e.box().y, image_vx = e.config().shear * Ly;
   for (std::size_t i = 0; i < n; i += stride) {
     ++refs;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i || (stride == 1 && j < i)) continue;
-      const double r2 = norm2(e.minimum_image(pos[i] - pos[j], offset));
-      if (r2 >= rmax2 || r2 < kRmin * kRmin) continue;
+      const Vec3 raw = pos[i] - pos[j];
+      const Vec3 sep = e.minimum_image(raw, offset);
+      const double r2 = norm2(sep);
+      // Samples are taken right after a collision: its pair sits at r = d up
+      // to round-off and would add one receding pair at contact per sample
+      // (+30 % in the first d/1000 bin at phi = 0.25; docs/ed.md). A random
+      // pair lies within 1e-9 d of contact with negligible probability.
+      if (r2 >= rmax2 || r2 < kRmin * kRmin + kJustCollided) continue;
       const double r = std::sqrt(r2);
       const double weight = (stride == 1) ? 2.0 : 1.0;
       const int bin = static_cast<int>((r - kRmin) / dr);
       if (bin >= 0 && bin < kBins) counts_[bin] += weight;
       const int fine = static_cast<int>((r - kRmin) / kFineWidth);
-      if (fine >= 0 && fine < kFineBins) fine_counts_[fine] += weight;
+      if (fine >= 0 && fine < kFineBins) {
+        fine_counts_[fine] += weight;
+        // Relative velocity of i and the image of j that dr points to: an
+        // image one box up (dr.y = raw.y - L_y) moves gammadot L_y faster in x.
+        Vec3 dv = e.velocity(i) - e.velocity(j);
+        if (image_vx != 0.0) dv.x -= std::nearbyint((raw.y - sep.y) / Ly) * image_vx;
+        const double gn = dot(sep, dv) / r;
+        if (gn < 0.0) {
+          fine_in_[fine] += weight;
+          fine_in_speed_[fine] += weight * (-gn);
+        }
+      }
     }
   }
   normalisation_ += static_cast<double>(refs) * static_cast<double>(n) / e.volume();
@@ -157,17 +179,38 @@ std::vector<double> RadialDistribution::fine_g() const {
   return g;
 }
 
+std::vector<double> RadialDistribution::fine_inward_flux() const {
+  std::vector<double> f(kFineBins, 0.0);
+  if (normalisation_ <= 0.0) return f;
+  for (int b = 0; b < kFineBins; ++b) {
+    const double lo = kRmin + b * kFineWidth, hi = lo + kFineWidth;
+    const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
+    f[b] = fine_in_speed_[b] / (normalisation_ * shell);
+  }
+  return f;
+}
+
 void RadialDistribution::save(BinaryWriter& w) const {
   w.put_vector(counts_);
   w.put_vector(fine_counts_);
+  w.put_vector(fine_in_);
+  w.put_vector(fine_in_speed_);
   w.put(normalisation_);
   w.put<std::uint64_t>(samples_);
 }
 
-void RadialDistribution::load(BinaryReader& r) {
+void RadialDistribution::load(BinaryReader& r, bool with_flux) {
   counts_ = r.get_vector<double>(kBins);
   fine_counts_ = r.get_vector<double>(kFineBins);
-  if (counts_.size() != static_cast<std::size_t>(kBins) || fine_counts_.size() != static_cast<std::size_t>(kFineBins))
+  if (with_flux) {
+    fine_in_ = r.get_vector<double>(kFineBins);
+    fine_in_speed_ = r.get_vector<double>(kFineBins);
+  } else {
+    fine_in_.assign(kFineBins, 0.0);
+    fine_in_speed_.assign(kFineBins, 0.0);
+  }
+  if (counts_.size() != static_cast<std::size_t>(kBins) || fine_counts_.size() != static_cast<std::size_t>(kFineBins) ||
+      fine_in_.size() != static_cast<std::size_t>(kFineBins) || fine_in_speed_.size() != static_cast<std::size_t>(kFineBins))
     throw CheckpointError("checkpoint g(r) has the wrong bin count");
   normalisation_ = r.get<double>();
   samples_ = r.get<std::uint64_t>();

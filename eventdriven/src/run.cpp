@@ -22,9 +22,18 @@ std::string num(double x) {
 }
 
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
-constexpr std::uint32_t kCheckpointVersion = 1;
+// Version 2 adds the near-contact velocity sums of g(r); version 1 files are
+// still read (those sums restart from zero, i.e. cover part of the window).
+constexpr std::uint32_t kCheckpointVersion = 2;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
+
+// Bin 0 of the fine g(r): mean inward speed / sqrt(T/pi) and fraction approaching.
+void contact_velocities(const RadialDistribution& g, double T, double& speed_ratio, double& approaching) {
+  const double pairs = g.fine_counts()[0], in = g.fine_approaching()[0];
+  speed_ratio = pairs > 0 && T > 0 ? g.fine_approach_speed_sum()[0] / pairs / std::sqrt(T / M_PI) : 0.0;
+  approaching = pairs > 0 ? in / pairs : 0.0;
+}
 
 double process_cpu_seconds() {
   timespec ts{};
@@ -141,6 +150,7 @@ void Run::close_block() {
   b.gc_rdf = fit.value;
   b.gc_rdf_fine = contact_value(rdf_block_.fine_g(), rdf_block_.fine_counts(), kFineFitBins,
                                 RadialDistribution::kFineWidth).value;
+  contact_velocities(rdf_block_, b.T, b.speed_ratio, b.approaching);
   blocks_.push_back(b);
   block_.reset();
   rdf_block_.reset();
@@ -217,9 +227,24 @@ RunSummary Run::summary() const {
   s.wall_seconds = wall_seconds_;
   s.collisions_per_s = wall_seconds_ > 0 ? static_cast<double>(collisions_this_process_) / wall_seconds_ : 0.0;
   s.cpu_collisions_per_s = cpu_seconds_ > 0 ? static_cast<double>(collisions_this_process_) / cpu_seconds_ : 0.0;
+  const double window_time = averaging_ ? engine_->time() - average_start_time_ : 0.0;
+  const double window_collisions = static_cast<double>(window_.collisions()) / static_cast<double>(config_.n);
+  if (config_.shear > 0.0) {
+    s.strain = config_.shear * window_time;
+    s.collisions_per_strain = s.strain > 0.0 ? window_collisions / s.strain : 0.0;
+  }
+  if (window_time > 0.0)
+    s.dissipation = window_.energy_loss() / (engine_->volume() * window_time) /
+                    (config_.shear > 0.0 ? config_.shear * config_.shear * config_.shear : 1.0);
+  const bool jammed = config_.shear > 0.0 && s.strain > 0.0 && s.collisions_per_strain > kJammedCollisionsPerStrain;
   if (engine_->collapsed()) {
     s.status = "collapsed";
     s.reason = engine_->collapse_reason();
+  } else if (jammed) {
+    s.status = "collapsed";
+    s.reason = "jammed: " + num(s.collisions_per_strain) + " collisions per particle per unit strain over the averaging window (strain " +
+               num(s.strain) + "; steady sheared states stay below " + num(kJammedCollisionsPerStrain) +
+               "): the collision rate diverges as the gaps close";
   } else if (engine_->collisions() >= end_) {
     s.status = "complete";
   } else {
@@ -250,6 +275,11 @@ RunSummary Run::summary() const {
   const auto fine = contact_value(rdf_.fine_g(), rdf_.fine_counts(), kFineFitBins, RadialDistribution::kFineWidth);
   const auto fine_blocks = collect([&](const Block& b) { return b.gc_rdf_fine; });
   s.gc_rdf_fine = {fine.value, std::max(fine.error, fine_blocks.error)};
+  s.contact_speed_ratio = collect([&](const Block& b) { return b.speed_ratio; });
+  s.contact_approaching = collect([&](const Block& b) { return b.approaching; });
+  s.gc_flux = collect([&](const Block& b) {
+    return b.speed_ratio > 0 ? b.nu / (4.0 * n_density * std::sqrt(M_PI * b.T)) / b.speed_ratio : 0.0;
+  });
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();
   // Flag on Q6 (SPEC: < 0.05 for a disordered state); q6 is reported, see docs/ed.md.
@@ -275,6 +305,9 @@ RunSummary Run::summary() const {
   for (int b = 0; b < RadialDistribution::kFineBins; ++b) {
     s.rdf_fine_r.push_back(RadialDistribution::kRmin + (b + 0.5) * RadialDistribution::kFineWidth);
     s.rdf_fine_g.push_back(gf[b]);
+    const double pairs = rdf_.fine_counts()[b], in = rdf_.fine_approaching()[b];
+    s.rdf_fine_approaching.push_back(pairs > 0 ? in / pairs : 0.0);
+    s.rdf_fine_approach_speed.push_back(in > 0 ? rdf_.fine_approach_speed_sum()[b] / in : 0.0);
   }
   s.series = series_;
   s.blocks_done = static_cast<int>(blocks_.size());
@@ -316,7 +349,8 @@ void Run::save(BinaryWriter& w) const {
   engine_->save(w);
 }
 
-void Run::load(BinaryReader& r) {
+void Run::load(BinaryReader& r, std::uint32_t version) {
+  const bool v2 = version >= 2;
   auto& c = config_;
   c.n = r.get<std::uint64_t>();
   c.phi = r.get<double>();
@@ -341,13 +375,19 @@ void Run::load(BinaryReader& r) {
   }
   window_.load(r);
   block_.load(r);
-  rdf_.load(r);
-  rdf_block_.load(r);
+  rdf_.load(r, v2);
+  rdf_block_.load(r, v2);
   kin_sum_.momentum_flux = r.get<Tensor3>();
   kin_sum_.spin_energy = r.get<double>();
   kin_sum_.n = r.get<std::uint64_t>();
   kin_samples_ = r.get<std::uint64_t>();
-  blocks_ = r.get_vector<Block>(1000);
+  if (v2) {
+    blocks_ = r.get_vector<Block>(1000);
+  } else {
+    blocks_.clear();
+    for (const auto& o : r.get_vector<BlockV1>(1000))
+      blocks_.push_back({o.pxx, o.pyy, o.pzz, o.pxy, o.T, o.Trot, o.nu, o.gc_rdf, o.gc_rdf_fine, 0.0, 0.0});
+  }
   series_ = r.get_vector<double>(std::uint64_t(1) << 32);
   for (auto* v : {&sample_every_, &rdf_every_, &series_every_, &equilibrate_end_, &end_, &next_block_,
                   &next_sample_, &next_rdf_, &next_series_})
@@ -403,9 +443,9 @@ std::unique_ptr<Run> Run::resume(const std::string& path) {
   const auto endian = head.get<std::uint32_t>();
   const auto length = head.get<std::uint64_t>();
   if (endian != kEndianMarker) throw CheckpointError("checkpoint '" + path + "' was written on a machine of other byte order");
-  if (version != kCheckpointVersion)
+  if (version != kCheckpointVersion && version != 1)
     throw CheckpointError("checkpoint '" + path + "' has format version " + std::to_string(version) +
-                          "; this build reads version " + std::to_string(kCheckpointVersion));
+                          "; this build reads versions 1 and " + std::to_string(kCheckpointVersion));
   if (length != bytes.size() - header - 8)
     throw CheckpointError("checkpoint '" + path + "' is truncated (payload " + std::to_string(bytes.size() - header - 8) +
                           " of " + std::to_string(length) + " bytes)");
@@ -416,7 +456,7 @@ std::unique_ptr<Run> Run::resume(const std::string& path) {
   std::unique_ptr<Run> run(new Run());
   BinaryReader r(payload);
   try {
-    run->load(r);
+    run->load(r, version);
   } catch (const CheckpointError& e) {
     throw CheckpointError("checkpoint '" + path + "': " + e.what());
   }

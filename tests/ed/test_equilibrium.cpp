@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "bagnold/ed/run.hpp"
 
@@ -46,6 +47,31 @@ TEST_P(Equilibrium, CarnahanStarlingPressureAndEnskogCollisionRate) {
   // g(r) from 60 bins of width d/30: the exponential contact fit is good to a few %.
   EXPECT_NEAR(s.gc_rdf.value / g_cs(phi), 1.0, 0.04)
       << "g_c(rdf) = " << s.gc_rdf.value << " +- " << s.gc_rdf.error << ", CS " << g_cs(phi);
+  // In equilibrium velocities are independent of positions (canonical
+  // ensemble) and Maxwellian, so pairs at contact (r < 1.001 d) approach with
+  // the mean inward speed sqrt(T/pi) the Enskog rate assumes, and half of them
+  // approach. Bin 0 alone (what the summary reports): 3 block errors.
+  ASSERT_LT(s.contact_speed_ratio.error, 0.1);
+  EXPECT_NEAR(s.contact_speed_ratio.value, 1.0, 3 * s.contact_speed_ratio.error);
+  EXPECT_NEAR(s.contact_approaching.value, 0.5, 3 * s.contact_approaching.error);
+  EXPECT_NEAR(s.gc_flux.value / g_cs(phi), 1.0, 0.01 + 3 * s.gc_flux.error / g_cs(phi)) << s.gc_flux.value;
+  // All 50 fine bins (r < 1.05 d, ~3e4 approaching pairs): the approaching
+  // pairs' mean |g_n| is the half-normal mean 2 sqrt(T/pi) (relative spread
+  // 0.76 per pair: 3 sigma ~ 1.5 %, hence 2 %), the approaching fraction 1/2.
+  double speed = 0, fraction = 0;
+  for (std::size_t b = 0; b < s.rdf_fine_approach_speed.size(); ++b) {
+    speed += s.rdf_fine_approach_speed[b];
+    fraction += s.rdf_fine_approaching[b];
+  }
+  speed /= static_cast<double>(s.rdf_fine_approach_speed.size());
+  fraction /= static_cast<double>(s.rdf_fine_approaching.size());
+  EXPECT_NEAR(speed / (2 * std::sqrt(s.T.value / M_PI)), 1.0, 0.02) << speed;
+  EXPECT_NEAR(fraction, 0.5, 0.01);
+  std::printf("phi %.2f: g_CS %.4f  gc_collision %.4f +- %.4f  gc_rdf %.4f +- %.4f  gc_rdf_fine %.4f +- %.4f  "
+              "gc_flux %.4f +- %.4f  speed ratio %.4f +- %.4f  approaching %.4f +- %.4f\n",
+              phi, g_cs(phi), s.gc_collision.value, s.gc_collision.error, s.gc_rdf.value, s.gc_rdf.error,
+              s.gc_rdf_fine.value, s.gc_rdf_fine.error, s.gc_flux.value, s.gc_flux.error, s.contact_speed_ratio.value,
+              s.contact_speed_ratio.error, s.contact_approaching.value, s.contact_approaching.error);
   // Elastic: equipartition is untouched and T stays at its initial value 1.
   EXPECT_NEAR(s.T.value, 1.0, 0.01);
 }

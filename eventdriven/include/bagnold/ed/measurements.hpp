@@ -72,13 +72,27 @@ class RadialDistribution {
   std::size_t samples() const { return samples_; }
   const std::vector<double>& counts() const { return counts_; }
   const std::vector<double>& fine_counts() const { return fine_counts_; }
+  // Per fine bin, over the same pairs: how many approach (g_n = r.(v_i - v_j)/r
+  // < 0, the Lees–Edwards image velocity included) and the sum of their |g_n|.
+  // The mean inward normal speed of near-contact pairs, compared with the
+  // Maxwellian, uncorrelated one the collision-rate formula assumes
+  // (docs/ed.md "Two contact values").
+  const std::vector<double>& fine_approaching() const { return fine_in_; }
+  const std::vector<double>& fine_approach_speed_sum() const { return fine_in_speed_; }
+  // Sum over the fine bin of weight * max(0, -g_n) / (normalisation * shell
+  // volume): g(r) times the mean inward speed, whose value at contact times
+  // 4 pi n is the collision rate (flux of pairs through r = d).
+  std::vector<double> fine_inward_flux() const;
 
   void save(BinaryWriter& w) const;
-  void load(BinaryReader& r);
+  // with_flux = false reads checkpoints of format version 1 (no velocity sums).
+  void load(BinaryReader& r, bool with_flux = true);
 
  private:
   std::vector<double> counts_ = std::vector<double>(kBins, 0.0);
   std::vector<double> fine_counts_ = std::vector<double>(kFineBins, 0.0);
+  std::vector<double> fine_in_ = std::vector<double>(kFineBins, 0.0);
+  std::vector<double> fine_in_speed_ = std::vector<double>(kFineBins, 0.0);
   double normalisation_ = 0.0;  // sum over samples of (reference particles) * n
   std::size_t samples_ = 0;
 };

@@ -37,6 +37,12 @@ struct Estimate {
   double value = 0.0, error = 0.0;
 };
 
+// A sheared run whose averaging window shows more collisions per particle per
+// unit strain than this has jammed: the collision rate diverges with the gaps
+// closing (docs/accuracy.md "ED extremes": steady states measured up to ~3e3,
+// the jammed phi = 0.60 packing 1.6e6). Reported as status "collapsed".
+constexpr double kJammedCollisionsPerStrain = 1e5;
+
 struct RunSummary {
   std::string status;  // "complete" or "collapsed"
   std::string reason;
@@ -54,15 +60,32 @@ struct RunSummary {
   Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
   Estimate gc_collision, gc_rdf;  // gc_rdf: the 60-bin extrapolation of SPEC
   Estimate gc_rdf_fine;            // from the d/1000 histogram next to contact
+  // Pairs with r < 1.001 d: mean inward normal speed <max(0, -g_n)> over all
+  // of them divided by the Maxwellian, uncorrelated sqrt(T/pi) the
+  // collision-rate formula assumes (1 in elastic equilibrium; 2 e_n/(1 + e_n)
+  // with molecular chaos, from the slower receding pairs), and the fraction
+  // approaching (chaos: e_n/(1 + e_n); 1/2 elastic). gc_flux =
+  // gc_collision / contact_speed_ratio = nu / (4 pi n <max(0, -g_n)>): the
+  // contact value of g implied by the collision rate (the flux of pairs
+  // through r = d) with the measured contact velocities (docs/ed.md).
+  Estimate contact_speed_ratio, contact_approaching, gc_flux;
   double gc_rdf_decay_length = 0.0;
   double Q6 = 0.0, q6 = 0.0;
   bool ordered = false;  // Q6 > 0.05
   std::uint64_t overlaps = 0;
   double max_overlap = 0.0;
   double tc_fraction = 0.0;       // fraction of collisions made elastic by the TC model
+  // Energy dissipated in collisions per unit volume and time over the
+  // averaging window, in Bagnold units (/gammadot^3 when sheared). Steady
+  // simple shear balances it with the shear work: dissipation = B_xy.
+  double dissipation = 0.0;
+  double strain = 0.0;                 // gammadot x averaging time (0 unsheared)
+  double collisions_per_strain = 0.0;  // per particle, over the averaging window
   double averaged_collisions_per_particle = 0.0;
   int blocks_done = 0;  // blocks behind the estimates (0: no estimate)
   std::vector<double> rdf_r, rdf_g, rdf_fine_r, rdf_fine_g;
+  // Per fine bin: fraction of the pairs approaching, and their mean |g_n|.
+  std::vector<double> rdf_fine_approaching, rdf_fine_approach_speed;
   // Time series, one row per 10 collisions per particle: time, collisions per
   // particle, T, Trot (raw units).
   std::vector<double> series;
@@ -91,14 +114,18 @@ class Run {
 
  private:
   Run() = default;
+  struct BlockV1 {  // checkpoint format version 1
+    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
+  };
   struct Block {
     double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
+    double speed_ratio, approaching;  // bin 0 of the fine g(r), see RunSummary
   };
   void attach();
   void take_sample();
   void close_block();
   void save(BinaryWriter& w) const;
-  void load(BinaryReader& r);
+  void load(BinaryReader& r, std::uint32_t version);
 
   RunConfig config_;
   std::unique_ptr<Engine> engine_;
