@@ -9,16 +9,21 @@
 
 add_library(bagnold_diagnostics
   core/src/contacts.cpp
+  core/src/silbert_setup.cpp
   core/src/slab.cpp
   core/src/slab_json.cpp
   core/src/slab_output.cpp
+  core/src/slab_recorder.cpp
   core/src/statistics.cpp
+  core/src/style_args.cpp
   core/src/verlet_collision.cpp)
 add_library(bagnold::diagnostics ALIAS bagnold_diagnostics)
 target_include_directories(bagnold_diagnostics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(bagnold_diagnostics PUBLIC cxx_std_17)
+# silbert_setup: the contact from the theory library (bagnold/silbert in both engines).
+target_link_libraries(bagnold_diagnostics PUBLIC bagnold::theory)
 set_target_properties(bagnold_diagnostics PROPERTIES POSITION_INDEPENDENT_CODE ON)
 bagnold_warnings(bagnold_diagnostics)
 

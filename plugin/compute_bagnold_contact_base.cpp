@@ -1,38 +1,48 @@
 #include "compute_bagnold_contact_base.h"
 
+#include <mpi.h>
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "lammps_adapter.h"
-#include "utils.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
 
-ComputeBagnoldContactBase::ComputeBagnoldContactBase(LAMMPS *lmp, int narg, char **arg) :
+ComputeBagnoldContactBase::ComputeBagnoldContactBase(LAMMPS *lmp, int narg, char **arg, bool with_zmax) :
     Compute(lmp, narg, arg), style_name(std::string("compute ") + arg[2])
 {
-  comm_reverse = 3;
+  settings = BagnoldAdapter::parse_or_error(lmp, [&] {
+    return bd::parse_contact_compute_args(style_name, BagnoldAdapter::words(3, narg, arg), with_zmax);
+  });
+  comm_reverse = bd::kTallyValues;
 }
 
-bool ComputeBagnoldContactBase::parse_range_keyword(int &iarg, int narg, char **arg)
+void ComputeBagnoldContactBase::declare_vector(int size)
 {
-  const std::string key = arg[iarg];
-  if (key != "ylo" && key != "yhi") return false;
-  if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword {} needs a value (a y coordinate)", style_name, key);
-  const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-  if (key == "ylo") range.lo = v;
-  else range.hi = v;
-  if (!(range.lo < range.hi))
-    error->all(FLERR, "{}: ylo = {} must be below yhi = {}", style_name, range.lo, range.hi);
-  iarg += 2;
-  return true;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = size;
+  extscalar = 0;
+  extvector = 0;
+  values.assign(size_vector, 0.0);
+  vector = values.data();
 }
 
 void ComputeBagnoldContactBase::init()
 {
   BagnoldAdapter::require_granular(lmp, style_name);
+}
+
+double ComputeBagnoldContactBase::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  if (invoked_vector != update->ntimestep) compute_vector();
+  scalar = values[0];
+  return scalar;
 }
 
 void ComputeBagnoldContactBase::tally_contacts()
@@ -58,23 +68,23 @@ void ComputeBagnoldContactBase::tally_contacts()
 
 int ComputeBagnoldContactBase::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    buf[m++] = tallies[i].count;
-    buf[m++] = tallies[i].f_max;
-    buf[m++] = tallies[i].f_second;
-  }
-  return m;
+  return bd::pack_tallies(tallies, first, n, buf);
 }
 
 void ComputeBagnoldContactBase::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; ++k) {
-    bd::ContactTally t;
-    t.count = static_cast<int>(buf[m++]);
-    t.f_max = buf[m++];
-    t.f_second = buf[m++];
-    tallies[list[k]].merge(t);
-  }
+  bd::unpack_tallies(tallies, n, list, buf);
+}
+
+std::vector<double> ComputeBagnoldContactBase::sum_over_ranks(const std::vector<double> &local) const
+{
+  std::vector<double> all(local.size());
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+void ComputeBagnoldContactBase::set_values(const std::vector<double> &v)
+{
+  values.assign(v.begin(), v.end());
+  vector = values.data();
 }

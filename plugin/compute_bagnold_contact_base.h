@@ -1,36 +1,45 @@
 #ifndef LMP_COMPUTE_BAGNOLD_CONTACT_BASE_H
 #define LMP_COMPUTE_BAGNOLD_CONTACT_BASE_H
 
-// Shared part of compute bagnold/coord and bagnold/forceratio: per-particle
-// contact tallies (count, largest and second-largest |F|) from the granular
-// pair's own list, with ghost tallies merged into their owners by reverse
-// communication when newton_pair is on.
+// Shared part of compute bagnold/coord and bagnold/forceratio: arguments
+// (parsed by the core), per-particle contact tallies (count, largest and
+// second-largest |F|) from the granular pair's own list, with ghost tallies
+// merged into their owners by reverse communication when newton_pair is on,
+// and the global vector summed over processes.
 
 #include <string>
 #include <vector>
 
 #include "bagnold/diagnostics/contacts.hpp"
+#include "bagnold/diagnostics/style_args.hpp"
 #include "compute.h"
 
 namespace LAMMPS_NS {
 
 class ComputeBagnoldContactBase : public Compute {
  public:
-  ComputeBagnoldContactBase(class LAMMPS *lmp, int narg, char **arg);
+  // with_zmax: bagnold/coord's zmax keyword is accepted.
+  ComputeBagnoldContactBase(class LAMMPS *lmp, int narg, char **arg, bool with_zmax);
   void init() override;
+  double compute_scalar() override;
   int pack_reverse_comm(int n, int first, double *buf) override;
   void unpack_reverse_comm(int n, int *list, double *buf) override;
 
  protected:
   std::string style_name;
-  bagnold::diagnostics::YRange range;
+  bagnold::diagnostics::ContactComputeArgs settings;
   std::vector<bagnold::diagnostics::Particle> particles;    // owned atoms
   std::vector<bagnold::diagnostics::ContactTally> tallies;  // owned + ghost atoms
+  std::vector<double> values;                               // the global vector
 
-  // Parses ylo/yhi at arg[iarg]; returns true and advances iarg if it did.
-  bool parse_range_keyword(int &iarg, int narg, char **arg);
-  // Fills particles, contacts and the merged tallies for this step.
+  // Declares a global scalar (values[0]) and vector of `size` values.
+  void declare_vector(int size);
+  // Fills particles and the merged tallies for this step.
   void tally_contacts();
+  // The element-wise sum over all processes.
+  std::vector<double> sum_over_ranks(const std::vector<double> &local) const;
+  // values = v (v.size() == size_vector).
+  void set_values(const std::vector<double> &v);
 };
 
 }    // namespace LAMMPS_NS

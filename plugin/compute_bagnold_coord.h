@@ -1,8 +1,6 @@
 #ifndef LMP_COMPUTE_BAGNOLD_COORD_H
 #define LMP_COMPUTE_BAGNOLD_COORD_H
 
-#include <vector>
-
 #include "compute_bagnold_contact_base.h"
 
 namespace LAMMPS_NS {
@@ -13,12 +11,7 @@ namespace LAMMPS_NS {
 class ComputeBagnoldCoord : public ComputeBagnoldContactBase {
  public:
   ComputeBagnoldCoord(class LAMMPS *lmp, int narg, char **arg);
-  double compute_scalar() override;
   void compute_vector() override;
-
- private:
-  int zmax = 12;
-  std::vector<double> values;
 };
 
 }    // namespace LAMMPS_NS

@@ -1,8 +1,6 @@
 #ifndef LMP_COMPUTE_BAGNOLD_FORCERATIO_H
 #define LMP_COMPUTE_BAGNOLD_FORCERATIO_H
 
-#include <vector>
-
 #include "compute_bagnold_contact_base.h"
 
 namespace LAMMPS_NS {
@@ -14,11 +12,7 @@ namespace LAMMPS_NS {
 class ComputeBagnoldForceRatio : public ComputeBagnoldContactBase {
  public:
   ComputeBagnoldForceRatio(class LAMMPS *lmp, int narg, char **arg);
-  double compute_scalar() override;
   void compute_vector() override;
-
- private:
-  std::vector<double> values;
 };
 
 }    // namespace LAMMPS_NS

@@ -9,11 +9,26 @@
 #include <vector>
 
 #include "bagnold/diagnostics/particles.hpp"
+#include "bagnold/diagnostics/style_args.hpp"
+#include "error.h"
+#include "lammps.h"
 
 namespace LAMMPS_NS {
-class LAMMPS;
 
 namespace BagnoldAdapter {
+
+// parse() (one of the core's parse_*_args), or error->all with its message.
+template <class Parse> auto parse_or_error(LAMMPS *lmp, Parse parse) -> decltype(parse())
+{
+  try {
+    return parse();
+  } catch (const bagnold::diagnostics::ArgumentError &e) {
+    lmp->error->all(FLERR, std::string(e.what()));    // the [[noreturn]] overload
+  }
+}
+
+// argv[first..narg) as strings.
+std::vector<std::string> words(int first, int narg, char **arg);
 
 // error->all unless the pair style is a gran/* style with single() and the
 // atom style has radius, rmass and omega. `who` names the calling style.

@@ -23,7 +23,6 @@ add_executable(bagnold-liggghts
   main.cpp
   register_styles.cpp
   liggghts_adapter.cpp
-  parse_args.cpp
   bagnold_silbert.cpp
   compute_bagnold_contact_base.cpp
   compute_bagnold_coord.cpp

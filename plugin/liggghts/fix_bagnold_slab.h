@@ -1,12 +1,10 @@
 #ifndef LMP_FIX_BAGNOLD_SLAB_H
 #define LMP_FIX_BAGNOLD_SLAB_H
 
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "bagnold/diagnostics/slab.hpp"
-#include "bagnold/diagnostics/statistics.hpp"
+#include "bagnold/diagnostics/slab_recorder.hpp"
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -14,8 +12,9 @@ namespace LAMMPS_NS {
 // fix ID group bagnold/slab Nevery ylo yhi nslab [bulk lo hi] [exclude D] [block N]
 //     [coord c-ID] [forceratio c-ID] [file path.json]
 // Same style, arguments, outputs and JSON file as in LAMMPS
-// (docs/styles/fix_bagnold_slab.md); the JSON is written by the shared core
-// (bagnold/diagnostics/slab_json.hpp), so both engines write the same keys.
+// (docs/styles/fix_bagnold_slab.md): arguments, averages and outputs live in
+// the core's SlabRecorder, which this class feeds with LIGGGHTS' atoms and
+// contacts.
 class FixBagnoldSlab : public Fix {
  public:
   FixBagnoldSlab(class LAMMPS *lmp, int narg, char **arg);
@@ -26,32 +25,12 @@ class FixBagnoldSlab : public Fix {
   double compute_vector(int i) override;
   double compute_array(int i, int j) override;
 
-  static constexpr int kColumns = 23;
-  static constexpr int kVector = 10;
-
  private:
   std::string style_name;
-  bagnold::diagnostics::SlabGrid grid;
-  bool bulk_given = false;
-  bagnold::diagnostics::YRange bulk;
-  double exclude = 10.0;
-  int block_size = 100;
-  std::string coord_id, forceratio_id, file;
-  std::unique_ptr<bagnold::diagnostics::SlabAverager> averager;
-  bagnold::diagnostics::BlockSeries z_series, fr_series, fr_multi_series;
-  std::vector<double> pz_sum;
-  bigint first_step = -1, last_step = -1;
-
+  bagnold::diagnostics::SlabRecorder recorder;
   std::vector<bagnold::diagnostics::Particle> particles;
   std::vector<bagnold::diagnostics::Contact> contacts;
-
-  long cached_samples = -1;
-  std::vector<bagnold::diagnostics::SlabProfile> profile;
-  std::vector<double> bulk_vector;
-  void refresh();
-  bagnold::diagnostics::YRange bulk_range(const std::vector<bagnold::diagnostics::SlabProfile> &p) const;
   class Compute *compute_by_id(const std::string &id) const;
-  void write_json() const;
 };
 
 }    // namespace LAMMPS_NS

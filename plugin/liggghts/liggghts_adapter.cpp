@@ -1,11 +1,13 @@
 #include "liggghts_adapter.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
 
 #include "atom.h"
+#include "bagnold/diagnostics/engine_atoms.hpp"
 #include "compute_pair_gran_local.h"
 #include "domain.h"
 #include "error.h"
@@ -113,19 +115,19 @@ void BagnoldAdapter::require_orthogonal(LAMMPS *lmp, const std::string &who)
 
 void BagnoldAdapter::gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts, std::vector<bd::Particle> &out)
 {
-  Atom *atom = lmp->atom;
-  const int n = atom->nlocal + (with_ghosts ? atom->nghost : 0);
-  out.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    auto &p = out[static_cast<std::size_t>(i)];
-    for (int a = 0; a < 3; ++a) {
-      p.x[a] = atom->x[i][a];
-      p.v[a] = atom->v[i][a];
-    }
-    p.radius = atom->radius[i];
-    p.mass = atom->rmass[i];
-    p.selected = (atom->mask[i] & groupbit) != 0;
-  }
+  const int n = lmp->atom->nlocal + (with_ghosts ? lmp->atom->nghost : 0);
+  bd::particles_from_atoms(*lmp->atom, n, groupbit, out);
+}
+
+void BagnoldAdapter::fail(LAMMPS *lmp, const std::string &message)
+{
+  lmp->error->all(FLERR, message.c_str());
+  std::abort();    // error->all does not return (LIGGGHTS is built without exceptions)
+}
+
+std::vector<std::string> BagnoldAdapter::words(int first, int narg, char **arg)
+{
+  return first < narg ? std::vector<std::string>(arg + first, arg + narg) : std::vector<std::string>();
 }
 
 void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)

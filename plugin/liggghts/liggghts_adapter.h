@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bagnold/diagnostics/particles.hpp"
+#include "bagnold/diagnostics/style_args.hpp"
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -28,6 +29,22 @@ template <class... Args> std::string format(const char *fmt, Args... args)
   if (n > 0) std::snprintf(&out[0], out.size() + 1, fmt, args...);
   return out;
 }
+
+// error->all(message); does not return (LIGGGHTS is built without exceptions).
+[[noreturn]] void fail(LAMMPS *lmp, const std::string &message);
+
+// parse() (one of the core's parse_*_args), or fail() with its message.
+template <class Parse> auto parse_or_fail(LAMMPS *lmp, Parse parse) -> decltype(parse())
+{
+  try {
+    return parse();
+  } catch (const bagnold::diagnostics::ArgumentError &e) {
+    fail(lmp, e.what());
+  }
+}
+
+// argv[first..narg) as strings.
+std::vector<std::string> words(int first, int narg, char **arg);
 
 // error->all unless the pair style is `gran` (a PairGran with a contact
 // model) and the atom style has radius, rmass and omega.

@@ -1,5 +1,6 @@
 #include "bagnold/diagnostics/contacts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -103,6 +104,66 @@ ForceRatioSums force_ratio(const std::vector<Particle>& particles, const std::ve
   for (std::size_t k = 0; k < particles.size(); ++k)
     if (particles[k].selected && range.contains(particles[k].x[1])) sums.add(tallies[k]);
   return sums;
+}
+
+int pack_tallies(const std::vector<ContactTally>& tallies, int first, int n, double* buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    const ContactTally& t = tallies[static_cast<std::size_t>(i)];
+    buf[m++] = t.count;
+    buf[m++] = t.f_max;
+    buf[m++] = t.f_second;
+  }
+  return m;
+}
+
+void unpack_tallies(std::vector<ContactTally>& tallies, int n, const int* list, const double* buf) {
+  for (int k = 0; k < n; ++k) {
+    ContactTally t;
+    t.count = static_cast<int>(buf[kTallyValues * k]);
+    t.f_max = buf[kTallyValues * k + 1];
+    t.f_second = buf[kTallyValues * k + 2];
+    tallies[static_cast<std::size_t>(list[k])].merge(t);
+  }
+}
+
+std::vector<double> to_buffer(const CoordinationSums& s) {
+  std::vector<double> buf = {s.particles, s.contacts};
+  buf.insert(buf.end(), s.histogram.begin(), s.histogram.end());
+  return buf;
+}
+
+CoordinationSums coordination_from_buffer(const std::vector<double>& buf) {
+  CoordinationSums s(buf.size() - 3);
+  s.particles = buf[0];
+  s.contacts = buf[1];
+  std::copy(buf.begin() + 2, buf.end(), s.histogram.begin());
+  return s;
+}
+
+std::vector<double> to_buffer(const ForceRatioSums& s) {
+  return {s.particles, s.sum_ratio, s.multi, s.sum_ratio_multi};
+}
+
+ForceRatioSums force_ratio_from_buffer(const std::vector<double>& buf) {
+  ForceRatioSums s;
+  s.particles = buf[0];
+  s.sum_ratio = buf[1];
+  s.multi = buf[2];
+  s.sum_ratio_multi = buf[3];
+  return s;
+}
+
+std::vector<double> coordination_vector(const CoordinationSums& global) {
+  std::vector<double> v = {global.particles > 0 ? global.mean() : 0.0, global.particles};
+  const auto p = global.distribution();
+  v.insert(v.end(), p.begin(), p.end());
+  return v;
+}
+
+std::vector<double> force_ratio_vector(const ForceRatioSums& global) {
+  return {global.particles > 0 ? global.mean() : 0.0, global.multi > 0 ? global.mean_multi() : 0.0,
+          global.particles, global.multi};
 }
 
 }  // namespace bagnold::diagnostics

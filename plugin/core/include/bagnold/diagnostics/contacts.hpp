@@ -57,4 +57,23 @@ CoordinationSums coordination(const std::vector<Particle>& particles,
 ForceRatioSums force_ratio(const std::vector<Particle>& particles,
                            const std::vector<ContactTally>& tallies, const YRange& range);
 
+// Reverse communication of tallies (an MPI adapter's pack/unpack_reverse_comm):
+// kTallyValues doubles per particle; unpacking merges into the owners' tallies.
+constexpr int kTallyValues = 3;
+int pack_tallies(const std::vector<ContactTally>& tallies, int first, int n, double* buf);
+void unpack_tallies(std::vector<ContactTally>& tallies, int n, const int* list, const double* buf);
+
+// The sums as one flat buffer to add up across processes, and back.
+std::vector<double> to_buffer(const CoordinationSums& s);
+CoordinationSums coordination_from_buffer(const std::vector<double>& buf);
+std::vector<double> to_buffer(const ForceRatioSums& s);
+ForceRatioSums force_ratio_from_buffer(const std::vector<double>& buf);
+
+// The global vectors of compute bagnold/coord (mean Z, particles, P(0..zmax))
+// and compute bagnold/forceratio (mean ratio, mean over Z >= 2, particles,
+// particles with Z >= 2); an empty selection gives 0, not NaN, so thermo
+// output stays readable.
+std::vector<double> coordination_vector(const CoordinationSums& global);
+std::vector<double> force_ratio_vector(const ForceRatioSums& global);
+
 }  // namespace bagnold::diagnostics

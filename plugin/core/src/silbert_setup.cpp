@@ -1,0 +1,63 @@
+#include "bagnold/diagnostics/silbert_setup.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "bagnold/theory/contact.hpp"
+
+namespace bagnold::diagnostics {
+
+namespace {
+constexpr double kObliqueAngle = 0.5235987755982988;  // 30 degrees
+
+template <class... Args>
+std::string format(const char* fmt, Args... args) {
+  const int n = std::snprintf(nullptr, 0, fmt, args...);
+  std::string out(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n > 0) std::snprintf(&out[0], out.size() + 1, fmt, args...);
+  return out;
+}
+}  // namespace
+
+SilbertSetup silbert_setup(const SilbertArgs& a, double current_dt) {
+  const std::string who = "bagnold/silbert";
+  theory::SpringDashpot exact{};
+  try {
+    exact = theory::silbert_contact(a.kn, a.en, a.et, a.kt_ratio, a.mass);
+  } catch (const std::exception& e) {
+    throw ArgumentError(who, e.what());
+  }
+  SilbertSetup s;
+  s.dt = a.set_timestep ? theory::recommended_timestep(exact.t_c, a.dt_fraction) : current_dt;
+  s.contact = DampedContact{exact.kn, exact.kt, exact.gamma_n, exact.gamma_t, a.limit_damping};
+  if (a.calibrated) {
+    try {
+      s.contact = calibrate_damping(s.contact, s.dt, a.en, a.et);
+    } catch (const std::exception& e) {
+      throw ArgumentError(who, std::string("calibrated: ") + e.what());
+    }
+  }
+  s.t_c = theory::contact_duration(s.contact.kn, s.contact.gamma_n, a.mass);
+  s.oblique = verlet_collision_mean(s.contact, s.dt, kObliqueAngle);
+  s.head_on = verlet_collision_mean(s.contact, s.dt, 0.0);
+  return s;
+}
+
+std::string silbert_report(const SilbertArgs& a, const SilbertSetup& s) {
+  const DampedContact& c = s.contact;
+  return format(
+      "bagnold/silbert: k_n = %.6g, k_t = %.6g, gamma_n = %.8g, gamma_t = %.8g%s\n"
+      "  t_c = %.6g, dt = %.6g = t_c/%.4g%s\n"
+      "  target e_n = %g, e_t = %g; velocity Verlet at this dt gives e_n = %.5f, e_t = %.5f\n",
+      c.kn, c.kt, c.gamma_n, c.gamma_t, a.calibrated ? " (calibrated for this dt)" : " (exact-integration damping)",
+      s.t_c, s.dt, s.t_c / s.dt, a.set_timestep ? "" : " (timestep not changed)", a.en, a.et, s.head_on.en,
+      s.oblique.et);
+}
+
+std::string silbert_dt_warning(const SilbertArgs& a, const SilbertSetup& s) {
+  if (!(s.dt > s.t_c / a.warn_fraction)) return "";
+  return format("bagnold/silbert: dt = %.6g exceeds t_c/%g = %.6g: contacts are under-resolved", s.dt,
+                a.warn_fraction, s.t_c / a.warn_fraction);
+}
+
+}  // namespace bagnold::diagnostics

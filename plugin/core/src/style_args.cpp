@@ -1,0 +1,199 @@
+#include "bagnold/diagnostics/style_args.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace bagnold::diagnostics {
+
+namespace {
+
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// kt_ratio: a number or a fraction "a/b".
+double parse_ratio(const std::string& style, const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return parse_number(style, "kt_ratio", text);
+  const double num = parse_number(style, "kt_ratio", text.substr(0, slash));
+  const double den = parse_number(style, "kt_ratio", text.substr(slash + 1));
+  if (den == 0.0) throw ArgumentError(style, "kt_ratio " + text + " divides by zero");
+  return num / den;
+}
+
+// Parses "ylo Y" / "yhi Y" at args[i]; true (and i advanced) if it did.
+bool parse_range_keyword(const std::string& style, const std::vector<std::string>& args, std::size_t& i,
+                         YRange& range) {
+  const std::string& key = args[i];
+  if (key != "ylo" && key != "yhi") return false;
+  if (i + 1 >= args.size()) throw ArgumentError(style, "keyword " + key + " needs a value (a y coordinate)");
+  (key == "ylo" ? range.lo : range.hi) = parse_number(style, key, args[i + 1]);
+  if (!(range.lo < range.hi))
+    throw ArgumentError(style, "ylo = " + shortest(range.lo) + " must be below yhi = " + shortest(range.hi));
+  i += 2;
+  return true;
+}
+
+}  // namespace
+
+ArgumentError::ArgumentError(const std::string& style, const std::string& message)
+    : std::runtime_error(style + ": " + message) {}
+
+double parse_number(const std::string& style, const std::string& what, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == nullptr || *end != '\0' || errno == ERANGE)
+    throw ArgumentError(style, what + " = " + text + " is not a number");
+  return v;
+}
+
+int parse_integer(const std::string& style, const std::string& what, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end == nullptr || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L)
+    throw ArgumentError(style, what + " = " + text + " is not an integer");
+  return static_cast<int>(v);
+}
+
+bool parse_yes_no(const std::string& style, const std::string& what, const std::string& text) {
+  if (text == "yes" || text == "on" || text == "true" || text == "1") return true;
+  if (text == "no" || text == "off" || text == "false" || text == "0") return false;
+  throw ArgumentError(style, what + " = " + text + " must be yes or no");
+}
+
+SilbertArgs parse_silbert_args(const std::vector<std::string>& args) {
+  const std::string who = "bagnold/silbert";
+  SilbertArgs a;
+  bool kn_given = false, en_given = false, et_given = false;
+  for (std::size_t i = 0; i < args.size(); i += 2) {
+    const std::string& key = args[i];
+    if (i + 1 >= args.size()) throw ArgumentError(who, "keyword " + key + " needs a value");
+    const std::string& val = args[i + 1];
+    auto number = [&] { return parse_number(who, key, val); };
+    auto require = [&](bool ok, const std::string& range) {
+      if (!ok) throw ArgumentError(who, key + " = " + val + " must be " + range);
+    };
+    if (key == "kn") {
+      a.kn = number();
+      require(a.kn > 0.0, "> 0");
+      kn_given = true;
+    } else if (key == "en") {
+      a.en = number();
+      require(a.en > 0.0 && a.en <= 1.0, "in (0, 1]");
+      en_given = true;
+    } else if (key == "et") {
+      a.et = number();
+      require(a.et >= -1.0 && a.et <= 1.0, "in [-1, 1]");
+      et_given = true;
+    } else if (key == "kt_ratio") {
+      a.kt_ratio = parse_ratio(who, val);
+      require(a.kt_ratio >= 0.0, ">= 0");
+    } else if (key == "dt_fraction") {
+      a.dt_fraction = number();
+      require(a.dt_fraction >= 1.0, ">= 1 (dt = t_c / dt_fraction)");
+    } else if (key == "calibrated") {
+      a.calibrated = parse_yes_no(who, key, val);
+    } else if (key == "limit_damping") {
+      a.limit_damping = parse_yes_no(who, key, val);
+    } else if (key == "xmu") {
+      a.xmu = number();
+      require(a.xmu > 0.0 && a.xmu <= SilbertArgs::kMaxXmu, "in (0, 1e4] (1e4: no Coulomb limit)");
+    } else if (key == "timestep") {
+      a.set_timestep = parse_yes_no(who, key, val);
+    } else if (key == "warn_fraction") {
+      a.warn_fraction = number();
+      require(a.warn_fraction >= 1.0, ">= 1");
+    } else if (key == "mass") {
+      a.mass = number();
+      require(a.mass > 0.0, "> 0");
+    } else {
+      throw ArgumentError(who, "unknown keyword " + key +
+                                   " (valid: kn en et kt_ratio dt_fraction calibrated limit_damping xmu timestep "
+                                   "warn_fraction mass)");
+    }
+  }
+  if (!kn_given) throw ArgumentError(who, "missing required keyword kn (normal stiffness, > 0)");
+  if (!en_given) throw ArgumentError(who, "missing required keyword en (normal restitution, (0,1])");
+  if (!et_given) a.et = a.en;
+  if (a.calibrated && a.mass != 1.0)
+    throw ArgumentError(who, "calibrated yes assumes mass 1 (reduced units); got mass " + shortest(a.mass));
+  return a;
+}
+
+ContactComputeArgs parse_contact_compute_args(const std::string& style, const std::vector<std::string>& args,
+                                              bool with_zmax) {
+  ContactComputeArgs a;
+  for (std::size_t i = 0; i < args.size();) {
+    if (parse_range_keyword(style, args, i, a.range)) continue;
+    const std::string& key = args[i];
+    if (with_zmax && key == "zmax") {
+      if (i + 1 >= args.size()) throw ArgumentError(style, "keyword zmax needs a value (integer >= 1)");
+      a.zmax = parse_integer(style, "zmax", args[i + 1]);
+      if (a.zmax < 1 || a.zmax > 100) throw ArgumentError(style, "zmax = " + args[i + 1] + " must be in [1, 100]");
+      i += 2;
+    } else {
+      throw ArgumentError(style, "unknown keyword " + key + (with_zmax ? " (valid: ylo yhi zmax)" : " (valid: ylo yhi)"));
+    }
+  }
+  return a;
+}
+
+SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std::string>& args) {
+  if (args.size() < 4)
+    throw ArgumentError(style, "expected 'fix ID group bagnold/slab Nevery ylo yhi nslab [keywords]', got " +
+                                   std::to_string(args.size() + 3) + " arguments");
+  SlabFixArgs a;
+  a.nevery = parse_integer(style, "Nevery", args[0]);
+  if (a.nevery < 1) throw ArgumentError(style, "Nevery = " + args[0] + " must be >= 1");
+  a.y_lo = parse_number(style, "ylo", args[1]);
+  a.y_hi = parse_number(style, "yhi", args[2]);
+  if (!(a.y_lo < a.y_hi)) throw ArgumentError(style, "ylo = " + args[1] + " must be below yhi = " + args[2]);
+  a.slabs = parse_integer(style, "nslab", args[3]);
+  if (a.slabs < 1) throw ArgumentError(style, "nslab = " + args[3] + " must be >= 1");
+
+  for (std::size_t i = 4; i < args.size();) {
+    const std::string& key = args[i];
+    auto need = [&](std::size_t n, const char* what) {
+      if (i + n >= args.size()) throw ArgumentError(style, "keyword " + key + " needs " + what);
+    };
+    if (key == "bulk") {
+      need(2, "two values (lo hi)");
+      a.bulk.lo = parse_number(style, "bulk lo", args[i + 1]);
+      a.bulk.hi = parse_number(style, "bulk hi", args[i + 2]);
+      if (!(a.bulk.lo < a.bulk.hi))
+        throw ArgumentError(style, "bulk lo = " + args[i + 1] + " must be below bulk hi = " + args[i + 2]);
+      a.bulk_given = true;
+      i += 3;
+    } else if (key == "exclude") {
+      need(1, "a value (distance in d, >= 0)");
+      a.exclude = parse_number(style, "exclude", args[i + 1]);
+      if (!(a.exclude >= 0.0)) throw ArgumentError(style, "exclude = " + args[i + 1] + " must be >= 0");
+      i += 2;
+    } else if (key == "block") {
+      need(1, "a value (samples per block, >= 1)");
+      a.block_size = parse_integer(style, "block", args[i + 1]);
+      if (a.block_size < 1) throw ArgumentError(style, "block = " + args[i + 1] + " must be >= 1");
+      i += 2;
+    } else if (key == "coord" || key == "forceratio") {
+      need(1, "a compute ID");
+      std::string id = args[i + 1];
+      if (id.compare(0, 2, "c_") == 0) id = id.substr(2);
+      (key == "coord" ? a.coord_id : a.forceratio_id) = id;
+      i += 2;
+    } else if (key == "file") {
+      need(1, "a file name");
+      a.file = args[i + 1];
+      i += 2;
+    } else {
+      throw ArgumentError(style, "unknown keyword " + key + " (valid: bulk exclude block coord forceratio file)");
+    }
+  }
+  return a;
+}
+
+}  // namespace bagnold::diagnostics
