@@ -1,7 +1,7 @@
 # Tests that drive bagnold-lmp. Without LAMMPS_EXCEPTIONS an error ends the
 # process, so every test runs bagnold-lmp as a subprocess and reads its output.
 bagnold_add_gtest(lammps_tests
-  SOURCES lmp_runner.cpp test_collision.cpp test_styles.cpp test_continuation.cpp
+  SOURCES lmp_runner.cpp test_collision.cpp test_styles.cpp test_continuation.cpp test_restart.cpp
   LIBS bagnold::diagnostics bagnold::theory
   LABELS lammps
   TIMEOUT 900)
