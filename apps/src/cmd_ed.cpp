@@ -2,6 +2,8 @@
 // (shared/SPEC.md "ED model"; engine in eventdriven/, design in docs/ed.md).
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -22,7 +24,7 @@ namespace {
 
 struct EdOptions {
   std::string phi = "0.55", n = "500", en = "0.9", et = "0.9", shear = "1";
-  std::string equilibrate = "2e4", average = "2e4", seed = "1", tc = "0", blocks = "20";
+  std::string equilibrate = "2e4", average = "2e4", seed = "1", tc = "0", blocks = "auto";
   std::string out, checkpoint, resume, queue = "tree";
   std::string checkpoint_every = "0";
   std::string aspect = "1,1";
@@ -53,7 +55,16 @@ ed::RunConfig config_from(const EdOptions& o) {
   c.average = parse_number("--average", o.average);
   c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
   c.tc = parse_number("--tc", o.tc);
-  c.blocks = static_cast<int>(parse_count("--blocks", o.blocks, 2, 1000));
+  if (o.blocks == "auto") {
+    // 20 blocks, but none shorter than 250 collisions per particle (at least
+    // 4): stress fluctuations stay correlated over ~100 collisions per
+    // particle, and 20 blocks of 100 underestimated the seed-to-seed scatter
+    // of B by 2.7x, blocks of >= 250 by 1.2-1.4x (docs/accuracy.md, "ED: run
+    // lengths and error bars").
+    c.blocks = static_cast<int>(std::clamp(std::floor(c.average / 250.0), 4.0, 20.0));
+  } else {
+    c.blocks = static_cast<int>(parse_count("--blocks", o.blocks, 2, 1000));
+  }
   c.queue = ed::parse_queue_kind(o.queue);
   c.rdf = !o.no_rdf;
   const auto ratios = parse_number_list("--aspect", o.aspect);
@@ -97,6 +108,7 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   est("gc_collision", s.gc_collision);
   est("gc_rdf", s.gc_rdf);
   est("gc_rdf_fine", s.gc_rdf_fine);
+  est("gc_rdf_quadratic", s.gc_rdf_quadratic);
   est("gc_flux", s.gc_flux);
   est("contact_speed_ratio", s.contact_speed_ratio);
   est("contact_approaching", s.contact_approaching);
@@ -252,7 +264,7 @@ void register_ed(CLI::App& app) {
       {"--average", &o->average, "averaging, collisions per particle"},
       {"--seed", &o->seed, "random seed of the initial packing and velocities"},
       {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off"},
-      {"--blocks", &o->blocks, "blocks for the error bars"},
+      {"--blocks", &o->blocks, "blocks for the error bars (auto: 20, fewer if a block would be shorter than 250 collisions per particle, at least 4)"},
       {"--queue", &o->queue, "event queue: tree | linear (reference, slow)"},
       {"--aspect", &o->aspect, "box side ratios L_y/L_x,L_z/L_x (each in (0.1, 10))"},
   };

@@ -245,6 +245,75 @@ ContactFit contact_value(const std::vector<double>& g, const std::vector<double>
   return fit;
 }
 
+ContactFit contact_value_quadratic(const std::vector<double>& g, const std::vector<double>& counts, int bins,
+                                   double bin_width) {
+  ContactFit fit;
+  std::vector<int> ks;
+  for (int k = 0; k < std::min<int>(bins, static_cast<int>(g.size())); ++k)
+    if (g[k] > 0.0 && counts[k] > 0.0) ks.push_back(k);
+  fit.bins_used = static_cast<int>(ks.size());
+  if (ks.size() < 4) return fit;  // 3 parameters: at least one degree of freedom
+  // Start from the exponential fit (slope per bin -bin_width/lambda).
+  const ContactFit e = contact_value(g, counts, bins, bin_width);
+  double c[3] = {std::log(e.value), 0.0, 0.0};
+  if (e.decay_length > 0 && e.decay_length < kNever) c[1] = -bin_width / e.decay_length;
+  if (!std::isfinite(c[0])) return fit;
+  // Bin mean of exp(c0 + c1 u + c2 u^2) over [k, k+1] and the moments of u,
+  // Simpson with 32 intervals.
+  auto moments = [&](const double* cc, int k, double m[3]) {
+    const int n = 32;
+    m[0] = m[1] = m[2] = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double u = k + static_cast<double>(i) / n;
+      const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      const double f = w * std::exp(cc[0] + cc[1] * u + cc[2] * u * u);
+      m[0] += f;
+      m[1] += f * u;
+      m[2] += f * u * u;
+    }
+    for (int p = 0; p < 3; ++p) m[p] /= 3.0 * n;
+  };
+  double cov[3][3] = {};
+  for (int iter = 0; iter < 100; ++iter) {
+    double A[3][3] = {}, b[3] = {};
+    for (int k : ks) {
+      double m[3];
+      moments(c, k, m);
+      const double r = std::log(g[k]) - std::log(m[0]);
+      const double J[3] = {1.0, m[1] / m[0], m[2] / m[0]};  // d ln(mean) / d c_p
+      for (int p = 0; p < 3; ++p) {
+        b[p] += counts[k] * J[p] * r;
+        for (int q = 0; q < 3; ++q) A[p][q] += counts[k] * J[p] * J[q];
+      }
+    }
+    // Invert the 3x3 normal matrix (cofactors).
+    const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                       A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                       A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return ContactFit{0.0, 0.0, 0.0, fit.bins_used};
+    double inv[3][3];
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) {
+        const int p1 = (q + 1) % 3, p2 = (q + 2) % 3, q1 = (p + 1) % 3, q2 = (p + 2) % 3;
+        inv[p][q] = (A[p1][q1] * A[p2][q2] - A[p1][q2] * A[p2][q1]) / det;
+      }
+    double step = 0.0;
+    for (int p = 0; p < 3; ++p) {
+      double d = 0.0;
+      for (int q = 0; q < 3; ++q) d += inv[p][q] * b[q];
+      c[p] += d;
+      step = std::max(step, std::abs(d));
+    }
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) cov[p][q] = inv[p][q];
+    if (step < 1e-12) break;
+  }
+  fit.value = std::exp(c[0]);
+  fit.error = fit.value * std::sqrt(std::max(0.0, cov[0][0]));
+  if (!std::isfinite(fit.value)) return ContactFit{0.0, 0.0, 0.0, fit.bins_used};
+  return fit;
+}
+
 MeanError block_mean(const std::vector<double>& b) {
   MeanError m;
   if (b.empty()) return m;

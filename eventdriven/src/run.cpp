@@ -22,11 +22,20 @@ std::string num(double x) {
 }
 
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
-// Version 2 adds the near-contact velocity sums of g(r); version 1 files are
-// still read (those sums restart from zero, i.e. cover part of the window).
-constexpr std::uint32_t kCheckpointVersion = 2;
+// Version 2 adds the near-contact velocity sums of g(r), version 3 the
+// quadratic contact fit per block; versions 1 and 2 are still read (the new
+// quantities then cover only the blocks after the resume).
+constexpr std::uint32_t kCheckpointVersion = 3;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
+
+// Mean block temperature (raw units), 0 without blocks.
+template <class B>
+double mean_block_temperature(const std::vector<B>& blocks) {
+  double t = 0.0;
+  for (const auto& b : blocks) t += b.T;
+  return blocks.empty() ? 0.0 : t / static_cast<double>(blocks.size());
+}
 
 // Bin 0 of the fine g(r): mean inward speed / sqrt(T/pi) and fraction approaching.
 void contact_velocities(const RadialDistribution& g, double T, double& speed_ratio, double& approaching) {
@@ -151,6 +160,7 @@ void Run::close_block() {
   b.gc_rdf_fine = contact_value(rdf_block_.fine_g(), rdf_block_.fine_counts(), kFineFitBins,
                                 RadialDistribution::kFineWidth).value;
   contact_velocities(rdf_block_, b.T, b.speed_ratio, b.approaching);
+  b.gc_rdf_quadratic = contact_value_quadratic(rdf_block_.g(), rdf_block_.counts()).value;
   blocks_.push_back(b);
   block_.reset();
   rdf_block_.reset();
@@ -236,15 +246,22 @@ RunSummary Run::summary() const {
   if (window_time > 0.0)
     s.dissipation = window_.energy_loss() / (engine_->volume() * window_time) /
                     (config_.shear > 0.0 ? config_.shear * config_.shear * config_.shear : 1.0);
-  const bool jammed = config_.shear > 0.0 && s.strain > 0.0 && s.collisions_per_strain > kJammedCollisionsPerStrain;
+  // g_c of the whole window from its collision count and mean T (SPEC formula).
+  const double T_window = mean_block_temperature(blocks_);
+  const double gc_window = window_time > 0.0 && T_window > 0.0
+                               ? 2.0 * window_collisions / window_time /
+                                     (4.0 * static_cast<double>(config_.n) / engine_->volume() * std::sqrt(M_PI * T_window))
+                               : 0.0;
+  const bool jammed = config_.shear > 0.0 && gc_window > kJammedContactValue;
   if (engine_->collapsed()) {
     s.status = "collapsed";
     s.reason = engine_->collapse_reason();
   } else if (jammed) {
     s.status = "collapsed";
-    s.reason = "jammed: " + num(s.collisions_per_strain) + " collisions per particle per unit strain over the averaging window (strain " +
-               num(s.strain) + "; steady sheared states stay below " + num(kJammedCollisionsPerStrain) +
-               "): the collision rate diverges as the gaps close";
+    s.reason = "jammed: the collision rate over the averaging window gives g_c = " + num(gc_window) + " (> " +
+               num(kJammedContactValue) + "; " + num(s.collisions_per_strain) +
+               " collisions per particle per unit strain, averaging strain " + num(s.strain) +
+               "): the gaps close and the collision rate diverges";
   } else if (engine_->collisions() >= end_) {
     s.status = "complete";
   } else {
@@ -275,6 +292,9 @@ RunSummary Run::summary() const {
   const auto fine = contact_value(rdf_.fine_g(), rdf_.fine_counts(), kFineFitBins, RadialDistribution::kFineWidth);
   const auto fine_blocks = collect([&](const Block& b) { return b.gc_rdf_fine; });
   s.gc_rdf_fine = {fine.value, std::max(fine.error, fine_blocks.error)};
+  const auto quad = contact_value_quadratic(rdf_.g(), rdf_.counts());
+  const auto quad_blocks = collect([&](const Block& b) { return b.gc_rdf_quadratic; });
+  s.gc_rdf_quadratic = {quad.value, std::max(quad.error, quad_blocks.error)};
   s.contact_speed_ratio = collect([&](const Block& b) { return b.speed_ratio; });
   s.contact_approaching = collect([&](const Block& b) { return b.approaching; });
   s.gc_flux = collect([&](const Block& b) {
@@ -381,12 +401,17 @@ void Run::load(BinaryReader& r, std::uint32_t version) {
   kin_sum_.spin_energy = r.get<double>();
   kin_sum_.n = r.get<std::uint64_t>();
   kin_samples_ = r.get<std::uint64_t>();
-  if (v2) {
+  if (version >= 3) {
     blocks_ = r.get_vector<Block>(1000);
+  } else if (v2) {
+    blocks_.clear();
+    for (const auto& o : r.get_vector<BlockV2>(1000))
+      blocks_.push_back({o.pxx, o.pyy, o.pzz, o.pxy, o.T, o.Trot, o.nu, o.gc_rdf, o.gc_rdf_fine, o.speed_ratio,
+                         o.approaching, 0.0});
   } else {
     blocks_.clear();
     for (const auto& o : r.get_vector<BlockV1>(1000))
-      blocks_.push_back({o.pxx, o.pyy, o.pzz, o.pxy, o.T, o.Trot, o.nu, o.gc_rdf, o.gc_rdf_fine, 0.0, 0.0});
+      blocks_.push_back({o.pxx, o.pyy, o.pzz, o.pxy, o.T, o.Trot, o.nu, o.gc_rdf, o.gc_rdf_fine, 0.0, 0.0, 0.0});
   }
   series_ = r.get_vector<double>(std::uint64_t(1) << 32);
   for (auto* v : {&sample_every_, &rdf_every_, &series_every_, &equilibrate_end_, &end_, &next_block_,
@@ -443,9 +468,9 @@ std::unique_ptr<Run> Run::resume(const std::string& path) {
   const auto endian = head.get<std::uint32_t>();
   const auto length = head.get<std::uint64_t>();
   if (endian != kEndianMarker) throw CheckpointError("checkpoint '" + path + "' was written on a machine of other byte order");
-  if (version != kCheckpointVersion && version != 1)
+  if (version < 1 || version > kCheckpointVersion)
     throw CheckpointError("checkpoint '" + path + "' has format version " + std::to_string(version) +
-                          "; this build reads versions 1 and " + std::to_string(kCheckpointVersion));
+                          "; this build reads versions 1 to " + std::to_string(kCheckpointVersion));
   if (length != bytes.size() - header - 8)
     throw CheckpointError("checkpoint '" + path + "' is truncated (payload " + std::to_string(bytes.size() - header - 8) +
                           " of " + std::to_string(length) + " bytes)");

@@ -67,11 +67,14 @@ TEST_P(Equilibrium, CarnahanStarlingPressureAndEnskogCollisionRate) {
   fraction /= static_cast<double>(s.rdf_fine_approaching.size());
   EXPECT_NEAR(speed / (2 * std::sqrt(s.T.value / M_PI)), 1.0, 0.02) << speed;
   EXPECT_NEAR(fraction, 0.5, 0.01);
-  std::printf("phi %.2f: g_CS %.4f  gc_collision %.4f +- %.4f  gc_rdf %.4f +- %.4f  gc_rdf_fine %.4f +- %.4f  "
+  std::printf("phi %.2f: g_CS %.4f  gc_collision %.4f +- %.4f  gc_rdf %.4f +- %.4f  gc_rdf_fine %.4f +- %.4f  quadratic %.4f +- %.4f  "
               "gc_flux %.4f +- %.4f  speed ratio %.4f +- %.4f  approaching %.4f +- %.4f\n",
               phi, g_cs(phi), s.gc_collision.value, s.gc_collision.error, s.gc_rdf.value, s.gc_rdf.error,
-              s.gc_rdf_fine.value, s.gc_rdf_fine.error, s.gc_flux.value, s.gc_flux.error, s.contact_speed_ratio.value,
+              s.gc_rdf_fine.value, s.gc_rdf_fine.error, s.gc_rdf_quadratic.value, s.gc_rdf_quadratic.error, s.gc_flux.value, s.gc_flux.error, s.contact_speed_ratio.value,
               s.contact_speed_ratio.error, s.contact_approaching.value, s.contact_approaching.error);
+  // The quadratic-log fit through the same 60 bins follows the curvature of
+  // ln g next to contact: CS within 1 % plus 3 of its errors.
+  EXPECT_NEAR(s.gc_rdf_quadratic.value / g_cs(phi), 1.0, 0.01 + 3 * s.gc_rdf_quadratic.error / g_cs(phi));
   // Elastic: equipartition is untouched and T stays at its initial value 1.
   EXPECT_NEAR(s.T.value, 1.0, 0.01);
 }

@@ -126,7 +126,7 @@ TEST(EdExtremes, DensestPackingsJamOrCompleteWithTcAndPhi063IsRefused) {
   }
   const auto t = run(0.60, 0.9, 0.9, 2000, 2000, 1e-4);
   expect_steady(t, "phi = 0.60 with t_c = 1e-4");
-  EXPECT_LT(t.collisions_per_strain, ed::kJammedCollisionsPerStrain);
+  EXPECT_LT(t.gc_collision.value, ed::kJammedContactValue);
   ed::RunConfig c;
   c.phi = 0.63;
   try {

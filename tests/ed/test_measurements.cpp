@@ -68,3 +68,37 @@ TEST(ContactFit, RecoversExponentialContactValue) {
   EXPECT_NEAR(fit.value, gc, 1e-9 * gc);
   EXPECT_NEAR(fit.decay_length, lambda, 1e-9);
 }
+
+// The quadratic-log fit: exact bin means of g = exp(c0 + c1 u + c2 u^2) come
+// back to Simpson accuracy (1e-6), and so does a pure exponential (c2 = 0).
+// Its error shrinks with the counts like 1/sqrt(counts).
+TEST(ContactFit, QuadraticLogRecoversCurvedContactValue) {
+  auto bins = [](double c0, double c1, double c2) {
+    std::vector<double> g(60);
+    for (int k = 0; k < 60; ++k) {  // fine trapezoid (1e5 points) as the reference bin mean
+      const int n = 100000;
+      double s = 0;
+      for (int i = 0; i <= n; ++i) {
+        const double u = k + static_cast<double>(i) / n;
+        s += (i == 0 || i == n ? 0.5 : 1.0) * std::exp(c0 + c1 * u + c2 * u * u);
+      }
+      g[k] = s / n;
+    }
+    return g;
+  };
+  std::vector<double> counts(60, 1e6);
+  for (auto [c1, c2] : {std::pair{-0.8, 0.12}, std::pair{-0.5, 0.0}, std::pair{-1.5, 0.3}}) {
+    const auto g = bins(std::log(9.0), c1, c2);
+    const auto fit = ed::contact_value_quadratic(g, counts, 5);
+    EXPECT_NEAR(fit.value, 9.0, 1e-6 * 9.0) << c1 << " " << c2;
+    EXPECT_GT(fit.error, 0.0);
+    // The exponential fit is biased by the curvature (it is exact only for c2 = 0).
+    if (c2 != 0.0) {
+      EXPECT_GT(std::abs(ed::contact_value(g, counts, 4).value - 9.0), 0.01);
+    }
+  }
+  const auto g = bins(std::log(9.0), -0.8, 0.12);
+  const double e1 = ed::contact_value_quadratic(g, counts, 5).error;
+  const double e2 = ed::contact_value_quadratic(g, std::vector<double>(60, 4e6), 5).error;
+  EXPECT_NEAR(e1 / e2, 2.0, 1e-6);
+}

@@ -111,6 +111,16 @@ ContactFit contact_value(const std::vector<double>& g, const std::vector<double>
                          double bin_width = (RadialDistribution::kRmax - RadialDistribution::kRmin) /
                                             RadialDistribution::kBins);
 
+// The same bins fitted with ln g(r) = c0 + c1 u + c2 u^2 (u = (r - 1)/bin
+// width), each bin's mean of that form matched (Gauss–Newton, Poisson
+// weights), g_c = exp(c0) with its fit error. A local polynomial fit as the
+// SPEC allows; unlike the exponential it follows the curvature of ln g next
+// to contact in dense near-equilibrium states (docs/ed.md "Two contact
+// values"). `decay_length` is left 0.
+ContactFit contact_value_quadratic(const std::vector<double>& g, const std::vector<double>& counts, int bins = 5,
+                                   double bin_width = (RadialDistribution::kRmax - RadialDistribution::kRmin) /
+                                                      RadialDistribution::kBins);
+
 // Mean and standard error of the mean of block values.
 struct MeanError {
   double mean = 0.0, error = 0.0;

@@ -37,11 +37,12 @@ struct Estimate {
   double value = 0.0, error = 0.0;
 };
 
-// A sheared run whose averaging window shows more collisions per particle per
-// unit strain than this has jammed: the collision rate diverges with the gaps
-// closing (docs/accuracy.md "ED extremes": steady states measured up to ~3e3,
-// the jammed phi = 0.60 packing 1.6e6). Reported as status "collapsed".
-constexpr double kJammedCollisionsPerStrain = 1e5;
+// A sheared run whose collision-rate g_c over the averaging window exceeds
+// this has jammed: the gaps close and the collision rate diverges without a
+// particle meeting the 1e-9 collapse criterion (docs/accuracy.md "ED
+// extremes": steady states, TC runs up to phi = 0.62 included, measured up to
+// g_c ~ 1e3, the jammed phi = 0.60 packing 3e7). Reported as "collapsed".
+constexpr double kJammedContactValue = 1e5;
 
 struct RunSummary {
   std::string status;  // "complete" or "collapsed"
@@ -60,6 +61,7 @@ struct RunSummary {
   Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
   Estimate gc_collision, gc_rdf;  // gc_rdf: the 60-bin extrapolation of SPEC
   Estimate gc_rdf_fine;            // from the d/1000 histogram next to contact
+  Estimate gc_rdf_quadratic;       // the 60 bins, quadratic ln g through 5 bins
   // Pairs with r < 1.001 d: mean inward normal speed <max(0, -g_n)> over all
   // of them divided by the Maxwellian, uncorrelated sqrt(T/pi) the
   // collision-rate formula assumes (1 in elastic equilibrium; 2 e_n/(1 + e_n)
@@ -114,12 +116,16 @@ class Run {
 
  private:
   Run() = default;
+  struct BlockV2 {  // checkpoint format version 2
+    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine, speed_ratio, approaching;
+  };
   struct BlockV1 {  // checkpoint format version 1
     double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
   };
   struct Block {
     double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
     double speed_ratio, approaching;  // bin 0 of the fine g(r), see RunSummary
+    double gc_rdf_quadratic;
   };
   void attach();
   void take_sample();
