@@ -1,5 +1,6 @@
-# plugin/: the engine-independent diagnostic core (bagnold_diagnostics) and the
-# LAMMPS adapter: our styles compiled into the `bagnold-lmp` executable.
+# plugin/: the engine-independent diagnostic core (bagnold_diagnostics, core/),
+# the styles written once for both engines (shared/) and the LAMMPS adapter:
+# our styles compiled into the `bagnold-lmp` executable and bagnold_plugin.so.
 #
 # Debian's liblammps-dev ships only part of LAMMPS' headers (no bundled fmt
 # v7, command.h, neigh_request.h, GRANULAR/*). The headers of exactly the
@@ -56,17 +57,24 @@ endif()
 message(STATUS "bagnold plugin: LAMMPS ${_lammps_installed_version}, headers from ${BAGNOLD_LAMMPS_SOURCE_DIR}")
 
 # The LAMMPS styles, compiled once for both bagnold-lmp and the loadable plugin.
+# shared/: the styles written once for LAMMPS and LIGGGHTS (each engine
+# compiles them against its own headers and adapter, shared/bagnold_adapter.h).
+set(BAGNOLD_SHARED_STYLE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/bagnold_adapter.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/bagnold_silbert_start.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/compute_bagnold_contact_base.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/compute_bagnold_coord.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/compute_bagnold_forceratio.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/fix_bagnold_slab.cpp)
 add_library(bagnold_lammps_styles OBJECT
   register_styles.cpp
   lammps_adapter.cpp
   bagnold_silbert.cpp
-  compute_bagnold_contact_base.cpp
-  compute_bagnold_coord.cpp
-  compute_bagnold_forceratio.cpp
-  fix_bagnold_slab.cpp)
+  ${BAGNOLD_SHARED_STYLE_SOURCES})
 # LAMMPS' own headers (with their bundled fmt v7) come first, so Debian's fmt 9 is never seen.
 target_include_directories(bagnold_lammps_styles BEFORE PUBLIC
-  "${BAGNOLD_LAMMPS_SOURCE_DIR}" "${BAGNOLD_LAMMPS_SOURCE_DIR}/GRANULAR" "${CMAKE_CURRENT_SOURCE_DIR}")
+  "${BAGNOLD_LAMMPS_SOURCE_DIR}" "${BAGNOLD_LAMMPS_SOURCE_DIR}/GRANULAR" "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/shared")
 target_include_directories(bagnold_lammps_styles SYSTEM PUBLIC
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -3,24 +3,21 @@
 #include <cmath>
 #include <string>
 
-#include "bagnold/diagnostics/silbert_setup.hpp"
 #include "atom.h"
+#include "bagnold/diagnostics/silbert_setup.hpp"
+#include "bagnold_silbert_start.h"
 #include "comm.h"
-#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "fmt/format.h"
 #include "force.h"
 #include "input.h"
-#include "lammps_adapter.h"
 #include "lammps.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "pair.h"
 #include "pair_gran_hooke_history.h"
-#include "variable.h"
 #include "register_styles.h"
-#include "update.h"
 #include "utils.h"
 
 using namespace LAMMPS_NS;
@@ -189,18 +186,11 @@ long rescale_shear_history(LAMMPS *lmp, PairGranHookeHistory *pair, double kt_ne
 void BagnoldSilbert::command(int narg, char **arg)
 {
   bagnold_register_styles(lmp);
-  if (!domain->box_exist)
-    error->all(FLERR, "bagnold/silbert must come after the simulation box is defined (it issues pair_coeff)");
-  const auto a =
-      BagnoldAdapter::parse_or_error(lmp, [&] { return bd::parse_silbert_args(BagnoldAdapter::words(0, narg, arg)); });
-  const auto setup = BagnoldAdapter::parse_or_error(lmp, [&] { return bd::silbert_setup(a, update->dt); });
+  const auto start = bagnold_silbert_start(lmp, narg, arg, "");
+  const bd::SilbertArgs &a = start.args;
+  const bd::SilbertSetup &setup = start.setup;
   const bd::DampedContact &used = setup.contact;
   const double dt = setup.dt;
-  if (comm->me == 0) {
-    utils::logmesg(lmp, bd::silbert_report(a, setup));
-    const std::string warning = bd::silbert_dt_warning(a, setup);
-    if (!warning.empty()) error->warning(FLERR, warning);
-  }
 
   PairGranHookeHistory *pair = hooke_history_pair(lmp);
   const std::string adopted = adopt_restart_history(lmp, pair);

@@ -1,22 +1,34 @@
-#include "lammps_adapter.h"
-
+// The LAMMPS half of BagnoldAdapter (shared/bagnold_adapter.h): errors and
+// messages, the granular pair check, and the contacts of the granular pair's
+// own half neighbor list.
 #include <cmath>
 
-#include "bagnold/diagnostics/engine_atoms.hpp"
-
 #include "atom.h"
-#include "domain.h"
+#include "bagnold_adapter.h"
 #include "error.h"
 #include "force.h"
 #include "lammps.h"
 #include "neigh_list.h"
-#include "neighbor.h"
-#include "update.h"
 #include "pair.h"
 #include "utils.h"
 
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
+
+void BagnoldAdapter::fail(LAMMPS *lmp, const std::string &message)
+{
+  lmp->error->all(FLERR, message);
+}
+
+void BagnoldAdapter::warn(LAMMPS *lmp, const std::string &message)
+{
+  lmp->error->warning(FLERR, message);
+}
+
+void BagnoldAdapter::log(LAMMPS *lmp, const std::string &message)
+{
+  utils::logmesg(lmp, message);
+}
 
 void BagnoldAdapter::require_granular(LAMMPS *lmp, const std::string &who)
 {
@@ -31,23 +43,10 @@ void BagnoldAdapter::require_granular(LAMMPS *lmp, const std::string &who)
                     lmp->force->pair_style);
 }
 
-void BagnoldAdapter::require_orthogonal(LAMMPS *lmp, const std::string &who)
-{
-  if (lmp->domain->triclinic) lmp->error->all(FLERR, "{} requires an orthogonal simulation box", who);
-}
-
-void BagnoldAdapter::gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts,
-                                      std::vector<bd::Particle> &out)
-{
-  const int n = lmp->atom->nlocal + (with_ghosts ? lmp->atom->nghost : 0);
-  bd::particles_from_atoms(*lmp->atom, n, groupbit, out);
-}
-
-std::vector<std::string> BagnoldAdapter::words(int first, int narg, char **arg)
-{
-  return first < narg ? std::vector<std::string>(arg + first, arg + narg) : std::vector<std::string>();
-}
-
+// Force from pair->single() (normal + tangential, with the stored shear
+// history: exact for the forces of the last force evaluation except that the
+// damping term uses the current, end-of-step velocities); single() finds the
+// history only for pairs of the pair's own list, which is the list read here.
 void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
 {
   out.clear();
@@ -86,27 +85,4 @@ void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
       out.push_back(c);
     }
   }
-}
-
-BagnoldAdapter::StepKey BagnoldAdapter::step_key(LAMMPS *lmp)
-{
-  StepKey k;
-  k.lmp = lmp;
-  k.step = lmp->update->ntimestep;
-  k.lastcall = lmp->neighbor->lastcall;
-  k.nlocal = lmp->atom->nlocal;
-  k.nghost = lmp->atom->nghost;
-  return k;
-}
-
-const std::vector<bd::Contact> &BagnoldAdapter::step_contacts(LAMMPS *lmp)
-{
-  static StepKey key;
-  static std::vector<bd::Contact> contacts;
-  const StepKey now = step_key(lmp);
-  if (!(now == key)) {
-    gather_contacts(lmp, contacts);
-    key = now;
-  }
-  return contacts;
 }

@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "bagnold/diagnostics/silbert_setup.hpp"
+#include "bagnold_silbert_start.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -41,22 +42,13 @@ void run_command(LAMMPS *lmp, const std::string &line)
 void BagnoldSilbert::command(int narg, char **arg)
 {
   bagnold_register_styles(lmp);
-  if (!domain->box_exist)
-    error->all(FLERR, "bagnold/silbert must come after the simulation box is defined (it issues pair_coeff)");
-  const auto a =
-      BagnoldAdapter::parse_or_fail(lmp, [&] { return bd::parse_silbert_args(BagnoldAdapter::words(0, narg, arg)); });
-  const auto setup = BagnoldAdapter::parse_or_fail(lmp, [&] { return bd::silbert_setup(a, update->dt); });
+  const auto start = bagnold_silbert_start(lmp, narg, arg,
+                                           "  (e_t with LAMMPS' lever arm R; LIGGGHTS uses R - delta/2: e_t is "
+                                           "~0.002 higher, docs/liggghts.md)\n");
+  const bd::SilbertArgs &a = start.args;
+  const bd::SilbertSetup &setup = start.setup;
   const bd::DampedContact &used = setup.contact;
   const double dt = setup.dt;
-  if (comm->me == 0) {
-    const std::string msg = bd::silbert_report(a, setup) +
-                            "  (e_t with LAMMPS' lever arm R; LIGGGHTS uses R - delta/2: e_t is ~0.002 higher, "
-                            "docs/liggghts.md)\n";
-    if (screen) fputs(msg.c_str(), screen);
-    if (logfile) fputs(msg.c_str(), logfile);
-    const std::string warning = bd::silbert_dt_warning(a, setup);
-    if (!warning.empty()) error->warning(FLERR, warning.c_str());
-  }
 
   // arg[] points into the input buffer that input->one() reuses: all parsed above.
   const int ntypes = atom->ntypes;

@@ -1,13 +1,13 @@
 #include "liggghts_adapter.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
 
 #include "atom.h"
-#include "bagnold/diagnostics/engine_atoms.hpp"
 #include "compute_pair_gran_local.h"
 #include "domain.h"
 #include "error.h"
@@ -107,27 +107,21 @@ void BagnoldAdapter::require_granular(LAMMPS *lmp, const std::string &who)
                                .c_str());
 }
 
-void BagnoldAdapter::require_orthogonal(LAMMPS *lmp, const std::string &who)
-{
-  if (lmp->domain->triclinic)
-    lmp->error->all(FLERR, format("%s requires an orthogonal simulation box", who.c_str()).c_str());
-}
-
-void BagnoldAdapter::gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts, std::vector<bd::Particle> &out)
-{
-  const int n = lmp->atom->nlocal + (with_ghosts ? lmp->atom->nghost : 0);
-  bd::particles_from_atoms(*lmp->atom, n, groupbit, out);
-}
-
 void BagnoldAdapter::fail(LAMMPS *lmp, const std::string &message)
 {
   lmp->error->all(FLERR, message.c_str());
   std::abort();    // error->all does not return (LIGGGHTS is built without exceptions)
 }
 
-std::vector<std::string> BagnoldAdapter::words(int first, int narg, char **arg)
+void BagnoldAdapter::warn(LAMMPS *lmp, const std::string &message)
 {
-  return first < narg ? std::vector<std::string>(arg + first, arg + narg) : std::vector<std::string>();
+  lmp->error->warning(FLERR, message.c_str());
+}
+
+void BagnoldAdapter::log(LAMMPS *lmp, const std::string &message)
+{
+  if (lmp->screen) fputs(message.c_str(), lmp->screen);
+  if (lmp->logfile) fputs(message.c_str(), lmp->logfile);
 }
 
 void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)

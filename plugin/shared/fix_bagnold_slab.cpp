@@ -2,13 +2,12 @@
 
 #include <mpi.h>
 
-#include "bagnold/diagnostics/slab_json.hpp"
 #include "atom.h"
+#include "bagnold/diagnostics/slab_json.hpp"
+#include "bagnold_adapter.h"
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
-#include "error.h"
-#include "lammps_adapter.h"
 #include "modify.h"
 #include "update.h"
 
@@ -18,7 +17,7 @@ namespace bd = bagnold::diagnostics;
 
 FixBagnoldSlab::FixBagnoldSlab(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), style_name(std::string("fix ") + arg[2]),
-    recorder(BagnoldAdapter::parse_or_error(
+    recorder(BagnoldAdapter::parse_or_fail(
         lmp, [&] { return bd::parse_slab_fix_args(style_name, BagnoldAdapter::words(3, narg, arg)); }))
 {
   nevery = recorder.args().nevery;
@@ -39,7 +38,7 @@ int FixBagnoldSlab::setmask()
 
 Compute *FixBagnoldSlab::compute_by_id(const std::string &id) const
 {
-  const int icompute = modify->find_compute(id);
+  const int icompute = modify->find_compute(id.c_str());
   return icompute < 0 ? nullptr : modify->compute[icompute];
 }
 
@@ -52,10 +51,10 @@ void FixBagnoldSlab::init()
   for (const auto &id : {args.coord_id, args.forceratio_id}) {
     if (id.empty()) continue;
     Compute *c = compute_by_id(id);
-    if (c == nullptr) error->all(FLERR, "{}: compute ID {} does not exist", style_name, id);
+    if (c == nullptr) BagnoldAdapter::fail(lmp, style_name + ": compute ID " + id + " does not exist");
     const std::string wanted = id == args.coord_id ? "bagnold/coord" : "bagnold/forceratio";
     if (wanted != c->style)
-      error->all(FLERR, "{}: compute {} is style {}, expected {}", style_name, id, c->style, wanted);
+      BagnoldAdapter::fail(lmp, style_name + ": compute " + id + " is style " + c->style + ", expected " + wanted);
   }
 }
 
@@ -99,5 +98,5 @@ void FixBagnoldSlab::post_run()
   const std::string &file = recorder.args().file;
   if (file.empty() || comm->me != 0) return;
   if (!bd::write_file_atomically(file, recorder.json(update->dt)))
-    error->warning(FLERR, "{}: cannot write {}", style_name, file);
+    BagnoldAdapter::warn(lmp, style_name + ": cannot write " + file);
 }

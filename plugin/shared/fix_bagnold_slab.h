@@ -14,8 +14,8 @@ namespace LAMMPS_NS {
 // Time-averaged slab profiles normal to y (phi, u, kinetic and contact
 // stress, gammadot, B_ij), bulk Bagnold coefficients with block-average
 // errors and a flow status. docs/styles/fix_bagnold_slab.md
-// Arguments, averages and outputs live in the core's SlabRecorder; this class
-// samples LAMMPS' atoms and contacts into it.
+// Arguments, averages and outputs (also the JSON file) live in the core's
+// SlabRecorder; this class samples the engine's atoms and contacts into it.
 class FixBagnoldSlab : public Fix {
  public:
   FixBagnoldSlab(class LAMMPS *lmp, int narg, char **arg);

@@ -5,17 +5,10 @@
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
 
-ComputeBagnoldCoord::ComputeBagnoldCoord(LAMMPS *lmp, int &iarg, int narg, char **arg) :
-    ComputeBagnoldContactBase(lmp, iarg, narg, arg, true)
-{
-  declare_vector(2 + settings.zmax + 1);
-}
-
 void ComputeBagnoldCoord::compute_vector()
 {
   invoked_vector = update->ntimestep;
   tally_contacts();
-  const auto local =
-      bd::coordination(particles, tallies, settings.range, static_cast<std::size_t>(settings.zmax));
+  const auto local = bd::coordination(particles, tallies, settings.range, static_cast<std::size_t>(settings.zmax));
   set_values(bd::coordination_vector(bd::coordination_from_buffer(sum_over_ranks(bd::to_buffer(local)))));
 }

@@ -4,20 +4,17 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "error.h"
 #include "force.h"
-#include "lammps_adapter.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
 
-ComputeBagnoldContactBase::ComputeBagnoldContactBase(LAMMPS *lmp, int narg, char **arg, bool with_zmax) :
-    Compute(lmp, narg, arg), style_name(std::string("compute ") + arg[2])
+void ComputeBagnoldContactBase::parse(const std::vector<std::string> &args, bool with_zmax)
 {
-  settings = BagnoldAdapter::parse_or_error(lmp, [&] {
-    return bd::parse_contact_compute_args(style_name, BagnoldAdapter::words(3, narg, arg), with_zmax);
-  });
+  style_name = std::string("compute ") + style;
+  settings = BagnoldAdapter::parse_or_fail(
+      lmp, [&] { return bd::parse_contact_compute_args(style_name, args, with_zmax); });
   comm_reverse = bd::kTallyValues;
 }
 
@@ -28,7 +25,7 @@ void ComputeBagnoldContactBase::declare_vector(int size)
   size_vector = size;
   extscalar = 0;
   extvector = 0;
-  values.assign(size_vector, 0.0);
+  values.assign(static_cast<std::size_t>(size), 0.0);
   vector = values.data();
 }
 
@@ -59,7 +56,7 @@ void ComputeBagnoldContactBase::tally_contacts()
   }
   const auto &step_contacts = BagnoldAdapter::step_contacts(lmp);
   const int nall = atom->nlocal + atom->nghost;
-  tallies.assign(nall, bd::ContactTally{});
+  tallies.assign(static_cast<std::size_t>(nall), bd::ContactTally{});
   bd::tally_contacts(step_contacts, tallies);
   if (force->newton_pair) comm->reverse_comm_compute(this);
   shared_tallies = tallies;

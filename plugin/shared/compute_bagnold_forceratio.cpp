@@ -5,12 +5,6 @@
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
 
-ComputeBagnoldForceRatio::ComputeBagnoldForceRatio(LAMMPS *lmp, int narg, char **arg) :
-    ComputeBagnoldContactBase(lmp, narg, arg, false)
-{
-  declare_vector(4);
-}
-
 void ComputeBagnoldForceRatio::compute_vector()
 {
   invoked_vector = update->ntimestep;

@@ -1,25 +1,35 @@
 #ifndef LMP_COMPUTE_BAGNOLD_CONTACT_BASE_H
 #define LMP_COMPUTE_BAGNOLD_CONTACT_BASE_H
 
-// Shared part of compute bagnold/coord and bagnold/forceratio: arguments
-// (parsed by the core), per-particle contact tallies (count, largest and
-// second-largest |F|) from the granular pair's own list, with ghost tallies
-// merged into their owners by reverse communication when newton_pair is on,
-// and the global vector summed over processes.
+// Shared part of compute bagnold/coord and bagnold/forceratio, in LAMMPS and
+// LIGGGHTS alike: arguments (parsed by the core), per-particle contact
+// tallies (count, largest and second-largest |F|) from the granular pair's
+// contacts, with ghost tallies merged into their owners by reverse
+// communication when newton_pair is on (LIGGGHTS' pair gran with history
+// requires it off: then each process tallies its owned atoms), and the global
+// vector summed over processes.
 
 #include <string>
 #include <vector>
 
 #include "bagnold/diagnostics/contacts.hpp"
 #include "bagnold/diagnostics/style_args.hpp"
+#include "bagnold_adapter.h"
 #include "compute.h"
 
 namespace LAMMPS_NS {
 
 class ComputeBagnoldContactBase : public Compute {
  public:
-  // with_zmax: bagnold/coord's zmax keyword is accepted.
-  ComputeBagnoldContactBase(class LAMMPS *lmp, int narg, char **arg, bool with_zmax);
+  // engine_args: what the engine's compute creator passes after lmp,
+  // (narg, arg) in LAMMPS, (iarg, narg, arg) in LIGGGHTS. with_zmax:
+  // bagnold/coord's zmax keyword is accepted.
+  template <class... EngineArgs>
+  ComputeBagnoldContactBase(bool with_zmax, class LAMMPS *lmp, EngineArgs &&...engine_args) :
+      Compute(lmp, engine_args...)
+  {
+    parse(BagnoldAdapter::compute_arguments(engine_args...), with_zmax);
+  }
   void init() override;
   double compute_scalar() override;
   int pack_reverse_comm(int n, int first, double *buf) override;
@@ -40,6 +50,9 @@ class ComputeBagnoldContactBase : public Compute {
   std::vector<double> sum_over_ranks(const std::vector<double> &local) const;
   // values = v (v.size() == size_vector).
   void set_values(const std::vector<double> &v);
+
+ private:
+  void parse(const std::vector<std::string> &args, bool with_zmax);
 };
 
 }    // namespace LAMMPS_NS
