@@ -93,12 +93,12 @@ Table ed_table(const Study& s) {
 }
 
 Table chute_table(const Study& s) {
-  Table t{{"engine", "theta", "kn", "status", "phi", "gammadot", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz",
+  Table t{{"engine", "theta", "kn", "kn_start", "status", "phi", "gammadot", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz",
            "Bzz_err", "Bxy", "Bxy_err", "Z", "Z_err", "force_ratio", "force_ratio_err", "tan_theta_check",
            "tan_theta_check_err"}, {}};
   for (const auto& c : s.chute)
     // Status code 5: steady by its own test, but B_xy/B_yy != tan(theta) (not believed).
-    t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn,
+    t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn, c.kn_start,
                       c.believed() || !(c.status == status::steady) ? status_code(c.status) : 5.0, c.phi,
                       c.gammadot, c.B.xx.mean, c.B.xx.err, c.B.yy.mean, c.B.yy.err, c.B.zz.mean, c.B.zz.err,
                       c.B.xy.mean, c.B.xy.err, c.Z.mean, c.Z.err, c.force_ratio.mean, c.force_ratio.err,

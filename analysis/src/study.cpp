@@ -131,6 +131,7 @@ Study load_study(const std::string& dir) {
       c.engine = r.parameters().count("engine") ? r.parameter_string("engine") : "lammps";
       c.theta = param(r, "theta");
       c.kn = param(r, "kn");
+      c.kn_start = r.parameters().count("kn_start") ? param(r, "kn_start") : c.kn;
       c.phi = num(r, "phi");
       c.gammadot = num(r, "gammadot");
       c.B = bagnold_of(r);
@@ -184,16 +185,29 @@ std::vector<Agreement> agreements(const Study& s) {
                      name, ratio(c.B.*member, ed)});
     }
   }
-  // LIGGGHTS / LAMMPS at equal theta, kn
+  // LIGGGHTS / LAMMPS at equal theta, kn (both started directly)
   for (const auto& lg : s.chute) {
     if (lg.engine != "liggghts" || !lg.believed()) continue;
     for (const auto& lm : s.chute) {
-      if (lm.engine != "lammps" || !lm.believed() || lm.theta != lg.theta || lm.kn != lg.kn) continue;
+      if (lm.engine != "lammps" || !lm.believed() || lm.continued() || lm.theta != lg.theta || lm.kn != lg.kn)
+        continue;
       for (const auto& [name, member] : components)
         out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), name,
                        ratio(lg.B.*member, lm.B.*member)});
       out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), "Z",
                      ratio(lg.Z, lm.Z)});
+    }
+  }
+  // Stiffness continuation / direct start at equal theta, kn: the error
+  // continuation introduces (issue 6).
+  for (const auto& ct : s.chute) {
+    if (ct.engine != "lammps" || !ct.continued() || !ct.believed()) continue;
+    for (const auto& d : s.chute) {
+      if (d.engine != "lammps" || d.continued() || !d.believed() || d.theta != ct.theta || d.kn != ct.kn) continue;
+      const std::string at = "theta=" + fmt_g(ct.theta) + " kn=" + fmt_g(ct.kn) + " from kn=" + fmt_g(ct.kn_start);
+      for (const auto& [name, member] : components) out.push_back({"continued/direct", at, name, ratio(ct.B.*member, d.B.*member)});
+      out.push_back({"continued/direct", at, "Z", ratio(ct.Z, d.Z)});
+      out.push_back({"continued/direct", at, "phi", ratio({ct.phi, 0.0}, {d.phi, 0.0})});
     }
   }
   return out;

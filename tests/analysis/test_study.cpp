@@ -44,12 +44,14 @@ void write_ed(const fs::path& dir, double phi, double gc, double scale, const ch
 }
 
 void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
-                 double Z, double fr, double tan_check = 1.0) {
-  a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + ".h5")).string(), "chute");
+                 double Z, double fr, double tan_check = 1.0, double kn_start = 0) {
+  a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + "_" +
+                            std::to_string(kn_start) + ".h5")).string(), "chute");
   w.set_status(a::status::steady);
   w.parameter("engine", std::string(engine));
   w.parameter("theta", theta);
   w.parameter("kn", kn);
+  if (kn_start > 0) w.parameter("kn_start", kn_start);
   w.summary("phi", phi);
   w.summary("Byy", byy);
   w.summary("Byy_err", 0.02 * byy);
@@ -168,6 +170,31 @@ TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
   const auto claims = a::verdicts(s);
   EXPECT_EQ(claims[0].verdict, a::Verdict::held) << claims[0].evidence;      // Z = 0.5 < 1 at 2e8, 24 deg
   EXPECT_EQ(claims[1].verdict, a::Verdict::held) << claims[1].evidence;      // force ratio 0.2 at 2e5
+}
+
+// A run continued from a softer stiffness is compared with the direct run at
+// the same (theta, kn) (issue 6: the error continuation introduces), and is
+// never the LAMMPS partner of a LIGGGHTS run.
+TEST_F(StudyTest, ContinuedRunIsComparedWithTheDirectOne) {
+  write_chute(dir, "lammps", 24, 2e6, 0.56, 100, 0.4, 0.05);
+  write_chute(dir, "lammps", 24, 2e6, 0.55, 90, 0.44, 0.05, 1.0, 2e5);
+  write_chute(dir, "liggghts", 24, 2e6, 0.56, 110, 0.4, 0.05);
+  const auto s = a::load_study(dir.string());
+  int continued = 0, liggghts = 0;
+  for (const auto& g : a::agreements(s)) {
+    if (g.comparison == "continued/direct") {
+      ++continued;
+      EXPECT_NE(g.at.find("from kn=2e+05"), std::string::npos) << g.at;
+      if (g.quantity == "Byy") EXPECT_NEAR(g.ratio.mean, 0.9, 1e-12);
+      if (g.quantity == "Z") EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);
+    }
+    if (g.comparison == "LIGGGHTS/LAMMPS" && g.quantity == "Byy") {
+      EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);  // against the direct run only
+      ++liggghts;
+    }
+  }
+  EXPECT_EQ(continued, 6);  // Bxx, Byy, Bzz, Bxy, Z, phi
+  EXPECT_EQ(liggghts, 1);
 }
 
 // SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds in the bulk.

@@ -28,6 +28,8 @@ struct EdRun {
 struct ChuteRun {
   std::string file, status, reason, engine;  // engine: "lammps" or "liggghts"
   double theta = 0, kn = 0, phi = 0, gammadot = 0;
+  double kn_start = 0;  // stiffness the run was built and equilibrated at (== kn: started directly)
+  bool continued() const { return kn_start > 0 && kn_start < kn; }
   Bagnold B;
   Estimate Z, force_ratio, tan_theta_check;
   // SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds. believed()
