@@ -23,9 +23,10 @@ struct StaticResult {
 };
 
 StaticResult run_static(int ranks, const std::string& newton, int moving, const std::string& ylo = "-1",
-                        const std::string& yhi = "10") {
-  const auto run = run_lmp(kStatic, {{"newton", newton}, {"moving", std::to_string(moving)}, {"ylo", ylo}, {"yhi", yhi}},
-                           ranks);
+                        const std::string& yhi = "10", const std::string& group = "all") {
+  const auto run = run_lmp(
+      kStatic,
+      {{"newton", newton}, {"moving", std::to_string(moving)}, {"ylo", ylo}, {"yhi", yhi}, {"group", group}}, ranks);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return {numbers_after(run.output, "RESULT"), numbers_after(run.output, "PRESS"),
           numbers_after(run.output, "SLAB2"), run.output};
@@ -56,6 +57,30 @@ TEST(StaticConfiguration, HeightRangeSelectsParticles) {
   EXPECT_NEAR(r.result[0], 1.0, 1e-12);
   EXPECT_EQ(r.result[1], 5.0);
   EXPECT_NEAR(r.result[5], 0.5 / 5.0, 1e-9);
+}
+
+TEST(StaticConfiguration, BaseParticlesArePartnersButNotMeasured) {
+  // group flow leaves out particles 2 and 3, as the chute decks leave out the
+  // frozen base (docs/styles/compute_bagnold_coord.md): particle 1 keeps its two
+  // contacts with them, but they are neither counted nor averaged. Flow
+  // particles 1, 4-9 have Z = 2, 1, 2, 1, 1, 1, 0; 1 and 5 have force ratio 0.5.
+  // Slab 2 (1 <= y < 2) holds particles 1 and 4 of the group.
+  const double pi = 3.14159265358979323846;
+  for (int ranks : {1, 2})
+    for (const char* newton : {"on", "off"}) {
+      const auto r = run_static(ranks, newton, 0, "-1", "10", "flow");
+      ASSERT_EQ(r.result.size(), 9u) << r.output;
+      EXPECT_NEAR(r.result[0], 8.0 / 7.0, 1e-12) << ranks << " ranks newton " << newton;
+      EXPECT_EQ(r.result[1], 7.0);
+      EXPECT_NEAR(r.result[2], 1.0 / 7.0, 1e-12);  // P(0): particle 9
+      EXPECT_NEAR(r.result[3], 4.0 / 7.0, 1e-12);  // P(1): 4, 6, 7, 8
+      EXPECT_NEAR(r.result[4], 2.0 / 7.0, 1e-12);  // P(2): 1, 5
+      EXPECT_NEAR(r.result[5], 1.0 / 7.0, 1e-9);
+      EXPECT_NEAR(r.result[6], 0.5, 1e-9);
+      EXPECT_EQ(r.result[8], 2.0);
+      ASSERT_EQ(r.slab2.size(), 4u) << r.output;
+      EXPECT_NEAR(r.slab2[0], 2 * pi / 6 / 36.0, 1e-12);
+    }
 }
 
 TEST(StaticConfiguration, SlabContactStressByHand) {
