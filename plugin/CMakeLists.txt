@@ -78,7 +78,8 @@ target_include_directories(bagnold_lammps_styles BEFORE PUBLIC
 target_include_directories(bagnold_lammps_styles SYSTEM PUBLIC
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>)
-target_compile_definitions(bagnold_lammps_styles PUBLIC LAMMPS_SMALLBIG)
+# As LAMMPS itself builds: no MPI C++ bindings, so the plugin needs only the C MPI of its host.
+target_compile_definitions(bagnold_lammps_styles PUBLIC LAMMPS_SMALLBIG OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 target_link_libraries(bagnold_lammps_styles PUBLIC bagnold::diagnostics bagnold::theory)
 target_compile_options(bagnold_lammps_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(bagnold_lammps_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
