@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bagnold/diagnostics/contacts.hpp"
+#include "bagnold/diagnostics/style_args.hpp"
 
 namespace bd = bagnold::diagnostics;
 
@@ -111,4 +112,67 @@ TEST(Contacts, GhostFlagsSkipTallies) {
   bd::tally_contacts({c}, t);
   EXPECT_EQ(t[0].count, 1);
   EXPECT_EQ(t[1].count, 0);
+}
+
+// The reverse-communication round trip an MPI adapter performs: a ghost's
+// tally packed on one rank merges into its owner's on another.
+TEST(ContactTally, PackUnpackMergesIntoOwners) {
+  std::vector<bd::ContactTally> sender(3), receiver(3);
+  sender[1].add(2.0);
+  sender[1].add(5.0);
+  sender[2].add(1.0);
+  receiver[0].add(4.0);
+  double buf[2 * bd::kTallyValues];
+  EXPECT_EQ(bd::pack_tallies(sender, 1, 2, buf), 2 * bd::kTallyValues);
+  const int owners[2] = {0, 2};
+  bd::unpack_tallies(receiver, 2, owners, buf);
+  EXPECT_EQ(receiver[0].count, 3);  // its own contact plus the two of sender[1]
+  EXPECT_EQ(receiver[0].f_max, 5.0);
+  EXPECT_EQ(receiver[0].f_second, 4.0);
+  EXPECT_EQ(receiver[2].count, 1);
+  EXPECT_EQ(receiver[1].count, 0);
+}
+
+TEST(ContactSums, BufferRoundTripAndOutputVectors) {
+  bd::CoordinationSums c(3);
+  c.add(1);
+  c.add(3);
+  c.add(5);  // last bin: Z >= 3
+  const auto back = bd::coordination_from_buffer(bd::to_buffer(c));
+  EXPECT_EQ(back.particles, 3.0);
+  EXPECT_EQ(back.contacts, c.contacts);
+  EXPECT_EQ(back.histogram, c.histogram);
+  const auto v = bd::coordination_vector(back);
+  ASSERT_EQ(v.size(), 2u + 4u);
+  EXPECT_DOUBLE_EQ(v[0], c.contacts / 3.0);
+  EXPECT_EQ(v[1], 3.0);
+  EXPECT_DOUBLE_EQ(v[3], 1.0 / 3.0);  // P(1)
+  EXPECT_DOUBLE_EQ(v[5], 2.0 / 3.0);  // P(>=3)
+  // An empty selection reads 0, not NaN.
+  EXPECT_EQ(bd::coordination_vector(bd::CoordinationSums(3))[0], 0.0);
+  const auto fr = bd::force_ratio_vector(bd::ForceRatioSums{});
+  for (double x : fr) EXPECT_EQ(x, 0.0);
+}
+
+TEST(StyleArgs, ContactComputeKeywordsAndMessages) {
+  const std::string who = "compute bagnold/coord";
+  const auto a = bd::parse_contact_compute_args(who, {"ylo", "2", "yhi", "8.5", "zmax", "6"}, true);
+  EXPECT_EQ(a.range.lo, 2.0);
+  EXPECT_EQ(a.range.hi, 8.5);
+  EXPECT_EQ(a.zmax, 6);
+  EXPECT_EQ(bd::parse_contact_compute_args(who, {}, true).zmax, 12);
+  auto message = [&](const std::vector<std::string>& args, bool with_zmax) {
+    try {
+      bd::parse_contact_compute_args(who, args, with_zmax);
+    } catch (const bd::ArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({"zmax", "0"}, true), "compute bagnold/coord: zmax = 0 must be in [1, 100]");
+  EXPECT_EQ(message({"zmax", "2.5"}, true), "compute bagnold/coord: zmax = 2.5 is not an integer");
+  EXPECT_EQ(message({"ylo", "abc"}, true), "compute bagnold/coord: ylo = abc is not a number");
+  EXPECT_EQ(message({"ylo", "5", "yhi", "1"}, true), "compute bagnold/coord: ylo = 5 must be below yhi = 1");
+  EXPECT_EQ(message({"yhi"}, true), "compute bagnold/coord: keyword yhi needs a value (a y coordinate)");
+  EXPECT_EQ(message({"zmax", "3"}, false), "compute bagnold/coord: unknown keyword zmax (valid: ylo yhi)");
 }

@@ -5,6 +5,8 @@
 
 #include "bagnold/diagnostics/slab.hpp"
 #include "bagnold/diagnostics/slab_output.hpp"
+#include "bagnold/diagnostics/slab_recorder.hpp"
+#include "bagnold/diagnostics/style_args.hpp"
 
 namespace bd = bagnold::diagnostics;
 
@@ -216,4 +218,58 @@ TEST(SlabAverager, StatusSteadyAcceleratingNoFlow) {
   bd::SlabAverager short_run(g, {2.0, 8.0}, 100);
   short_run.add(sheared_sample(g, 1.0, 0.5));
   EXPECT_EQ(short_run.summary().status, bd::FlowStatus::too_short);
+}
+
+TEST(StyleArgs, SlabFixArgumentsDefaultsAndMessages) {
+  const std::string who = "fix bagnold/slab";
+  const auto a = bd::parse_slab_fix_args(who, {"10", "2", "50", "48", "coord", "c_z", "forceratio", "fr", "file",
+                                               "out.json"});
+  EXPECT_EQ(a.nevery, 10);
+  EXPECT_EQ(a.y_lo, 2.0);
+  EXPECT_EQ(a.y_hi, 50.0);
+  EXPECT_EQ(a.slabs, 48);
+  EXPECT_FALSE(a.bulk_given);
+  EXPECT_EQ(a.exclude, 10.0);
+  EXPECT_EQ(a.block_size, 100);
+  EXPECT_EQ(a.coord_id, "z");  // c_ prefix dropped
+  EXPECT_EQ(a.forceratio_id, "fr");
+  EXPECT_EQ(a.file, "out.json");
+  auto message = [&](const std::vector<std::string>& args) {
+    try {
+      bd::parse_slab_fix_args(who, args);
+    } catch (const bd::ArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({"1", "0", "4"}),
+            "fix bagnold/slab: expected 'fix ID group bagnold/slab Nevery ylo yhi nslab [keywords]', got 6 arguments");
+  EXPECT_EQ(message({"0", "0", "4", "4"}), "fix bagnold/slab: Nevery = 0 must be >= 1");
+  EXPECT_EQ(message({"1", "0", "4", "4", "bulk", "3", "1"}), "fix bagnold/slab: bulk lo = 3 must be below bulk hi = 1");
+  EXPECT_EQ(message({"1", "0", "4", "4", "block", "x"}), "fix bagnold/slab: block = x is not an integer");
+  EXPECT_EQ(message({"1", "0", "4", "4", "wibble", "2"}),
+            "fix bagnold/slab: unknown keyword wibble (valid: bulk exclude block coord forceratio file)");
+}
+
+// The recorder is what both engines' fixes expose: its vector and array are
+// the slab_output functions of its averager, and its JSON the core's slab_json.
+TEST(SlabRecorder, OutputsFollowTheSamples) {
+  const auto args = bd::parse_slab_fix_args("fix bagnold/slab", {"1", "0", "4", "4", "block", "2", "exclude", "0"});
+  bd::SlabRecorder rec(args);
+  rec.set_box(6.0, 0.0);
+  EXPECT_EQ(rec.grid().area, 6.0);
+  EXPECT_EQ(rec.vector(8), 0.0);  // samples
+  bd::SlabSums sums(4);
+  sums.add_particle(1, particle(1.5, {0.2, 0.0, 0.0}));
+  rec.add_slabs(sums, 100);
+  rec.add_slabs(sums, 101);
+  EXPECT_EQ(rec.vector(8), 2.0);
+  // slab 1 (1 <= y < 2) holds one sphere of volume pi/6 in a slab of volume 6.
+  EXPECT_NEAR(rec.array(1, 1), kPi / 6.0 / 6.0, 1e-15);
+  EXPECT_NEAR(rec.array(1, 3), 0.2, 1e-15);  // u_x
+  const std::string json = rec.json(0.01);
+  EXPECT_NE(json.find("\"samples\": 2"), std::string::npos) << json;
+  // Once sampled, set_box no longer rebuilds the averager.
+  rec.set_box(12.0, 0.0);
+  EXPECT_EQ(rec.vector(8), 2.0);
 }

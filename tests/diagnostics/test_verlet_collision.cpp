@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "bagnold/diagnostics/silbert_setup.hpp"
 #include "bagnold/diagnostics/verlet_collision.hpp"
 #include "bagnold/theory/contact.hpp"
 
@@ -63,4 +64,35 @@ TEST(VerletCollision, LimitDampingRaisesRestitution) {
 
 TEST(VerletCollision, UnreachableTargetThrows) {
   EXPECT_THROW(bd::calibrate_damping(exact(2e5), t_c(2e5) / 50, 0.0, 0.9), std::invalid_argument);
+}
+
+TEST(SilbertSetup, ArgumentsDefaultsAndTheContactBothEnginesGet) {
+  const auto a = bd::parse_silbert_args({"kn", "2e5", "en", "0.9"});
+  EXPECT_EQ(a.et, 0.9);  // = en
+  EXPECT_NEAR(a.kt_ratio, 2.0 / 7.0, 1e-16);
+  EXPECT_EQ(a.xmu, 1e4);
+  EXPECT_NEAR(bd::parse_silbert_args({"kn", "1", "en", "1", "kt_ratio", "1/2"}).kt_ratio, 0.5, 1e-16);
+  const auto s = bd::silbert_setup(a, 123.0);
+  const auto theory = bagnold::theory::silbert_contact(2e5, 0.9, 0.9);
+  EXPECT_EQ(s.contact.gamma_n, theory.gamma_n);
+  EXPECT_EQ(s.contact.gamma_t, theory.gamma_t);
+  EXPECT_DOUBLE_EQ(s.dt, theory.t_c / 50.0);  // timestep yes: dt = t_c / dt_fraction, not the engine's
+  EXPECT_EQ(bd::silbert_setup(bd::parse_silbert_args({"kn", "2e5", "en", "0.9", "timestep", "no"}), 123.0).dt, 123.0);
+  EXPECT_EQ(bd::silbert_dt_warning(a, s), "");
+  const auto coarse = bd::parse_silbert_args({"kn", "2e5", "en", "0.9", "dt_fraction", "10"});
+  EXPECT_NE(bd::silbert_dt_warning(coarse, bd::silbert_setup(coarse, 0.0)).find("exceeds t_c/25"), std::string::npos);
+  auto message = [](const std::vector<std::string>& args) {
+    try {
+      bd::parse_silbert_args(args);
+    } catch (const bd::ArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({"en", "0.9"}), "bagnold/silbert: missing required keyword kn (normal stiffness, > 0)");
+  EXPECT_EQ(message({"kn", "2e5", "en", "0.9", "et"}), "bagnold/silbert: keyword et needs a value");
+  EXPECT_EQ(message({"kn", "x", "en", "0.9"}), "bagnold/silbert: kn = x is not a number");
+  EXPECT_EQ(message({"kn", "2e5", "en", "0.9", "kt_ratio", "1/0"}), "bagnold/silbert: kt_ratio 1/0 divides by zero");
+  EXPECT_EQ(message({"kn", "2e5", "en", "0.9", "calibrated", "yes", "mass", "2"}),
+            "bagnold/silbert: calibrated yes assumes mass 1 (reduced units); got mass 2");
 }
