@@ -9,6 +9,7 @@
 // printed with 15 significant digits, which must agree to the digit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -67,6 +68,33 @@ TEST_P(PluginVsBuiltIn, SameResultsToTheDigit) {
 
 INSTANTIATE_TEST_SUITE_P(RanksAndNewton, PluginVsBuiltIn,
                          ::testing::Combine(::testing::Values(1, 2), ::testing::Values("on", "off")));
+
+// bagnold/silbert's reach into LAMMPS' internals (the granular pair's k_t and
+// instance, the history fix, the restart's per-atom data: dynamic_cast and
+// pointers to members across the .so boundary) from the plugin: the restart
+// case of test_restart.cpp with mismatched pair instances and a 10x stiffer
+// k_n right after read_restart, written and read by the plugin host.
+TEST(PluginHost, ShearHistoryAcrossRestart) {
+  const std::vector<std::string> host = {BAGNOLD_PLUGIN_HOST, "-plugin", BAGNOLD_PLUGIN_SO};
+  const std::string deck = std::string(BAGNOLD_DECKS) + "/restart.lmp";
+  for (int ranks : {1, 2}) {
+    const auto written = run_program(host, deck, {{"phase", "write"}, {"extra_pair", "1"}}, ranks);
+    ASSERT_EQ(written.exit_code, 0) << written.output;
+    const auto read =
+        run_program(host, deck, {{"phase", "read"}, {"restart", written.dir + "/two.restart"}, {"kn_read", "2e6"}},
+                    ranks);
+    ASSERT_EQ(read.exit_code, 0) << read.output;
+    const auto before = numbers_after(written.output, "BEFORE");
+    const auto after = numbers_after(read.output, "AFTER");
+    ASSERT_EQ(before.size(), 2u) << written.output;
+    ASSERT_EQ(after.size(), 2u) << read.output;
+    ASSERT_GT(std::abs(before[1]), 1e-3);
+    EXPECT_NEAR(after[1] / before[1], 1.0, 1e-12) << ranks << " ranks\n" << read.output;
+    EXPECT_NEAR(after[0], 10 * before[0], 1e-9 * after[0]);
+    EXPECT_NE(read.output.find("the restart's shear history NEIGH_HISTORY_HH1 is assigned"), std::string::npos)
+        << read.output;
+  }
+}
 
 // The host alone knows no bagnold/ style: what the test above ran came from the .so.
 TEST(PluginHost, WithoutThePluginTheStylesAreUnknown) {
