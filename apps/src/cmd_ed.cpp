@@ -182,8 +182,16 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   fmt::print("B_xy            {:.4f} +- {:.4f}\n", s.Bxy.value, s.Bxy.error);
   fmt::print("g_c collisions  {:.3f} +- {:.3f}   Torquato {:.3f}\n", s.gc_collision.value, s.gc_collision.error,
              gc_torquato);
-  fmt::print("g_c from g(r)   {:.3f} +- {:.3f} (60 bins)   {:.3f} +- {:.3f} (d/1000 bins)\n", s.gc_rdf.value,
-             s.gc_rdf.error, s.gc_rdf_fine.value, s.gc_rdf_fine.error);
+  fmt::print("g_c from g(r)   {:.3f} +- {:.3f} (60 bins, exponential)   {:.3f} +- {:.3f} (60 bins, quadratic)   "
+             "{:.3f} +- {:.3f} (d/1000 bins)\n",
+             s.gc_rdf.value, s.gc_rdf.error, s.gc_rdf_quadratic.value, s.gc_rdf_quadratic.error, s.gc_rdf_fine.value,
+             s.gc_rdf_fine.error);
+  fmt::print("contact speeds  {:.4f} +- {:.4f} of Maxwellian (gc_flux {:.3f} +- {:.3f}), {:.4f} approaching\n",
+             s.contact_speed_ratio.value, s.contact_speed_ratio.error, s.gc_flux.value, s.gc_flux.error,
+             s.contact_approaching.value);
+  if (c.shear > 0)
+    fmt::print("energy balance  dissipation {:.4f} vs B_xy {:.4f} (steady shear: equal); strain {:.4g}\n", s.dissipation,
+               s.Bxy.value, s.strain);
   fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6, s.ordered ? "  ORDERED: averages are not of a disordered state" : "");
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
   if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);
