@@ -57,9 +57,14 @@ struct Preset {
   double Lx, Lz, H, exclude, t_equil, t_sample, block_tau;
 };
 
+// 20 blocks per measurement: block means of a few tau are correlated by the
+// flow's slow breathing, and the AR(1) correction of the error bars and of the
+// steady-state trend test (plugin/core statistics, tests/diagnostics
+// test_statistics.cpp) needs ~20 values to work (false "accelerating" 30 % ->
+// 10 % at 20 blocks; only 15 % -> 11 % at 10).
 Preset preset_named(const std::string& name) {
-  if (name == "quick") return {10, 5, 20, 5, 40, 30, 3};
-  if (name == "paper") return {20, 10, 40, 10, 80, 60, 5};
+  if (name == "quick") return {10, 5, 20, 5, 40, 30, 1.5};
+  if (name == "paper") return {20, 10, 40, 10, 80, 60, 3};
   throw UsageError(fmt::format("--preset {}: expected quick or paper", name));
 }
 

@@ -19,7 +19,10 @@ struct Estimate {
 Estimate estimate(const std::vector<double>& values);
 
 // Least-squares slope of values against their index, and its standard error
-// (NaN with fewer than 3 values).
+// (NaN with fewer than 3 values). Both errors (this and estimate()) are
+// inflated by sqrt((1 + rho)/(1 - rho)) when the residuals' lag-1
+// autocorrelation rho is positive (>= 6 values; rho capped at 0.8): chute
+// block means of 3 tau are correlated by the flow's slow breathing.
 struct Trend {
   double slope;
   double error;
