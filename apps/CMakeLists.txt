@@ -6,6 +6,7 @@ add_executable(bagnold
   src/cmd_contact.cpp
   src/cmd_chute.cpp
   src/chute_liggghts.cpp
+  src/chute_deck.cpp
   src/cmd_ed.cpp
   src/cmd_report.cpp
   src/cmd_campaign.cpp

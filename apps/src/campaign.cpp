@@ -1,5 +1,7 @@
 #include "campaign.hpp"
 
+#include "chute_deck.hpp"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -249,6 +251,21 @@ bool run_is_complete(const std::string& result_path) {
   }
 }
 
+bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
+  if (spec.kind != "chute") return false;
+  std::string engine = "lammps";
+  for (std::size_t i = 0; i + 1 < spec.args.size(); ++i)
+    if (spec.args[i] == "--engine") engine = spec.args[i + 1];
+  const std::string now = deck_fingerprint(default_chute_deck(engine));
+  try {
+    const auto r = analysis::ResultFile::read(result_path);
+    if (!r.parameters().count("deck_fingerprint")) return true;  // written before fingerprints: unknown deck
+    return r.parameter_string("deck_fingerprint") != now;
+  } catch (const analysis::ResultFileError&) {
+    return true;
+  }
+}
+
 namespace {
 
 std::string self_exe() {
@@ -334,7 +351,9 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
   std::vector<const RunSpec*> pending;
   for (const auto* s : todo) {
     const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
-    if (run_is_complete(path)) {
+    if (run_is_complete(path) && chute_deck_changed(path, *s)) {
+      if (!o.quiet) fmt::print(stderr, "{:>24}: result is from another version of the chute deck: run again\n", s->id);
+    } else if (run_is_complete(path)) {
       const auto st = analysis::ResultFile::read(path).status();
       outcomes.push_back({s->id, st, "", 0, true});
     } else {

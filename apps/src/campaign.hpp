@@ -54,5 +54,8 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
 
 // True if path holds a readable result file whose status is final (not `failed`).
 bool run_is_complete(const std::string& result_path);
+// A chute result written with another version of its deck (fingerprint in
+// the result file differs from the deck's now, or is missing): to be re-run.
+bool chute_deck_changed(const std::string& result_path, const RunSpec& spec);
 
 }  // namespace bagnold::apps

@@ -1,5 +1,7 @@
 #include "chute_liggghts.hpp"
 
+#include "chute_deck.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -22,13 +24,7 @@ std::string default_liggghts_executable() {
   return "bagnold-liggghts";
 }
 
-std::string default_liggghts_deck() {
-#ifdef BAGNOLD_INPUTS_DIR
-  return std::string(BAGNOLD_INPUTS_DIR) + "/liggghts/chute.liggghts";
-#else
-  return "inputs/liggghts/chute.liggghts";
-#endif
-}
+std::string default_liggghts_deck() { return default_chute_deck("liggghts"); }
 
 ChuteEngine liggghts_engine(const std::string& executable, const std::string& deck) {
   return {"liggghts", executable.empty() ? default_liggghts_executable() : executable,

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "chute_deck.hpp"
 #include "chute_liggghts.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -88,13 +89,7 @@ std::string default_lmp() {
   return "bagnold-lmp";  // from PATH
 }
 
-std::string default_deck() {
-#ifdef BAGNOLD_INPUTS_DIR
-  return std::string(BAGNOLD_INPUTS_DIR) + "/lammps/chute.lmp";
-#else
-  return "inputs/lammps/chute.lmp";
-#endif
-}
+std::string default_deck() { return default_chute_deck("lammps"); }
 
 double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 double mean_of(const nlohmann::json& doc, const char* key) {
@@ -202,6 +197,7 @@ void run_chute(const ChuteOptions& o) {
     writer->parameter("seed", static_cast<std::int64_t>(o.seed));
     writer->parameter("engine", engine.name);
     writer->parameter("deck", fs::absolute(deck).string());
+    writer->parameter("deck_fingerprint", deck_fingerprint(deck));
   }
 
   if (exit_code != 0 || !fs::exists(json_path)) {

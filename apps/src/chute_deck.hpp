@@ -1,0 +1,17 @@
+#pragma once
+// The chute decks a campaign run uses, and their fingerprint: `bagnold chute`
+// records the deck's fingerprint in the result file, and a campaign re-runs a
+// "complete" chute whose deck has changed since (a result from an older deck
+// is stale, not finished work).
+#include <string>
+
+namespace bagnold::apps {
+
+// inputs/lammps/chute.lmp or inputs/liggghts/chute.liggghts
+// (BAGNOLD_INPUTS_DIR when compiled in). engine: "lammps" or "liggghts".
+std::string default_chute_deck(const std::string& engine);
+
+// FNV-1a 64 of the file's bytes as 16 hex digits; "" if it cannot be read.
+std::string deck_fingerprint(const std::string& path);
+
+}  // namespace bagnold::apps
