@@ -514,8 +514,8 @@ void Engine::process_collision(std::size_t i) {
 bool Engine::run(std::uint64_t max_collisions, double t_stop) {
   const std::size_t phase_slot = p_.size();
   while (!collapsed_ && collisions_ < max_collisions) {
-    const std::size_t slot = queue_->top();
-    const double t = queue_->time(slot);
+    const std::size_t slot = tree_ ? tree_->top_inline() : queue_->top();
+    const double t = tree_ ? tree_->time_inline(slot) : queue_->time(slot);
     if (t > t_stop) {
       if (std::isfinite(t_stop)) now_ = t_stop;
       break;

@@ -12,17 +12,17 @@ std::size_t LinearScanQueue::top() const {
 }
 
 void TournamentTreeQueue::reset(std::size_t slots) {
+  if (slots > std::size_t(0xffffffffu)) throw InvalidInput("event queue: more than 2^32 slots");
   slots_ = slots;
   leaves_ = 1;
   while (leaves_ < slots) leaves_ *= 2;
-  times_.assign(leaves_, kNever);
-  winner_.assign(2 * leaves_, 0);
-  for (std::size_t l = 0; l < leaves_; ++l) winner_[leaves_ + l] = l;
+  nodes_.assign(2 * leaves_, Node{kNever, 0});
+  for (std::size_t l = 0; l < leaves_; ++l) nodes_[leaves_ + l] = Node{kNever, static_cast<std::uint32_t>(l)};
   for (std::size_t node = leaves_ - 1; node >= 1; --node) {
-    const std::size_t a = winner_[2 * node], b = winner_[2 * node + 1];
-    winner_[node] = earlier(b, a) ? b : a;
+    const Node& a = nodes_[2 * node];
+    const Node& b = nodes_[2 * node + 1];
+    nodes_[node] = earlier(b, a) ? b : a;
   }
-  if (leaves_ == 1) winner_[1] = 0;
 }
 
 std::unique_ptr<EventQueue> make_event_queue(QueueKind kind) {

@@ -7,6 +7,7 @@
 // same sequence for the same inputs (a test runs each against the reference,
 // and bitwise-reproducible resumes depend on it).
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -51,31 +52,40 @@ class TournamentTreeQueue final : public EventQueue {
   void reset(std::size_t slots) override;
   void update(std::size_t slot, double t) override { update_inline(slot, t); }
   // Non-virtual, inlinable update (the engine calls it directly in its loop).
+  // Each node holds its winner's time next to the slot, so a level costs one
+  // memory line (the sibling shares the child's line) instead of a node plus
+  // an indirect load of the sibling's time (docs/performance.md, round 3).
   void update_inline(std::size_t slot, double t) {
-    times_[slot] = t;
-    std::size_t node = (leaves_ + slot) >> 1;
-    std::size_t w = slot;
     std::size_t child = leaves_ + slot;
+    Node w{t, static_cast<std::uint32_t>(slot)};
+    nodes_[child] = w;
+    std::size_t node = child >> 1;
     while (node >= 1) {
-      const std::size_t sibling = winner_[child ^ 1];
-      w = earlier(sibling, w) ? sibling : w;
-      if (winner_[node] == w && w != slot) break;  // nothing above can change
-      winner_[node] = w;
+      const Node& sibling = nodes_[child ^ 1];
+      if (earlier(sibling, w)) w = sibling;
+      if (nodes_[node].slot == w.slot && w.slot != slot) break;  // nothing above can change
+      nodes_[node] = w;
       child = node;
       node >>= 1;
     }
   }
-  std::size_t top() const override { return winner_[1]; }
-  double time(std::size_t slot) const override { return times_[slot]; }
+  std::size_t top() const override { return nodes_[1].slot; }
+  std::size_t top_inline() const { return nodes_[1].slot; }
+  double time(std::size_t slot) const override { return nodes_[leaves_ + slot].time; }
+  double time_inline(std::size_t slot) const { return nodes_[leaves_ + slot].time; }
   std::size_t size() const override { return slots_; }
 
  private:
-  bool earlier(std::size_t a, std::size_t b) const {
-    return times_[a] < times_[b] || (times_[a] == times_[b] && a < b);
+  struct Node {
+    double time;
+    std::uint32_t slot;
+  };
+  // Earlier time first; ties to the lower slot (as the linear scan).
+  static bool earlier(const Node& a, const Node& b) {
+    return a.time < b.time || (a.time == b.time && a.slot < b.slot);
   }
   std::size_t slots_ = 0, leaves_ = 1;
-  std::vector<double> times_;        // per slot, padded to leaves_ with kNever
-  std::vector<std::size_t> winner_;  // 1-based heap layout, size 2*leaves_
+  std::vector<Node> nodes_;  // 1-based heap layout, size 2*leaves_; leaves at leaves_ + slot
 };
 
 enum class QueueKind { tournament_tree, linear_scan };
