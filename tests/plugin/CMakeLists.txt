@@ -45,3 +45,23 @@ if(TARGET bagnold_plugin)
     BAGNOLD_PLUGIN_HOST="$<TARGET_FILE:bagnold-plugin-host>" BAGNOLD_PLUGIN_SO="$<TARGET_FILE:bagnold_plugin>")
   add_dependencies(lammps_plugin_tests bagnold-lmp bagnold-plugin-host bagnold_plugin)
 endif()
+
+# DE extremes (issue 6, docs/accuracy.md "DE: the extremes"): the two-sphere
+# e_t = -1/+1 cases take seconds (lammps); the chutes about a minute each
+# (lammps;slow). add_test per case for the two-label list (see above).
+add_executable(lammps_extremes_tests lmp_runner.cpp test_chute_extremes.cpp)
+target_link_libraries(lammps_extremes_tests PRIVATE bagnold::diagnostics bagnold::theory nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(lammps_extremes_tests PRIVATE
+  BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
+  BAGNOLD_INPUTS="${PROJECT_SOURCE_DIR}/inputs")
+bagnold_warnings(lammps_extremes_tests)
+add_dependencies(lammps_extremes_tests bagnold-lmp)
+foreach(case SmoothSpheresKeepTheirTangentialVelocity PerfectlyRoughSpheresReverseTheirTangentialVelocity)
+  add_test(NAME DeExtremes.${case} COMMAND lammps_extremes_tests --gtest_filter=DeExtremes.${case})
+  set_tests_properties(DeExtremes.${case} PROPERTIES LABELS "lammps" TIMEOUT 300)
+endforeach()
+foreach(case ChuteBelowReposeStops ChuteAboveSteadyRangeAccelerates StiffChuteIsStableOverAMillionSteps)
+  add_test(NAME DeExtremes.${case} COMMAND lammps_extremes_tests --gtest_filter=DeExtremes.${case})
+  set_tests_properties(DeExtremes.${case} PROPERTIES LABELS "lammps;slow" TIMEOUT 3600)
+endforeach()

@@ -278,6 +278,12 @@ SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
   }
   if (!(out.mean.gammadot >= c.min_gammadot)) {
     out.status = FlowStatus::no_flow;
+    // B = P / gammadot^2 of a resting layer is noise over ~0 (measured at
+    // 19 deg: gammadot 3e-8, B_yy 1e16): reported as null, as documented.
+    // The stress ratio P_xy/P_yy needs no gammadot and stays (= tan(theta)
+    // for a static layer too).
+    for (Estimate* e : {&out.bxx, &out.byy, &out.bzz, &out.bxy}) e->mean = e->error = std::nan("");
+    for (double* b : {&out.mean.bxx, &out.mean.byy, &out.mean.bzz, &out.mean.bxy}) *b = std::nan("");
   } else if (blocks.size() < c.min_blocks) {
     out.status = FlowStatus::too_short;
   } else {
