@@ -106,16 +106,19 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   est("Z", s.Z);
   est("collision_rate", s.collision_rate);
   est("gc_collision", s.gc_collision);
-  est("gc_rdf", s.gc_rdf);
-  est("gc_rdf_fine", s.gc_rdf_fine);
-  est("gc_rdf_quadratic", s.gc_rdf_quadratic);
-  est("gc_flux", s.gc_flux);
-  est("contact_speed_ratio", s.contact_speed_ratio);
-  est("contact_approaching", s.contact_approaching);
+  // g(r)-based estimates: null when g(r) was not sampled (--no-rdf).
+  for (const auto& [name, e] : {std::pair{"gc_rdf", &s.gc_rdf}, std::pair{"gc_rdf_fine", &s.gc_rdf_fine},
+                                std::pair{"gc_rdf_quadratic", &s.gc_rdf_quadratic}, std::pair{"gc_flux", &s.gc_flux},
+                                std::pair{"contact_speed_ratio", &s.contact_speed_ratio},
+                                std::pair{"contact_approaching", &s.contact_approaching}}) {
+    est(name, *e);
+    if (!c.rdf) j[name] = j[std::string(name) + "_err"] = nullptr;
+  }
   j["gc_torquato"] = gc_torquato;
   j["blocks"] = s.blocks_done;
   j["gc_over_torquato"] = s.blocks_done ? nlohmann::json(s.gc_collision.value / gc_torquato) : nlohmann::json(nullptr);
-  j["gc_agreement"] = s.blocks_done ? nlohmann::json(s.gc_rdf.value / s.gc_collision.value - 1.0) : nlohmann::json(nullptr);
+  j["gc_agreement"] = s.blocks_done && c.rdf ? nlohmann::json(s.gc_rdf.value / s.gc_collision.value - 1.0)
+                                             : nlohmann::json(nullptr);
   j["Q6"] = s.Q6;
   j["q6"] = s.q6;
   j["ordered"] = s.ordered;
@@ -281,7 +284,7 @@ void register_ed(CLI::App& app) {
     const std::string name = f.name;
     opt->each([o, name](const std::string&) { o->given.push_back(name); });
   }
-  cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (gc_rdf = 0)");
+  cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (the g(r)-based keys are null)");
   cmd->add_option("--out", o->out, "HDF5 result file (written atomically)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "write a checkpoint every K collisions per particle (0 = never)")
       ->capture_default_str();
