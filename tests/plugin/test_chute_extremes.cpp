@@ -125,8 +125,9 @@ TEST(DeExtremes, SmoothSpheresKeepTheirTangentialVelocity) {
 // the reachable range. With e_n = 1 (gamma_n = 0) the periods coincide and
 // e_t = +1 is exact: the tangential contact-point velocity is reversed. The
 // tolerances are those of test_collision.cpp for plain damping (2e-3): at
-// k_n = 2e5 velocity Verlet and the turning normal give e_t = 1.0015 (30 deg)
-// and e_n = 0.9985 (60 deg), at 2e8 both within 5e-5 of 1 (docs/accuracy.md).
+// k_n = 2e5 the turning of the line of centres during the contact gives
+// e_t = 1.0015 (30 deg; the same at t_c/1000, so not the time step) and
+// e_n = 0.9985 (60 deg), at 2e8 both within 5e-5 of 1 (docs/accuracy.md).
 TEST(DeExtremes, PerfectlyRoughSpheresReverseTheirTangentialVelocity) {
   {
     const auto run = run_lmp(std::string(BAGNOLD_DECKS) + "/collision.lmp",
