@@ -5,6 +5,10 @@
 // particle (untimed), then at least C collisions timed on one core.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
+//            [--case NAME] [--renumber 0[,K...]] [--repeat 1]
+// --renumber: renumber the spheres cell by cell every K collisions per
+// particle (0 = never); several values are timed interleaved on the same
+// packing, --repeat times each.
 #include <time.h>
 
 #include <chrono>
@@ -35,7 +39,11 @@ struct Case {
   double phi, en, et, shear;
 };
 
-void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::QueueKind queue) {
+// One packing per N; for each repetition and each renumbering interval (in
+// collisions per particle, 0 = never) a fresh engine from the same state, so
+// the settings are compared interleaved in one process.
+void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::QueueKind queue,
+              const std::vector<double>& renumber, int repeat) {
   const auto t_setup = std::chrono::steady_clock::now();
   const ed::Vec3 box = ed::box_for(n, c.phi);
   ed::Random rng(12345);
@@ -46,23 +54,26 @@ void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::Que
   cfg.restitution = {c.en, c.et};
   cfg.box = box;
   cfg.queue = queue;
-  ed::Engine e(cfg, state);
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
-  e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
-  const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events(), cr0 = e.cell_crossings();
-  const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpu_seconds();
-  e.run(target);
-  const double s = cpu_seconds() - cpu0;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double coll = static_cast<double>(e.collisions() - c0);
-  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %s\n", c.name, n, c.phi, coll / s,
-              coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
-              static_cast<double>(e.stale_events() - st0) / coll, setup_s, s / wall,
-              e.collapsed() ? "COLLAPSED" : "");
-  (void)cr0;
-  std::fflush(stdout);
+  for (int rep = 0; rep < repeat; ++rep)
+    for (double r : renumber) {
+      ed::Engine e(cfg, state);
+      e.set_renumber_every(static_cast<std::uint64_t>(r * static_cast<double>(n)));
+      e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
+      const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events();
+      const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
+      const auto t0 = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_seconds();
+      e.run(target);
+      const double s = cpu_seconds() - cpu0;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double coll = static_cast<double>(e.collisions() - c0);
+      std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %8g %s\n", c.name, n, c.phi, coll / s,
+                  coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
+                  static_cast<double>(e.stale_events() - st0) / coll, setup_s, s / wall, r,
+                  e.collapsed() ? "COLLAPSED" : "");
+      std::fflush(stdout);
+    }
 }
 
 }  // namespace
@@ -72,8 +83,16 @@ int main(int argc, char** argv) {
   double warmup = 20, timed = 3e6;
   ed::QueueKind queue = ed::QueueKind::tournament_tree;
   std::string only;
-  for (int a = 1; a + 1 < argc; a += 2) {
-    const std::string flag = argv[a], value = argv[a + 1];
+  std::vector<double> renumber{0.0};
+  int repeat = 1;
+  for (int a = 1; a < argc; a += 2) {
+    const std::string flag = argv[a];
+    if (a + 1 >= argc) {
+      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat)\n",
+                   flag.c_str());
+      return 2;
+    }
+    const std::string value = argv[a + 1];
     if (flag == "--n") {
       sizes.clear();
       std::stringstream ss(value);
@@ -87,17 +106,24 @@ int main(int argc, char** argv) {
       queue = ed::parse_queue_kind(value);
     } else if (flag == "--case") {
       only = value;
+    } else if (flag == "--renumber") {
+      renumber.clear();
+      std::stringstream ss(value);
+      std::string item;
+      while (std::getline(ss, item, ',')) renumber.push_back(std::stod(item));
+    } else if (flag == "--repeat") {
+      repeat = std::stoi(value);
     } else {
       std::fprintf(stderr, "bench_ed: unknown flag %s\n", flag.c_str());
       return 2;
     }
   }
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
-  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
-              "ev/coll", "stale/c", "setup_s", "cpu/wall");
+  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
+              "ev/coll", "stale/c", "setup_s", "cpu/wall", "renumber");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
-    for (auto n : sizes) run_case(c, n, warmup, timed, queue);
+    for (auto n : sizes) run_case(c, n, warmup, timed, queue, renumber, repeat);
   }
   return 0;
 }

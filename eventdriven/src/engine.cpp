@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 #include "bagnold/ed/error.hpp"
 
@@ -539,8 +540,52 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
         predict(slot);
         break;
     }
+    if (renumber_every_ && collisions_ >= next_renumber_) {
+      renumber_by_cell();
+      next_renumber_ = (collisions_ / renumber_every_ + 1) * renumber_every_;
+    }
   }
   return !collapsed_;
+}
+
+void Engine::set_renumber_every(std::uint64_t collisions) {
+  renumber_every_ = collisions;
+  next_renumber_ = collisions ? (collisions_ / collisions + 1) * collisions : 0;
+}
+
+void Engine::renumber_by_cell() {
+  const std::size_t n = p_.size();
+  std::vector<std::uint32_t> order, inv(n);
+  order.reserve(n);
+  for (std::size_t c = 0; c < ncells_; ++c) {
+    const std::int32_t* b = cell_block(static_cast<int>(c));
+    for (std::int32_t k = 1; k <= b[0]; ++k) order.push_back(static_cast<std::uint32_t>(b[k]));
+  }
+  if (order.size() != n) throw std::logic_error("renumber_by_cell: cell lists do not hold every particle");
+  for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+  auto permute = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> out(v.size());
+    for (std::size_t k = 0; k < n; ++k) out[k] = v[order[k]];
+    v.swap(out);
+  };
+  permute(p_);
+  permute(w_);
+  permute(count_);
+  permute(last_collision_);
+  permute(rapid_);
+  permute(ev_);
+  permute(cell_);
+  permute(cc_);
+  for (auto& e : ev_)
+    if (e.kind == EventKind::collision) e.partner = inv[e.partner];
+  for (std::size_t c = 0; c < ncells_; ++c) {
+    std::int32_t* b = cell_block(static_cast<int>(c));
+    for (std::int32_t k = 1; k <= b[0]; ++k) b[k] = static_cast<std::int32_t>(inv[static_cast<std::size_t>(b[k])]);
+  }
+  const double phase_time = queue_->time(n);
+  queue_->reset(n + 1);
+  for (std::size_t i = 0; i < n; ++i) queue_update(i, ev_[i].time);
+  queue_update(n, phase_time);
 }
 
 ValidationReport Engine::validate_state(double overlap_tol, bool check_predictions) const {

@@ -120,6 +120,17 @@ class Engine {
   void save(BinaryWriter& w) const;
   static std::unique_ptr<Engine> load(BinaryReader& r);
 
+  // Memory locality under shear: renumber the spheres cell by cell (the order
+  // of the cell lists) whenever the collision count passes a multiple of
+  // `collisions` (0 = never, the default). Shear scrambles the initial
+  // cell-ordered numbering in x within a strain of ~0.1 (docs/performance.md,
+  // round 3). Only the numbering changes: positions, velocities, events and
+  // times are permuted with it, so the physics is the same (bitwise, except
+  // for the order of exact ties in the queue). Not stored in checkpoints: the
+  // caller sets it again after load(); the schedule follows the collision count.
+  void set_renumber_every(std::uint64_t collisions);
+  void renumber_by_cell();
+
  private:
   struct Particle {
     Vec3 r, v;
@@ -189,6 +200,7 @@ class Engine {
   std::vector<double> surv_bb_, surv_c_, surv_v2_;
   std::vector<CollisionObserver*> observers_;
 
+  std::uint64_t renumber_every_ = 0, next_renumber_ = 0;
   double now_ = 0.0;
   std::int64_t phase_count_ = 0;  // cell widths the LE offset has moved
   std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
