@@ -11,7 +11,8 @@ add_executable(bagnold
   src/cmd_report.cpp
   src/cmd_campaign.cpp
   src/campaign.cpp)
-target_link_libraries(bagnold PRIVATE bagnold::theory bagnold::analysis bagnold::ed CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
+find_package(Threads REQUIRED)
+target_link_libraries(bagnold PRIVATE Threads::Threads bagnold::theory bagnold::analysis bagnold::ed CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_definitions(bagnold PRIVATE BAGNOLD_VERSION="${PROJECT_VERSION}"
   BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
 bagnold_warnings(bagnold)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/core.h>
@@ -90,6 +92,69 @@ std::string default_lmp() {
 }
 
 std::string default_deck() { return default_chute_deck("lammps"); }
+
+// Progress on a terminal: the decks print `step time ...` thermo lines of the
+// flow stages with `thermo_modify flush yes`; the simulated time of the last
+// one against the run's planned length (set-up ~5 tau + equilibration [+ ramp]
+// + measurement) is shown on one rewritten stderr line until the run ends.
+class ChuteProgress {
+ public:
+  ChuteProgress(std::string log, double planned_tau, std::string label)
+      : log_(std::move(log)), planned_(planned_tau), label_(std::move(label)) {
+    if (isatty(STDERR_FILENO)) thread_ = std::thread([this] { loop(); });
+  }
+  ~ChuteProgress() {
+    done_ = true;
+    if (thread_.joinable()) {
+      thread_.join();
+      fmt::print(stderr, "\r\033[K");
+    }
+  }
+  ChuteProgress(const ChuteProgress&) = delete;
+  ChuteProgress& operator=(const ChuteProgress&) = delete;
+
+ private:
+  void loop() {
+    const auto start = std::chrono::steady_clock::now();
+    std::streamoff offset = 0;
+    double tau = -1;
+    bool flow = false;  // inside a `Step Time ...` thermo block
+    while (!done_) {
+      std::ifstream in(log_);
+      if (in) {
+        in.seekg(offset);
+        std::string line;
+        while (std::getline(in, line)) {
+          if (in.eof()) break;  // a partial line: read it again next time
+          offset = in.tellg();
+          std::istringstream words(line);
+          std::string a, b;
+          words >> a >> b;
+          if (a == "Step") {
+            flow = b == "Time";
+          } else if (flow && !a.empty() && std::isdigit(static_cast<unsigned char>(a[0]))) {
+            try {
+              tau = std::stod(b);
+            } catch (...) {
+            }
+          }
+        }
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (tau >= 0)
+        fmt::print(stderr, "\r\033[K{}: t = {:.1f} of ~{:.0f} tau ({:.0f}%), {:.0f} s", label_, tau, planned_,
+                   std::min(100.0, 100.0 * tau / planned_), wall);
+      else
+        fmt::print(stderr, "\r\033[K{}: building the packing, {:.0f} s", label_, wall);
+      for (int k = 0; k < 10 && !done_; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  std::string log_;
+  double planned_;
+  std::string label_;
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
 
 double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 double mean_of(const nlohmann::json& doc, const char* key) {
@@ -172,7 +237,14 @@ void run_chute(const ChuteOptions& o) {
   cmd += " > screen.txt 2>&1";
 
   const auto start = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
+  int rc = 0;
+  {
+    // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
+    const double planned = 5.2 + t_equil + t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
+    ChuteProgress progress(dir + "/" + engine.log_file, planned,
+                           fmt::format("chute {} theta={:g} kn={:g}", engine.name, o.theta, o.kn));
+    rc = std::system(cmd.c_str());
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 
