@@ -4,7 +4,7 @@
 //   bagnold chute --theta 24 --kn 2e5 --preset quick --np 2 --format json --out run.h5
 //
 // Presets (inputs/README.md): quick = 10 x 5 d, H = 20 d, bulk excludes 5 d,
-// 40 tau equilibration + 30 tau sampling; paper = 20 x 10 d, H = 40 d, bulk
+// 80 tau equilibration + 60 tau sampling; paper = 20 x 10 d, H = 40 d, bulk
 // excludes 10 d, 80 + 60 tau (shared/SPEC.md chute geometry).
 #include <unistd.h>
 #include <sys/wait.h>
@@ -65,8 +65,12 @@ struct Preset {
 // steady-state trend test (plugin/core statistics, tests/diagnostics
 // test_statistics.cpp) needs ~20 values to work (false "accelerating" 30 % ->
 // 10 % at 20 blocks; only 15 % -> 11 % at 10).
+// Lengths (docs/accuracy.md, "DE: run length"): the quick chutes need 53 tau
+// (23 deg) and 31 tau (24 deg, still 2 % off B_xy/B_yy = tan theta at 40 tau)
+// to reach steady state from the deck's start, hence 80 tau; 5 % on B_xy
+// needs 45-60 tau of measurement, hence 60 tau.
 Preset preset_named(const std::string& name) {
-  if (name == "quick") return {10, 5, 20, 5, 40, 30, 1.5};
+  if (name == "quick") return {10, 5, 20, 5, 80, 60, 3};
   if (name == "paper") return {20, 10, 40, 10, 80, 60, 3};
   throw UsageError(fmt::format("--preset {}: expected quick or paper", name));
 }
