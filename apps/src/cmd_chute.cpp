@@ -49,6 +49,8 @@ struct ChuteOptions {
   std::string lmp;     // bagnold-lmp (or bagnold-liggghts) path
   std::string deck;    // chute deck
   std::string workdir;
+  // dt = t_c/50: docs/accuracy.md "DE: time step" (bulk values of a steady chute unchanged from t_c/10 to
+  // t_c/100, binary e_n within 1e-4; t_c/10 launched a particle during start-up).
   double t_equil = -1, t_sample = -1, dt_fraction = 50, u_surface = -1;
   double kn_start = 0;  // > 0: build and equilibrate at kn_start, then ramp to kn
   bool calibrated = false;

@@ -33,7 +33,7 @@ struct SilbertArgs {
   double en = 0.0;
   double et = 0.0;  // = en unless given
   double kt_ratio = 2.0 / 7.0;
-  double dt_fraction = 50.0;
+  double dt_fraction = 50.0;  // docs/accuracy.md "DE: time step"
   bool calibrated = false;
   bool limit_damping = false;
   double xmu = kMaxXmu;
