@@ -56,6 +56,15 @@ std::string pm(const Estimate& e, int digits = 4) {
   return num(e.mean, digits) + " ± " + num(e.err, 2);
 }
 
+// A ratio as its deviation from 1 in percent: 1.14 +- 0.06 -> "+14 ± 6 %".
+std::string percent(const Estimate& e) {
+  if (!std::isfinite(e.mean)) return "—";
+  char buf[64];
+  if (!std::isfinite(e.err)) std::snprintf(buf, sizeof buf, "%+.1f %%", 100.0 * (e.mean - 1.0));
+  else std::snprintf(buf, sizeof buf, "%+.1f ± %.1f %%", 100.0 * (e.mean - 1.0), 100.0 * e.err);
+  return buf;
+}
+
 struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
@@ -180,10 +189,10 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
 
-  o << "\n## Agreement between routes (ratio, ± one standard error)\n\n";
+  o << "\n## Agreement between routes (first route over second, in percent, ± one standard error)\n\n";
   if (agree.empty()) o << "No pair of routes measured at matching conditions.\n";
   else {
-    o << "| comparison | at | B_xx | B_yy | B_zz | B_xy |\n|---|---|---|---|---|---|\n";
+    o << "| comparison | at | B_xx | B_yy | B_zz | B_xy | Z |\n|---|---|---|---|---|---|---|\n";
     std::map<std::pair<std::string, std::string>, std::map<std::string, Estimate>> grid;
     std::vector<std::pair<std::string, std::string>> order;
     for (const auto& a : agree) {
@@ -193,14 +202,15 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     }
     for (const auto& key : order) {
       o << "| " << key.first << " | " << key.second;
-      for (const char* q : {"Bxx", "Byy", "Bzz", "Bxy"}) {
+      for (const char* q : {"Bxx", "Byy", "Bzz", "Bxy", "Z"}) {
         auto& m = grid[key];
-        o << " | " << (m.count(q) ? pm(m[q], 3) : "—");
+        o << " | " << (m.count(q) ? percent(m[q]) : "—");
       }
       o << " |\n";
     }
-    o << "\nTheory uses the ED collision-rate g_c; DE/ED interpolates ED in (phi, ln B) to the chute's bulk phi "
-         "(blank where the chute phi lies outside the ED sweep).\n";
+    o << "\n+14 % means the first route's value is 1.14 times the second's. Theory uses the ED collision-rate g_c; "
+         "DE/ED interpolates ED in (phi, ln B) to the chute's bulk phi (blank where the chute phi lies outside the "
+         "ED sweep); continued/direct compares a run continued from a softer stiffness with one started directly.\n";
   }
 
   o << "\n## Event-driven runs\n\n";

@@ -1,6 +1,8 @@
 // Cross-route comparison and report on hand-built result files whose
 // expected ratios are computed here independently from the theory library.
 #include <gtest/gtest.h>
+
+#include <regex>
 #include <unistd.h>
 
 #include <cmath>
@@ -238,6 +240,10 @@ TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("theory/ED"), std::string::npos);
   EXPECT_NE(text.find("not measured"), std::string::npos);
+  // The agreement table gives deviations in percent with their errors (issue 5).
+  EXPECT_NE(text.find("in percent"), std::string::npos);
+  EXPECT_TRUE(std::regex_search(text, std::regex(R"(\| theory/ED \| phi=0\.55 N=500 \| [+-][0-9]+\.[0-9] ± [0-9]+\.[0-9] % \|)")))
+      << text;
   // Re-running over the same folder ignores summary.h5 and gives the same study.
   EXPECT_EQ(a::load_study(dir.string()).ed.size(), 1u);
   for (const auto& e : fs::directory_iterator(dir))
