@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <time.h>
@@ -21,11 +22,14 @@ std::string num(double x) {
   return s.str();
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 // Version 2 adds the near-contact velocity sums of g(r), version 3 the
-// quadratic contact fit per block; versions 1 and 2 are still read (the new
-// quantities then cover only the blocks after the resume).
-constexpr std::uint32_t kCheckpointVersion = 3;
+// quadratic contact fit per block, version 4 the first blocks that hold
+// them. Versions 1-3 are still read: the new quantities then come from the
+// blocks completed after the resume only (null if none), and the window's
+// per-bin contact velocities of a version-1 file are NaN (partial sums).
+constexpr std::uint32_t kCheckpointVersion = 4;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
 
@@ -269,9 +273,10 @@ RunSummary Run::summary() const {
   }
   const double g2 = config_.shear > 0 ? config_.shear * config_.shear : 1.0;
   const double n_density = static_cast<double>(config_.n) / engine_->volume();
-  auto collect = [&](auto f) {
+  auto collect = [&](auto f, std::size_t first = 0) {
     std::vector<double> v;
-    for (const auto& b : blocks_) v.push_back(f(b));
+    for (std::size_t k = first; k < blocks_.size(); ++k) v.push_back(f(blocks_[k]));
+    if (first > 0 && v.empty()) return Estimate{kNaN, kNaN};  // resumed from an older checkpoint
     const auto m = block_mean(v);
     return Estimate{m.mean, m.error};
   };
@@ -293,13 +298,13 @@ RunSummary Run::summary() const {
   const auto fine_blocks = collect([&](const Block& b) { return b.gc_rdf_fine; });
   s.gc_rdf_fine = {fine.value, std::max(fine.error, fine_blocks.error)};
   const auto quad = contact_value_quadratic(rdf_.g(), rdf_.counts());
-  const auto quad_blocks = collect([&](const Block& b) { return b.gc_rdf_quadratic; });
-  s.gc_rdf_quadratic = {quad.value, std::max(quad.error, quad_blocks.error)};
-  s.contact_speed_ratio = collect([&](const Block& b) { return b.speed_ratio; });
-  s.contact_approaching = collect([&](const Block& b) { return b.approaching; });
+  const auto quad_blocks = collect([&](const Block& b) { return b.gc_rdf_quadratic; }, first_quadratic_block_);
+  s.gc_rdf_quadratic = {quad.value, std::isnan(quad_blocks.error) ? quad.error : std::max(quad.error, quad_blocks.error)};
+  s.contact_speed_ratio = collect([&](const Block& b) { return b.speed_ratio; }, first_velocity_block_);
+  s.contact_approaching = collect([&](const Block& b) { return b.approaching; }, first_velocity_block_);
   s.gc_flux = collect([&](const Block& b) {
     return b.speed_ratio > 0 ? b.nu / (4.0 * n_density * std::sqrt(M_PI * b.T)) / b.speed_ratio : 0.0;
-  });
+  }, first_velocity_block_);
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();
   // Flag on Q6 (SPEC: < 0.05 for a disordered state); q6 is reported, see docs/ed.md.
@@ -326,8 +331,9 @@ RunSummary Run::summary() const {
     s.rdf_fine_r.push_back(RadialDistribution::kRmin + (b + 0.5) * RadialDistribution::kFineWidth);
     s.rdf_fine_g.push_back(gf[b]);
     const double pairs = rdf_.fine_counts()[b], in = rdf_.fine_approaching()[b];
-    s.rdf_fine_approaching.push_back(pairs > 0 ? in / pairs : 0.0);
-    s.rdf_fine_approach_speed.push_back(in > 0 ? rdf_.fine_approach_speed_sum()[b] / in : 0.0);
+    s.rdf_fine_approaching.push_back(window_velocities_partial_ ? kNaN : pairs > 0 ? in / pairs : 0.0);
+    s.rdf_fine_approach_speed.push_back(window_velocities_partial_ ? kNaN
+                                        : in > 0 ? rdf_.fine_approach_speed_sum()[b] / in : 0.0);
   }
   s.series = series_;
   s.blocks_done = static_cast<int>(blocks_.size());
@@ -366,6 +372,9 @@ void Run::save(BinaryWriter& w) const {
   w.put(block_start_time_);
   w.put(average_start_time_);
   w.put(static_cast<std::uint8_t>(averaging_));
+  w.put<std::uint64_t>(first_velocity_block_);
+  w.put<std::uint64_t>(first_quadratic_block_);
+  w.put(static_cast<std::uint8_t>(window_velocities_partial_));
   engine_->save(w);
 }
 
@@ -420,6 +429,18 @@ void Run::load(BinaryReader& r, std::uint32_t version) {
   block_start_time_ = r.get<double>();
   average_start_time_ = r.get<double>();
   averaging_ = r.get<std::uint8_t>() != 0;
+  if (version >= 4) {
+    first_velocity_block_ = r.get<std::uint64_t>();
+    first_quadratic_block_ = r.get<std::uint64_t>();
+    window_velocities_partial_ = r.get<std::uint8_t>() != 0;
+  } else {
+    // Older files lack per-block values (v1: velocities and quadratic fit;
+    // v2: quadratic fit) for the blocks done; a v1 block in progress has
+    // velocity sums only from the resume on, so it is skipped too.
+    first_quadratic_block_ = blocks_.size();
+    first_velocity_block_ = version >= 2 ? 0 : blocks_.size() + 1;
+    window_velocities_partial_ = version < 2 && averaging_;
+  }
   engine_ = Engine::load(r);
   if (engine_->size() != c.n) throw CheckpointError("checkpoint particle count differs from its parameters");
   if (!r.at_end()) throw CheckpointError("checkpoint has trailing data");

@@ -153,6 +153,10 @@ class Run {
   std::uint64_t next_sample_ = 0, next_rdf_ = 0, next_series_ = 0;
   double block_start_time_ = 0.0, average_start_time_ = 0.0;
   bool averaging_ = false;
+  // Resumed from an older checkpoint format: the blocks from which the newer
+  // per-block quantities exist, and whether the window's velocity sums are partial.
+  std::size_t first_velocity_block_ = 0, first_quadratic_block_ = 0;
+  bool window_velocities_partial_ = false;
   // Timing of this process (not checkpointed).
   double wall_seconds_ = 0.0, cpu_seconds_ = 0.0;
   std::uint64_t collisions_this_process_ = 0;
