@@ -5,7 +5,7 @@
 //
 // Presets (inputs/README.md): quick = 10 x 5 d, H = 20 d, bulk excludes 5 d,
 // 80 tau equilibration + 60 tau sampling; paper = 20 x 10 d, H = 40 d, bulk
-// excludes 10 d, 80 + 60 tau (shared/SPEC.md chute geometry).
+// excludes 10 d, 120 + 60 tau (shared/SPEC.md chute geometry).
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -73,7 +73,8 @@ struct Preset {
 // needs 45-60 tau of measurement, hence 60 tau.
 Preset preset_named(const std::string& name) {
   if (name == "quick") return {10, 5, 20, 5, 80, 60, 3};
-  if (name == "paper") return {20, 10, 40, 10, 80, 60, 3};
+  // paper: at 24 deg still 0.9 % off tan theta after 80 tau (docs/accuracy.md, "DE: geometry"): 120 tau.
+  if (name == "paper") return {20, 10, 40, 10, 120, 60, 3};
   throw UsageError(fmt::format("--preset {}: expected quick or paper", name));
 }
 
