@@ -329,6 +329,17 @@ void run_chute(const ChuteOptions& o) {
   out["stress_ratio_err"] = finite_or_null(ratio_err);
   out["tan_theta_check"] = finite_or_null(ratio / tan_theta);
   out["tan_theta_check_err"] = finite_or_null(ratio_err / tan_theta);
+  // The steady-state test's inputs: trend of the block-mean bulk u_x per block
+  // and the fitted change over the run relative to u_x (status criteria:
+  // plugin/core slab.hpp StatusCriteria).
+  if (doc.contains("ux_trend_per_block") && doc["ux_trend_per_block"].is_object()) {
+    const auto& t = doc["ux_trend_per_block"];
+    const double slope = number(t.value("slope", nlohmann::json())), slope_err = number(t.value("err", nlohmann::json()));
+    out["ux_trend"] = finite_or_null(slope);
+    out["ux_trend_err"] = finite_or_null(slope_err);
+    const double blocks = number(doc.value("blocks", nlohmann::json()));
+    out["ux_change"] = finite_or_null(std::fabs(slope) * blocks / std::fabs(mean_of(doc, "ux")));
+  }
   out["surface"] = finite_or_null(number(doc.value("surface", nlohmann::json())));
   out["bulk_lo"] = doc["bulk"][0];
   out["bulk_hi"] = doc["bulk"][1];

@@ -106,7 +106,12 @@ std::string to_string(FlowStatus s);
 struct StatusCriteria {
   double min_gammadot = 1e-3;      // below: no flow (1/tau)
   double trend_sigmas = 3.0;       // a trend of the block-mean bulk u_x beyond this many errors...
-  double trend_relative = 0.02;    // ...and changing u_x by more than this fraction over the run
+  // ...and changing u_x by more than this fraction over the run. 0.15: a steady
+  // quick chute's u_x wanders slowly, its fitted change over 30/60 tau windows
+  // reaching 13 % (median 5-6 %; docs/accuracy.md "DE: run length",
+  // scripts/accuracy/de_trend_noise.py); flows above the steady range change
+  // by > 40 % in 35 tau. Whether B is believed rests on B_xy/B_yy = tan theta.
+  double trend_relative = 0.15;
   std::size_t min_blocks = 4;
 };
 
