@@ -2,6 +2,8 @@
 // (J. Chem. Phys. 103, 1995), with SPEC's corrected continuity at phi_f.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -33,7 +35,9 @@ TEST(PairDistribution, TorquatoDivergesAtRandomClosePacking) {
 
 class TableFile : public ::testing::Test {
  protected:
-  std::string path = ::testing::TempDir() + "gc_table_test.txt";
+  // One file per test and process: ctest -j runs the tests of this fixture at once.
+  std::string path = ::testing::TempDir() + "gc_table_test_" + std::to_string(::getpid()) + "_" +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   void write(const std::string& text) { std::ofstream(path) << text; }
   void TearDown() override { std::remove(path.c_str()); }
 };
