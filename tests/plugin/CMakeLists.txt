@@ -1,7 +1,7 @@
 # Tests that drive bagnold-lmp. Without LAMMPS_EXCEPTIONS an error ends the
 # process, so every test runs bagnold-lmp as a subprocess and reads its output.
 bagnold_add_gtest(lammps_tests
-  SOURCES lmp_runner.cpp test_collision.cpp test_styles.cpp test_continuation.cpp test_restart.cpp
+  SOURCES lmp_runner.cpp collision_measure.cpp test_collision.cpp test_styles.cpp test_continuation.cpp test_restart.cpp
   LIBS bagnold::diagnostics bagnold::theory
   LABELS lammps
   TIMEOUT 900)
@@ -49,7 +49,7 @@ endif()
 # DE extremes (issue 6, docs/accuracy.md "DE: the extremes"): the two-sphere
 # e_t = -1/+1 cases take seconds (lammps); the chutes about a minute each
 # (lammps;slow). add_test per case for the two-label list (see above).
-add_executable(lammps_extremes_tests lmp_runner.cpp test_chute_extremes.cpp)
+add_executable(lammps_extremes_tests lmp_runner.cpp collision_measure.cpp test_chute_extremes.cpp)
 target_link_libraries(lammps_extremes_tests PRIVATE bagnold::diagnostics bagnold::theory nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(lammps_extremes_tests PRIVATE

@@ -25,6 +25,7 @@
 
 #include "bagnold/diagnostics/verlet_collision.hpp"
 #include "bagnold/theory/contact.hpp"
+#include "collision_measure.hpp"
 #include "lmp_runner.hpp"
 
 namespace bd = bagnold::diagnostics;
@@ -33,47 +34,7 @@ using bagnold::test::run_lmp;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-using V = std::array<double, 3>;
-V sub(V a, V b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-V scale(double s, V a) { return {s * a[0], s * a[1], s * a[2]}; }
-
-struct Measured {
-  double en, et, max_spin;
-};
-
-// As in test_collision.cpp: free flights extrapolated to the instant of
-// separation; e_n, e_t from the contact-point velocity (body 1 came in at
-// `speed` along -x, body 2 was at rest).
-Measured measure(const std::string& dump, double angle_deg, double speed) {
-  std::istringstream in(dump);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("ITEM: ATOMS", 0) == 0) break;
-  double a[2][10];
-  for (auto& row : a)
-    for (double& v : row) in >> v;
-  const V x1{a[1][1], a[1][2], a[1][3]}, v1{a[1][4], a[1][5], a[1][6]}, w1{a[1][7], a[1][8], a[1][9]};
-  const V x2{a[0][1], a[0][2], a[0][3]}, v2{a[0][4], a[0][5], a[0][6]}, w2{a[0][7], a[0][8], a[0][9]};
-  const V r0 = sub(x1, x2), g = sub(v1, v2);
-  const double A = dot(g, g), B = 2 * dot(r0, g), C = dot(r0, r0) - 1.0;
-  const double disc = std::sqrt(B * B - 4 * A * C);
-  const double t = std::max((-B + disc) / (2 * A), (-B - disc) / (2 * A));
-  const V r{r0[0] + t * g[0], r0[1] + t * g[1], r0[2] + t * g[2]};
-  const V n = scale(1 / std::sqrt(dot(r, r)), r);
-  const V gc = sub(g, cross(scale(0.5, V{w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]}), n));
-  const double ang = angle_deg * kPi / 180;
-  const V n_in{std::cos(ang), std::sin(ang), 0}, g_in{-speed, 0, 0};
-  Measured m{};
-  m.en = -dot(gc, n) / dot(g_in, n_in);
-  const V gt_in = sub(g_in, scale(dot(g_in, n_in), n_in));
-  const V gt_out = sub(gc, scale(dot(gc, n), n));
-  m.et = -dot(gt_out, gt_in) / dot(gt_in, gt_in);
-  m.max_spin = 0;
-  for (double w : {w1[0], w1[1], w1[2], w2[0], w2[1], w2[2]}) m.max_spin = std::max(m.max_spin, std::fabs(w));
-  return m;
-}
+using Measured = bagnold::test::MeasuredCollision;
 
 Measured collide(double kn, double en, double et, double angle, double phase, std::string* output = nullptr) {
   const auto run = run_lmp(std::string(BAGNOLD_DECKS) + "/collision.lmp",
@@ -86,7 +47,7 @@ Measured collide(double kn, double en, double et, double angle, double phase, st
   if (output != nullptr) *output = run.output;
   EXPECT_EQ(run.exit_code, 0) << run.output;
   if (run.exit_code != 0) return {std::nan(""), std::nan(""), std::nan("")};
-  return measure(bagnold::test::read_text(run.dir + "/collision_after.txt"), angle, 1.0);
+  return bagnold::test::measure_collision(bagnold::test::read_text(run.dir + "/collision_after.txt"), angle, 1.0);
 }
 
 }  // namespace
