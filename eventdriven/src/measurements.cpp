@@ -156,38 +156,30 @@ void RadialDistribution::sample(const Engine& e) {
   ++samples_;
 }
 
-std::vector<double> RadialDistribution::g() const {
-  std::vector<double> g(kBins, 0.0);
-  if (normalisation_ <= 0.0) return g;
-  const double dr = (kRmax - kRmin) / kBins;
-  for (int b = 0; b < kBins; ++b) {
-    const double lo = kRmin + b * dr, hi = lo + dr;
+namespace {
+// Sums per spherical shell [kRmin + b w, kRmin + (b + 1) w) over the ideal-gas
+// count in that shell (normalisation = reference particles x density, summed
+// over samples); zeros before the first sample.
+std::vector<double> per_shell(const std::vector<double>& sums, double width, double normalisation) {
+  std::vector<double> out(sums.size(), 0.0);
+  if (normalisation <= 0.0) return out;
+  for (std::size_t b = 0; b < sums.size(); ++b) {
+    const double lo = RadialDistribution::kRmin + static_cast<double>(b) * width, hi = lo + width;
     const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
-    g[b] = counts_[b] / (normalisation_ * shell);
+    out[b] = sums[b] / (normalisation * shell);
   }
-  return g;
+  return out;
+}
+}  // namespace
+
+std::vector<double> RadialDistribution::g() const {
+  return per_shell(counts_, (kRmax - kRmin) / kBins, normalisation_);
 }
 
-std::vector<double> RadialDistribution::fine_g() const {
-  std::vector<double> g(kFineBins, 0.0);
-  if (normalisation_ <= 0.0) return g;
-  for (int b = 0; b < kFineBins; ++b) {
-    const double lo = kRmin + b * kFineWidth, hi = lo + kFineWidth;
-    const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
-    g[b] = fine_counts_[b] / (normalisation_ * shell);
-  }
-  return g;
-}
+std::vector<double> RadialDistribution::fine_g() const { return per_shell(fine_counts_, kFineWidth, normalisation_); }
 
 std::vector<double> RadialDistribution::fine_inward_flux() const {
-  std::vector<double> f(kFineBins, 0.0);
-  if (normalisation_ <= 0.0) return f;
-  for (int b = 0; b < kFineBins; ++b) {
-    const double lo = kRmin + b * kFineWidth, hi = lo + kFineWidth;
-    const double shell = 4.0 * M_PI / 3.0 * (hi * hi * hi - lo * lo * lo);
-    f[b] = fine_in_speed_[b] / (normalisation_ * shell);
-  }
-  return f;
+  return per_shell(fine_in_speed_, kFineWidth, normalisation_);
 }
 
 void RadialDistribution::save(BinaryWriter& w) const {
