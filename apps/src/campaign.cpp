@@ -351,9 +351,11 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
   std::vector<const RunSpec*> pending;
   for (const auto* s : todo) {
     const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
-    if (run_is_complete(path) && chute_deck_changed(path, *s)) {
+    const bool complete = run_is_complete(path);
+    if (complete && chute_deck_changed(path, *s)) {
       if (!o.quiet) fmt::print(stderr, "{:>24}: result is from another version of the chute deck: run again\n", s->id);
-    } else if (run_is_complete(path)) {
+      pending.push_back(s);
+    } else if (complete) {
       const auto st = analysis::ResultFile::read(path).status();
       outcomes.push_back({s->id, st, "", 0, true});
     } else {

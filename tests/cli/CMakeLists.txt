@@ -86,3 +86,9 @@ bagnold_cli_test(chute_kn_start_not_softer 2 "--kn-start = 2e\\+06 must be softe
                  chute --kn 2e5 --kn-start 2e6 --preset quick)
 bagnold_cli_test(chute_kn_start_liggghts 2 "--kn-start: stiffness continuation exists only in the LAMMPS deck"
                  chute --engine liggghts --kn 2e6 --kn-start 2e5 --preset quick)
+# A campaign re-runs a chute result written with another version of its deck
+# and skips one written with the current deck (a short real chute: label lammps).
+if(TARGET bagnold-lmp)
+  add_test(NAME cli.campaign_stale_chute COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_stale_chute_test.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.campaign_stale_chute PROPERTIES LABELS lammps TIMEOUT 300)
+endif()
