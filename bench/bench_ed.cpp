@@ -5,13 +5,18 @@
 // particle (untimed), then at least C collisions timed on one core.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
-//            [--case NAME] [--renumber 0[,K...]] [--repeat 1]
+//            [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--state-dir DIR]
+// --state-dir: keep each case's initial state (packing + velocities) in
+// DIR/bench_ed_<case>_<N>.bin and reuse it (the N = 131072 packing takes
+// ~1 min; A/B runs of two binaries then start from the same state).
 // --renumber: renumber the spheres cell by cell every K collisions per
 // particle (0 = never); several values are timed interleaved on the same
 // packing, --repeat times each.
 #include <time.h>
 
 #include <chrono>
+#include <cstdint>
+#include <fstream>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -39,16 +44,57 @@ struct Case {
   double phi, en, et, shear;
 };
 
+constexpr std::uint64_t kStateMagic = 0x62656e63685f6564ULL;  // "bench_ed"
+
+// The cached initial state, or an empty vector if there is none (or it is for
+// another N / case: then it is rebuilt and overwritten).
+std::vector<ed::ParticleState> load_state(const std::string& path, std::size_t n, double phi) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t magic = 0, size = 0;
+  double stored_phi = 0;
+  std::vector<ed::ParticleState> s;
+  if (!in.read(reinterpret_cast<char*>(&magic), sizeof magic) || magic != kStateMagic) return s;
+  if (!in.read(reinterpret_cast<char*>(&size), sizeof size) || size != n) return s;
+  if (!in.read(reinterpret_cast<char*>(&stored_phi), sizeof stored_phi) || stored_phi != phi) return s;
+  s.resize(n);
+  if (!in.read(reinterpret_cast<char*>(s.data()), static_cast<std::streamsize>(n * sizeof(ed::ParticleState))))
+    s.clear();
+  return s;
+}
+
+void save_state(const std::string& path, const std::vector<ed::ParticleState>& s, double phi) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    const std::uint64_t magic = kStateMagic, size = s.size();
+    out.write(reinterpret_cast<const char*>(&magic), sizeof magic);
+    out.write(reinterpret_cast<const char*>(&size), sizeof size);
+    out.write(reinterpret_cast<const char*>(&phi), sizeof phi);
+    out.write(reinterpret_cast<const char*>(s.data()), static_cast<std::streamsize>(s.size() * sizeof(ed::ParticleState)));
+    if (!out) {
+      std::fprintf(stderr, "bench_ed: cannot write %s\n", tmp.c_str());
+      std::exit(1);
+    }
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
 // One packing per N; for each repetition and each renumbering interval (in
 // collisions per particle, 0 = never) a fresh engine from the same state, so
 // the settings are compared interleaved in one process.
 void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::QueueKind queue,
-              const std::vector<double>& renumber, int repeat) {
+              const std::vector<double>& renumber, int repeat, const std::string& state_dir) {
   const auto t_setup = std::chrono::steady_clock::now();
   const ed::Vec3 box = ed::box_for(n, c.phi);
-  ed::Random rng(12345);
-  const auto pos = ed::random_packing(n, box, rng);
-  const auto state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
+  const std::string cache =
+      state_dir.empty() ? "" : state_dir + "/bench_ed_" + c.name + "_" + std::to_string(n) + ".bin";
+  auto state = cache.empty() ? std::vector<ed::ParticleState>{} : load_state(cache, n, c.phi);
+  if (state.empty()) {
+    ed::Random rng(12345);
+    const auto pos = ed::random_packing(n, box, rng);
+    state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
+    if (!cache.empty()) save_state(cache, state, c.phi);
+  }
   ed::EngineConfig cfg;
   cfg.shear = c.shear;
   cfg.restitution = {c.en, c.et};
@@ -85,10 +131,11 @@ int main(int argc, char** argv) {
   std::string only;
   std::vector<double> renumber{0.0};
   int repeat = 1;
+  std::string state_dir;
   for (int a = 1; a < argc; a += 2) {
     const std::string flag = argv[a];
     if (a + 1 >= argc) {
-      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat)\n",
+      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat --state-dir)\n",
                    flag.c_str());
       return 2;
     }
@@ -111,6 +158,8 @@ int main(int argc, char** argv) {
       std::stringstream ss(value);
       std::string item;
       while (std::getline(ss, item, ',')) renumber.push_back(std::stod(item));
+    } else if (flag == "--state-dir") {
+      state_dir = value;
     } else if (flag == "--repeat") {
       repeat = std::stoi(value);
     } else {
@@ -123,7 +172,7 @@ int main(int argc, char** argv) {
               "ev/coll", "stale/c", "setup_s", "cpu/wall", "renumber");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
-    for (auto n : sizes) run_case(c, n, warmup, timed, queue, renumber, repeat);
+    for (auto n : sizes) run_case(c, n, warmup, timed, queue, renumber, repeat, state_dir);
   }
   return 0;
 }

@@ -59,19 +59,16 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   check_config(config_, particles.size());
   const std::size_t n = particles.size();
   p_.resize(n);
-  w_.resize(n);
+  c_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 r = particles[i].r;
     for (int k = 0; k < 3; ++k) {
       r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
       if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
     }
-    p_[i] = {r, particles[i].v, 0.0};
-    w_[i] = particles[i].w;
+    p_[i] = {r, particles[i].v, 0.0, 0, -1};
+    c_[i].w = particles[i].w;
   }
-  count_.assign(n, 0);
-  last_collision_.assign(n, -kNever);
-  rapid_.assign(n, 0);
   ev_.assign(n, Pending{});
   build_cells();
   queue_ = make_event_queue(config_.queue);
@@ -88,14 +85,13 @@ void Engine::build_cells() {
     cw_[k] = config_.box[k] / nc_[k];
   }
   ncells_ = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
-  stride_ = 16;  // count + 15 members (one 64-byte line); grown if a cell fills up
-  cells_.assign(ncells_ * stride_, 0);
-  cell_.assign(n, -1);
-  cc_.assign(n, {0, 0, 0});
+  allocate_cells(8);  // count + 7 members (half a 64-byte line); grown if a cell fills up
+  for (auto& q : p_) q.cell = -1;
+  for (auto& c : c_) c.cc = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k)
-      cc_[i][k] = std::clamp(static_cast<int>(std::floor(p_[i].r[k] / cw_[k])), 0, nc_[k] - 1);
-    insert_in_cell(i, cell_index(cc_[i][0], cc_[i][1], cc_[i][2]));
+      c_[i].cc[k] = std::clamp(static_cast<int>(std::floor(p_[i].r[k] / cw_[k])), 0, nc_[k] - 1);
+    insert_in_cell(i, cell_index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
   }
 }
 
@@ -104,14 +100,13 @@ void Engine::build_cells() {
 // sequence (including exact ties and the order of advances) is unchanged,
 // with contiguous members instead of a pointer chain.
 void Engine::grow_cells() {
-  const std::size_t stride = 2 * stride_;
-  std::vector<std::int32_t> grown(ncells_ * stride, 0);
+  const std::size_t old_stride = stride_;
+  std::vector<std::int32_t> old;
+  old.swap(cells_);
+  const std::int32_t* from = aligned_cells(old);
+  allocate_cells(2 * old_stride);
   for (std::size_t c = 0; c < ncells_; ++c)
-    std::copy(cells_.begin() + static_cast<std::ptrdiff_t>(c * stride_),
-              cells_.begin() + static_cast<std::ptrdiff_t>((c + 1) * stride_),
-              grown.begin() + static_cast<std::ptrdiff_t>(c * stride));
-  cells_.swap(grown);
-  stride_ = stride;
+    std::copy(from + c * old_stride, from + (c + 1) * old_stride, cell_block(static_cast<int>(c)));
 }
 
 void Engine::insert_in_cell(std::size_t i, int cell) {
@@ -123,11 +118,11 @@ void Engine::insert_in_cell(std::size_t i, int cell) {
   for (std::int32_t k = b[0]; k >= 1; --k) b[k + 1] = b[k];
   b[1] = static_cast<std::int32_t>(i);
   ++b[0];
-  cell_[i] = cell;
+  p_[i].cell = cell;
 }
 
 void Engine::remove_from_cell(std::size_t i) {
-  std::int32_t* b = cell_block(cell_[i]);
+  std::int32_t* b = cell_block(p_[i].cell);
   const auto ii = static_cast<std::int32_t>(i);
   const std::int32_t count = b[0];
   std::int32_t k = 0;
@@ -215,7 +210,7 @@ double Engine::pair_time(std::size_t i, std::size_t j) const {
 
 template <class F>
 void Engine::for_each_neighbor(std::size_t i, F&& f) const {
-  const int cx = cc_[i][0], cy = cc_[i][1], cz = cc_[i][2];
+  const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = config_.shear != 0.0;
   const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -257,9 +252,9 @@ void Engine::predict(std::size_t i) {
     const double v = q.v[k];
     double dt = kNever;
     if (v > 0.0)
-      dt = ((cc_[i][k] + 1) * cw_[k] - q.r[k]) / v;
+      dt = ((c_[i].cc[k] + 1) * cw_[k] - q.r[k]) / v;
     else if (v < 0.0)
-      dt = (cc_[i][k] * cw_[k] - q.r[k]) / v;
+      dt = (c_[i].cc[k] * cw_[k] - q.r[k]) / v;
     if (dt < 0.0) dt = 0.0;
     if (dt < best_dt) {
       best_dt = dt;
@@ -270,7 +265,7 @@ void Engine::predict(std::size_t i) {
   // Every neighbour cell is visited with the explicit image shift S of its
   // particles (position r_j + S, velocity v_j + sv e_x): no minimum-image
   // rounding in the inner loop.
-  const int cx = cc_[i][0], cy = cc_[i][1], cz = cc_[i][2];
+  const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = config_.shear != 0.0;
   const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
   const double delta = sheared ? offset_for_cells() : 0.0;
@@ -296,6 +291,7 @@ void Engine::predict(std::size_t i) {
   // Per visited cell: base = r_i - S and v_i,x - sv (v_y, v_z are v_i's).
   // Plain arrays: no per-call zero initialisation.
   double base_x[30], base_y[30], base_z[30], vrel_x[30];
+  const std::int32_t* blocks[30];
   std::size_t m = 0;
   int ncell = 0;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -329,18 +325,22 @@ void Engine::predict(std::size_t i) {
         base_y[ncell] = ri.y - sy;
         base_z[ncell] = ri.z - sz;
         vrel_x[ncell] = vrelx;
-        const std::int32_t* blk = cell_block(cell_index(nx, ny, nz));
-        const auto count = static_cast<std::size_t>(blk[0]);
-        std::memcpy(cand + m, blk + 1, kGather * sizeof(std::uint32_t));
-        std::memset(cand_cell + m, ncell, kGather);
-        for (std::size_t k = kGather; k < count; ++k) {  // rare: a crowded cell
-          cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
-          cand_cell[m + k] = static_cast<std::uint8_t>(ncell);
-        }
-        m += count;
+        blocks[ncell] = cell_block(cell_index(nx, ny, nz));
+        __builtin_prefetch(blocks[ncell]);  // all blocks requested before the first is read
         ++ncell;
       }
     }
+  }
+  for (int cell = 0; cell < ncell; ++cell) {
+    const std::int32_t* blk = blocks[cell];
+    const auto count = static_cast<std::size_t>(blk[0]);
+    std::memcpy(cand + m, blk + 1, kGather * sizeof(std::uint32_t));
+    std::memset(cand_cell + m, cell, kGather);
+    for (std::size_t k = kGather; k < count; ++k) {  // rare: a crowded cell
+      cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
+      cand_cell[m + k] = static_cast<std::uint8_t>(cell);
+    }
+    m += count;
   }
   // Pass 2, branch-free: b = dr.dv, c = |dr|^2 - 1 for every candidate; keep
   // the approaching ones that the bound dt >= c/(-2b) does not already rule
@@ -351,9 +351,7 @@ void Engine::predict(std::size_t i) {
   // all before the arithmetic so the misses overlap.
   if (p_.size() > kPrefetchAbove)
     for (std::size_t k = 0; k < m; ++k) {
-      const char* rec = reinterpret_cast<const char*>(&p_[cand[k]]);
-      __builtin_prefetch(rec);
-      __builtin_prefetch(rec + sizeof(Particle) - 1);
+      __builtin_prefetch(&p_[cand[k]]);  // one aligned line per record
     }
   const double bound_dt = best_dt;
   std::size_t ns = 0;
@@ -393,7 +391,7 @@ void Engine::predict(std::size_t i) {
   if (partner != i) {
     best.kind = EventKind::collision;
     best.partner = static_cast<std::uint32_t>(partner);
-    best.partner_count = count_[partner];
+    best.partner_count = p_[partner].count;
   }
   best.time = now_ + best_dt;
   ev_[i] = best;
@@ -431,7 +429,7 @@ void Engine::process_crossing(std::size_t i) {
   Particle& q = p_[i];
   const int axis = ev_[i].face / 2;
   const int dir = (ev_[i].face % 2) ? 1 : -1;
-  auto& c = cc_[i];
+  auto& c = c_[i].cc;
   c[axis] += dir;
   const Vec3& L = config_.box;
   if (c[axis] == nc_[axis] || c[axis] < 0) {
@@ -457,7 +455,7 @@ void Engine::process_crossing(std::size_t i) {
 
 void Engine::process_collision(std::size_t i) {
   const std::size_t j = ev_[i].partner;
-  if (count_[j] != ev_[i].partner_count) {  // j has collided since: re-predict
+  if (p_[j].count != ev_[i].partner_count) {  // j has collided since: re-predict
     ++stale_;
     advance(i);
     predict(i);
@@ -476,12 +474,12 @@ void Engine::process_collision(std::size_t i) {
   Restitution e = config_.restitution;
   bool tc = false;
   if (config_.tc > 0.0 &&
-      (now_ - last_collision_[i] < config_.tc || now_ - last_collision_[j] < config_.tc)) {
+      (now_ - c_[i].last < config_.tc || now_ - c_[j].last < config_.tc)) {
     e = Restitution{1.0, -1.0};
     tc = true;
   }
-  Vec3& wi = w_[i];
-  Vec3& wj = w_[j];
+  Vec3& wi = c_[i].w;
+  Vec3& wj = c_[j].w;
   const Vec3 J = collision_impulse(n, e, dv, wi, wj);
   const Vec3 dw = spin_change(n, J);
   const Vec3 dv_after = dv + 2.0 * J;
@@ -493,13 +491,13 @@ void Engine::process_collision(std::size_t i) {
   wi += dw;
   wj += dw;
   for (std::size_t k : {i, j}) {
-    rapid_[k] = (now_ - last_collision_[k] < config_.collapse_interval) ? rapid_[k] + 1 : 0;
-    last_collision_[k] = now_;
-    ++count_[k];
-    if (rapid_[k] >= config_.collapse_count && !collapsed_) {
+    c_[k].rapid = (now_ - c_[k].last < config_.collapse_interval) ? c_[k].rapid + 1 : 0;
+    c_[k].last = now_;
+    ++p_[k].count;
+    if (c_[k].rapid >= config_.collapse_count && !collapsed_) {
       collapsed_ = true;
       collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
-                         std::to_string(rapid_[k]) + " consecutive collisions less than " +
+                         std::to_string(c_[k].rapid) + " consecutive collisions less than " +
                          num(config_.collapse_interval) + " apart at t = " + num(now_);
     }
   }
@@ -569,13 +567,8 @@ void Engine::renumber_by_cell() {
     v.swap(out);
   };
   permute(p_);
-  permute(w_);
-  permute(count_);
-  permute(last_collision_);
-  permute(rapid_);
+  permute(c_);
   permute(ev_);
-  permute(cell_);
-  permute(cc_);
   for (auto& e : ev_)
     if (e.kind == EventKind::collision) e.partner = inv[e.partner];
   for (std::size_t c = 0; c < ncells_; ++c) {
@@ -609,21 +602,21 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
         continue;
       }
       if (seen[j]++) problem("particle " + std::to_string(j) + " listed twice");
-      if (cell_[j] != static_cast<int>(c)) problem("particle " + std::to_string(j) + " in the wrong cell list");
+      if (p_[j].cell != static_cast<int>(c)) problem("particle " + std::to_string(j) + " in the wrong cell list");
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (seen[i] != 1) problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cell lists");
     const Vec3 r = position(i);
     for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(r[k]) || !std::isfinite(p_[i].v[k]) || !std::isfinite(w_[i][k]))
+      if (!std::isfinite(r[k]) || !std::isfinite(p_[i].v[k]) || !std::isfinite(c_[i].w[k]))
         problem("particle " + std::to_string(i) + " has a non-finite state");
-      const double lo = cc_[i][k] * cw_[k], hi = lo + cw_[k], slack = 1e-9 * config_.box[k];
+      const double lo = c_[i].cc[k] * cw_[k], hi = lo + cw_[k], slack = 1e-9 * config_.box[k];
       if (r[k] < lo - slack || r[k] > hi + slack)
         problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
                 " (" + num(r[k]) + " not in [" + num(lo) + ", " + num(hi) + "])");
     }
-    if (cell_index(cc_[i][0], cc_[i][1], cc_[i][2]) != cell_[i])
+    if (cell_index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != p_[i].cell)
       problem("particle " + std::to_string(i) + " cell index inconsistent");
     if (queue_->time(i) != ev_[i].time) problem("queue time of particle " + std::to_string(i) + " differs from its event");
     if (ev_[i].time < now_) problem("particle " + std::to_string(i) + " has an event in the past");
@@ -679,11 +672,29 @@ void Engine::save(BinaryWriter& out) const {
   out.put(static_cast<std::uint8_t>(config_.queue));
   out.put(config_.collapse_interval);
   out.put(config_.collapse_count);
-  out.put_vector(p_);
-  out.put_vector(w_);
-  out.put_vector(count_);
-  out.put_vector(last_collision_);
-  out.put_vector(rapid_);
+  std::vector<StoredParticle> stored;
+  std::vector<std::uint32_t> collision_count;
+  std::vector<std::int32_t> cell;
+  for (const auto& q : p_) {
+    stored.push_back({q.r, q.v, q.t});
+    collision_count.push_back(q.count);
+    cell.push_back(q.cell);
+  }
+  out.put_vector(stored);
+  std::vector<Vec3> spin;
+  std::vector<double> last_collision;
+  std::vector<std::uint32_t> rapid;
+  std::vector<std::array<std::int32_t, 3>> cell_coords;
+  for (const auto& c : c_) {
+    spin.push_back(c.w);
+    last_collision.push_back(c.last);
+    rapid.push_back(c.rapid);
+    cell_coords.push_back(c.cc);
+  }
+  out.put_vector(spin);
+  out.put_vector(collision_count);
+  out.put_vector(last_collision);
+  out.put_vector(rapid);
   std::vector<double> ev_time;
   std::vector<std::uint32_t> ev_partner, ev_count;
   std::vector<std::uint8_t> ev_kind;
@@ -714,12 +725,12 @@ void Engine::save(BinaryWriter& out) const {
         prev[b[k]] = k > 1 ? b[k - 1] : -1;
       }
     }
-    out.put_vector(cell_);
+    out.put_vector(cell);
     out.put_vector(next);
     out.put_vector(prev);
     out.put_vector(head);
   }
-  out.put_vector(cc_);
+  out.put_vector(cell_coords);
   out.put(now_);
   out.put(phase_count_);
   out.put(collisions_);
@@ -747,31 +758,40 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   c.collapse_interval = in.get<double>();
   c.collapse_count = in.get<std::uint32_t>();
   constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
-  e->p_ = in.get_vector<Particle>(kMax);
-  const std::size_t n = e->p_.size();
+  const auto stored = in.get_vector<StoredParticle>(kMax);
+  const std::size_t n = stored.size();
   try {
     check_config(c, n);
   } catch (const InvalidInput& err) {
     throw CheckpointError(std::string("checkpoint holds invalid parameters: ") + err.what());
   }
-  e->w_ = in.get_vector<Vec3>(kMax);
-  e->count_ = in.get_vector<std::uint32_t>(kMax);
-  e->last_collision_ = in.get_vector<double>(kMax);
-  e->rapid_ = in.get_vector<std::uint32_t>(kMax);
+  const auto spin = in.get_vector<Vec3>(kMax);
+  const auto count = in.get_vector<std::uint32_t>(kMax);
+  const auto last_collision = in.get_vector<double>(kMax);
+  const auto rapid = in.get_vector<std::uint32_t>(kMax);
   const auto ev_time = in.get_vector<double>(kMax);
   const auto ev_partner = in.get_vector<std::uint32_t>(kMax);
   const auto ev_count = in.get_vector<std::uint32_t>(kMax);
   const auto ev_kind = in.get_vector<std::uint8_t>(kMax);
   const auto ev_face = in.get_vector<std::int8_t>(kMax);
-  e->cell_ = in.get_vector<std::int32_t>(kMax);
+  const auto cell_of = in.get_vector<std::int32_t>(kMax);
   const auto next = in.get_vector<std::int32_t>(kMax);
   const auto prev = in.get_vector<std::int32_t>(kMax);
   const auto head = in.get_vector<std::int32_t>(kMax);
-  e->cc_ = in.get_vector<std::array<std::int32_t, 3>>(kMax);
-  for (std::size_t s : {e->w_.size(), e->count_.size(), e->last_collision_.size(), e->rapid_.size(),
+  const auto cell_coords = in.get_vector<std::array<std::int32_t, 3>>(kMax);
+  for (std::size_t s : {spin.size(), count.size(), last_collision.size(), rapid.size(),
                         ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
-                        ev_face.size(), e->cell_.size(), next.size(), prev.size(), e->cc_.size()})
+                        ev_face.size(), cell_of.size(), next.size(), prev.size(), cell_coords.size()})
     if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
+  e->p_.resize(n);
+  e->c_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    e->p_[i] = {stored[i].r, stored[i].v, stored[i].t, count[i], cell_of[i]};
+    e->c_[i].w = spin[i];
+    e->c_[i].last = last_collision[i];
+    e->c_[i].rapid = rapid[i];
+    e->c_[i].cc = cell_coords[i];
+  }
   for (int k = 0; k < 3; ++k) {
     e->nc_[k] = std::max(1, static_cast<int>(std::floor(c.box[k])));
     e->cw_[k] = c.box[k] / e->nc_[k];
@@ -786,26 +806,25 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   }
   auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
   for (std::size_t i = 0; i < n; ++i) {
-    if (!valid_link(next[i]) || !valid_link(prev[i]) || e->cell_[i] < 0 ||
-        e->cell_[i] >= static_cast<std::int32_t>(head.size()))
+    if (!valid_link(next[i]) || !valid_link(prev[i]) || cell_of[i] < 0 ||
+        cell_of[i] >= static_cast<std::int32_t>(head.size()))
       throw CheckpointError("checkpoint cell lists are corrupt");
     for (int k = 0; k < 3; ++k)
-      if (e->cc_[i][k] < 0 || e->cc_[i][k] >= e->nc_[k]) throw CheckpointError("checkpoint cell lists are corrupt");
+      if (e->c_[i].cc[k] < 0 || e->c_[i].cc[k] >= e->nc_[k]) throw CheckpointError("checkpoint cell lists are corrupt");
   }
   for (auto h : head)
     if (!valid_link(h)) throw CheckpointError("checkpoint cell lists are corrupt");
   // Rebuild the cell blocks from the lists (walked from the head, at most n
   // steps each; every particle exactly once, in the list of its own cell).
   e->ncells_ = head.size();
-  e->stride_ = 16;
-  e->cells_.assign(e->ncells_ * e->stride_, 0);
+  e->allocate_cells(8);
   {
     std::vector<std::uint8_t> listed(n, 0);
     std::vector<std::int32_t> members;
     for (std::size_t cell = 0; cell < e->ncells_; ++cell) {
       members.clear();
       for (std::int32_t j = head[cell]; j >= 0; j = next[j]) {
-        if (listed[j] || e->cell_[j] != static_cast<std::int32_t>(cell))
+        if (listed[j] || cell_of[j] != static_cast<std::int32_t>(cell))
           throw CheckpointError("checkpoint cell lists are corrupt");
         listed[j] = 1;
         members.push_back(j);

@@ -82,7 +82,7 @@ class Engine {
   double time() const { return now_; }
   Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
   Vec3 velocity(std::size_t i) const { return p_[i].v; }
-  Vec3 spin(std::size_t i) const { return w_[i]; }
+  Vec3 spin(std::size_t i) const { return c_[i].w; }
   Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
   // r_i - r_j at time(), with the Lees–Edwards minimum image.
   Vec3 separation(std::size_t i, std::size_t j) const;
@@ -132,7 +132,18 @@ class Engine {
   void renumber_by_cell();
 
  private:
-  struct Particle {
+  // The hot record, one aligned 64-byte cache line: what a prediction reads
+  // of every candidate (r, v, t) and what the stale test reads of the
+  // partner (count), plus the particle's cell (updated on every crossing).
+  struct alignas(64) Particle {
+    Vec3 r, v;
+    double t;
+    std::uint32_t count;  // collisions of this particle
+    std::int32_t cell;    // index of its cell
+  };
+  static_assert(sizeof(Particle) == 64, "one cache line per particle");
+  // The checkpoint layout of a particle (format version 1; independent of Particle).
+  struct StoredParticle {
     Vec3 r, v;
     double t;
   };
@@ -147,9 +158,22 @@ class Engine {
   Engine() = default;
   void build_cells();
   void grow_cells();  // doubles the per-cell capacity (rare; deterministic)
-  std::int32_t* cell_block(int cell) { return cells_.data() + static_cast<std::size_t>(cell) * stride_; }
+  // cells_ is over-allocated so that the blocks start on a 64-byte boundary
+  // (a block of 8 ints never straddles two lines) and a fixed-length
+  // gather may read kGather ints past the last block.
+  static const std::int32_t* aligned_cells(const std::vector<std::int32_t>& v) {
+    const auto a = (reinterpret_cast<std::uintptr_t>(v.data()) + 63) & ~std::uintptr_t(63);
+    return reinterpret_cast<const std::int32_t*>(a);
+  }
+  void allocate_cells(std::size_t stride) {
+    stride_ = stride;
+    cells_.assign(ncells_ * stride_ + 16 + kGather, 0);
+  }
+  std::int32_t* cell_block(int cell) {
+    return const_cast<std::int32_t*>(aligned_cells(cells_)) + static_cast<std::size_t>(cell) * stride_;
+  }
   const std::int32_t* cell_block(int cell) const {
-    return cells_.data() + static_cast<std::size_t>(cell) * stride_;
+    return aligned_cells(cells_) + static_cast<std::size_t>(cell) * stride_;
   }
   void queue_update(std::size_t slot, double t) {
     if (tree_)
@@ -178,15 +202,19 @@ class Engine {
 
   EngineConfig config_;
   std::vector<Particle> p_;
-  std::vector<Vec3> w_;
-  std::vector<std::uint32_t> count_;   // collisions of each particle
-  std::vector<double> last_collision_;
-  std::vector<std::uint32_t> rapid_;   // consecutive collisions closer than collapse_interval
+  // The rest of a particle's state in one aligned line: the spin and the
+  // collapse counters (read in its collisions) and its cell coordinates
+  // (read by each of its own predictions).
+  struct alignas(64) Cold {
+    Vec3 w;
+    double last = -kNever;    // time of the last collision
+    std::uint32_t rapid = 0;  // consecutive collisions closer than collapse_interval
+    std::array<std::int32_t, 3> cc{0, 0, 0};
+  };
+  std::vector<Cold> c_;
   std::vector<Pending> ev_;
-  std::vector<std::int32_t> cell_;    // cell of each particle
-  std::vector<std::int32_t> cells_;   // per cell: [count, member 0, member 1, ...], stride_ ints
+  std::vector<std::int32_t> cells_;   // per cell: [count, member 0, member 1, ...], stride_ ints (aligned_cells)
   std::size_t stride_ = 0, ncells_ = 0;
-  std::vector<std::array<std::int32_t, 3>> cc_;
   int nc_[3] = {0, 0, 0};
   Vec3 cw_;  // cell widths
   std::unique_ptr<EventQueue> queue_;
