@@ -29,7 +29,11 @@ constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 // them. Versions 1-3 are still read: the new quantities then come from the
 // blocks completed after the resume only (null if none), and the window's
 // per-bin contact velocities of a version-1 file are NaN (partial sums).
-constexpr std::uint32_t kCheckpointVersion = 4;
+// Version 5: the same payload, checksummed with the standard FNV-1a 64
+// offset basis (14695981039346656037); versions 1-4 used 1469598103934665603
+// (a digit short) and are still verified with it.
+constexpr std::uint32_t kCheckpointVersion = 5;
+constexpr std::uint32_t kFirstStandardChecksumVersion = 5;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
 
@@ -54,8 +58,10 @@ double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
+// FNV-1a 64 (Fowler, Noll, Vo: offset basis 14695981039346656037, prime
+// 1099511628211); `legacy`: the offset basis of format versions 1-4.
+std::uint64_t fnv1a(const std::string& s, bool legacy = false) {
+  std::uint64_t h = legacy ? 1469598103934665603ull : 14695981039346656037ull;
   for (unsigned char c : s) {
     h ^= c;
     h *= 1099511628211ull;
@@ -498,7 +504,7 @@ std::unique_ptr<Run> Run::resume(const std::string& path) {
   const std::string payload = bytes.substr(header, length);
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + header + length, 8);
-  if (stored != fnv1a(payload)) throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
+  if (stored != fnv1a(payload, version < kFirstStandardChecksumVersion)) throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
   std::unique_ptr<Run> run(new Run());
   BinaryReader r(payload);
   try {

@@ -187,8 +187,12 @@ TEST_F(StudyTest, ContinuedRunIsComparedWithTheDirectOne) {
     if (g.comparison == "continued/direct") {
       ++continued;
       EXPECT_NE(g.at.find("from kn=2e+05"), std::string::npos) << g.at;
-      if (g.quantity == "Byy") EXPECT_NEAR(g.ratio.mean, 0.9, 1e-12);
-      if (g.quantity == "Z") EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);
+      if (g.quantity == "Byy") {
+        EXPECT_NEAR(g.ratio.mean, 0.9, 1e-12);
+      }
+      if (g.quantity == "Z") {
+        EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);
+      }
     }
     if (g.comparison == "LIGGGHTS/LAMMPS" && g.quantity == "Byy") {
       EXPECT_NEAR(g.ratio.mean, 1.1, 1e-12);  // against the direct run only

@@ -3,7 +3,9 @@
 // a clear CheckpointError.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -103,4 +105,58 @@ TEST(Checkpoint, DamagedOrForeignFilesAreRefused) {
 
   std::remove(path.c_str());
   EXPECT_NE(resume_error(path).find("cannot be opened"), std::string::npos) << resume_error(path);
+}
+
+namespace {
+// FNV-1a 64 written from its definition (Fowler-Noll-Vo; IETF draft
+// draft-eastlake-fnv): offset basis 0xcbf29ce484222325, prime 0x100000001b3.
+std::uint64_t reference_fnv1a64(const std::string& s, std::uint64_t basis = 0xcbf29ce484222325ull) {
+  std::uint64_t h = basis;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+constexpr std::size_t kHeader = 8 + 4 + 4 + 8;  // magic, version, byte order, payload length
+std::uint64_t trailing_checksum(const std::string& file) {
+  std::uint64_t h;
+  std::memcpy(&h, file.data() + file.size() - 8, 8);
+  return h;
+}
+std::string with_version_and_checksum(std::string file, std::uint32_t version, std::uint64_t checksum) {
+  std::memcpy(&file[8], &version, 4);
+  std::memcpy(&file[file.size() - 8], &checksum, 8);
+  return file;
+}
+}  // namespace
+
+TEST(Checkpoint, ChecksumIsStandardFnv1a64AndOldVersionsStillVerify) {
+  // The reference itself against the published test vectors.
+  ASSERT_EQ(reference_fnv1a64(""), 0xcbf29ce484222325ull);
+  ASSERT_EQ(reference_fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  ASSERT_EQ(reference_fnv1a64("foobar"), 0x85944171f73967e8ull);
+
+  const std::string path = temp_path("checksum.ckpt");
+  ed::Run run(small_run());
+  run.advance(3000);
+  run.save_checkpoint(path);
+  const std::string good = read_all(path);
+  const std::string payload = good.substr(kHeader, good.size() - kHeader - 8);
+  std::uint32_t version;
+  std::memcpy(&version, good.data() + 8, 4);
+  EXPECT_EQ(version, 5u);
+  EXPECT_EQ(trailing_checksum(good), reference_fnv1a64(payload));
+
+  // Versions 1-4 carried the checksum with offset basis 1469598103934665603
+  // (a digit short): such a file still resumes, and the standard checksum
+  // under an old version number is refused as corrupt (and vice versa).
+  const std::uint64_t legacy = reference_fnv1a64(payload, 1469598103934665603ull);
+  write_all(path, with_version_and_checksum(good, 4, legacy));
+  EXPECT_EQ(resume_error(path), "no error");
+  write_all(path, with_version_and_checksum(good, 4, reference_fnv1a64(payload)));
+  EXPECT_NE(resume_error(path).find("corrupt"), std::string::npos) << resume_error(path);
+  write_all(path, with_version_and_checksum(good, 5, legacy));
+  EXPECT_NE(resume_error(path).find("corrupt"), std::string::npos) << resume_error(path);
+  std::remove(path.c_str());
 }

@@ -68,7 +68,9 @@ TEST_P(Collision, RestitutionMatchesModelAndTarget) {
     const auto m = measure_collision(bagnold::test::read_text(run.dir + "/collision_after.txt"), c.angle, c.speed);
     const auto expect = bd::verlet_collision(model, dt, c.angle * kPi / 180, c.speed, phase);
     EXPECT_NEAR(m.en, expect.en, 1e-7) << "phase " << phase;
-    if (c.angle > 0) EXPECT_NEAR(m.et, expect.et, 1e-7) << "phase " << phase;
+    if (c.angle > 0) {
+      EXPECT_NEAR(m.et, expect.et, 1e-7) << "phase " << phase;
+    }
     en_sum += m.en;
     et_sum += m.et;
   }
@@ -87,7 +89,9 @@ TEST_P(Collision, RestitutionMatchesModelAndTarget) {
     tol = c.kn >= 2e8 ? 1e-4 : (gentle ? 1e-3 : 3e-3);
   }
   EXPECT_NEAR(uniform.en, 0.9, tol);
-  if (c.angle > 0) EXPECT_NEAR(uniform.et, 0.9, tol);
+  if (c.angle > 0) {
+    EXPECT_NEAR(uniform.et, 0.9, tol);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
