@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/theory/kinetic.hpp"
@@ -70,6 +71,21 @@ Estimate ed_interpolate(const Study& s, double phi, Estimate Bagnold::*component
 }
 
 }  // namespace
+
+double familywise_z(int k, double alpha) {
+  if (k < 1) throw std::invalid_argument("familywise_z: number of runs " + std::to_string(k) + " must be >= 1");
+  if (!(alpha > 0 && alpha < 1))
+    throw std::invalid_argument("familywise_z: level " + fmt_g(alpha) + " must lie in (0, 1)");
+  // Two-sided tail P(|N(0,1)| > z) = erfc(z / sqrt 2) = alpha / k; erfc
+  // falls monotonically, so bisection on [0, 40] converges to round-off.
+  const double target = alpha / k;
+  double lo = 0.0, hi = 40.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erfc(mid / std::sqrt(2.0)) > target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 bool ChuteRun::believed() const { return rejection().empty(); }
 
@@ -291,36 +307,39 @@ std::vector<Claim> verdicts(const Study& s) {
     claims.push_back(c);
   }
   {
-    Claim c{"B_xx = B_yy within 1 % (or within 2 sigma) and B_zz < B_yy (ED)", Verdict::not_measured,
-            "no complete ED run"};
-    bool all = true;
-    int count = 0;
-    double worst = 0;
-    for (const auto& e : s.ed) {
-      if (!usable(e.status) || !std::isfinite(e.B.xx.mean)) continue;
-      ++count;
-      const auto r = ratio(e.B.xx, e.B.yy);
-      const double dev = std::fabs(r.mean - 1.0);
-      worst = std::max(worst, dev);
-      all = all && (dev <= 0.01 || dev <= 2 * r.err) && e.B.zz.mean < e.B.yy.mean;
-    }
-    if (count) {
+    Claim c{"B_xx = B_yy within 1 % (or within the errors: 95 % family-wise) and B_zz < B_yy (ED)",
+            Verdict::not_measured, "no complete ED run"};
+    std::vector<const EdRun*> runs;
+    for (const auto& e : s.ed)
+      if (usable(e.status) && std::isfinite(e.B.xx.mean)) runs.push_back(&e);
+    if (!runs.empty()) {
+      const double z = familywise_z(static_cast<int>(runs.size()));
+      bool all = true;
+      double worst = 0;
+      for (const auto* e : runs) {
+        const auto r = ratio(e->B.xx, e->B.yy);
+        const double dev = std::fabs(r.mean - 1.0);
+        worst = std::max(worst, dev);
+        all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;
+      }
       c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % over " + std::to_string(count) + " runs";
+      c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % over " + std::to_string(runs.size()) +
+                   " runs (errors band " + fmt_g(z, 3) + " sigma)";
     }
     claims.push_back(c);
   }
   {
-    Claim c{"B_xy/B_yy = tan(theta) in the chute bulk (within 2 sigma)", Verdict::not_measured,
-            "no steady chute"};
+    Claim c{"B_xy/B_yy = tan(theta) in the chute bulk (within the errors: 95 % family-wise)",
+            Verdict::not_measured, "no steady chute"};
     std::vector<const ChuteRun*> runs;
     for (const auto& run : s.chute)
       if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
     if (!runs.empty()) {
+      const double z = familywise_z(static_cast<int>(runs.size()));
       bool all = true;
-      std::string ev;
+      std::string ev = "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
       for (const auto* r : runs) {
-        all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= 2 * r->tan_theta_check.err;
+        all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.err;
         ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) +
               "+-" + fmt_g(r->tan_theta_check.err, 2) + "; ";
       }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
@@ -262,5 +263,34 @@ TEST_F(StudyTest, ForeignFileInFolderIsNamed) {
     FAIL();
   } catch (const a::ResultFileError& e) {
     EXPECT_NE(std::string(e.what()).find("junk.h5"), std::string::npos);
+  }
+}
+
+// Bonferroni: two-sided normal quantiles at 0.05/k (Abramowitz & Stegun
+// table 26.1: z(0.975) = 1.959964, z(0.995) = 2.575829, z(0.9975) = 2.807034).
+TEST(FamilywiseBand, NormalQuantilesOfTheBonferroniLevel) {
+  EXPECT_NEAR(a::familywise_z(1), 1.959964, 1e-6);
+  EXPECT_NEAR(a::familywise_z(5), 2.575829, 1e-6);
+  EXPECT_NEAR(a::familywise_z(10), 2.807034, 1e-6);
+  EXPECT_NEAR(a::familywise_z(1, 0.3173105), 1.0, 1e-6);  // one sigma
+  EXPECT_THROW(a::familywise_z(0), std::invalid_argument);
+  EXPECT_THROW(a::familywise_z(3, 0.0), std::invalid_argument);
+  EXPECT_THROW(a::familywise_z(3, 1.0), std::invalid_argument);
+}
+
+// Five correct runs, one 2.2 sigma out (errors 0.03): a fixed 2 sigma per run
+// would call the claim not held; the family-wise band (2.58 sigma for 5 runs)
+// holds it, and a 3 sigma deviation still fails it.
+TEST_F(StudyTest, TanThetaVerdictUsesTheFamilywiseBand) {
+  const double thetas[] = {21, 22, 23, 24, 25};
+  for (double dev : {0.066, 0.09}) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (double t : thetas) write_chute(dir, "lammps", t, 2e5, 0.55, 30, 1.5, 0.2, t == 23 ? 1.0 + dev : 1.0);
+    const auto claims = a::verdicts(a::load_study(dir.string()));
+    const auto& c = claims.back();
+    ASSERT_NE(c.statement.find("tan(theta)"), std::string::npos) << c.statement;
+    EXPECT_EQ(c.verdict, dev < 0.07 ? a::Verdict::held : a::Verdict::not_held) << dev << ": " << c.evidence;
+    EXPECT_NE(c.evidence.find("band 2.58 sigma over 5 runs"), std::string::npos) << c.evidence;
   }
 }
