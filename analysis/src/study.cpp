@@ -132,6 +132,7 @@ Study load_study(const std::string& dir) {
       const double n = param(r, "n");
       e.n = std::isfinite(n) ? static_cast<int>(n) : 0;
       e.B = bagnold_of(r);
+      e.Bxx_over_Byy = est(r, "Bxx_over_Byy");
       e.T = num(r, "T");
       e.gc_collision = num(r, "gc_collision");
       e.gc_rdf = est(r, "gc_rdf");
@@ -317,7 +318,10 @@ std::vector<Claim> verdicts(const Study& s) {
       bool all = true;
       double worst = 0;
       for (const auto* e : runs) {
-        const auto r = ratio(e->B.xx, e->B.yy);
+        // The run's own block ratio where it has one (correlated errors);
+        // else B_xx/B_yy with the two errors taken as independent.
+        const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.err);
+        const auto r = own ? e->Bxx_over_Byy : ratio(e->B.xx, e->B.yy);
         const double dev = std::fabs(r.mean - 1.0);
         worst = std::max(worst, dev);
         all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;

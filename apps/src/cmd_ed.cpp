@@ -103,6 +103,7 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   est("Byy", s.Byy);
   est("Bzz", s.Bzz);
   est("Bxy", s.Bxy);
+  est("Bxx_over_Byy", s.Bxx_over_Byy);
   est("Z", s.Z);
   est("collision_rate", s.collision_rate);
   est("gc_collision", s.gc_collision);

@@ -292,6 +292,7 @@ RunSummary Run::summary() const {
   s.Byy = collect([&](const Block& b) { return b.pyy / g2; });
   s.Bzz = collect([&](const Block& b) { return b.pzz / g2; });
   s.Bxy = collect([&](const Block& b) { return -b.pxy / g2; });
+  s.Bxx_over_Byy = collect([&](const Block& b) { return b.pyy != 0.0 ? b.pxx / b.pyy : kNaN; });
   s.pressure = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0; });
   s.Z = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0 / (n_density * b.T); });
   s.collision_rate = collect([&](const Block& b) { return b.nu; });

@@ -5,6 +5,7 @@
 #include <regex>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -292,5 +293,41 @@ TEST_F(StudyTest, TanThetaVerdictUsesTheFamilywiseBand) {
     ASSERT_NE(c.statement.find("tan(theta)"), std::string::npos) << c.statement;
     EXPECT_EQ(c.verdict, dev < 0.07 ? a::Verdict::held : a::Verdict::not_held) << dev << ": " << c.evidence;
     EXPECT_NE(c.evidence.find("band 2.58 sigma over 5 runs"), std::string::npos) << c.evidence;
+  }
+}
+
+// B_xx and B_yy of one ED run come from the same collisions: their errors are
+// correlated, and the run's block ratio Bxx_over_Byy carries the error that
+// says so. 1.02 with independent 1 % errors is 1.4 sigma (held); the same
+// ratio with its block error 0.005 is 4 sigma (not held). A file without
+// the key (older runs) falls back to the independent propagation.
+TEST_F(StudyTest, NormalStressRatioUsesTheRunsOwnBlockError) {
+  for (double ratio_err : {0.0 /* key absent */, 0.005}) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    a::ResultWriter w((dir / "ed_ratio.h5").string(), "ed");
+    w.set_status("complete");
+    w.parameter("phi", 0.55);
+    w.parameter("n", std::int64_t{500});
+    w.parameter("en", 0.9);
+    w.parameter("et", 0.9);
+    const double byy = 50.0, bxx = 1.02 * byy;
+    for (const auto& [k, v] : {std::pair{"Bxx", bxx}, std::pair{"Byy", byy}, std::pair{"Bzz", 0.85 * byy},
+                               std::pair{"Bxy", 0.45 * byy}}) {
+      w.summary(k, v);
+      w.summary(std::string(k) + "_err", 0.01 * v);
+    }
+    if (ratio_err > 0) {
+      w.summary("Bxx_over_Byy", bxx / byy);
+      w.summary("Bxx_over_Byy_err", ratio_err);
+    }
+    w.summary("gc_collision", 40.0);
+    w.summary("Q6", 0.02);
+    w.commit();
+    const auto claims = a::verdicts(a::load_study(dir.string()));
+    const auto c = std::find_if(claims.begin(), claims.end(),
+                                [](const a::Claim& x) { return x.statement.find("B_xx = B_yy") != std::string::npos; });
+    ASSERT_NE(c, claims.end());
+    EXPECT_EQ(c->verdict, ratio_err > 0 ? a::Verdict::not_held : a::Verdict::held) << ratio_err << ": " << c->evidence;
   }
 }

@@ -50,3 +50,21 @@ TEST(Shear, BagnoldScalingGammadotOneAndThree) {
   EXPECT_GT(a.Byy.value, 0);
   EXPECT_GT(a.Bxy.value, 0);
 }
+
+// B_xx/B_yy from the blocks' ratios: the same ratio as B_xx/B_yy to within its
+// error, and a smaller error than B_xx_err and B_yy_err propagated as if
+// independent, because both normal stresses come from the same collisions
+// (var(X/Y)/R^2 = var X/X^2 + var Y/Y^2 - 2 cov/(XY), cov > 0). Bagnold
+// scaling: the ratio is the same at gammadot = 1 and 3.
+TEST(Shear, NormalStressRatioKeepsTheCorrelation) {
+  const auto a = sheared(1.0, 31), b = sheared(3.0, 32);
+  for (const auto* s : {&a, &b}) {
+    const double r = s->Bxx.value / s->Byy.value;
+    const double independent = r * std::hypot(s->Bxx.error / s->Bxx.value, s->Byy.error / s->Byy.value);
+    EXPECT_LT(std::abs(s->Bxx_over_Byy.value - r), 3 * s->Bxx_over_Byy.error);
+    // Measured 3.4x smaller at phi = 0.52 (docs/ed.md); 0.8 leaves room for
+    // the ~20 % scatter of a 15-block error estimate.
+    EXPECT_LT(s->Bxx_over_Byy.error, 0.8 * independent) << s->Bxx_over_Byy.error << " vs " << independent;
+  }
+  expect_same("B_xx/B_yy", a.Bxx_over_Byy, b.Bxx_over_Byy);
+}

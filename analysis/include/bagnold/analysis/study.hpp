@@ -19,6 +19,8 @@ struct EdRun {
   double phi = 0, en = 0, et = 0, shear = 0;
   int n = 0;
   Bagnold B;
+  // B_xx/B_yy with its block error (NaN in files written before the key existed).
+  Estimate Bxx_over_Byy;
   double T = 0, gc_collision = 0;
   Estimate gc_rdf;
   double Q6 = 0, q6 = 0;

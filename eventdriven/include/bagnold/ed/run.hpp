@@ -65,6 +65,10 @@ struct RunSummary {
   // coefficients (B_ii = P_ii / gammadot^2, B_xy = -P_xy / gammadot^2) when
   // sheared; T, Trot in gammadot^2 d^2 when sheared.
   Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
+  // B_xx/B_yy from the blocks' own ratios: its error includes the strong
+  // positive correlation of the two normal stresses (same collisions), which
+  // propagating Bxx_err and Byy_err as independent would overestimate.
+  Estimate Bxx_over_Byy;
   Estimate gc_collision, gc_rdf;  // gc_rdf: the 60-bin extrapolation of SPEC
   Estimate gc_rdf_fine;            // from the d/1000 histogram next to contact
   Estimate gc_rdf_quadratic;       // the 60 bins, quadratic ln g through 5 bins
