@@ -316,19 +316,19 @@ std::vector<Claim> verdicts(const Study& s) {
     if (!runs.empty()) {
       const double z = familywise_z(static_cast<int>(runs.size()));
       bool all = true;
-      double worst = 0;
+      double worst = 0, worst_sigma = 0;
       for (const auto* e : runs) {
         // The run's own block ratio where it has one (correlated errors);
         // else B_xx/B_yy with the two errors taken as independent.
         const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.err);
         const auto r = own ? e->Bxx_over_Byy : ratio(e->B.xx, e->B.yy);
         const double dev = std::fabs(r.mean - 1.0);
-        worst = std::max(worst, dev);
+        if (dev > worst) worst = dev, worst_sigma = dev / r.err;
         all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;
       }
       c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % over " + std::to_string(runs.size()) +
-                   " runs (errors band " + fmt_g(z, 3) + " sigma)";
+      c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % (" + fmt_g(worst_sigma, 3) +
+                   " sigma) over " + std::to_string(runs.size()) + " runs (errors band " + fmt_g(z, 3) + " sigma)";
     }
     claims.push_back(c);
   }
