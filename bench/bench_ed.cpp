@@ -5,7 +5,12 @@
 // particle (untimed), then at least C collisions timed on one core.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
-//            [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--state-dir DIR]
+//            [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--rounds 1] [--state-dir DIR]
+// --rounds R: time every N of a case once per round, R rounds interleaved
+// (N = 500, 2048, ..., 500, 2048, ...), then print per N the minimum and
+// median cost and its ratio to the first N: per round (same minute of the
+// shared machine) and of the minima. This is the flatness figure of issue 3
+// taken in one run, as the noisy machine requires (docs/performance.md).
 // --state-dir: keep each case's initial state (packing + velocities) in
 // DIR/bench_ed_<case>_<N>.bin and reuse it (the N = 131072 packing takes
 // ~1 min; A/B runs of two binaries then start from the same state).
@@ -14,6 +19,7 @@
 // packing, --repeat times each.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
@@ -22,6 +28,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <stdexcept>
 #include <vector>
 
 #include "bagnold/ed/engine.hpp"
@@ -79,47 +86,91 @@ void save_state(const std::string& path, const std::vector<ed::ParticleState>& s
   std::rename(tmp.c_str(), path.c_str());
 }
 
-// One packing per N; for each repetition and each renumbering interval (in
-// collisions per particle, 0 = never) a fresh engine from the same state, so
-// the settings are compared interleaved in one process.
-void run_case(const Case& c, std::size_t n, double warmup, double timed, ed::QueueKind queue,
-              const std::vector<double>& renumber, int repeat, const std::string& state_dir) {
+struct Prepared {
+  std::vector<ed::ParticleState> state;
+  ed::EngineConfig cfg;
+  double setup_s = 0;
+};
+
+// The initial state of a case at N (from the --state-dir cache if there is one).
+Prepared prepare(const Case& c, std::size_t n, ed::QueueKind queue, const std::string& state_dir) {
   const auto t_setup = std::chrono::steady_clock::now();
   const ed::Vec3 box = ed::box_for(n, c.phi);
   const std::string cache =
       state_dir.empty() ? "" : state_dir + "/bench_ed_" + c.name + "_" + std::to_string(n) + ".bin";
-  auto state = cache.empty() ? std::vector<ed::ParticleState>{} : load_state(cache, n, c.phi);
-  if (state.empty()) {
+  Prepared p;
+  p.state = cache.empty() ? std::vector<ed::ParticleState>{} : load_state(cache, n, c.phi);
+  if (p.state.empty()) {
     ed::Random rng(12345);
     const auto pos = ed::random_packing(n, box, rng);
-    state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
-    if (!cache.empty()) save_state(cache, state, c.phi);
+    p.state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
+    if (!cache.empty()) save_state(cache, p.state, c.phi);
   }
-  ed::EngineConfig cfg;
-  cfg.shear = c.shear;
-  cfg.restitution = {c.en, c.et};
-  cfg.box = box;
-  cfg.queue = queue;
-  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
-  for (int rep = 0; rep < repeat; ++rep)
-    for (double r : renumber) {
-      ed::Engine e(cfg, state);
-      e.set_renumber_every(static_cast<std::uint64_t>(r * static_cast<double>(n)));
-      e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
-      const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events();
-      const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
-      const auto t0 = std::chrono::steady_clock::now();
-      const double cpu0 = cpu_seconds();
-      e.run(target);
-      const double s = cpu_seconds() - cpu0;
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double coll = static_cast<double>(e.collisions() - c0);
-      std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %8g %s\n", c.name, n, c.phi, coll / s,
-                  coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
-                  static_cast<double>(e.stale_events() - st0) / coll, setup_s, s / wall, r,
-                  e.collapsed() ? "COLLAPSED" : "");
-      std::fflush(stdout);
-    }
+  p.cfg.shear = c.shear;
+  p.cfg.restitution = {c.en, c.et};
+  p.cfg.box = box;
+  p.cfg.queue = queue;
+  p.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  return p;
+}
+
+// One timed run from the prepared state (a fresh engine): prints its row and
+// returns its ns per collision.
+double time_one(const Case& c, std::size_t n, const Prepared& p, double warmup, double timed, double renumber) {
+  ed::Engine e(p.cfg, p.state);
+  e.set_renumber_every(static_cast<std::uint64_t>(renumber * static_cast<double>(n)));
+  e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
+  const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events();
+  const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_seconds();
+  e.run(target);
+  const double s = cpu_seconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double coll = static_cast<double>(e.collisions() - c0);
+  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %8g %s\n", c.name, n, c.phi, coll / s,
+              coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
+              static_cast<double>(e.stale_events() - st0) / coll, p.setup_s, s / wall, renumber,
+              e.collapsed() ? "COLLAPSED" : "");
+  std::fflush(stdout);
+  return 1e9 * s / coll;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// All N of a case, `rounds` times interleaved; for each N and round, the
+// --renumber settings --repeat times each (in that order, as before). With
+// more than one N and one timing per (N, round), a flatness summary.
+void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmup, double timed, ed::QueueKind queue,
+              const std::vector<double>& renumber, int repeat, int rounds, const std::string& state_dir) {
+  std::vector<Prepared> prepared;
+  for (auto n : sizes) prepared.push_back(prepare(c, n, queue, state_dir));
+  std::vector<std::vector<double>> cost(sizes.size());  // [N][round]
+  for (int round = 0; round < rounds; ++round)
+    for (std::size_t k = 0; k < sizes.size(); ++k)
+      for (int rep = 0; rep < repeat; ++rep)
+        for (double r : renumber) {
+          const double ns = time_one(c, sizes[k], prepared[k], warmup, timed, r);
+          if (rep == 0 && r == renumber.front()) cost[k].push_back(ns);
+        }
+  if (sizes.size() < 2) return;
+  std::printf("# %s flatness over %d round(s): ns per collision and its ratio to N = %zu\n", c.name, rounds, sizes[0]);
+  std::printf("# %7s %10s %10s %14s %14s %14s\n", "N", "min_ns", "median_ns", "ratio_of_mins", "round_ratio_med",
+              "round_ratio_min-max");
+  const double min0 = *std::min_element(cost[0].begin(), cost[0].end());
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    std::vector<double> per_round;
+    for (int round = 0; round < rounds; ++round) per_round.push_back(cost[k][round] / cost[0][round]);
+    const auto [lo, hi] = std::minmax_element(per_round.begin(), per_round.end());
+    std::printf("# %7zu %10.1f %10.1f %14.3f %14.3f %7.3f-%.3f\n", sizes[k],
+                *std::min_element(cost[k].begin(), cost[k].end()), median(cost[k]),
+                *std::min_element(cost[k].begin(), cost[k].end()) / min0, median(per_round), *lo, *hi);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -130,49 +181,64 @@ int main(int argc, char** argv) {
   ed::QueueKind queue = ed::QueueKind::tournament_tree;
   std::string only;
   std::vector<double> renumber{0.0};
-  int repeat = 1;
+  int repeat = 1, rounds = 1;
   std::string state_dir;
   for (int a = 1; a < argc; a += 2) {
     const std::string flag = argv[a];
     if (a + 1 >= argc) {
-      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat --state-dir)\n",
+      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat --rounds --state-dir)\n",
                    flag.c_str());
       return 2;
     }
     const std::string value = argv[a + 1];
-    if (flag == "--n") {
-      sizes.clear();
-      std::stringstream ss(value);
-      std::string item;
-      while (std::getline(ss, item, ',')) sizes.push_back(std::stoul(item));
-    } else if (flag == "--warmup") {
-      warmup = std::stod(value);
-    } else if (flag == "--collisions") {
-      timed = std::stod(value);
-    } else if (flag == "--queue") {
-      queue = ed::parse_queue_kind(value);
-    } else if (flag == "--case") {
-      only = value;
-    } else if (flag == "--renumber") {
-      renumber.clear();
-      std::stringstream ss(value);
-      std::string item;
-      while (std::getline(ss, item, ',')) renumber.push_back(std::stod(item));
-    } else if (flag == "--state-dir") {
-      state_dir = value;
-    } else if (flag == "--repeat") {
-      repeat = std::stoi(value);
-    } else {
-      std::fprintf(stderr, "bench_ed: unknown flag %s\n", flag.c_str());
+    try {
+      if (flag == "--n") {
+        sizes.clear();
+        std::stringstream ss(value);
+        std::string item;
+        while (std::getline(ss, item, ',')) sizes.push_back(std::stoul(item));
+      } else if (flag == "--warmup") {
+        warmup = std::stod(value);
+      } else if (flag == "--collisions") {
+        timed = std::stod(value);
+      } else if (flag == "--queue") {
+        queue = ed::parse_queue_kind(value);
+      } else if (flag == "--case") {
+        only = value;
+      } else if (flag == "--renumber") {
+        renumber.clear();
+        std::stringstream ss(value);
+        std::string item;
+        while (std::getline(ss, item, ',')) renumber.push_back(std::stod(item));
+      } else if (flag == "--state-dir") {
+        state_dir = value;
+      } else if (flag == "--repeat") {
+        repeat = std::stoi(value);
+      } else if (flag == "--rounds") {
+        rounds = std::stoi(value);
+      } else {
+        std::fprintf(stderr, "bench_ed: unknown flag %s\n", flag.c_str());
+        return 2;
+      }
+    } catch (const std::exception&) {  // std::stod & co.: not a number
+      std::fprintf(stderr, "bench_ed: %s '%s' is not a valid value\n", flag.c_str(), value.c_str());
       return 2;
     }
+  }
+  if (sizes.empty() || std::any_of(sizes.begin(), sizes.end(), [](std::size_t n) { return n < 64; })) {
+    std::fprintf(stderr, "bench_ed: --n needs sizes >= 64\n");
+    return 2;
+  }
+  if (repeat < 1 || rounds < 1 || warmup < 0 || !(timed > 0) || renumber.empty()) {
+    std::fprintf(stderr, "bench_ed: --repeat and --rounds must be >= 1, --warmup >= 0, --collisions > 0\n");
+    return 2;
   }
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
   std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
               "ev/coll", "stale/c", "setup_s", "cpu/wall", "renumber");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
-    for (auto n : sizes) run_case(c, n, warmup, timed, queue, renumber, repeat, state_dir);
+    run_case(c, sizes, warmup, timed, queue, renumber, repeat, rounds, state_dir);
   }
   return 0;
 }
