@@ -12,12 +12,17 @@ std::size_t LinearScanQueue::top() const {
 }
 
 void TournamentTreeQueue::reset(std::size_t slots) {
-  if (slots > std::size_t(0xffffffffu)) throw InvalidInput("event queue: more than 2^32 slots");
+  if (slots > std::size_t(0xffffffffu) - kGroup) throw InvalidInput("event queue: more than 2^32 slots");
   slots_ = slots;
+  const std::size_t groups = (slots + kGroup - 1) / kGroup;
   leaves_ = 1;
-  while (leaves_ < slots) leaves_ *= 2;
+  while (leaves_ < groups) leaves_ *= 2;
+  const std::size_t n = leaves_ * kGroup;  // padding slots stay kNever and lose every tie (higher index)
+  storage_.assign(n + 64 / sizeof(double), kNever);
+  const auto aligned = (reinterpret_cast<std::uintptr_t>(storage_.data()) + 63) & ~std::uintptr_t(63);
+  times_ = reinterpret_cast<double*>(aligned);
   nodes_.assign(2 * leaves_, Node{kNever, 0});
-  for (std::size_t l = 0; l < leaves_; ++l) nodes_[leaves_ + l] = Node{kNever, static_cast<std::uint32_t>(l)};
+  for (std::size_t g = 0; g < leaves_; ++g) nodes_[leaves_ + g] = Node{kNever, static_cast<std::uint32_t>(g * kGroup)};
   for (std::size_t node = leaves_ - 1; node >= 1; --node) {
     const Node& a = nodes_[2 * node];
     const Node& b = nodes_[2 * node + 1];

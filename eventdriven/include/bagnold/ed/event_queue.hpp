@@ -42,28 +42,40 @@ class LinearScanQueue final : public EventQueue {
   std::vector<double> times_;
 };
 
-// Complete binary tournament tree over the slots: every internal node holds
-// the winning (earliest) slot of its subtree, the root the global minimum.
-// update() replays one leaf-to-root path: exactly log2(N) comparisons, no
-// allocation, and a contiguous array of winners that stays in cache for the
-// N = 500 case (the whole tree is 8 KB).
+// Tournament tree over groups of 8 slots. The slots' times lie in one
+// array, a group of 8 in one aligned 64-byte line; a complete binary tree over
+// the groups holds in every node the winning (earliest) (time, slot) of its
+// subtree, the root the global minimum. update() rescans the slot's group
+// (the line it has just written) and replays one group-to-root path: log2(N/8)
+// levels, no allocation. Grouping by 8 makes the tree 8x smaller than one
+// over the slots (1 MB instead of 8 MB of nodes at N = 131072), so more of it
+// stays in cache (docs/performance.md, round 4).
 class TournamentTreeQueue final : public EventQueue {
  public:
+  static constexpr std::size_t kGroup = 8;  // slots per leaf: one line of times
   void reset(std::size_t slots) override;
   void update(std::size_t slot, double t) override { update_inline(slot, t); }
   // Non-virtual, inlinable update (the engine calls it directly in its loop).
   // Each node holds its winner's time next to the slot, so a level costs one
-  // memory line (the sibling shares the child's line) instead of a node plus
-  // an indirect load of the sibling's time (docs/performance.md, round 3).
+  // memory line (the sibling shares the child's line).
   void update_inline(std::size_t slot, double t) {
-    std::size_t child = leaves_ + slot;
-    Node w{t, static_cast<std::uint32_t>(slot)};
+    times_[slot] = t;
+    const std::size_t base = slot & ~(kGroup - 1);
+    const double* g = times_ + base;
+    std::size_t best = 0;
+    double best_t = g[0];
+    for (std::size_t k = 1; k < kGroup; ++k)  // strict: the lowest slot wins ties
+      if (g[k] < best_t) best_t = g[k], best = k;
+    Node w{best_t, static_cast<std::uint32_t>(base + best)};
+    std::size_t child = leaves_ + slot / kGroup;
+    // An unchanged winner that is not the updated slot has its old time: nothing above can change.
+    if (nodes_[child].slot == w.slot && w.slot != slot) return;
     nodes_[child] = w;
     std::size_t node = child >> 1;
     while (node >= 1) {
       const Node& sibling = nodes_[child ^ 1];
       if (earlier(sibling, w)) w = sibling;
-      if (nodes_[node].slot == w.slot && w.slot != slot) break;  // nothing above can change
+      if (nodes_[node].slot == w.slot && w.slot != slot) break;
       nodes_[node] = w;
       child = node;
       node >>= 1;
@@ -71,8 +83,8 @@ class TournamentTreeQueue final : public EventQueue {
   }
   std::size_t top() const override { return nodes_[1].slot; }
   std::size_t top_inline() const { return nodes_[1].slot; }
-  double time(std::size_t slot) const override { return nodes_[leaves_ + slot].time; }
-  double time_inline(std::size_t slot) const { return nodes_[leaves_ + slot].time; }
+  double time(std::size_t slot) const override { return times_[slot]; }
+  double time_inline(std::size_t slot) const { return times_[slot]; }
   std::size_t size() const override { return slots_; }
 
  private:
@@ -84,8 +96,10 @@ class TournamentTreeQueue final : public EventQueue {
   static bool earlier(const Node& a, const Node& b) {
     return a.time < b.time || (a.time == b.time && a.slot < b.slot);
   }
-  std::size_t slots_ = 0, leaves_ = 1;
-  std::vector<Node> nodes_;  // 1-based heap layout, size 2*leaves_; leaves at leaves_ + slot
+  std::size_t slots_ = 0, leaves_ = 1;  // leaves_: groups, rounded up to a power of 2
+  std::vector<Node> nodes_;              // 1-based heap layout, size 2*leaves_; group g at leaves_ + g
+  std::vector<double> storage_;          // the times, over-allocated for alignment
+  double* times_ = nullptr;              // 64-byte aligned view of storage_, leaves_ * kGroup slots
 };
 
 enum class QueueKind { tournament_tree, linear_scan };
