@@ -505,7 +505,8 @@ std::unique_ptr<Run> Run::resume(const std::string& path) {
   const std::string payload = bytes.substr(header, length);
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + header + length, 8);
-  if (stored != fnv1a(payload, version < kFirstStandardChecksumVersion)) throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
+  if (stored != fnv1a(payload, version < kFirstStandardChecksumVersion))
+    throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
   std::unique_ptr<Run> run(new Run());
   BinaryReader r(payload);
   try {
