@@ -1,5 +1,6 @@
 #include "bagnold/ed/event_queue.hpp"
 
+#include "bagnold/ed/cache_line.hpp"
 #include "bagnold/ed/error.hpp"
 
 namespace bagnold::ed {
@@ -18,9 +19,8 @@ void TournamentTreeQueue::reset(std::size_t slots) {
   leaves_ = 1;
   while (leaves_ < groups) leaves_ *= 2;
   const std::size_t n = leaves_ * kGroup;  // padding slots stay kNever and lose every tie (higher index)
-  storage_.assign(n + 64 / sizeof(double), kNever);
-  const auto aligned = (reinterpret_cast<std::uintptr_t>(storage_.data()) + 63) & ~std::uintptr_t(63);
-  times_ = reinterpret_cast<double*>(aligned);
+  storage_.assign(n + kCacheLine / sizeof(double), kNever);
+  times_ = cache_line_aligned(storage_.data());
   nodes_.assign(2 * leaves_, Node{kNever, 0});
   for (std::size_t g = 0; g < leaves_; ++g) nodes_[leaves_ + g] = Node{kNever, static_cast<std::uint32_t>(g * kGroup)};
   for (std::size_t node = leaves_ - 1; node >= 1; --node) {

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "bagnold/ed/binary_io.hpp"
+#include "bagnold/ed/cache_line.hpp"
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/event_queue.hpp"
 #include "bagnold/ed/observer.hpp"
@@ -161,10 +162,7 @@ class Engine {
   // cells_ is over-allocated so that the blocks start on a 64-byte boundary
   // (a block of 8 ints never straddles two lines) and a fixed-length
   // gather may read kGather ints past the last block.
-  static const std::int32_t* aligned_cells(const std::vector<std::int32_t>& v) {
-    const auto a = (reinterpret_cast<std::uintptr_t>(v.data()) + 63) & ~std::uintptr_t(63);
-    return reinterpret_cast<const std::int32_t*>(a);
-  }
+  static const std::int32_t* aligned_cells(const std::vector<std::int32_t>& v) { return cache_line_aligned(v.data()); }
   void allocate_cells(std::size_t stride) {
     stride_ = stride;
     cells_.assign(ncells_ * stride_ + 16 + kGather, 0);
