@@ -1,4 +1,4 @@
-# bench: timing programs (not run by ctest).
+# bench: timing programs (not run by ctest; only their argument errors are tested).
 # bench_ed: collisions/s of the ED engine vs N and phi (docs/performance.md).
 add_executable(bench_ed bench_ed.cpp)
 target_link_libraries(bench_ed PRIVATE bagnold::ed)
@@ -8,4 +8,20 @@ if(TARGET bagnold::diagnostics)
   add_executable(de_timestep_binary de_timestep_binary.cpp)
   target_link_libraries(de_timestep_binary PRIVATE bagnold::diagnostics bagnold::theory)
   bagnold_warnings(de_timestep_binary)
+endif()
+# bench_ed's argument errors (the timings themselves are not tests): each bad
+# value is refused with exit 2 and a message naming it, before any packing.
+if(BAGNOLD_BUILD_TESTS)
+  function(bench_ed_error_test name regex)
+    add_test(NAME bench.${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 2 ${regex} $<TARGET_FILE:bench_ed> ${ARGN})
+    set_tests_properties(bench.${name} PROPERTIES LABELS unit TIMEOUT 30)
+  endfunction()
+  bench_ed_error_test(ed_rounds_zero "--repeat and --rounds must be >= 1" --rounds 0)
+  bench_ed_error_test(ed_rounds_text "--rounds 'two' is not a valid value" --rounds two)
+  bench_ed_error_test(ed_n_text "--n '500,abc' is not a valid value" --n 500,abc)
+  bench_ed_error_test(ed_n_small "--n needs sizes >= 64" --n 500,10)
+  bench_ed_error_test(ed_collisions_zero "--collisions > 0" --collisions 0)
+  bench_ed_error_test(ed_queue_unknown "--queue 'heap' is not a valid value" --queue heap)
+  bench_ed_error_test(ed_flag_unknown "unknown flag --fast" --fast 1)
+  bench_ed_error_test(ed_flag_no_value "--rounds needs a value" --rounds)
 endif()
