@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -120,6 +121,66 @@ std::string chute_id(const std::string& engine, double theta, double kn) {
   return fmt::format("chute_{}_theta{:g}_kn{}", engine, theta, kn_tag(kn));
 }
 
+// [[chute.ladder]]: per angle, one chain of stages climbing the k_n list,
+// each continued from the one below (bagnold chute --restart-in). The first
+// rung is an ordinary chute run (shared with the grid when the grid has it).
+void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::vector<RunSpec>& runs) {
+  const toml::node* node = chute.get("ladder");
+  if (!node) return;
+  const auto* arr = node->as_array();
+  if (!arr) r.fail("chute.ladder", "must be an array of tables [[chute.ladder]]");
+  const std::string geometry = r.word(chute, "chute", "geometry", {"quick", "narrow", "paper"}, "quick");
+  const double en = r.number(chute, "chute", "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
+  const double et = r.number(chute, "chute", "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string sec = "chute.ladder[" + std::to_string(i) + "]";
+    const auto* c = arr->get(i)->as_table();
+    if (!c) r.fail(sec, "must be a table");
+    r.only_keys(*c, sec, {"theta", "kn", "dt_fraction", "t_equil_first", "t_equil", "t_sample"});
+    const auto thetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
+    const auto kns = r.numbers(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+    if (kns.size() < 2) r.fail(sec + ".kn", "needs at least two stiffnesses (the first is built, the rest continued)");
+    for (std::size_t k = 1; k < kns.size(); ++k)
+      if (!(kns[k] > kns[k - 1])) r.fail(sec + ".kn[" + std::to_string(k) + "]", "must be stiffer than the one before (a ladder climbs)");
+    auto dts = r.numbers(*c, sec, "dt_fraction", 1, 1e4, "1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", false, {50});
+    if (dts.size() == 1) dts.assign(kns.size(), dts[0]);
+    if (dts.size() != kns.size())
+      r.fail(sec + ".dt_fraction", fmt::format("has {} values for {} stiffnesses (give one, or one per stiffness)", dts.size(), kns.size()));
+    const auto t_equil = r.numbers(*c, sec, "t_equil", 0, 1e5, "0 <= t_equil <= 1e5 tau (re-equilibration of each later stage)", false);
+    const auto t_first = r.numbers(*c, sec, "t_equil_first", 0, 1e5, "0 <= t_equil_first <= 1e5 tau (equilibration of the first stage)", false);
+    const auto t_sample = r.numbers(*c, sec, "t_sample", 1, 1e5, "1 <= t_sample <= 1e5 tau", false);
+    if (t_equil.size() > 1 || t_sample.size() > 1 || t_first.size() > 1)
+      r.fail(sec, "t_equil_first, t_equil and t_sample are single numbers");
+    for (double theta : thetas) {
+      std::string below;
+      for (std::size_t k = 0; k < kns.size(); ++k) {
+        RunSpec s;
+        s.kind = "chute";
+        s.ranks = np;
+        s.id = chute_id("lammps", theta, kns[k]) + (k ? "_from" + kn_tag(kns[k - 1]) : "");
+        s.args = {"chute", "--theta", g(theta), "--kn", g(kns[k]), "--en", g(en), "--et", g(et), "--preset", geometry,
+                  "--np", std::to_string(np)};
+        if (dts[k] != 50) s.args.insert(s.args.end(), {"--dt-fraction", g(dts[k])});
+        if (k) {
+          s.after = below;
+          s.args.insert(s.args.end(), {"--kn-from", g(kns[k - 1])});
+          if (!t_equil.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_equil[0])});
+        } else if (!t_first.empty()) {
+          s.args.insert(s.args.end(), {"--t-equil", g(t_first[0])});
+        }
+        if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+        below = s.id;
+        const auto same = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& o) { return o.id == s.id; });
+        if (same == runs.end()) {
+          runs.push_back(std::move(s));
+        } else if (same->args != s.args || same->after != s.after) {
+          r.fail(sec, "stage '" + s.id + "' is also a run of another table with other settings");
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Preset load_preset(const std::string& name_or_path, int np) {
@@ -177,10 +238,13 @@ Preset load_preset(const std::string& name_or_path, int np) {
   auto chutes = [&](const char* section, const std::string& engine) {
     const auto* t = root[section].as_table();
     if (!t) return;
-    r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "point", "continuation"});
-    const std::string geometry = r.word(*t, section, "geometry", {"quick", "paper"}, "quick");
-    const auto thetas = r.numbers(*t, section, "theta", 0, 60, "0 <= theta <= 60 deg");
-    const auto kns = r.numbers(*t, section, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+    r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "point", "continuation", "ladder"});
+    const std::string geometry = r.word(*t, section, "geometry", {"quick", "narrow", "paper"}, "quick");
+    // The grid theta x kn; a table with ladders may have none.
+    const bool grid_required = !t->get("ladder");
+    const auto thetas = r.numbers(*t, section, "theta", 0, 60, "0 <= theta <= 60 deg", grid_required);
+    const auto kns = r.numbers(*t, section, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d", grid_required);
+    if (thetas.empty() != kns.empty()) r.fail(section, "needs both theta and kn for its grid, or neither");
     const double en = r.number(*t, section, "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
     const double et = r.number(*t, section, "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
     auto make = [&](double theta, double kn) {
@@ -234,6 +298,7 @@ Preset load_preset(const std::string& name_or_path, int np) {
   };
   chutes("chute", "lammps");
   chutes("liggghts", "liggghts");
+  if (const auto* t = root["chute"].as_table()) add_ladders(r, *t, np, p.runs);
 
   std::set<std::string> ids;
   for (const auto& s : p.runs)
@@ -256,7 +321,8 @@ bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
   std::string engine = "lammps";
   for (std::size_t i = 0; i + 1 < spec.args.size(); ++i)
     if (spec.args[i] == "--engine") engine = spec.args[i + 1];
-  const std::string now = deck_fingerprint(default_chute_deck(engine));
+  const bool stage = !spec.after.empty();
+  const std::string now = deck_fingerprint(stage ? default_continue_deck() : default_chute_deck(engine));
   try {
     const auto r = analysis::ResultFile::read(result_path);
     if (!r.parameters().count("deck_fingerprint")) return true;  // written before fingerprints: unknown deck
@@ -266,7 +332,25 @@ bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
   }
 }
 
+std::string restart_of(const RunSpec& spec, const std::string& out_dir) {
+  return (fs::path(out_dir) / "work" / (spec.id + ".restart")).string();
+}
+
 namespace {
+
+// A complete stage whose lower stage's restart is not the one it started from.
+bool stage_is_stale(const std::string& result_path, const RunSpec& spec, const std::string& out_dir) {
+  if (spec.after.empty()) return false;
+  const std::string below = (fs::path(out_dir) / "work" / (spec.after + ".restart")).string();
+  if (!fs::exists(below)) return false;  // nothing to compare with; the lower stage is not re-run for it
+  try {
+    const auto r = analysis::ResultFile::read(result_path);
+    if (!r.parameters().count("restart_in_fingerprint")) return true;
+    return r.parameter_string("restart_in_fingerprint") != deck_fingerprint(below);
+  } catch (const analysis::ResultFileError&) {
+    return true;
+  }
+}
 
 std::string self_exe() {
   std::error_code ec;
@@ -290,6 +374,11 @@ std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir
     if (fs::exists(ckpt))
       cmd = {"ed", "--resume", ckpt};  // the checkpoint fixes the run's parameters
     cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kCheckpointEvery});
+  }
+  if (s.kind == "chute" && s.args.size() > 0 && std::find(s.args.begin(), s.args.end(), "--engine") == s.args.end()) {
+    // Every LAMMPS chute keeps its final state: a ladder stage continues it.
+    cmd.insert(cmd.end(), {"--restart-out", restart_of(s, out_dir)});
+    if (!s.after.empty()) cmd.insert(cmd.end(), {"--restart-in", (fs::path(out_dir) / "work" / (s.after + ".restart")).string()});
   }
   cmd.insert(cmd.end(), {"--out", (fs::path(out_dir) / (s.id + ".h5")).string(), "--format", "json"});
   return cmd;
@@ -329,6 +418,99 @@ void remove_stale_temporaries(const std::string& out_dir) {
 
 }  // namespace
 
+namespace {
+
+struct Running {
+  const RunSpec* spec;
+  std::chrono::steady_clock::time_point start;
+  std::string log;
+};
+
+// The runs of todo that must run now; the complete ones go to `skipped`.
+// A stage is re-run when the stage below it is (its restart will change).
+std::vector<const RunSpec*> runs_to_do(const std::vector<const RunSpec*>& todo, const Preset& preset,
+                                       const CampaignOptions& o, std::vector<RunOutcome>& skipped) {
+  std::vector<const RunSpec*> pending;
+  std::set<std::string> rerun;
+  auto has_pending_stage_above = [&](const RunSpec& s) {
+    for (const auto& up : preset.runs)
+      if (up.after == s.id && !run_is_complete((fs::path(o.out_dir) / (up.id + ".h5")).string())) return true;
+    return false;
+  };
+  for (const auto* s : todo) {
+    const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
+    const bool complete = run_is_complete(path);
+    std::string why;
+    if (complete && chute_deck_changed(path, *s)) why = "result is from another version of the chute deck";
+    else if (complete && !s->after.empty() && rerun.count(s->after)) why = "the stage it continues is run again";
+    else if (complete && stage_is_stale(path, *s, o.out_dir)) why = "the stage it continues has changed since";
+    else if (complete && s->kind == "chute" && !fs::exists(restart_of(*s, o.out_dir)) && has_pending_stage_above(*s))
+      why = "a stage above it needs its final state (restart), which is missing";
+    if (complete && why.empty()) {
+      skipped.push_back({s->id, analysis::ResultFile::read(path).status(), "", 0, true});
+      continue;
+    }
+    if (complete && !o.quiet) fmt::print(stderr, "{:>24}: {}: run again\n", s->id, why);
+    rerun.insert(s->id);
+    pending.push_back(s);
+  }
+  return pending;
+}
+
+pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string& exe) {
+  const auto cmd = command_of(s, out_dir);
+  const std::string log = (fs::path(out_dir) / "logs" / (s.id + ".log")).string();
+  const std::string json = (fs::path(out_dir) / "logs" / (s.id + ".json")).string();
+  std::fflush(nullptr);  // the child must not re-emit our buffered output
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed starting " + s.id);
+  if (pid == 0) {
+    if (!std::freopen(json.c_str(), "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(exe.c_str()));
+    for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The outcome of a finished run from its result file; a run that left none is
+// recorded as failed with its exit status and the tail of its log.
+RunOutcome collect_run(const Running& r, int wstatus, const std::string& out_dir) {
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+  const auto path = (fs::path(out_dir) / (r.spec->id + ".h5")).string();
+  RunOutcome out{r.spec->id, "", "", secs, false};
+  const bool exited_ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+  bool have_file = false;
+  try {
+    const auto rf = analysis::ResultFile::read(path);
+    out.status = rf.status();
+    out.reason = rf.status_reason();
+    have_file = true;
+  } catch (const analysis::ResultFileError&) {
+  }
+  if (!have_file || out.status == analysis::status::failed) {
+    // A checkpoint that could not be resumed must not block every later attempt.
+    const std::string ckpt = checkpoint_of(*r.spec, out_dir);
+    if (r.spec->kind == "ed" && fs::exists(ckpt)) fs::rename(ckpt, ckpt + ".failed");
+  }
+  if (!have_file) {
+    std::string reason = exited_ok ? "exited 0 but wrote no result file"
+                         : WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
+                                                : "exit status " + std::to_string(WEXITSTATUS(wstatus));
+    const auto tail = tail_of(r.log);
+    if (!tail.empty()) reason += ": " + tail;
+    record_failure(*r.spec, out_dir, reason);
+    out.status = analysis::status::failed;
+    out.reason = reason;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& o) {
   fs::create_directories(o.out_dir);
   fs::create_directories(fs::path(o.out_dir) / "logs");
@@ -348,59 +530,68 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
     if (only.empty() || only.count(s.id)) todo.push_back(&s);
 
   std::vector<RunOutcome> outcomes;
-  std::vector<const RunSpec*> pending;
-  for (const auto* s : todo) {
-    const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
-    const bool complete = run_is_complete(path);
-    if (complete && chute_deck_changed(path, *s)) {
-      if (!o.quiet) fmt::print(stderr, "{:>24}: result is from another version of the chute deck: run again\n", s->id);
-      pending.push_back(s);
-    } else if (complete) {
-      const auto st = analysis::ResultFile::read(path).status();
-      outcomes.push_back({s->id, st, "", 0, true});
-    } else {
-      pending.push_back(s);
-    }
-  }
+  std::vector<const RunSpec*> pending = runs_to_do(todo, preset, o, outcomes);
   const std::size_t total = todo.size();
   if (!o.quiet && !outcomes.empty())
     fmt::print(stderr, "campaign {}: {} of {} runs already complete, skipped\n", preset.name, outcomes.size(), total);
 
   const std::string exe = self_exe();
-  struct Running {
-    const RunSpec* spec;
-    std::chrono::steady_clock::time_point start;
-    std::string log;
-  };
   std::map<pid_t, Running> running;
+  std::set<std::string> failed;  // this invocation's failures: the stages above them cannot start
+  for (const auto& r : outcomes)
+    if (r.status == analysis::status::failed) failed.insert(r.id);
   const int jobs = std::max(1, o.jobs);
+  auto finish = [&](RunOutcome out) {
+    if (out.status == analysis::status::failed) failed.insert(out.id);
+    outcomes.push_back(out);
+    if (!o.quiet)
+      fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s)\n", outcomes.size(), total, out.id, out.status,
+                 out.reason.empty() ? "" : ": " + out.reason, out.seconds);
+  };
   while (!pending.empty() || !running.empty()) {
-    // Start what can start.
-    while (!pending.empty() && static_cast<int>(running.size()) < jobs) {
-      const RunSpec& s = *pending.front();
-      const auto cmd = command_of(s, o.out_dir);
-      const std::string log = (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string();
-      const std::string json = (fs::path(o.out_dir) / "logs" / (s.id + ".json")).string();
-      std::fflush(nullptr);  // the child must not re-emit our buffered output
-      const pid_t pid = fork();
-      if (pid < 0) throw std::runtime_error("fork failed starting " + s.id);
-      if (pid == 0) {
-        if (!std::freopen(json.c_str(), "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
-        std::vector<char*> argv;
-        argv.push_back(const_cast<char*>(exe.c_str()));
-        for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(exe.c_str(), argv.data());
-        _exit(127);
+    // Stages above a failed stage fail without running.
+    for (auto it = pending.begin(); it != pending.end();) {
+      if (!(*it)->after.empty() && failed.count((*it)->after)) {
+        const std::string reason = "the stage it continues, " + (*it)->after + ", failed";
+        record_failure(**it, o.out_dir, reason);
+        finish({(*it)->id, analysis::status::failed, reason, 0, false});
+        it = pending.erase(it);
+      } else {
+        ++it;
       }
-      running[pid] = {&s, std::chrono::steady_clock::now(), log};
+    }
+    // Start what can start: a stage once the stage below it has its restart.
+    for (auto it = pending.begin(); it != pending.end() && static_cast<int>(running.size()) < jobs;) {
+      const RunSpec& s = **it;
+      const bool below_running = std::any_of(running.begin(), running.end(),
+                                             [&](const auto& kv) { return kv.second.spec->id == s.after; });
+      const bool below_pending = std::any_of(pending.begin(), pending.end(),
+                                             [&](const RunSpec* q) { return q->id == s.after; });
+      if (!s.after.empty() && (below_running || below_pending)) {
+        ++it;
+        continue;
+      }
+      if (!s.after.empty() && !fs::exists(fs::path(o.out_dir) / "work" / (s.after + ".restart"))) {
+        const std::string reason = "the stage it continues, " + s.after + ", left no restart in " +
+                                   (fs::path(o.out_dir) / "work").string() + " (run it first)";
+        record_failure(s, o.out_dir, reason);
+        finish({s.id, analysis::status::failed, reason, 0, false});
+        it = pending.erase(it);
+        continue;
+      }
+      const pid_t pid = start_run(s, o.out_dir, exe);
+      running[pid] = {&s, std::chrono::steady_clock::now(),
+                      (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string()};
       if (!o.quiet)
         fmt::print(stderr, "        {}: started{} ({} running, {} of {} done)\n", s.id,
-                   cmd.size() > 1 && cmd[1] == "--resume" ? " from its checkpoint" : "", running.size(),
-                   outcomes.size(), total);
-      pending.erase(pending.begin());
+                   s.kind == "ed" && fs::exists(checkpoint_of(s, o.out_dir)) ? " from its checkpoint" : "",
+                   running.size(), outcomes.size(), total);
+      it = pending.erase(it);
     }
-    if (running.empty()) break;
+    if (running.empty()) {
+      if (pending.empty()) break;
+      continue;  // what is left waits for a failed stage: recorded at the top
+    }
     int wstatus = 0;
     const pid_t done = waitpid(-1, &wstatus, 0);
     if (done < 0) throw std::runtime_error("waitpid failed");
@@ -408,37 +599,7 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
     if (rit == running.end()) continue;
     const Running r = rit->second;
     running.erase(rit);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
-    const auto path = (fs::path(o.out_dir) / (r.spec->id + ".h5")).string();
-    RunOutcome out{r.spec->id, "", "", secs, false};
-    const bool exited_ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-    bool have_file = false;
-    try {
-      const auto rf = analysis::ResultFile::read(path);
-      out.status = rf.status();
-      out.reason = rf.status_reason();
-      have_file = true;
-    } catch (const analysis::ResultFileError&) {
-    }
-    if (!have_file || out.status == analysis::status::failed) {
-      // A checkpoint that could not be resumed must not block every later attempt.
-      const std::string ckpt = checkpoint_of(*r.spec, o.out_dir);
-      if (r.spec->kind == "ed" && fs::exists(ckpt)) fs::rename(ckpt, ckpt + ".failed");
-    }
-    if (!have_file) {
-      std::string reason = exited_ok ? "exited 0 but wrote no result file"
-                           : WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
-                                                  : "exit status " + std::to_string(WEXITSTATUS(wstatus));
-      const auto tail = tail_of(r.log);
-      if (!tail.empty()) reason += ": " + tail;
-      record_failure(*r.spec, o.out_dir, reason);
-      out.status = analysis::status::failed;
-      out.reason = reason;
-    }
-    outcomes.push_back(out);
-    if (!o.quiet)
-      fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s)\n", outcomes.size(), total, out.id, out.status,
-                 out.reason.empty() ? "" : ": " + out.reason, secs);
+    finish(collect_run(r, wstatus, o.out_dir));
   }
   return outcomes;
 }
@@ -449,6 +610,8 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
   const std::string exe = self_exe();
   const std::string results = fs::absolute(results_dir).string();
   const std::string preset_copy = (fs::absolute(jobs) / "preset.toml").string();
+  // Slurm opens each job's --output file before the job starts: the folder must exist.
+  fs::create_directories(fs::path(results) / "logs");
   fs::copy_file(preset.path, preset_copy, fs::copy_options::overwrite_existing);
   auto quote = [](const std::string& s) {
     std::string q = "'";
@@ -460,6 +623,7 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
       "' to Slurm; the merge step waits for all of them.\n"
       "set -euo pipefail\ncd \"$(dirname \"$0\")\"\nall=()\n";
   int count = 0;
+  std::map<std::string, std::string> job_var;  // run id -> the submit script's variable with its job id
   for (const auto& s : preset.runs) {
     const std::string script = "runs/" + s.id + ".sh";
     const int ranks = std::max(1, s.ranks);
@@ -478,7 +642,12 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
     fs::permissions(jobs / script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::add);
     const std::string var = "j_" + std::to_string(count);
-    submit += var + "=$(sbatch --parsable " + script + ")\nall+=($" + var + ")\n";
+    job_var[s.id] = var;
+    // A ladder stage waits for the stage below it and is cancelled if that one fails.
+    const std::string dep = s.after.empty() || !job_var.count(s.after)
+                                ? ""
+                                : "--dependency=afterok:$" + job_var[s.after] + " --kill-on-invalid-dep=yes ";
+    submit += var + "=$(sbatch --parsable " + dep + script + ")\nall+=($" + var + ")\n";
     runs_txt += s.id + "\t" + s.kind + "\t" + std::to_string(ranks) + "\n";
     ++count;
   }

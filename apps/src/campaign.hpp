@@ -15,6 +15,9 @@ struct RunSpec {
   std::string kind;               // "ed" or "chute"
   std::vector<std::string> args;  // subcommand and its flags, without --out/--format
   int ranks = 1;                  // MPI ranks the run uses
+  // A stage of a stiffness ladder starts from the final state (restart) of
+  // the run `after`; empty for a run that starts from nothing.
+  std::string after;
 };
 
 struct Preset {
@@ -42,9 +45,13 @@ struct RunOutcome {
 };
 
 // Runs every run not yet complete in out_dir, up to `jobs` at once. Runs are
-// independent (a stiffness continuation ramps k_n inside its own run). A run that fails is recorded as a result file with
-// status `failed` and its reason; the others go on. Re-running skips runs whose
-// result file is complete (any status but `failed`).
+// independent but for ladder stages, which start once the stage they continue
+// has completed (its restart in out_dir/work/<id>.restart). A run that fails
+// is recorded as a result file with status `failed` and its reason; the others
+// go on, and the stages above a failed one are recorded as failed without
+// running. Re-running skips runs whose result file is complete (any status but
+// `failed`) unless it is stale: a chute from another version of its deck, or a
+// stage whose lower stage has changed since (its restart's fingerprint).
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& options);
 
 // Writes DIR/runs/<id>.sh (one Slurm job per run), DIR/submit.sh (submits them,
@@ -57,5 +64,7 @@ bool run_is_complete(const std::string& result_path);
 // A chute result written with another version of its deck (fingerprint in
 // the result file differs from the deck's now, or is missing): to be re-run.
 bool chute_deck_changed(const std::string& result_path, const RunSpec& spec);
+// out_dir/work/<id>.restart: the final state of a chute run of a campaign.
+std::string restart_of(const RunSpec& spec, const std::string& out_dir);
 
 }  // namespace bagnold::apps

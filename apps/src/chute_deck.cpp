@@ -17,6 +17,14 @@ std::string default_chute_deck(const std::string& engine) {
   return engine == "liggghts" ? dir + "/liggghts/chute.liggghts" : dir + "/lammps/chute.lmp";
 }
 
+std::string default_continue_deck() {
+#ifdef BAGNOLD_INPUTS_DIR
+  return std::string(BAGNOLD_INPUTS_DIR) + "/lammps/chute_continue.lmp";
+#else
+  return "inputs/lammps/chute_continue.lmp";
+#endif
+}
+
 std::string deck_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "";

@@ -10,6 +10,8 @@ namespace bagnold::apps {
 // inputs/lammps/chute.lmp or inputs/liggghts/chute.liggghts
 // (BAGNOLD_INPUTS_DIR when compiled in). engine: "lammps" or "liggghts".
 std::string default_chute_deck(const std::string& engine);
+// inputs/lammps/chute_continue.lmp: one stage of a stiffness ladder.
+std::string default_continue_deck();
 
 // FNV-1a 64 of the file's bytes as 16 hex digits; "" if it cannot be read.
 std::string deck_fingerprint(const std::string& path);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -53,6 +54,11 @@ struct ChuteOptions {
   // t_c/100, binary e_n within 1e-4; t_c/10 launched a particle during start-up).
   double t_equil = -1, t_sample = -1, dt_fraction = 50, u_surface = -1;
   double kn_start = 0;  // > 0: build and equilibrate at kn_start, then ramp to kn
+  // A stage of a stiffness ladder: continue the chute whose restart is
+  // restart_in (at k_n = kn_from) instead of building one (chute_continue.lmp).
+  std::string restart_in;
+  double kn_from = 0;
+  std::string restart_out;  // keep the final state here (for the next stage)
   bool calibrated = false;
   long seed = 52391;
   bool keep = false;
@@ -60,6 +66,7 @@ struct ChuteOptions {
 
 struct Preset {
   double Lx, Lz, H, exclude, t_equil, t_sample, block_tau;
+  double t_stage_equil;  // re-equilibration of a ladder stage after its k_n ramp
 };
 
 // 20 blocks per measurement: block means of a few tau are correlated by the
@@ -71,11 +78,16 @@ struct Preset {
 // (23 deg) and 31 tau (24 deg, still 2 % off B_xy/B_yy = tan theta at 40 tau)
 // to reach steady state from the deck's start, hence 80 tau; 5 % on B_xy
 // needs 45-60 tau of measurement, hence 60 tau.
+// A ladder stage re-equilibrates 20 tau after its ramp (docs/accuracy.md,
+// "DE: stiffness ladder").
 Preset preset_named(const std::string& name) {
-  if (name == "quick") return {10, 5, 20, 5, 80, 60, 3};
+  if (name == "quick") return {10, 5, 20, 5, 80, 60, 3, 20};
   // paper: at 24 deg still 0.9 % off tan theta after 80 tau (docs/accuracy.md, "DE: geometry"): 120 tau.
-  if (name == "paper") return {20, 10, 40, 10, 120, 60, 3};
-  throw UsageError(fmt::format("--preset {}: expected quick or paper", name));
+  if (name == "paper") return {20, 10, 40, 10, 120, 60, 3, 20};
+  // narrow: the paper's depth (so its pressure, Z and force ratio) in a quarter of its width
+  // (docs/accuracy.md, "DE: geometry, narrow vs paper").
+  if (name == "narrow") return {10, 5, 40, 10, 120, 60, 3, 20};
+  throw UsageError(fmt::format("--preset {}: expected quick, narrow or paper", name));
 }
 
 std::string shell_quote(const std::string& s) {
@@ -98,7 +110,15 @@ std::string default_lmp() {
   return "bagnold-lmp";  // from PATH
 }
 
-std::string default_deck() { return default_chute_deck("lammps"); }
+std::string default_deck(bool stage) { return stage ? default_continue_deck() : default_chute_deck("lammps"); }
+
+// Copies from to to through a temporary beside it, so `to` is either absent,
+// the old file or the whole new one.
+void copy_atomically(const std::string& from, const std::string& to) {
+  const std::string tmp = to + ".tmp";
+  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing);
+  fs::rename(tmp, to);
+}
 
 // Progress on a terminal: the decks print `step time ...` thermo lines of the
 // flow stages with `thermo_modify flush yes`; the simulated time of the last
@@ -189,14 +209,15 @@ void run_chute(const ChuteOptions& o) {
   if (!(o.et >= -1 && o.et <= 1)) throw UsageError(fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
   if (o.np < 1) throw UsageError(fmt::format("--np {}: expected >= 1", o.np));
   if (!(o.dt_fraction >= 1)) throw UsageError(fmt::format("--dt-fraction {}: expected >= 1", o.dt_fraction));
-  const double t_equil = o.t_equil >= 0 ? o.t_equil : p.t_equil;
+  const bool stage = !o.restart_in.empty();
+  const double t_equil = o.t_equil >= 0 ? o.t_equil : stage ? p.t_stage_equil : p.t_equil;
   const double t_sample = o.t_sample > 0 ? o.t_sample : p.t_sample;
   if (o.engine != "lammps" && o.engine != "liggghts")
     throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
   const bool liggghts = o.engine == "liggghts";
   const ChuteEngine engine = liggghts ? liggghts_engine(o.lmp, o.deck)
                                       : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
-                                                    o.deck.empty() ? default_deck() : o.deck, "log.lammps"};
+                                                    o.deck.empty() ? default_deck(stage) : o.deck, "log.lammps"};
   const std::string deck = engine.deck;
   if (!fs::exists(deck)) throw UsageError(fmt::format("--deck {}: no such file", deck));
   const std::string lmp = engine.executable;
@@ -206,6 +227,17 @@ void run_chute(const ChuteOptions& o) {
     if (!(o.kn_start < o.kn))
       throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
                                    o.kn_start, o.kn));
+  }
+  if (stage) {
+    if (liggghts) throw UsageError("--restart-in: ladder stages exist only for the LAMMPS decks");
+    if (o.kn_start > 0) throw UsageError("--restart-in and --kn-start: a stage continues a restart, it builds nothing");
+    if (!fs::is_regular_file(o.restart_in))
+      throw UsageError(fmt::format("--restart-in {}: no such restart file", o.restart_in));
+    if (!(o.kn_from > 0 && o.kn_from <= o.kn))
+      throw UsageError(fmt::format("--kn-from = {:g}: expected the restart's k_n, 0 < kn_from <= --kn = {:g}",
+                                   o.kn_from, o.kn));
+  } else if (o.kn_from > 0) {
+    throw UsageError("--kn-from is the k_n of --restart-in; give both or neither");
   }
   std::string dir = o.workdir;
   if (dir.empty()) {
@@ -232,6 +264,17 @@ void run_chute(const ChuteOptions& o) {
       {"out", json_path},
       {"restart_out", dir + "/chute.restart"}};
   if (o.kn_start > 0) vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
+  if (stage) {
+    // chute_continue.lmp reads the geometry from the restart; these are all it takes.
+    vars.erase(std::remove_if(vars.begin(), vars.end(),
+                              [](const auto& kv) {
+                                return kv.first == "Lx" || kv.first == "Lz" || kv.first == "u_surface" ||
+                                       kv.first == "seed";
+                              }),
+               vars.end());
+    vars.emplace_back("restart_in", fs::absolute(o.restart_in).string());
+    vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
+  }
   if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   std::string cmd = "cd " + shell_quote(dir) + " && ";
   if (o.np > 1) {
@@ -247,7 +290,7 @@ void run_chute(const ChuteOptions& o) {
   int rc = 0;
   {
     // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
-    const double planned = 5.2 + t_equil + t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
+    const double planned = stage ? 2.0 + t_equil + t_sample : 5.2 + t_equil + t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
     ChuteProgress progress(dir + "/" + engine.log_file, planned,
                            fmt::format("chute {} theta={:g} kn={:g}", engine.name, o.theta, o.kn));
     rc = std::system(cmd.c_str());
@@ -271,7 +314,14 @@ void run_chute(const ChuteOptions& o) {
     writer->parameter("t_equil", t_equil);
     writer->parameter("t_sample", t_sample);
     writer->parameter("dt_fraction", o.dt_fraction);
-    writer->parameter("kn_start", o.kn_start > 0 ? o.kn_start : o.kn);
+    // The stiffness the state was equilibrated at before it reached kn: a
+    // stage's is its restart's (the study's continued/direct comparison).
+    writer->parameter("kn_start", stage ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn);
+    if (stage) {
+      writer->parameter("kn_from", o.kn_from);
+      writer->parameter("restart_in", fs::absolute(o.restart_in).string());
+      writer->parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
+    }
     writer->parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
     writer->parameter("seed", static_cast<std::int64_t>(o.seed));
     writer->parameter("engine", engine.name);
@@ -304,7 +354,7 @@ void run_chute(const ChuteOptions& o) {
   out["status"] = result_status(fix_status);
   out["theta"] = o.theta;
   out["kn"] = o.kn;
-  out["kn_start"] = o.kn_start > 0 ? o.kn_start : o.kn;
+  out["kn_start"] = stage ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn;
   out["en"] = o.en;
   out["et"] = o.et;
   out["preset"] = o.preset;
@@ -349,6 +399,11 @@ void run_chute(const ChuteOptions& o) {
   out["workdir"] = dir;
   if (fix_status == "too-short") out["status_reason"] = "fewer than 4 blocks sampled";
 
+  if (!o.restart_out.empty()) {
+    const std::string restart = dir + "/chute.restart";
+    if (!fs::exists(restart)) throw std::runtime_error(fmt::format("the run wrote no restart ({})", restart));
+    copy_atomically(restart, o.restart_out);
+  }
   if (writer) {
     writer->set_status(out["status"].get<std::string>(),
                        fix_status == "too-short" ? "fewer than 4 blocks sampled" : "");
@@ -367,6 +422,14 @@ void run_chute(const ChuteOptions& o) {
       for (const auto& c : cols) data.push_back(number(prof[c][r]));
     for (std::size_t c = 0; c < cols.size(); ++c) names += (c ? "," : "") + cols[c];
     writer->matrix("profile", rows, cols.size(), data, names);
+    if (doc.contains("block_series") && doc["block_series"].is_object()) {
+      // One series per bulk quantity, block by block (block_tau apart), named block_<key>.
+      for (auto it = doc["block_series"].begin(); it != doc["block_series"].end(); ++it) {
+        std::vector<double> v;
+        for (const auto& x : it.value()) v.push_back(number(x));
+        writer->series("block_" + it.key(), v);
+      }
+    }
     if (doc.contains("P_Z")) {
       std::vector<double> pz;
       for (const auto& v : doc["P_Z"]) pz.push_back(number(v));
@@ -413,7 +476,7 @@ void register_chute(CLI::App& app) {
   cmd->add_option("--en", o->en, "normal restitution, 0 < e_n <= 1")->capture_default_str();
   cmd->add_option("--et", o->et, "tangential restitution, -1 <= e_t <= 1")->capture_default_str();
   cmd->add_option("--np", o->np, "MPI ranks (mpirun -np N; 1 runs without mpirun)")->capture_default_str();
-  cmd->add_option("--preset", o->preset, "quick (10 x 5 x 20 d, ~2 min on 2 cores) | paper (20 x 10 x 40 d)")
+  cmd->add_option("--preset", o->preset, "quick (10 x 5 x 20 d, ~2 min on 2 cores) | narrow (10 x 5 x 40 d) | paper (20 x 10 x 40 d)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "result file (HDF5, written atomically)");
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
@@ -427,6 +490,11 @@ void register_chute(CLI::App& app) {
   cmd->add_option("--kn-start", o->kn_start,
                   "stiffness continuation inside the run: equilibrate at this k_n, then ramp to --kn "
                   "(experimental: measured to dilate the flow, see inputs/README.md)");
+  cmd->add_option("--restart-in", o->restart_in,
+                  "ladder stage: continue this restart (of chute.lmp or an earlier stage) at --kn instead of "
+                  "building a chute (inputs/lammps/chute_continue.lmp)");
+  cmd->add_option("--kn-from", o->kn_from, "k_n of --restart-in (the stage ramps from it to --kn)");
+  cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
   cmd->add_option("--engine", o->engine, "lammps (bagnold-lmp, inputs/lammps/chute.lmp) | liggghts (bagnold-liggghts, inputs/liggghts/chute.liggghts)")
       ->capture_default_str();
   cmd->add_option("--lmp", o->lmp, "engine executable (default: $BAGNOLD_LMP / $BAGNOLD_LIGGGHTS, the build's, or PATH)");

@@ -73,6 +73,32 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
     if (contacts.force_ratio_multi != nullptr)
       out += "  \"force_ratio_multi\": " + estimate_json(contacts.force_ratio_multi->result()) + ",\n";
   }
+  // Bulk values of every completed block in time order: how a run relaxes
+  // (e.g. a ladder stage after its k_n ramp) is read from these.
+  const auto blocks = averager.block_bulk();
+  auto block_column = [&](auto get) {
+    std::string c;
+    for (std::size_t k = 0; k < blocks.size(); ++k) c += (k ? ", " : "") + json_number(get(blocks[k]));
+    return "[" + c + "]";
+  };
+  auto series_column = [](const std::vector<double>& v) {
+    std::string c;
+    for (std::size_t k = 0; k < v.size(); ++k) c += (k ? ", " : "") + json_number(v[k]);
+    return "[" + c + "]";
+  };
+  out += "  \"block_series\": {\n";
+  out += "    \"phi\": " + block_column([](const BulkValues& b) { return b.phi; }) + ",\n";
+  out += "    \"ux\": " + block_column([](const BulkValues& b) { return b.ux; }) + ",\n";
+  out += "    \"gammadot\": " + block_column([](const BulkValues& b) { return b.gammadot; }) + ",\n";
+  out += "    \"Bxx\": " + block_column([](const BulkValues& b) { return b.bxx; }) + ",\n";
+  out += "    \"Byy\": " + block_column([](const BulkValues& b) { return b.byy; }) + ",\n";
+  out += "    \"Bzz\": " + block_column([](const BulkValues& b) { return b.bzz; }) + ",\n";
+  out += "    \"Bxy\": " + block_column([](const BulkValues& b) { return b.bxy; }) + ",\n";
+  if (contacts.z != nullptr) out += "    \"Z\": " + series_column(contacts.z->block_means()) + ",\n";
+  if (contacts.force_ratio != nullptr)
+    out += "    \"force_ratio\": " + series_column(contacts.force_ratio->block_means()) + ",\n";
+  out += "    \"stress_ratio\": " + block_column([](const BulkValues& b) { return b.stress_ratio; }) + "\n";
+  out += "  },\n";
   out += "  \"profile\": {\n";
   out += "    \"y\": " + column(prof, [](const SlabProfile& p) { return p.y; }) + ",\n";
   out += "    \"phi\": " + column(prof, [](const SlabProfile& p) { return p.fields.phi; }) + ",\n";
