@@ -2,7 +2,7 @@
 // step"): e_n (head-on) and e_t (30 deg) averaged uniformly over 64 contact
 // phases, by bagnold::diagnostics::verlet_collision (LAMMPS' integration
 // sequence, equal to bagnold-lmp to 1e-7: tests/plugin/test_collision.cpp),
-// at dt = t_c/F for F = 10, 20, 50, 100, plain and calibrated damping; plus
+// at dt = t_c/F for F = 5, 10, 20, 50, 100, plain and calibrated damping; plus
 // the energy error of an elastic smooth collision (e_n = 1, e_t = -1):
 // 1 - e_n^2 = the fraction of the normal kinetic energy the integrator gains
 // or loses per collision, its phase average and its largest value.
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   for (double kn : kns) {
     const auto exact = bagnold::theory::silbert_contact(kn, 0.9, 0.9);
     const auto elastic = bagnold::theory::silbert_contact(kn, 1.0, -1.0);
-    for (double f : {10.0, 20.0, 50.0, 100.0}) {
+    for (double f : {5.0, 10.0, 20.0, 50.0, 100.0}) {
       const double dt = exact.t_c / f;
       const bd::DampedContact plain{exact.kn, exact.kt, exact.gamma_n, exact.gamma_t, false};
       const auto p0 = bd::verlet_collision_mean(plain, dt, 0.0, 1.0, 64);

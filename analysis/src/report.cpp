@@ -89,6 +89,8 @@ double status_code(const std::string& s) {
   return it == codes.end() ? 4 : it->second;
 }
 
+double geometry_code(const std::string& g) { return g == "quick" ? 0 : g == "narrow" ? 1 : g == "paper" ? 2 : 3; }
+
 Table ed_table(const Study& s) {
   Table t{{"phi", "n", "en", "et", "status", "T", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz", "Bzz_err", "Bxy",
            "Bxy_err", "gc_collision", "gc_rdf", "gc_rdf_err", "gc_torquato", "Q6", "q6", "overlaps"}, {}};
@@ -104,14 +106,34 @@ Table ed_table(const Study& s) {
 Table chute_table(const Study& s) {
   Table t{{"engine", "theta", "kn", "kn_start", "status", "phi", "gammadot", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz",
            "Bzz_err", "Bxy", "Bxy_err", "Z", "Z_err", "force_ratio", "force_ratio_err", "tan_theta_check",
-           "tan_theta_check_err"}, {}};
+           "tan_theta_check_err", "geometry"}, {}};
   for (const auto& c : s.chute)
     // Status code 5: steady by its own test, but B_xy/B_yy != tan(theta) (not believed).
     t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn, c.kn_start,
                       c.believed() || !(c.status == status::steady) ? status_code(c.status) : 5.0, c.phi,
                       c.gammadot, c.B.xx.mean, c.B.xx.err, c.B.yy.mean, c.B.yy.err, c.B.zz.mean, c.B.zz.err,
                       c.B.xy.mean, c.B.xy.err, c.Z.mean, c.Z.err, c.force_ratio.mean, c.force_ratio.err,
-                      c.tan_theta_check.mean, c.tan_theta_check.err});
+                      c.tan_theta_check.mean, c.tan_theta_check.err, geometry_code(c.geometry)});
+  return t;
+}
+
+// The stiff end per believed LAMMPS chute (figures: Z, B and DE/ED vs k_n).
+Table stiffness_table(const std::vector<StiffnessRow>& rows) {
+  Table t{{"theta", "kn", "geometry", "phi", "phi_err", "phi_spread", "gammadot", "Z", "Z_err", "t_c", "nu_chute",
+           "nu_chute_err", "nu_ed", "nu_ed_err", "Z_binary_chute", "Z_binary_chute_err", "Z_binary_ed",
+           "Z_binary_ed_err", "kn_crossover_ed", "Byy", "Byy_err", "Bxy", "Bxy_err", "de_ed_Byy", "de_ed_Byy_err",
+           "de_ed_Bxy", "de_ed_Bxy_err", "de_ed_slab_Byy", "de_ed_slab_Byy_err", "de_ed_slab_Bxy",
+           "de_ed_slab_Bxy_err", "continued"}, {}};
+  for (const auto& r : rows) {
+    const ChuteRun& c = *r.run;
+    t.rows.push_back({c.theta, c.kn, geometry_code(c.geometry), c.phi, c.phi_err, r.phi_spread, c.gammadot,
+                      c.Z.mean, c.Z.err, r.t_c, r.nu_chute.mean, r.nu_chute.err, r.nu_ed.mean, r.nu_ed.err,
+                      r.Z_binary_chute.mean, r.Z_binary_chute.err, r.Z_binary_ed.mean, r.Z_binary_ed.err,
+                      r.kn_crossover_ed, c.B.yy.mean, c.B.yy.err, c.B.xy.mean, c.B.xy.err, r.de_over_ed.yy.mean,
+                      r.de_over_ed.yy.err, r.de_over_ed.xy.mean, r.de_over_ed.xy.err, r.de_over_ed_slabs.yy.mean,
+                      r.de_over_ed_slabs.yy.err, r.de_over_ed_slabs.xy.mean, r.de_over_ed_slabs.xy.err,
+                      c.continued() ? 1.0 : 0.0});
+  }
   return t;
 }
 
@@ -178,6 +200,34 @@ std::string draw_figures(const ReportOptions& o, const std::string& summary_h5, 
   return "";
 }
 
+std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
+  std::ostringstream o;
+  o << "\n## The stiff end: coordination, collision rate and DE/ED as k_n grows\n\n";
+  if (rows.empty()) {
+    o << "No steady LAMMPS chute.\n";
+    return o.str();
+  }
+  o << "| theta | k_n | geometry | phi (spread over the bulk) | Z | t_c | nu_c chute | nu_c ED | Z ~ nu_c t_c (chute) | "
+       "Z ~ nu_c t_c (ED) | k_n* (t_c nu_c = 1, ED) | DE/ED B_yy (slabs) | DE/ED B_xy (slabs) | DE/ED B_yy (bulk phi) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    const ChuteRun& c = *r.run;
+    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.geometry
+      << " | " << num(c.phi, 4) << " ± " << num(c.phi_err, 1) << " (" << num(r.phi_spread, 2) << ") | " << pm(c.Z, 3)
+      << " | " << num(r.t_c, 3) << " | " << pm(r.nu_chute, 3) << " | " << pm(r.nu_ed, 3) << " | "
+      << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
+      << percent(r.de_over_ed_slabs.yy) << " (" << r.slabs_used << "/" << r.slabs_bulk << " slabs) | "
+      << percent(r.de_over_ed_slabs.xy) << " | " << percent(r.de_over_ed.yy) << " |\n";
+  }
+  o << "\nnu_c: new contacts per particle per tau; the chute's own count where the run measured it, and ED's "
+       "collision rate per 1/gammadot at the chute's bulk phi times the chute's gammadot. DE/ED (slabs) is the mean "
+       "over the bulk slabs inside the ED sweep (used/all in brackets; at least half needed) of B_slab / B_ED(phi_slab), "
+       "so the variation of phi across the bulk enters slab by slab; "
+       "(bulk phi) compares with ED at the bulk mean phi. Both errors carry the DE and ED block errors and the chute's "
+       "phi error through the slope of the ED curve (B rises ~2.4x per 0.01 of phi).\n";
+  return o.str();
+}
+
 std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std::vector<Agreement>& agree,
                      const std::vector<Claim>& claims, const ReportFiles& files) {
   std::ostringstream o;
@@ -212,6 +262,8 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
          "DE/ED interpolates ED in (phi, ln B) to the chute's bulk phi (blank where the chute phi lies outside the "
          "ED sweep); continued/direct compares a run continued from a softer stiffness with one started directly.\n";
   }
+
+  o << stiff_end_section(stiffness_rows(s));
 
   o << "\n## Event-driven runs\n\n";
   if (s.ed.empty()) o << "None.\n";
@@ -285,7 +337,8 @@ ReportFiles write_report(const ReportOptions& options) {
     w.parameter("source_dir", fs::absolute(dir).string());
     w.parameter("runs", std::int64_t(s.ed.size() + s.chute.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},
-                               std::pair{"theory", theory_table(th)}})
+                               std::pair{"theory", theory_table(th)},
+                               std::pair{"stiffness", stiffness_table(stiffness_rows(s))}})
       w.matrix(name, table.rows.size(), table.columns.size(), table.flat(), table.column_list());
     for (std::size_t i = 0; i < claims.size(); ++i)
       w.summary("verdict_" + std::to_string(i), claims[i].statement + ": " + to_string(claims[i].verdict));

@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/theory/contact.hpp"
 #include "bagnold/theory/kinetic.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
@@ -38,6 +42,40 @@ Bagnold bagnold_of(const ResultFile& r) {
   return {est(r, "Bxx"), est(r, "Byy"), est(r, "Bzz"), est(r, "Bxy")};
 }
 
+// The slabs of the result's /series/profile whose centre lies in the bulk.
+std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
+  std::vector<Slab> out;
+  if (!r.series().count("profile")) return out;
+  const Series& p = r.series_named("profile");
+  std::vector<std::string> cols;
+  std::stringstream names(p.columns);
+  for (std::string c; std::getline(names, c, ',');) cols.push_back(c);
+  auto col = [&](const char* name) {
+    const auto it = std::find(cols.begin(), cols.end(), name);
+    return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
+  };
+  const int y = col("y"), phi = col("phi"), byy = col("Byy"), bxy = col("Bxy");
+  const int pxx = col("Pkin_xx"), cxx = col("Pcon_xx"), pyy = col("Pkin_yy"), cyy = col("Pcon_yy");
+  const int pzz = col("Pkin_zz"), czz = col("Pcon_zz");
+  const double lo = num(r, "bulk_lo"), hi = num(r, "bulk_hi");
+  if (y < 0 || phi < 0 || byy < 0 || bxy < 0 || !(hi > lo) || p.cols != cols.size()) return out;
+  for (std::size_t k = 0; k < p.rows; ++k) {
+    const double* row = &p.data[k * p.cols];
+    if (!(row[y] >= lo && row[y] < hi)) continue;
+    Slab sl;
+    sl.y = row[y];
+    sl.phi = row[phi];
+    sl.Byy = row[byy];
+    sl.Bxy = row[bxy];
+    // B_xx, B_zz per slab from the stress columns and this slab's B_yy.
+    const double p_yy = pyy >= 0 && cyy >= 0 ? row[pyy] + row[cyy] : kNaN;
+    sl.Bxx = pxx >= 0 && cxx >= 0 ? (row[pxx] + row[cxx]) / p_yy * sl.Byy : kNaN;
+    sl.Bzz = pzz >= 0 && czz >= 0 ? (row[pzz] + row[czz]) / p_yy * sl.Byy : kNaN;
+    out.push_back(sl);
+  }
+  return out;
+}
+
 std::string fmt_g(double v, int digits = 4) {
   std::ostringstream s;
   s.precision(digits);
@@ -49,28 +87,113 @@ bool usable(const std::string& status) {
   return status == status::complete || status == status::steady;
 }
 
-// ED Bagnold coefficient at phi by linear interpolation in (phi, ln B) between
-// the two bracketing usable ED runs; NaN outside the ED range.
-Estimate ed_interpolate(const Study& s, double phi, Estimate Bagnold::*component) {
+// The ED runs an interpolation uses: usable, sheared, N = 500 (the study's
+// size) where there is one, sorted by phi.
+std::vector<const EdRun*> ed_curve(const Study& s) {
   std::vector<const EdRun*> runs;
+  bool any500 = false;
+  for (const auto& e : s.ed) any500 = any500 || (usable(e.status) && e.n == 500);
   for (const auto& e : s.ed)
-    if (usable(e.status) && std::isfinite((e.B.*component).mean) && (e.B.*component).mean > 0) runs.push_back(&e);
+    if (usable(e.status) && e.shear > 0 && (!any500 || e.n == 500)) runs.push_back(&e);
   std::sort(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->phi < b->phi; });
-  for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
-    const EdRun& a = *runs[i];
-    const EdRun& b = *runs[i + 1];
-    if (phi < a.phi || phi > b.phi || b.phi == a.phi) continue;
-    const double w = (phi - a.phi) / (b.phi - a.phi);
-    const Estimate ea = a.B.*component, eb = b.B.*component;
+  return runs;
+}
+
+// Linear interpolation in (phi, ln value) between the bracketing runs, with
+// the local slope d ln value / d phi.
+struct Interpolated {
+  Estimate value{kNaN, kNaN};
+  double log_slope = kNaN;
+};
+Interpolated interpolate(const Study& s, double phi, const std::function<Estimate(const EdRun&)>& get) {
+  std::vector<std::pair<double, Estimate>> pts;
+  for (const auto* e : ed_curve(s)) {
+    const Estimate v = get(*e);
+    if (std::isfinite(v.mean) && v.mean > 0) pts.push_back({e->phi, v});
+  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const auto& [pa, ea] = pts[i];
+    const auto& [pb, eb] = pts[i + 1];
+    if (phi < pa || phi > pb || pb == pa) continue;
+    const double w = (phi - pa) / (pb - pa);
     const double lv = (1 - w) * std::log(ea.mean) + w * std::log(eb.mean);
     const double rel = std::hypot((1 - w) * ea.err / ea.mean, w * eb.err / eb.mean);
     const double v = std::exp(lv);
-    return {v, v * rel};
+    return {{v, v * rel}, (std::log(eb.mean) - std::log(ea.mean)) / (pb - pa)};
   }
-  return {kNaN, kNaN};
+  return {};
+}
+
+// ED Bagnold coefficient at phi; NaN outside the ED sweep.
+Estimate ed_interpolate(const Study& s, double phi, Estimate Bagnold::*component) {
+  return interpolate(s, phi, [component](const EdRun& e) { return e.B.*component; }).value;
+}
+
+// DE / ED at the chute's bulk phi, the ED error including the chute's phi
+// error carried through the ED curve's slope.
+Estimate de_over_ed(const Study& s, const ChuteRun& c, Estimate Bagnold::*component) {
+  const auto ed = interpolate(s, c.phi, [component](const EdRun& e) { return e.B.*component; });
+  if (!std::isfinite(ed.value.mean)) return {kNaN, kNaN};
+  const double phi_term = std::isfinite(c.phi_err) ? ed.log_slope * c.phi_err : 0.0;
+  const Estimate ed_with_phi{ed.value.mean, ed.value.mean * std::hypot(ed.value.err / ed.value.mean, phi_term)};
+  return ratio(c.B.*component, ed_with_phi);
+}
+
+// Mean over the bulk slabs inside the ED sweep of B_slab / B_ED(phi_slab):
+// the variation of phi across the bulk enters slab by slab. NaN unless at
+// least half the bulk slabs lie inside the sweep. Its error is the bulk
+// ratio's relative error (slabs of one run are not independent samples).
+Estimate de_over_ed_slabs(const Study& s, const ChuteRun& c, double Slab::*member, Estimate Bagnold::*component,
+                          const Estimate& bulk, int* used = nullptr) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& slab : c.bulk_slabs) {
+    const auto ed = interpolate(s, slab.phi, [component](const EdRun& e) { return e.B.*component; });
+    if (!std::isfinite(ed.value.mean) || !std::isfinite(slab.*member)) continue;
+    sum += slab.*member / ed.value.mean;
+    ++n;
+  }
+  if (used) *used = n;
+  if (n == 0 || 2 * n < static_cast<int>(c.bulk_slabs.size()) || !std::isfinite(bulk.mean)) return {kNaN, kNaN};
+  const double m = sum / n;
+  return {m, m * bulk.err / bulk.mean};
 }
 
 }  // namespace
+
+Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&)) {
+  return interpolate(s, phi, get).value;
+}
+
+std::vector<StiffnessRow> stiffness_rows(const Study& s) {
+  std::vector<StiffnessRow> rows;
+  for (const auto& c : s.chute) {
+    if (c.engine != "lammps" || !c.believed()) continue;
+    StiffnessRow r;
+    r.run = &c;
+    r.t_c = theory::silbert_contact(c.kn, c.en, c.et).t_c;
+    const Estimate per_gd = ed_at(s, c.phi, [](const EdRun& e) { return e.collision_rate; });
+    r.nu_ed = {per_gd.mean * c.gammadot, per_gd.err * c.gammadot};
+    r.nu_chute = c.collision_rate;
+    r.Z_binary_ed = {r.nu_ed.mean * r.t_c, r.nu_ed.err * r.t_c};
+    r.Z_binary_chute = {r.nu_chute.mean * r.t_c, r.nu_chute.err * r.t_c};
+    r.kn_crossover_ed = std::isfinite(r.nu_ed.mean) && r.nu_ed.mean > 0
+                            ? theory::crossover_stiffness(r.nu_ed.mean, c.en)
+                            : kNaN;
+    r.de_over_ed = {de_over_ed(s, c, &Bagnold::xx), de_over_ed(s, c, &Bagnold::yy), de_over_ed(s, c, &Bagnold::zz),
+                    de_over_ed(s, c, &Bagnold::xy)};
+    r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Bxx, &Bagnold::xx, c.B.xx),
+                          de_over_ed_slabs(s, c, &Slab::Byy, &Bagnold::yy, c.B.yy, &r.slabs_used),
+                          de_over_ed_slabs(s, c, &Slab::Bzz, &Bagnold::zz, c.B.zz),
+                          de_over_ed_slabs(s, c, &Slab::Bxy, &Bagnold::xy, c.B.xy)};
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& slab : c.bulk_slabs) lo = std::min(lo, slab.phi), hi = std::max(hi, slab.phi);
+    r.phi_spread = c.bulk_slabs.empty() ? kNaN : hi - lo;
+    r.slabs_bulk = static_cast<int>(c.bulk_slabs.size());
+    rows.push_back(r);
+  }
+  return rows;
+}
 
 double familywise_z(int k, double alpha) {
   if (k < 1) throw std::invalid_argument("familywise_z: number of runs " + std::to_string(k) + " must be >= 1");
@@ -136,9 +259,13 @@ Study load_study(const std::string& dir) {
       e.T = num(r, "T");
       e.gc_collision = num(r, "gc_collision");
       e.gc_rdf = est(r, "gc_rdf");
+      e.gc_rdf_fine = est(r, "gc_rdf_fine");
+      e.gc_flux = est(r, "gc_flux");
+      e.collision_rate = est(r, "collision_rate");
       e.Q6 = num(r, "Q6");
       e.q6 = num(r, "q6");
       e.overlaps = num(r, "overlaps");
+      e.tc = r.parameters().count("tc") ? param(r, "tc") : 0.0;
       s.ed.push_back(e);
     } else if (r.kind() == "chute") {
       ChuteRun c;
@@ -149,8 +276,14 @@ Study load_study(const std::string& dir) {
       c.theta = param(r, "theta");
       c.kn = param(r, "kn");
       c.kn_start = r.parameters().count("kn_start") ? param(r, "kn_start") : c.kn;
+      c.geometry = r.parameters().count("preset") ? r.parameter_string("preset") : "";
+      if (r.parameters().count("en")) c.en = param(r, "en");
+      if (r.parameters().count("et")) c.et = param(r, "et");
       c.phi = num(r, "phi");
+      c.phi_err = num(r, "phi_err");
       c.gammadot = num(r, "gammadot");
+      c.collision_rate = est(r, "collision_rate");
+      c.bulk_slabs = bulk_slabs_of(r);
       c.B = bagnold_of(r);
       c.Z = est(r, "Z");
       c.force_ratio = est(r, "force_ratio");
@@ -196,10 +329,9 @@ std::vector<Agreement> agreements(const Study& s) {
   for (const auto& c : s.chute) {
     if (c.engine != "lammps" || !c.believed()) continue;
     for (const auto& [name, member] : components) {
-      const Estimate ed = ed_interpolate(s, c.phi, member);
-      if (!std::isfinite(ed.mean)) continue;
-      out.push_back({"DE/ED", "theta=" + fmt_g(c.theta) + " kn=" + fmt_g(c.kn) + " phi=" + fmt_g(c.phi),
-                     name, ratio(c.B.*member, ed)});
+      const Estimate r = de_over_ed(s, c, member);
+      if (!std::isfinite(r.mean)) continue;
+      out.push_back({"DE/ED", "theta=" + fmt_g(c.theta) + " kn=" + fmt_g(c.kn) + " phi=" + fmt_g(c.phi), name, r});
     }
   }
   // LIGGGHTS / LAMMPS at equal theta, kn (both started directly)
@@ -230,6 +362,50 @@ std::vector<Agreement> agreements(const Study& s) {
   return out;
 }
 
+namespace {
+
+bool near_kn(double kn, double target) { return std::fabs(kn / target - 1.0) < 1e-3; }
+
+// "geometry narrow" / "geometries narrow, quick": the chutes a verdict rests on.
+std::string geometries(const std::vector<const ChuteRun*>& runs) {
+  std::set<std::string> g;
+  for (const auto* r : runs) g.insert(r->geometry.empty() ? "?" : r->geometry);
+  std::string out;
+  for (const auto& x : g) out += (out.empty() ? "" : ", ") + x;
+  return (g.size() > 1 ? "geometries " : "geometry ") + out + ": ";
+}
+
+std::string pm_text(const Estimate& e, int digits = 3) {
+  return fmt_g(e.mean, digits) + "+-" + fmt_g(e.err, 2);
+}
+
+// The stiffest believed LAMMPS chute per angle.
+std::map<double, const StiffnessRow*> stiffest_per_angle(const std::vector<StiffnessRow>& rows) {
+  std::map<double, const StiffnessRow*> out;
+  for (const auto& r : rows)
+    if (!out.count(r.run->theta) || r.run->kn > out[r.run->theta]->run->kn) out[r.run->theta] = &r;
+  return out;
+}
+
+// Each chute claim about one quantity per run: all runs pass `ok`, evidence lists `text`.
+template <class Pred, class Text>
+Claim chute_claim(std::string statement, std::string none, const std::vector<const ChuteRun*>& runs, Pred ok,
+                  Text text) {
+  Claim c{std::move(statement), Verdict::not_measured, std::move(none)};
+  if (runs.empty()) return c;
+  bool all = true;
+  std::string ev = geometries(runs);
+  for (const auto* r : runs) {
+    all = all && ok(*r);
+    ev += "theta=" + fmt_g(r->theta) + ": " + text(*r) + "; ";
+  }
+  c.verdict = all ? Verdict::held : Verdict::not_held;
+  c.evidence = ev;
+  return c;
+}
+
+}  // namespace
+
 std::vector<Claim> verdicts(const Study& s) {
   std::vector<Claim> claims;
   auto chute_at = [&](auto pred) {  // believed LAMMPS chutes
@@ -238,38 +414,105 @@ std::vector<Claim> verdicts(const Study& s) {
       if (c.engine == "lammps" && c.believed() && pred(c)) v.push_back(&c);
     return v;
   };
+  const auto Ztext = [](const ChuteRun& r) { return "Z=" + pm_text(r.Z); };
+  claims.push_back(chute_claim("mean coordination number Z < 1 at k_n = 2e8 for theta > 21 deg",
+                               "no steady chute at k_n = 2e8, theta > 21 deg",
+                               chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e8) && c.theta > 21.0; }),
+                               [](const ChuteRun& r) { return r.Z.mean < 1.0; }, Ztext));
+  claims.push_back(chute_claim("at theta = 21 deg, Z < 1.5 at k_n = 2e8", "no steady chute at k_n = 2e8, theta = 21 deg",
+                               chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e8) && std::fabs(c.theta - 21) < 1e-6; }),
+                               [](const ChuteRun& r) { return r.Z.mean < 1.5; }, Ztext));
+  const auto rows = stiffness_rows(s);
   {
-    const auto runs = chute_at([](const ChuteRun& c) { return c.kn >= 2e8 * 0.999 && c.theta > 21.0; });
-    Claim c{"mean coordination number Z < 1 at k_n = 2e8 for theta > 21 deg", Verdict::not_measured,
-            "no steady chute at k_n = 2e8, theta > 21 deg"};
-    if (!runs.empty()) {
-      bool all = true;
-      std::string ev;
-      for (const auto* r : runs) {
-        all = all && r->Z.mean < 1.0;
-        ev += "theta=" + fmt_g(r->theta) + ": Z=" + fmt_g(r->Z.mean, 3) + "+-" + fmt_g(r->Z.err, 2) + "; ";
-      }
+    // "near": within a factor 3 (half a decade) of the published stiffness.
+    Claim c{"binary-collision crossover t_c nu_c = 1 near k_n = 1.5e4 at 25 deg and near 2e6 at 21 deg (within a factor 3; nu_c from ED at the chute's phi and gammadot)",
+            Verdict::not_measured, "needs steady chutes at 21 and 25 deg inside the ED phi range"};
+    const auto stiff = stiffest_per_angle(rows);
+    std::string ev;
+    bool all = true;
+    int found = 0;
+    std::vector<const ChuteRun*> used;
+    for (const auto& [theta, expected] : {std::pair{25.0, 1.5e4}, std::pair{21.0, 2e6}}) {
+      const auto it = stiff.find(theta);
+      if (it == stiff.end() || !std::isfinite(it->second->kn_crossover_ed)) continue;
+      const double k = it->second->kn_crossover_ed;
+      ++found;
+      used.push_back(it->second->run);
+      all = all && k / expected < 3.0 && expected / k < 3.0;
+      ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + " (published " + fmt_g(expected, 2) +
+            ", from the k_n = " + fmt_g(it->second->run->kn, 2) + " run at phi " + fmt_g(it->second->run->phi, 4) + "); ";
+    }
+    if (found == 2) {
       c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = ev;
+      c.evidence = geometries(used) + ev;
+    } else if (found) {
+      c.evidence = geometries(used) + ev + "the other angle not measured";
     }
     claims.push_back(c);
   }
   {
-    const auto runs = chute_at([](const ChuteRun& c) { return std::fabs(c.kn - 2e5) < 1.0; });
-    // "~0.2": read as 0.15 <= ratio <= 0.25 (a quarter either side).
-    Claim c{"force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5 (0.15-0.25)",
-            Verdict::not_measured, "no steady chute at k_n = 2e5"};
-    if (!runs.empty()) {
-      bool all = true;
-      std::string ev;
-      for (const auto* r : runs) {
-        all = all && r->force_ratio.mean >= 0.15 && r->force_ratio.mean <= 0.25;
-        ev += "theta=" + fmt_g(r->theta) + ": " + fmt_g(r->force_ratio.mean, 3) + "+-" +
-              fmt_g(r->force_ratio.err, 2) + "; ";
+    Claim c{"B_ij change by less than 20 % when k_n goes from 2e5 to 2e8", Verdict::not_measured,
+            "needs steady chutes at 2e5 and 2e8 at one angle"};
+    std::string ev;
+    bool all = true;
+    std::vector<const ChuteRun*> used;
+    for (const auto* soft : chute_at([](const ChuteRun& x) { return near_kn(x.kn, 2e5); }))
+      for (const auto* hard : chute_at([](const ChuteRun& x) { return near_kn(x.kn, 2e8); })) {
+        if (hard->theta != soft->theta || hard->geometry != soft->geometry) continue;
+        used.insert(used.end(), {soft, hard});
+        ev += "theta=" + fmt_g(soft->theta) + ":";
+        for (const auto& [name, m] : {std::pair{"Byy", &Bagnold::yy}, std::pair{"Bxy", &Bagnold::xy},
+                                      std::pair{"Bxx", &Bagnold::xx}, std::pair{"Bzz", &Bagnold::zz}}) {
+          const Estimate r = ratio(hard->B.*m, soft->B.*m);
+          all = all && std::fabs(r.mean - 1.0) < 0.2;
+          ev += std::string(" ") + name + " " + pm_text(r);
+        }
+        ev += "; ";
       }
+    if (!used.empty()) {
       c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = ev;
+      c.evidence = geometries(used) + "B(2e8)/B(2e5) " + ev;
     }
+    claims.push_back(c);
+  }
+  {
+    Claim c{"DE (k_n = 2e5 and 2e8) and ED agree in the dense region, and theory with both (within 40 % normal, 20 % shear; DE/ED slab by slab at the chute's phi)",
+            Verdict::not_measured, "needs steady chutes at 2e5 and 2e8 inside the ED phi range"};
+    std::string ev;
+    bool all = true, soft = false, hard = false;
+    std::vector<const ChuteRun*> used;
+    for (const auto& r : rows) {
+      const bool is_soft = near_kn(r.run->kn, 2e5), is_hard = near_kn(r.run->kn, 2e8);
+      if (!(is_soft || is_hard) || !std::isfinite(r.de_over_ed_slabs.yy.mean)) continue;
+      soft = soft || is_soft;
+      hard = hard || is_hard;
+      used.push_back(r.run);
+      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision, 0.0}; });
+      const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
+      const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
+      const Estimate yy = r.de_over_ed_slabs.yy, xy = r.de_over_ed_slabs.xy;
+      all = all && std::fabs(yy.mean - 1) <= 0.4 && std::fabs(xy.mean - 1) <= 0.2 && std::fabs(th_de_yy - 1) <= 0.4 &&
+            std::fabs(th_de_xy - 1) <= 0.2;
+      ev += "theta=" + fmt_g(r.run->theta) + " kn=" + fmt_g(r.run->kn, 2) + ": DE/ED Byy " + pm_text(yy) + ", Bxy " +
+            pm_text(xy) + "; theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
+    }
+    if (soft && hard) {
+      c.verdict = all ? Verdict::held : Verdict::not_held;
+      c.evidence = geometries(used) + ev;
+    } else if (!used.empty()) {
+      c.evidence = geometries(used) + ev + (soft ? "no 2e8 run" : "no 2e5 run") + " inside the ED phi range";
+    }
+    claims.push_back(c);
+  }
+  {
+    // "~0.2": read as 0.15 <= ratio <= 0.25 (a quarter either side).
+    const auto runs = chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e5); });
+    Claim c = chute_claim("force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5, even at 21 deg (0.15-0.25)",
+                          "no steady chute at k_n = 2e5", runs,
+                          [](const ChuteRun& r) { return r.force_ratio.mean >= 0.15 && r.force_ratio.mean <= 0.25; },
+                          [](const ChuteRun& r) { return pm_text(r.force_ratio); });
+    if (!runs.empty() && std::none_of(runs.begin(), runs.end(), [](auto* r) { return std::fabs(r->theta - 21) < 1e-6; }))
+      c.evidence += "(no 21 deg run)";
     claims.push_back(c);
   }
   {
@@ -280,9 +523,8 @@ std::vector<Claim> verdicts(const Study& s) {
     for (const auto& a : agreements(s)) {
       if (a.comparison != "theory/ED" || !std::isfinite(a.ratio.mean)) continue;
       ++count;
-      const double dev = std::fabs(a.ratio.mean - 1.0);
-      (a.quantity == "Bxy" ? worst_shear : worst_normal) =
-          std::max(a.quantity == "Bxy" ? worst_shear : worst_normal, dev);
+      double& worst = a.quantity == "Bxy" ? worst_shear : worst_normal;
+      worst = std::max(worst, std::fabs(a.ratio.mean - 1.0));
     }
     if (count) {
       c.verdict = worst_normal <= 0.4 && worst_shear <= 0.2 ? Verdict::held : Verdict::not_held;
@@ -291,19 +533,46 @@ std::vector<Claim> verdicts(const Study& s) {
     }
     claims.push_back(c);
   }
+  std::vector<const EdRun*> sheared;
+  for (const auto& e : s.ed)
+    if (usable(e.status) && e.en < 1.0 && e.shear > 0) sheared.push_back(&e);
   {
-    Claim c{"sheared g_c is 10-100x the equilibrium (Torquato) value", Verdict::not_measured,
-            "no complete ED run"};
+    Claim c{"sheared g_c is 10-100x the equilibrium (Torquato) value", Verdict::not_measured, "no complete ED run"};
     double lo = INFINITY, hi = 0;
-    for (const auto& e : s.ed) {
-      if (!usable(e.status) || !(e.gc_collision > 0) || e.en >= 1.0) continue;
-      const double r = e.gc_collision / theory::gc_torquato(e.phi);
+    for (const auto* e : sheared) {
+      if (!(e->gc_collision > 0)) continue;
+      const double r = e->gc_collision / theory::gc_torquato(e->phi);
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
     if (hi > 0) {
       c.verdict = lo >= 10 && hi <= 100 ? Verdict::held : Verdict::not_held;
       c.evidence = "g_c(ED collisions)/g_c(Torquato) from " + fmt_g(lo, 3) + " to " + fmt_g(hi, 3);
+    }
+    claims.push_back(c);
+  }
+  {
+    // The study's two estimates: the collision rate (Enskog's chi) and g(r)
+    // extrapolated to contact from 60 bins on d < r < 3d. The structural pair
+    // of shared/SPEC.md (fine histogram, flux) is reported beside it.
+    Claim c{"the two g_c estimates agree within 10 % (the study's: collision rate vs g(r) at contact from 60 bins)",
+            Verdict::not_measured, "no complete ED run"};
+    bool all = true;
+    std::string ev;
+    for (const auto* e : sheared) {
+      if (!(e->gc_collision > 0) || !std::isfinite(e->gc_rdf.mean)) continue;
+      const double r = e->gc_collision / e->gc_rdf.mean;
+      all = all && std::fabs(r - 1) <= 0.1;
+      ev += "phi=" + fmt_g(e->phi, 3) + " N=" + std::to_string(e->n) + ": collision/g(r) " + fmt_g(r, 3);
+      if (std::isfinite(e->gc_flux.mean) && std::isfinite(e->gc_rdf_fine.mean))
+        ev += ", structural: fine histogram/flux " + fmt_g(e->gc_rdf_fine.mean / e->gc_flux.mean, 3) +
+              (std::fabs(e->gc_rdf_fine.mean / e->gc_flux.mean - 1) <= 0.1 ? " (agree)" : " (histogram does not resolve the peak)") +
+              ", collision/flux " + fmt_g(e->gc_collision / e->gc_flux.mean, 3);
+      ev += "; ";
+    }
+    if (!ev.empty()) {
+      c.verdict = all ? Verdict::held : Verdict::not_held;
+      c.evidence = ev;
     }
     claims.push_back(c);
   }
@@ -333,19 +602,70 @@ std::vector<Claim> verdicts(const Study& s) {
     claims.push_back(c);
   }
   {
-    Claim c{"B_xy/B_yy = tan(theta) in the chute bulk (within the errors: 95 % family-wise)",
-            Verdict::not_measured, "no steady chute"};
+    Claim c{"the sheared states are random (Q6 < 0.05, in-plane q6 < 0.01) and N = 2048 agrees with N = 500 within 2 %",
+            Verdict::not_measured, "no complete ED run"};
+    if (!sheared.empty()) {
+      double q6max = 0, Q6max = 0;
+      for (const auto* e : sheared) Q6max = std::max(Q6max, e->Q6), q6max = std::max(q6max, e->q6);
+      bool sizes = false, sizes_ok = true;
+      std::string ev = "largest Q6 " + fmt_g(Q6max, 3) + ", largest q6 " + fmt_g(q6max, 3) + "; ";
+      for (const auto* big : sheared)
+        for (const auto* small : sheared)
+          if (big->n == 2048 && small->n == 500 && std::fabs(big->phi - small->phi) < 1e-9) {
+            sizes = true;
+            const Estimate r = ratio(big->B.yy, small->B.yy);
+            sizes_ok = sizes_ok && (std::fabs(r.mean - 1) <= 0.02 || std::fabs(r.mean - 1) <= 1.96 * r.err);
+            ev += "phi=" + fmt_g(big->phi, 3) + ": B_yy(2048)/B_yy(500) " + pm_text(r) + "; ";
+          }
+      if (!sizes) ev += "no N = 2048 run beside an N = 500 one";
+      c.verdict = Q6max < 0.05 && q6max < 0.01 && sizes && sizes_ok ? Verdict::held : Verdict::not_held;
+      if (Q6max < 0.05 && q6max < 0.01 && !sizes) c.verdict = Verdict::not_measured;
+      c.evidence = ev;
+    }
+    claims.push_back(c);
+  }
+  {
+    Claim c{"ED fails (overlaps or collapse) above phi = 0.58 while DE reaches phi ~0.59",
+            Verdict::not_measured, "no ED run at phi >= 0.58 or no steady chute"};
+    bool ed_fails = true, any_dense = false, below_ok = true;
+    std::string ev;
+    for (const auto& e : s.ed) {
+      if (!(e.shear > 0) || e.tc_model()) continue;
+      if (e.phi >= 0.58 - 1e-9) {
+        any_dense = true;
+        const bool failed = e.status == status::collapsed || e.overlaps > 0;
+        ed_fails = ed_fails && failed;
+        ev += "ED phi=" + fmt_g(e.phi, 3) + " N=" + std::to_string(e.n) + ": " + e.status + "; ";
+      } else {
+        below_ok = below_ok && usable(e.status);
+      }
+    }
+    double de_max = 0;
+    const ChuteRun* densest = nullptr;
+    for (const auto* r : chute_at([](const ChuteRun&) { return true; }))
+      if (r->phi > de_max) de_max = r->phi, densest = r;
+    if (any_dense && densest) {
+      c.verdict = ed_fails && below_ok && de_max >= 0.585 ? Verdict::held : Verdict::not_held;
+      c.evidence = ev + (below_ok ? "every ED run below 0.58 usable; " : "an ED run below 0.58 failed too; ") +
+                   geometries({densest}) + "densest steady chute phi " + fmt_g(de_max, 4) + " (theta=" +
+                   fmt_g(densest->theta) + ", kn=" + fmt_g(densest->kn, 2) + ")";
+    }
+    claims.push_back(c);
+  }
+  {
     std::vector<const ChuteRun*> runs;
     for (const auto& run : s.chute)
       if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
+    Claim c{"B_xy/B_yy = tan(theta) in every steady chute (within the errors: 95 % family-wise)", Verdict::not_measured,
+            "no steady chute"};
     if (!runs.empty()) {
       const double z = familywise_z(static_cast<int>(runs.size()));
       bool all = true;
-      std::string ev = "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
+      std::string ev = geometries(runs) + "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
       for (const auto* r : runs) {
         all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.err;
-        ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) +
-              "+-" + fmt_g(r->tan_theta_check.err, 2) + "; ";
+        ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) + "+-" +
+              fmt_g(r->tan_theta_check.err, 2) + "; ";
       }
       c.verdict = all ? Verdict::held : Verdict::not_held;
       c.evidence = ev;

@@ -123,7 +123,9 @@ std::string chute_id(const std::string& engine, double theta, double kn) {
 
 // [[chute.ladder]]: per angle, one chain of stages climbing the k_n list,
 // each continued from the one below (bagnold chute --restart-in). The first
-// rung is an ordinary chute run (shared with the grid when the grid has it).
+// rung is an ordinary chute run (shared with the grid when the grid has it);
+// t_equil and t_sample set the later stages, t_equil_first and
+// t_sample_first the first.
 void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::vector<RunSpec>& runs) {
   const toml::node* node = chute.get("ladder");
   if (!node) return;
@@ -136,7 +138,7 @@ void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::v
     const std::string sec = "chute.ladder[" + std::to_string(i) + "]";
     const auto* c = arr->get(i)->as_table();
     if (!c) r.fail(sec, "must be a table");
-    r.only_keys(*c, sec, {"theta", "kn", "dt_fraction", "t_equil_first", "t_equil", "t_sample"});
+    r.only_keys(*c, sec, {"theta", "kn", "dt_fraction", "t_equil_first", "t_sample_first", "t_equil", "t_sample"});
     const auto thetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
     const auto kns = r.numbers(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
     if (kns.size() < 2) r.fail(sec + ".kn", "needs at least two stiffnesses (the first is built, the rest continued)");
@@ -148,9 +150,10 @@ void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::v
       r.fail(sec + ".dt_fraction", fmt::format("has {} values for {} stiffnesses (give one, or one per stiffness)", dts.size(), kns.size()));
     const auto t_equil = r.numbers(*c, sec, "t_equil", 0, 1e5, "0 <= t_equil <= 1e5 tau (re-equilibration of each later stage)", false);
     const auto t_first = r.numbers(*c, sec, "t_equil_first", 0, 1e5, "0 <= t_equil_first <= 1e5 tau (equilibration of the first stage)", false);
-    const auto t_sample = r.numbers(*c, sec, "t_sample", 1, 1e5, "1 <= t_sample <= 1e5 tau", false);
-    if (t_equil.size() > 1 || t_sample.size() > 1 || t_first.size() > 1)
-      r.fail(sec, "t_equil_first, t_equil and t_sample are single numbers");
+    const auto t_sample = r.numbers(*c, sec, "t_sample", 1, 1e5, "1 <= t_sample <= 1e5 tau (measurement of each later stage)", false);
+    const auto t_sample_first = r.numbers(*c, sec, "t_sample_first", 1, 1e5, "1 <= t_sample_first <= 1e5 tau (measurement of the first stage)", false);
+    if (t_equil.size() > 1 || t_sample.size() > 1 || t_first.size() > 1 || t_sample_first.size() > 1)
+      r.fail(sec, "t_equil_first, t_sample_first, t_equil and t_sample are single numbers");
     for (double theta : thetas) {
       std::string below;
       for (std::size_t k = 0; k < kns.size(); ++k) {
@@ -165,10 +168,12 @@ void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::v
           s.after = below;
           s.args.insert(s.args.end(), {"--kn-from", g(kns[k - 1])});
           if (!t_equil.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_equil[0])});
-        } else if (!t_first.empty()) {
-          s.args.insert(s.args.end(), {"--t-equil", g(t_first[0])});
+          if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+        } else {
+          // The first stage is an ordinary run of its geometry unless told otherwise.
+          if (!t_first.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_first[0])});
+          if (!t_sample_first.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample_first[0])});
         }
-        if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
         below = s.id;
         const auto same = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& o) { return o.id == s.id; });
         if (same == runs.end()) {
@@ -531,6 +536,13 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
 
   std::vector<RunOutcome> outcomes;
   std::vector<const RunSpec*> pending = runs_to_do(todo, preset, o, outcomes);
+  // The longest ladders first: a chain of stages runs one stage at a time, so
+  // the campaign ends soonest when its head starts at once.
+  std::map<std::string, int> above;  // stages that continue a run, directly or not
+  for (auto it = preset.runs.rbegin(); it != preset.runs.rend(); ++it)
+    if (!it->after.empty()) above[it->after] = std::max(above[it->after], 1 + above[it->id]);
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](const RunSpec* a, const RunSpec* b) { return above[a->id] > above[b->id]; });
   const std::size_t total = todo.size();
   if (!o.quiet && !outcomes.empty())
     fmt::print(stderr, "campaign {}: {} of {} runs already complete, skipped\n", preset.name, outcomes.size(), total);

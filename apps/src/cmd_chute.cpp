@@ -237,7 +237,7 @@ void run_chute(const ChuteOptions& o) {
       throw UsageError(fmt::format("--kn-from = {:g}: expected the restart's k_n, 0 < kn_from <= --kn = {:g}",
                                    o.kn_from, o.kn));
   } else if (o.kn_from > 0) {
-    throw UsageError("--kn-from is the k_n of --restart-in; give both or neither");
+    throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
   }
   std::string dir = o.workdir;
   if (dir.empty()) {

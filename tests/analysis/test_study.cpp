@@ -15,6 +15,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/study.hpp"
+#include "bagnold/theory/contact.hpp"
 #include "bagnold/theory/kinetic.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
@@ -142,7 +143,7 @@ TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
     return claims.front();
   };
   // theory/ED = 0.833: 17 % off, within both 40 % (normal) and 20 % (shear).
-  EXPECT_EQ(find("40 %").verdict, a::Verdict::held);
+  EXPECT_EQ(find("theory with the measured g_c").verdict, a::Verdict::held);
   // g_c/Torquato: 60/8.54 = 7.0 < 10: not held.
   EXPECT_EQ(find("10-100x").verdict, a::Verdict::not_held);
   EXPECT_EQ(find("Z < 1").verdict, a::Verdict::not_measured);
@@ -172,8 +173,20 @@ TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
   EXPECT_TRUE(de);
   EXPECT_TRUE(lg);
   const auto claims = a::verdicts(s);
-  EXPECT_EQ(claims[0].verdict, a::Verdict::held) << claims[0].evidence;      // Z = 0.5 < 1 at 2e8, 24 deg
-  EXPECT_EQ(claims[1].verdict, a::Verdict::held) << claims[1].evidence;      // force ratio 0.2 at 2e5
+  auto find = [&](const std::string& needle) {
+    for (const auto& c : claims)
+      if (c.statement.find(needle) != std::string::npos) return c;
+    ADD_FAILURE() << "no claim " << needle;
+    return claims.front();
+  };
+  const auto z = find("Z < 1 at k_n = 2e8");
+  EXPECT_EQ(z.verdict, a::Verdict::held) << z.evidence;  // Z = 0.5 < 1 at 2e8, 24 deg
+  const auto fr = find("force ratio");
+  EXPECT_EQ(fr.verdict, a::Verdict::held) << fr.evidence;  // force ratio 0.2 at 2e5
+  // B(2e8)/B(2e5) = 0.5 for every component: a 50 % change, not held.
+  const auto change = find("change by less than 20 %");
+  EXPECT_EQ(change.verdict, a::Verdict::not_held) << change.evidence;
+  EXPECT_NE(change.evidence.find("Byy 0.5+-"), std::string::npos) << change.evidence;
 }
 
 // A run continued from a softer stiffness is compared with the direct run at
@@ -240,7 +253,7 @@ TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {
   EXPECT_TRUE(fs::exists(files.report_md));
   EXPECT_EQ(a::ResultFile::read(files.summary_h5).kind(), "summary");
   EXPECT_EQ(files.figure_warning, "");
-  EXPECT_EQ(files.figures.size(), 4u);
+  EXPECT_EQ(files.figures.size(), 6u);
   for (const auto& f : files.figures) EXPECT_GT(fs::file_size(f), 1000u) << f;
   std::ifstream md(files.report_md);
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
@@ -330,4 +343,93 @@ TEST_F(StudyTest, NormalStressRatioUsesTheRunsOwnBlockError) {
     ASSERT_NE(c, claims.end());
     EXPECT_EQ(c->verdict, ratio_err > 0 ? a::Verdict::not_held : a::Verdict::held) << ratio_err << ": " << c->evidence;
   }
+}
+
+// The stiff-end rows: the binary-collision estimate Z ~ nu_c t_c with nu_c
+// from ED at the chute's phi (ED's rate per 1/gammadot times the chute's
+// gammadot, interpolated in ln between the bracketing ED runs), the crossover
+// stiffness t_c nu_c = 1 (theory::crossover_stiffness), and DE/ED slab by
+// slab: each bulk slab's B against ED at that slab's phi. Expected values are
+// computed here from the closed forms.
+TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
+  auto ed = [&](double phi, double gc, double rate) {
+    write_ed(dir, phi, gc, 1.0);
+    a::ResultFile r = a::ResultFile::read((dir / ("ed_" + std::to_string(phi) + ".h5")).string());
+    a::ResultWriter w((dir / ("ed_" + std::to_string(phi) + ".h5")).string(), "ed");
+    w.set_status("complete");
+    for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
+    for (const auto& [k, v] : r.summary()) w.summary(k, v);
+    w.summary("collision_rate", rate);
+    w.summary("collision_rate_err", 0.0);
+    w.commit();
+  };
+  ed(0.54, 60.0, 150.0);
+  ed(0.56, 150.0, 250.0);
+  const auto lo = bagnold::theory::bagnold_coefficients(0.54, 60.0, 0.9, 0.9);
+  const auto hi = bagnold::theory::bagnold_coefficients(0.56, 150.0, 0.9, 0.9);
+  auto ed_byy = [&](double phi) {
+    const double w = (phi - 0.54) / 0.02;
+    return std::exp((1 - w) * std::log(lo.Byy) + w * std::log(hi.Byy));
+  };
+  auto ed_bxy = [&](double phi) {
+    const double w = (phi - 0.54) / 0.02;
+    return std::exp((1 - w) * std::log(lo.Bxy) + w * std::log(hi.Bxy));
+  };
+  {
+    const double byy = ed_byy(0.55);
+    a::ResultWriter w((dir / "chute_stiff.h5").string(), "chute");
+    w.set_status(a::status::steady);
+    w.parameter("engine", std::string("lammps"));
+    w.parameter("theta", 24.0);
+    w.parameter("kn", 2e8);
+    w.parameter("en", 0.9);
+    w.parameter("et", 0.9);
+    w.parameter("preset", std::string("narrow"));
+    w.summary("phi", 0.55);
+    w.summary("phi_err", 0.001);
+    w.summary("gammadot", 0.3);
+    for (const char* k : {"Bxx", "Byy", "Bzz"}) {
+      w.summary(k, 1.1 * byy);
+      w.summary(std::string(k) + "_err", 0.05 * byy);
+    }
+    w.summary("Bxy", 1.1 * ed_bxy(0.55));
+    w.summary("Bxy_err", 0.05 * ed_bxy(0.55));
+    w.summary("Z", 0.01);
+    w.summary("Z_err", 0.001);
+    w.summary("tan_theta_check", 1.0);
+    w.summary("tan_theta_check_err", 0.01);
+    w.summary("bulk_lo", 12.0);
+    w.summary("bulk_hi", 15.0);
+    // Slabs at y = 11.5 (outside the bulk), 12.5, 13.5, 14.5 with phi 0.548-0.552 and B = 1.1 ED(phi).
+    std::vector<double> rows;
+    const double phis[] = {0.53, 0.548, 0.55, 0.552};
+    for (int k = 0; k < 4; ++k) {
+      const double b = 1.1 * ed_byy(phis[k]);
+      rows.insert(rows.end(), {11.5 + k, phis[k], b, 1.1 * ed_bxy(phis[k]), 0.0, b, 0.0, b, 0.0, b});
+    }
+    w.matrix("profile", 4, 10, rows, "y,phi,Byy,Bxy,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz");
+    w.commit();
+  }
+  const auto s = a::load_study(dir.string());
+  const auto rows = a::stiffness_rows(s);
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& r = rows[0];
+  ASSERT_EQ(r.run->bulk_slabs.size(), 3u);
+  EXPECT_NEAR(r.phi_spread, 0.004, 1e-12);
+  const double rate = std::exp(0.5 * (std::log(150.0) + std::log(250.0)));
+  const double tc = bagnold::theory::silbert_contact(2e8, 0.9, 0.9).t_c;
+  EXPECT_NEAR(r.t_c, tc, 1e-15);
+  EXPECT_NEAR(r.nu_ed.mean, rate * 0.3, 1e-9);
+  EXPECT_NEAR(r.Z_binary_ed.mean, rate * 0.3 * tc, 1e-12);
+  EXPECT_NEAR(r.kn_crossover_ed, bagnold::theory::crossover_stiffness(rate * 0.3, 0.9), 1e-6);
+  EXPECT_TRUE(std::isnan(r.nu_chute.mean));  // the run did not measure its own rate
+  EXPECT_NEAR(r.de_over_ed_slabs.yy.mean, 1.1, 1e-9);
+  EXPECT_NEAR(r.de_over_ed_slabs.xy.mean, 1.1, 1e-9);
+  EXPECT_NEAR(r.de_over_ed_slabs.xx.mean, 1.1, 1e-9);
+  EXPECT_NEAR(r.de_over_ed.yy.mean, 1.1, 1e-9);
+  // The chute's phi error enters through the ED slope: d ln B / d phi = ln(hi/lo)/0.02.
+  const double slope = std::log(hi.Byy / lo.Byy) / 0.02;
+  const double ed_rel = std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
+  const double expected_rel = std::hypot(0.05 / 1.1, std::hypot(ed_rel, slope * 0.001));
+  EXPECT_NEAR(r.de_over_ed.yy.err / r.de_over_ed.yy.mean, expected_rel, 1e-9);
 }

@@ -86,9 +86,31 @@ bagnold_cli_test(chute_kn_start_not_softer 2 "--kn-start = 2e\\+06 must be softe
                  chute --kn 2e5 --kn-start 2e6 --preset quick)
 bagnold_cli_test(chute_kn_start_liggghts 2 "--kn-start: stiffness continuation exists only in the LAMMPS deck"
                  chute --engine liggghts --kn 2e6 --kn-start 2e5 --preset quick)
+# Ladder stages (bagnold chute --restart-in) and [[chute.ladder]] presets: refused before any run.
+bagnold_cli_test(chute_restart_in_missing 2 "--restart-in /nonexistent/x.restart: no such restart file"
+                 chute --kn 2e6 --restart-in /nonexistent/x.restart --kn-from 2e5 --preset narrow)
+bagnold_cli_test(chute_kn_from_stiffer 2 "--kn-from = 2e\\+07: expected the restart's k_n, 0 < kn_from <= --kn = 2e\\+06"
+                 chute --kn 2e6 --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e7)
+bagnold_cli_test(chute_kn_from_alone 2 "--kn-from is the k_n of --restart-in: give both or neither"
+                 chute --kn 2e6 --kn-from 2e5)
+bagnold_cli_test(chute_restart_in_liggghts 2 "--restart-in: ladder stages exist only for the LAMMPS decks"
+                 chute --engine liggghts --kn 2e6 --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e5)
+bagnold_cli_test(chute_bad_preset_names_narrow 2 "--preset wide: expected quick, narrow or paper"
+                 chute --preset wide)
+bagnold_cli_test(preset_ladder_descending 2 "chute.ladder\\[0\\].kn\\[2\\] must be stiffer than the one before"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_descending.toml --list)
+bagnold_cli_test(preset_ladder_dt_count 2 "chute.ladder\\[0\\].dt_fraction has 2 values for 3 stiffnesses"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_dt_count.toml --list)
+bagnold_cli_test(preset_ladder_one_rung 2 "chute.ladder\\[0\\].kn needs at least two stiffnesses"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_one_rung.toml --list)
+bagnold_cli_test(preset_ladder_conflict 2 "stage 'chute_lammps_theta24_kn2e5' is also a run of another table with other settings"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_conflict.toml --list)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)
   add_test(NAME cli.campaign_stale_chute COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_stale_chute_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.campaign_stale_chute PROPERTIES LABELS lammps TIMEOUT 300)
+  # A stiffness ladder: stages start after the stage below, re-run when it changes.
+  add_test(NAME cli.campaign_ladder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_ladder_test.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.campaign_ladder PROPERTIES LABELS lammps TIMEOUT 400)
 endif()

@@ -23,13 +23,31 @@ struct EdRun {
   Estimate Bxx_over_Byy;
   double T = 0, gc_collision = 0;
   Estimate gc_rdf;
+  // Structural contact values (fine histogram extrapolated, collision rate over
+  // the measured approach speed) and the collision frequency per particle in
+  // units of gammadot (NaN in files written before the keys existed).
+  Estimate gc_rdf_fine, gc_flux, collision_rate;
   double Q6 = 0, q6 = 0;
   double overlaps = 0;
+  double tc = 0;  // TC-model duration (0: plain hard spheres)
+  bool tc_model() const { return tc > 0; }
+};
+
+// One bulk slab of a chute's time-averaged profile.
+struct Slab {
+  double y = 0, phi = 0;
+  double Bxx = 0, Byy = 0, Bzz = 0, Bxy = 0;
 };
 
 struct ChuteRun {
   std::string file, status, reason, engine;  // engine: "lammps" or "liggghts"
+  std::string geometry;                      // the chute preset: quick, narrow, paper
   double theta = 0, kn = 0, phi = 0, gammadot = 0;
+  double en = 0.9, et = 0.9;
+  double phi_err = 0;
+  // New contacts per particle per tau in the bulk (NaN where the run did not measure it).
+  Estimate collision_rate;
+  std::vector<Slab> bulk_slabs;  // the profile's slabs inside the bulk
   double kn_start = 0;  // stiffness the run was built and equilibrated at (== kn: started directly)
   bool continued() const { return kn_start > 0 && kn_start < kn; }
   Bagnold B;
@@ -67,6 +85,29 @@ struct Agreement {
   Estimate ratio;          // numerator / denominator
 };
 std::vector<Agreement> agreements(const Study& s);
+
+// The stiff end, per believed LAMMPS chute: the binary-collision estimate
+// Z ~ nu_c t_c (shared/SPEC.md) with nu_c as the chute measures it and as ED
+// gives it at the chute's bulk phi (ED's rate per 1/gammadot times the
+// chute's gammadot), the stiffness where t_c nu_c = 1, and DE/ED at matched
+// phi, from the bulk mean and slab by slab.
+struct StiffnessRow {
+  const ChuteRun* run = nullptr;
+  double t_c = 0;                      // contact duration at the run's k_n (tau)
+  Estimate nu_chute, nu_ed;            // collisions per particle per tau
+  Estimate Z_binary_chute, Z_binary_ed;  // nu_c t_c
+  double kn_crossover_ed = 0;          // t_c nu_ed = 1 (mg/d); NaN without ED at this phi
+  // DE/ED with the error of the chute's phi carried through the ED curve's
+  // slope (B rises ~2.4x per 0.01 of phi), at the bulk mean phi and as the
+  // mean over bulk slabs of B_slab / B_ED(phi_slab).
+  Bagnold de_over_ed, de_over_ed_slabs;
+  double phi_spread = 0;  // max - min of phi over the bulk slabs
+  int slabs_bulk = 0, slabs_used = 0;  // bulk slabs, and those inside the ED sweep (slab by slab needs half)
+};
+std::vector<StiffnessRow> stiffness_rows(const Study& s);
+// ED value of a per-run quantity at phi: linear in (phi, ln value) between the
+// two bracketing usable ED runs (N = 500 where present); NaN outside them.
+Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&));
 
 enum class Verdict { held, not_held, not_measured };
 struct Claim {
