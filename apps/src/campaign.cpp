@@ -272,10 +272,15 @@ Preset load_preset(const std::string& name_or_path, int np) {
         const std::string sec = std::string(section) + ".point[" + std::to_string(i) + "]";
         const auto* c = arr->get(i)->as_table();
         if (!c) r.fail(sec, "must be a table");
-        r.only_keys(*c, sec, {"theta", "kn"});
+        r.only_keys(*c, sec, {"theta", "kn", "dt_fraction"});
         const auto pthetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
         const double kn = r.number(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
-        for (double theta : pthetas) p.runs.push_back(make(theta, kn));
+        const double dt = r.number(*c, sec, "dt_fraction", 1, 1e4, "1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", 50);
+        for (double theta : pthetas) {
+          RunSpec run = make(theta, kn);
+          if (dt != 50) run.args.insert(run.args.end(), {"--dt-fraction", g(dt)});
+          p.runs.push_back(std::move(run));
+        }
       }
     }
     // Stiffness continuation inside one run: equilibrate at from_kn, ramp to kn.
