@@ -25,6 +25,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "chute_deck.hpp"
 #include "chute_liggghts.hpp"
@@ -111,6 +112,34 @@ std::string default_lmp() {
 }
 
 std::string default_deck(bool stage) { return stage ? default_continue_deck() : default_chute_deck("lammps"); }
+
+// A restart kept by --restart-out has a sidecar <restart>.json naming the
+// chute it holds; a stage must continue it with the same geometry, angle and
+// k_n (the deck takes the box from the restart but the bulk from the preset).
+std::string sidecar_of(const std::string& restart) { return restart + ".json"; }
+
+void check_restart_matches(const ChuteOptions& o) {
+  std::ifstream in(sidecar_of(o.restart_in));
+  if (!in) return;  // a restart from elsewhere: the user vouches for it
+  nlohmann::json side;
+  try {
+    side = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(fmt::format("--restart-in {}: its sidecar {} is not valid JSON", o.restart_in,
+                                 sidecar_of(o.restart_in)));
+  }
+  const std::string preset = side.value("preset", std::string());
+  const double theta = side.value("theta", std::nan("")), kn = side.value("kn", std::nan(""));
+  if (preset != o.preset)
+    throw UsageError(fmt::format("--restart-in {} holds a chute of geometry '{}', not --preset {}", o.restart_in,
+                                 preset, o.preset));
+  if (!(std::fabs(theta - o.theta) < 1e-9))
+    throw UsageError(fmt::format("--restart-in {} holds a chute at theta = {:g} deg, not --theta {:g}", o.restart_in,
+                                 theta, o.theta));
+  if (!(std::fabs(kn / o.kn_from - 1) < 1e-9))
+    throw UsageError(fmt::format("--restart-in {} holds a chute at k_n = {:g}, not --kn-from {:g}", o.restart_in, kn,
+                                 o.kn_from));
+}
 
 // Copies from to to through a temporary beside it, so `to` is either absent,
 // the old file or the whole new one.
@@ -236,6 +265,7 @@ void run_chute(const ChuteOptions& o) {
     if (!(o.kn_from > 0 && o.kn_from <= o.kn))
       throw UsageError(fmt::format("--kn-from = {:g}: expected the restart's k_n, 0 < kn_from <= --kn = {:g}",
                                    o.kn_from, o.kn));
+    check_restart_matches(o);
   } else if (o.kn_from > 0) {
     throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
   }
@@ -403,6 +433,8 @@ void run_chute(const ChuteOptions& o) {
     const std::string restart = dir + "/chute.restart";
     if (!fs::exists(restart)) throw std::runtime_error(fmt::format("the run wrote no restart ({})", restart));
     copy_atomically(restart, o.restart_out);
+    const nlohmann::json side = {{"preset", o.preset}, {"theta", o.theta}, {"kn", o.kn}, {"en", o.en}, {"et", o.et}};
+    analysis::write_file_atomically(sidecar_of(o.restart_out), side.dump(1) + "\n");
   }
   if (writer) {
     writer->set_status(out["status"].get<std::string>(),

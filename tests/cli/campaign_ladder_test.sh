@@ -53,6 +53,19 @@ with h5py.File(sys.argv[1], "r") as f:
     assert "block_Z" in f["series"] and len(f["series"]["block_Z"][()]) == 5, list(f["series"])
 PY
 
+# A kept restart names its chute (sidecar JSON): a stage of another angle,
+# geometry or starting stiffness is refused before LAMMPS starts.
+expect_refused() {  # message, then bagnold chute arguments
+  local msg="$1"; shift
+  local rc=0
+  "$bagnold" chute --kn 2e6 --restart-in "$out/work/$low.restart" "$@" >"$work/refused.log" 2>&1 || rc=$?
+  [[ $rc -eq 2 ]] || fail "expected exit 2 for: $*" "$work/refused.log"
+  grep -qF -- "$msg" "$work/refused.log" || fail "expected '$msg'" "$work/refused.log"
+}
+expect_refused "holds a chute at theta = 24 deg, not --theta 23" --preset quick --theta 23 --kn-from 2e5
+expect_refused "holds a chute of geometry 'quick', not --preset narrow" --preset narrow --theta 24 --kn-from 2e5
+expect_refused "holds a chute at k_n = 200000, not --kn-from 1e+06" --preset quick --theta 24 --kn-from 1e6
+
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 2 >"$work/again.log" 2>&1 || fail "re-run failed" "$work/again.log"
 grep -q "2 of 2 runs already complete, skipped" "$work/again.log" || fail "complete ladder not skipped" "$work/again.log"
 
