@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -218,6 +219,30 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
       << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
       << percent(r.de_over_ed_slabs.yy) << " (" << r.slabs_used << "/" << r.slabs_bulk << " slabs) | "
       << percent(r.de_over_ed_slabs.xy) << " | " << percent(r.de_over_ed.yy) << " |\n";
+  }
+  // Per angle: the stiffness from which on Z matches the binary estimate.
+  std::map<double, std::vector<const StiffnessRow*>> by_angle;
+  for (const auto& r : rows) by_angle[r.run->theta].push_back(&r);
+  o << "\nWhere the binary estimate holds (Z within 25 % of nu_c t_c for this and every stiffer run of the angle):\n\n";
+  for (auto& [theta, list] : by_angle) {
+    std::sort(list.begin(), list.end(), [](auto* a, auto* b) { return a->run->kn < b->run->kn; });
+    for (const auto& [label, member] : {std::pair{"ED", &StiffnessRow::Z_binary_ed},
+                                        std::pair{"chute", &StiffnessRow::Z_binary_chute}}) {
+      double from = NAN;
+      bool measured = false;
+      for (auto it = list.rbegin(); it != list.rend(); ++it) {
+        const Estimate zb = (*it)->*member;
+        if (!std::isfinite(zb.mean)) break;
+        measured = true;
+        if (std::fabs((*it)->run->Z.mean / zb.mean - 1.0) > 0.25) break;
+        from = (*it)->run->kn;
+      }
+      o << "- theta = " << num(theta) << " deg, nu_c from " << label << ": "
+        << (!measured ? std::string("not measured")
+                      : std::isfinite(from) ? "from k_n = " + num(from, 3) + " on"
+                                            : std::string("not at the stiffest run measured"))
+        << "\n";
+    }
   }
   o << "\nnu_c: new contacts per particle per tau; the chute's own count where the run measured it, and ED's "
        "collision rate per 1/gammadot at the chute's bulk phi times the chute's gammadot. DE/ED (slabs) is the mean "
