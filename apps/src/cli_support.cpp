@@ -4,6 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include <unistd.h>
 
 namespace bagnold::apps {
 
@@ -72,6 +77,43 @@ std::vector<double> parse_number_list(const std::string& flag, const std::string
     start = pos + 1;
   }
   return out;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Creates and removes a probe file in dir; the reason it failed, or "".
+std::string probe(const fs::path& dir) {
+  const fs::path file = dir / (".bagnold-probe-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(file);
+    if (!out) return "cannot create a file in " + dir.string();
+  }
+  std::error_code ec;
+  fs::remove(file, ec);
+  return "";
+}
+
+}  // namespace
+
+void check_writable_file(const std::string& flag, const std::string& path) {
+  if (path.empty()) throw UsageError(flag + " is empty (expected a file path)");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(flag + " " + path + " is a directory, not a file");
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec)) throw UsageError(flag + " " + path + ": folder " + parent.string() + " does not exist");
+  if (const auto why = probe(parent); !why.empty()) throw UsageError(flag + " " + path + ": " + why);
+}
+
+void check_writable_dir(const std::string& flag, const std::string& path) {
+  if (path.empty()) throw UsageError(flag + " is empty (expected a folder)");
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw UsageError(flag + " " + path + " is a file, not a folder");
+  fs::create_directories(path, ec);
+  if (ec) throw UsageError(flag + " " + path + ": cannot create the folder (" + ec.message() + ")");
+  if (const auto why = probe(path); !why.empty()) throw UsageError(flag + " " + path + ": " + why);
 }
 
 }  // namespace bagnold::apps

@@ -24,4 +24,11 @@ double parse_ratio(const std::string& flag, const std::string& text);
 // A plain number; the whole text must parse.
 double parse_number(const std::string& flag, const std::string& text);
 
+// Refuses, before any work starts, an output file the run could not write at
+// its end: an empty path, a directory, a missing or unwritable parent folder
+// (probed by creating and removing a file beside the target).
+void check_writable_file(const std::string& flag, const std::string& path);
+// The same for an output folder (created if missing).
+void check_writable_dir(const std::string& flag, const std::string& path);
+
 }  // namespace bagnold::apps

@@ -21,7 +21,8 @@ namespace {
 struct CampaignCliOptions {
   std::string preset;
   std::string out;
-  int jobs = 0;  // 0: one per core
+  int jobs = 0;  // 0: one per core (not given)
+  bool jobs_given = false;
   int np = 1;
   std::vector<std::string> emit;  // {"slurm", DIR}
   std::vector<std::string> only;
@@ -54,7 +55,8 @@ void print_report(const std::string& dir) {
 }
 
 int run(const CampaignCliOptions& o, bool validate) {
-  if (o.jobs < 0 || o.jobs > 1024) throw UsageError("--jobs = " + std::to_string(o.jobs) + " is outside 1..1024");
+  if (o.jobs_given && (o.jobs < 1 || o.jobs > 1024))
+    throw UsageError("--jobs = " + std::to_string(o.jobs) + " is outside 1..1024");
   const Preset preset = load_preset(o.preset, o.np);
   const std::string out = o.out.empty() ? "results/" + (validate ? std::string("validate") : preset.name) : o.out;
   if (o.list) {
@@ -66,11 +68,15 @@ int run(const CampaignCliOptions& o, bool validate) {
     if (o.emit.size() != 2 || o.emit[0] != "slurm")
       throw UsageError("--emit takes 'slurm DIR' (the only scheduler supported), got '" +
                        fmt::format("{}", fmt::join(o.emit, " ")) + "'");
+    if (!o.only.empty()) throw UsageError("--run and --emit: the emitted job set runs every run (each job is one --run)");
+    check_writable_dir("--emit slurm", o.emit[1]);
+    check_writable_dir("--out", out);
     const int n = emit_slurm(preset, o.emit[1], out);
     fmt::print("wrote {} Slurm job scripts, submit.sh and merge.sh to {} (results: {})\n", n, o.emit[1], out);
     fmt::print("submit with: bash {}/submit.sh\n", o.emit[1]);
     return 0;
   }
+  check_writable_dir("--out", out);
   CampaignOptions co;
   co.out_dir = out;
   co.jobs = o.jobs == 0 ? default_jobs() : o.jobs;
@@ -84,7 +90,8 @@ int run(const CampaignCliOptions& o, bool validate) {
 }
 
 void add_common(CLI::App* cmd, CampaignCliOptions& o) {
-  cmd->add_option("--jobs", o.jobs, "runs at once (default: one per core)");
+  cmd->add_option("--jobs", o.jobs, "runs at once, 1..1024 (default: one per core)")
+      ->each([&o](const std::string&) { o.jobs_given = true; });
   cmd->add_option("--np", o.np, "MPI ranks per LAMMPS/LIGGGHTS run")->capture_default_str();
   cmd->add_option("--out", o.out, "results folder (default: results/<preset name>, validate: results/validate)");
   cmd->add_flag("--list", o.list, "print the run list and exit");

@@ -269,6 +269,10 @@ void run_chute(const ChuteOptions& o) {
   } else if (o.kn_from > 0) {
     throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
   }
+  // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
+  if (!o.out.empty()) check_writable_file("--out", o.out);
+  if (!o.restart_out.empty()) check_writable_file("--restart-out", o.restart_out);
+  if (!o.workdir.empty()) check_writable_dir("--workdir", o.workdir);
   std::string dir = o.workdir;
   if (dir.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();

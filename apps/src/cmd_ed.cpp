@@ -224,6 +224,9 @@ void run_ed(const EdOptions& o) {
   const auto& cfg = run->config();
   std::string checkpoint_path = o.checkpoint;
   if (checkpoint_path.empty()) checkpoint_path = !o.resume.empty() ? o.resume : (o.out.empty() ? "ed.ckpt" : o.out + ".ckpt");
+  // Every output is checked before the run: a run must not be lost at its end.
+  if (!o.out.empty()) check_writable_file("--out", o.out);
+  if (checkpoint_every > 0) check_writable_file("--checkpoint", checkpoint_path);
   const auto n = static_cast<double>(cfg.n);
   const std::uint64_t ckpt_chunk = checkpoint_every > 0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(checkpoint_every * n)) : 0;
   const bool progress = isatty(fileno(stderr)) != 0;

@@ -105,6 +105,27 @@ bagnold_cli_test(preset_ladder_one_rung 2 "chute.ladder\\[0\\].kn needs at least
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_one_rung.toml --list)
 bagnold_cli_test(preset_ladder_conflict 2 "stage 'chute_lammps_theta24_kn2e5' is also a run of another table with other settings"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_conflict.toml --list)
+# Outputs are checked before any work starts (a run is never lost at its end).
+bagnold_cli_test(ed_out_unwritable 2 "--out /proc/x.h5: cannot create a file in /proc"
+                 ed --out /proc/x.h5 --equilibrate 10 --average 10)
+bagnold_cli_test(ed_out_directory 2 "--out /tmp is a directory, not a file"
+                 ed --out /tmp --equilibrate 10 --average 10)
+bagnold_cli_test(ed_checkpoint_unwritable 2 "--checkpoint /proc/c.ckpt: cannot create a file in /proc"
+                 ed --checkpoint /proc/c.ckpt --checkpoint-every 5 --equilibrate 10 --average 10)
+bagnold_cli_test(chute_out_missing_folder 2 "--out /nonexistent/x.h5: folder /nonexistent does not exist"
+                 chute --out /nonexistent/x.h5 --preset quick)
+bagnold_cli_test(chute_restart_out_directory 2 "--restart-out /tmp is a directory, not a file"
+                 chute --restart-out /tmp --preset quick)
+bagnold_cli_test(chute_workdir_uncreatable 2 "--workdir /proc/w: cannot create the folder"
+                 chute --workdir /proc/w --preset quick)
+bagnold_cli_test(campaign_out_uncreatable 2 "--out /proc/results: cannot create the folder"
+                 campaign --preset quick --out /proc/results)
+bagnold_cli_test(campaign_emit_uncreatable 2 "--emit slurm /proc/jobs: cannot create the folder"
+                 campaign --preset quick --emit slurm /proc/jobs)
+bagnold_cli_test(campaign_emit_with_run 2 "--run and --emit: the emitted job set runs every run"
+                 campaign --preset quick --emit slurm /tmp/bagnold-never --run ed_phi0.520_n500)
+bagnold_cli_test(validate_jobs_zero 2 "--jobs = 0 is outside 1..1024"
+                 validate --jobs 0)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)
