@@ -61,6 +61,7 @@ struct ChuteOptions {
   double kn_from = 0;
   std::string restart_out;  // keep the final state here (for the next stage)
   bool calibrated = false;
+  bool t_equil_given = false, t_sample_given = false;
   long seed = 52391;
   bool keep = false;
 };
@@ -229,18 +230,53 @@ std::string result_status(const std::string& fix_status) {
   return analysis::status::no_steady_state;  // too-short
 }
 
+// Every number of the command line against its range, before anything runs
+// (the same ranges as the presets' [chute] tables where both have the key).
+void validate_numbers(const ChuteOptions& o, const Preset& p) {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) throw UsageError(what);
+  };
+  check(o.theta > 0 && o.theta < 90, fmt::format("--theta {}: expected 0 < theta < 90 (degrees)", o.theta));
+  check(o.kn >= 1e2 && o.kn <= 1e10, fmt::format("--kn {:g}: expected 1e2 <= k_n <= 1e10 (mg/d)", o.kn));
+  check(o.en > 0 && o.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
+  check(o.et >= -1 && o.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
+  check(o.np >= 1 && o.np <= 4096, fmt::format("--np {}: expected 1 <= np <= 4096", o.np));
+  check(o.dt_fraction >= 1 && o.dt_fraction <= 1e4,
+        fmt::format("--dt-fraction {:g}: expected 1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", o.dt_fraction));
+  if (o.t_equil_given)
+    check(o.t_equil >= 0 && o.t_equil <= 1e5, fmt::format("--t-equil {:g}: expected 0 <= t_equil <= 1e5 tau", o.t_equil));
+  // fix bagnold/slab needs 4 blocks for a status and error bars.
+  const double t_min = 4 * p.block_tau;
+  if (o.t_sample_given)
+    check(o.t_sample >= t_min && o.t_sample <= 1e5,
+          fmt::format("--t-sample {:g}: expected {:g} <= t_sample <= 1e5 tau (at least 4 blocks of {:g} tau)", o.t_sample,
+                      t_min, p.block_tau));
+  check(o.u_surface == -1 || (o.u_surface >= 0 && o.u_surface <= 100),
+        fmt::format("--u-surface {:g}: expected -1 (the deck's estimate) or 0 <= u_surface <= 100 (g d)^1/2", o.u_surface));
+  // The decks seed three generators with seed, seed + 1 and seed + 2 (LAMMPS: positive ints).
+  check(o.seed >= 1 && o.seed <= 2147483644, fmt::format("--seed {}: expected 1 <= seed <= 2147483644", o.seed));
+  if (!o.lmp.empty()) {
+    if (o.lmp.find('/') != std::string::npos) {
+      check(fs::is_regular_file(o.lmp) && ::access(o.lmp.c_str(), X_OK) == 0,
+            fmt::format("--lmp {}: no such executable file", o.lmp));
+    } else {
+      bool found = false;
+      const char* path = std::getenv("PATH");
+      std::stringstream dirs(path ? path : "");
+      for (std::string d; !found && std::getline(dirs, d, ':');)
+        found = !d.empty() && ::access((fs::path(d) / o.lmp).c_str(), X_OK) == 0;
+      check(found, fmt::format("--lmp {}: not found on PATH", o.lmp));
+    }
+  }
+}
+
 void run_chute(const ChuteOptions& o) {
   const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
   const Preset p = preset_named(o.preset);
-  if (!(o.theta > 0 && o.theta < 90)) throw UsageError(fmt::format("--theta {}: expected 0 < theta < 90 (degrees)", o.theta));
-  if (!(o.kn > 0)) throw UsageError(fmt::format("--kn {}: expected k_n > 0 (mg/d)", o.kn));
-  if (!(o.en > 0 && o.en <= 1)) throw UsageError(fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
-  if (!(o.et >= -1 && o.et <= 1)) throw UsageError(fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
-  if (o.np < 1) throw UsageError(fmt::format("--np {}: expected >= 1", o.np));
-  if (!(o.dt_fraction >= 1)) throw UsageError(fmt::format("--dt-fraction {}: expected >= 1", o.dt_fraction));
+  validate_numbers(o, p);
   const bool stage = !o.restart_in.empty();
-  const double t_equil = o.t_equil >= 0 ? o.t_equil : stage ? p.t_stage_equil : p.t_equil;
-  const double t_sample = o.t_sample > 0 ? o.t_sample : p.t_sample;
+  const double t_equil = o.t_equil_given ? o.t_equil : stage ? p.t_stage_equil : p.t_equil;
+  const double t_sample = o.t_sample_given ? o.t_sample : p.t_sample;
   if (o.engine != "lammps" && o.engine != "liggghts")
     throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
   const bool liggghts = o.engine == "liggghts";
@@ -516,8 +552,10 @@ void register_chute(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "result file (HDF5, written atomically)");
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
-  cmd->add_option("--t-equil", o->t_equil, "equilibration in tau (default: the preset's)");
-  cmd->add_option("--t-sample", o->t_sample, "measurement in tau (default: the preset's)");
+  cmd->add_option("--t-equil", o->t_equil, "equilibration in tau, 0..1e5 (default: the preset's; a stage's: 20)")
+      ->each([o](const std::string&) { o->t_equil_given = true; });
+  cmd->add_option("--t-sample", o->t_sample, "measurement in tau, >= 4 blocks (12 tau) (default: the preset's)")
+      ->each([o](const std::string&) { o->t_sample_given = true; });
   cmd->add_option("--dt-fraction", o->dt_fraction, "dt = t_c / this")->capture_default_str();
   cmd->add_flag("--calibrated", o->calibrated, "damping calibrated for the velocity-Verlet dt (bagnold/silbert)");
   cmd->add_option("--u-surface", o->u_surface, "initial Bagnold-profile surface velocity (-1: deck's estimate)")

@@ -126,6 +126,25 @@ bagnold_cli_test(campaign_emit_with_run 2 "--run and --emit: the emitted job set
                  campaign --preset quick --emit slurm /tmp/bagnold-never --run ed_phi0.520_n500)
 bagnold_cli_test(validate_jobs_zero 2 "--jobs = 0 is outside 1..1024"
                  validate --jobs 0)
+# Every chute number is checked against its range before LAMMPS starts.
+bagnold_cli_test(chute_t_equil_negative 2 "--t-equil -1: expected 0 <= t_equil <= 1e5 tau"
+                 chute --preset quick --t-equil -1)
+bagnold_cli_test(chute_t_sample_zero 2 "--t-sample 0: expected 12 <= t_sample <= 1e5 tau"
+                 chute --preset quick --t-sample 0)
+bagnold_cli_test(chute_u_surface_negative 2 "--u-surface -5: expected -1 .the deck's estimate. or 0 <= u_surface <= 100"
+                 chute --preset quick --u-surface -5)
+bagnold_cli_test(chute_seed_negative 2 "--seed -1: expected 1 <= seed <= 2147483644"
+                 chute --preset quick --seed -1)
+bagnold_cli_test(chute_lmp_missing 2 "--lmp /nonexistent/lmp: no such executable file"
+                 chute --preset quick --lmp /nonexistent/lmp)
+bagnold_cli_test(chute_lmp_not_on_path 2 "--lmp no-such-lmp-here: not found on PATH"
+                 chute --preset quick --lmp no-such-lmp-here)
+bagnold_cli_test(chute_kn_huge 2 "--kn 1e\\+308: expected 1e2 <= k_n <= 1e10"
+                 chute --preset quick --kn 1e308)
+bagnold_cli_test(chute_dt_fraction_small 2 "--dt-fraction 0.5: expected 1 <= dt_fraction <= 1e4"
+                 chute --preset quick --dt-fraction 0.5)
+bagnold_cli_test(chute_np_zero 2 "--np 0: expected 1 <= np <= 4096"
+                 chute --preset quick --np 0)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)
