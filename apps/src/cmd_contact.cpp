@@ -28,6 +28,8 @@ constexpr double kNoCoulombXmu = 1e4;
 void run_contact(const ContactOptions& o) {
   const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
   const double ratio = parse_ratio("--kt-ratio", o.kt_ratio);
+  if (!(o.kn > 0 && o.kn <= 1e15))
+    throw UsageError(fmt::format("--kn: k_n = {:g} is outside the valid range 0 < k_n <= 1e15 mg/d", o.kn));
   const auto c = theory::silbert_contact(o.kn, o.en, o.et, ratio);
   const double dt = theory::recommended_timestep(c.t_c, o.dt_fraction);
   const std::string pair_style = fmt::format("pair_style gran/hooke/history {:.10g} {:.10g} {:.10g} {:.10g} {:g} 1",

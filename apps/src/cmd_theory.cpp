@@ -1,4 +1,5 @@
 // bagnold theory: kinetic-theory Bagnold coefficients over a phi list.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,11 +41,21 @@ void run_theory(const TheoryOptions& o) {
   const auto model = theory::make_contact_value_model(o.gc);
   // Everything is computed before anything is printed: a bad phi late in the
   // list leaves no partial table behind.
+  if (o.sensitivity && format == OutputFormat::csv)
+    throw UsageError("--sensitivity has no csv form: use --format table or json");
   std::vector<Row> rows;
   for (double phi : phis) {
     const double gc = (*model)(phi);
     rows.push_back({phi, gc, theory::bagnold_coefficients(phi, gc, o.en, o.et),
                     o.sensitivity ? theory::sensitivities(phi, gc, o.en, o.et) : theory::Sensitivity{}});
+    if (!(phi >= 1e-6)) throw UsageError(fmt::format("--phi {:g} is outside the valid range 1e-6 <= phi < 0.64", phi));
+    if (!(gc > 0 && gc <= 1e12))
+      throw UsageError(fmt::format("g_c = {:g} at phi = {:g} (--gc {}) is outside the valid range 0 < g_c <= 1e12", gc, phi, o.gc));
+    // Whatever else makes a result that is not a finite number is refused, naming the input.
+    const auto& b = rows.back().b;
+    for (const double v : {b.T, b.Bxx, b.Byy, b.Bzz, b.Bxy})
+      if (!std::isfinite(v))
+        throw UsageError(fmt::format("phi = {:g} with g_c = {:g} (--gc {}) gives a result that is not a finite number", phi, gc, o.gc));
   }
   switch (format) {
     case OutputFormat::json: {

@@ -3,6 +3,7 @@
 // mapping of errors to exit codes: 0 ok, 2 bad input, 1 anything else.
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,20 @@ int main(int argc, char** argv) {
   bagnold::apps::register_campaign(app);
   bagnold::apps::register_validate(app);
 
+  // An unknown first word is named, with the valid subcommands (CLI11 would
+  // only say that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string valid;
+    bool known = false;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      valid += (valid.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      fmt::print(stderr, "bagnold: error: unknown subcommand '{}' (valid: {})\n", argv[1], valid);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

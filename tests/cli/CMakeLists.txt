@@ -145,6 +145,17 @@ bagnold_cli_test(chute_dt_fraction_small 2 "--dt-fraction 0.5: expected 1 <= dt_
                  chute --preset quick --dt-fraction 0.5)
 bagnold_cli_test(chute_np_zero 2 "--np 0: expected 1 <= np <= 4096"
                  chute --preset quick --np 0)
+# Inputs whose result would not be a finite number, unknown subcommands, ignored flags.
+bagnold_cli_test(theory_phi_tiny 2 "--phi 1e-200 is outside the valid range 1e-6 <= phi < 0.64"
+                 theory --phi 1e-200)
+bagnold_cli_test(theory_gc_huge 2 "g_c = 1e\\+308 at phi = 0.5 .--gc 1e308. is outside the valid range 0 < g_c <= 1e12"
+                 theory --phi 0.5 --gc 1e308)
+bagnold_cli_test(theory_sensitivity_csv 2 "--sensitivity has no csv form"
+                 theory --sensitivity --format csv)
+bagnold_cli_test(contact_kn_huge 2 "--kn: k_n = 1e\\+308 is outside the valid range 0 < k_n <= 1e15"
+                 contact --kn 1e308)
+bagnold_cli_test(unknown_subcommand 2 "unknown subcommand 'frobnicate' .valid: theory, contact, chute, ed, report, campaign, validate."
+                 frobnicate)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)
