@@ -236,10 +236,17 @@ Study load_study(const std::string& dir) {
   Study s;
   s.dir = dir;
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".h5" &&
-        entry.path().filename() != "summary.h5")
+  try {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() != ".h5" || entry.path().filename() == "summary.h5") continue;
+      std::error_code ec;
+      if (!entry.is_regular_file(ec))
+        throw ResultFileError(entry.path().string() + ": not a regular file" + (ec ? " (" + ec.message() + ")" : ""));
       files.push_back(entry.path());
+    }
+  } catch (const fs::filesystem_error& e) {
+    throw ResultFileError(dir + ": cannot list the folder (" + e.code().message() + ")");
+  }
   std::sort(files.begin(), files.end());
   for (const auto& path : files) {
     const auto r = ResultFile::read(path.string());

@@ -21,6 +21,12 @@ struct ReportCliOptions {
 void run_report(const ReportCliOptions& o) {
   if (!std::filesystem::is_directory(o.dir))
     throw UsageError("DIR = '" + o.dir + "' is not a directory of result files");
+  {
+    // Checked before anything is written: a report of no runs would only litter the folder.
+    const auto study = analysis::load_study(o.dir);
+    if (study.ed.empty() && study.chute.empty())
+      throw UsageError("DIR = '" + o.dir + "' holds no result files (<run>.h5 of kind ed or chute)");
+  }
   analysis::ReportOptions opts;
   opts.dir = o.dir;
   opts.figures = !o.no_figures;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -484,6 +485,9 @@ void Run::save_checkpoint(const std::string& path) const {
 }
 
 std::unique_ptr<Run> Run::resume(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw CheckpointError("checkpoint '" + path + "' is not a file" + (ec ? " (" + ec.message() + ")" : ""));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError("checkpoint '" + path + "' cannot be opened");
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

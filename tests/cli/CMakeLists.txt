@@ -156,6 +156,11 @@ bagnold_cli_test(contact_kn_huge 2 "--kn: k_n = 1e\\+308 is outside the valid ra
                  contact --kn 1e308)
 bagnold_cli_test(unknown_subcommand 2 "unknown subcommand 'frobnicate' .valid: theory, contact, chute, ed, report, campaign, validate."
                  frobnicate)
+# Unreadable inputs are named, never raw C++ errors (exit 2).
+bagnold_cli_test(ed_resume_directory 2 "checkpoint '/tmp' is not a file"
+                 ed --resume /tmp)
+bagnold_cli_test(report_empty_folder 2 "holds no result files"
+                 report ${CMAKE_CURRENT_SOURCE_DIR}/presets)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)
