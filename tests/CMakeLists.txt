@@ -59,12 +59,10 @@ target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_
 
 # apps/: campaign bookkeeping without simulations.
 bagnold_add_gtest(apps_tests
-  SOURCES apps/test_campaign.cpp ${PROJECT_SOURCE_DIR}/apps/src/campaign.cpp
-          ${PROJECT_SOURCE_DIR}/apps/src/chute_deck.cpp ${PROJECT_SOURCE_DIR}/apps/src/cli_support.cpp
-  LIBS bagnold::analysis bagnold::theory ${HDF5_C_LIBRARIES} CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-       tomlplusplus::tomlplusplus
+  SOURCES apps/test_campaign.cpp
+  LIBS bagnold::apps ${HDF5_C_LIBRARIES}
   LABELS unit)
-target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_include_directories(apps_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(apps_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
 
 # Diagnostics core (plugin/core): engine-independent, hand-built particles and contacts.
@@ -104,11 +102,9 @@ if(TARGET bagnold-liggghts)
                    --gtest_also_run_disabled_tests)
   set_tests_properties(LiggghtsChuteDeck.QuickPresetTwoRanks_slow PROPERTIES LABELS "liggghts;slow" TIMEOUT 1200)
   bagnold_add_gtest(chute_liggghts_tests
-    SOURCES liggghts/test_chute_liggghts.cpp ${PROJECT_SOURCE_DIR}/apps/src/chute_liggghts.cpp
-            ${PROJECT_SOURCE_DIR}/apps/src/chute_deck.cpp
-    LIBS fmt::fmt
+    SOURCES liggghts/test_chute_liggghts.cpp
+    LIBS bagnold::apps
     LABELS unit)
-  target_include_directories(chute_liggghts_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
   target_compile_definitions(chute_liggghts_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
   if(TARGET bagnold-lmp)
     add_dependencies(liggghts_tests bagnold-lmp)

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "cli_support.hpp"
+#include "commands.hpp"
 
 #ifndef BAGNOLD_INPUTS_DIR
 #define BAGNOLD_INPUTS_DIR ""
@@ -55,7 +57,9 @@ class PresetReader {
     const std::string name = section + "." + key;
     const toml::node* node = t.get(key);
     if (!node) {
-      if (required) fail(name, std::string("is missing (expected a number or a list, ") + range + ")");
+      if (required)
+        fail(name, std::string("is missing (expected a number or a list of numbers") +
+                       (std::string(range) == "a number" ? "" : std::string(", ") + range) + ")");
       return fallback;
     }
     std::vector<double> out;
@@ -109,7 +113,12 @@ class PresetReader {
   std::string path_;
 };
 
-std::string g(double v) { return fmt::format("{:g}", v); }
+// Enough digits that a value reaches the command unchanged (a seed of 2^32 - 1 too).
+// Numbers in a preset are type-checked here; their ranges are checked by the
+// command that reads them (check_run_arguments), so both accept the same values.
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
+std::string g(double v) { return fmt::format("{:.15g}", v); }
 
 std::string kn_tag(double kn) {
   const int e = static_cast<int>(std::floor(std::log10(kn) + 1e-9));
@@ -132,26 +141,26 @@ void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::v
   const auto* arr = node->as_array();
   if (!arr) r.fail("chute.ladder", "must be an array of tables [[chute.ladder]]");
   const std::string geometry = r.word(chute, "chute", "geometry", {"quick", "narrow", "paper"}, "quick");
-  const double en = r.number(chute, "chute", "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
-  const double et = r.number(chute, "chute", "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
+  const double en = r.number(chute, "chute", "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(chute, "chute", "et", -kAny, kAny, "a number", 0.9);
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const std::string sec = "chute.ladder[" + std::to_string(i) + "]";
     const auto* c = arr->get(i)->as_table();
     if (!c) r.fail(sec, "must be a table");
     r.only_keys(*c, sec, {"theta", "kn", "dt_fraction", "t_equil_first", "t_sample_first", "t_equil", "t_sample"});
-    const auto thetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
-    const auto kns = r.numbers(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
+    const auto thetas = r.numbers(*c, sec, "theta", -kAny, kAny, "a number");
+    const auto kns = r.numbers(*c, sec, "kn", -kAny, kAny, "a number");
     if (kns.size() < 2) r.fail(sec + ".kn", "needs at least two stiffnesses (the first is built, the rest continued)");
     for (std::size_t k = 1; k < kns.size(); ++k)
       if (!(kns[k] > kns[k - 1])) r.fail(sec + ".kn[" + std::to_string(k) + "]", "must be stiffer than the one before (a ladder climbs)");
-    auto dts = r.numbers(*c, sec, "dt_fraction", 1, 1e4, "1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", false, {50});
+    auto dts = r.numbers(*c, sec, "dt_fraction", -kAny, kAny, "a number", false, {50});
     if (dts.size() == 1) dts.assign(kns.size(), dts[0]);
     if (dts.size() != kns.size())
       r.fail(sec + ".dt_fraction", fmt::format("has {} values for {} stiffnesses (give one, or one per stiffness)", dts.size(), kns.size()));
-    const auto t_equil = r.numbers(*c, sec, "t_equil", 0, 1e5, "0 <= t_equil <= 1e5 tau (re-equilibration of each later stage)", false);
-    const auto t_first = r.numbers(*c, sec, "t_equil_first", 0, 1e5, "0 <= t_equil_first <= 1e5 tau (equilibration of the first stage)", false);
-    const auto t_sample = r.numbers(*c, sec, "t_sample", 1, 1e5, "1 <= t_sample <= 1e5 tau (measurement of each later stage)", false);
-    const auto t_sample_first = r.numbers(*c, sec, "t_sample_first", 1, 1e5, "1 <= t_sample_first <= 1e5 tau (measurement of the first stage)", false);
+    const auto t_equil = r.numbers(*c, sec, "t_equil", -kAny, kAny, "a number", false);
+    const auto t_first = r.numbers(*c, sec, "t_equil_first", -kAny, kAny, "a number", false);
+    const auto t_sample = r.numbers(*c, sec, "t_sample", -kAny, kAny, "a number", false);
+    const auto t_sample_first = r.numbers(*c, sec, "t_sample_first", -kAny, kAny, "a number", false);
     if (t_equil.size() > 1 || t_sample.size() > 1 || t_first.size() > 1 || t_sample_first.size() > 1)
       r.fail(sec, "t_equil_first, t_sample_first, t_equil and t_sample are single numbers");
     for (double theta : thetas) {
@@ -220,15 +229,16 @@ Preset load_preset(const std::string& name_or_path, int np) {
 
   if (const auto* ed = root["ed"].as_table()) {
     r.only_keys(*ed, "ed", {"phi", "n", "en", "et", "shear", "equilibrate", "average", "seed", "tc"});
-    const auto phis = r.numbers(*ed, "ed", "phi", 0.01, 0.63, "0.01 <= phi <= 0.63");
-    const auto ns = r.numbers(*ed, "ed", "n", 4, 1e7, "4 <= n <= 1e7");
-    const double en = r.number(*ed, "ed", "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
-    const double et = r.number(*ed, "ed", "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
-    const double shear = r.number(*ed, "ed", "shear", 0.0, 1e6, "0 <= shear", 1.0);
-    const double eq = r.number(*ed, "ed", "equilibrate", 0, 1e9, "0 <= collisions per particle", 2e4);
-    const double av = r.number(*ed, "ed", "average", 1, 1e9, "1 <= collisions per particle", 2e4);
-    const double seed = r.number(*ed, "ed", "seed", 0, 4294967295.0, "0 <= seed < 2^32", 1);
-    const double tc = r.number(*ed, "ed", "tc", 0, 1e9, "tc >= 0 (0: no TC model)", 0);
+    // Types here; ranges where `bagnold ed` reads them (check_run_arguments below).
+    const auto phis = r.numbers(*ed, "ed", "phi", -kAny, kAny, "a number");
+    const auto ns = r.numbers(*ed, "ed", "n", -kAny, kAny, "a number");
+    const double en = r.number(*ed, "ed", "en", -kAny, kAny, "a number", 0.9);
+    const double et = r.number(*ed, "ed", "et", -kAny, kAny, "a number", 0.9);
+    const double shear = r.number(*ed, "ed", "shear", -kAny, kAny, "a number", 1.0);
+    const double eq = r.number(*ed, "ed", "equilibrate", -kAny, kAny, "a number", 2e4);
+    const double av = r.number(*ed, "ed", "average", -kAny, kAny, "a number", 2e4);
+    const double seed = r.number(*ed, "ed", "seed", -kAny, kAny, "a number", 1);
+    const double tc = r.number(*ed, "ed", "tc", -kAny, kAny, "a number", 0);
     for (double n : ns)
       for (double phi : phis) {
         RunSpec s;
@@ -247,11 +257,11 @@ Preset load_preset(const std::string& name_or_path, int np) {
     const std::string geometry = r.word(*t, section, "geometry", {"quick", "narrow", "paper"}, "quick");
     // The grid theta x kn; a table with ladders may have none.
     const bool grid_required = !t->get("ladder");
-    const auto thetas = r.numbers(*t, section, "theta", 0, 60, "0 <= theta <= 60 deg", grid_required);
-    const auto kns = r.numbers(*t, section, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d", grid_required);
+    const auto thetas = r.numbers(*t, section, "theta", -kAny, kAny, "a number", grid_required);
+    const auto kns = r.numbers(*t, section, "kn", -kAny, kAny, "a number", grid_required);
     if (thetas.empty() != kns.empty()) r.fail(section, "needs both theta and kn for its grid, or neither");
-    const double en = r.number(*t, section, "en", 1e-6, 1.0, "0 < e_n <= 1", 0.9);
-    const double et = r.number(*t, section, "et", -1.0, 1.0, "-1 <= e_t <= 1", 0.9);
+    const double en = r.number(*t, section, "en", -kAny, kAny, "a number", 0.9);
+    const double et = r.number(*t, section, "et", -kAny, kAny, "a number", 0.9);
     auto make = [&](double theta, double kn) {
       RunSpec s;
       s.kind = "chute";
@@ -273,9 +283,9 @@ Preset load_preset(const std::string& name_or_path, int np) {
         const auto* c = arr->get(i)->as_table();
         if (!c) r.fail(sec, "must be a table");
         r.only_keys(*c, sec, {"theta", "kn", "dt_fraction"});
-        const auto pthetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
-        const double kn = r.number(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
-        const double dt = r.number(*c, sec, "dt_fraction", 1, 1e4, "1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", 50);
+        const auto pthetas = r.numbers(*c, sec, "theta", -kAny, kAny, "a number");
+        const double kn = r.number(*c, sec, "kn", -kAny, kAny, "a number");
+        const double dt = r.number(*c, sec, "dt_fraction", -kAny, kAny, "a number", 50);
         for (double theta : pthetas) {
           RunSpec run = make(theta, kn);
           if (dt != 50) run.args.insert(run.args.end(), {"--dt-fraction", g(dt)});
@@ -293,9 +303,9 @@ Preset load_preset(const std::string& name_or_path, int np) {
         const auto* c = arr->get(i)->as_table();
         if (!c) r.fail(sec, "must be a table");
         r.only_keys(*c, sec, {"theta", "kn", "from_kn"});
-        const auto cthetas = r.numbers(*c, sec, "theta", 0, 60, "0 <= theta <= 60 deg");
-        const double kn = r.number(*c, sec, "kn", 1e2, 1e10, "1e2 <= k_n <= 1e10 mg/d");
-        const double from = r.number(*c, sec, "from_kn", 1e2, 1e10, "1e2 <= from_kn <= 1e10 mg/d");
+        const auto cthetas = r.numbers(*c, sec, "theta", -kAny, kAny, "a number");
+        const double kn = r.number(*c, sec, "kn", -kAny, kAny, "a number");
+        const double from = r.number(*c, sec, "from_kn", -kAny, kAny, "a number");
         if (!(from < kn)) r.fail(sec + ".from_kn", "must be softer than kn (continuation goes stiffer)");
         for (double theta : cthetas) {
           RunSpec s = make(theta, kn);
@@ -313,6 +323,15 @@ Preset load_preset(const std::string& name_or_path, int np) {
   std::set<std::string> ids;
   for (const auto& s : p.runs)
     if (!ids.insert(s.id).second) r.fail("runs", "repeat: '" + s.id + "' appears twice");
+  // Each run's arguments are checked by the command that will read them, so
+  // a preset and the command line accept the same values.
+  for (const auto& s : p.runs) {
+    try {
+      check_run_arguments(s.args);
+    } catch (const UsageError& e) {
+      throw UsageError(path + ": run '" + s.id + "': " + e.what());
+    }
+  }
   if (p.runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute] or [liggghts] table)");
   return p;
 }

@@ -540,7 +540,7 @@ void run_chute(const ChuteOptions& o) {
 
 }  // namespace
 
-void register_chute(CLI::App& app) {
+void register_chute(CLI::App& app, bool check_only) {
   auto o = std::make_shared<ChuteOptions>();
   auto* cmd = app.add_subcommand("chute", "Run a DE chute flow in bagnold-lmp and summarise its bulk (B_ij, Z, force ratio)");
   cmd->add_option("--theta", o->theta, "incline angle in degrees (steady flow for ~21-25)")->capture_default_str();
@@ -575,7 +575,10 @@ void register_chute(CLI::App& app) {
   cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");
   cmd->add_option("--workdir", o->workdir, "run directory (kept; default: a temporary one, removed)");
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");
-  cmd->callback([o] { run_chute(*o); });
+  cmd->callback([o, check_only] {
+    if (!check_only) return run_chute(*o);
+    validate_numbers(*o, preset_named(o->preset));
+  });
 }
 
 }  // namespace bagnold::apps

@@ -261,7 +261,7 @@ void run_ed(const EdOptions& o) {
 
 }  // namespace
 
-void register_ed(CLI::App& app) {
+void register_ed(CLI::App& app, bool check_only) {
   auto o = std::make_shared<EdOptions>();
   auto* cmd = app.add_subcommand("ed", "Event-driven simple shear of rough inelastic hard spheres (Lees-Edwards)");
   struct Flag {
@@ -295,7 +295,14 @@ void register_ed(CLI::App& app) {
   cmd->add_option("--checkpoint", o->checkpoint, "checkpoint path (default: the --resume file, else <out>.ckpt or ed.ckpt)");
   cmd->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
-  cmd->callback([o] { run_ed(*o); });
+  cmd->callback([o, check_only] {
+    if (!check_only) return run_ed(*o);
+    try {
+      (void)config_from(*o);
+    } catch (const ed::InvalidInput& e) {
+      throw UsageError(e.what());
+    }
+  });
 }
 
 }  // namespace bagnold::apps

@@ -161,6 +161,16 @@ bagnold_cli_test(ed_resume_directory 2 "checkpoint '/tmp' is not a file"
                  ed --resume /tmp)
 bagnold_cli_test(report_empty_folder 2 "holds no result files"
                  report ${CMAKE_CURRENT_SOURCE_DIR}/presets)
+# A preset and the command line accept the same values: every run of a preset
+# is checked by the command that will read it (one range per parameter).
+bagnold_cli_test(preset_range_phi063 2 "run 'ed_phi0.630_n500': phi = 0.63 is outside the valid range 0 < phi <= 0.62"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_phi063.toml --list)
+bagnold_cli_test(preset_range_nfrac 2 "run 'ed_phi0.550_n256.5': --n = 256.5 is outside the valid range: an integer"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_nfrac.toml --list)
+bagnold_cli_test(preset_range_shear0 2 "--shear = 0 is outside the valid range gammadot > 0"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_shear0.toml --list)
+bagnold_cli_test(preset_range_ladder_tsample 2 "run 'chute_lammps_theta24_kn2e6_from2e5': --t-sample 5: expected 12 <= t_sample"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_ladder_tsample.toml --list)
 # A campaign re-runs a chute result written with another version of its deck
 # and skips one written with the current deck (a short real chute: label lammps).
 if(TARGET bagnold-lmp)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "bagnold/diagnostics/contacts.hpp"
 #include "bagnold/diagnostics/slab.hpp"
 #include "bagnold/diagnostics/slab_output.hpp"
 #include "bagnold/diagnostics/slab_recorder.hpp"
@@ -272,4 +273,39 @@ TEST(SlabRecorder, OutputsFollowTheSamples) {
   // Once sampled, set_box no longer rebuilds the averager.
   rec.set_box(12.0, 0.0);
   EXPECT_EQ(rec.vector(8), 2.0);
+}
+
+// The coupled coord compute's collision rate (its vector's last entry) is
+// block-averaged beside Z; P(Z) is read from the entries before the tail.
+// Unmeasured (NaN) rates give null, never a number.
+TEST(SlabRecorder, CollisionRateBesideZ) {
+  const auto args = bd::parse_slab_fix_args("fix bagnold/slab", {"1", "0", "4", "4", "block", "2", "coord", "c"});
+  auto json_for = [&](const std::vector<double>& rates) -> std::string {
+    bd::SlabRecorder rec(args);
+    rec.set_box(6.0, 0.0);
+    bd::SlabSums sums(4);
+    sums.add_particle(1, particle(1.5, {0.2, 0.0, 0.0}));
+    long long step = 0;
+    for (double rate : rates) {
+      // zmax 2: Z, particles, P(0), P(1), P(2), young per particle, rate.
+      const std::vector<double> v{1.0, 4.0, 0.25, 0.5, 0.25, 0.5 * rate, rate};
+      EXPECT_EQ(static_cast<int>(v.size()), bd::coordination_vector_size(2));
+      rec.add_slabs(sums, ++step);
+      rec.add_coordination(v.data(), static_cast<int>(v.size()));
+    }
+    return rec.json(0.01);
+  };
+  const std::string measured = json_for({1.0, 2.0, 3.0, 4.0});
+  EXPECT_NE(measured.find("\"Z\": {\"mean\": 1, \"err\": 0, \"blocks\": 2},\n"
+                          "  \"P_Z\": [0.25, 0.5, 0.25],\n"
+                          "  \"collision_rate\": {\"mean\": 2.5, \"err\": 1, \"blocks\": 2},\n"),
+            std::string::npos)
+      << measured;
+  EXPECT_NE(measured.find("    \"Z\": [1, 1],\n    \"collision_rate\": [1.5, 3.5],\n"), std::string::npos) << measured;
+
+  const double nan = std::nan("");
+  const std::string unmeasured = json_for({nan, nan, nan, nan});
+  EXPECT_NE(unmeasured.find("\"collision_rate\": {\"mean\": null, \"err\": null, \"blocks\": 0},\n"), std::string::npos)
+      << unmeasured;
+  EXPECT_NE(unmeasured.find("\"collision_rate\": [null, null],\n"), std::string::npos) << unmeasured;
 }

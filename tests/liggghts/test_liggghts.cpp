@@ -250,11 +250,18 @@ TEST(LiggghtsStatic, EveryDiagnosticIdenticalToLammps) {
   ASSERT_EQ(lmp.status, 0) << lmp.output;
   ASSERT_EQ(lig.status, 0) << lig.output;
   // Z, particles, P(0..2), force ratio (all, Z >= 2), particles, particles with Z >= 2;
-  // then slab-2 kinetic xx and contact xx, yy, xy, slab-3 contact yy, bulk phi, B_yy (thermo, %.15g).
+  // young contacts per particle and collision rate at W = t_c/10 and at W = 0.06;
+  // then slab-2 kinetic xx and contact xx, yy, xy, slab-3 contact yy, bulk phi, B_yy
+  // (thermo, %.15g; B_yy is nan without shear, where reading stops).
   const auto a = thermo_line(lmp.output, 1), b = thermo_line(lig.output, 1);
-  ASSERT_FALSE(a.empty()) << lmp.output;
+  ASSERT_GE(a.size(), 13u) << lmp.output;
   expect_same_numbers(a, b, 1e-13);
   EXPECT_NEAR(a[0], 10.0 / 9.0, 1e-14);  // 5 contacts among 9 particles
+  // Only contact 1-2 closes (overlap 0.1 at rate 2: age 0.05): young at W = 0.06, not at t_c/10.
+  EXPECT_EQ(a[9], 0.0);
+  EXPECT_EQ(a[10], 0.0);
+  EXPECT_NEAR(a[11], 2.0 / 9.0, 1e-14);
+  EXPECT_NEAR(a[12], 2.0 / 9.0 / 0.06, 1e-12);
   // The JSON summary (profiles, stresses, B_ij, Z, P(Z), force ratio): the same text.
   const std::string ja = slurp(dl / "static.json"), jb = slurp(dg / "static.json");
   ASSERT_FALSE(ja.empty());
@@ -330,7 +337,8 @@ TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
       {"bagnold/silbert kn 2e5", "missing required keyword en"},
       {"compute c all bagnold/coord zmax 0", "compute bagnold/coord: zmax = 0 must be in [1, 100]"},
       {"compute c all bagnold/forceratio ylo 3 yhi 1", "ylo = 3 must be below yhi = 1"},
-      {"compute c all bagnold/coord frobnicate 1", "unknown keyword frobnicate (valid: ylo yhi zmax)"},
+      {"compute c all bagnold/coord frobnicate 1", "unknown keyword frobnicate (valid: ylo yhi zmax window)"},
+      {"compute c all bagnold/coord window 0", "compute bagnold/coord: window = 0 must be a time > 0"},
       {"fix s all bagnold/slab 0 0 6 6", "fix bagnold/slab: Nevery = 0 must be >= 1"},
       {"fix s all bagnold/slab 1 0 6 6 block x", "block = x is not an integer"},
   };

@@ -2,7 +2,8 @@
 # process, so every test runs bagnold-lmp as a subprocess and reads its output.
 bagnold_add_gtest(lammps_tests
   SOURCES lmp_runner.cpp collision_measure.cpp test_collision.cpp test_styles.cpp test_continuation.cpp test_restart.cpp
-  LIBS bagnold::diagnostics bagnold::theory
+          test_collision_rate.cpp
+  LIBS bagnold::diagnostics bagnold::theory nlohmann_json::nlohmann_json
   LABELS lammps
   TIMEOUT 900)
 target_compile_definitions(lammps_tests PRIVATE

@@ -25,6 +25,10 @@ using namespace LAMMPS_NS;
 namespace {
 
 int registered = 0;
+// LAMMPS 29 Sep 2021 gives every rank screen = stdout (and prints on rank 0
+// only); printing here on every rank would splice the other ranks' lines into
+// rank 0's output, which the tests parse.
+bool is_rank_zero = true;
 
 void register_style(lammpsplugin_t *plugin, void *ptr)
 {
@@ -41,7 +45,7 @@ void register_style(lammpsplugin_t *plugin, void *ptr)
     return;
   }
   ++registered;
-  if (lmp->screen)
+  if (lmp->screen && is_rank_zero)
     std::fprintf(lmp->screen, "Loading plugin: %s by %s (%s style %s, for LAMMPS %s)\n", plugin->info,
                  plugin->author, plugin->style, plugin->name, plugin->version);
 }
@@ -51,6 +55,9 @@ void register_style(lammpsplugin_t *plugin, void *ptr)
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  is_rank_zero = rank == 0;
   std::string plugin_file;
   std::vector<char *> args;
   for (int i = 0; i < argc; ++i) {
@@ -73,7 +80,7 @@ int main(int argc, char **argv)
       MPI_Abort(MPI_COMM_WORLD, 2);
     }
     (*reinterpret_cast<lammpsplugin_initfunc>(init))(lmp, dso, reinterpret_cast<void *>(&register_style));
-    if (lmp->screen) std::fprintf(lmp->screen, "plugin host: %d styles registered\n", registered);
+    if (lmp->screen && is_rank_zero) std::fprintf(lmp->screen, "plugin host: %d styles registered\n", registered);
   }
   lmp->input->file();
   delete lmp;

@@ -1,10 +1,11 @@
-// The styles on a hand-built configuration with known contacts and forces
-// (tests/plugin/decks/static.lmp), on 1 and 2 MPI ranks, newton on and off,
-// and their argument errors.
+// The styles on a hand-built configuration with known contacts, forces and
+// approach velocities (tests/plugin/decks/static.lmp), on 1 and 2 MPI ranks,
+// newton on and off, and their argument errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lmp_runner.hpp"
@@ -18,18 +19,20 @@ const std::string kStatic = std::string(BAGNOLD_DECKS) + "/static.lmp";
 const std::string kErrors = std::string(BAGNOLD_DECKS) + "/errors.lmp";
 
 struct StaticResult {
-  std::vector<double> result, press, slab2;
+  std::vector<double> result, press, slab2, young;
   std::string output;
 };
 
 StaticResult run_static(int ranks, const std::string& newton, int moving, const std::string& ylo = "-1",
-                        const std::string& yhi = "10", const std::string& group = "all") {
-  const auto run = run_lmp(
-      kStatic,
-      {{"newton", newton}, {"moving", std::to_string(moving)}, {"ylo", ylo}, {"yhi", yhi}, {"group", group}}, ranks);
+                        const std::string& yhi = "10", const std::string& group = "all",
+                        const std::vector<std::pair<std::string, std::string>>& more = {}) {
+  std::vector<std::pair<std::string, std::string>> vars{
+      {"newton", newton}, {"moving", std::to_string(moving)}, {"ylo", ylo}, {"yhi", yhi}, {"group", group}};
+  vars.insert(vars.end(), more.begin(), more.end());
+  const auto run = run_lmp(kStatic, vars, ranks);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return {numbers_after(run.output, "RESULT"), numbers_after(run.output, "PRESS"),
-          numbers_after(run.output, "SLAB2"), run.output};
+          numbers_after(run.output, "SLAB2"), numbers_after(run.output, "YOUNG"), run.output};
 }
 
 }  // namespace
@@ -125,6 +128,42 @@ TEST(StaticConfiguration, SameOnOneAndTwoRanksNewtonOnAndOff) {
     }
 }
 
+// moving 2: contact 1-2 (overlap 0.1) closes at 2 (age 0.05), 7-8 (0.05,
+// across the periodic x boundary, so on two ranks across the ranks too) at 2
+// (age 0.025); 1-3 and 4-5 separate, 5-6 is at rest. YOUNG: the default
+// window t_c/10 = 5e-4 (from bagnold_tc) sees no young contact; window 0.06
+// sees both, 0.03 only 7-8. Young contacts per particle and the rate
+// (= that / window) must come out exactly, on any ranks and newton setting.
+TEST(StaticConfiguration, YoungContactsByHandOnOneAndTwoRanks) {
+  struct Case {
+    std::string group, window;
+    double young_per_particle;
+  };
+  for (const Case& c : {Case{"all", "0.06", 4.0 / 9.0}, Case{"all", "0.03", 2.0 / 9.0},
+                        Case{"flow", "0.06", 3.0 / 7.0}, Case{"flow", "0.03", 2.0 / 7.0}})
+    for (int ranks : {1, 2})
+      for (const char* newton : {"on", "off"}) {
+        const auto r = run_static(ranks, newton, 2, "-1", "10", c.group, {{"window", c.window}});
+        ASSERT_EQ(r.young.size(), 4u) << r.output;
+        const std::string where = c.group + " window " + c.window + ", " + std::to_string(ranks) + " ranks newton " + newton;
+        EXPECT_EQ(r.young[0], 0.0) << where;
+        EXPECT_EQ(r.young[1], 0.0) << where;
+        EXPECT_NEAR(r.young[2], c.young_per_particle, 1e-14) << where;
+        EXPECT_NEAR(r.young[3], c.young_per_particle / std::stod(c.window), 1e-12) << where;
+      }
+}
+
+TEST(StaticConfiguration, WithoutContactDurationTheRateIsNotMeasured) {
+  // No bagnold_tc and no window keyword: NaN, never a number (and a warning);
+  // the compute with a window still measures.
+  const auto r = run_static(1, "on", 2, "-1", "10", "all", {{"tc", "delete"}});
+  ASSERT_EQ(r.young.size(), 4u) << r.output;
+  EXPECT_TRUE(std::isnan(r.young[0]));
+  EXPECT_TRUE(std::isnan(r.young[1]));
+  EXPECT_NEAR(r.young[2], 4.0 / 9.0, 1e-14);
+  EXPECT_NE(r.output.find("the collision rate is not measured"), std::string::npos) << r.output;
+}
+
 namespace {
 struct ErrorCase {
   std::string cmd;
@@ -160,6 +199,9 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"compute c all bagnold/coord zmax 0", "zmax = 0 must be in [1, 100]"},
         ErrorCase{"compute c all bagnold/coord ylo 5 yhi 1", "ylo = 5 must be below yhi = 1"},
         ErrorCase{"compute c all bagnold/coord bogus 1", "unknown keyword bogus"},
+        ErrorCase{"compute c all bagnold/coord window 0", "window = 0 must be a time > 0"},
+        ErrorCase{"compute c all bagnold/coord window -2e-4", "window = -2e-4 must be a time > 0"},
+        ErrorCase{"compute c all bagnold/forceratio window 1e-4", "unknown keyword window"},
         ErrorCase{"compute c all bagnold/forceratio yhi", "keyword yhi needs a value"},
         ErrorCase{"compute c all bagnold/forceratio zmax 3", "unknown keyword zmax"},
         ErrorCase{"compute c all bagnold/coord", "requires pair style gran/hooke/history", "no", "soft"},

@@ -96,6 +96,20 @@ TEST(Contact, TimestepAndCrossover) {
   }
 }
 
+// The young-contact time of the collision-rate estimator: the elastic closed
+// form atan(w W)/w, t_y -> W for short windows, and t_y -> the time of
+// maximum overlap (delta' = 0: tan(w t) = 2 w / gamma_n) for long ones.
+TEST(Contact, YoungContactTime) {
+  const double kn = 2e5, w0 = std::sqrt(2.0 * kn);
+  EXPECT_NEAR(t::young_contact_time(kn, 0.0, 1e-4) * w0, std::atan(1e-4 * w0), 1e-15);
+  const double gn = t::normal_damping(kn, 0.9);
+  const double tc = t::contact_duration(kn, gn), w = std::acos(-1.0) / tc;
+  EXPECT_NEAR(t::young_contact_time(kn, gn, 1e-9 * tc) / (1e-9 * tc), 1.0, 1e-9);
+  EXPECT_NEAR(t::young_contact_time(kn, gn, 1e9 * tc), std::atan(2.0 * w / gn) / w, 1e-9 * tc);
+  EXPECT_THROW(t::young_contact_time(kn, gn, 0.0), t::InvalidInput);
+  EXPECT_THROW(t::young_contact_time(kn, gn, -1e-4), t::InvalidInput);
+}
+
 TEST(Contact, BadInputsNameTheValue) {
   EXPECT_THROW(t::normal_damping(-1, 0.9), t::InvalidInput);
   EXPECT_THROW(t::normal_damping(2e5, 0.0), t::InvalidInput);
