@@ -396,10 +396,40 @@ std::string checkpoint_of(const RunSpec& s, const std::string& out_dir) {
   return (fs::path(out_dir) / "work" / (s.id + ".ckpt")).string();
 }
 
+// work/<id>.args: the arguments the run was started with, one per line (the
+// rank count left out: it changes no result but the chaos of the trajectory).
+// A checkpoint or result whose run had other arguments is not this run's.
+std::string args_of(const RunSpec& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.args.size(); ++i) {
+    if (s.args[i] == "--np" && i + 1 < s.args.size()) {
+      ++i;
+      continue;
+    }
+    out += s.args[i] + "\n";
+  }
+  return out;
+}
+std::string args_file(const RunSpec& s, const std::string& out_dir) {
+  return (fs::path(out_dir) / "work" / (s.id + ".args")).string();
+}
+// "" (no record: a run from before the records, taken as it is), "same" or "other".
+std::string recorded_args(const RunSpec& s, const std::string& out_dir) {
+  std::ifstream in(args_file(s, out_dir));
+  if (!in) return "";
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str() == args_of(s) ? "same" : "other";
+}
+
 std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir) {
   std::vector<std::string> cmd = s.args;
   if (s.kind == "ed") {
     const std::string ckpt = checkpoint_of(s, out_dir);
+    if (fs::exists(ckpt) && recorded_args(s, out_dir) == "other") {
+      // Made with other parameters (the preset changed): never merged into this run.
+      fs::rename(ckpt, ckpt + ".other-parameters");
+    }
     if (fs::exists(ckpt))
       cmd = {"ed", "--resume", ckpt};  // the checkpoint fixes the run's parameters
     cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kCheckpointEvery});
@@ -470,7 +500,8 @@ std::vector<const RunSpec*> runs_to_do(const std::vector<const RunSpec*>& todo, 
     const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
     const bool complete = run_is_complete(path);
     std::string why;
-    if (complete && chute_deck_changed(path, *s)) why = "result is from another version of the chute deck";
+    if (complete && recorded_args(*s, o.out_dir) == "other") why = "result was made with other parameters (the preset changed)";
+    else if (complete && chute_deck_changed(path, *s)) why = "result is from another version of the chute deck";
     else if (complete && !s->after.empty() && rerun.count(s->after)) why = "the stage it continues is run again";
     else if (complete && stage_is_stale(path, *s, o.out_dir)) why = "the stage it continues has changed since";
     else if (complete && s->kind == "chute" && !fs::exists(restart_of(*s, o.out_dir)) && has_pending_stage_above(*s))
@@ -488,6 +519,7 @@ std::vector<const RunSpec*> runs_to_do(const std::vector<const RunSpec*>& todo, 
 
 pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string& exe) {
   const auto cmd = command_of(s, out_dir);
+  analysis::write_file_atomically(args_file(s, out_dir), args_of(s));
   const std::string log = (fs::path(out_dir) / "logs" / (s.id + ".log")).string();
   const std::string json = (fs::path(out_dir) / "logs" / (s.id + ".json")).string();
   std::fflush(nullptr);  // the child must not re-emit our buffered output

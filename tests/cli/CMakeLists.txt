@@ -81,6 +81,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/ed_cli.cmake)
 # A killed campaign resumed loses nothing (runs the ED engine: label ed).
 add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_kill_and_resume PROPERTIES LABELS ed TIMEOUT 300)
+# Work made with other parameters is never merged into a run (issue 13 #1).
+add_test(NAME cli.campaign_other_parameters COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_other_parameters_test.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.campaign_other_parameters PROPERTIES LABELS ed TIMEOUT 300)
 # bagnold chute --kn-start: continuation goes stiffer, LAMMPS only (checked before any run starts).
 bagnold_cli_test(chute_kn_start_not_softer 2 "--kn-start = 2e\\+06 must be softer than --kn = 200000"
                  chute --kn 2e5 --kn-start 2e6 --preset quick)
