@@ -55,6 +55,7 @@ void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
   if (list == nullptr) return;
   Atom *atom = lmp->atom;
   double **x = atom->x;
+  double **v = atom->v;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -75,7 +76,11 @@ void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
       bd::Contact c;
       c.i = i;
       c.j = j;
-      c.overlap = radsum - std::sqrt(rsq);
+      const double r = std::sqrt(rsq);
+      c.overlap = radsum - r;
+      if (r > 0.0)
+        c.overlap_rate = -((v[i][0] - v[j][0]) * del[0] + (v[i][1] - v[j][1]) * del[1] +
+                           (v[i][2] - v[j][2]) * del[2]) / r;
       for (int a = 0; a < 3; ++a) {
         c.force[a] = del[a] * fpair + pair->svector[a];
         c.branch[a] = del[a];

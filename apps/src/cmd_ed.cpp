@@ -135,7 +135,10 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
 
 void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
   analysis::ResultWriter w(path, "ed");
-  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  w.set_status(s.status == "complete"          ? analysis::status::complete
+               : s.status == "no-steady-state" ? analysis::status::no_steady_state
+                                               : analysis::status::collapsed,
+               s.reason);
   const auto& c = s.config;
   w.parameter("phi", c.phi);
   w.parameter("n", static_cast<std::int64_t>(c.n));

@@ -313,6 +313,20 @@ RunSummary Run::summary() const {
   s.gc_flux = collect([&](const Block& b) {
     return b.speed_ratio > 0 ? b.nu / (4.0 * n_density * std::sqrt(M_PI * b.T)) / b.speed_ratio : 0.0;
   }, first_velocity_block_);
+  // Steady shear balances the shear work B_xy with the dissipation (both per
+  // gammadot^3; equal within 0.1-6 % in every steady run of docs/accuracy.md
+  // "ED: the extremes"). Where the collisions dissipate far less, nothing
+  // holds T: it grows without bound (elastic e_n = 1 with e_t = +-1), and the
+  // averages describe no state.
+  if (s.status == "complete" && config_.shear > 0.0 && std::isfinite(s.Bxy.value) && s.Bxy.value > 0.0 &&
+      s.dissipation < kSteadyDissipationFraction * s.Bxy.value) {
+    const double T_first = blocks_.empty() ? kNaN : blocks_.front().T / g2;
+    const double T_last = blocks_.empty() ? kNaN : blocks_.back().T / g2;
+    s.status = "no-steady-state";
+    s.reason = "heating: the collisions dissipate " + num(s.dissipation) + " of the shear work B_xy = " +
+               num(s.Bxy.value) + " (per gammadot^3; steady shear balances them), T/gammadot^2 rises from " +
+               num(T_first) + " to " + num(T_last) + " over the averaging window";
+  }
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();
   // Flag on Q6 (SPEC: < 0.05 for a disordered state); q6 is reported, see docs/ed.md.

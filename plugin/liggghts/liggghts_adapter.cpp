@@ -36,16 +36,20 @@ class ContactCollector : public ComputePairGranLocal {
                 const double *const) override
   {
     double **x = atom->x;
+    double **v = atom->v;
     const double *radius = atom->radius;
     bd::Contact c;
     c.i = i;
     c.j = j;
-    double rsq = 0.0;
+    double rsq = 0.0, approach = 0.0;
     for (int a = 0; a < 3; ++a) {
       c.branch[a] = x[i][a] - x[j][a];
       rsq += c.branch[a] * c.branch[a];
+      approach -= (v[i][a] - v[j][a]) * c.branch[a];
     }
-    c.overlap = radius[i] + radius[j] - std::sqrt(rsq);
+    const double r = std::sqrt(rsq);
+    c.overlap = radius[i] + radius[j] - r;
+    if (r > 0.0) c.overlap_rate = approach / r;
     c.force = {fx, fy, fz};
     c.tally_i = true;
     c.tally_j = force->newton_pair != 0 || j < atom->nlocal;

@@ -5,9 +5,11 @@
 #include "atom.h"
 #include "bagnold/diagnostics/engine_atoms.hpp"
 #include "domain.h"
+#include "input.h"
 #include "lammps.h"
 #include "neighbor.h"
 #include "update.h"
+#include "variable.h"
 
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
@@ -44,6 +46,16 @@ const std::vector<bd::Contact> &BagnoldAdapter::step_contacts(LAMMPS *lmp)
     key = now;
   }
   return contacts;
+}
+
+bool BagnoldAdapter::equal_variable(LAMMPS *lmp, const std::string &name, double &value)
+{
+  Variable *variable = lmp->input->variable;
+  std::string buffer = name;    // LIGGGHTS' Variable::find takes a char *
+  const int ivar = variable->find(&buffer[0]);
+  if (ivar < 0 || !variable->equalstyle(ivar)) return false;
+  value = variable->compute_equal(ivar);
+  return true;
 }
 
 std::vector<std::string> BagnoldAdapter::words(int first, int narg, char **arg)

@@ -36,9 +36,11 @@ void require_granular(LAMMPS *lmp, const std::string &who);
 // Every touching pair (r < R_i + R_j) of the granular pair's own neighbor
 // list, once per process, with the force on i from j as the pair evaluates
 // it (LAMMPS: pair->single() with the stored shear history; LIGGGHTS: pair
-// gran's compute_pgl), the damping terms at the current, end-of-step
-// velocities. tally_j is false for a ghost j when newton_pair is off (its
-// owner lists the same pair).
+// gran's compute_pgl), the damping terms and overlap_rate at the current
+// velocities: end-of-step for owned atoms; for ghosts the ones communicated
+// at the start of the step (the half-step velocity; both engines' granular
+// pairs require comm_modify vel yes). tally_j is false for a ghost j when
+// newton_pair is off (its owner lists the same pair).
 void gather_contacts(LAMMPS *lmp, std::vector<bagnold::diagnostics::Contact> &out);
 
 // ---- engine-generic: bagnold_adapter.cpp ----
@@ -66,6 +68,10 @@ struct StepKey {
   }
 };
 StepKey step_key(LAMMPS *lmp);
+
+// The value of equal-style variable `name`; false (value untouched) if no
+// such variable exists or it is not equal-style.
+bool equal_variable(LAMMPS *lmp, const std::string &name, double &value);
 
 // argv[first..narg) as strings.
 std::vector<std::string> words(int first, int narg, char **arg);

@@ -2,6 +2,8 @@
 
 #include <mpi.h>
 
+#include <cmath>
+
 #include "atom.h"
 #include "comm.h"
 #include "force.h"
@@ -10,11 +12,11 @@
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
 
-void ComputeBagnoldContactBase::parse(const std::vector<std::string> &args, bool with_zmax)
+void ComputeBagnoldContactBase::parse(const std::vector<std::string> &args, bool coord)
 {
   style_name = std::string("compute ") + style;
   settings = BagnoldAdapter::parse_or_fail(
-      lmp, [&] { return bd::parse_contact_compute_args(style_name, args, with_zmax); });
+      lmp, [&] { return bd::parse_contact_compute_args(style_name, args, coord); });
   comm_reverse = bd::kTallyValues;
 }
 
@@ -42,25 +44,29 @@ double ComputeBagnoldContactBase::compute_scalar()
   return scalar;
 }
 
-void ComputeBagnoldContactBase::tally_contacts()
+void ComputeBagnoldContactBase::tally_contacts(double young_window)
 {
   // The merged tallies cover every atom whatever the group or range, so
-  // coord and forceratio computes sampling the same step share them.
+  // coord and forceratio computes sampling the same step share them; their
+  // young counts hold for one window, so a coord compute with another window
+  // tallies again.
   static BagnoldAdapter::StepKey shared_key;
+  static double shared_window = std::nan("");
   static std::vector<bd::ContactTally> shared_tallies;
   BagnoldAdapter::gather_particles(lmp, groupbit, false, particles);
   const auto key = BagnoldAdapter::step_key(lmp);
-  if (key == shared_key) {
+  if (key == shared_key && (std::isnan(young_window) || young_window == shared_window)) {
     tallies = shared_tallies;
     return;
   }
   const auto &step_contacts = BagnoldAdapter::step_contacts(lmp);
   const int nall = atom->nlocal + atom->nghost;
   tallies.assign(static_cast<std::size_t>(nall), bd::ContactTally{});
-  bd::tally_contacts(step_contacts, tallies);
+  bd::tally_contacts(step_contacts, tallies, young_window);
   if (force->newton_pair) comm->reverse_comm_compute(this);
   shared_tallies = tallies;
   shared_key = key;
+  shared_window = young_window;
 }
 
 int ComputeBagnoldContactBase::pack_reverse_comm(int n, int first, double *buf)

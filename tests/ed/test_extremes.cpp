@@ -152,3 +152,19 @@ TEST(EdExtremes, SmoothAndPerfectlyRoughShear) {
   // initial gammadot^2), smooth ones cannot.
   EXPECT_GT(std::abs(rough.Trot.value - 1.0), 10.0 * rough.Trot.error);
 }
+
+// Elastic spheres under shear (e_n = 1 with e_t = +1 or -1) dissipate nothing:
+// no steady state exists and T grows without bound (the shear work heats the
+// system). The run must say so instead of reporting averages as a result;
+// nearly elastic e_n = 0.999 still balances its shear work and stays complete.
+TEST(EdExtremes, ElasticShearHeatsAndIsNotASteadyState) {
+  for (const double et : {1.0, -1.0}) {
+    const auto s = run(0.55, 1.0, et, 500, 2000);
+    SCOPED_TRACE("e_t = " + std::to_string(et));
+    EXPECT_EQ(s.status, "no-steady-state") << s.reason;
+    EXPECT_NE(s.reason.find("heating"), std::string::npos) << s.reason;
+    EXPECT_LT(s.dissipation, 1e-9 * s.Bxy.value);  // energy conserved to round-off
+  }
+  const auto nearly = run(0.55, 0.999, 0.999, 500, 2000);
+  EXPECT_EQ(nearly.status, "complete") << nearly.reason;
+}

@@ -141,4 +141,10 @@ double crossover_stiffness(double nu_c, double en, double mass) {
   return effective_mass(mass) * (kPi * kPi + l * l) * nu_c * nu_c;
 }
 
+double young_contact_time(double kn, double gamma_n, double window, double mass) {
+  require(std::isfinite(window) && window > 0.0, "window", window, "window > 0 (a time, tau)");
+  const double w = kPi / contact_duration(kn, gamma_n, mass);
+  return std::atan(w * window / (1.0 + 0.5 * gamma_n * window)) / w;
+}
+
 }  // namespace bagnold::theory

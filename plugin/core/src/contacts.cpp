@@ -8,6 +8,11 @@ namespace bagnold::diagnostics {
 
 double norm(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
+bool is_young(const Contact& c, double window) {
+  // Without a division: overlap / overlap_rate < window with overlap_rate > 0.
+  return c.overlap_rate > 0.0 && c.overlap < window * c.overlap_rate;
+}
+
 void ContactTally::add(double f) {
   ++count;
   if (f > f_max) {
@@ -20,6 +25,7 @@ void ContactTally::add(double f) {
 
 void ContactTally::merge(const ContactTally& o) {
   count += o.count;
+  young += o.young;
   // The two largest of {f_max, f_second, o.f_max, o.f_second}.
   if (o.f_max > f_max) {
     f_second = std::fmax(f_max, o.f_second);
@@ -34,17 +40,26 @@ double ContactTally::ratio() const {
   return f_second / f_max;
 }
 
-void tally_contacts(const std::vector<Contact>& contacts, std::vector<ContactTally>& tallies) {
+void tally_contacts(const std::vector<Contact>& contacts, std::vector<ContactTally>& tallies,
+                    double young_window) {
   for (const auto& c : contacts) {
     const double f = norm(c.force);
-    if (c.tally_i) tallies[c.i].add(f);
-    if (c.tally_j) tallies[c.j].add(f);
+    const int young = is_young(c, young_window) ? 1 : 0;
+    if (c.tally_i) {
+      tallies[c.i].add(f);
+      tallies[c.i].young += young;
+    }
+    if (c.tally_j) {
+      tallies[c.j].add(f);
+      tallies[c.j].young += young;
+    }
   }
 }
 
-void CoordinationSums::add(int z) {
+void CoordinationSums::add(int z, int young_contacts) {
   particles += 1.0;
   contacts += z;
+  young += young_contacts;
   const std::size_t bin = std::min<std::size_t>(static_cast<std::size_t>(z), histogram.size() - 1);
   histogram[bin] += 1.0;
 }
@@ -52,11 +67,17 @@ void CoordinationSums::add(int z) {
 void CoordinationSums::merge(const CoordinationSums& o) {
   particles += o.particles;
   contacts += o.contacts;
+  young += o.young;
   for (std::size_t k = 0; k < histogram.size() && k < o.histogram.size(); ++k) histogram[k] += o.histogram[k];
 }
 
 double CoordinationSums::mean() const {
   return particles > 0 ? contacts / particles : std::numeric_limits<double>::quiet_NaN();
+}
+
+double CoordinationSums::collision_rate(double window) const {
+  if (!(particles > 0 && window > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return young / particles / window;
 }
 
 std::vector<double> CoordinationSums::distribution() const {
@@ -94,7 +115,7 @@ CoordinationSums coordination(const std::vector<Particle>& particles, const std:
                               const YRange& range, std::size_t max_z) {
   CoordinationSums sums(max_z);
   for (std::size_t k = 0; k < particles.size(); ++k)
-    if (particles[k].selected && range.contains(particles[k].x[1])) sums.add(tallies[k].count);
+    if (particles[k].selected && range.contains(particles[k].x[1])) sums.add(tallies[k].count, tallies[k].young);
   return sums;
 }
 
@@ -111,6 +132,7 @@ int pack_tallies(const std::vector<ContactTally>& tallies, int first, int n, dou
   for (int i = first; i < first + n; ++i) {
     const ContactTally& t = tallies[static_cast<std::size_t>(i)];
     buf[m++] = t.count;
+    buf[m++] = t.young;
     buf[m++] = t.f_max;
     buf[m++] = t.f_second;
   }
@@ -121,23 +143,25 @@ void unpack_tallies(std::vector<ContactTally>& tallies, int n, const int* list, 
   for (int k = 0; k < n; ++k) {
     ContactTally t;
     t.count = static_cast<int>(buf[kTallyValues * k]);
-    t.f_max = buf[kTallyValues * k + 1];
-    t.f_second = buf[kTallyValues * k + 2];
+    t.young = static_cast<int>(buf[kTallyValues * k + 1]);
+    t.f_max = buf[kTallyValues * k + 2];
+    t.f_second = buf[kTallyValues * k + 3];
     tallies[static_cast<std::size_t>(list[k])].merge(t);
   }
 }
 
 std::vector<double> to_buffer(const CoordinationSums& s) {
-  std::vector<double> buf = {s.particles, s.contacts};
+  std::vector<double> buf = {s.particles, s.contacts, s.young};
   buf.insert(buf.end(), s.histogram.begin(), s.histogram.end());
   return buf;
 }
 
 CoordinationSums coordination_from_buffer(const std::vector<double>& buf) {
-  CoordinationSums s(buf.size() - 3);
+  CoordinationSums s(buf.size() - 4);
   s.particles = buf[0];
   s.contacts = buf[1];
-  std::copy(buf.begin() + 2, buf.end(), s.histogram.begin());
+  s.young = buf[2];
+  std::copy(buf.begin() + 3, buf.end(), s.histogram.begin());
   return s;
 }
 
@@ -154,10 +178,17 @@ ForceRatioSums force_ratio_from_buffer(const std::vector<double>& buf) {
   return s;
 }
 
-std::vector<double> coordination_vector(const CoordinationSums& global) {
+std::vector<double> coordination_vector(const CoordinationSums& global, double young_window) {
   std::vector<double> v = {global.particles > 0 ? global.mean() : 0.0, global.particles};
   const auto p = global.distribution();
   v.insert(v.end(), p.begin(), p.end());
+  if (young_window > 0) {
+    const bool any = global.particles > 0;
+    v.push_back(any ? global.young / global.particles : 0.0);
+    v.push_back(any ? global.collision_rate(young_window) : 0.0);
+  } else {
+    v.insert(v.end(), kCoordinationTail, std::numeric_limits<double>::quiet_NaN());
+  }
   return v;
 }
 

@@ -14,6 +14,12 @@ std::string estimate_json(const Estimate& e) {
          ", \"blocks\": " + std::to_string(e.blocks) + "}";
 }
 
+// A series with unmeasured (NaN) samples has no estimate: null, 0 blocks.
+Estimate measured_only(const Estimate& e) {
+  if (std::isfinite(e.mean)) return e;
+  return {e.mean, e.error, 0};
+}
+
 template <class Get>
 std::string column(const std::vector<SlabProfile>& prof, Get get) {
   std::string c;
@@ -67,6 +73,8 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
         pz += (k ? ", " : "") +
               json_number((*contacts.pz_sum)[k] / static_cast<double>(contacts.z->samples()));
     out += "  \"P_Z\": [" + pz + "],\n";
+    if (contacts.collision_rate != nullptr)
+      out += "  \"collision_rate\": " + estimate_json(measured_only(contacts.collision_rate->result())) + ",\n";
   }
   if (contacts.force_ratio != nullptr) {
     out += "  \"force_ratio\": " + estimate_json(contacts.force_ratio->result()) + ",\n";
@@ -95,6 +103,8 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   out += "    \"Bzz\": " + block_column([](const BulkValues& b) { return b.bzz; }) + ",\n";
   out += "    \"Bxy\": " + block_column([](const BulkValues& b) { return b.bxy; }) + ",\n";
   if (contacts.z != nullptr) out += "    \"Z\": " + series_column(contacts.z->block_means()) + ",\n";
+  if (contacts.collision_rate != nullptr)
+    out += "    \"collision_rate\": " + series_column(contacts.collision_rate->block_means()) + ",\n";
   if (contacts.force_ratio != nullptr)
     out += "    \"force_ratio\": " + series_column(contacts.force_ratio->block_means()) + ",\n";
   out += "    \"stress_ratio\": " + block_column([](const BulkValues& b) { return b.stress_ratio; }) + "\n";

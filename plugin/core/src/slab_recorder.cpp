@@ -1,5 +1,6 @@
 #include "bagnold/diagnostics/slab_recorder.hpp"
 
+#include "bagnold/diagnostics/contacts.hpp"
 #include "bagnold/diagnostics/slab_json.hpp"
 #include "bagnold/diagnostics/slab_output.hpp"
 
@@ -10,6 +11,7 @@ SlabRecorder::SlabRecorder(const SlabFixArgs& args)
       z_series_(static_cast<std::size_t>(args.block_size)),
       fr_series_(static_cast<std::size_t>(args.block_size)),
       fr_multi_series_(static_cast<std::size_t>(args.block_size)),
+      collision_rate_series_(static_cast<std::size_t>(args.block_size)),
       bulk_vector_(kVector, 0.0) {
   grid_.y_lo = args.y_lo;
   grid_.y_hi = args.y_hi;
@@ -32,9 +34,10 @@ void SlabRecorder::add_slabs(const SlabSums& global, long long step) {
 
 void SlabRecorder::add_coordination(const double* v, int size_vector) {
   z_series_.add(v[0]);
-  const std::size_t nz = static_cast<std::size_t>(size_vector - 2);
+  const std::size_t nz = static_cast<std::size_t>(size_vector - kCoordinationHead - kCoordinationTail);
   if (pz_sum_.empty()) pz_sum_.assign(nz, 0.0);
-  for (std::size_t k = 0; k < nz; ++k) pz_sum_[k] += v[2 + k];
+  for (std::size_t k = 0; k < nz; ++k) pz_sum_[k] += v[kCoordinationHead + k];
+  collision_rate_series_.add(v[size_vector - 1]);
 }
 
 void SlabRecorder::add_force_ratio(const double* v) {
@@ -73,6 +76,7 @@ std::string SlabRecorder::json(double dt) const {
   if (!args_.coord_id.empty()) {
     series.z = &z_series_;
     series.pz_sum = &pz_sum_;
+    series.collision_rate = &collision_rate_series_;
   }
   if (!args_.forceratio_id.empty()) {
     series.force_ratio = &fr_series_;

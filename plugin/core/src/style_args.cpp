@@ -1,8 +1,12 @@
 #include "bagnold/diagnostics/style_args.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+
+#include "bagnold/diagnostics/contacts.hpp"
 
 namespace bagnold::diagnostics {
 
@@ -126,21 +130,39 @@ SilbertArgs parse_silbert_args(const std::vector<std::string>& args) {
 }
 
 ContactComputeArgs parse_contact_compute_args(const std::string& style, const std::vector<std::string>& args,
-                                              bool with_zmax) {
+                                              bool coord) {
   ContactComputeArgs a;
   for (std::size_t i = 0; i < args.size();) {
     if (parse_range_keyword(style, args, i, a.range)) continue;
     const std::string& key = args[i];
-    if (with_zmax && key == "zmax") {
+    if (coord && key == "zmax") {
       if (i + 1 >= args.size()) throw ArgumentError(style, "keyword zmax needs a value (integer >= 1)");
       a.zmax = parse_integer(style, "zmax", args[i + 1]);
       if (a.zmax < 1 || a.zmax > 100) throw ArgumentError(style, "zmax = " + args[i + 1] + " must be in [1, 100]");
       i += 2;
+    } else if (coord && key == "window") {
+      if (i + 1 >= args.size()) throw ArgumentError(style, "keyword window needs a value (a time > 0)");
+      a.window = parse_number(style, "window", args[i + 1]);
+      if (!(std::isfinite(a.window) && a.window > 0.0))
+        throw ArgumentError(style, "window = " + args[i + 1] + " must be a time > 0 (the young-contact window)");
+      a.window_given = true;
+      i += 2;
     } else {
-      throw ArgumentError(style, "unknown keyword " + key + (with_zmax ? " (valid: ylo yhi zmax)" : " (valid: ylo yhi)"));
+      throw ArgumentError(style, "unknown keyword " + key +
+                                     (coord ? " (valid: ylo yhi zmax window)" : " (valid: ylo yhi)"));
     }
   }
   return a;
+}
+
+double young_window(const std::string& style, const ContactComputeArgs& args, bool tc_defined, double t_c) {
+  if (args.window_given) return args.window;
+  if (!tc_defined) return std::numeric_limits<double>::quiet_NaN();
+  if (!(std::isfinite(t_c) && t_c > 0.0))
+    throw ArgumentError(style, "variable bagnold_tc = " + shortest(t_c) +
+                                   " is not a contact duration (> 0); give the young-contact window with "
+                                   "the window keyword");
+  return kYoungWindowPerContactTime * t_c;
 }
 
 SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std::string>& args) {

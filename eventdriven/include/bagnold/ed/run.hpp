@@ -50,8 +50,14 @@ struct Estimate {
 // g_c ~ 1e3, the jammed phi = 0.60 packing 3e7). Reported as "collapsed".
 constexpr double kJammedContactValue = 1e5;
 
+// A sheared run whose dissipation is below this fraction of the shear work
+// B_xy is heating (no steady state exists; reported as "no-steady-state").
+// Steady runs balance the two within 0.1-6 % (docs/accuracy.md "ED: the
+// extremes"); elastic runs (e_n = 1, e_t = +-1) dissipate nothing.
+constexpr double kSteadyDissipationFraction = 0.5;
+
 struct RunSummary {
-  std::string status;  // "complete" or "collapsed"
+  std::string status;  // "complete", "collapsed" or "no-steady-state" (heating)
   std::string reason;
   RunConfig config;
   Vec3 box;

@@ -50,4 +50,14 @@ double recommended_timestep(double t_c, double fraction);
 // Below it contacts overlap in time (multibody); above it collisions are binary.
 double crossover_stiffness(double nu_c, double en, double mass = 1.0);
 
+// How long a binary collision counts as "young" for the collision-rate
+// estimator of compute bagnold/coord: the overlap delta(t) =
+// (v/w) exp(-gamma_n t/2) sin(w t), w = pi/t_c, has delta/delta' =
+// 1/(w cot(w t) - gamma_n/2), which grows monotonically from 0 while delta
+// grows, so the contact is young (delta/delta' < window) for
+// t_y = atan(w W / (1 + gamma_n W/2)) / w, whatever the impact speed.
+// Young contacts per particle / W then estimate nu_c t_y/W: t_y/W =
+// 0.9689 (elastic) and 0.9594 (e_n = 0.9) at W = t_c/10. window > 0.
+double young_contact_time(double kn, double gamma_n, double window, double mass = 1.0);
+
 }  // namespace bagnold::theory

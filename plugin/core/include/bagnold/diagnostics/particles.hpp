@@ -22,7 +22,9 @@ struct Particle {
 };
 
 // One contact (overlap > 0) between particles i and j, listed once.
-// force: force on i exerted by j (normal + tangential); branch: x_i - x_j.
+// force: force on i exerted by j (normal + tangential); branch: x_i - x_j;
+// overlap_rate: d(overlap)/dt = -(v_i - v_j).branch/|branch|, > 0 while the
+// particles approach (compute bagnold/coord's collision rate reads it).
 // tally_i / tally_j: whether this caller owns the per-particle contribution
 // to i / j (an MPI adapter sets false for a ghost whose owner sees the
 // same contact; unit tests leave both true).
@@ -30,6 +32,7 @@ struct Contact {
   int i = 0;
   int j = 0;
   double overlap = 0.0;
+  double overlap_rate = 0.0;
   Vec3 force{};
   Vec3 branch{};
   bool tally_i = true;

@@ -25,6 +25,9 @@ struct SlabRunInfo {
 struct SlabContactSeries {
   const BlockSeries* z = nullptr;          // mean Z per sample
   const std::vector<double>* pz_sum = nullptr;  // sum over samples of P(Z)
+  // Collision rate per sample (written beside Z): NaN samples where it is
+  // not measured, which make their block's mean and the summary null.
+  const BlockSeries* collision_rate = nullptr;
   const BlockSeries* force_ratio = nullptr;
   const BlockSeries* force_ratio_multi = nullptr;
 };

@@ -28,8 +28,9 @@ class SlabRecorder {
   void set_box(double area, double y_period);
   // One sample: slab sums already added up over all processes.
   void add_slabs(const SlabSums& global, long long step);
-  // The global vectors of compute bagnold/coord (size_vector values) and
-  // compute bagnold/forceratio at the same step.
+  // The global vectors of compute bagnold/coord (size_vector values, laid out
+  // as contacts.hpp's coordination_vector) and compute bagnold/forceratio at
+  // the same step.
   void add_coordination(const double* coord_vector, int size_vector);
   void add_force_ratio(const double* forceratio_vector);
 
@@ -43,6 +44,7 @@ class SlabRecorder {
   SlabGrid grid_;
   std::unique_ptr<SlabAverager> averager_;
   BlockSeries z_series_, fr_series_, fr_multi_series_;
+  BlockSeries collision_rate_series_;  // NaN samples where the rate is not measured
   std::vector<double> pz_sum_;
   long long first_step_ = -1, last_step_ = -1;
   // Outputs, refreshed when the number of samples changes.

@@ -43,14 +43,23 @@ struct SilbertArgs {
 };
 SilbertArgs parse_silbert_args(const std::vector<std::string>& args);
 
-// Arguments after "compute ID group bagnold/coord" (with_zmax) or
-// "... bagnold/forceratio"; style = "compute bagnold/coord" etc.
+// Arguments after "compute ID group bagnold/coord" (coord: its keywords zmax
+// and window accepted) or "... bagnold/forceratio"; style = "compute bagnold/coord" etc.
 struct ContactComputeArgs {
   YRange range;
   int zmax = 12;
+  bool window_given = false;
+  double window = 0.0;  // young-contact window (time), > 0 when given
 };
 ContactComputeArgs parse_contact_compute_args(const std::string& style, const std::vector<std::string>& args,
-                                              bool with_zmax);
+                                              bool coord);
+
+// The young-contact window of compute bagnold/coord: the window keyword, else
+// t_c * kYoungWindowPerContactTime from the contact duration that
+// bagnold/silbert defines (its variable bagnold_tc; tc_defined false when that
+// variable does not exist: NaN, the collision rate is not measured). A
+// bagnold_tc that is not a finite time > 0 throws ArgumentError naming it.
+double young_window(const std::string& style, const ContactComputeArgs& args, bool tc_defined, double t_c);
 
 // Arguments after "fix ID group bagnold/slab".
 struct SlabFixArgs {
