@@ -445,6 +445,7 @@ void run_chute(const ChuteOptions& o) {
   put("Z", "Z");
   put("force_ratio", "force_ratio");
   put("force_ratio_multi", "force_ratio_multi");
+  put("collision_rate", "collision_rate");  // new contacts per particle per tau (docs/styles/compute_bagnold_coord.md)
   out["stress_ratio"] = finite_or_null(ratio);
   out["stress_ratio_err"] = finite_or_null(ratio_err);
   out["tan_theta_check"] = finite_or_null(ratio / tan_theta);
