@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """How a ladder stage relaxes after its k_n ramp (docs/accuracy.md, "DE:
 stiffness ladder"): the block series of a stage measured from the end of its
-ramp on (t_equil = 0, e.g. the stiff-dt preset), block by block, against the
-mean of its second half. A quantity has relaxed from the first block after
-which every block lies within 2 standard deviations (of the second half's
-blocks) of the second half's mean.
+ramp on (t_equil = 0, e.g. the stiff-dt preset), block by block, then the
+mean of its first 5 blocks (the first ~15 tau after the ramp) and of its
+blocks 6-10 against the mean of its second half, each difference in standard
+errors (block scatter of the second half / sqrt(blocks)): a transient shows
+as a first window many errors away from the rest.
 
     /usr/bin/python3 scripts/accuracy/de_ladder_relaxation.py STAGE.h5 [...]
 """
@@ -41,15 +42,17 @@ def main(paths):
             t = t_equil + (b + 1) * block_tau
             print(f"| {t:.1f} | " + " | ".join(f"{series[k][b]:.4g}" for k in KEYS) + " |")
         half = n // 2
-        print("| relaxed from (tau) | ", end="")
-        cells = []
-        for k in KEYS:
-            tail = series[k][half:]
-            mean, sd = tail.mean(), tail.std(ddof=1)
-            outside = [b for b in range(n) if abs(series[k][b] - mean) > 2 * sd]
-            first = (max(outside) + 1) if outside else 0
-            cells.append(f"{t_equil + first * block_tau:.0f}")
-        print(" | ".join(cells) + " |\n")
+        for lo, hi in [(0, 5), (5, 10)]:
+            cells = []
+            for k in KEYS:
+                tail = series[k][half:]
+                head = series[k][lo:hi]
+                sd = tail.std(ddof=1)
+                err = np.hypot(sd / np.sqrt(len(tail)), sd / np.sqrt(len(head)))
+                cells.append(f"{head.mean():.4g} vs {tail.mean():.4g} ({(head.mean() - tail.mean()) / err:+.1f} err)")
+            t0, t1 = t_equil + lo * block_tau, t_equil + hi * block_tau
+            print(f"| {t0:.0f}-{t1:.0f} tau vs the second half | " + " | ".join(cells) + " |")
+        print()
 
 
 if __name__ == "__main__":
