@@ -1,5 +1,6 @@
 // bagnold ed: event-driven simulation of sheared rough inelastic hard spheres
 // (shared/SPEC.md "ED model"; engine in eventdriven/, design in docs/ed.md).
+#include <fstream>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "bagnold/ed/run.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 #include "cli_support.hpp"
+#include "bagnold/analysis/report.hpp"
 #include "commands.hpp"
 
 namespace bagnold::apps {
@@ -32,6 +34,9 @@ struct EdOptions {
   bool no_rdf = false;
   // Which physics flags were given (they may not be combined with --resume).
   std::vector<std::string> given;
+  // Which file flags were given (an empty value is refused, never a default).
+  std::vector<std::string> files_given;
+  bool checkpoint_every_given = false;
 };
 
 std::uint64_t parse_count(const std::string& flag, const std::string& text, double lo, double hi) {
@@ -204,12 +209,42 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);
 }
 
+std::string schedule_of(const std::string& checkpoint) { return checkpoint + ".json"; }
+
+void record_checkpoint_every(const std::string& checkpoint, double every) {
+  analysis::write_file_atomically(schedule_of(checkpoint),
+                                  nlohmann::json{{"checkpoint_every", every}}.dump() + "\n");
+}
+
+// The schedule a checkpoint was written with; 0 (none) for a checkpoint
+// without its sidecar (e.g. copied alone).
+double recorded_checkpoint_every(const std::string& checkpoint) {
+  std::ifstream in(schedule_of(checkpoint));
+  if (!in) return 0.0;
+  try {
+    const auto doc = nlohmann::json::parse(in);
+    const double v = doc.value("checkpoint_every", 0.0);
+    return std::isfinite(v) && v > 0 ? v : 0.0;
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError("--resume: its schedule file " + schedule_of(checkpoint) + " is not valid JSON");
+  }
+}
+
 void run_ed(const EdOptions& o) {
   const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
-  const double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
+  for (const auto& [flag, value] : {std::pair{"--out", &o.out}, std::pair{"--checkpoint", &o.checkpoint},
+                                     std::pair{"--resume", &o.resume}})
+    if (std::find(o.files_given.begin(), o.files_given.end(), flag) != o.files_given.end() && value->empty())
+      throw UsageError(std::string(flag) + " is empty (expected a file path)");
+  double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
   if (!(checkpoint_every >= 0.0))
     throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range >= 0 collisions per particle",
                                  o.checkpoint_every));
+  // A resumed run keeps the schedule it was started with (the checkpoint's
+  // sidecar <checkpoint>.json) unless --checkpoint-every says otherwise.
+  if (!o.resume.empty() && !o.checkpoint_every_given) checkpoint_every = recorded_checkpoint_every(o.resume);
+  if (!o.checkpoint.empty() && !(checkpoint_every > 0))
+    throw UsageError("--checkpoint " + o.checkpoint + " needs --checkpoint-every K > 0 (collisions per particle)");
   std::unique_ptr<ed::Run> run;
   try {
     if (!o.resume.empty()) {
@@ -237,6 +272,7 @@ void run_ed(const EdOptions& o) {
   std::uint64_t chunk = progress ? progress_chunk : run->total_collisions();
   if (ckpt_chunk) chunk = std::min(chunk, ckpt_chunk);
   std::uint64_t next_checkpoint = ckpt_chunk ? (run->engine().collisions() / ckpt_chunk + 1) * ckpt_chunk : 0;
+  if (ckpt_chunk) record_checkpoint_every(checkpoint_path, checkpoint_every);
   while (!run->advance(chunk)) {
     if (ckpt_chunk && run->engine().collisions() >= next_checkpoint) {
       run->save_checkpoint(checkpoint_path);
@@ -292,11 +328,16 @@ void register_ed(CLI::App& app, bool check_only) {
     opt->each([o, name](const std::string&) { o->given.push_back(name); });
   }
   cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (the g(r)-based keys are null)");
-  cmd->add_option("--out", o->out, "HDF5 result file (written atomically)");
-  cmd->add_option("--checkpoint-every", o->checkpoint_every, "write a checkpoint every K collisions per particle (0 = never)")
-      ->capture_default_str();
-  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint path (default: the --resume file, else <out>.ckpt or ed.ckpt)");
-  cmd->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
+  auto file_flag = [o](const char* name) { return [o, name](const std::string&) { o->files_given.push_back(name); }; };
+  cmd->add_option("--out", o->out, "HDF5 result file (written atomically)")->each(file_flag("--out"));
+  cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                  "write a checkpoint every K collisions per particle (0 = never; a resumed run keeps its schedule)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->checkpoint_every_given = true; });
+  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint path (default: the --resume file, else <out>.ckpt or ed.ckpt)")
+      ->each(file_flag("--checkpoint"));
+  cmd->add_option("--resume", o->resume, "continue from a checkpoint (its parameters and checkpoint schedule are used)")
+      ->each(file_flag("--resume"));
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
   cmd->callback([o, check_only] {
     if (!check_only) return run_ed(*o);
