@@ -19,6 +19,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -96,6 +97,40 @@ std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+// A word of a shell command: bare when it holds nothing the shell reads
+// (so the default launcher's command is the one it always was), else quoted.
+std::string shell_word(const std::string& s) {
+  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_@%+=:,./-").find(c) != std::string_view::npos;
+  });
+  return plain ? s : shell_quote(s);
+}
+
+// The MPI launcher of a run on np > 1 ranks, as the words of a command prefix:
+// $BAGNOLD_MPIRUN split on whitespace with {np} replaced by the rank count
+// (e.g. "srun --mpi=pmix -n {np}" inside a Slurm allocation, docs/cluster.md);
+// unset: mpirun -np {np} --oversubscribe (with --allow-run-as-root as root).
+// A value without {np} is refused: it would run on some other rank count.
+std::vector<std::string> mpi_launcher(int np) {
+  std::string prefix = geteuid() == 0 ? "mpirun -np {np} --allow-run-as-root --oversubscribe"
+                                      : "mpirun -np {np} --oversubscribe";
+  if (const char* env = std::getenv("BAGNOLD_MPIRUN")) {
+    prefix = env;
+    if (prefix.find("{np}") == std::string::npos)
+      throw UsageError(fmt::format(
+          "BAGNOLD_MPIRUN = '{}': expected an MPI launcher with {{np}} where the rank count goes, e.g. "
+          "'srun --mpi=pmix -n {{np}}' (unset it for the default 'mpirun -np {{np}} --oversubscribe')",
+          prefix));
+  }
+  std::vector<std::string> words;
+  std::istringstream in(prefix);
+  for (std::string w; in >> w;) {
+    for (std::size_t at; (at = w.find("{np}")) != std::string::npos;) w.replace(at, 4, std::to_string(np));
+    words.push_back(w);
+  }
+  return words;
 }
 
 std::string default_lmp() {
@@ -241,6 +276,7 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
   check(o.en > 0 && o.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
   check(o.et >= -1 && o.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
   check(o.np >= 1 && o.np <= 4096, fmt::format("--np {}: expected 1 <= np <= 4096", o.np));
+  if (o.np > 1) mpi_launcher(o.np);  // a bad BAGNOLD_MPIRUN is refused before anything runs
   check(o.dt_fraction >= 1 && o.dt_fraction <= 1e4,
         fmt::format("--dt-fraction {:g}: expected 1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)", o.dt_fraction));
   if (o.t_equil_given)
@@ -347,11 +383,8 @@ void run_chute(const ChuteOptions& o) {
   }
   if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   std::string cmd = "cd " + shell_quote(dir) + " && ";
-  if (o.np > 1) {
-    cmd += fmt::format("mpirun -np {} ", o.np);
-    if (geteuid() == 0) cmd += "--allow-run-as-root ";
-    cmd += "--oversubscribe ";
-  }
+  if (o.np > 1)
+    for (const auto& word : mpi_launcher(o.np)) cmd += shell_word(word) + " ";
   cmd += shell_quote(lmp) + " -in " + shell_quote(fs::absolute(deck).string()) + " -log " + engine.log_file + " -echo none";
   for (const auto& [k, v] : vars) cmd += " -var " + k + " " + shell_quote(v);
   cmd += " > screen.txt 2>&1";
@@ -548,7 +581,7 @@ void register_chute(CLI::App& app, bool check_only) {
   cmd->add_option("--kn", o->kn, "normal stiffness k_n in mg/d (> 0)")->capture_default_str();
   cmd->add_option("--en", o->en, "normal restitution, 0 < e_n <= 1")->capture_default_str();
   cmd->add_option("--et", o->et, "tangential restitution, -1 <= e_t <= 1")->capture_default_str();
-  cmd->add_option("--np", o->np, "MPI ranks (mpirun -np N; 1 runs without mpirun)")->capture_default_str();
+  cmd->add_option("--np", o->np, "MPI ranks, launched by $BAGNOLD_MPIRUN ({np} -> N; default: mpirun -np N --oversubscribe); 1 runs without a launcher")->capture_default_str();
   cmd->add_option("--preset", o->preset, "quick (10 x 5 x 20 d, ~2 min on 2 cores) | narrow (10 x 5 x 40 d) | paper (20 x 10 x 40 d)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "result file (HDF5, written atomically)");

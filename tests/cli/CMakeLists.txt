@@ -56,6 +56,9 @@ bagnold_cli_test(contact_bad_dt_fraction 2 "t_c/dt = 0\\.5 is outside the valid 
 # bagnold campaign / validate
 add_test(NAME cli.campaign_emit_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_emit_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_emit_slurm PROPERTIES LABELS unit TIMEOUT 60)
+# bagnold chute --np N under BAGNOLD_MPIRUN or the default mpirun (stubs: nothing real runs).
+add_test(NAME cli.chute_mpi_launcher COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_launcher_test.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.chute_mpi_launcher PROPERTIES LABELS unit TIMEOUT 60)
 bagnold_cli_test(campaign_unknown_preset 2 "--preset = 'nope': no such preset or file \\(presets: "
                  campaign --preset nope --list)
 bagnold_cli_test(campaign_bad_emit 2 "--emit takes 'slurm DIR'"
