@@ -4,10 +4,14 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/theory/contact.hpp"
 #include "campaign.hpp"
 #include "chute_deck.hpp"
 
@@ -67,4 +71,95 @@ TEST(Campaign, ChuteResultFromAnotherDeckIsStale) {
   EXPECT_TRUE(apps::chute_deck_changed((d / "lig.h5").string(), lammps));  // LIGGGHTS deck is not the LAMMPS one
   EXPECT_FALSE(apps::chute_deck_changed((d / "other.h5").string(), ed));  // ED runs have no deck
   fs::remove_all(d);
+}
+
+// The cost model behind each emitted job's --time and --ntasks
+// (campaign.hpp estimate_run_cost; rates measured in docs/cluster.md).
+namespace {
+apps::RunSpec ed_run(const char* n, const char* eq, const char* av) {
+  return {"ed", "ed", {"ed", "--phi", "0.55", "--n", n, "--equilibrate", eq, "--average", av}, 1, ""};
+}
+apps::RunSpec chute_run(std::vector<std::string> extra, int np, std::string after = "") {
+  std::vector<std::string> args = {"chute", "--theta", "24", "--kn", "2e5", "--en", "0.9", "--et", "0.9"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return {"chute", "chute", args, np, std::move(after)};
+}
+double t_c(double kn) { return bagnold::theory::silbert_contact(kn, 0.9, 0.9).t_c; }
+}  // namespace
+
+TEST(CostModel, EdRunIsCollisionsAtTheMeasuredRates) {
+  // N = 500, 2e4 + 2e4 per particle: 1e7 collisions equilibrating at 0.63e6/s, 1e7 averaging at 0.35e6/s.
+  const auto c = apps::estimate_run_cost(ed_run("500", "20000", "20000"));
+  EXPECT_DOUBLE_EQ(c.work, 2e7);
+  EXPECT_NEAR(c.seconds, 1e7 / 0.63e6 + 1e7 / 0.35e6, 1e-9);
+  EXPECT_EQ(c.ranks, 1);
+  EXPECT_EQ(c.time_limit_minutes, 10);  // 3 x 44 s is under the 10 min floor
+  // N = 2048 averages at 0.19e6/s: 280.6 s, x 3 = 14.03 min -> 15.
+  const auto big = apps::estimate_run_cost(ed_run("2048", "20000", "20000"));
+  EXPECT_NEAR(big.seconds, 4.096e7 / 0.63e6 + 4.096e7 / 0.19e6, 1e-9);
+  EXPECT_EQ(big.time_limit_minutes, 15);
+  EXPECT_EQ(big.ranks, 1);
+  // Between the two measured sizes the averaging rate lies between theirs.
+  const auto mid = apps::estimate_run_cost(ed_run("1000", "0", "20000"));
+  EXPECT_GT(mid.seconds, 2e7 / 0.35e6);
+  EXPECT_LT(mid.seconds, 2e7 / 0.19e6);
+  // Defaults are the study's lengths (2e4 + 2e4 at N = 500).
+  apps::RunSpec bare{"ed", "ed", {"ed", "--phi", "0.55"}, 1, ""};
+  EXPECT_DOUBLE_EQ(apps::estimate_run_cost(bare).work, 2e7);
+}
+
+TEST(CostModel, ChuteIsStepsTimesParticlesPerRank) {
+  // quick geometry, defaults 80 + 60 tau after 5.2 tau of set-up, dt = t_c/50, 1,150 particles, 6.3e6/s.
+  const auto one = apps::estimate_run_cost(chute_run({"--preset", "quick"}, 1));
+  const double steps = (5.2 + 80 + 60) * 50 / t_c(2e5);
+  EXPECT_NEAR(one.work, steps * 1150, 1e-6 * steps * 1150);
+  EXPECT_NEAR(one.seconds, steps * 1150 / 6.3e6, 1e-9 * one.seconds);
+  EXPECT_EQ(one.ranks, 1);
+  // Two ranks: speed-up 2 / (1 + 0.1).
+  const auto two = apps::estimate_run_cost(chute_run({"--preset", "quick"}, 2));
+  EXPECT_EQ(two.ranks, 2);
+  EXPECT_NEAR(two.seconds, one.seconds * 1.1 / 2, 1e-9 * one.seconds);
+  EXPECT_DOUBLE_EQ(two.single_rank_seconds, one.seconds);
+  // A ladder stage: 2 tau ramp instead of the set-up, 20 tau re-equilibration by default,
+  // its own stiffness and step; narrow geometry, 2,296 particles.
+  auto stage = chute_run({"--preset", "narrow", "--dt-fraction", "20", "--t-sample", "40"}, 1, "below");
+  stage.args[4] = "2e8";
+  const double stage_steps = (2 + 20 + 40) * 20 / t_c(2e8);
+  EXPECT_NEAR(apps::estimate_run_cost(stage).work, stage_steps * 2296, 1e-6 * stage_steps * 2296);
+  // Measured (docs/accuracy.md): the narrow 2e5 first stage, 120 + 40 tau, took 587 s on one rank.
+  const auto first = apps::estimate_run_cost(chute_run({"--preset", "narrow", "--t-sample", "40"}, 1));
+  EXPECT_NEAR(first.seconds, 587, 0.1 * 587);
+  // The paper geometry is bagnold chute's default: 9,300 particles, 120 + 60 tau.
+  const auto paper = apps::estimate_run_cost(chute_run({}, 1));
+  EXPECT_NEAR(paper.work, (5.2 + 120 + 60) * 50 / t_c(2e5) * 9300, 1e3);
+  // LIGGGHTS: 1.5x slower per particle-step.
+  const auto lig = apps::estimate_run_cost(chute_run({"--engine", "liggghts"}, 1));
+  EXPECT_NEAR(lig.seconds, 1.5 * paper.seconds, 1e-9 * paper.seconds);
+}
+
+TEST(CostModel, LongRunsAskForMoreRanksUpToFourTimesNp) {
+  // paper geometry at 2e8, t_c/50, 1000 tau measured: ~133 h on one rank.
+  auto huge = chute_run({"--preset", "paper", "--t-sample", "1000"}, 1, "below");
+  huge.args[4] = "2e8";
+  const auto c1 = apps::estimate_run_cost(huge);
+  ASSERT_GT(c1.single_rank_seconds, 100 * 3600.0);
+  EXPECT_EQ(c1.ranks, 4);  // 1 -> 2 -> 4, still over 24 h, but capped at 4 x --np
+  EXPECT_NEAR(c1.seconds, c1.single_rank_seconds * (1 + 0.1 * 3) / 4, 1e-6 * c1.seconds);
+  huge.ranks = 4;
+  const auto c4 = apps::estimate_run_cost(huge);
+  EXPECT_EQ(c4.ranks, 16);  // 4: 43 h, 8: 28 h, 16: 21 h <= 24 h
+  EXPECT_LE(c4.seconds, 24 * 3600.0);
+  // A run under 24 h keeps the campaign's --np.
+  EXPECT_EQ(apps::estimate_run_cost(chute_run({"--preset", "paper"}, 3)).ranks, 3);
+}
+
+TEST(CostModel, TimeLimitIsThreeTimesTheEstimateInWholeMinutes) {
+  const auto c = apps::estimate_run_cost(chute_run({"--preset", "paper"}, 1));
+  EXPECT_EQ(c.time_limit_minutes, static_cast<int>(std::ceil(c.seconds * 3 / 60)));
+  EXPECT_GE(c.time_limit_minutes * 60.0, 3 * c.seconds);
+  EXPECT_EQ(apps::slurm_time(10), "00:10:00");
+  EXPECT_EQ(apps::slurm_time(61), "01:01:00");
+  EXPECT_EQ(apps::slurm_time(1439), "23:59:00");
+  EXPECT_EQ(apps::slurm_time(1440), "1-00:00:00");
+  EXPECT_EQ(apps::slurm_time(3 * 1440 + 61), "3-01:01:00");
 }

@@ -2,7 +2,10 @@
 # bagnold campaign --preset paper --emit slurm DIR writes a complete, valid job
 # set: one script per run of the preset (same ids as --list), each valid bash
 # with #SBATCH resources; submit.sh submits every one and then merge.sh (after
-# all of them), which runs report.
+# all of them), which runs report. Each job's --ntasks and --time follow the
+# cost model (campaign.hpp estimate_run_cost, unit-tested in test_campaign.cpp);
+# the results' logs/ folder exists before any job runs (Slurm opens --output
+# first); no script sets the MPI launcher (BAGNOLD_MPIRUN is the user's).
 set -euo pipefail
 bagnold="$1"
 work="$(mktemp -d)"
@@ -21,6 +24,21 @@ for id in "${ids[@]}"; do
   grep -q "runs/$id.sh" "$work/jobs/submit.sh" || { echo "submit.sh does not submit $id"; exit 1; }
 done
 grep -q '^#SBATCH --ntasks=4' "$work/jobs/runs/chute_lammps_theta22_kn2e5.sh" || { echo "chute job lacks 4 ranks"; exit 1; }
+[[ -d "$work/results/logs" ]] || { echo "emit did not make $work/results/logs: Slurm cannot open the jobs' --output"; exit 1; }
+if grep -l 'BAGNOLD_MPIRUN=' "$work"/jobs/runs/*.sh; then echo "job scripts set BAGNOLD_MPIRUN"; exit 1; fi
+# --ntasks and --time as runs.txt lists them (id, kind, ranks, time limit, estimate).
+while IFS=$'\t' read -r id kind ranks limit secs; do
+  [[ "$id" == \#* ]] && continue
+  grep -q "^#SBATCH --ntasks=$ranks\$" "$work/jobs/runs/$id.sh" || { echo "$id: --ntasks is not $ranks"; exit 1; }
+  grep -q "^#SBATCH --time=$limit\$" "$work/jobs/runs/$id.sh" || { echo "$id: --time is not $limit"; exit 1; }
+  grep -q -- "--np $ranks --run '$id'" "$work/jobs/runs/$id.sh" || { echo "$id: runs on other than $ranks ranks"; exit 1; }
+done < "$work/jobs/runs.txt"
+# Spot values of the cost model: ED N = 500 (44 s: the 10 min floor), N = 2048
+# (281 s x 3 = 15 min), the paper 2e8 stage (3.2 h on one rank, 4 ranks: 1.0 h x 3).
+grep -q '^#SBATCH --time=00:10:00$' "$work/jobs/runs/ed_phi0.550_n500.sh" || { echo "ED N = 500 time limit"; exit 1; }
+grep -q '^#SBATCH --time=00:15:00$' "$work/jobs/runs/ed_phi0.550_n2048.sh" || { echo "ED N = 2048 time limit"; exit 1; }
+grep -q '^#SBATCH --ntasks=1$' "$work/jobs/runs/ed_phi0.550_n2048.sh" || { echo "ED job asks for more than one rank"; exit 1; }
+grep -q '^#SBATCH --time=03:10:00$' "$work/jobs/runs/chute_lammps_theta24_kn2e8_from2e7.sh" || { echo "paper 2e8 stage time limit"; exit 1; }
 grep -q -- "--kn-start" "$work/jobs/runs/chute_lammps_theta24_kn2e6_from2e5.sh" 2>/dev/null \
   || grep -q "chute_lammps_theta24_kn2e6_from2e5" <("$bagnold" campaign --preset paper --list) \
   || { echo "no continuation run in the paper preset"; exit 1; }
