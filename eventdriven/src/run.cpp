@@ -323,9 +323,13 @@ RunSummary Run::summary() const {
     const double T_first = blocks_.empty() ? kNaN : blocks_.front().T / g2;
     const double T_last = blocks_.empty() ? kNaN : blocks_.back().T / g2;
     s.status = "no-steady-state";
-    s.reason = "heating: the collisions dissipate " + num(s.dissipation) + " of the shear work B_xy = " +
-               num(s.Bxy.value) + " (per gammadot^3; steady shear balances them), T/gammadot^2 rises from " +
-               num(T_first) + " to " + num(T_last) + " over the averaging window";
+    s.reason = "energy balance fails: the collisions dissipate " + num(s.dissipation) + " of the shear work B_xy = " +
+               num(s.Bxy.value) + " (per gammadot^3; steady shear balances them); ";
+    if (T_last > 1.5 * T_first)
+      s.reason += "heating: T/gammadot^2 rises from " + num(T_first) + " to " + num(T_last) + " over the averaging window";
+    else
+      s.reason += "T/gammadot^2 " + num(T_first) + " -> " + num(T_last) + " while the collision rate gives g_c = " +
+                  num(gc_window) + ": stress bursts of a collapse in progress";
   }
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();

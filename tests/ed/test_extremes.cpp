@@ -165,6 +165,27 @@ TEST(EdExtremes, ElasticShearHeatsAndIsNotASteadyState) {
     EXPECT_NE(s.reason.find("heating"), std::string::npos) << s.reason;
     EXPECT_LT(s.dissipation, 1e-9 * s.Bxy.value);  // energy conserved to round-off
   }
-  const auto nearly = run(0.55, 0.999, 0.999, 500, 2000);
+  // T needs thousands of collisions per particle to grow to its steady ~300
+  // gammadot^2 d^2 at e = 0.999 (docs/accuracy.md "ED: the extremes").
+  const auto nearly = run(0.55, 0.999, 0.999, 5000, 5000);
   EXPECT_EQ(nearly.status, "complete") << nearly.reason;
+}
+
+// A collapse in progress (phi = 0.577, N = 500, seed 1; the study's collapse
+// threshold lies between 0.57 and 0.58) was reported complete with
+// B_yy = 7e4 +- 3e4 at the study's lengths. Its stress bursts break the
+// energy balance long before any particle meets the collapse criterion:
+// after 1e4 + 1e4 collisions per particle the dissipation is 0.56 of B_xy (and
+// 0.017 after 2e4 + 2e4). Below the threshold (phi = 0.55) they balance to
+// 0.2 %. At phi = 0.57 itself windows of either kind occur (0.96 over the
+// study's 2e4 + 2e4, 0.28 over 1e4 + 1e4 with 10 blocks): the state there is
+// intermittent, and a run is only reported complete when its window balanced.
+TEST(EdExtremes, CollapseInProgressIsNotASteadyState) {
+  const auto collapsing = run(0.577, 0.9, 0.9, 10000, 10000);
+  EXPECT_EQ(collapsing.status, "no-steady-state") << collapsing.reason << " dissipation " << collapsing.dissipation
+                                                  << " B_xy " << collapsing.Bxy.value;
+  EXPECT_NE(collapsing.reason.find("energy balance fails"), std::string::npos) << collapsing.reason;
+  const auto steady = run(0.55, 0.9, 0.9, 5000, 5000);
+  EXPECT_EQ(steady.status, "complete") << steady.reason;
+  EXPECT_NEAR(steady.dissipation / steady.Bxy.value, 1.0, 0.02);
 }

@@ -50,11 +50,15 @@ struct Estimate {
 // g_c ~ 1e3, the jammed phi = 0.60 packing 3e7). Reported as "collapsed".
 constexpr double kJammedContactValue = 1e5;
 
-// A sheared run whose dissipation is below this fraction of the shear work
-// B_xy is heating (no steady state exists; reported as "no-steady-state").
-// Steady runs balance the two within 0.1-6 % (docs/accuracy.md "ED: the
-// extremes"); elastic runs (e_n = 1, e_t = +-1) dissipate nothing.
-constexpr double kSteadyDissipationFraction = 0.5;
+// A sheared run whose dissipation falls below this fraction of the shear
+// work B_xy is in no steady state ("no-steady-state"): heating (elastic
+// e_n = 1, e_t = +-1 dissipate nothing) or a collapse in progress whose stress
+// bursts the dissipation does not follow (phi = 0.577, N = 500, seed 1:
+// 0.80, 0.56 and 0.017 of B_xy after 5e3, 1e4 and 2e4 collisions per particle).
+// Steady runs balance the two to 0.96-1.00 (phi = 0.52-0.57, e_n = 0.9), the
+// clustered e_n = 0.5 flow at phi = 0.55 to 0.92 (docs/accuracy.md "ED: the
+// extremes").
+constexpr double kSteadyDissipationFraction = 0.85;
 
 struct RunSummary {
   std::string status;  // "complete", "collapsed" or "no-steady-state" (heating)
