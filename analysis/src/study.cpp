@@ -248,8 +248,29 @@ Study load_study(const std::string& dir) {
     throw ResultFileError(dir + ": cannot list the folder (" + e.code().message() + ")");
   }
   std::sort(files.begin(), files.end());
+  std::map<std::string, std::string> identities;  // run identity -> file
   for (const auto& path : files) {
     const auto r = ResultFile::read(path.string());
+    // Numbers that are not finite: NaN is how a result file writes "not
+    // measured" (e.g. B of a no-flow chute); an infinity is never a result.
+    for (const auto& [key, value] : r.summary())
+      if (const auto* d = std::get_if<double>(&value); d && std::isinf(*d))
+        throw ResultFileError(path.string() + ": summary '" + key + "' is infinite");
+    // Two files of one run (same kind and parameters) would count it twice.
+    std::string identity = r.kind();
+    for (const auto& [key, value] : r.parameters()) {
+      if (key == "np" || key == "deck" || key == "restart_in") continue;  // how it ran, not what
+      identity += "|" + key + "=";
+      if (const auto* d = std::get_if<double>(&value)) identity += fmt_g(*d, 15);
+      else if (const auto* i = std::get_if<std::int64_t>(&value)) identity += std::to_string(*i);
+      else identity += std::get<std::string>(value);
+    }
+    if (r.kind() == "ed" || r.kind() == "chute") {
+      const auto [it, fresh] = identities.emplace(identity, path.filename().string());
+      if (!fresh)
+        throw ResultFileError(path.string() + ": the same run (kind and parameters) as " + it->second +
+                              "; keep one of them");
+    }
     if (r.kind() == "ed") {
       EdRun e;
       e.file = path.filename().string();
@@ -297,7 +318,8 @@ Study load_study(const std::string& dir) {
       c.tan_theta_check = est(r, "tan_theta_check");
       s.chute.push_back(c);
     } else {
-      s.skipped.push_back(path.filename().string() + " (kind '" + r.kind() + "')");
+      throw ResultFileError(path.string() + ": a result file of kind '" + r.kind() +
+                            "', not a run (kinds ed, chute); move it out of the folder");
     }
   }
   return s;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "bagnold/analysis/report.hpp"
@@ -432,4 +433,44 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   const double ed_rel = std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
   const double expected_rel = std::hypot(0.05 / 1.1, std::hypot(ed_rel, slope * 0.001));
   EXPECT_NEAR(r.de_over_ed.yy.err / r.de_over_ed.yy.mean, expected_rel, 1e-9);
+}
+
+// A study refuses what would make its report wrong: two files of one run
+// (counted twice), an infinite number, a result file that is not a run.
+TEST_F(StudyTest, RefusesDuplicatesInfinitiesAndForeignKinds) {
+  write_ed(dir, 0.55, 40.0, 1.0);
+  fs::copy_file(dir / ("ed_" + std::to_string(0.55) + ".h5"), dir / "copy_of_the_same_run.h5");
+  try {
+    a::load_study(dir.string());
+    ADD_FAILURE() << "duplicate accepted";
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("the same run (kind and parameters) as"), std::string::npos) << e.what();
+  }
+  fs::remove(dir / "copy_of_the_same_run.h5");
+  {
+    a::ResultWriter w((dir / "infinite.h5").string(), "chute");
+    w.set_status(a::status::steady);
+    w.parameter("theta", 24.0);
+    w.parameter("kn", 2e5);
+    w.summary("Byy", std::numeric_limits<double>::infinity());
+    w.commit();
+  }
+  try {
+    a::load_study(dir.string());
+    ADD_FAILURE() << "infinity accepted";
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("infinite.h5: summary 'Byy' is infinite"), std::string::npos) << e.what();
+  }
+  fs::remove(dir / "infinite.h5");
+  {
+    a::ResultWriter w((dir / "other.h5").string(), "summary");
+    w.set_status(a::status::complete);
+    w.commit();
+  }
+  try {
+    a::load_study(dir.string());
+    ADD_FAILURE() << "foreign kind accepted";
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("of kind 'summary', not a run"), std::string::npos) << e.what();
+  }
 }
