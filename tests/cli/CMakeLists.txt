@@ -56,6 +56,15 @@ bagnold_cli_test(contact_bad_dt_fraction 2 "t_c/dt = 0\\.5 is outside the valid 
 # bagnold campaign / validate
 add_test(NAME cli.campaign_emit_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_emit_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_emit_slurm PROPERTIES LABELS unit TIMEOUT 60)
+# The emitted job set on a real Slurm (scripts/slurm-local.sh): runs, cancel and
+# resume, a failed job, the merge against a local run. ~3-6 min; skipped (77)
+# where sbatch is missing or Slurm does not start. .ci/run runs it after the
+# default suite (label slow keeps it out of that).
+if(TARGET bagnold-lmp)
+  add_test(NAME cli.campaign_on_slurm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.sh $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR}/scripts/slurm-local.sh)
+  set_tests_properties(cli.campaign_on_slurm PROPERTIES LABELS "slurm;slow" TIMEOUT 720 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
 # bagnold chute --np N under BAGNOLD_MPIRUN or the default mpirun (stubs: nothing real runs).
 add_test(NAME cli.chute_mpi_launcher COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_launcher_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.chute_mpi_launcher PROPERTIES LABELS unit TIMEOUT 60)

@@ -15,7 +15,8 @@ stub() { printf '#!/bin/sh\nfor a in "$@"; do printf "%%s\\n" "$a"; done > %s\ne
 stub "$work/bin/mpirun" "$work/mpirun.args"
 stub "$work/launch" "$work/launch.args"
 stub "$work/lmp" "$work/lmp.args"
-chute=(chute --preset quick --theta 24 --kn 2e5 --t-equil 0 --t-sample 12 --lmp "$work/lmp")
+# The failed runs keep their run folder: inside $work, removed with it.
+chute=(chute --preset quick --theta 24 --kn 2e5 --t-equil 0 --t-sample 12 --lmp "$work/lmp" --workdir "$work/run")
 fail() { echo "FAIL: $*"; exit 1; }
 
 # Unset: the default launcher, found on PATH.
