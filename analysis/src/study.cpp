@@ -54,23 +54,25 @@ std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
     const auto it = std::find(cols.begin(), cols.end(), name);
     return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
   };
-  const int y = col("y"), phi = col("phi"), byy = col("Byy"), bxy = col("Bxy");
-  const int pxx = col("Pkin_xx"), cxx = col("Pcon_xx"), pyy = col("Pkin_yy"), cyy = col("Pcon_yy");
-  const int pzz = col("Pkin_zz"), czz = col("Pcon_zz");
+  const int y = col("y"), phi = col("phi"), gd = col("gammadot");
+  const int kxx = col("Pkin_xx"), cxx = col("Pcon_xx"), kyy = col("Pkin_yy"), cyy = col("Pcon_yy");
+  const int kzz = col("Pkin_zz"), czz = col("Pcon_zz"), kxy = col("Pkin_xy"), cxy = col("Pcon_xy");
   const double lo = num(r, "bulk_lo"), hi = num(r, "bulk_hi");
-  if (y < 0 || phi < 0 || byy < 0 || bxy < 0 || !(hi > lo) || p.cols != cols.size()) return out;
+  for (const int c : {y, phi, gd, kxx, cxx, kyy, cyy, kzz, czz, kxy, cxy})
+    if (c < 0) return out;
+  if (!(hi > lo) || p.cols != cols.size()) return out;
   for (std::size_t k = 0; k < p.rows; ++k) {
     const double* row = &p.data[k * p.cols];
     if (!(row[y] >= lo && row[y] < hi)) continue;
     Slab sl;
     sl.y = row[y];
     sl.phi = row[phi];
-    sl.Byy = row[byy];
-    sl.Bxy = row[bxy];
-    // B_xx, B_zz per slab from the stress columns and this slab's B_yy.
-    const double p_yy = pyy >= 0 && cyy >= 0 ? row[pyy] + row[cyy] : kNaN;
-    sl.Bxx = pxx >= 0 && cxx >= 0 ? (row[pxx] + row[cxx]) / p_yy * sl.Byy : kNaN;
-    sl.Bzz = pzz >= 0 && czz >= 0 ? (row[pzz] + row[czz]) / p_yy * sl.Byy : kNaN;
+    sl.gammadot = row[gd];
+    // P is compression-positive (the LAMMPS convention); B_xy = -P_xy / gammadot^2 > 0.
+    sl.Pxx = row[kxx] + row[cxx];
+    sl.Pyy = row[kyy] + row[cyy];
+    sl.Pzz = row[kzz] + row[czz];
+    sl.Pxy = -(row[kxy] + row[cxy]);
     out.push_back(sl);
   }
   return out;
@@ -139,23 +141,25 @@ Estimate de_over_ed(const Study& s, const ChuteRun& c, Estimate Bagnold::*compon
   return ratio(c.B.*component, ed_with_phi);
 }
 
-// Mean over the bulk slabs inside the ED sweep of B_slab / B_ED(phi_slab):
-// the variation of phi across the bulk enters slab by slab. NaN unless at
-// least half the bulk slabs lie inside the sweep. Its error is the bulk
-// ratio's relative error (slabs of one run are not independent samples).
-Estimate de_over_ed_slabs(const Study& s, const ChuteRun& c, double Slab::*member, Estimate Bagnold::*component,
+// Slab by slab over the bulk slabs inside the ED sweep: sum of P_slab over the
+// sum of B_ED(phi_slab) gammadot_slab^2. NaN unless at least half the bulk
+// slabs lie inside the sweep. Its error is the bulk ratio's relative error
+// (slabs of one run are not independent samples).
+Estimate de_over_ed_slabs(const Study& s, const ChuteRun& c, double Slab::*stress, Estimate Bagnold::*component,
                           const Estimate& bulk, int* used = nullptr) {
-  double sum = 0;
+  double num = 0, den = 0;
   int n = 0;
   for (const auto& slab : c.bulk_slabs) {
     const auto ed = interpolate(s, slab.phi, [component](const EdRun& e) { return e.B.*component; });
-    if (!std::isfinite(ed.value.mean) || !std::isfinite(slab.*member)) continue;
-    sum += slab.*member / ed.value.mean;
+    if (!std::isfinite(ed.value.mean) || !std::isfinite(slab.*stress) || !std::isfinite(slab.gammadot)) continue;
+    num += slab.*stress;
+    den += ed.value.mean * slab.gammadot * slab.gammadot;
     ++n;
   }
   if (used) *used = n;
-  if (n == 0 || 2 * n < static_cast<int>(c.bulk_slabs.size()) || !std::isfinite(bulk.mean)) return {kNaN, kNaN};
-  const double m = sum / n;
+  if (n == 0 || !(den > 0) || 2 * n < static_cast<int>(c.bulk_slabs.size()) || !std::isfinite(bulk.mean))
+    return {kNaN, kNaN};
+  const double m = num / den;
   return {m, m * bulk.err / bulk.mean};
 }
 
@@ -182,10 +186,10 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s) {
                             : kNaN;
     r.de_over_ed = {de_over_ed(s, c, &Bagnold::xx), de_over_ed(s, c, &Bagnold::yy), de_over_ed(s, c, &Bagnold::zz),
                     de_over_ed(s, c, &Bagnold::xy)};
-    r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Bxx, &Bagnold::xx, c.B.xx),
-                          de_over_ed_slabs(s, c, &Slab::Byy, &Bagnold::yy, c.B.yy, &r.slabs_used),
-                          de_over_ed_slabs(s, c, &Slab::Bzz, &Bagnold::zz, c.B.zz),
-                          de_over_ed_slabs(s, c, &Slab::Bxy, &Bagnold::xy, c.B.xy)};
+    r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Pxx, &Bagnold::xx, c.B.xx),
+                          de_over_ed_slabs(s, c, &Slab::Pyy, &Bagnold::yy, c.B.yy, &r.slabs_used),
+                          de_over_ed_slabs(s, c, &Slab::Pzz, &Bagnold::zz, c.B.zz),
+                          de_over_ed_slabs(s, c, &Slab::Pxy, &Bagnold::xy, c.B.xy)};
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& slab : c.bulk_slabs) lo = std::min(lo, slab.phi), hi = std::max(hi, slab.phi);
     r.phi_spread = c.bulk_slabs.empty() ? kNaN : hi - lo;

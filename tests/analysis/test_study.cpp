@@ -376,6 +376,10 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
     const double w = (phi - 0.54) / 0.02;
     return std::exp((1 - w) * std::log(lo.Bxy) + w * std::log(hi.Bxy));
   };
+  auto ed_bzz = [&](double phi) {
+    const double w = (phi - 0.54) / 0.02;
+    return std::exp((1 - w) * std::log(lo.Bzz) + w * std::log(hi.Bzz));
+  };
   {
     const double byy = ed_byy(0.55);
     a::ResultWriter w((dir / "chute_stiff.h5").string(), "chute");
@@ -401,14 +405,18 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
     w.summary("tan_theta_check_err", 0.01);
     w.summary("bulk_lo", 12.0);
     w.summary("bulk_hi", 15.0);
-    // Slabs at y = 11.5 (outside the bulk), 12.5, 13.5, 14.5 with phi 0.548-0.552 and B = 1.1 ED(phi).
+    // Slabs at y = 11.5 (outside the bulk), 12.5, 13.5, 14.5 with phi 0.548-0.552,
+    // gammadot 0.3 and stresses P = 1.1 B_ED(phi) gammadot^2 (compression-positive;
+    // P_xy = -B_xy gammadot^2).
     std::vector<double> rows;
     const double phis[] = {0.53, 0.548, 0.55, 0.552};
+    const double g2 = 0.3 * 0.3;
     for (int k = 0; k < 4; ++k) {
-      const double b = 1.1 * ed_byy(phis[k]);
-      rows.insert(rows.end(), {11.5 + k, phis[k], b, 1.1 * ed_bxy(phis[k]), 0.0, b, 0.0, b, 0.0, b});
+      const double byy = 1.1 * ed_byy(phis[k]) * g2, bzz = 1.1 * ed_bzz(phis[k]) * g2;
+      const double bxy = 1.1 * ed_bxy(phis[k]) * g2;
+      rows.insert(rows.end(), {11.5 + k, phis[k], 0.3, 0.0, byy, 0.0, byy, 0.0, bzz, 0.0, -bxy});
     }
-    w.matrix("profile", 4, 10, rows, "y,phi,Byy,Bxy,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz");
+    w.matrix("profile", 4, 11, rows, "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy");
     w.commit();
   }
   const auto s = a::load_study(dir.string());
@@ -427,6 +435,7 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   EXPECT_NEAR(r.de_over_ed_slabs.yy.mean, 1.1, 1e-9);
   EXPECT_NEAR(r.de_over_ed_slabs.xy.mean, 1.1, 1e-9);
   EXPECT_NEAR(r.de_over_ed_slabs.xx.mean, 1.1, 1e-9);
+  EXPECT_NEAR(r.de_over_ed_slabs.zz.mean, 1.1, 1e-9);
   EXPECT_NEAR(r.de_over_ed.yy.mean, 1.1, 1e-9);
   // The chute's phi error enters through the ED slope: d ln B / d phi = ln(hi/lo)/0.02.
   const double slope = std::log(hi.Byy / lo.Byy) / 0.02;

@@ -33,10 +33,12 @@ struct EdRun {
   bool tc_model() const { return tc > 0; }
 };
 
-// One bulk slab of a chute's time-averaged profile.
+// One bulk slab of a chute's time-averaged profile: its stresses
+// (compression-positive normal stresses, shear stress of the sign of B_xy)
+// and shear rate, so that B_slab = P / gammadot^2.
 struct Slab {
-  double y = 0, phi = 0;
-  double Bxx = 0, Byy = 0, Bzz = 0, Bxy = 0;
+  double y = 0, phi = 0, gammadot = 0;
+  double Pxx = 0, Pyy = 0, Pzz = 0, Pxy = 0;
 };
 
 struct ChuteRun {
@@ -98,8 +100,11 @@ struct StiffnessRow {
   Estimate Z_binary_chute, Z_binary_ed;  // nu_c t_c
   double kn_crossover_ed = 0;          // t_c nu_ed = 1 (mg/d); NaN without ED at this phi
   // DE/ED with the error of the chute's phi carried through the ED curve's
-  // slope (B rises ~2.4x per 0.01 of phi), at the bulk mean phi and as the
-  // mean over bulk slabs of B_slab / B_ED(phi_slab).
+  // slope (B rises ~2.4x per 0.01 of phi), at the bulk mean phi, and slab by
+  // slab: sum over bulk slabs of P_slab over the sum of B_ED(phi_slab)
+  // gammadot_slab^2, the bulk estimator <P>/<gammadot^2> with ED's B at each
+  // slab's own phi (a mean of per-slab ratios would be biased by the noise of
+  // each slab's gammadot in 1/gammadot^2).
   Bagnold de_over_ed, de_over_ed_slabs;
   double phi_spread = 0;  // max - min of phi over the bulk slabs
   int slabs_bulk = 0, slabs_used = 0;  // bulk slabs, and those inside the ED sweep (slab by slab needs half)
