@@ -9,7 +9,7 @@
 #      deterministic for a seed; two 2-rank LAMMPS runs on one grid are too).
 #      While the stage runs, its 2 ranks are seen.
 #   B. a job set whose chute fails (BAGNOLD_LMP=/bin/false exported to the
-#      jobs) and whose long ED run is cancelled (scancel) after a checkpoint:
+#      jobs) and whose long ED run is cancelled (scancel) at a checkpoint:
 #      the merge reports the rest and the failure with its reason; submitted
 #      again, the cancelled run resumes from its checkpoint, the complete run
 #      is skipped (its file untouched), and its numbers are those of an
@@ -183,18 +183,23 @@ res="$work/slurm-b"
 merge_b1="$(BAGNOLD_LMP=/bin/false submit_set "$work/jobs-b")"
 log "B: submitted with BAGNOLD_LMP=/bin/false bash jobs-b/submit.sh:"
 list_jobs
-long_job="$(squeue -h -n "bagnold-$long" -o '%i %o' | awk -v w="$work/" 'index($2, w) == 1 {print $1}' | head -n 1)"
+job_of() { squeue -h -t all -n "bagnold-$1" -o '%i %o' | awk -v w="$work/jobs-b/" 'index($2, w) == 1 {print $1}' | sort -n | tail -n 1; }
+long_job="$(job_of "$long")"
 [[ -n "$long_job" ]] || fail "no job for $long"
-until [[ -f "$res/work/$long.ckpt" && -f "$res/$short.h5" && "$(job_state "$long_job")" == RUNNING ]]; do
+# Cancelled at its third checkpoint (6000 of 12200 collisions per particle),
+# so that a resume which redid the finished half would show in its time.
+declare -A stamps=()
+until ((${#stamps[@]} >= 3)) && [[ -f "$res/$short.h5" && "$(job_state "$long_job")" == RUNNING ]]; do
   active "$(job_state "$long_job")" || fail "$long ended before it could be cancelled: make it longer ($(job_line "$long_job"))"
-  ((SECONDS - t0 < 540)) || fail "no checkpoint of $long in time"
-  sleep 0.5
+  ((SECONDS - t0 < 540)) || fail "no third checkpoint of $long in time"
+  [[ -f "$res/work/$long.ckpt" ]] && stamps["$(stat -c %y "$res/work/$long.ckpt")"]=1
+  sleep 0.2
 done
 scancel "$long_job"
-log "B: scancel $long_job ($long, running, checkpoint $(stat -c %s "$res/work/$long.ckpt") bytes; $short complete)"
+log "B: scancel $long_job ($long, running, after its checkpoint no. ${#stamps[@]}; $short complete)"
 wait_ended "$long_job" 60
 log "B: job $long_job $(job_state "$long_job")"
-chute_job="$(squeue -h -t all -n "bagnold-$chute" -o '%i %o' | awk -v w="$work/" 'index($2, w) == 1 {print $1}' | head -n 1)"
+chute_job="$(job_of "$chute")"
 [[ -f "$res/work/$long.ckpt" ]] || fail "the cancelled run's checkpoint is gone: $(ls "$res/work")"
 wait_ended "$merge_b1" 200
 [[ "$(job_state "$merge_b1")" == COMPLETED ]] || fail "first merge of B: $(job_line "$merge_b1")"
@@ -204,6 +209,7 @@ reason="$(grep "^| $chute.h5 | failed |" "$res/report.md" || true)"
 [[ "$reason" == *"false exited with 1"* ]] || fail "report.md has no reason for the failed chute: $reason"
 ! grep -q "^$long.h5,.*,complete," "$res/summary.csv" || fail "the cancelled run is reported complete"
 log "B: merge job $merge_b1 reported the rest: $(tail -n +2 "$res/summary.csv" | cut -d, -f1,4 | tr '\n' ' ')"
+[[ "$(job_state "$chute_job")" == FAILED ]] || fail "the failed run's job did not end FAILED: $(job_line "$chute_job")"
 log "B: chute job $chute_job: $(job_line "$chute_job")"
 log "B: failure recorded with its reason: $reason"
 
@@ -227,5 +233,6 @@ log "B: merge job $merge_b2: $(tail -n +2 "$res/summary.csv" | cut -d, -f1,4 | t
 "$bagnold" campaign --preset "$work/b.toml" --out "$work/local-b" --jobs 1 --run "$long" >"$work/local-b.log" 2>&1 \
   || { cat "$work/local-b.log"; fail "local run of $long failed"; }
 compare_results "$work/local-b" "$res" "$long" || fail "the resumed run differs from an uninterrupted one"
+log "B: $long after the resume: $(grep -ho 'complete ([0-9]* s)' "$res/logs/$long.slurm.log"); uninterrupted, locally: $(grep -ho 'complete ([0-9]* s)' "$work/local-b.log")"
 [[ -z "$(mine)" ]] || fail "jobs of ours still queued: $(mine)"
 log "Slurm job sets ran as emitted: A matches the local run; B failed, cancelled, resumed and merged"
