@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -471,9 +472,22 @@ void record_failure(const RunSpec& s, const std::string& out_dir, const std::str
   w.commit();
 }
 
-void remove_stale_temporaries(const std::string& out_dir) {
-  for (const auto& e : fs::directory_iterator(out_dir))
-    if (e.path().filename().string().find(".h5.tmp-") != std::string::npos) fs::remove(e.path());
+// Removes the temporary result files <id>.h5.tmp-<pid> a killed run of this
+// invocation's runs left behind. Another job of the same campaign (a Slurm
+// job beside this one) may be writing its own run's temporary right now:
+// only this invocation's runs are touched, and none whose writer still lives.
+void remove_stale_temporaries(const std::string& out_dir, const std::vector<const RunSpec*>& runs) {
+  std::set<std::string> mine;
+  for (const auto* s : runs) mine.insert(s->id + ".h5.tmp-");
+  for (const auto& e : fs::directory_iterator(out_dir)) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.find(".h5.tmp-");
+    if (at == std::string::npos || !mine.count(name.substr(0, at + 8))) continue;
+    const long pid = std::strtol(name.c_str() + at + 8, nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0) continue;  // still being written
+    std::error_code ec;
+    fs::remove(e.path(), ec);
+  }
 }
 
 }  // namespace
@@ -577,7 +591,6 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
   fs::create_directories(o.out_dir);
   fs::create_directories(fs::path(o.out_dir) / "logs");
   fs::create_directories(fs::path(o.out_dir) / "work");
-  remove_stale_temporaries(o.out_dir);
   // Keep the preset beside its results: a report names what produced it.
   fs::copy_file(preset.path, fs::path(o.out_dir) / "preset.toml", fs::copy_options::overwrite_existing);
 
@@ -590,6 +603,7 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
   }
   for (const auto& s : preset.runs)
     if (only.empty() || only.count(s.id)) todo.push_back(&s);
+  remove_stale_temporaries(o.out_dir, todo);
 
   std::vector<RunOutcome> outcomes;
   std::vector<const RunSpec*> pending = runs_to_do(todo, preset, o, outcomes);

@@ -352,6 +352,7 @@ void run_chute(const ChuteOptions& o) {
     dir = tmpl;
   } else {
     fs::create_directories(dir);
+    dir = fs::absolute(dir).string();  // the engine runs inside it: every path it is given must be absolute
   }
   const std::string json_path = dir + "/chute.json";
   fs::remove(json_path);
