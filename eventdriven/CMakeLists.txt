@@ -1,6 +1,7 @@
 # eventdriven: the ED engine for rough inelastic hard spheres (shared/DESIGN.md).
 # Depends on std only (never on theory: engine and theory meet in apps/analysis).
 add_library(bagnold_ed
+  src/cooling.cpp
   src/engine.cpp
   src/event_queue.cpp
   src/initial_state.cpp

@@ -321,6 +321,10 @@ Study load_study(const std::string& dir) {
       c.force_ratio = est(r, "force_ratio");
       c.tan_theta_check = est(r, "tan_theta_check");
       s.chute.push_back(c);
+    } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
+      throw ResultFileError(path.string() + ": an unsheared ED result (kind '" + r.kind() +
+                            "', bagnold ed --shear 0) has no Bagnold coefficients for the report to compare; "
+                            "move it out of the folder");
     } else {
       throw ResultFileError(path.string() + ": a result file of kind '" + r.kind() +
                             "', not a run (kinds ed, chute); move it out of the folder");

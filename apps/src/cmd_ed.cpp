@@ -1,5 +1,8 @@
 // bagnold ed: event-driven simulation of sheared rough inelastic hard spheres
 // (shared/SPEC.md "ED model"; engine in eventdriven/, design in docs/ed.md).
+// With --shear 0 the box is unsheared: elastic equilibrium (e_n = 1,
+// e_t = +-1) or homogeneous cooling (every other rule), each with its own
+// output (docs/ed.md "Unsheared box").
 #include <fstream>
 #include <unistd.h>
 
@@ -14,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/ed/cooling.hpp"
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/run.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
@@ -47,17 +51,60 @@ std::uint64_t parse_count(const std::string& flag, const std::string& text, doub
   return static_cast<std::uint64_t>(v);
 }
 
+bool was_given(const EdOptions& o, const std::string& flag) {
+  return std::find(o.given.begin(), o.given.end(), flag) != o.given.end();
+}
+
+// The three kinds of run: sheared (Bagnold coefficients), and in an
+// unsheared box elastic equilibrium or homogeneous cooling.
+enum class Mode { sheared, equilibrium, cooling };
+
+constexpr double kMaxShear = 1e6;  // as ed::check_run_config
+
+double shear_of(const EdOptions& o) {
+  const double v = parse_number("--shear", o.shear);
+  if (!(v >= 0.0 && v <= kMaxShear))
+    throw UsageError(fmt::format("--shear = {} is outside 0 <= gammadot <= 1e6", o.shear));
+  return v;
+}
+
+Mode mode_of(double shear, double en, double et) {
+  if (shear > 0.0) return Mode::sheared;
+  return ed::conserves_energy(en, et) ? Mode::equilibrium : Mode::cooling;
+}
+
+// Unsheared runs need far less than the sheared defaults (2e4 + 2e4): the
+// start-up transient of an elastic box is a few tens of collisions per
+// particle, 5e3 of averaging gives g_c to ~0.1 %, and a cooling box must stop
+// long before it clusters.
+std::string length_default(Mode mode, bool averaging, const std::string& sheared) {
+  switch (mode) {
+    case Mode::sheared: return sheared;
+    case Mode::equilibrium: return averaging ? "5000" : "200";
+    case Mode::cooling: return averaging ? "10" : "100";
+  }
+  return sheared;
+}
+
+void refuse_tc_unsheared(const EdOptions& o) {
+  if (parse_number("--tc", o.tc) != 0.0)
+    throw UsageError(fmt::format("--tc = {}: the TC duration is in units of 1/gammadot, and --shear 0 has none "
+                                 "(valid with --shear 0: --tc 0)",
+                                 o.tc));
+}
+
 ed::RunConfig config_from(const EdOptions& o) {
   ed::RunConfig c;
   c.phi = parse_number("--phi", o.phi);
   c.n = parse_count("--n", o.n, 2, 2147483648.0);
   c.en = parse_number("--en", o.en);
   c.et = parse_number("--et", o.et);
-  c.shear = parse_number("--shear", o.shear);
-  if (!(c.shear > 0.0))
-    throw UsageError(fmt::format("--shear = {} is outside the valid range gammadot > 0", o.shear));
-  c.equilibrate = parse_number("--equilibrate", o.equilibrate);
-  c.average = parse_number("--average", o.average);
+  c.shear = shear_of(o);
+  const Mode mode = mode_of(c.shear, c.en, c.et);
+  if (mode != Mode::sheared) refuse_tc_unsheared(o);
+  c.equilibrate = parse_number("--equilibrate", was_given(o, "--equilibrate") ? o.equilibrate
+                                                                              : length_default(mode, false, o.equilibrate));
+  c.average = parse_number("--average", was_given(o, "--average") ? o.average : length_default(mode, true, o.average));
   c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
   c.tc = parse_number("--tc", o.tc);
   if (o.blocks == "auto") {
@@ -79,6 +126,302 @@ ed::RunConfig config_from(const EdOptions& o) {
   ed::check_run_config(c);  // InvalidInput -> usage error
   return c;
 }
+
+ed::CoolingConfig cooling_config_from(const EdOptions& o) {
+  ed::CoolingConfig c;
+  c.phi = parse_number("--phi", o.phi);
+  c.n = parse_count("--n", o.n, 2, 2147483648.0);
+  c.en = parse_number("--en", o.en);
+  c.et = parse_number("--et", o.et);
+  refuse_tc_unsheared(o);
+  c.equilibrate = parse_number("--equilibrate", was_given(o, "--equilibrate") ? o.equilibrate
+                                                                              : length_default(Mode::cooling, false, ""));
+  const std::string average = was_given(o, "--average") ? o.average : length_default(Mode::cooling, true, "");
+  c.cool = parse_number("--average", average);
+  if (!(c.cool > 0.0 && c.cool <= ed::kMaxCoolingCollisions))
+    throw UsageError(fmt::format("--average = {} is outside 0 < cooling <= {:g} collisions per particle (an unsheared "
+                                 "box cooling longer clusters and its T underflows)",
+                                 average, ed::kMaxCoolingCollisions));
+  c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
+  c.segments = o.blocks == "auto" ? 10 : static_cast<int>(parse_count("--blocks", o.blocks, 4, 1000));
+  c.queue = ed::parse_queue_kind(o.queue);
+  const auto ratios = parse_number_list("--aspect", o.aspect);
+  if (ratios.size() != 2)
+    throw UsageError(fmt::format("--aspect = '{}' must be two ratios L_y/L_x,L_z/L_x", o.aspect));
+  c.aspect = {1.0, ratios[0], ratios[1]};
+  ed::check_cooling_config(c);  // InvalidInput -> usage error
+  return c;
+}
+
+// Writes a JSON summary as the HDF5 summary, key for key (result_file.hpp),
+// so the two can never disagree; null estimates are left out.
+void write_summary(analysis::ResultWriter& w, const nlohmann::json& summary) {
+  for (const auto& [key, value] : summary.items()) {
+    if (key == "status" || key == "reason" || value.is_null()) continue;
+    if (value.is_boolean()) w.summary(key, static_cast<std::int64_t>(value.get<bool>()));
+    else if (value.is_number_integer()) w.summary(key, value.get<std::int64_t>());
+    else if (value.is_number()) w.summary(key, value.get<double>());
+    else if (value.is_string()) w.summary(key, value.get<std::string>());
+  }
+}
+
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+// The ratio of an estimate to an exact reference value.
+ed::Estimate over(const ed::Estimate& e, double reference) { return {e.value / reference, e.error / reference}; }
+
+// ----- elastic equilibrium (unsheared, e_n = 1, e_t = +-1) -----
+//
+// Carnahan & Starling (J. Chem. Phys. 51, 635 (1969)): g_CS = (1 - phi/2)/(1 - phi)^3
+// and Z = p/(nT) = 1 + 4 phi g_CS; Enskog's collision rate per particle
+// 4 n d^2 g_c sqrt(pi T/m) (shared/SPEC.md).
+struct EquilibriumReference {
+  double gc_cs, Z_cs, collision_rate;
+};
+
+EquilibriumReference equilibrium_reference(const ed::RunSummary& s) {
+  const double phi = s.config.phi, gc = theory::gc_carnahan_starling(phi);
+  const double n_density = 6.0 * phi / M_PI;
+  return {gc, 1.0 + 4.0 * phi * gc, 4.0 * n_density * gc * std::sqrt(M_PI * s.T.value)};
+}
+
+nlohmann::json equilibrium_json(const ed::RunSummary& s) {
+  const auto& c = s.config;
+  const auto ref = equilibrium_reference(s);
+  const bool rough = c.et == 1.0;
+  nlohmann::json j = {{"mode", "equilibrium"}, {"status", s.status},       {"phi", c.phi},
+                      {"n", c.n},              {"en", c.en},               {"et", c.et},
+                      {"shear", c.shear},      {"seed", c.seed},           {"equilibrate", c.equilibrate},
+                      {"average", c.average},  {"collisions", s.collisions}, {"collisions_per_s", s.collisions_per_s},
+                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},    {"time", s.time}};
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  auto est = [&](const std::string& name, const ed::Estimate& e) {
+    j[name] = s.blocks_done > 0 ? finite_or_null(e.value) : nlohmann::json(nullptr);
+    j[name + "_err"] = s.blocks_done > 1 ? finite_or_null(e.error) : nlohmann::json(nullptr);
+  };
+  est("T", s.T);
+  if (rough) est("Trot", s.Trot);
+  est("pressure", s.pressure);
+  est("Z", s.Z);
+  j["Z_cs"] = ref.Z_cs;
+  est("Z_over_cs", over(s.Z, ref.Z_cs));
+  est("collision_rate", s.collision_rate);
+  j["collision_rate_enskog"] = s.blocks_done > 0 ? finite_or_null(ref.collision_rate) : nlohmann::json(nullptr);
+  est("collision_rate_over_enskog", over(s.collision_rate, ref.collision_rate));
+  j["gc_cs"] = ref.gc_cs;
+  est("gc_collision", s.gc_collision);
+  est("gc_collision_over_cs", over(s.gc_collision, ref.gc_cs));
+  for (const auto& [name, e] : {std::pair{"gc_rdf", &s.gc_rdf}, std::pair{"gc_rdf_fine", &s.gc_rdf_fine},
+                                std::pair{"gc_rdf_quadratic", &s.gc_rdf_quadratic}, std::pair{"gc_flux", &s.gc_flux},
+                                std::pair{"contact_speed_ratio", &s.contact_speed_ratio},
+                                std::pair{"contact_approaching", &s.contact_approaching}}) {
+    est(name, *e);
+    if (!c.rdf) j[name] = j[std::string(name) + "_err"] = nullptr;
+  }
+  if (c.rdf) est("gc_rdf_quadratic_over_cs", over(s.gc_rdf_quadratic, ref.gc_cs));
+  j["blocks"] = s.blocks_done;
+  j["Q6"] = s.Q6;
+  j["q6"] = s.q6;
+  j["ordered"] = s.ordered;
+  j["overlaps"] = s.overlaps;
+  j["max_overlap"] = s.max_overlap;
+  return j;
+}
+
+void print_equilibrium(const ed::RunSummary& s) {
+  const auto& c = s.config;
+  const auto ref = equilibrium_reference(s);
+  fmt::print("# bagnold ed, unsheared elastic equilibrium: N = {}, phi = {}, e_n = {}, e_t = {} ({}), seed = {}\n", c.n,
+             c.phi, c.en, c.et, c.et == 1.0 ? "perfectly rough" : "smooth", c.seed);
+  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
+             s.cpu_collisions_per_s);
+  if (s.blocks_done == 0) return;
+  fmt::print("T               {:.5f} +- {:.5f}{}   (d = m = 1; velocities drawn at T = 1)\n", s.T.value, s.T.error,
+             c.et == 1.0 ? fmt::format("   Trot {:.5f} +- {:.5f}", s.Trot.value, s.Trot.error) : "");
+  auto line = [](const char* label, const ed::Estimate& e, const char* reference, double r) {
+    fmt::print("{:<15} {:.4f} +- {:.4f}   {} {:.4f}   ratio {:.4f} +- {:.4f}\n", label, e.value, e.error, reference,
+               r, e.value / r, e.error / r);
+  };
+  line("Z = p/(nT)", s.Z, "Carnahan-Starling", ref.Z_cs);
+  line("collision rate", s.collision_rate, "Enskog (g_CS)", ref.collision_rate);
+  line("g_c collisions", s.gc_collision, "Carnahan-Starling", ref.gc_cs);
+  if (c.rdf) {
+    fmt::print("g_c from g(r)   {:.4f} +- {:.4f} (60 bins, exponential)   {:.4f} +- {:.4f} (60 bins, quadratic)   "
+               "{:.4f} +- {:.4f} (d/1000 bins)\n",
+               s.gc_rdf.value, s.gc_rdf.error, s.gc_rdf_quadratic.value, s.gc_rdf_quadratic.error, s.gc_rdf_fine.value,
+               s.gc_rdf_fine.error);
+    fmt::print("contact speeds  {:.4f} +- {:.4f} of Maxwellian (1 in equilibrium; gc_flux {:.4f} +- {:.4f}), {:.4f} "
+               "approaching (1/2)\n",
+               s.contact_speed_ratio.value, s.contact_speed_ratio.error, s.gc_flux.value, s.gc_flux.error,
+               s.contact_approaching.value);
+  }
+  fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6,
+             s.ordered ? "  ORDERED: not the fluid Carnahan-Starling describes" : "");
+  fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
+}
+
+void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
+  analysis::ResultWriter w(path, "ed-equilibrium");
+  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  const auto& c = s.config;
+  w.parameter("phi", c.phi);
+  w.parameter("n", static_cast<std::int64_t>(c.n));
+  w.parameter("en", c.en);
+  w.parameter("et", c.et);
+  w.parameter("shear", c.shear);
+  w.parameter("seed", static_cast<std::int64_t>(c.seed));
+  w.parameter("equilibrate", c.equilibrate);
+  w.parameter("average", c.average);
+  w.parameter("blocks", static_cast<std::int64_t>(c.blocks));
+  w.parameter("box_x", s.box.x);
+  w.parameter("box_y", s.box.y);
+  w.parameter("box_z", s.box.z);
+  write_summary(w, equilibrium_json(s));
+  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
+  std::vector<double> rdf;
+  for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
+  w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
+  std::vector<double> fine;
+  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k)
+    fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k], s.rdf_fine_approaching[k], s.rdf_fine_approach_speed[k]});
+  w.matrix("rdf_contact", s.rdf_fine_r.size(), 4, fine, "r,g,approaching_fraction,approach_speed");
+  w.commit();
+}
+
+// ----- homogeneous cooling (unsheared, dissipative) -----
+//
+// Enskog with molecular chaos (Haff, J. Fluid Mech. 134, 401 (1983);
+// Brilliantov & Poeschel, "Kinetic theory of granular gases" (2004); rough
+// spheres: Huthmann & Zippelius, PRE 56, R6275 (1997)): dT/dt = -zeta T^{3/2},
+// zeta = zeta_enskog_per_gc x g_c (docs/ed.md "Homogeneous cooling"). Compared
+// with g_CS and with the run's own collision-rate g_c.
+struct CoolingReference {
+  double gc_cs, zeta_cs, zeta_own, Trot_over_T_hz;
+};
+
+// Huthmann & Zippelius' long-time T_rot/T_tr: B R^2 + (C - A) R - B = 0 with
+// the coefficients of docs/ed.md.
+double hz_ratio(double en, double et) {
+  const double q = 0.4, eta = q * (1 + et) / (2 * (1 + q));
+  const double A = (1 - en * en) / 4 + eta * (1 - eta), B = eta * eta / q, C = eta / q * (1 - eta / q);
+  return ((A - C) + std::sqrt((A - C) * (A - C) + 4 * B * B)) / (2 * B);
+}
+
+CoolingReference cooling_reference(const ed::CoolingSummary& s) {
+  const double gc = theory::gc_carnahan_starling(s.config.phi);
+  return {gc, s.zeta_enskog_per_gc * gc, s.zeta_enskog_per_gc * s.gc_collision.value,
+          s.config.et > -1.0 ? hz_ratio(s.config.en, s.config.et) : 0.0};
+}
+
+nlohmann::json cooling_json(const ed::CoolingSummary& s) {
+  const auto& c = s.config;
+  const auto ref = cooling_reference(s);
+  const bool rough = c.et > -1.0;
+  nlohmann::json j = {{"mode", "cooling"},     {"status", s.status},        {"phi", c.phi},
+                      {"n", c.n},              {"en", c.en},                {"et", c.et},
+                      {"shear", 0.0},          {"seed", c.seed},            {"equilibrate", c.equilibrate},
+                      {"average", c.cool},     {"collisions", s.collisions}, {"collisions_per_s", s.collisions_per_s},
+                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},     {"time", s.time}};
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  const bool any = s.segments_done > 0, spread = s.segments_done > 1;
+  auto est = [&](const std::string& name, const ed::Estimate& e) {
+    j[name] = any ? finite_or_null(e.value) : nlohmann::json(nullptr);
+    j[name + "_err"] = spread ? finite_or_null(e.error) : nlohmann::json(nullptr);
+  };
+  auto val = [&](const std::string& name, double x) { j[name] = any ? finite_or_null(x) : nlohmann::json(nullptr); };
+  val("T0", s.T0);
+  val("T_end", s.T_end);
+  if (rough) {
+    val("Trot0", s.Trot0);
+    val("Trot_end", s.Trot_end);
+  }
+  est("zeta", s.zeta);
+  val("t0", s.t0);
+  val("haff_max_deviation", s.haff_max_deviation);
+  est("zeta_first_half", s.zeta_first_half);
+  est("zeta_second_half", s.zeta_second_half);
+  j["homogeneous"] = s.homogeneous;
+  j["gc_cs"] = ref.gc_cs;
+  est("gc_collision", s.gc_collision);
+  est("gc_collision_over_cs", over(s.gc_collision, ref.gc_cs));
+  val("zeta_enskog_per_gc", s.zeta_enskog_per_gc);
+  val("zeta_enskog_cs", ref.zeta_cs);
+  est("zeta_over_enskog_cs", over(s.zeta, ref.zeta_cs));
+  val("zeta_enskog_own_gc", ref.zeta_own);
+  // Independent errors of zeta and g_c (they are positively correlated, so
+  // this overstates the error of the ratio slightly).
+  const double r_own = s.zeta.value / ref.zeta_own;
+  est("zeta_over_enskog_own_gc",
+      {r_own, r_own * std::hypot(s.zeta.error / s.zeta.value, s.gc_collision.error / s.gc_collision.value)});
+  if (rough) {
+    est("Trot_over_T_end", s.Trot_over_T_end);
+    j["Trot_over_T_hz"] = ref.Trot_over_T_hz;
+  }
+  j["segments"] = s.segments_done;
+  j["overlaps"] = s.overlaps;
+  j["max_overlap"] = s.max_overlap;
+  return j;
+}
+
+void print_cooling(const ed::CoolingSummary& s) {
+  const auto& c = s.config;
+  const auto ref = cooling_reference(s);
+  const bool rough = c.et > -1.0;
+  fmt::print("# bagnold ed, unsheared homogeneous cooling: N = {}, phi = {}, e_n = {}, e_t = {}{}, seed = {}; {:g} "
+             "elastic smooth then {:g} cooling collisions per particle\n",
+             c.n, c.phi, c.en, c.et, rough ? "" : " (smooth)", c.seed, c.equilibrate, c.cool);
+  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("collisions      {} cooling, over t = {:.4g}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions,
+             s.time, s.collisions_per_s, s.cpu_collisions_per_s);
+  if (s.segments_done == 0) return;
+  fmt::print("T               {:.5f} -> {:.5f}{}   (d = m = 1; velocities drawn at T = 1)\n", s.T0, s.T_end,
+             rough ? fmt::format("   Trot {:.5f} -> {:.5f}", s.Trot0, s.Trot_end) : "");
+  fmt::print("Haff rate       zeta = {:.4f} +- {:.4f}  (dT/dt = -zeta T^3/2; t0 = {:.4g}; T(t) within {:.2f} % of "
+             "T0/(1 + t/t0)^2)\n",
+             s.zeta.value, s.zeta.error, s.t0, 100 * s.haff_max_deviation);
+  const char* theory_name = rough ? "Enskog-HZ" : "Enskog";
+  fmt::print("{:<15} zeta = {:.4f} with g_CS = {:.4f}   measured/{} {:.4f} +- {:.4f}\n", theory_name, ref.zeta_cs,
+             ref.gc_cs, theory_name, s.zeta.value / ref.zeta_cs, s.zeta.error / ref.zeta_cs);
+  const double r_own = s.zeta.value / ref.zeta_own;
+  fmt::print("{:<15} zeta = {:.4f} with the collision-rate g_c = {:.4f} +- {:.4f} ({:.4f} of g_CS)   measured/{} "
+             "{:.4f} +- {:.4f}\n",
+             theory_name, ref.zeta_own, s.gc_collision.value, s.gc_collision.error, s.gc_collision.value / ref.gc_cs,
+             theory_name, r_own,
+             r_own * std::hypot(s.zeta.error / s.zeta.value, s.gc_collision.error / s.gc_collision.value));
+  fmt::print("halves          zeta {:.4f} +- {:.4f} then {:.4f} +- {:.4f}{}\n", s.zeta_first_half.value,
+             s.zeta_first_half.error, s.zeta_second_half.value, s.zeta_second_half.error,
+             s.homogeneous ? "  (homogeneous)"
+                           : "  NOT HOMOGENEOUS: the cooling rate drifts (clustering?); shorten --average");
+  if (rough)
+    fmt::print("Trot/T          {:.4f} +- {:.4f} over the second half   Huthmann-Zippelius {:.4f}\n",
+               s.Trot_over_T_end.value, s.Trot_over_T_end.error, ref.Trot_over_T_hz);
+  fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
+}
+
+void write_cooling(const std::string& path, const ed::CoolingSummary& s) {
+  analysis::ResultWriter w(path, "ed-cooling");
+  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  const auto& c = s.config;
+  w.parameter("phi", c.phi);
+  w.parameter("n", static_cast<std::int64_t>(c.n));
+  w.parameter("en", c.en);
+  w.parameter("et", c.et);
+  w.parameter("shear", 0.0);
+  w.parameter("seed", static_cast<std::int64_t>(c.seed));
+  w.parameter("equilibrate", c.equilibrate);
+  w.parameter("average", c.cool);
+  w.parameter("segments", static_cast<std::int64_t>(c.segments));
+  w.parameter("box_x", s.box.x);
+  w.parameter("box_y", s.box.y);
+  w.parameter("box_z", s.box.z);
+  write_summary(w, cooling_json(s));
+  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
+  w.matrix("segments", s.segment_table.size() / 7, 7, s.segment_table, "t_start,t_end,T_start,T_end,collisions,zeta,gc");
+  w.commit();
+}
+
+// ----- sheared -----
 
 nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
   const auto& c = s.config;
@@ -158,16 +501,7 @@ void write_result(const std::string& path, const ed::RunSummary& s, double gc_to
   w.parameter("box_x", s.box.x);
   w.parameter("box_y", s.box.y);
   w.parameter("box_z", s.box.z);
-  // The summary is the JSON summary, key for key (result_file.hpp), so the
-  // two can never disagree; null estimates (no completed block) are left out.
-  const nlohmann::json summary = to_json(s, gc_torquato);
-  for (const auto& [key, value] : summary.items()) {
-    if (key == "status" || key == "reason" || value.is_null()) continue;
-    if (value.is_boolean()) w.summary(key, static_cast<std::int64_t>(value.get<bool>()));
-    else if (value.is_number_integer()) w.summary(key, value.get<std::int64_t>());
-    else if (value.is_number()) w.summary(key, value.get<double>());
-    else if (value.is_string()) w.summary(key, value.get<std::string>());
-  }
+  write_summary(w, to_json(s, gc_torquato));
   w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
   std::vector<double> rdf;
   for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
@@ -230,12 +564,65 @@ double recorded_checkpoint_every(const std::string& checkpoint) {
   }
 }
 
+// A progress bar on a terminal, redrawn every 1/200 of the run.
+class Progress {
+ public:
+  Progress() : on_(isatty(fileno(stderr)) != 0) {}
+  bool on() const { return on_; }
+  void show(double fraction, double collisions) const {
+    if (!on_) return;
+    const int width = 40;
+    const int filled = static_cast<int>(fraction * width);
+    fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} collisions", std::string(filled, '#'),
+               std::string(width - filled, ' '), 100 * fraction, collisions);
+    std::fflush(stderr);
+  }
+  void clear() const {
+    if (on_) fmt::print(stderr, "\r{}\r", std::string(70, ' '));
+  }
+
+ private:
+  bool on_;
+};
+
+// A cooling run: short (tens of collisions per particle), so not checkpointed.
+void run_cooling(const EdOptions& o, OutputFormat format) {
+  for (const char* flag : {"--checkpoint", "--resume"})
+    if (std::find(o.files_given.begin(), o.files_given.end(), flag) != o.files_given.end())
+      throw UsageError(std::string(flag) +
+                       ": a cooling run (--shear 0, not e_n = 1 with e_t = +-1) is short and is not checkpointed");
+  if (parse_number("--checkpoint-every", o.checkpoint_every) != 0.0)
+    throw UsageError(fmt::format("--checkpoint-every = {}: a cooling run (--shear 0, not e_n = 1 with e_t = +-1) is "
+                                 "short and is not checkpointed (valid: 0)",
+                                 o.checkpoint_every));
+  std::unique_ptr<ed::CoolingRun> run;
+  try {
+    run = std::make_unique<ed::CoolingRun>(cooling_config_from(o));
+  } catch (const ed::InvalidInput& e) {
+    throw UsageError(e.what());
+  }
+  if (!o.out.empty()) check_writable_file("--out", o.out);
+  const Progress progress;
+  const std::uint64_t chunk = progress.on() ? std::max<std::uint64_t>(1, run->total_collisions() / 200)
+                                            : run->total_collisions();
+  while (!run->advance(chunk)) progress.show(run->progress(), static_cast<double>(run->collisions()));
+  progress.clear();
+  const auto s = run->summary();
+  if (!o.out.empty()) write_cooling(o.out, s);
+  if (format == OutputFormat::json)
+    fmt::print("{}\n", cooling_json(s).dump(2));
+  else
+    print_cooling(s);
+}
+
 void run_ed(const EdOptions& o) {
   const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
   for (const auto& [flag, value] : {std::pair{"--out", &o.out}, std::pair{"--checkpoint", &o.checkpoint},
                                      std::pair{"--resume", &o.resume}})
     if (std::find(o.files_given.begin(), o.files_given.end(), flag) != o.files_given.end() && value->empty())
       throw UsageError(std::string(flag) + " is empty (expected a file path)");
+  if (o.resume.empty() && mode_of(shear_of(o), parse_number("--en", o.en), parse_number("--et", o.et)) == Mode::cooling)
+    return run_cooling(o, format);
   double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
   if (!(checkpoint_every >= 0.0))
     throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range >= 0 collisions per particle",
@@ -267,9 +654,9 @@ void run_ed(const EdOptions& o) {
   if (checkpoint_every > 0) check_writable_file("--checkpoint", checkpoint_path);
   const auto n = static_cast<double>(cfg.n);
   const std::uint64_t ckpt_chunk = checkpoint_every > 0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(checkpoint_every * n)) : 0;
-  const bool progress = isatty(fileno(stderr)) != 0;
+  const Progress progress;
   const std::uint64_t progress_chunk = std::max<std::uint64_t>(1, run->total_collisions() / 200);
-  std::uint64_t chunk = progress ? progress_chunk : run->total_collisions();
+  std::uint64_t chunk = progress.on() ? progress_chunk : run->total_collisions();
   if (ckpt_chunk) chunk = std::min(chunk, ckpt_chunk);
   std::uint64_t next_checkpoint = ckpt_chunk ? (run->engine().collisions() / ckpt_chunk + 1) * ckpt_chunk : 0;
   if (ckpt_chunk) record_checkpoint_every(checkpoint_path, checkpoint_every);
@@ -278,17 +665,19 @@ void run_ed(const EdOptions& o) {
       run->save_checkpoint(checkpoint_path);
       next_checkpoint += ckpt_chunk;
     }
-    if (progress) {
-      const int width = 40;
-      const double f = run->progress();
-      const int filled = static_cast<int>(f * width);
-      fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} collisions", std::string(filled, '#'),
-                 std::string(width - filled, ' '), 100 * f, static_cast<double>(run->engine().collisions()));
-      std::fflush(stderr);
-    }
+    progress.show(run->progress(), static_cast<double>(run->engine().collisions()));
   }
-  if (progress) fmt::print(stderr, "\r{}\r", std::string(70, ' '));
+  progress.clear();
   const auto s = run->summary();
+  if (cfg.shear == 0.0) {  // elastic equilibrium (a cooling run is never checkpointed)
+    if (!o.out.empty()) write_equilibrium(o.out, s);
+    if (ckpt_chunk) run->save_checkpoint(checkpoint_path);
+    if (format == OutputFormat::json)
+      fmt::print("{}\n", equilibrium_json(s).dump(2));
+    else
+      print_equilibrium(s);
+    return;
+  }
   const double gc_t = theory::gc_torquato(cfg.phi);
   if (!o.out.empty()) write_result(o.out, s, gc_t);
   if (ckpt_chunk) run->save_checkpoint(checkpoint_path);  // the finished state
@@ -302,7 +691,8 @@ void run_ed(const EdOptions& o) {
 
 void register_ed(CLI::App& app, bool check_only) {
   auto o = std::make_shared<EdOptions>();
-  auto* cmd = app.add_subcommand("ed", "Event-driven simple shear of rough inelastic hard spheres (Lees-Edwards)");
+  auto* cmd = app.add_subcommand("ed", "Event-driven simple shear of rough inelastic hard spheres (Lees-Edwards); "
+                                       "--shear 0: unsheared equilibrium or homogeneous cooling");
   struct Flag {
     const char* name;
     std::string* value;
@@ -313,12 +703,18 @@ void register_ed(CLI::App& app, bool check_only) {
       {"--n", &o->n, "number of spheres (box side >= 6 d)"},
       {"--en", &o->en, "normal restitution, 0 < e_n <= 1"},
       {"--et", &o->et, "tangential restitution, -1 (smooth) <= e_t <= 1 (rough)"},
-      {"--shear", &o->shear, "shear rate gammadot > 0 (B and T are reported per gammadot^2)"},
-      {"--equilibrate", &o->equilibrate, "equilibration, collisions per particle"},
-      {"--average", &o->average, "averaging, collisions per particle"},
+      {"--shear", &o->shear,
+       "shear rate 0 <= gammadot <= 1e6 (B and T are reported per gammadot^2); 0 = unsheared box: elastic "
+       "equilibrium for e_n = 1, e_t = +-1 (Z, g_c vs Carnahan-Starling), else homogeneous cooling (Haff rate vs Enskog)"},
+      {"--equilibrate", &o->equilibrate,
+       "equilibration, collisions per particle (unsheared default: 200 in equilibrium, 100 elastic smooth before a "
+       "cooling)"},
+      {"--average", &o->average,
+       "averaging, collisions per particle (unsheared default: 5000 in equilibrium; cooling: its length, default 10, "
+       "at most 200)"},
       {"--seed", &o->seed, "random seed of the initial packing and velocities"},
-      {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off"},
-      {"--blocks", &o->blocks, "blocks for the error bars (auto: 20, fewer if a block would be shorter than 250 collisions per particle, at least 4)"},
+      {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off (sheared only)"},
+      {"--blocks", &o->blocks, "blocks for the error bars (auto: 20, fewer if a block would be shorter than 250 collisions per particle, at least 4; cooling: 10 segments, 4..1000)"},
       {"--queue", &o->queue, "event queue: tree | linear (reference, slow)"},
       {"--aspect", &o->aspect, "box side ratios L_y/L_x,L_z/L_x (each in (0.1, 10))"},
   };
@@ -341,6 +737,12 @@ void register_ed(CLI::App& app, bool check_only) {
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
   cmd->callback([o, check_only] {
     if (!check_only) return run_ed(*o);
+    // A campaign's ED runs are sheared: its report compares Bagnold
+    // coefficients, which an unsheared box does not have.
+    if (shear_of(*o) == 0.0)
+      throw UsageError(fmt::format("--shear = {} is outside 0 < gammadot <= 1e6 for a campaign run (an unsheared "
+                                   "box, equilibrium or cooling, runs with `bagnold ed` alone)",
+                                   o->shear));
     try {
       (void)config_from(*o);
     } catch (const ed::InvalidInput& e) {

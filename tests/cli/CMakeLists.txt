@@ -185,7 +185,7 @@ bagnold_cli_test(preset_range_phi063 2 "run 'ed_phi0.630_n500': phi = 0.63 is ou
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_phi063.toml --list)
 bagnold_cli_test(preset_range_nfrac 2 "run 'ed_phi0.550_n256.5': --n = 256.5 is outside the valid range: an integer"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_nfrac.toml --list)
-bagnold_cli_test(preset_range_shear0 2 "--shear = 0 is outside the valid range gammadot > 0"
+bagnold_cli_test(preset_range_shear0 2 "--shear = 0 is outside 0 < gammadot <= 1e6 for a campaign run"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_shear0.toml --list)
 bagnold_cli_test(preset_range_ladder_tsample 2 "run 'chute_lammps_theta24_kn2e6_from2e5': --t-sample 5: expected 12 <= t_sample"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_range_ladder_tsample.toml --list)
