@@ -607,13 +607,17 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
 
   std::vector<RunOutcome> outcomes;
   std::vector<const RunSpec*> pending = runs_to_do(todo, preset, o, outcomes);
-  // The longest ladders first: a chain of stages runs one stage at a time, so
-  // the campaign ends soonest when its head starts at once.
-  std::map<std::string, int> above;  // stages that continue a run, directly or not
-  for (auto it = preset.runs.rbegin(); it != preset.runs.rend(); ++it)
-    if (!it->after.empty()) above[it->after] = std::max(above[it->after], 1 + above[it->id]);
+  // Longest remaining work first (list scheduling): a chain of stages runs one
+  // stage at a time, so its head is ranked by the estimated cost of the whole
+  // chain above it; single runs by their own cost. Started in this order, the
+  // campaign ends soonest, with no core idle beside one long last run.
+  std::map<std::string, double> chain;  // estimated seconds of a run and every stage that continues it
+  for (auto it = preset.runs.rbegin(); it != preset.runs.rend(); ++it) {
+    chain[it->id] += estimate_run_cost(*it).single_rank_seconds;
+    if (!it->after.empty()) chain[it->after] = std::max(chain[it->after], chain[it->id]);
+  }
   std::stable_sort(pending.begin(), pending.end(),
-                   [&](const RunSpec* a, const RunSpec* b) { return above[a->id] > above[b->id]; });
+                   [&](const RunSpec* a, const RunSpec* b) { return chain[a->id] > chain[b->id]; });
   const std::size_t total = todo.size();
   if (!o.quiet && !outcomes.empty())
     fmt::print(stderr, "campaign {}: {} of {} runs already complete, skipped\n", preset.name, outcomes.size(), total);

@@ -20,6 +20,14 @@ FixBagnoldSlab::FixBagnoldSlab(LAMMPS *lmp, int narg, char **arg) :
     recorder(BagnoldAdapter::parse_or_fail(
         lmp, [&] { return bd::parse_slab_fix_args(style_name, BagnoldAdapter::words(3, narg, arg)); }))
 {
+  if (!recorder.args().file.empty()) {
+    int writable = 1;
+    if (comm->me == 0) writable = bd::can_write_file_atomically(recorder.args().file) ? 1 : 0;
+    MPI_Bcast(&writable, 1, MPI_INT, 0, world);
+    if (!writable)
+      BagnoldAdapter::fail(lmp, style_name + ": file = " + recorder.args().file +
+                                    " cannot be written (missing folder or no permission)");
+  }
   nevery = recorder.args().nevery;
   vector_flag = 1;
   size_vector = bd::SlabRecorder::kVector;
@@ -85,18 +93,22 @@ void FixBagnoldSlab::end_of_step()
 
 double FixBagnoldSlab::compute_vector(int i)
 {
-  return recorder.vector(i);
+  return BagnoldAdapter::parse_or_fail(lmp, [&] { return recorder.vector(i); });
 }
 
 double FixBagnoldSlab::compute_array(int i, int j)
 {
-  return recorder.array(i, j);
+  return BagnoldAdapter::parse_or_fail(lmp, [&] { return recorder.array(i, j); });
 }
 
 void FixBagnoldSlab::post_run()
 {
   const std::string &file = recorder.args().file;
-  if (file.empty() || comm->me != 0) return;
-  if (!bd::write_file_atomically(file, recorder.json(update->dt)))
-    BagnoldAdapter::warn(lmp, style_name + ": cannot write " + file);
+  if (file.empty()) return;
+  // Every rank holds the same summed samples, so all agree on an empty bulk.
+  const std::string text = BagnoldAdapter::parse_or_fail(lmp, [&] { return recorder.json(update->dt); });
+  int written = 1;
+  if (comm->me == 0) written = bd::write_file_atomically(file, text) ? 1 : 0;
+  MPI_Bcast(&written, 1, MPI_INT, 0, world);
+  if (!written) BagnoldAdapter::fail(lmp, style_name + ": cannot write file = " + file);
 }

@@ -250,6 +250,41 @@ TEST(StyleArgs, SlabFixArgumentsDefaultsAndMessages) {
   EXPECT_EQ(message({"1", "0", "4", "4", "block", "x"}), "fix bagnold/slab: block = x is not an integer");
   EXPECT_EQ(message({"1", "0", "4", "4", "wibble", "2"}),
             "fix bagnold/slab: unknown keyword wibble (valid: bulk exclude block coord forceratio file)");
+  // A bulk that holds no slab centre would average nothing (NaN every step).
+  EXPECT_EQ(message({"1", "0", "12", "12", "bulk", "20", "30"}),
+            "fix bagnold/slab: bulk 20 30 contains no slab of the slab grid ylo = 0 .. yhi = 12 "
+            "(12 slabs, centres 0.5 .. 11.5)");
+  EXPECT_EQ(message({"1", "0", "12", "12"}),
+            "fix bagnold/slab: exclude = 10 leaves no slab of the slab grid ylo = 0 .. yhi = 12 (12 slabs, centres "
+            "0.5 .. 11.5) for the bulk (ylo + exclude = 10, yhi - exclude = 2): give a smaller exclude or bulk lo hi");
+  EXPECT_EQ(message({"1", "0", "12", "12", "exclude", "5.4"}), "no error");  // centre 5.5 in [5.4, 6.6)
+  EXPECT_EQ(message({"1", "0", "12", "12", "exclude", "5.6"}).substr(0, 38), "fix bagnold/slab: exclude = 5.6 leaves");
+  EXPECT_EQ(message({"1", "-inf", "4", "4"}), "fix bagnold/slab: ylo = -inf must be a finite height");
+  EXPECT_EQ(message({"1", "0", "4", "4", "bulk", "0", "inf"}), "fix bagnold/slab: bulk 0 inf must be two finite heights");
+  EXPECT_EQ(message({"1", "0", "4", "100001"}), "fix bagnold/slab: nslab = 100001 is outside 1 <= nslab <= 100000");
+  EXPECT_EQ(message({"1", "0", "4", "100000", "exclude", "0"}), "no error");
+}
+
+// The free surface can leave no bulk even when the grid does: the recorder
+// refuses to average an empty bulk rather than report NaN.
+TEST(SlabRecorder, BulkEmptiedByTheSurfaceIsRefused) {
+  const auto args = bd::parse_slab_fix_args("fix bagnold/slab", {"1", "0", "40", "40", "block", "2"});
+  bd::SlabRecorder rec(args);
+  rec.set_box(6.0, 0.0);
+  bd::SlabSums sums(40);
+  for (int k = 0; k < 12; ++k) sums.add_particle(k % 2, particle(0.5 + k % 2, {0.2, 0.0, 0.0}));
+  rec.add_slabs(sums, 1);
+  rec.add_slabs(sums, 2);
+  try {
+    rec.vector(0);
+    ADD_FAILURE() << "an empty bulk was averaged";
+  } catch (const bd::ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("fix bagnold/slab: the bulk below the free surface is empty: ylo + exclude "
+                                         "= 10 is not below surface - exclude = "),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(rec.json(0.01), bd::ArgumentError);
 }
 
 // The recorder is what both engines' fixes expose: its vector and array are
@@ -279,7 +314,7 @@ TEST(SlabRecorder, OutputsFollowTheSamples) {
 // block-averaged beside Z; P(Z) is read from the entries before the tail.
 // Unmeasured (NaN) rates give null, never a number.
 TEST(SlabRecorder, CollisionRateBesideZ) {
-  const auto args = bd::parse_slab_fix_args("fix bagnold/slab", {"1", "0", "4", "4", "block", "2", "coord", "c"});
+  const auto args = bd::parse_slab_fix_args("fix bagnold/slab", {"1", "0", "4", "4", "block", "2", "exclude", "0", "coord", "c"});
   auto json_for = [&](const std::vector<double>& rates) -> std::string {
     bd::SlabRecorder rec(args);
     rec.set_box(6.0, 0.0);

@@ -341,6 +341,12 @@ TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
       {"compute c all bagnold/coord window 0", "compute bagnold/coord: window = 0 must be a time > 0"},
       {"fix s all bagnold/slab 0 0 6 6", "fix bagnold/slab: Nevery = 0 must be >= 1"},
       {"fix s all bagnold/slab 1 0 6 6 block x", "block = x is not an integer"},
+      {"fix s all bagnold/slab 1 0 6 6 bulk 20 30", "fix bagnold/slab: bulk 20 30 contains no slab of the slab grid"},
+      {"fix s all bagnold/slab 1 0 6 6", "fix bagnold/slab: exclude = 10 leaves no slab of the slab grid"},
+      {"fix s all bagnold/slab 1 0 inf 6", "fix bagnold/slab: yhi = inf must be a finite height"},
+      {"fix s all bagnold/slab 1 0 6 100000000", "nslab = 100000000 is outside 1 <= nslab <= 100000"},
+      {"fix s all bagnold/slab 1 0 6 6 bulk 0 6 file /nonexistent/bagnold/slab.json",
+       "fix bagnold/slab: file = /nonexistent/bagnold/slab.json cannot be written"},
   };
   int k = 0;
   for (const auto& c : cases) {

@@ -207,16 +207,38 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"compute c all bagnold/coord", "requires pair style gran/hooke/history", "no", "soft"},
         ErrorCase{"fix f all bagnold/slab 0 0 4 4", "Nevery = 0 must be >= 1"},
         ErrorCase{"fix f all bagnold/slab 1 4 0 4", "ylo = 4 must be below yhi = 0"},
-        ErrorCase{"fix f all bagnold/slab 1 0 4 0", "nslab = 0 must be >= 1"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 0", "nslab = 0 is outside 1 <= nslab <= 100000"},
         ErrorCase{"fix f all bagnold/slab 1 0 4", "expected 'fix ID group bagnold/slab Nevery ylo yhi nslab"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 block 0", "block = 0 must be >= 1"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3", "keyword bulk needs two values"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3 1", "bulk lo = 3 must be below bulk hi = 1"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude -1", "exclude = -1 must be >= 0"},
-        ErrorCase{"fix f all bagnold/slab 1 0 4 4 coord nope", "compute ID nope does not exist"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0 coord nope", "compute ID nope does not exist"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 wibble 2", "unknown keyword wibble"},
-        ErrorCase{"fix f all bagnold/slab 1 0 4 4", "requires pair style gran/hooke/history", "no", "soft"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0", "requires pair style gran/hooke/history", "no", "soft"},
+        ErrorCase{"fix f all bagnold/slab 1 0 12 12 bulk 20 30", "bulk 20 30 contains no slab of the slab grid ylo = 0 .. yhi = 12"},
+        ErrorCase{"fix f all bagnold/slab 1 0 12 12 bulk 3.2 3.4", "bulk 3.2 3.4 contains no slab"},
+        ErrorCase{"fix f all bagnold/slab 1 0 12 12", "exclude = 10 leaves no slab of the slab grid ylo = 0 .. yhi = 12"},
+        ErrorCase{"fix f all bagnold/slab 1 0 inf 12", "yhi = inf must be a finite height"},
+        ErrorCase{"fix f all bagnold/slab 1 0 12 12 bulk 0 nan", "bulk 0 nan must be two finite heights"},
+        ErrorCase{"fix f all bagnold/slab 1 0 12 100000000", "nslab = 100000000 is outside 1 <= nslab <= 100000"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0 file /nonexistent/bagnold/slab.json",
+                  "file = /nonexistent/bagnold/slab.json cannot be written"},
         ErrorCase{"bagnold/register now", "bagnold/register takes no arguments"}));
+
+TEST(SlabFix, BulkEmptiedByTheFreeSurfaceIsAnError) {
+  // A grid of 40 d with the default exclude = 10 d over a layer 2 d thick:
+  // the bulk [ylo + exclude, surface - exclude] is empty once the surface is
+  // measured. The run stops with the values named, never prints NaN.
+  const auto run = run_lmp(std::string(BAGNOLD_DECKS) + "/thin_layer.lmp", {});
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("DECK COMPLETED"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the bulk below the free surface is empty: ylo + exclude = 10 is not below "
+                            "surface - exclude"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("nan"), std::string::npos) << run.output;
+}
 
 TEST(Registration, StylesSurviveClear) {
   // `clear` rebuilds LAMMPS' compute/fix maps; bagnold/register (or

@@ -127,6 +127,15 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   return out;
 }
 
+bool can_write_file_atomically(const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* fp = std::fopen(tmp.c_str(), "w");
+  if (fp == nullptr) return false;
+  std::fclose(fp);
+  std::remove(tmp.c_str());
+  return true;
+}
+
 bool write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   std::FILE* fp = std::fopen(tmp.c_str(), "w");

@@ -45,11 +45,22 @@ void SlabRecorder::add_force_ratio(const double* v) {
   if (v[3] > 0) fr_multi_series_.add(v[1]);
 }
 
+YRange SlabRecorder::bulk_range(const std::vector<SlabProfile>& profile) const {
+  const YRange r = slab_bulk_range(grid_, args_.bulk_given, args_.bulk, args_.exclude, profile);
+  if (slabs_in(args_, r) == 0)
+    throw ArgumentError("fix bagnold/slab",
+                        "the bulk below the free surface is empty: ylo + exclude = " + shortest(r.lo) +
+                            " is not below surface - exclude = " + shortest(r.hi) + " (free surface at " +
+                            shortest(free_surface(profile)) + ", exclude = " + shortest(args_.exclude) +
+                            "): the layer is thinner than 2 x exclude; give a smaller exclude or bulk lo hi");
+  return r;
+}
+
 void SlabRecorder::refresh() {
   if (cached_samples_ == static_cast<long>(averager_->samples())) return;
   cached_samples_ = static_cast<long>(averager_->samples());
   profile_ = averager_->profile();
-  averager_->set_bulk(slab_bulk_range(grid_, args_.bulk_given, args_.bulk, args_.exclude, profile_));
+  averager_->set_bulk(bulk_range(profile_));
   bulk_vector_ = slab_bulk_vector(*averager_, profile_);
 }
 
@@ -65,7 +76,7 @@ double SlabRecorder::array(int slab, int column) {
 
 std::string SlabRecorder::json(double dt) const {
   SlabAverager copy = *averager_;
-  copy.set_bulk(slab_bulk_range(grid_, args_.bulk_given, args_.bulk, args_.exclude, copy.profile()));
+  copy.set_bulk(bulk_range(copy.profile()));
   SlabRunInfo run;
   run.block_size = static_cast<std::size_t>(args_.block_size);
   run.nevery = args_.nevery;

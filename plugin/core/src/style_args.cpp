@@ -10,13 +10,13 @@
 
 namespace bagnold::diagnostics {
 
-namespace {
-
 std::string shortest(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
+
+namespace {
 
 // kt_ratio: a number or a fraction "a/b".
 double parse_ratio(const std::string& style, const std::string& text) {
@@ -175,8 +175,13 @@ SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std:
   a.y_lo = parse_number(style, "ylo", args[1]);
   a.y_hi = parse_number(style, "yhi", args[2]);
   if (!(a.y_lo < a.y_hi)) throw ArgumentError(style, "ylo = " + args[1] + " must be below yhi = " + args[2]);
+  for (int k : {1, 2})
+    if (!std::isfinite(k == 1 ? a.y_lo : a.y_hi))
+      throw ArgumentError(style, std::string(k == 1 ? "ylo" : "yhi") + " = " + args[k] + " must be a finite height");
   a.slabs = parse_integer(style, "nslab", args[3]);
-  if (a.slabs < 1) throw ArgumentError(style, "nslab = " + args[3] + " must be >= 1");
+  if (a.slabs < 1 || a.slabs > SlabFixArgs::kMaxSlabs)
+    throw ArgumentError(style, "nslab = " + args[3] + " is outside 1 <= nslab <= " +
+                                   std::to_string(SlabFixArgs::kMaxSlabs));
 
   for (std::size_t i = 4; i < args.size();) {
     const std::string& key = args[i];
@@ -187,6 +192,8 @@ SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std:
       need(2, "two values (lo hi)");
       a.bulk.lo = parse_number(style, "bulk lo", args[i + 1]);
       a.bulk.hi = parse_number(style, "bulk hi", args[i + 2]);
+      if (!std::isfinite(a.bulk.lo) || !std::isfinite(a.bulk.hi))
+        throw ArgumentError(style, "bulk " + args[i + 1] + " " + args[i + 2] + " must be two finite heights");
       if (!(a.bulk.lo < a.bulk.hi))
         throw ArgumentError(style, "bulk lo = " + args[i + 1] + " must be below bulk hi = " + args[i + 2]);
       a.bulk_given = true;
@@ -215,7 +222,30 @@ SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std:
       throw ArgumentError(style, "unknown keyword " + key + " (valid: bulk exclude block coord forceratio file)");
     }
   }
+  // The bulk averages over the slabs whose centres it contains: one without
+  // any would report nothing but NaN for the whole run.
+  const double width = (a.y_hi - a.y_lo) / a.slabs;
+  const auto grid = "the slab grid ylo = " + shortest(a.y_lo) + " .. yhi = " + shortest(a.y_hi) + " (" +
+                    std::to_string(a.slabs) + " slabs, centres " + shortest(a.y_lo + width / 2) + " .. " +
+                    shortest(a.y_hi - width / 2) + ")";
+  const YRange bulk = a.bulk_given ? a.bulk : YRange{a.y_lo + a.exclude, a.y_hi - a.exclude};
+  if (slabs_in(a, bulk) == 0) {
+    if (a.bulk_given)
+      throw ArgumentError(style, "bulk " + shortest(a.bulk.lo) + " " + shortest(a.bulk.hi) +
+                                     " contains no slab of " + grid);
+    throw ArgumentError(style, "exclude = " + shortest(a.exclude) + " leaves no slab of " + grid +
+                                   " for the bulk (ylo + exclude = " + shortest(bulk.lo) +
+                                   ", yhi - exclude = " + shortest(bulk.hi) +
+                                   "): give a smaller exclude or bulk lo hi");
+  }
   return a;
+}
+
+int slabs_in(const SlabFixArgs& a, const YRange& bulk) {
+  const double width = (a.y_hi - a.y_lo) / a.slabs;
+  int n = 0;
+  for (int k = 0; k < a.slabs; ++k) n += bulk.contains(a.y_lo + (k + 0.5) * width) ? 1 : 0;
+  return n;
 }
 
 }  // namespace bagnold::diagnostics

@@ -41,5 +41,8 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
 
 // Writes text to path atomically (path.tmp, then rename); false on failure.
 bool write_file_atomically(const std::string& path, const std::string& text);
+// Whether write_file_atomically(path, ...) can create its temporary file
+// (checked at set-up, so that a run does not end with its result unwritten).
+bool can_write_file_atomically(const std::string& path);
 
 }  // namespace bagnold::diagnostics

@@ -52,6 +52,8 @@ class SlabRecorder {
   std::vector<SlabProfile> profile_;
   std::vector<double> bulk_vector_;
   void refresh();
+  // The bulk range for `profile`; ArgumentError when it contains no slab.
+  YRange bulk_range(const std::vector<SlabProfile>& profile) const;
 };
 
 }  // namespace bagnold::diagnostics

@@ -12,6 +12,9 @@
 
 namespace bagnold::diagnostics {
 
+// A number as a message shows it (printf %g).
+std::string shortest(double v);
+
 class ArgumentError : public std::runtime_error {
  public:
   ArgumentError(const std::string& style, const std::string& message);
@@ -63,6 +66,9 @@ double young_window(const std::string& style, const ContactComputeArgs& args, bo
 
 // Arguments after "fix ID group bagnold/slab".
 struct SlabFixArgs {
+  // Far beyond any grid of slabs thicker than a hundredth of a particle in a
+  // deep chute; a larger count only exhausts time and memory.
+  static constexpr int kMaxSlabs = 100000;
   int nevery = 1;
   double y_lo = 0.0, y_hi = 1.0;
   int slabs = 1;
@@ -72,6 +78,11 @@ struct SlabFixArgs {
   int block_size = 100;
   std::string coord_id, forceratio_id, file;  // compute IDs without "c_"
 };
+// Finite ylo < yhi, 1 <= nslab <= kMaxSlabs, and a bulk (given, or the grid
+// less `exclude` at each end) that contains at least one slab centre;
+// otherwise ArgumentError naming the values.
 SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std::string>& args);
+// How many slab centres of the grid of `a` lie in `bulk`.
+int slabs_in(const SlabFixArgs& a, const YRange& bulk);
 
 }  // namespace bagnold::diagnostics
