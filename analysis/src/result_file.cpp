@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <set>
@@ -93,8 +94,11 @@ Value read_attr(hid_t attr, const std::string& name, const std::string& path) {
     case H5T_STRING: {
       if (H5Tis_variable_str(type.get()) > 0) {
         char* raw = nullptr;
+        // In the file's character set: HDF5 does not convert UTF-8 (h5py's
+        // default) to ASCII and the read would fail.
         Handle mem(checked(H5Tcopy(H5T_C_S1), path, what), H5Tclose);
         check(H5Tset_size(mem.get(), H5T_VARIABLE), path, what);
+        check(H5Tset_cset(mem.get(), H5Tget_cset(type.get())), path, what);
         check(H5Aread(attr, mem.get(), &raw), path, what);
         std::string s = raw ? raw : "";
         H5free_memory(raw);
@@ -270,6 +274,12 @@ ResultFile ResultFile::read(const std::string& path) {
     if (!g.valid()) throw ResultFileError(path + ": missing group /" + group + " (truncated?)");
     (std::string(group) == "parameters" ? r.parameters_ : r.summary_) = read_all_attrs(g.get(), path);
   }
+  // A parameter is an input, checked finite before the run: one that is not
+  // was not written by a run.
+  for (const auto& [key, value] : r.parameters_)
+    if (const auto* d = std::get_if<double>(&value); d && !std::isfinite(*d))
+      throw ResultFileError(path + ": parameter '" + key + "' = " + (std::isnan(*d) ? "nan" : *d > 0 ? "inf" : "-inf") +
+                            " is not a finite number (not written by a bagnold run)");
   Handle g(H5Gopen2(file.get(), "series", H5P_DEFAULT), H5Gclose);
   if (!g.valid()) throw ResultFileError(path + ": missing group /series (truncated?)");
   H5G_info_t ginfo;

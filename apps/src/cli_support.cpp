@@ -95,10 +95,19 @@ std::string probe(const fs::path& dir) {
   return "";
 }
 
+// `--out= --list` hands "--list" to --out (CLI11 takes the next word for an
+// empty =value): a path that starts with '-' is a flag that lost its place.
+void refuse_flag_as_path(const std::string& flag, const std::string& path) {
+  if (!path.empty() && path[0] == '-')
+    throw UsageError(flag + " " + path + ": looks like a flag, not a path (for a file of that name write ./" + path +
+                     ")");
+}
+
 }  // namespace
 
 void check_writable_file(const std::string& flag, const std::string& path) {
   if (path.empty()) throw UsageError(flag + " is empty (expected a file path)");
+  refuse_flag_as_path(flag, path);
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw UsageError(flag + " " + path + " is a directory, not a file");
   fs::path parent = fs::path(path).parent_path();
@@ -109,6 +118,7 @@ void check_writable_file(const std::string& flag, const std::string& path) {
 
 void check_writable_dir(const std::string& flag, const std::string& path) {
   if (path.empty()) throw UsageError(flag + " is empty (expected a folder)");
+  refuse_flag_as_path(flag, path);
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw UsageError(flag + " " + path + " is a file, not a folder");
   fs::create_directories(path, ec);

@@ -265,6 +265,21 @@ std::string result_status(const std::string& fix_status) {
   return analysis::status::no_steady_state;  // too-short
 }
 
+// The engine must exist before a run folder is made: a missing one would
+// only show as "exited with 127" after the set-up.
+void check_executable(const std::string& what, const std::string& exe) {
+  if (exe.find('/') != std::string::npos) {
+    if (!(fs::is_regular_file(exe) && ::access(exe.c_str(), X_OK) == 0))
+      throw UsageError(fmt::format("{} {}: no such executable file", what, exe));
+    return;
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && ::access((fs::path(d) / exe).c_str(), X_OK) == 0) return;
+  throw UsageError(fmt::format("{} {}: not found on PATH", what, exe));
+}
+
 // Every number of the command line against its range, before anything runs
 // (the same ranges as the presets' [chute] tables where both have the key).
 void validate_numbers(const ChuteOptions& o, const Preset& p) {
@@ -291,19 +306,12 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
         fmt::format("--u-surface {:g}: expected -1 (the deck's estimate) or 0 <= u_surface <= 100 (g d)^1/2", o.u_surface));
   // The decks seed three generators with seed, seed + 1 and seed + 2 (LAMMPS: positive ints).
   check(o.seed >= 1 && o.seed <= 2147483644, fmt::format("--seed {}: expected 1 <= seed <= 2147483644", o.seed));
-  if (!o.lmp.empty()) {
-    if (o.lmp.find('/') != std::string::npos) {
-      check(fs::is_regular_file(o.lmp) && ::access(o.lmp.c_str(), X_OK) == 0,
-            fmt::format("--lmp {}: no such executable file", o.lmp));
-    } else {
-      bool found = false;
-      const char* path = std::getenv("PATH");
-      std::stringstream dirs(path ? path : "");
-      for (std::string d; !found && std::getline(dirs, d, ':');)
-        found = !d.empty() && ::access((fs::path(d) / o.lmp).c_str(), X_OK) == 0;
-      check(found, fmt::format("--lmp {}: not found on PATH", o.lmp));
-    }
-  }
+  if (!o.lmp.empty()) check_executable("--lmp", o.lmp);
+  // 0 is "not given" for both; anything else is a stiffness in the range of --kn.
+  check(o.kn_start == 0 || (o.kn_start >= 1e2 && o.kn_start <= 1e10),
+        fmt::format("--kn-start {:g}: expected 1e2 <= k_n <= 1e10 (mg/d), softer than --kn", o.kn_start));
+  check(o.kn_from == 0 || (o.kn_from >= 1e2 && o.kn_from <= 1e10),
+        fmt::format("--kn-from {:g}: expected 1e2 <= k_n <= 1e10 (mg/d), the k_n of --restart-in", o.kn_from));
 }
 
 void run_chute(const ChuteOptions& o) {
@@ -345,6 +353,12 @@ void run_chute(const ChuteOptions& o) {
   if (!o.out.empty()) check_writable_file("--out", o.out);
   if (!o.restart_out.empty()) check_writable_file("--restart-out", o.restart_out);
   if (!o.workdir.empty()) check_writable_dir("--workdir", o.workdir);
+  // Last, after the user's own input: the engine must exist before a run folder is made.
+  if (o.lmp.empty())
+    check_executable(std::getenv(liggghts ? "BAGNOLD_LIGGGHTS" : "BAGNOLD_LMP")
+                         ? std::string(liggghts ? "BAGNOLD_LIGGGHTS =" : "BAGNOLD_LMP =")
+                         : std::string("the engine (not built? give --lmp)"),
+                     lmp);
   std::string dir = o.workdir;
   if (dir.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();

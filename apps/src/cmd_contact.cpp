@@ -30,6 +30,10 @@ void run_contact(const ContactOptions& o) {
   const double ratio = parse_ratio("--kt-ratio", o.kt_ratio);
   if (!(o.kn > 0 && o.kn <= 1e15))
     throw UsageError(fmt::format("--kn: k_n = {:g} is outside the valid range 0 < k_n <= 1e15 mg/d", o.kn));
+  // As bagnold chute: beyond 1e4 steps per contact dt only loses digits (1e308 gave a denormal dt).
+  if (!(o.dt_fraction >= 1 && o.dt_fraction <= 1e4))
+    throw UsageError(fmt::format("--dt-fraction {:g}: expected 1 <= dt_fraction <= 1e4 (dt = t_c / dt_fraction)",
+                                 o.dt_fraction));
   const auto c = theory::silbert_contact(o.kn, o.en, o.et, ratio);
   const double dt = theory::recommended_timestep(c.t_c, o.dt_fraction);
   const std::string pair_style = fmt::format("pair_style gran/hooke/history {:.10g} {:.10g} {:.10g} {:.10g} {:g} 1",

@@ -520,24 +520,35 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
   fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
              s.cpu_collisions_per_s);
-  fmt::print("T/gd^2          {:.5f} +- {:.5f}   Trot/gd^2 {:.5f} +- {:.5f}\n", s.T.value, s.T.error, s.Trot.value,
-             s.Trot.error);
-  fmt::print("B_xx            {:.4f} +- {:.4f}\n", s.Bxx.value, s.Bxx.error);
-  fmt::print("B_yy            {:.4f} +- {:.4f}\n", s.Byy.value, s.Byy.error);
-  fmt::print("B_zz            {:.4f} +- {:.4f}\n", s.Bzz.value, s.Bzz.error);
-  fmt::print("B_xy            {:.4f} +- {:.4f}\n", s.Bxy.value, s.Bxy.error);
-  fmt::print("g_c collisions  {:.3f} +- {:.3f}   Torquato {:.3f}\n", s.gc_collision.value, s.gc_collision.error,
-             gc_torquato);
-  fmt::print("g_c from g(r)   {:.3f} +- {:.3f} (60 bins, exponential)   {:.3f} +- {:.3f} (60 bins, quadratic)   "
-             "{:.3f} +- {:.3f} (d/1000 bins)\n",
-             s.gc_rdf.value, s.gc_rdf.error, s.gc_rdf_quadratic.value, s.gc_rdf_quadratic.error, s.gc_rdf_fine.value,
-             s.gc_rdf_fine.error);
-  fmt::print("contact speeds  {:.4f} +- {:.4f} of Maxwellian (gc_flux {:.3f} +- {:.3f}), {:.4f} approaching\n",
-             s.contact_speed_ratio.value, s.contact_speed_ratio.error, s.gc_flux.value, s.gc_flux.error,
-             s.contact_approaching.value);
+  // What the JSON has as null (no completed block, g(r) not sampled, not a
+  // finite number) is printed as a dash, never as a number such as 0.000.
+  auto pm = [&](const ed::Estimate& e, int digits) -> std::string {
+    if (s.blocks_done == 0 || !std::isfinite(e.value)) return "\u2014";
+    if (s.blocks_done < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.value, digits);
+    return fmt::format("{:.{}f} +- {:.{}f}", e.value, digits, e.error, digits);
+  };
+  auto value = [&](double x) -> std::string {
+    return s.blocks_done > 0 && std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014";
+  };
+  fmt::print("T/gd^2          {}   Trot/gd^2 {}\n", pm(s.T, 5), pm(s.Trot, 5));
+  fmt::print("B_xx            {}\n", pm(s.Bxx, 4));
+  fmt::print("B_yy            {}\n", pm(s.Byy, 4));
+  fmt::print("B_zz            {}\n", pm(s.Bzz, 4));
+  fmt::print("B_xy            {}\n", pm(s.Bxy, 4));
+  fmt::print("g_c collisions  {}   Torquato {:.3f}\n", pm(s.gc_collision, 3), gc_torquato);
+  if (c.rdf)
+    fmt::print("g_c from g(r)   {} (60 bins, exponential)   {} (60 bins, quadratic)   {} (d/1000 bins)\n",
+               pm(s.gc_rdf, 3), pm(s.gc_rdf_quadratic, 3), pm(s.gc_rdf_fine, 3));
+  else
+    fmt::print("g_c from g(r)   \u2014 (--no-rdf: g(r) not sampled)\n");
+  if (c.rdf)
+    fmt::print("contact speeds  {} of Maxwellian (gc_flux {}), {} approaching\n", pm(s.contact_speed_ratio, 4),
+               pm(s.gc_flux, 3), pm(s.contact_approaching, 4));
+  else
+    fmt::print("contact speeds  \u2014 (--no-rdf: g(r) not sampled)\n");
   if (c.shear > 0)
-    fmt::print("energy balance  dissipation {:.4f} vs B_xy {:.4f} (steady shear: equal); strain {:.4g}\n", s.dissipation,
-               s.Bxy.value, s.strain);
+    fmt::print("energy balance  dissipation {} vs B_xy {} (steady shear: equal); strain {:.4g}\n", value(s.dissipation),
+               value(s.Bxy.value), s.strain);
   fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6, s.ordered ? "  ORDERED: averages are not of a disordered state" : "");
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
   if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);

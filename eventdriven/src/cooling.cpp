@@ -80,7 +80,8 @@ void check_cooling_config(const CoolingConfig& c) {
     throw InvalidInput("cooling = " + num(c.cool) + " collisions per particle is too short for " +
                        std::to_string(c.segments) + " segments");
   if (!(c.aspect.y > 0.1 && c.aspect.y < 10 && c.aspect.z > 0.1 && c.aspect.z < 10))
-    throw InvalidInput("box aspect ratios must lie in (0.1, 10)");
+    throw InvalidInput("box aspect ratios L_y/L_x = " + num(c.aspect.y) + ", L_z/L_x = " + num(c.aspect.z) +
+                       ": each must lie in 0.1 < ratio < 10");
   EngineConfig ec;
   ec.restitution = {c.en, c.et};
   ec.box = box_for(c.n, c.phi, c.aspect);

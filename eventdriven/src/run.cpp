@@ -93,7 +93,8 @@ void check_run_config(const RunConfig& c) {
   if (!(c.temperature0 >= 0.0 && std::isfinite(c.temperature0)))
     throw InvalidInput("initial temperature = " + num(c.temperature0) + " is outside the valid range >= 0");
   if (!(c.aspect.y > 0.1 && c.aspect.y < 10 && c.aspect.z > 0.1 && c.aspect.z < 10))
-    throw InvalidInput("box aspect ratios must lie in (0.1, 10)");
+    throw InvalidInput("box aspect ratios L_y/L_x = " + num(c.aspect.y) + ", L_z/L_x = " + num(c.aspect.z) +
+                       ": each must lie in 0.1 < ratio < 10");
   const Vec3 box = box_for(c.n, c.phi, c.aspect);
   EngineConfig ec;
   ec.shear = c.shear;

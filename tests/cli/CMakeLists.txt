@@ -50,7 +50,7 @@ bagnold_cli_test(contact_unreachable_et 2 "e_t = 1 cannot be reached"
                  contact --kn 2e5 --et 1)
 bagnold_cli_test(contact_bad_ratio 2 "--kt-ratio = '2/0' divides by zero"
                  contact --kt-ratio 2/0)
-bagnold_cli_test(contact_bad_dt_fraction 2 "t_c/dt = 0\\.5 is outside the valid range"
+bagnold_cli_test(contact_bad_dt_fraction 2 "--dt-fraction 0\\.5: expected 1 <= dt_fraction <= 1e4"
                  contact --dt-fraction 0.5)
 
 # bagnold campaign / validate
@@ -198,3 +198,5 @@ if(TARGET bagnold-lmp)
   add_test(NAME cli.campaign_ladder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_ladder_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.campaign_ladder PROPERTIES LABELS lammps TIMEOUT 400)
 endif()
+# The bad-input corpus: every subcommand, presets, result files (docs/errors.md).
+include(${CMAKE_CURRENT_SOURCE_DIR}/corpus.cmake)

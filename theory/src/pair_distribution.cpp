@@ -43,9 +43,17 @@ TabulatedModel::TabulatedModel(std::vector<double> phi, std::vector<double> gc, 
     throw InvalidInput(source_ + ": a g_c table needs at least 2 rows, has " +
                        std::to_string(phi_.size()));
   for (std::size_t i = 0; i < phi_.size(); ++i) {
-    require(std::isfinite(phi_[i]) && phi_[i] > 0.0 && phi_[i] < 1.0, "table phi", phi_[i],
-            "0 < phi < 1");
-    require(std::isfinite(gc_[i]) && gc_[i] > 0.0, "table g_c", gc_[i], "0 < g_c < infinity");
+    const std::string row = source_ + ": row " + std::to_string(i + 1) + ": ";
+    if (!(std::isfinite(phi_[i]) && phi_[i] > 0.0 && phi_[i] < 1.0)) {
+      std::ostringstream s;
+      s << row << "phi = " << phi_[i] << " is outside the valid range 0 < phi < 1";
+      throw InvalidInput(s.str());
+    }
+    if (!(std::isfinite(gc_[i]) && gc_[i] > 0.0)) {
+      std::ostringstream s;
+      s << row << "g_c = " << gc_[i] << " is outside the valid range 0 < g_c < infinity";
+      throw InvalidInput(s.str());
+    }
     if (i > 0 && !(phi_[i] > phi_[i - 1]))
       throw InvalidInput(source_ + ": phi must increase strictly down the table (row " +
                          std::to_string(i + 1) + ")");
@@ -75,13 +83,22 @@ TabulatedModel TabulatedModel::from_file(const std::string& path) {
     const double va = std::strtod(a.c_str(), &end_a);
     const double vb = std::strtod(b.c_str(), &end_b);
     const bool numeric = *end_a == '\0' && *end_b == '\0' && errno == 0;
-    if (!numeric && header_allowed && phi.empty()) {
+    // A header is words ("phi gc"), never a row with a number in it: "0.5 1e999" is an error.
+    const bool words = end_a == a.c_str() && end_b == b.c_str();
+    if (!numeric && words && header_allowed && phi.empty()) {
       header_allowed = false;
       continue;
     }
     if (!numeric) {
       throw InvalidInput(path + ":" + std::to_string(lineno) + ": not a number in '" + line + "'");
     }
+    // Checked here, where the file's line is known: a user fixes line 7, not row 5.
+    const std::string where = path + ":" + std::to_string(lineno) + ": ";
+    if (!(std::isfinite(va) && va > 0.0 && va < 1.0))
+      throw InvalidInput(where + "phi = " + a + " is outside the valid range 0 < phi < 1");
+    if (!(std::isfinite(vb) && vb > 0.0))
+      throw InvalidInput(where + "g_c = " + b + " at phi = " + a +
+                         " is outside the valid range 0 < g_c < infinity");
     phi.push_back(va);
     gc.push_back(vb);
   }
