@@ -56,6 +56,13 @@ bagnold_add_gtest(analysis_tests
   LIBS bagnold::analysis ${HDF5_C_LIBRARIES}
   LABELS unit)
 target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+# The report's figures on a synthetic summary.h5: every axis labelled with units
+# and >= 3 tick labels, error bars on every simulation series, one symbol and
+# colour per angle (~6 s, Debian's matplotlib).
+add_test(NAME analysis.figures_readable
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/figures_test.py
+                 ${PROJECT_SOURCE_DIR}/analysis/plots/figures.py)
+set_tests_properties(analysis.figures_readable PROPERTIES LABELS unit TIMEOUT 60)
 
 # apps/: campaign bookkeeping without simulations.
 bagnold_add_gtest(apps_tests

@@ -11,9 +11,13 @@ Writes the analogues of the study's figures and prints 'wrote PATH' per file:
   fig_de_over_ed_vs_kn.png  DE/ED at matched phi (slab by slab) vs k_n per angle
   fig_force_ratio_vs_theta.png  force ratio vs angle per k_n
 A figure whose data are absent is still drawn, saying 'not measured'.
+Every simulation point has its error bar (none where the summary has no error
+for it); every axis is labelled with its unit and shows at least three values;
+an angle has one symbol and colour in every figure (tests/analysis/figures_test.py).
 """
 import os
 import sys
+import warnings
 
 import matplotlib
 
@@ -21,33 +25,71 @@ matplotlib.use("Agg")
 import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.ticker import FuncFormatter, LogFormatterSciNotation, LogLocator, NullFormatter  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
-# One symbol per incline angle, as in the study's figures.
+# One symbol and one colour per incline angle, the same in every figure: a
+# reader who learns that a diamond is 24 deg in one figure can trust it in the
+# next. Stiffness, where it is not on an axis, is a colour of its own scale.
 ANGLE_MARKERS = {21: "o", 22: "s", 23: "^", 24: "D", 25: "v"}
+ANGLE_COLOURS = {21: "tab:blue", 22: "tab:orange", 23: "tab:green", 24: "tab:red", 25: "tab:purple"}
+# ED points and angles outside the table get symbols no angle uses.
+ED_MARKER = "*"
+OTHER_ANGLE_MARKER = "P"
 GEOMETRY = {0: "quick", 1: "narrow", 2: "paper", 3: "?"}
+KN_LABEL = "$k_n$ (mg/d)"
+PHI_LABEL = r"volume fraction $\phi$ (dimensionless)"
 
 
 def angle_marker(theta):
-    return ANGLE_MARKERS.get(int(round(theta)), "P")
+    return ANGLE_MARKERS.get(int(round(theta)), OTHER_ANGLE_MARKER)
 
 
-def log_axis(ax, which="x"):
-    """Decade ticks labelled 10^n; on a span of less than two decades the 2 and
-    5 multiples are labelled too, so every log axis shows several values.
-    Call after plotting (it reads the axis limits)."""
+def angle_colour(theta):
+    return ANGLE_COLOURS.get(int(round(theta)), "0.35")
+
+
+def kn_colour(kn):
+    # A fixed scale over the study's 2e5..2e8 (not the data's range), so 2e6
+    # has one colour in every study.
+    x = (np.log10(kn) - np.log10(2e5)) / 3.0
+    return plt.cm.viridis(0.85 * min(max(x, 0.0), 1.0))
+
+
+def sci(v, plain=True):
+    """2e+06 as 2x10^6; with plain, numbers that are short stay as they are."""
+    if v == 0:
+        return "0"
+    if plain and 1e-3 <= abs(v) < 1e4:
+        return f"{v:g}"
+    exp = int(np.floor(np.log10(abs(v)) + 1e-9))
+    mant = v / 10.0 ** exp
+    if abs(mant - 1) < 1e-6:
+        return f"$10^{{{exp}}}$"
+    return f"${mant:g}\\times10^{{{exp}}}$"
+
+
+def log_axis(ax, which="x", mantissas=(1,)):
+    """Labelled ticks at mantissa x 10^n inside the axis limits, falling back to
+    1, 2, 5 and then every integer mantissa until at least three values are
+    labelled (LogLocator alone leaves a single label on a span of one or two
+    decades). Call after plotting: it freezes the limits it reads."""
     axis = ax.xaxis if which == "x" else ax.yaxis
     lo, hi = ax.get_xlim() if which == "x" else ax.get_ylim()
-    axis.set_major_locator(LogLocator(base=10, numticks=12))
-    axis.set_major_formatter(LogFormatterSciNotation(base=10))
-    axis.set_minor_locator(LogLocator(base=10, subs=np.arange(2, 10) * 0.1, numticks=12))
-    if lo > 0 and hi / lo < 100:
-        def minor(v, _pos):
-            mant = v / 10 ** np.floor(np.log10(v) + 1e-9)
-            return f"{v:g}" if round(mant) in (2, 5) and abs(mant - round(mant)) < 1e-6 else ""
-        axis.set_minor_formatter(FuncFormatter(minor))
-    else:
-        axis.set_minor_formatter(NullFormatter())
+    (ax.set_xlim if which == "x" else ax.set_ylim)(lo, hi)
+    ticks = []
+    for mants in (mantissas, (1, 2, 5), tuple(range(1, 10))):
+        decades = range(int(np.floor(np.log10(lo))) - 1, int(np.ceil(np.log10(hi))) + 1)
+        ticks = sorted(m * 10.0 ** e for e in decades for m in mants if lo <= m * 10.0 ** e <= hi)
+        if len(ticks) >= 3:
+            break
+    # One notation per axis: plain numbers, or powers of ten when one tick needs them.
+    plain = all(1e-3 <= t < 1e4 for t in ticks)
+    axis.set_major_locator(FixedLocator(ticks))
+    axis.set_major_formatter(FuncFormatter(lambda v, _pos: sci(v, plain)))
+    axis.set_minor_locator(LogLocator(base=10, subs=np.arange(1, 10), numticks=40))
+    axis.set_minor_formatter(NullFormatter())
 
 
 def table(f, name):
@@ -64,6 +106,24 @@ def table(f, name):
         return {}
     data = data.reshape(-1, len(cols))
     return {c: data[:, i] for i, c in enumerate(cols)}
+
+
+def errors(tab, key):
+    """The error column of `key`. A summary written before a value had an error
+    column has none: NaN there draws no bar, where a zero would claim an exact
+    value."""
+    err = tab.get(key + "_err")
+    return err if err is not None else np.full_like(tab[key], np.nan)
+
+
+def errorbar(ax, x, y, yerr, **kw):
+    """ax.errorbar where a NaN error draws no bar (matplotlib warns about the
+    masked values it makes of them and about a series with no bar at all; that
+    is the intent here)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*converting a masked element to nan")
+        warnings.filterwarnings("ignore", message="All-NaN (slice|axis) encountered")
+        return ax.errorbar(x, y, yerr=yerr, **kw)
 
 
 def torquato(phi):
@@ -88,41 +148,63 @@ def save(fig, outdir, name):
     print("wrote " + path)
 
 
+def marker_proxy(marker, label, colour="0.3", filled=False, ls="none"):
+    """A legend entry for a symbol or colour code (not a data series)."""
+    return Line2D([], [], ls=ls, marker=marker, color=colour, mfc=colour if filled else "none", ms=7, label=label)
+
+
 def fig_bagnold(ed, chute, th, outdir):
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.3), sharex=True)
+    fig.subplots_adjust(wspace=0.28)
     comps = [("Byy", "$B_{xx}=B_{yy}$"), ("Bzz", "$B_{zz}$"), ("Bxy", "$B_{xy}$")]
     any_data = False
-    for ax, (key, label) in zip(axes, comps):
+    handles = []
+    angles, stiffnesses = set(), set()
+    for i, (ax, (key, label)) in enumerate(zip(axes, comps)):
         if ed:
             ok = ed["status"] == 0
-            ax.errorbar(ed["phi"][ok], ed[key][ok], yerr=ed[key + "_err"][ok], fmt="o", capsize=3, label="ED")
-            any_data = True
+            errorbar(ax, ed["phi"][ok], ed[key][ok], errors(ed, key)[ok], fmt=ED_MARKER, color="k", ms=9,
+                     capsize=3, zorder=3)
+            any_data = any_data or ok.any()
         if chute:
-            # DE by stiffness: the soft end, the stiff end and what lies between.
-            lam = (chute["status"] == 0) & (chute["engine"] == 0)
-            for kn in sorted(set(chute["kn"][lam])):
-                ok = lam & (chute["kn"] == kn)
-                ax.errorbar(chute["phi"][ok], chute[key][ok], yerr=chute[key + "_err"][ok], fmt="s",
-                            capsize=3, mfc="none", label=f"DE (LAMMPS), $k_n$ = {kn:.0e}")
-                any_data = True
-            ok = (chute["status"] == 0) & (chute["engine"] == 1)
-            if ok.any():
-                ax.errorbar(chute["phi"][ok], chute[key][ok], yerr=chute[key + "_err"][ok], fmt="D",
-                            capsize=3, mfc="none", label="DE (LIGGGHTS)")
+            # DE: symbol = angle, colour = stiffness; LAMMPS open, LIGGGHTS filled.
+            ok = (chute["status"] == 0) & np.isin(chute["engine"], (0, 1))
+            for j in np.flatnonzero(ok):
+                theta, kn, liggghts = chute["theta"][j], chute["kn"][j], chute["engine"][j] == 1
+                colour = kn_colour(kn)
+                errorbar(ax, chute["phi"][j:j + 1], chute[key][j:j + 1], errors(chute, key)[j:j + 1],
+                         fmt=angle_marker(theta), color=colour, mfc=colour if liggghts else "none", ms=7,
+                         capsize=3)
+                angles.add(theta)
+                stiffnesses.add(kn)
                 any_data = True
         if th:
-            for src, style, name in [(0, "^-", "theory, ED g_c (collisions)"), (2, "--", "theory, Torquato g_c")]:
+            for src, style, name in [(0, "-", "theory, ED $g_c$ (collisions)"),
+                                     (2, "--", "theory, Torquato $g_c$")]:
                 ok = th["source"] == src
                 if ok.any():
                     order = np.argsort(th["phi"][ok])
-                    ax.plot(th["phi"][ok][order], th[key][ok][order], style, label=name)
+                    line, = ax.plot(th["phi"][ok][order], th[key][ok][order], style, color="k" if src == 0 else "0.5",
+                                    label=name)
+                    if i == 0:
+                        handles.append(line)
         ax.set_yscale("log")
-        ax.set_xlabel(r"$\phi$")
+        log_axis(ax, "y")
+        ax.set_xlabel(PHI_LABEL)
         ax.set_ylabel(label + " (m/d)")
         ax.grid(alpha=0.3)
     if not any_data:
         not_measured(axes[0], "no ED or DE run")
-    axes[0].legend(fontsize=8)
+    if ed:
+        handles.insert(0, marker_proxy(ED_MARKER, "ED (sheared hard spheres)", "k", filled=True))
+    title = None
+    if stiffnesses:
+        handles += [Patch(color=kn_colour(kn), label=f"DE, $k_n$ = {sci(kn)} mg/d") for kn in sorted(stiffnesses)]
+        handles += [marker_proxy(angle_marker(t), f"DE, {t:g} deg") for t in sorted(angles)]
+        title = "DE (chutes): symbol = angle, colour = $k_n$; LAMMPS open, LIGGGHTS filled"
+    if handles:
+        fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.02), ncol=min(len(handles), 5),
+                   fontsize=8, title=title, title_fontsize=8)
     fig.suptitle("Bagnold coefficients vs volume fraction")
     save(fig, outdir, "fig_bagnold_vs_phi.png")
 
@@ -133,53 +215,79 @@ def fig_gc(ed, outdir):
     ax.plot(grid, torquato(grid), "k--", label="equilibrium (Torquato)")
     if ed:
         ok = ed["status"] == 0
-        ax.plot(ed["phi"][ok], ed["gc_collision"][ok], "o", label="ED, collision rate")
-        ax.errorbar(ed["phi"][ok], ed["gc_rdf"][ok], yerr=ed["gc_rdf_err"][ok], fmt="s", mfc="none",
-                    capsize=3, label="ED, g(r) at contact")
+        errorbar(ax, ed["phi"][ok], ed["gc_collision"][ok], errors(ed, "gc_collision")[ok], fmt=ED_MARKER,
+                 color="k", ms=9, capsize=3, label="ED, from the collision rate")
+        errorbar(ax, ed["phi"][ok], ed["gc_rdf"][ok], errors(ed, "gc_rdf")[ok], fmt=ED_MARKER, color="tab:blue",
+                 mfc="none", ms=9, capsize=3, label="ED, from g(r) at contact")
     else:
         not_measured(ax, "no ED run")
     ax.set_yscale("log")
-    ax.set_xlabel(r"$\phi$")
-    ax.set_ylabel("$g_c$")
+    log_axis(ax, "y")
+    ax.set_xlabel(PHI_LABEL)
+    ax.set_ylabel("pair distribution at contact $g_c$ (dimensionless)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     save(fig, outdir, "fig_gc_vs_phi.png")
 
 
+def per_angle_vs_kn(ax, stiff, key, label_suffix=""):
+    """One errorbar series per angle of stiff[key] against k_n (angle symbol and
+    colour); rows where the value is NaN are left out. Returns the angles drawn."""
+    drawn = []
+    if not stiff:
+        return drawn
+    for theta in sorted(set(stiff["theta"])):
+        sel = (stiff["theta"] == theta) & np.isfinite(stiff[key])
+        if not sel.any():
+            continue
+        order = np.argsort(stiff["kn"][sel])
+        errorbar(ax, stiff["kn"][sel][order], stiff[key][sel][order], errors(stiff, key)[sel][order],
+                 fmt=angle_marker(theta) + "-", color=angle_colour(theta), capsize=3,
+                 label=f"{theta:g} deg{label_suffix}")
+        drawn.append(theta)
+    return drawn
+
+
+def kn_axis(ax):
+    ax.set_xscale("log")
+    if not ax.has_data():
+        ax.set_xlim(1e5, 1e9)  # the study's range, not an empty axis's 1..10
+    # The study's stiffnesses are 2 x 10^n.
+    log_axis(ax, "x", mantissas=(2,))
+    ax.set_xlabel(KN_LABEL)
+
+
 def fig_coordination(stiff, outdir):
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
-    if stiff:
-        for theta in sorted(set(stiff["theta"])):
+    angles = per_angle_vs_kn(ax, stiff, "Z")
+    if angles:
+        for theta in angles:
             sel = stiff["theta"] == theta
             order = np.argsort(stiff["kn"][sel])
-            kn = stiff["kn"][sel][order]
-            line = ax.errorbar(kn, stiff["Z"][sel][order], yerr=stiff["Z_err"][sel][order],
-                               fmt=angle_marker(theta) + "-", capsize=3, label=f"{theta:g} deg")
-            colour = line[0].get_color()
-            zb = stiff["Z_binary_ed"][sel][order]
-            if np.isfinite(zb).any():
-                ax.plot(kn, zb, "x--", color=colour, lw=1)
-            zc = stiff["Z_binary_chute"][sel][order]
-            if np.isfinite(zc).any():
-                ax.plot(kn, zc, "+:", color=colour, lw=1.5, ms=9)
+            kn, colour = stiff["kn"][sel][order], angle_colour(theta)
+            # The binary-collision estimates nu_c t_c carry the errors of nu_c.
+            for key, fmt, ms in (("Z_binary_ed", "x--", 7), ("Z_binary_chute", "+:", 9)):
+                z = stiff[key][sel][order]
+                if np.isfinite(z).any():
+                    errorbar(ax, kn, z, errors(stiff, key)[sel][order], fmt=fmt, color=colour, lw=1, ms=ms,
+                             capsize=2)
             kc = stiff["kn_crossover_ed"][sel][order]
             if np.isfinite(kc).any():
                 ax.axvline(kc[np.isfinite(kc)][-1], color=colour, lw=0.8, alpha=0.6)
         ax.axhline(1.0, color="0.5", lw=0.8)
-        ax.plot([], [], "kx--", lw=1, label=r"$\nu_c t_c$, $\nu_c$ from ED")
-        ax.plot([], [], "k+:", lw=1.5, ms=9, label=r"$\nu_c t_c$, $\nu_c$ from the chute")
-        ax.plot([], [], color="k", lw=0.8, alpha=0.6, label=r"$t_c \nu_c = 1$ (ED)")
-        ax.set_yscale("log")
-        log_axis(ax, "y")
-        ax.legend(fontsize=7, ncol=2)
+        handles, _ = ax.get_legend_handles_labels()
+        handles += [marker_proxy("x", r"$\nu_c t_c$, $\nu_c$ from ED", "k", ls="--"),
+                    marker_proxy("+", r"$\nu_c t_c$, $\nu_c$ from the chute", "k", ls=":"),
+                    Line2D([], [], color="k", lw=0.8, alpha=0.6, label=r"$t_c \nu_c = 1$ (ED)")]
+        ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
         geos = sorted(set(GEOMETRY[int(g)] for g in stiff["geometry"]))
         ax.set_title("geometry: " + ", ".join(geos), fontsize=9)
+        ax.set_yscale("log")
+        log_axis(ax, "y")
     else:
         not_measured(ax, "no steady LAMMPS chute")
-    ax.set_xscale("log")
-    log_axis(ax, "x")
-    ax.set_xlabel("$k_n$ (mg/d)")
-    ax.set_ylabel("mean coordination number Z")
+    kn_axis(ax)
+    ax.set_ylabel("coordination number Z (contacts per particle)")
     ax.grid(alpha=0.3, which="both")
     save(fig, outdir, "fig_coordination_vs_kn.png")
 
@@ -187,20 +295,13 @@ def fig_coordination(stiff, outdir):
 def fig_bagnold_vs_kn(stiff, outdir):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
     for ax, (key, label) in zip(axes, [("Byy", "$B_{yy}$"), ("Bxy", "$B_{xy}$")]):
-        if stiff:
-            for theta in sorted(set(stiff["theta"])):
-                sel = stiff["theta"] == theta
-                order = np.argsort(stiff["kn"][sel])
-                ax.errorbar(stiff["kn"][sel][order], stiff[key][sel][order], yerr=stiff[key + "_err"][sel][order],
-                            fmt=angle_marker(theta) + "-", capsize=3, label=f"{theta:g} deg")
+        if per_angle_vs_kn(ax, stiff, key):
             ax.set_yscale("log")
             log_axis(ax, "y")
             ax.legend(fontsize=8)
         else:
             not_measured(ax, "no steady LAMMPS chute")
-        ax.set_xscale("log")
-        log_axis(ax, "x")
-        ax.set_xlabel("$k_n$ (mg/d)")
+        kn_axis(ax)
         ax.set_ylabel(label + " (m/d)")
         ax.grid(alpha=0.3, which="both")
     fig.suptitle("Bagnold coefficients of the chute bulk vs stiffness")
@@ -210,44 +311,42 @@ def fig_bagnold_vs_kn(stiff, outdir):
 def fig_de_over_ed(stiff, outdir):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
     for ax, (key, label) in zip(axes, [("de_ed_slab_Byy", "$B_{yy}$"), ("de_ed_slab_Bxy", "$B_{xy}$")]):
-        shown = False
-        if stiff:
-            for theta in sorted(set(stiff["theta"])):
-                sel = (stiff["theta"] == theta) & np.isfinite(stiff[key])
-                if not sel.any():
-                    continue
-                order = np.argsort(stiff["kn"][sel])
-                ax.errorbar(stiff["kn"][sel][order], stiff[key][sel][order], yerr=stiff[key + "_err"][sel][order],
-                            fmt=angle_marker(theta) + "-", capsize=3, label=f"{theta:g} deg")
-                shown = True
-        if shown:
+        if per_angle_vs_kn(ax, stiff, key):
             ax.axhline(1.0, color="0.3", lw=0.8)
             ax.legend(fontsize=8)
         else:
             not_measured(ax, "no steady chute inside the ED phi range")
-        ax.set_xscale("log")
-        log_axis(ax, "x")
-        ax.set_xlabel("$k_n$ (mg/d)")
-        ax.set_ylabel("DE/ED " + label + " at matched $\\phi$ (slab by slab)")
+        kn_axis(ax)
+        ax.set_ylabel(f"DE/ED ratio of {label} (dimensionless)")
         ax.grid(alpha=0.3, which="both")
-    fig.suptitle("DE over ED at the chute's volume fraction: the hard-sphere limit is DE/ED -> 1")
+    fig.suptitle("DE over ED at the chute's volume fraction, slab by slab: the hard-sphere limit is DE/ED = 1")
     save(fig, outdir, "fig_de_over_ed_vs_kn.png")
 
 
 def fig_force_ratio(chute, outdir):
     fig, ax = plt.subplots(figsize=(6, 4.3))
-    if chute and ((chute["status"] == 0) & (chute["engine"] == 0)).any():
-        ok = (chute["status"] == 0) & (chute["engine"] == 0)
+    ok = (chute["status"] == 0) & (chute["engine"] == 0) if chute else np.array([], dtype=bool)
+    if ok.any():
+        # Colour = stiffness; each point also carries its angle's symbol.
         for kn in sorted(set(chute["kn"][ok])):
-            sel = ok & (chute["kn"] == kn)
-            order = np.argsort(chute["theta"][sel])
-            ax.errorbar(chute["theta"][sel][order], chute["force_ratio"][sel][order],
-                        yerr=chute["force_ratio_err"][sel][order], fmt="o-", capsize=3, label=f"$k_n$ = {kn:.0e}")
+            sel = np.flatnonzero(ok & (chute["kn"] == kn))
+            sel = sel[np.argsort(chute["theta"][sel])]
+            colour = kn_colour(kn)
+            ax.plot(chute["theta"][sel], chute["force_ratio"][sel], "-", color=colour, label=f"$k_n$ = {sci(kn)} mg/d")
+            for j in sel:
+                errorbar(ax, chute["theta"][j:j + 1], chute["force_ratio"][j:j + 1],
+                         errors(chute, "force_ratio")[j:j + 1], fmt=angle_marker(chute["theta"][j]),
+                         color=colour, capsize=3)
         ax.legend(fontsize=8)
+        thetas = sorted(set(chute["theta"][ok]))
+        ax.set_xticks(thetas)
+        ax.set_xticklabels([f"{t:g}" for t in thetas])
+        if len(thetas) == 1:
+            ax.set_xlim(thetas[0] - 1, thetas[0] + 1)
     else:
         not_measured(ax, "no steady LAMMPS chute")
-    ax.set_xlabel(r"$\theta$ (deg)")
-    ax.set_ylabel(r"force ratio $|F|_{2nd}/|F|_{max}$")
+    ax.set_xlabel(r"incline angle $\theta$ (deg)")
+    ax.set_ylabel(r"force ratio $|F|_{2nd}/|F|_{max}$ (dimensionless)")
     ax.grid(alpha=0.3)
     save(fig, outdir, "fig_force_ratio_vs_theta.png")
 

@@ -94,11 +94,12 @@ double geometry_code(const std::string& g) { return g == "quick" ? 0 : g == "nar
 
 Table ed_table(const Study& s) {
   Table t{{"phi", "n", "en", "et", "status", "T", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz", "Bzz_err", "Bxy",
-           "Bxy_err", "gc_collision", "gc_rdf", "gc_rdf_err", "gc_torquato", "Q6", "q6", "overlaps"}, {}};
+           "Bxy_err", "gc_collision", "gc_collision_err", "gc_rdf", "gc_rdf_err", "gc_torquato", "Q6", "q6",
+           "overlaps"}, {}};
   for (const auto& e : s.ed)
     t.rows.push_back({e.phi, double(e.n), e.en, e.et, status_code(e.status), e.T, e.B.xx.mean, e.B.xx.err,
                       e.B.yy.mean, e.B.yy.err, e.B.zz.mean, e.B.zz.err, e.B.xy.mean, e.B.xy.err,
-                      e.gc_collision, e.gc_rdf.mean, e.gc_rdf.err,
+                      e.gc_collision.mean, e.gc_collision.err, e.gc_rdf.mean, e.gc_rdf.err,
                       e.phi < theory::kPhiRandomClose ? theory::gc_torquato(e.phi) : NAN, e.Q6, e.q6,
                       e.overlaps});
   return t;
@@ -158,7 +159,7 @@ std::string csv_summary(const Study& s) {
   };
   for (const auto& e : s.ed)
     o << e.file << ",ed,ed," << e.status << "," << num(e.phi) << "," << e.n << "," << num(e.en) << ","
-      << num(e.et) << ",,," << num(e.shear) << "," << num(e.T) << "," << B(e.B) << "," << num(e.gc_collision)
+      << num(e.et) << ",,," << num(e.shear) << "," << num(e.T) << "," << B(e.B) << "," << num(e.gc_collision.mean)
       << "," << num(e.gc_rdf.mean) << "," << num(e.gc_rdf.err) << ","
       << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi)) : "") << "," << num(e.Q6) << ","
       << num(e.q6) << "," << num(e.overlaps) << ",,,,,,\n";
@@ -298,7 +299,7 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     for (const auto& e : s.ed)
       o << "| " << e.file << " | " << num(e.phi, 4) << " | " << e.n << " | " << e.status << " | " << num(e.T, 4)
         << " | " << pm(e.B.xx) << " | " << pm(e.B.yy) << " | " << pm(e.B.zz) << " | " << pm(e.B.xy) << " | "
-        << num(e.gc_collision, 4) << " | " << pm(e.gc_rdf) << " | "
+        << num(e.gc_collision.mean, 4) << " | " << pm(e.gc_rdf) << " | "
         << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi), 4) : "—") << " | " << num(e.Q6, 3)
         << " |\n";
   }

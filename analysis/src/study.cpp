@@ -289,7 +289,7 @@ Study load_study(const std::string& dir) {
       e.B = bagnold_of(r);
       e.Bxx_over_Byy = est(r, "Bxx_over_Byy");
       e.T = num(r, "T");
-      e.gc_collision = num(r, "gc_collision");
+      e.gc_collision = est(r, "gc_collision");
       e.gc_rdf = est(r, "gc_rdf");
       e.gc_rdf_fine = est(r, "gc_rdf_fine");
       e.gc_flux = est(r, "gc_flux");
@@ -342,7 +342,7 @@ std::vector<TheoryRow> theory_rows(const Study& s) {
   };
   for (const auto& e : s.ed) {
     if (!usable(e.status) || !(e.en < 1.0)) continue;
-    add(e.phi, e.gc_collision, "ed-collision", e.en, e.et);
+    add(e.phi, e.gc_collision.mean, "ed-collision", e.en, e.et);
     add(e.phi, e.gc_rdf.mean, "ed-rdf", e.en, e.et);
     add(e.phi, theory::gc_torquato(e.phi), "torquato", e.en, e.et);
   }
@@ -355,8 +355,8 @@ std::vector<Agreement> agreements(const Study& s) {
       {"Bxx", &Bagnold::xx}, {"Byy", &Bagnold::yy}, {"Bzz", &Bagnold::zz}, {"Bxy", &Bagnold::xy}};
   // theory (with the ED collision-rate g_c) / ED
   for (const auto& e : s.ed) {
-    if (!usable(e.status) || !(e.en < 1.0) || !(e.gc_collision > 0)) continue;
-    const auto b = theory::bagnold_coefficients(e.phi, e.gc_collision, e.en, e.et);
+    if (!usable(e.status) || !(e.en < 1.0) || !(e.gc_collision.mean > 0)) continue;
+    const auto b = theory::bagnold_coefficients(e.phi, e.gc_collision.mean, e.en, e.et);
     const double th[] = {b.Bxx, b.Byy, b.Bzz, b.Bxy};
     for (int k = 0; k < 4; ++k)
       out.push_back({"theory/ED", "phi=" + fmt_g(e.phi) + " N=" + std::to_string(e.n), components[k].first,
@@ -524,7 +524,7 @@ std::vector<Claim> verdicts(const Study& s) {
       soft = soft || is_soft;
       hard = hard || is_hard;
       used.push_back(r.run);
-      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision, 0.0}; });
+      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
       const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
       const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
       const Estimate yy = r.de_over_ed_slabs.yy, xy = r.de_over_ed_slabs.xy;
@@ -577,8 +577,8 @@ std::vector<Claim> verdicts(const Study& s) {
     Claim c{"sheared g_c is 10-100x the equilibrium (Torquato) value", Verdict::not_measured, "no complete ED run"};
     double lo = INFINITY, hi = 0;
     for (const auto* e : sheared) {
-      if (!(e->gc_collision > 0)) continue;
-      const double r = e->gc_collision / theory::gc_torquato(e->phi);
+      if (!(e->gc_collision.mean > 0)) continue;
+      const double r = e->gc_collision.mean / theory::gc_torquato(e->phi);
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
@@ -597,14 +597,14 @@ std::vector<Claim> verdicts(const Study& s) {
     bool all = true;
     std::string ev;
     for (const auto* e : sheared) {
-      if (!(e->gc_collision > 0) || !std::isfinite(e->gc_rdf.mean)) continue;
-      const double r = e->gc_collision / e->gc_rdf.mean;
+      if (!(e->gc_collision.mean > 0) || !std::isfinite(e->gc_rdf.mean)) continue;
+      const double r = e->gc_collision.mean / e->gc_rdf.mean;
       all = all && std::fabs(r - 1) <= 0.1;
       ev += "phi=" + fmt_g(e->phi, 3) + " N=" + std::to_string(e->n) + ": collision/g(r) " + fmt_g(r, 3);
       if (std::isfinite(e->gc_flux.mean) && std::isfinite(e->gc_rdf_fine.mean))
         ev += ", structural: fine histogram/flux " + fmt_g(e->gc_rdf_fine.mean / e->gc_flux.mean, 3) +
               (std::fabs(e->gc_rdf_fine.mean / e->gc_flux.mean - 1) <= 0.1 ? " (agree)" : " (histogram does not resolve the peak)") +
-              ", collision/flux " + fmt_g(e->gc_collision / e->gc_flux.mean, 3);
+              ", collision/flux " + fmt_g(e->gc_collision.mean / e->gc_flux.mean, 3);
       ev += "; ";
     }
     if (!ev.empty()) {

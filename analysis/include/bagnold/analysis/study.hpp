@@ -21,8 +21,9 @@ struct EdRun {
   Bagnold B;
   // B_xx/B_yy with its block error (NaN in files written before the key existed).
   Estimate Bxx_over_Byy;
-  double T = 0, gc_collision = 0;
-  Estimate gc_rdf;
+  double T = 0;
+  // g_c from the collision rate and from g(r) at contact, each with its block error.
+  Estimate gc_collision, gc_rdf;
   // Structural contact values (fine histogram extrapolated, collision rate over
   // the measured approach speed) and the collision frequency per particle in
   // units of gammadot (NaN in files written before the keys existed).
