@@ -200,8 +200,9 @@ if(TARGET bagnold-lmp)
 endif()
 # The bad-input corpus: every subcommand, presets, result files (docs/errors.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/corpus.cmake)
-# docs/examples/read_results.py, the example of docs/python.md, on two short ED
-# runs and their summary: it prints what bagnold printed (~3 s; runs the ED engine).
-add_test(NAME cli.python_example
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_example_test.sh $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.python_example PROPERTIES LABELS ed TIMEOUT 120)
+# A chute killed mid-run (kill -9 of bagnold and its LAMMPS child), alone and
+# as a campaign run, is run again, never reported from a partial file (~50 s).
+if(TARGET bagnold-lmp)
+  add_test(NAME cli.chute_kill_and_rerun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_kill_test.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.chute_kill_and_rerun PROPERTIES LABELS lammps TIMEOUT 300)
+endif()

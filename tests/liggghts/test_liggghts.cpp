@@ -347,6 +347,14 @@ TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
       {"fix s all bagnold/slab 1 0 6 100000000", "nslab = 100000000 is outside 1 <= nslab <= 100000"},
       {"fix s all bagnold/slab 1 0 6 6 bulk 0 6 file /nonexistent/bagnold/slab.json",
        "fix bagnold/slab: file = /nonexistent/bagnold/slab.json cannot be written"},
+      {"bagnold/silbert kn inf en 0.9", "bagnold/silbert: kn = inf must be a finite number"},
+      {"bagnold/silbert kn 2e5 en nan", "bagnold/silbert: en = nan must be a finite number"},
+      {"bagnold/silbert kn 2e5 en 0.9 dt_fraction inf", "dt_fraction = inf must be a finite number"},
+      {"bagnold/silbert kn 2e5 en 0.9 kt_ratio 2/0", "kt_ratio 2/0 divides by zero"},
+      {"compute c all bagnold/coord window nan", "compute bagnold/coord: window = nan must be a time > 0"},
+      {"fix s all bagnold/slab 1 0 6 6 exclude inf", "fix bagnold/slab: exclude = inf must be a finite distance >= 0"},
+      {"fix s all bagnold/slab 1 0 6 -5", "nslab = -5 is outside 1 <= nslab <= 100000"},
+      {"fix s all bagnold/slab -1 0 6 6", "fix bagnold/slab: Nevery = -1 must be >= 1"},
   };
   int k = 0;
   for (const auto& c : cases) {

@@ -212,7 +212,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 block 0", "block = 0 must be >= 1"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3", "keyword bulk needs two values"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 bulk 3 1", "bulk lo = 3 must be below bulk hi = 1"},
-        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude -1", "exclude = -1 must be >= 0"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude -1", "exclude = -1 must be a finite distance >= 0"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0 coord nope", "compute ID nope does not exist"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 wibble 2", "unknown keyword wibble"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0", "requires pair style gran/hooke/history", "no", "soft"},
@@ -224,7 +224,29 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"fix f all bagnold/slab 1 0 12 100000000", "nslab = 100000000 is outside 1 <= nslab <= 100000"},
         ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0 file /nonexistent/bagnold/slab.json",
                   "file = /nonexistent/bagnold/slab.json cannot be written"},
-        ErrorCase{"bagnold/register now", "bagnold/register takes no arguments"}));
+        ErrorCase{"bagnold/register now", "bagnold/register takes no arguments"},
+        // Not-a-number, infinite and mistyped values: each named with its keyword.
+        ErrorCase{"bagnold/silbert kn inf en 0.9", "kn = inf must be a finite number", "no"},
+        ErrorCase{"bagnold/silbert kn nan en 0.9", "kn = nan must be a finite number", "no"},
+        ErrorCase{"bagnold/silbert kn abc en 0.9", "kn = abc is not a number", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en nan", "en = nan must be a finite number", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 dt_fraction inf", "dt_fraction = inf must be a finite number", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 kt_ratio 2/0", "kt_ratio 2/0 divides by zero", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 kt_ratio -1", "kt_ratio = -1 must be a finite number >= 0", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 mass 0", "mass = 0 must be > 0", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 warn_fraction 0.5", "warn_fraction = 0.5 must be >= 1", "no"},
+        ErrorCase{"bagnold/silbert kn 2e5 en 0.9 calibrated yes mass 2", "calibrated yes assumes mass 1", "no"},
+        ErrorCase{"compute c all bagnold/coord zmax 2.5", "zmax = 2.5 is not an integer"},
+        ErrorCase{"compute c all bagnold/coord window nan", "window = nan must be a time > 0"},
+        ErrorCase{"compute c all bagnold/coord window inf", "window = inf must be a time > 0"},
+        ErrorCase{"compute c all bagnold/forceratio ylo nan", "ylo = nan must be below yhi"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude inf", "exclude = inf must be a finite distance >= 0"},
+        ErrorCase{"fix f all bagnold/slab -1 0 4 4", "Nevery = -1 must be >= 1"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 -5", "nslab = -5 is outside 1 <= nslab <= 100000"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4.5", "nslab = 4.5 is not an integer"},
+        ErrorCase{"fix f all bagnold/slab 1 nan 4 4", "ylo = nan must be below yhi = 4"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 block 99999999999", "block = 99999999999 is not an integer"},
+        ErrorCase{"fix f all bagnold/slab 1 0 4 4 exclude 0 forceratio nope", "compute ID nope does not exist"}));
 
 TEST(SlabFix, BulkEmptiedByTheFreeSurfaceIsAnError) {
   // A grid of 40 d with the default exclude = 10 d over a layer 2 d thick:

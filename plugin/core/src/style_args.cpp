@@ -78,7 +78,13 @@ SilbertArgs parse_silbert_args(const std::vector<std::string>& args) {
     const std::string& key = args[i];
     if (i + 1 >= args.size()) throw ArgumentError(who, "keyword " + key + " needs a value");
     const std::string& val = args[i + 1];
-    auto number = [&] { return parse_number(who, key, val); };
+    // Every keyword of the contact is a finite number: kn inf or dt_fraction
+    // inf would pass their one-sided ranges and make dt 0.
+    auto number = [&] {
+      const double v = parse_number(who, key, val);
+      if (!std::isfinite(v)) throw ArgumentError(who, key + " = " + val + " must be a finite number");
+      return v;
+    };
     auto require = [&](bool ok, const std::string& range) {
       if (!ok) throw ArgumentError(who, key + " = " + val + " must be " + range);
     };
@@ -96,7 +102,7 @@ SilbertArgs parse_silbert_args(const std::vector<std::string>& args) {
       et_given = true;
     } else if (key == "kt_ratio") {
       a.kt_ratio = parse_ratio(who, val);
-      require(a.kt_ratio >= 0.0, ">= 0");
+      require(std::isfinite(a.kt_ratio) && a.kt_ratio >= 0.0, "a finite number >= 0");
     } else if (key == "dt_fraction") {
       a.dt_fraction = number();
       require(a.dt_fraction >= 1.0, ">= 1 (dt = t_c / dt_fraction)");
@@ -201,7 +207,8 @@ SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std:
     } else if (key == "exclude") {
       need(1, "a value (distance in d, >= 0)");
       a.exclude = parse_number(style, "exclude", args[i + 1]);
-      if (!(a.exclude >= 0.0)) throw ArgumentError(style, "exclude = " + args[i + 1] + " must be >= 0");
+      if (!(a.exclude >= 0.0 && std::isfinite(a.exclude)))
+        throw ArgumentError(style, "exclude = " + args[i + 1] + " must be a finite distance >= 0");
       i += 2;
     } else if (key == "block") {
       need(1, "a value (samples per block, >= 1)");

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# A chute killed mid-run (kill -9 of bagnold and its LAMMPS child) leaves no
+# result that looks complete, and running it again redoes it:
+#   A. `bagnold chute --out X.h5` killed while LAMMPS runs: no X.h5 and no
+#      temporary beside it; the same command again writes a whole X.h5 (the
+#      partial chute.json the killed engine left in --workdir is not reported).
+#   B. the same run as a campaign run, killed the same way: no <id>.h5; the
+#      campaign run again starts it (never "already complete") and ends with
+#      a complete result the report reads.
+# A tiny chute (quick geometry, 0.5 + 12 tau) so each run takes seconds.
+set -euo pipefail
+bagnold="$1"
+work="$(mktemp -d)"
+cleanup() {
+  if [[ ${leader:-0} -gt 0 ]]; then
+    for group in $(ps -o pgid= -s "$leader" | sort -u); do kill -9 -- -"$group" 2>/dev/null || true; done
+  fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+short=(--theta 24 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12)
+
+# Waits until the LAMMPS child in session $1 (started by setsid) has written
+# thermo output (it is mid-run), then kills every process group of the
+# session with -9 (a campaign runs each run in a group of its own); sets
+# engine_dir to the engine's working folder.
+kill_mid_run() {
+  local session="$1" pid=""
+  engine_dir=""
+  for _ in $(seq 1 1200); do  # up to 120 s on a loaded machine
+    pid="$(pgrep -s "$session" -x bagnold-lmp | head -1 || true)"
+    if [[ -n "$pid" ]]; then
+      engine_dir="$(readlink "/proc/$pid/cwd" || true)"
+      [[ -n "$engine_dir" ]] && grep -q '^ *Step' "$engine_dir/log.lammps" 2>/dev/null && break
+    fi
+    kill -0 "$session" 2>/dev/null || { echo "run ended before the kill: test is not testing"; exit 1; }
+    sleep 0.1
+  done
+  [[ -n "$pid" ]] || { echo "no LAMMPS child in session $session"; exit 1; }
+  for group in $(ps -o pgid= -s "$session" | sort -u); do kill -9 -- -"$group" 2>/dev/null || true; done
+  wait "$session" 2>/dev/null || true
+  for _ in $(seq 1 50); do pgrep -s "$session" >/dev/null || break; sleep 0.1; done
+  ! pgrep -s "$session" >/dev/null || { echo "processes of session $session survived kill -9"; ps -o pid,pgid,cmd -s "$session"; exit 1; }
+}
+
+# ----- A: bagnold chute -----
+mkdir -p "$work/a"
+setsid "$bagnold" chute "${short[@]}" --workdir "$work/a/run" --out "$work/a/x.h5" --format json \
+  >"$work/a/first.json" 2>"$work/a/first.err" &
+leader=$!
+kill_mid_run "$leader"
+[[ ! -e "$work/a/x.h5" ]] || { echo "A: a killed chute left a result file"; exit 1; }
+if ls "$work/a" | grep -q 'tmp'; then echo "A: a killed chute left a temporary result"; ls -la "$work/a"; exit 1; fi
+"$bagnold" chute "${short[@]}" --workdir "$work/a/run" --out "$work/a/x.h5" --format json \
+  >"$work/a/second.json" 2>"$work/a/second.err" || { echo "A: re-run failed"; cat "$work/a/second.err"; exit 1; }
+grep -q '"status"' "$work/a/second.json" || { echo "A: re-run printed no summary"; cat "$work/a/second.json"; exit 1; }
+mkdir -p "$work/a/report" && cp "$work/a/x.h5" "$work/a/report/"
+"$bagnold" report --no-figures "$work/a/report" >"$work/a/report.log" 2>&1 ||
+  { echo "A: the re-run's result is not a whole result file"; cat "$work/a/report.log"; exit 1; }
+grep -q 'report: 0 ED runs, 1 chute runs' "$work/a/report.log" || { cat "$work/a/report.log"; exit 1; }
+
+# ----- B: the same chute as a campaign run -----
+# A ladder's first stage takes t_equil_first/t_sample_first: the tiny chute.
+cat >"$work/p.toml" <<'TOML'
+name = "chute-kill-test"
+[chute]
+geometry = "quick"
+[[chute.ladder]]
+theta = [24]
+kn = [2e5, 2e6]
+t_equil_first = 0.5
+t_sample_first = 12
+TOML
+id=chute_lammps_theta24_kn2e5
+out="$work/b"
+setsid "$bagnold" campaign --preset "$work/p.toml" --out "$out" --run "$id" --jobs 1 >"$work/b-first.log" 2>&1 &
+leader=$!
+kill_mid_run "$leader"
+# The killed run's temporary engine folder (bagnold chute removes it only when it ends).
+case "$engine_dir" in */bagnold-chute-*) rm -rf "$engine_dir" ;; esac
+[[ ! -e "$out/$id.h5" ]] || { echo "B: a killed campaign chute left its result file"; exit 1; }
+"$bagnold" campaign --preset "$work/p.toml" --out "$out" --run "$id" --jobs 1 >"$work/b-second.log" 2>&1 ||
+  { echo "B: campaign re-run failed"; cat "$work/b-second.log"; exit 1; }
+grep -q "already complete" "$work/b-second.log" && { echo "B: the killed run was taken as complete"; cat "$work/b-second.log"; exit 1; }
+grep -q "$id: started" "$work/b-second.log" || { echo "B: the killed run was not started again"; cat "$work/b-second.log"; exit 1; }
+[[ -f "$out/$id.h5" ]] || { echo "B: no result after the re-run"; cat "$work/b-second.log"; exit 1; }
+mkdir -p "$work/b-report" && cp "$out/$id.h5" "$work/b-report/"
+"$bagnold" report --no-figures "$work/b-report" >"$work/b-report.log" 2>&1 ||
+  { echo "B: the re-run's result is not a whole result file"; cat "$work/b-report.log"; exit 1; }
+if find "$out" -maxdepth 1 -name '*tmp*' | grep -q .; then echo "B: temporary result left"; ls -la "$out"; exit 1; fi
+leader=0
+echo "killed chutes are run again, never reported from a partial file"
