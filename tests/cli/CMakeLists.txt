@@ -206,3 +206,8 @@ if(TARGET bagnold-lmp)
   add_test(NAME cli.chute_kill_and_rerun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_kill_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.chute_kill_and_rerun PROPERTIES LABELS lammps TIMEOUT 300)
 endif()
+# docs/examples/read_results.py, the example of docs/python.md, on two short ED
+# runs and their summary: it prints what bagnold printed (~3 s; runs the ED engine).
+add_test(NAME cli.python_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_example_test.sh $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.python_example PROPERTIES LABELS ed TIMEOUT 120)
