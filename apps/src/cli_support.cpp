@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 namespace bagnold::apps {
 
 OutputFormat parse_format(const std::string& flag, const std::string& value,
@@ -124,6 +126,14 @@ void check_writable_dir(const std::string& flag, const std::string& path) {
   fs::create_directories(path, ec);
   if (ec) throw UsageError(flag + " " + path + ": cannot create the folder (" + ec.message() + ")");
   if (const auto why = probe(path); !why.empty()) throw UsageError(flag + " " + path + ": " + why);
+}
+
+void refuse_empty_values(CLI::App& cmd) {
+  for (CLI::Option* opt : cmd.get_options())
+    if (opt->get_expected_min() > 0)
+      opt->check(CLI::Validator(
+          [](std::string& value) { return value.empty() ? std::string("is empty (expected a value)") : std::string(); },
+          "", "non-empty"));
 }
 
 }  // namespace bagnold::apps

@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace bagnold::apps {
 
 // A user error: printed as "bagnold <cmd>: error: <what>", exit status 2.
@@ -30,5 +34,10 @@ double parse_number(const std::string& flag, const std::string& text);
 void check_writable_file(const std::string& flag, const std::string& path);
 // The same for an output folder (created if missing).
 void check_writable_dir(const std::string& flag, const std::string& path);
+
+// Makes every option of cmd that takes a value refuse an empty one (CLI11
+// would parse '' as 0 for a number, and an empty path would fall back to a
+// default): call after the options are added.
+void refuse_empty_values(CLI::App& cmd);
 
 }  // namespace bagnold::apps

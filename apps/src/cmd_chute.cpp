@@ -624,6 +624,7 @@ void register_chute(CLI::App& app, bool check_only) {
   cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");
   cmd->add_option("--workdir", o->workdir, "run directory (kept; default: a temporary one, removed)");
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");
+  refuse_empty_values(*cmd);
   cmd->callback([o, check_only] {
     if (!check_only) return run_chute(*o);
     validate_numbers(*o, preset_named(o->preset));

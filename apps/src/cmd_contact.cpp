@@ -68,6 +68,7 @@ void register_contact(CLI::App& app) {
   cmd->add_option("--kt-ratio", opts->kt_ratio, "k_t/k_n, a number or fraction")->capture_default_str();
   cmd->add_option("--dt-fraction", opts->dt_fraction, "time step dt = t_c / this (>= 1)")->capture_default_str();
   cmd->add_option("--format", opts->format, "table|json")->capture_default_str();
+  refuse_empty_values(*cmd);
   cmd->callback([opts] { run_contact(*opts); });
 }
 

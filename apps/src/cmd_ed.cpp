@@ -635,8 +635,10 @@ void run_ed(const EdOptions& o) {
   if (o.resume.empty() && mode_of(shear_of(o), parse_number("--en", o.en), parse_number("--et", o.et)) == Mode::cooling)
     return run_cooling(o, format);
   double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
-  if (!(checkpoint_every >= 0.0))
-    throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range >= 0 collisions per particle",
+  // As --equilibrate and --average: beyond 1e9 collisions per particle the
+  // checkpoint interval in collisions overflows its integer.
+  if (!(checkpoint_every >= 0.0 && checkpoint_every <= 1e9))
+    throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range 0 <= K <= 1e9 collisions per particle",
                                  o.checkpoint_every));
   // A resumed run keeps the schedule it was started with (the checkpoint's
   // sidecar <checkpoint>.json) unless --checkpoint-every says otherwise.

@@ -120,6 +120,7 @@ void register_theory(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--format", opts->format, "table|csv|json")->capture_default_str();
   cmd->add_flag("--sensitivity", opts->sensitivity, "also print d ln B / d ln x for x = g_c, 1-e_n, 1-e_t");
+  refuse_empty_values(*cmd);
   cmd->callback([opts] { run_theory(*opts); });
 }
 

@@ -96,7 +96,11 @@ double relax_sweep(std::vector<Vec3>& r, const Vec3& box, double diameter) {
 std::vector<Vec3> random_packing(std::size_t n, const Vec3& box, Random& rng) {
   const double volume = box.x * box.y * box.z;
   const double phi = static_cast<double>(n) * M_PI / 6.0 / volume;
-  check_phi(phi);
+  // The box was made for the caller's phi; the phi it gives back differs from
+  // it by rounding (--phi 0.62 came back as 0.6200000000000001 at N = 256,
+  // refused as "phi = 0.62 is outside ... <= 0.62").
+  constexpr double kRounding = 1e-12;
+  check_phi(phi > 0.62 && phi <= 0.62 * (1 + kRounding) ? 0.62 : phi);
   std::vector<Vec3> r(n);
   for (auto& p : r) p = {rng.uniform() * box.x, rng.uniform() * box.y, rng.uniform() * box.z};
   // Grow the diameter so that the effective volume fraction rises in steps of

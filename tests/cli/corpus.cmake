@@ -179,7 +179,8 @@ bagnold_cli_test(corpus_ed_aspect_large 2 "box aspect ratios L_y/L_x = 20, L_z/L
 bagnold_cli_test(corpus_ed_aspect_one_value 2 "--aspect = '1' must be two ratios" ed --aspect 1)
 bagnold_cli_test(corpus_ed_aspect_nan 2 "--aspect = 'nan' is not a finite number" ed --aspect 1,nan)
 bagnold_cli_test(corpus_ed_cooling_aspect 2 "box aspect ratios L_y/L_x = 1, L_z/L_x = 0\\.05" ed --shear 0 --en 0.9 --aspect 1,0.05)
-bagnold_cli_test(corpus_ed_checkpoint_every_negative 2 "--checkpoint-every = -1 is outside the valid range >= 0" ed --checkpoint-every -1)
+bagnold_cli_test(corpus_ed_checkpoint_every_negative 2 "--checkpoint-every = -1 is outside the valid range 0 <= K <= 1e9" ed --checkpoint-every -1)
+bagnold_cli_test(corpus_ed_checkpoint_every_huge 2 "--checkpoint-every = 1e308 is outside the valid range 0 <= K <= 1e9" ed --checkpoint-every 1e308)
 bagnold_cli_test(corpus_ed_shear_inf 2 "--shear = 'inf' is not a finite number" ed --shear inf)
 bagnold_cli_test(corpus_ed_out_missing_folder 2 "--out /nonexistent/dir/x\\.h5: folder /nonexistent/dir does not exist" ed --out /nonexistent/dir/x.h5)
 # CLI11 hands the next word to an empty --out=: a path that is a flag is refused.
@@ -460,3 +461,22 @@ phi = [0.5]
 phi = [0.6]
 n = [500]
 ]=])
+
+# ----- empty values ('' on the command line) -----
+# CMake drops "" from a command line, so these go through sh -c: ARGS is the
+# rest of the bagnold command line, '' included.
+function(bagnold_cli_empty_test name regex args)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh 2 ${regex} sh -c "\"$0\" ${args}" $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.${name} PROPERTIES LABELS unit TIMEOUT 60)
+endfunction()
+bagnold_cli_empty_test(corpus_empty_theory_et "--et: is empty \\(expected a value\\)" "theory --phi 0.55 --et ''")
+bagnold_cli_empty_test(corpus_empty_theory_phi "--phi: is empty" "theory --phi ''")
+bagnold_cli_empty_test(corpus_empty_contact_kn "--kn: is empty" "contact --kn ''")
+bagnold_cli_empty_test(corpus_empty_chute_et "--et: is empty" "chute --preset quick --et ''")
+bagnold_cli_empty_test(corpus_empty_chute_out "--out: is empty" "chute --preset quick --out ''")
+bagnold_cli_empty_test(corpus_empty_chute_workdir "--workdir: is empty" "chute --preset quick --workdir ''")
+bagnold_cli_empty_test(corpus_empty_chute_deck "--deck: is empty" "chute --preset quick --deck ''")
+bagnold_cli_empty_test(corpus_empty_ed_phi "--phi = '' is not a finite number" "ed --phi ''")
+bagnold_cli_empty_test(corpus_empty_ed_out "--out is empty \\(expected a file path\\)" "ed --out ''")
+bagnold_cli_empty_test(corpus_empty_report_dir "DIR = '' is not a directory" "report ''")

@@ -43,9 +43,9 @@ bagnold_cli_test(ed_tiny_run_json 0 "\"status\": \"complete\""
 # "collapsed" with a reason, exit 0, no estimates - never a hang.
 bagnold_cli_test(ed_collapse_reported 0 "\"status\": \"collapsed\""
                  ed --phi 0.60 --n 500 --format json)
-# phi = 0.62 is inside "0 < phi <= 0.62" and runs.
+# phi = 0.62 is inside "0 < phi <= 0.62" and runs (at N = 256 the box gave it back as 0.6200000000000001).
 bagnold_cli_test(ed_phi_at_the_limit 0 "\"phi\": 0\\.62"
-                 ed --phi 0.62 --n 500 --equilibrate 1 --average 1 --format json)
+                 ed --phi 0.62 --n 256 --equilibrate 1 --average 2 --blocks 4 --format json)
 # What the JSON has as null the table prints as a dash, never as 0.000.
 bagnold_cli_test(ed_no_rdf_table_dash 0 "g_c from g\\(r\\)   — \\(--no-rdf: g\\(r\\) not sampled\\)"
                  ed --phi 0.5 --n 500 --equilibrate 10 --average 20 --blocks 4 --no-rdf)
