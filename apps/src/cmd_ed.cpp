@@ -46,8 +46,8 @@ struct EdOptions {
 std::uint64_t parse_count(const std::string& flag, const std::string& text, double lo, double hi) {
   const double v = parse_number(flag, text);
   if (!(v >= lo && v <= hi) || std::floor(v) != v)
-    throw UsageError(fmt::format("{} = {} is outside the valid range: an integer {} <= {} <= {:g}", flag, text, lo,
-                                 flag, hi));
+    throw UsageError(fmt::format("{} = {} is outside the valid range: an integer {:.0f} <= {} <= {:.0f}", flag, text,
+                                 lo, flag, hi));
   return static_cast<std::uint64_t>(v);
 }
 
