@@ -480,3 +480,9 @@ bagnold_cli_empty_test(corpus_empty_chute_deck "--deck: is empty" "chute --prese
 bagnold_cli_empty_test(corpus_empty_ed_phi "--phi = '' is not a finite number" "ed --phi ''")
 bagnold_cli_empty_test(corpus_empty_ed_out "--out is empty \\(expected a file path\\)" "ed --out ''")
 bagnold_cli_empty_test(corpus_empty_report_dir "DIR = '' is not a directory" "report ''")
+
+# The hostile probe (scripts/probe/hostile.sh: 630 nonsense and edge
+# invocations, ~35 s on 2 busy cores); label slow keeps it out of the default suite.
+add_test(NAME cli.hostile_probe
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/probe/hostile.sh $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_BINARY_DIR}/hostile_probe)
+set_tests_properties(cli.hostile_probe PROPERTIES LABELS slow TIMEOUT 900)
