@@ -2,8 +2,11 @@
 
 #include "chute_deck.hpp"
 
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -498,6 +501,7 @@ struct Running {
   const RunSpec* spec;
   std::chrono::steady_clock::time_point start;
   std::string log;
+  int lock_fd = -1;
 };
 
 // The runs of todo that must run now; the complete ones go to `skipped`.
@@ -532,7 +536,26 @@ std::vector<const RunSpec*> runs_to_do(const std::vector<const RunSpec*>& todo, 
   return pending;
 }
 
-pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string& exe) {
+// work/<id>.lock, locked (flock) for as long as the run or anything it started
+// lives: the descriptor is inherited by the run and by its engine, so a second
+// campaign in the same folder (or one started after this one was killed with
+// its runs still going) sees the run as taken. -1 when another process holds
+// it for longer than a run stopped by its campaign's death takes to end.
+int lock_run(const RunSpec& s, const std::string& out_dir) {
+  const std::string path = (fs::path(out_dir) / "work" / (s.id + ".lock")).string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open " + path);
+  for (int attempt = 0; ::flock(fd, LOCK_EX | LOCK_NB) != 0; ++attempt) {
+    if (attempt == 50) {
+      ::close(fd);
+      return -1;
+    }
+    ::usleep(100000);
+  }
+  return fd;
+}
+
+pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string& exe, int lock_fd) {
   const auto cmd = command_of(s, out_dir);
   analysis::write_file_atomically(args_file(s, out_dir), args_of(s));
   const std::string log = (fs::path(out_dir) / "logs" / (s.id + ".log")).string();
@@ -541,6 +564,15 @@ pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string&
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed starting " + s.id);
   if (pid == 0) {
+    // The run and the engine it starts inherit the lock.
+    if (lock_fd >= 0) ::fcntl(lock_fd, F_SETFD, 0);
+    // Its own process group, so that stopping the campaign stops the run and
+    // the engine it launched (bagnold forwards SIGTERM to its group); and
+    // SIGTERM if the campaign dies without a chance to stop it.
+    setpgid(0, 0);
+    const pid_t parent = getppid();
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(125);
     if (!std::freopen(json.c_str(), "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(exe.c_str()));
@@ -549,8 +581,34 @@ pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string&
     execv(exe.c_str(), argv.data());
     _exit(127);
   }
+  setpgid(pid, pid);  // also here: the group must exist before the parent may signal it
   return pid;
 }
+
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int sig) { stop_signal = sig; }
+
+// SIGINT, SIGTERM and SIGHUP stop the campaign between events (waitpid
+// returns EINTR: no SA_RESTART); the previous handlers come back at the end.
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = request_stop;
+    sigemptyset(&sa.sa_mask);
+    for (int k = 0; k < 3; ++k) sigaction(kSignals[k], &sa, &old_[k]);
+  }
+  ~StopOnSignal() {
+    for (int k = 0; k < 3; ++k) sigaction(kSignals[k], &old_[k], nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  static constexpr int kSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction old_[3];
+};
 
 // The outcome of a finished run from its result file; a run that left none is
 // recorded as failed with its exit status and the tail of its log.
@@ -587,7 +645,29 @@ RunOutcome collect_run(const Running& r, int wstatus, const std::string& out_dir
 
 }  // namespace
 
+namespace {
+
+// Stops every running run (its whole process group: the run and its engine)
+// and waits for them; what they leave is a temporary, removed by the next
+// campaign, and an ED checkpoint, resumed by it.
+void stop_runs(std::map<pid_t, Running>& running, int sig, bool quiet) {
+  if (!quiet)
+    fmt::print(stderr, "campaign: {} received: stopping {} running run{}; finished results are kept, "
+                       "a re-run resumes the rest\n", strsignal(sig), running.size(), running.size() == 1 ? "" : "s");
+  for (const auto& [pid, r] : running) ::kill(-pid, SIGTERM);
+  for (auto& [pid, r] : running) {
+    int wstatus = 0;
+    while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    ::close(r.lock_fd);
+  }
+  running.clear();
+}
+
+}  // namespace
+
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& o) {
+  const StopOnSignal stop_on_signal;
   fs::create_directories(o.out_dir);
   fs::create_directories(fs::path(o.out_dir) / "logs");
   fs::create_directories(fs::path(o.out_dir) / "work");
@@ -666,9 +746,18 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
         it = pending.erase(it);
         continue;
       }
-      const pid_t pid = start_run(s, o.out_dir, exe);
+      const int lock_fd = lock_run(s, o.out_dir);
+      if (lock_fd < 0) {
+        const std::string reason = "being run by another process (it holds " +
+                                   (fs::path(o.out_dir) / "work" / (s.id + ".lock")).string() +
+                                   "); not started here, its result is kept when it ends";
+        finish({s.id, kRunningElsewhere, reason, 0, false});
+        it = pending.erase(it);
+        continue;
+      }
+      const pid_t pid = start_run(s, o.out_dir, exe, lock_fd);
       running[pid] = {&s, std::chrono::steady_clock::now(),
-                      (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string()};
+                      (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string(), lock_fd};
       if (!o.quiet)
         fmt::print(stderr, "        {}: started{} ({} running, {} of {} done)\n", s.id,
                    s.kind == "ed" && fs::exists(checkpoint_of(s, o.out_dir)) ? " from its checkpoint" : "",
@@ -680,12 +769,20 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
       continue;  // what is left waits for a failed stage: recorded at the top
     }
     int wstatus = 0;
-    const pid_t done = waitpid(-1, &wstatus, 0);
-    if (done < 0) throw std::runtime_error("waitpid failed");
+    const pid_t done = stop_signal ? -1 : waitpid(-1, &wstatus, 0);
+    if (stop_signal) {
+      stop_runs(running, stop_signal, o.quiet);
+      throw Interrupted(stop_signal);
+    }
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("waitpid failed");
+    }
     auto rit = running.find(done);
     if (rit == running.end()) continue;
     const Running r = rit->second;
     running.erase(rit);
+    ::close(r.lock_fd);
     finish(collect_run(r, wstatus, o.out_dir));
   }
   return outcomes;

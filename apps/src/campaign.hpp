@@ -5,6 +5,7 @@
 // `bagnold campaign --emit slurm DIR` (one job script per run, a submit script
 // and the merge step). Every run is executed as `bagnold <subcommand> ...
 // --out DIR/<id>.h5`, so a run on a cluster node and a local run are the same.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,16 @@ struct CampaignOptions {
   int jobs = 1;
   std::vector<std::string> only;  // run just these ids (and nothing else)
   bool quiet = false;             // no progress lines on stderr
+};
+
+// The outcome of a run another process holds (its work/<id>.lock): not
+// started here.
+inline constexpr const char* kRunningElsewhere = "running-elsewhere";
+
+// The campaign stopped on a signal after stopping its runs.
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(int sig) : std::runtime_error("interrupted by signal " + std::to_string(sig)), signal(sig) {}
+  int signal;
 };
 
 struct RunOutcome {

@@ -32,14 +32,21 @@ struct CampaignCliOptions {
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-// Exit status: 0 when every run reached a final status other than `failed`.
+// Exit status: 0 when every run reached a final status other than `failed`
+// here (a run another process holds has not).
 int summarize(const std::vector<RunOutcome>& outcomes) {
-  int failed = 0;
-  for (const auto& r : outcomes) failed += r.status == "failed";
-  fmt::print("{} runs: {} complete or skipped, {} failed\n", outcomes.size(), outcomes.size() - failed, failed);
+  int failed = 0, elsewhere = 0;
+  for (const auto& r : outcomes) {
+    failed += r.status == "failed";
+    elsewhere += r.status == kRunningElsewhere;
+  }
+  fmt::print("{} runs: {} complete or skipped, {} failed", outcomes.size(), outcomes.size() - failed - elsewhere,
+             failed);
+  fmt::print(elsewhere ? fmt::format(", {} being run by another process\n", elsewhere) : std::string("\n"));
   for (const auto& r : outcomes)
-    if (r.status == "failed") fmt::print("  failed {}: {}\n", r.id, r.reason);
-  return failed ? 1 : 0;
+    if (r.status == "failed" || r.status == kRunningElsewhere)
+      fmt::print("  {} {}: {}\n", r.status == "failed" ? "failed" : "not started", r.id, r.reason);
+  return failed || elsewhere ? 1 : 0;
 }
 
 void print_report(const std::string& dir) {

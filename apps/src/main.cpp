@@ -1,7 +1,12 @@
 // bagnold: kinetic theory vs dense granular flow. Each subcommand registers
 // itself (commands.hpp); this file only owns the top-level app and the
-// mapping of errors to exit codes: 0 ok, 2 bad input, 1 anything else.
+// mapping of errors to exit codes: 0 ok, 2 bad input, 128 + N when stopped
+// by signal N, 1 anything else.
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <stdexcept>
@@ -11,10 +16,26 @@
 
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/theory/error.hpp"
+#include "campaign.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+namespace {
+
+// A run that launched an engine (mpirun, LAMMPS) stops it too: as the leader
+// of its process group (a campaign's run, or a shell's job) bagnold passes
+// SIGTERM/SIGHUP to the whole group before it ends by the same signal.
+extern "C" void stop_with_group(int sig) {
+  std::signal(sig, SIG_DFL);
+  if (getpgrp() == getpid()) ::kill(0, sig);
+  ::raise(sig);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::signal(SIGTERM, stop_with_group);
+  std::signal(SIGHUP, stop_with_group);
   CLI::App app{"bagnold: does kinetic theory hold for dense granular flow?\n"
                "Three routes to the Bagnold coefficients B_ij = sigma_ij/gammadot^2:\n"
                "theory (this library), event-driven hard spheres, LAMMPS chute flows."};
@@ -44,6 +65,9 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const bagnold::apps::Interrupted& e) {
+    fmt::print(stderr, "bagnold: stopped by {}\n", strsignal(e.signal));
+    return 128 + e.signal;
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command that ran and reports failure (e.g. a failed run)
   } catch (const CLI::ParseError& e) {

@@ -92,7 +92,9 @@ bagnold_cli_test(theory_nearly_elastic_note 0 "diverge at e_n = 1"
 include(${CMAKE_CURRENT_SOURCE_DIR}/ed_cli.cmake)
 # A killed campaign resumed loses nothing (runs the ED engine: label ed).
 add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume_test.sh $<TARGET_FILE:bagnold>)
+add_test(NAME cli.campaign_signal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_signal_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_kill_and_resume PROPERTIES LABELS ed TIMEOUT 300)
+set_tests_properties(cli.campaign_signal PROPERTIES LABELS ed TIMEOUT 900)
 # A resumed ED run keeps its checkpoint schedule (issue 13 #2).
 add_test(NAME cli.ed_resume_keeps_schedule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ed_resume_schedule_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.ed_resume_keeps_schedule PROPERTIES LABELS ed TIMEOUT 300)
