@@ -71,6 +71,7 @@ class PresetReader {
     auto take = [&](const toml::node& n, const std::string& label) {
       const auto v = n.value<double>();
       if (!v) fail(label, std::string("is not a number (") + range + ")");
+      if (!std::isfinite(*v)) fail(label, "= " + fmt::format("{}", *v) + " is not a finite number");
       if (!(*v >= lo && *v <= hi)) fail(label, "= " + fmt::format("{}", *v) + " is outside " + range);
       out.push_back(*v);
     };
@@ -126,6 +127,9 @@ constexpr double kAny = std::numeric_limits<double>::infinity();
 std::string g(double v) { return fmt::format("{:.15g}", v); }
 
 std::string kn_tag(double kn) {
+  // Only a stiffness > 0 has a decade; any other value is refused by the
+  // chute's own check (check_run_arguments) under an id that shows it.
+  if (!(kn > 0 && std::isfinite(kn))) return fmt::format("{:g}", kn);
   const int e = static_cast<int>(std::floor(std::log10(kn) + 1e-9));
   const double m = kn / std::pow(10.0, e);
   return fmt::format("{:g}e{}", std::round(m * 1000) / 1000, e);
@@ -224,6 +228,11 @@ Preset load_preset(const std::string& name_or_path, int np) {
   }
   PresetReader r(path);
   r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts"});
+  for (const char* key : {"name", "description"})
+    if (root.get(key) && !root.get(key)->is_string()) r.fail(key, "must be a string, in quotes");
+  for (const char* key : {"ed", "chute", "liggghts"})
+    if (root.get(key) && !root.get(key)->is_table())
+      r.fail(key, std::string("must be a table ([") + key + "] and its keys below it)");
   Preset p;
   p.path = fs::absolute(path).string();
   p.name = root["name"].value_or(fs::path(path).stem().string());

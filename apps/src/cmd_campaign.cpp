@@ -83,6 +83,10 @@ int run(const CampaignCliOptions& o, bool validate) {
     fmt::print("submit with: bash {}/submit.sh\n", o.emit[1]);
     return 0;
   }
+  // Every --run names a run before anything is created.
+  for (const auto& id : o.only)
+    if (std::none_of(preset.runs.begin(), preset.runs.end(), [&](const RunSpec& s) { return s.id == id; }))
+      throw UsageError("--run = '" + id + "' is not a run of preset " + preset.name + " (see --list)");
   check_writable_dir("--out", out);
   CampaignOptions co;
   co.out_dir = out;
@@ -115,6 +119,7 @@ void register_campaign(CLI::App& app) {
   cmd->add_option("--emit", o->emit, "emit job scripts instead of running: slurm DIR")->expected(2);
   cmd->add_option("--run", o->only, "run only this run id (repeatable; see --list)");
   cmd->add_flag("--report", o->report, "write the report when the runs are done");
+  refuse_empty_values(*cmd);
   cmd->callback([o] {
     const int rc = run(*o, false);
     if (rc) throw CLI::RuntimeError(rc);
@@ -127,6 +132,7 @@ void register_validate(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "The main job: run the three routes side by side and write the report (default: preset quick)");
   cmd->add_option("--preset", opts->preset, "quick, paper, or a TOML file")->capture_default_str();
   add_common(cmd, *opts);
+  refuse_empty_values(*cmd);
   cmd->callback([opts] {
     const int rc = run(*opts, true);
     if (rc) throw CLI::RuntimeError(rc);

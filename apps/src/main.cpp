@@ -51,6 +51,14 @@ int main(int argc, char** argv) {
 
   // An unknown first word is named, with the valid subcommands (CLI11 would
   // only say that a subcommand is required).
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string a = argv[1];
+    if (a != "-h" && a != "--help" && a != "--version") {
+      fmt::print(stderr, "bagnold: error: unknown option '{}' (before the subcommand only --help and --version; "
+                         "see bagnold --help)\n", a);
+      return 2;
+    }
+  }
   if (argc > 1 && argv[1][0] != '-') {
     std::string valid;
     bool known = false;

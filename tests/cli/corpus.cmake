@@ -310,6 +310,51 @@ name = "t"
 phi = [nan]
 n = [500]
 ]=])
+bagnold_preset_case(ed_phi_nan_named "ed\\.phi\\[0\\] = nan is not a finite number" [=[
+name = "t"
+[ed]
+phi = [nan]
+n = [500]
+]=])
+bagnold_preset_case(chute_kn_zero "run 'chute_lammps_theta24_kn0'.*--kn 0: expected 1e2 <= k_n <= 1e10" [=[
+name = "t"
+[chute]
+theta = [24]
+kn = [0]
+]=])
+bagnold_preset_case(chute_kn_negative "run 'chute_lammps_theta24_kn-1'.*--kn -1: expected" [=[
+name = "t"
+[chute]
+theta = [24]
+kn = [-1]
+]=])
+bagnold_preset_case(chute_kn_inf "chute\\.kn\\[0\\] = inf is not a finite number" [=[
+name = "t"
+[chute]
+theta = [24]
+kn = [inf]
+]=])
+bagnold_preset_case(ed_not_a_table "ed must be a table \\(\\[ed\\] and its keys below it\\)" [=[
+name = "t"
+ed = 3
+]=])
+bagnold_preset_case(chute_not_a_table "chute must be a table" [=[
+name = "t"
+chute = "quick"
+]=])
+bagnold_preset_case(name_not_a_string "name must be a string, in quotes" [=[
+name = 3
+[ed]
+phi = [0.5]
+n = [500]
+]=])
+bagnold_preset_case(description_not_a_string "description must be a string, in quotes" [=[
+name = "t"
+description = [1, 2]
+[ed]
+phi = [0.5]
+n = [500]
+]=])
 bagnold_preset_case(ed_phi_empty "ed\\.phi is an empty list" [=[
 name = "t"
 [ed]
@@ -321,7 +366,7 @@ name = "t"
 [ed]
 phi = [0.5]
 ]=])
-bagnold_preset_case(ed_shear_inf "--shear = 'inf' is not a finite number" [=[
+bagnold_preset_case(ed_shear_inf "ed\\.shear = inf is not a finite number" [=[
 name = "t"
 [ed]
 phi = [0.5]
@@ -479,6 +524,10 @@ bagnold_cli_empty_test(corpus_empty_chute_workdir "--workdir: is empty" "chute -
 bagnold_cli_empty_test(corpus_empty_chute_deck "--deck: is empty" "chute --preset quick --deck ''")
 bagnold_cli_empty_test(corpus_empty_ed_phi "--phi = '' is not a finite number" "ed --phi ''")
 bagnold_cli_empty_test(corpus_empty_ed_out "--out is empty \\(expected a file path\\)" "ed --out ''")
+bagnold_cli_empty_test(corpus_empty_campaign_out "--out: is empty \\(expected a value\\)" "campaign --preset quick --out '' --list")
+bagnold_cli_empty_test(corpus_empty_validate_out "--out: is empty \\(expected a value\\)" "validate --out ''")
+bagnold_cli_empty_test(corpus_empty_campaign_run "--run: is empty" "campaign --preset quick --run ''")
+bagnold_cli_empty_test(corpus_top_level_unknown_option "unknown option '--frobnicate'" "--frobnicate")
 bagnold_cli_empty_test(corpus_empty_report_dir "DIR = '' is not a directory" "report ''")
 
 # The hostile probe (scripts/probe/hostile.sh: 630 nonsense and edge
@@ -486,3 +535,10 @@ bagnold_cli_empty_test(corpus_empty_report_dir "DIR = '' is not a directory" "re
 add_test(NAME cli.hostile_probe
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/probe/hostile.sh $<TARGET_FILE:bagnold> ${CMAKE_CURRENT_BINARY_DIR}/hostile_probe)
 set_tests_properties(cli.hostile_probe PROPERTIES LABELS slow TIMEOUT 900)
+
+# A refused --run creates no --out folder (the ids are checked first).
+add_test(NAME cli.corpus_campaign_run_unknown_creates_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh 2 "--run = 'nope' is not a run of preset quick"
+                 sh -c "d=\$(mktemp -d); \"\$0\" campaign --preset quick --run nope --out \"\$d/new\"; rc=\$?; if [ -e \"\$d/new\" ]; then echo \"created \$d/new\"; rc=99; fi; rm -rf \"\$d\"; exit \$rc"
+                 $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.corpus_campaign_run_unknown_creates_nothing PROPERTIES LABELS unit TIMEOUT 60)
