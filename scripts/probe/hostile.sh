@@ -55,7 +55,7 @@ probe() {
   local dir="$out/run$n"; mkdir -p "$dir"
   local start end rc
   start=$(date +%s.%N)
-  (cd "$dir" && timeout 60 nice "$bagnold" "$@" >stdout 2>stderr </dev/null); rc=$?
+  (cd "$dir" && timeout 60 "$bagnold" "$@" >stdout 2>stderr </dev/null); rc=$?
   end=$(date +%s.%N)
   local what="bagnold $(printf '%q ' "$@")-> $rc"
   local text; text="$(cat "$dir/stdout" "$dir/stderr")"
