@@ -524,14 +524,21 @@ std::vector<Claim> verdicts(const Study& s) {
       soft = soft || is_soft;
       hard = hard || is_hard;
       used.push_back(r.run);
-      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
-      const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
-      const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
       const Estimate yy = r.de_over_ed_slabs.yy, xy = r.de_over_ed_slabs.xy;
-      all = all && std::fabs(yy.mean - 1) <= 0.4 && std::fabs(xy.mean - 1) <= 0.2 && std::fabs(th_de_yy - 1) <= 0.4 &&
-            std::fabs(th_de_xy - 1) <= 0.2;
+      all = all && std::fabs(yy.mean - 1) <= 0.4 && std::fabs(xy.mean - 1) <= 0.2;
       ev += "theta=" + fmt_g(r.run->theta) + " kn=" + fmt_g(r.run->kn, 2) + ": DE/ED Byy " + pm_text(yy) + ", Bxy " +
-            pm_text(xy) + "; theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
+            pm_text(xy) + "; ";
+      // Theory needs ED's g_c at the bulk phi, which the slabs' comparison
+      // does not: a bulk mean outside the ED sweep has none.
+      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
+      if (std::isfinite(gc.mean) && gc.mean > 0) {
+        const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
+        const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
+        all = all && std::fabs(th_de_yy - 1) <= 0.4 && std::fabs(th_de_xy - 1) <= 0.2;
+        ev += "theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
+      } else {
+        ev += "theory/DE not measured (bulk phi " + fmt_g(r.run->phi, 4) + " outside the ED sweep); ";
+      }
     }
     if (soft && hard) {
       c.verdict = all ? Verdict::held : Verdict::not_held;

@@ -442,6 +442,46 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   const double ed_rel = std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
   const double expected_rel = std::hypot(0.05 / 1.1, std::hypot(ed_rel, slope * 0.001));
   EXPECT_NEAR(r.de_over_ed.yy.err / r.de_over_ed.yy.mean, expected_rel, 1e-9);
+
+  // The same chute with its bulk mean phi above the ED sweep (0.54-0.56)
+  // while its slabs are inside it: the slab comparison stands, theory (which
+  // needs ED's g_c at the bulk phi) is not measured, and nothing throws.
+  {
+    a::ResultWriter w((dir / "chute_stiff.h5").string(), "chute");
+    w.set_status(a::status::steady);
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{{"theta", 24.0}, {"kn", 2e8}, {"en", 0.9}, {"et", 0.9}})
+      w.parameter(k, v);
+    w.parameter("engine", std::string("lammps"));
+    w.parameter("preset", std::string("narrow"));
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
+             {"phi", 0.565}, {"phi_err", 0.001}, {"gammadot", 0.3}, {"Z", 0.01}, {"Z_err", 0.001},
+             {"tan_theta_check", 1.0}, {"tan_theta_check_err", 0.01}, {"bulk_lo", 12.0}, {"bulk_hi", 15.0}})
+      w.summary(k, v);
+    for (const char* k : {"Bxx", "Byy", "Bzz", "Bxy"}) {
+      w.summary(k, 1.0);
+      w.summary(std::string(k) + "_err", 0.05);
+    }
+    std::vector<double> rows;
+    const double phis[] = {0.53, 0.548, 0.55, 0.552};
+    for (int k = 0; k < 4; ++k) {
+      const double byy = 1.1 * ed_byy(phis[k]) * 0.09, bzz = 1.1 * ed_bzz(phis[k]) * 0.09, bxy = 1.1 * ed_bxy(phis[k]) * 0.09;
+      rows.insert(rows.end(), {11.5 + k, phis[k], 0.3, 0.0, byy, 0.0, byy, 0.0, bzz, 0.0, -bxy});
+    }
+    w.matrix("profile", 4, 11, rows, "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy");
+    w.commit();
+  }
+  const auto outside = a::load_study(dir.string());
+  std::vector<a::Claim> claims;
+  ASSERT_NO_THROW(claims = a::verdicts(outside));
+  bool found = false;
+  for (const auto& c : claims)
+    if (c.statement.rfind("DE (k_n = 2e5 and 2e8) and ED agree", 0) == 0) {
+      found = true;
+      EXPECT_NE(c.evidence.find("DE/ED Byy 1.1"), std::string::npos) << c.evidence;
+      EXPECT_NE(c.evidence.find("theory/DE not measured (bulk phi 0.565 outside the ED sweep)"), std::string::npos)
+          << c.evidence;
+    }
+  EXPECT_TRUE(found);
 }
 
 // A study refuses what would make its report wrong: two files of one run
