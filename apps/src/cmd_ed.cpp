@@ -261,15 +261,23 @@ void print_equilibrium(const ed::RunSummary& s) {
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
 }
 
-void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
-  analysis::ResultWriter w(path, "ed-equilibrium");
-  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+// One ED result file: the run's parameters, its summary, the time series and
+// the g(r) tables. `kind` names the mode ("ed" sheared, "ed-equilibrium");
+// t_c is a parameter only where the mode has one.
+void write_run_file(const std::string& path, const char* kind, const ed::RunSummary& s,
+                    const nlohmann::json& summary, bool with_tc) {
+  analysis::ResultWriter w(path, kind);
+  w.set_status(s.status == "complete"          ? analysis::status::complete
+               : s.status == "no-steady-state" ? analysis::status::no_steady_state
+                                               : analysis::status::collapsed,
+               s.reason);
   const auto& c = s.config;
   w.parameter("phi", c.phi);
   w.parameter("n", static_cast<std::int64_t>(c.n));
   w.parameter("en", c.en);
   w.parameter("et", c.et);
   w.parameter("shear", c.shear);
+  if (with_tc) w.parameter("tc", c.tc);
   w.parameter("seed", static_cast<std::int64_t>(c.seed));
   w.parameter("equilibrate", c.equilibrate);
   w.parameter("average", c.average);
@@ -277,7 +285,7 @@ void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
   w.parameter("box_x", s.box.x);
   w.parameter("box_y", s.box.y);
   w.parameter("box_z", s.box.z);
-  write_summary(w, equilibrium_json(s));
+  write_summary(w, summary);
   w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
   std::vector<double> rdf;
   for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
@@ -287,6 +295,10 @@ void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
     fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k], s.rdf_fine_approaching[k], s.rdf_fine_approach_speed[k]});
   w.matrix("rdf_contact", s.rdf_fine_r.size(), 4, fine, "r,g,approaching_fraction,approach_speed");
   w.commit();
+}
+
+void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
+  write_run_file(path, "ed-equilibrium", s, equilibrium_json(s), false);
 }
 
 // ----- homogeneous cooling (unsheared, dissipative) -----
@@ -482,35 +494,7 @@ nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
 }
 
 void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
-  analysis::ResultWriter w(path, "ed");
-  w.set_status(s.status == "complete"          ? analysis::status::complete
-               : s.status == "no-steady-state" ? analysis::status::no_steady_state
-                                               : analysis::status::collapsed,
-               s.reason);
-  const auto& c = s.config;
-  w.parameter("phi", c.phi);
-  w.parameter("n", static_cast<std::int64_t>(c.n));
-  w.parameter("en", c.en);
-  w.parameter("et", c.et);
-  w.parameter("shear", c.shear);
-  w.parameter("tc", c.tc);
-  w.parameter("seed", static_cast<std::int64_t>(c.seed));
-  w.parameter("equilibrate", c.equilibrate);
-  w.parameter("average", c.average);
-  w.parameter("blocks", static_cast<std::int64_t>(c.blocks));
-  w.parameter("box_x", s.box.x);
-  w.parameter("box_y", s.box.y);
-  w.parameter("box_z", s.box.z);
-  write_summary(w, to_json(s, gc_torquato));
-  w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
-  std::vector<double> rdf;
-  for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
-  w.matrix("rdf", s.rdf_r.size(), 2, rdf, "r,g");
-  std::vector<double> fine;
-  for (std::size_t k = 0; k < s.rdf_fine_r.size(); ++k)
-    fine.insert(fine.end(), {s.rdf_fine_r[k], s.rdf_fine_g[k], s.rdf_fine_approaching[k], s.rdf_fine_approach_speed[k]});
-  w.matrix("rdf_contact", s.rdf_fine_r.size(), 4, fine, "r,g,approaching_fraction,approach_speed");
-  w.commit();
+  write_run_file(path, "ed", s, to_json(s, gc_torquato), true);
 }
 
 void print_table(const ed::RunSummary& s, double gc_torquato) {
