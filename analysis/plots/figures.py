@@ -5,9 +5,10 @@ program's memory). Usage: figures.py SUMMARY_H5 OUTDIR
 Writes the analogues of the study's figures and prints 'wrote PATH' per file:
   fig_bagnold_vs_phi.png    B_xx(=B_yy), B_zz, B_xy vs phi: ED, DE, theory
   fig_gc_vs_phi.png         g_c from collisions and from g(r), Torquato curve
-  fig_coordination_vs_kn.png  Z vs k_n per angle (the study's Fig. 2), with the
-                            binary-collision estimate Z ~ nu_c t_c and the crossover t_c nu_c = 1
-  fig_bagnold_vs_kn.png     B_yy and B_xy vs k_n per angle
+  fig_coordination_vs_kn.png  Z vs k_n per angle (the study's Fig. 2; chutes that are not
+                            steady hollow), with the binary-collision estimate Z ~ nu_c t_c
+                            and the crossover t_c nu_c = 1
+  fig_bagnold_vs_kn.png     B_yy and B_xy vs k_n per angle (steady chutes only)
   fig_de_over_ed_vs_kn.png  DE/ED at matched phi (slab by slab) vs k_n per angle
   fig_force_ratio_vs_theta.png  force ratio vs angle per k_n
 A figure whose data are absent is still drawn, saying 'not measured'.
@@ -230,20 +231,39 @@ def fig_gc(ed, outdir):
     save(fig, outdir, "fig_gc_vs_phi.png")
 
 
-def per_angle_vs_kn(ax, stiff, key, label_suffix=""):
+def believed(stiff):
+    """Rows of the stiff-end table that are steady chutes (every row of a
+    summary written before the table kept the others)."""
+    flag = stiff.get("believed")
+    return np.ones(len(stiff["kn"]), dtype=bool) if flag is None else flag > 0.5
+
+
+def per_angle_vs_kn(ax, stiff, key, label_suffix="", with_unbelieved=False):
     """One errorbar series per angle of stiff[key] against k_n (angle symbol and
-    colour); rows where the value is NaN are left out. Returns the angles drawn."""
+    colour); rows where the value is NaN are left out, and so are the chutes
+    that are not steady unless `with_unbelieved`: then they join the angle's
+    line with a hollow symbol. Returns the angles drawn."""
     drawn = []
     if not stiff:
         return drawn
+    steady = believed(stiff)
     for theta in sorted(set(stiff["theta"])):
         sel = (stiff["theta"] == theta) & np.isfinite(stiff[key])
+        if not with_unbelieved:
+            sel &= steady
         if not sel.any():
             continue
         order = np.argsort(stiff["kn"][sel])
-        errorbar(ax, stiff["kn"][sel][order], stiff[key][sel][order], errors(stiff, key)[sel][order],
-                 fmt=angle_marker(theta) + "-", color=angle_colour(theta), capsize=3,
-                 label=f"{theta:g} deg{label_suffix}")
+        kn, y, err, ok = (stiff["kn"][sel][order], stiff[key][sel][order], errors(stiff, key)[sel][order],
+                          steady[sel][order])
+        colour, marker = angle_colour(theta), angle_marker(theta)
+        if ok.any():
+            errorbar(ax, kn[ok], y[ok], err[ok], fmt=marker, color=colour, capsize=3,
+                     label=f"{theta:g} deg{label_suffix}")
+        if (~ok).any():
+            errorbar(ax, kn[~ok], y[~ok], err[~ok], fmt=marker, color=colour, mfc="white", capsize=3,
+                     label=f"{theta:g} deg, not steady" if ok.any() else f"{theta:g} deg{label_suffix}")
+        ax.plot(kn, y, "-", color=colour, lw=1)
         drawn.append(theta)
     return drawn
 
@@ -259,10 +279,10 @@ def kn_axis(ax):
 
 def fig_coordination(stiff, outdir):
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
-    angles = per_angle_vs_kn(ax, stiff, "Z")
+    angles = per_angle_vs_kn(ax, stiff, "Z", with_unbelieved=True)
     if angles:
         for theta in angles:
-            sel = stiff["theta"] == theta
+            sel = (stiff["theta"] == theta) & believed(stiff)
             order = np.argsort(stiff["kn"][sel])
             kn, colour = stiff["kn"][sel][order], angle_colour(theta)
             # The binary-collision estimates nu_c t_c carry the errors of nu_c.
@@ -276,6 +296,9 @@ def fig_coordination(stiff, outdir):
                 ax.axvline(kc[np.isfinite(kc)][-1], color=colour, lw=0.8, alpha=0.6)
         ax.axhline(1.0, color="0.5", lw=0.8)
         handles, _ = ax.get_legend_handles_labels()
+        handles = [h for h in handles if not h.get_label().endswith("not steady")]
+        if not believed(stiff).all():
+            handles.append(marker_proxy("o", "hollow: not steady (creeping or accelerating)", "k"))
         handles += [marker_proxy("x", r"$\nu_c t_c$, $\nu_c$ from ED", "k", ls="--"),
                     marker_proxy("+", r"$\nu_c t_c$, $\nu_c$ from the chute", "k", ls=":"),
                     Line2D([], [], color="k", lw=0.8, alpha=0.6, label=r"$t_c \nu_c = 1$ (ED)")]

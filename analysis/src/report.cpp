@@ -119,13 +119,15 @@ Table chute_table(const Study& s) {
   return t;
 }
 
-// The stiff end per believed LAMMPS chute (figures: Z, B and DE/ED vs k_n).
+// The stiff end per LAMMPS chute (figures: Z, B and DE/ED vs k_n); the
+// `believed` column marks the runs that are not steady, which only the Z
+// figure draws (hollow).
 Table stiffness_table(const std::vector<StiffnessRow>& rows) {
   Table t{{"theta", "kn", "geometry", "phi", "phi_err", "phi_spread", "gammadot", "Z", "Z_err", "t_c", "nu_chute",
            "nu_chute_err", "nu_ed", "nu_ed_err", "Z_binary_chute", "Z_binary_chute_err", "Z_binary_ed",
            "Z_binary_ed_err", "kn_crossover_ed", "Byy", "Byy_err", "Bxy", "Bxy_err", "de_ed_Byy", "de_ed_Byy_err",
            "de_ed_Bxy", "de_ed_Bxy_err", "de_ed_slab_Byy", "de_ed_slab_Byy_err", "de_ed_slab_Bxy",
-           "de_ed_slab_Bxy_err", "continued"}, {}};
+           "de_ed_slab_Bxy_err", "continued", "believed"}, {}};
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
     t.rows.push_back({c.theta, c.kn, geometry_code(c.geometry), c.phi, c.phi_err, r.phi_spread, c.gammadot,
@@ -134,7 +136,7 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
                       r.kn_crossover_ed, c.B.yy.mean, c.B.yy.err, c.B.xy.mean, c.B.xy.err, r.de_over_ed.yy.mean,
                       r.de_over_ed.yy.err, r.de_over_ed.xy.mean, r.de_over_ed.xy.err, r.de_over_ed_slabs.yy.mean,
                       r.de_over_ed_slabs.yy.err, r.de_over_ed_slabs.xy.mean, r.de_over_ed_slabs.xy.err,
-                      c.continued() ? 1.0 : 0.0});
+                      c.continued() ? 1.0 : 0.0, r.believed ? 1.0 : 0.0});
   }
   return t;
 }
@@ -364,7 +366,7 @@ ReportFiles write_report(const ReportOptions& options) {
     w.parameter("runs", std::int64_t(s.ed.size() + s.chute.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},
                                std::pair{"theory", theory_table(th)},
-                               std::pair{"stiffness", stiffness_table(stiffness_rows(s))}})
+                               std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))}})
       w.matrix(name, table.rows.size(), table.columns.size(), table.flat(), table.column_list());
     for (std::size_t i = 0; i < claims.size(); ++i)
       w.summary("verdict_" + std::to_string(i), claims[i].statement + ": " + to_string(claims[i].verdict));

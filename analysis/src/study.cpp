@@ -169,12 +169,15 @@ Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&)) {
   return interpolate(s, phi, get).value;
 }
 
-std::vector<StiffnessRow> stiffness_rows(const Study& s) {
+std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
   std::vector<StiffnessRow> rows;
   for (const auto& c : s.chute) {
-    if (c.engine != "lammps" || !c.believed()) continue;
+    if (c.engine != "lammps") continue;
+    const bool believed = c.believed();
+    if (!believed && !(with_unbelieved && std::isfinite(c.Z.mean))) continue;
     StiffnessRow r;
     r.run = &c;
+    r.believed = believed;
     r.t_c = theory::silbert_contact(c.kn, c.en, c.et).t_c;
     const Estimate per_gd = ed_at(s, c.phi, [](const EdRun& e) { return e.collision_rate; });
     r.nu_ed = {per_gd.mean * c.gammadot, per_gd.err * c.gammadot};

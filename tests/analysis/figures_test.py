@@ -9,7 +9,9 @@ column left out) and on an empty one, and checks in every figure:
   - every plotted data series with symbols is an errorbar series with error
     bars (theory and guide lines have no symbols);
   - a figure with data has a legend;
-  - a chute series uses its angle's symbol and colour in every figure.
+  - a chute series uses its angle's symbol and colour in every figure;
+  - the Z vs k_n figure draws the chutes that are not steady as hollow
+    symbols, and the B and DE/ED vs k_n figures leave them out.
 Usage: figures_test.py FIGURES_PY
 """
 import importlib.util
@@ -28,6 +30,8 @@ plt = figures.plt
 
 ANGLES = [21.0, 22.0, 23.0, 24.0, 25.0]
 KNS = [2e5, 2e6, 2e7, 2e8]
+# Stiff-end rows flagged not steady (as the fig2 study's creeping 21 deg stages).
+UNSTEADY = {(21.0, 2e6), (21.0, 2e8), (22.0, 2e6)}
 
 
 def write_table(group, name, rows):
@@ -74,7 +78,8 @@ def synthetic_summary(path, empty=False):
                                           de_ed_slab_Byy_err=0.05,
                                           de_ed_slab_Bxy=1.2 + 0.1 * (theta - 24) if inside else np.nan,
                                           de_ed_slab_Bxy_err=0.05,
-                                          continued=1.0 if kn > 2e5 else 0.0))
+                                          continued=1.0 if kn > 2e5 else 0.0,
+                                          believed=0.0 if (theta, kn) in UNSTEADY else 1.0))
         # A summary from before an error column existed: the figure draws no bar there.
         for r in ed:
             del r["gc_collision_err"]
@@ -150,12 +155,49 @@ def check_figure(name, fig, has_data, problems):
                     problems.append(f"{where}: {label} drawn in {line.get_color()}")
 
 
+def hollow_points(fig):
+    """(theta, k_n) of every chute point drawn with a white face."""
+    out = set()
+    for ax in fig.axes:
+        for c in ax.containers:
+            if isinstance(c, ErrorbarContainer) and c.lines[0].get_markerfacecolor() in ("white", "w", (1, 1, 1, 1)):
+                theta = float((c.get_label() or "nan").split()[0])
+                out |= {(theta, float(k)) for k in c.lines[0].get_xdata()}
+    return out
+
+
+def points_at(fig):
+    """How many chute points each axes draws in all: the B and DE/ED figures
+    must not count the unsteady ones."""
+    return [sum(len(c.lines[0].get_xdata()) for c in ax.containers if isinstance(c, ErrorbarContainer))
+            for ax in fig.axes]
+
+
+def check_unsteady(name, fig, has_data, problems):
+    if not has_data:
+        return
+    hollow = hollow_points(fig)
+    if name == "fig_coordination_vs_kn.png":
+        # Z from the chute plus the two binary estimates are drawn for steady rows only.
+        if hollow != UNSTEADY:
+            problems.append(f"{name}: hollow points {sorted(hollow)}, expected the unsteady rows {sorted(UNSTEADY)}")
+    elif name in ("fig_bagnold_vs_kn.png", "fig_de_over_ed_vs_kn.png"):
+        if hollow:
+            problems.append(f"{name}: draws unsteady rows {sorted(hollow)}")
+        if name == "fig_bagnold_vs_kn.png":
+            expected = len(ANGLES) * len(KNS) - len(UNSTEADY)
+            for k, n in enumerate(points_at(fig)):
+                if n != expected:
+                    problems.append(f"{name}, axes {k}: {n} points, expected the {expected} steady rows")
+
+
 def run(summary, outdir, has_data):
     problems = []
     drawn = []
 
     def capture(fig, _outdir, name):
         check_figure(name, fig, has_data, problems)
+        check_unsteady(name, fig, has_data, problems)
         drawn.append(name)
         plt.close(fig)
 

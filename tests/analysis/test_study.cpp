@@ -50,10 +50,11 @@ void write_ed(const fs::path& dir, double phi, double gc, double scale, const ch
 }
 
 void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
-                 double Z, double fr, double tan_check = 1.0, double kn_start = 0) {
+                 double Z, double fr, double tan_check = 1.0, double kn_start = 0,
+                 const char* status = a::status::steady) {
   a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + "_" +
                             std::to_string(kn_start) + ".h5")).string(), "chute");
-  w.set_status(a::status::steady);
+  w.set_status(status);
   w.parameter("engine", std::string(engine));
   w.parameter("theta", theta);
   w.parameter("kn", kn);
@@ -482,6 +483,37 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
           << c.evidence;
     }
   EXPECT_TRUE(found);
+}
+
+// The Z vs k_n figure shows every LAMMPS chute that measured Z, the ones that
+// are not steady flagged; the verdicts' rows are the believed chutes only.
+TEST_F(StudyTest, StiffnessRowsWithUnbelievedChutesFlagThem) {
+  write_chute(dir, "lammps", 24, 2e5, 0.56, 100, 1.3, 0.25);
+  write_chute(dir, "lammps", 21, 2e8, 0.58, 1e5, 1.8, 0.37, 1.0, 2e7, a::status::accelerating);
+  write_chute(dir, "lammps", 23, 2e6, 0.57, 400, 0.8, 0.14, 1.5);  // steady, B_xy/B_yy 50 % off tan(theta)
+  write_chute(dir, "liggghts", 24, 2e5, 0.56, 100, 1.3, 0.25, 1.0, 0, a::status::accelerating);
+  {
+    a::ResultWriter w((dir / "chute_failed.h5").string(), "chute");  // no Z: nothing to draw
+    w.set_status(a::status::failed);
+    w.parameter("engine", std::string("lammps"));
+    w.parameter("theta", 25.0);
+    w.parameter("kn", 2e8);
+    w.commit();
+  }
+  const auto s = a::load_study(dir.string());
+  const auto believed = a::stiffness_rows(s);
+  ASSERT_EQ(believed.size(), 1u);
+  EXPECT_EQ(believed[0].run->theta, 24.0);
+  EXPECT_TRUE(believed[0].believed);
+  auto all = a::stiffness_rows(s, true);
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.run->theta < y.run->theta; });
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].run->theta, 21.0);
+  EXPECT_FALSE(all[0].believed);
+  EXPECT_DOUBLE_EQ(all[0].run->Z.mean, 1.8);
+  EXPECT_EQ(all[1].run->theta, 23.0);
+  EXPECT_FALSE(all[1].believed);
+  EXPECT_TRUE(all[2].believed);
 }
 
 // A study refuses what would make its report wrong: two files of one run

@@ -109,8 +109,13 @@ struct StiffnessRow {
   Bagnold de_over_ed, de_over_ed_slabs;
   double phi_spread = 0;  // max - min of phi over the bulk slabs
   int slabs_bulk = 0, slabs_used = 0;  // bulk slabs, and those inside the ED sweep (slab by slab needs half)
+  bool believed = true;                // run->believed(): steady, with B_xy/B_yy = tan(theta)
 };
-std::vector<StiffnessRow> stiffness_rows(const Study& s);
+// One row per believed LAMMPS chute, the input of every verdict. With
+// `with_unbelieved`, also the LAMMPS chutes that are not steady (creeping,
+// accelerating) but measured a finite Z, flagged `believed = false`: a figure
+// of Z vs k_n shows them as what they are rather than leave a gap.
+std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved = false);
 // ED value of a per-run quantity at phi: linear in (phi, ln value) between the
 // two bracketing usable ED runs (N = 500 where present); NaN outside them.
 Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&));
