@@ -22,7 +22,6 @@ target_include_directories(bagnold_analysis PUBLIC
 target_include_directories(bagnold_analysis PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(bagnold_analysis PUBLIC bagnold::theory Eigen3::Eigen PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(bagnold_analysis PRIVATE ${HDF5_DEFINITIONS}
-  BAGNOLD_VERSION="${PROJECT_VERSION}"
-  BAGNOLD_PLOTS_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plots/figures.py")
+  BAGNOLD_VERSION="${PROJECT_VERSION}")
 target_compile_features(bagnold_analysis PUBLIC cxx_std_17)
 bagnold_warnings(bagnold_analysis)

@@ -12,13 +12,16 @@ add_library(bagnold_apps STATIC
   src/cmd_report.cpp
   src/cmd_campaign.cpp
   src/campaign.cpp
+  src/process.cpp
+  src/figures.cpp
   src/run_arguments.cpp)
 add_library(bagnold::apps ALIAS bagnold_apps)
 find_package(Threads REQUIRED)
 target_include_directories(bagnold_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bagnold_apps PUBLIC Threads::Threads bagnold::theory bagnold::analysis bagnold::ed CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
-target_compile_definitions(bagnold_apps PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
+target_compile_definitions(bagnold_apps PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs"
+  BAGNOLD_PLOTS_DEFAULT="${PROJECT_SOURCE_DIR}/analysis/plots/figures.py")
 bagnold_warnings(bagnold_apps)
 # bagnold chute runs the build's bagnold-lmp (and bagnold-liggghts) by default.
 if(TARGET bagnold-lmp)

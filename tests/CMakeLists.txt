@@ -66,7 +66,7 @@ set_tests_properties(analysis.figures_readable PROPERTIES LABELS unit TIMEOUT 60
 
 # apps/: campaign bookkeeping without simulations.
 bagnold_add_gtest(apps_tests
-  SOURCES apps/test_campaign.cpp
+  SOURCES apps/test_campaign.cpp apps/test_process.cpp
   LIBS bagnold::apps ${HDF5_C_LIBRARIES}
   LABELS unit)
 target_include_directories(apps_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -1,6 +1,5 @@
 #include "bagnold/analysis/report.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,10 +14,6 @@
 
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
-
-#ifndef BAGNOLD_PLOTS_DEFAULT
-#define BAGNOLD_PLOTS_DEFAULT ""
-#endif
 
 namespace bagnold::analysis {
 
@@ -173,36 +168,6 @@ std::string csv_summary(const Study& s) {
   return o.str();
 }
 
-std::string default_plots_script() {
-  if (const char* env = std::getenv("BAGNOLD_PLOTS_DIR")) return std::string(env) + "/figures.py";
-  return BAGNOLD_PLOTS_DEFAULT;
-}
-
-// Runs python figures.py summary.h5 outdir; returns "" or a warning.
-std::string draw_figures(const ReportOptions& o, const std::string& summary_h5, std::vector<std::string>& figures) {
-  const std::string script = o.plots_script.empty() ? default_plots_script() : o.plots_script;
-  if (script.empty() || !fs::exists(script)) return "figure script not found ('" + script + "')";
-  const std::string log = (fs::path(o.dir) / "figures.log").string();
-  std::fflush(nullptr);  // the child must not re-emit our buffered output
-  const pid_t pid = fork();
-  if (pid < 0) return "cannot start " + o.python;
-  if (pid == 0) {
-    FILE* f = std::freopen(log.c_str(), "w", stdout);
-    (void)f;
-    dup2(fileno(stdout), fileno(stderr));
-    execl(o.python.c_str(), o.python.c_str(), script.c_str(), summary_h5.c_str(), o.dir.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int wstatus = 0;
-  waitpid(pid, &wstatus, 0);
-  if (!WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0)
-    return "figures.py failed (see " + log + ")";
-  std::ifstream in(log);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("wrote ", 0) == 0) figures.push_back(line.substr(6));
-  return "";
-}
 
 std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
   std::ostringstream o;
@@ -372,8 +337,9 @@ ReportFiles write_report(const ReportOptions& options) {
       w.summary("verdict_" + std::to_string(i), claims[i].statement + ": " + to_string(claims[i].verdict));
     w.commit();
   }
-  if (options.figures) files.figure_warning = draw_figures(options, files.summary_h5, files.figures);
-  else files.figure_warning = "disabled (--no-figures)";
+  if (!options.figures) files.figure_warning = "disabled (--no-figures)";
+  else if (!options.draw_figures) files.figure_warning = "no figure drawer given";
+  else files.figure_warning = options.draw_figures(files.summary_h5, options.dir, files.figures);
   write_file_atomically(files.report_md, markdown(s, th, agree, claims, files));
   return files;
 }

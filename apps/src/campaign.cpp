@@ -3,7 +3,6 @@
 #include "chute_deck.hpp"
 
 #include <sys/file.h>
-#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -29,6 +28,7 @@
 #include "bagnold/theory/contact.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "process.hpp"
 
 #ifndef BAGNOLD_INPUTS_DIR
 #define BAGNOLD_INPUTS_DIR ""
@@ -570,28 +570,18 @@ pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string&
   const std::string log = (fs::path(out_dir) / "logs" / (s.id + ".log")).string();
   const std::string json = (fs::path(out_dir) / "logs" / (s.id + ".json")).string();
   std::fflush(nullptr);  // the child must not re-emit our buffered output
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed starting " + s.id);
-  if (pid == 0) {
-    // The run and the engine it starts inherit the lock.
-    if (lock_fd >= 0) ::fcntl(lock_fd, F_SETFD, 0);
-    // Its own process group, so that stopping the campaign stops the run and
-    // the engine it launched (bagnold forwards SIGTERM to its group); and
-    // SIGTERM if the campaign dies without a chance to stop it.
-    setpgid(0, 0);
-    const pid_t parent = getppid();
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(125);
-    if (!std::freopen(json.c_str(), "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(exe.c_str()));
-    for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  setpgid(pid, pid);  // also here: the group must exist before the parent may signal it
-  return pid;
+  Launch launch;
+  launch.argv.push_back(exe);
+  launch.argv.insert(launch.argv.end(), cmd.begin(), cmd.end());
+  launch.stdout_file = json;
+  launch.stderr_file = log;
+  // Its own process group, so that stopping the campaign stops the run and
+  // the engine it launched; SIGTERM if the campaign dies without a chance to
+  // stop it; the run and its engine inherit the lock.
+  launch.own_group = true;
+  launch.die_with_parent = true;
+  launch.inherit_fd = lock_fd;
+  return spawn(launch);
 }
 
 volatile std::sig_atomic_t stop_signal = 0;
@@ -764,7 +754,17 @@ std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions
         it = pending.erase(it);
         continue;
       }
-      const pid_t pid = start_run(s, o.out_dir, exe, lock_fd);
+      pid_t pid;
+      try {
+        pid = start_run(s, o.out_dir, exe, lock_fd);
+      } catch (const std::runtime_error& e) {
+        // A run that cannot be started fails alone; the others go on.
+        ::close(lock_fd);
+        record_failure(s, o.out_dir, e.what());
+        finish(RunOutcome{s.id, analysis::status::failed, e.what(), 0, false});
+        it = pending.erase(it);
+        continue;
+      }
       running[pid] = {&s, std::chrono::steady_clock::now(),
                       (fs::path(o.out_dir) / "logs" / (s.id + ".log")).string(), lock_fd};
       if (!o.quiet)

@@ -14,6 +14,7 @@
 #include "campaign.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "figures.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -52,6 +53,7 @@ int summarize(const std::vector<RunOutcome>& outcomes) {
 void print_report(const std::string& dir) {
   analysis::ReportOptions ro;
   ro.dir = dir;
+  ro.draw_figures = python_figures();
   const auto files = analysis::write_report(ro);
   const auto study = analysis::load_study(dir);
   fmt::print("verdicts of the published study (details in {}):\n", files.report_md);

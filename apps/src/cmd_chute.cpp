@@ -7,7 +7,6 @@
 // 80 tau equilibration + 60 tau sampling; paper = 20 x 10 d, H = 40 d, bulk
 // excludes 10 d, 120 + 60 tau (shared/SPEC.md chute geometry).
 #include <unistd.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <atomic>
@@ -31,7 +30,9 @@
 #include "chute_deck.hpp"
 #include "chute_liggghts.hpp"
 #include "cli_support.hpp"
+#include "campaign.hpp"
 #include "commands.hpp"
+#include "process.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -91,21 +92,6 @@ Preset preset_named(const std::string& name) {
   // (docs/accuracy.md, "DE: geometry, narrow vs paper").
   if (name == "narrow") return {10, 5, 40, 10, 120, 60, 3, 20};
   throw UsageError(fmt::format("--preset {}: expected quick, narrow or paper", name));
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// A word of a shell command: bare when it holds nothing the shell reads
-// (so the default launcher's command is the one it always was), else quoted.
-std::string shell_word(const std::string& s) {
-  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_@%+=:,./-").find(c) != std::string_view::npos;
-  });
-  return plain ? s : shell_quote(s);
 }
 
 // The MPI launcher of a run on np > 1 ranks, as the words of a command prefix:
@@ -397,24 +383,33 @@ void run_chute(const ChuteOptions& o) {
     vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
   }
   if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
-  std::string cmd = "cd " + shell_quote(dir) + " && ";
-  if (o.np > 1)
-    for (const auto& word : mpi_launcher(o.np)) cmd += shell_word(word) + " ";
-  cmd += shell_quote(lmp) + " -in " + shell_quote(fs::absolute(deck).string()) + " -log " + engine.log_file + " -echo none";
-  for (const auto& [k, v] : vars) cmd += " -var " + k + " " + shell_quote(v);
-  cmd += " > screen.txt 2>&1";
+  Launch launch;
+  launch.cwd = dir;
+  if (o.np > 1) launch.argv = mpi_launcher(o.np);
+  launch.argv.insert(launch.argv.end(), {lmp, "-in", fs::absolute(deck).string(), "-log", engine.log_file, "-echo", "none"});
+  for (const auto& [k, v] : vars) launch.argv.insert(launch.argv.end(), {"-var", k, v});
+  launch.stdout_file = launch.stderr_file = dir + "/screen.txt";
+  launch.die_with_parent = true;  // in bagnold's process group: a signal to the group reaches both
 
   const auto start = std::chrono::steady_clock::now();
-  int rc = 0;
+  Exit ended;
   {
     // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
     const double planned = stage ? 2.0 + t_equil + t_sample : 5.2 + t_equil + t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
     ChuteProgress progress(dir + "/" + engine.log_file, planned,
                            fmt::format("chute {} theta={:g} kn={:g}", engine.name, o.theta, o.kn));
-    rc = std::system(cmd.c_str());
+    ended = run(launch);
+  }
+  // Stopped, not failed: no result file, so a re-run (or the campaign's) redoes
+  // it, and no temporary folder left behind.
+  if (ended.stopped_by) {
+    if (!o.keep && o.workdir.empty()) {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+    throw Interrupted(ended.stopped_by);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const int exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 
   std::unique_ptr<analysis::ResultWriter> writer;
   if (!o.out.empty()) {
@@ -447,13 +442,14 @@ void run_chute(const ChuteOptions& o) {
     writer->parameter("deck_fingerprint", deck_fingerprint(deck));
   }
 
-  if (exit_code != 0 || !fs::exists(json_path)) {
+  if (!ended.ok() || !fs::exists(json_path)) {
     std::string tail;
     std::ifstream screen(dir + "/screen.txt");
     std::string line;
     while (std::getline(screen, line))
       if (line.find("ERROR") != std::string::npos) tail = line;
-    const std::string reason = fmt::format("{} exited with {} ({}); see {}/screen.txt", fs::path(lmp).filename().string(), exit_code,
+    const std::string how = ended.signal ? "was " + ended.describe() : fmt::format("exited with {}", ended.code);
+    const std::string reason = fmt::format("{} {} ({}); see {}/screen.txt", fs::path(lmp).filename().string(), how,
                                            tail.empty() ? "no fix bagnold/slab summary" : tail, dir);
     if (writer) {
       writer->set_status(analysis::status::failed, reason);

@@ -9,6 +9,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "figures.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -30,6 +31,7 @@ void run_report(const ReportCliOptions& o) {
   analysis::ReportOptions opts;
   opts.dir = o.dir;
   opts.figures = !o.no_figures;
+  opts.draw_figures = python_figures();
   const auto files = analysis::write_report(opts);
   const auto study = analysis::load_study(o.dir);
   fmt::print("report: {} ED runs, {} chute runs\n", study.ed.size(), study.chute.size());

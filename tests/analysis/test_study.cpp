@@ -249,14 +249,21 @@ TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {
   write_chute(dir, "lammps", 22, 2e5, 0.56, 30, 2.0, 0.21);
   a::ReportOptions o;
   o.dir = dir.string();
-  o.plots_script = std::string(BAGNOLD_SOURCE_DIR) + "/analysis/plots/figures.py";
+  // The drawer sees the finished summary.h5 and the report lists what it drew
+  // (bagnold's python drawer is tested in apps_tests, Figures.*).
+  std::string drawn_from;
+  o.draw_figures = [&](const std::string& h5, const std::string& out, std::vector<std::string>& figures) {
+    drawn_from = a::ResultFile::read(h5).kind();
+    figures.push_back((fs::path(out) / "fig_test.png").string());
+    return std::string();
+  };
   const auto files = a::write_report(o);
   EXPECT_TRUE(fs::exists(files.summary_csv));
   EXPECT_TRUE(fs::exists(files.report_md));
   EXPECT_EQ(a::ResultFile::read(files.summary_h5).kind(), "summary");
+  EXPECT_EQ(drawn_from, "summary");
   EXPECT_EQ(files.figure_warning, "");
-  EXPECT_EQ(files.figures.size(), 6u);
-  for (const auto& f : files.figures) EXPECT_GT(fs::file_size(f), 1000u) << f;
+  ASSERT_EQ(files.figures.size(), 1u);
   std::ifstream md(files.report_md);
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("theory/ED"), std::string::npos);

@@ -7,6 +7,10 @@
 #   B. the same run as a campaign run, killed the same way: no <id>.h5; the
 #      campaign run again starts it (never "already complete") and ends with
 #      a complete result the report reads.
+#   C. `bagnold chute` that is not the leader of its process group (started
+#      by a shell script), sent SIGTERM alone: it stops its LAMMPS, exits
+#      128 + 15 naming the signal, and leaves no result and no temporary
+#      folder; sent SIGKILL alone, its LAMMPS ends too (no orphan engine).
 # A tiny chute (quick geometry, 0.5 + 12 tau) so each run takes seconds.
 set -euo pipefail
 bagnold="$1"
@@ -88,5 +92,50 @@ mkdir -p "$work/b-report" && cp "$out/$id.h5" "$work/b-report/"
 "$bagnold" report --no-figures "$work/b-report" >"$work/b-report.log" 2>&1 ||
   { echo "B: the re-run's result is not a whole result file"; cat "$work/b-report.log"; exit 1; }
 if find "$out" -maxdepth 1 -name '*tmp*' | grep -q .; then echo "B: temporary result left"; ls -la "$out"; exit 1; fi
+
+# ----- C: a signal to bagnold alone, not to its group -----
+# Waits for the engine of session $1 to be mid-run; sets chute_pid, engine_pid.
+engine_mid_run() {
+  local session="$1"
+  engine_pid=""
+  for _ in $(seq 1 1200); do
+    engine_pid="$(pgrep -s "$session" -x bagnold-lmp | head -1 || true)"
+    if [[ -n "$engine_pid" ]]; then
+      engine_dir="$(readlink "/proc/$engine_pid/cwd" || true)"
+      [[ -n "$engine_dir" ]] && grep -q '^ *Step' "$engine_dir/log.lammps" 2>/dev/null && break
+    fi
+    kill -0 "$session" 2>/dev/null || { echo "C: run ended before the signal: test is not testing"; exit 1; }
+    sleep 0.1
+  done
+  chute_pid="$(pgrep -s "$session" -x bagnold | head -1 || true)"
+  [[ -n "$engine_pid" && -n "$chute_pid" ]] || { echo "C: no bagnold chute / LAMMPS in session $session"; exit 1; }
+  [[ "$(ps -o pgid= -p "$chute_pid" | tr -d ' ')" != "$chute_pid" ]] || { echo "C: bagnold leads its group"; exit 1; }
+}
+gone_within() {  # pid, seconds
+  for _ in $(seq 1 $(( $2 * 10 ))); do kill -0 "$1" 2>/dev/null || return 0; sleep 0.1; done
+  return 1
+}
+mkdir -p "$work/c"
+export TMPDIR="$work/c/tmp" && mkdir -p "$TMPDIR"
+# (mktemp paths and the arguments hold no spaces or quotes)
+setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/x.h5' >/dev/null 2>'$work/c/term.err'; echo \$? >'$work/c/term.rc'" &
+leader=$!
+engine_mid_run "$leader"
+kill -TERM "$chute_pid"
+gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived SIGTERM to bagnold chute"; exit 1; }
+wait "$leader" || true
+[[ "$(cat "$work/c/term.rc")" == 143 ]] || { echo "C: exit $(cat "$work/c/term.rc"), expected 143"; cat "$work/c/term.err"; exit 1; }
+grep -q 'stopped by Terminated' "$work/c/term.err" || { echo "C: no 'stopped by'"; cat "$work/c/term.err"; exit 1; }
+[[ ! -e "$work/c/x.h5" ]] || { echo "C: a stopped chute left a result file"; exit 1; }
+# (OpenMPI's own session folder, ompi.*, is MPI's to remove)
+! ls "$TMPDIR" | grep -q bagnold-chute || { echo "C: a stopped chute left its temporary folder"; ls -la "$TMPDIR"; exit 1; }
+setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/y.h5' >/dev/null 2>&1; true" &
+leader=$!
+engine_mid_run "$leader"
+kill -KILL "$chute_pid"
+gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived kill -9 of bagnold chute (orphan engine)"; exit 1; }
+wait "$leader" || true
+[[ ! -e "$work/c/y.h5" ]] || { echo "C: a killed chute left a result file"; exit 1; }
+unset TMPDIR
 leader=0
-echo "killed chutes are run again, never reported from a partial file"
+echo "killed chutes are run again, never reported from a partial file; a stopped chute stops its engine"

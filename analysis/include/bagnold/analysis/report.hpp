@@ -3,20 +3,28 @@
 // in DIR alone (so it works on results merged from a cluster):
 //   DIR/summary.csv   one row per run
 //   DIR/summary.h5    the same tables plus theory rows and route agreement
-//   DIR/fig_*.png     figures, drawn by analysis/plots/figures.py from summary.h5
+//   DIR/fig_*.png     figures, drawn from summary.h5 by the caller's drawer
+//                     (bagnold runs analysis/plots/figures.py; this library
+//                     reads files and makes tables, it starts no process)
 //   DIR/report.md     tables, agreement, the published verdicts, provenance
 // Every file is written atomically (temporary, then rename).
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "bagnold/analysis/study.hpp"
 
 namespace bagnold::analysis {
 
+// Draws the figures of summary_h5 into dir, appending each file written to
+// `figures`; returns "" or why they could not be drawn.
+using FigureDrawer =
+    std::function<std::string(const std::string& summary_h5, const std::string& dir, std::vector<std::string>& figures)>;
+
 struct ReportOptions {
   std::string dir;
-  std::string python = "/usr/bin/python3";
-  std::string plots_script;  // default: BAGNOLD_PLOTS_DIR env, else the source tree's analysis/plots/figures.py
   bool figures = true;
+  FigureDrawer draw_figures;
 };
 
 struct ReportFiles {
