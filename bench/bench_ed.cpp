@@ -1,4 +1,4 @@
-// bench_ed: collisions per second of the ED engine (issue 3 "Performance").
+// bench_ed: collisions per second of the ED engine (docs/performance.md).
 // Two cases per N: elastic smooth spheres at phi = 0.50 without shear, and
 // sheared rough inelastic spheres (e_n = e_t = 0.9, gammadot = 1) at
 // phi = 0.55. Each case: random packing, a warm-up of W collisions per

@@ -388,7 +388,7 @@ std::vector<Agreement> agreements(const Study& s) {
     }
   }
   // Stiffness continuation / direct start at equal theta, kn: the error
-  // continuation introduces (issue 6).
+  // continuation introduces.
   for (const auto& ct : s.chute) {
     if (ct.engine != "lammps" || !ct.continued() || !ct.believed()) continue;
     for (const auto& d : s.chute) {

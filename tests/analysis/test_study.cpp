@@ -192,7 +192,7 @@ TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
 }
 
 // A run continued from a softer stiffness is compared with the direct run at
-// the same (theta, kn) (issue 6: the error continuation introduces), and is
+// the same (theta, kn) (the error continuation introduces), and is
 // never the LAMMPS partner of a LIGGGHTS run.
 TEST_F(StudyTest, ContinuedRunIsComparedWithTheDirectOne) {
   write_chute(dir, "lammps", 24, 2e6, 0.56, 100, 0.4, 0.05);
@@ -268,7 +268,7 @@ TEST_F(StudyTest, ReportWritesEveryFileAndFigures) {
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("theory/ED"), std::string::npos);
   EXPECT_NE(text.find("not measured"), std::string::npos);
-  // The agreement table gives deviations in percent with their errors (issue 5).
+  // The agreement table gives deviations in percent with their errors.
   EXPECT_NE(text.find("in percent"), std::string::npos);
   EXPECT_TRUE(std::regex_search(text, std::regex(R"(\| theory/ED \| phi=0\.55 N=500 \| [+-][0-9]+\.[0-9] ± [0-9]+\.[0-9] % \|)")))
       << text;

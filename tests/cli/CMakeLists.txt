@@ -95,10 +95,10 @@ add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_test(NAME cli.campaign_signal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_signal_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_kill_and_resume PROPERTIES LABELS ed TIMEOUT 300)
 set_tests_properties(cli.campaign_signal PROPERTIES LABELS ed TIMEOUT 900)
-# A resumed ED run keeps its checkpoint schedule (issue 13 #2).
+# A resumed ED run keeps its checkpoint schedule.
 add_test(NAME cli.ed_resume_keeps_schedule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ed_resume_schedule_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.ed_resume_keeps_schedule PROPERTIES LABELS ed TIMEOUT 300)
-# Work made with other parameters is never merged into a run (issue 13 #1).
+# Work made with other parameters is never merged into a run.
 add_test(NAME cli.campaign_other_parameters COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_other_parameters_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_other_parameters PROPERTIES LABELS ed TIMEOUT 300)
 # bagnold chute --kn-start: continuation goes stiffer, LAMMPS only (checked before any run starts).

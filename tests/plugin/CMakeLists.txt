@@ -47,7 +47,7 @@ if(TARGET bagnold_plugin)
   add_dependencies(lammps_plugin_tests bagnold-lmp bagnold-plugin-host bagnold_plugin)
 endif()
 
-# DE extremes (issue 6, docs/accuracy.md "DE: the extremes"): the two-sphere
+# DE extremes (docs/accuracy.md "DE: the extremes"): the two-sphere
 # e_t = -1/+1 cases take seconds (lammps); the chutes about a minute each
 # (lammps;slow). add_test per case for the two-label list (see above).
 add_executable(lammps_extremes_tests lmp_runner.cpp collision_measure.cpp test_chute_extremes.cpp)

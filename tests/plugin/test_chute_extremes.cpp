@@ -1,4 +1,4 @@
-// DE extremes through bagnold-lmp (issue 6; numbers in docs/accuracy.md,
+// DE extremes through bagnold-lmp (numbers in docs/accuracy.md,
 // "DE: the extremes"):
 //  - binary collisions (tests/plugin/decks/collision.lmp) with e_t = -1
 //    (smooth: bagnold/silbert sets k_t = gamma_t = 0, so no tangential force

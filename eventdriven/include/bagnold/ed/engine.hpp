@@ -125,7 +125,7 @@ class Engine {
   // of the cell lists) whenever the collision count passes a multiple of
   // `collisions` (0 = never, the default). Shear scrambles the initial
   // cell-ordered numbering in x within a strain of ~0.1 (docs/performance.md,
-  // round 3). Only the numbering changes: positions, velocities, events and
+  // renumbering). Only the numbering changes: positions, velocities, events and
   // times are permuted with it, so the physics is the same (bitwise, except
   // for the order of exact ties in the queue). Not stored in checkpoints: the
   // caller sets it again after load(); the schedule follows the collision count.

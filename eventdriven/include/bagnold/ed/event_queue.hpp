@@ -49,7 +49,7 @@ class LinearScanQueue final : public EventQueue {
 // (the line it has just written) and replays one group-to-root path: log2(N/8)
 // levels, no allocation. Grouping by 8 makes the tree 8x smaller than one
 // over the slots (1 MB instead of 8 MB of nodes at N = 131072), so more of it
-// stays in cache (docs/performance.md, round 4).
+// stays in cache (docs/performance.md, the L2 misses per collision).
 class TournamentTreeQueue final : public EventQueue {
  public:
   static constexpr std::size_t kGroup = 8;  // slots per leaf: one line of times

@@ -21,7 +21,7 @@ struct RunConfig {
   double shear = 1.0;           // gammadot; 0 = no shear (equilibrium or cooling)
   double tc = 0.0;              // TC model duration, in units of 1/gammadot (0 = off)
   std::uint64_t seed = 1;
-  // Defaults: the study's 2e4 + 2e4 (issue 3). Measured (docs/accuracy.md
+  // Defaults: the study's 2e4 + 2e4. Measured (docs/accuracy.md
   // "ED: run lengths and error bars"): the start-up transient is ~50
   // collisions per particle, so 2e4 of equilibration is generous; 2e4 of
   // averaging gives B to 1.5 % (seed-to-seed), and blocks of >= 250
