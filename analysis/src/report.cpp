@@ -122,7 +122,7 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
            "nu_chute_err", "nu_ed", "nu_ed_err", "Z_binary_chute", "Z_binary_chute_err", "Z_binary_ed",
            "Z_binary_ed_err", "kn_crossover_ed", "Byy", "Byy_err", "Bxy", "Bxy_err", "de_ed_Byy", "de_ed_Byy_err",
            "de_ed_Bxy", "de_ed_Bxy_err", "de_ed_slab_Byy", "de_ed_slab_Byy_err", "de_ed_slab_Bxy",
-           "de_ed_slab_Bxy_err", "continued", "believed"}, {}};
+           "de_ed_slab_Bxy_err", "continued", "believed", "kn_crossover_chute"}, {}};
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
     t.rows.push_back({c.theta, c.kn, geometry_code(c.geometry), c.phi, c.phi_err, r.phi_spread, c.gammadot,
@@ -131,7 +131,7 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
                       r.kn_crossover_ed, c.B.yy.mean, c.B.yy.err, c.B.xy.mean, c.B.xy.err, r.de_over_ed.yy.mean,
                       r.de_over_ed.yy.err, r.de_over_ed.xy.mean, r.de_over_ed.xy.err, r.de_over_ed_slabs.yy.mean,
                       r.de_over_ed_slabs.yy.err, r.de_over_ed_slabs.xy.mean, r.de_over_ed_slabs.xy.err,
-                      c.continued() ? 1.0 : 0.0, r.believed ? 1.0 : 0.0});
+                      c.continued() ? 1.0 : 0.0, r.believed ? 1.0 : 0.0, r.kn_crossover_chute});
   }
   return t;
 }
@@ -177,14 +177,16 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
     return o.str();
   }
   o << "| theta | k_n | geometry | phi (spread over the bulk) | Z | t_c | nu_c chute | nu_c ED | Z ~ nu_c t_c (chute) | "
-       "Z ~ nu_c t_c (ED) | k_n* (t_c nu_c = 1, ED) | DE/ED B_yy (slabs) | DE/ED B_xy (slabs) | DE/ED B_yy (bulk phi) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "Z ~ nu_c t_c (ED) | k_n* (t_c nu_c = 1, ED) | k_n* (chute) | DE/ED B_yy (slabs) | DE/ED B_xy (slabs) | "
+       "DE/ED B_yy (bulk phi) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
     o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.geometry
       << " | " << num(c.phi, 4) << " ± " << num(c.phi_err, 1) << " (" << num(r.phi_spread, 2) << ") | " << pm(c.Z, 3)
       << " | " << num(r.t_c, 3) << " | " << pm(r.nu_chute, 3) << " | " << pm(r.nu_ed, 3) << " | "
       << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
+      << num(r.kn_crossover_chute, 3) << " | "
       << percent(r.de_over_ed_slabs.yy) << " (" << r.slabs_used << "/" << r.slabs_bulk << " slabs) | "
       << percent(r.de_over_ed_slabs.xy) << " | " << percent(r.de_over_ed.yy) << " |\n";
   }

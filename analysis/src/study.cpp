@@ -187,6 +187,9 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
     r.kn_crossover_ed = std::isfinite(r.nu_ed.mean) && r.nu_ed.mean > 0
                             ? theory::crossover_stiffness(r.nu_ed.mean, c.en)
                             : kNaN;
+    r.kn_crossover_chute = std::isfinite(r.nu_chute.mean) && r.nu_chute.mean > 0
+                               ? theory::crossover_stiffness(r.nu_chute.mean, c.en)
+                               : kNaN;
     r.de_over_ed = {de_over_ed(s, c, &Bagnold::xx), de_over_ed(s, c, &Bagnold::yy), de_over_ed(s, c, &Bagnold::zz),
                     de_over_ed(s, c, &Bagnold::xy)};
     r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Pxx, &Bagnold::xx, c.B.xx),
@@ -465,8 +468,8 @@ std::vector<Claim> verdicts(const Study& s) {
   const auto rows = stiffness_rows(s);
   {
     // "near": within a factor 3 (half a decade) of the published stiffness.
-    Claim c{"binary-collision crossover t_c nu_c = 1 near k_n = 1.5e4 at 25 deg and near 2e6 at 21 deg (within a factor 3; nu_c from ED at the chute's phi and gammadot)",
-            Verdict::not_measured, "needs steady chutes at 21 and 25 deg inside the ED phi range"};
+    Claim c{"binary-collision crossover t_c nu_c = 1 near k_n = 1.5e4 at 25 deg and near 2e6 at 21 deg (within a factor 3; nu_c from ED at the chute's phi and gammadot, else the chute's own rate of new contacts)",
+            Verdict::not_measured, "needs steady chutes at 21 and 25 deg with a collision rate (ED's at their phi, or their own)"};
     const auto stiff = stiffest_per_angle(rows);
     std::string ev;
     bool all = true;
@@ -474,13 +477,20 @@ std::vector<Claim> verdicts(const Study& s) {
     std::vector<const ChuteRun*> used;
     for (const auto& [theta, expected] : {std::pair{25.0, 1.5e4}, std::pair{21.0, 2e6}}) {
       const auto it = stiff.find(theta);
-      if (it == stiff.end() || !std::isfinite(it->second->kn_crossover_ed)) continue;
-      const double k = it->second->kn_crossover_ed;
+      if (it == stiff.end()) continue;
+      const StiffnessRow& r = *it->second;
+      // ED's rate where the chute's phi is inside the ED sweep (the hard-sphere
+      // rate the crossover is defined with); the chute's own rate elsewhere.
+      const bool ed = std::isfinite(r.kn_crossover_ed);
+      const double k = ed ? r.kn_crossover_ed : r.kn_crossover_chute;
+      if (!std::isfinite(k)) continue;
       ++found;
-      used.push_back(it->second->run);
+      used.push_back(r.run);
       all = all && k / expected < 3.0 && expected / k < 3.0;
-      ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + " (published " + fmt_g(expected, 2) +
-            ", from the k_n = " + fmt_g(it->second->run->kn, 2) + " run at phi " + fmt_g(it->second->run->phi, 4) + "); ";
+      ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + (ed ? " (ED rate" : " (the chute's rate") +
+            (ed && std::isfinite(r.kn_crossover_chute) ? "; " + fmt_g(r.kn_crossover_chute, 3) + " with the chute's" : "") +
+            "; published " + fmt_g(expected, 2) + ", from the k_n = " + fmt_g(r.run->kn, 2) + " run at phi " +
+            fmt_g(r.run->phi, 4) + "); ";
     }
     if (found == 2) {
       c.verdict = all ? Verdict::held : Verdict::not_held;

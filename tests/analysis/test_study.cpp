@@ -523,6 +523,73 @@ TEST_F(StudyTest, StiffnessRowsWithUnbelievedChutesFlagThem) {
   EXPECT_TRUE(all[2].believed);
 }
 
+// The crossover t_c nu_c = 1 (theory::crossover_stiffness): with ED's rate at
+// the chute's phi where ED covers it, with the chute's own rate of new
+// contacts where it does not (the dense 21 deg chutes lie above ED's sweep).
+TEST_F(StudyTest, CrossoverUsesTheChutesOwnRateOutsideTheEdSweep) {
+  for (const auto& [phi, rate] : {std::pair{0.54, 150.0}, std::pair{0.56, 250.0}}) {
+    write_ed(dir, phi, 60.0, 1.0);
+    const auto path = (dir / ("ed_" + std::to_string(phi) + ".h5")).string();
+    const a::ResultFile r = a::ResultFile::read(path);
+    a::ResultWriter w(path, "ed");
+    w.set_status("complete");
+    for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
+    for (const auto& [k, v] : r.summary()) w.summary(k, v);
+    w.summary("collision_rate", rate);
+    w.summary("collision_rate_err", 0.0);
+    w.commit();
+  }
+  auto chute = [&](double theta, double kn, double phi, double gammadot, double nu) {
+    a::ResultWriter w((dir / ("chute_" + std::to_string(theta) + ".h5")).string(), "chute");
+    w.set_status(a::status::steady);
+    w.parameter("engine", std::string("lammps"));
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{{"theta", theta}, {"kn", kn}, {"en", 0.9}, {"et", 0.9}})
+      w.parameter(k, v);
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
+             {"phi", phi}, {"phi_err", 0.001}, {"gammadot", gammadot}, {"Z", 0.5}, {"Z_err", 0.01},
+             {"collision_rate", nu}, {"collision_rate_err", 0.1 * nu}, {"tan_theta_check", 1.0},
+             {"tan_theta_check_err", 0.01}})
+      w.summary(k, v);
+    const double t = std::tan(theta * M_PI / 180);
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{{"Bxx", 100}, {"Byy", 100}, {"Bzz", 90}, {"Bxy", 100 * t}}) {
+      w.summary(k, v);
+      w.summary(std::string(k) + "_err", 2.0);
+    }
+    w.commit();
+  };
+  chute(25, 2e8, 0.55, 0.5, 40.0);   // inside the ED sweep: ED's rate decides
+  chute(21, 2e7, 0.585, 0.02, 3.0);  // above it: the chute's own rate
+  const auto s = a::load_study(dir.string());
+  const double nu_ed25 = std::exp(0.5 * (std::log(150.0) + std::log(250.0))) * 0.5;
+  const double k25 = bagnold::theory::crossover_stiffness(nu_ed25, 0.9);
+  const double k21 = bagnold::theory::crossover_stiffness(3.0, 0.9);
+  for (const auto& r : a::stiffness_rows(s)) {
+    if (r.run->theta == 21.0) {
+      EXPECT_TRUE(std::isnan(r.kn_crossover_ed));
+      EXPECT_NEAR(r.kn_crossover_chute, k21, 1e-6 * k21);
+    } else {
+      EXPECT_NEAR(r.kn_crossover_ed, k25, 1e-6 * k25);
+      EXPECT_NEAR(r.kn_crossover_chute, bagnold::theory::crossover_stiffness(40.0, 0.9), 1.0);
+    }
+  }
+  const auto claims = a::verdicts(s);
+  const auto c = std::find_if(claims.begin(), claims.end(), [](const a::Claim& x) {
+    return x.statement.rfind("binary-collision crossover", 0) == 0;
+  });
+  ASSERT_NE(c, claims.end());
+  auto g3 = [](double v) {  // the report's 3 significant digits (ostream default notation)
+    std::ostringstream o;
+    o.precision(3);
+    o << v;
+    return o.str();
+  };
+  EXPECT_NE(c->evidence.find("theta=25: k_n* = " + g3(k25) + " (ED rate"), std::string::npos) << c->evidence;
+  EXPECT_NE(c->evidence.find("theta=21: k_n* = " + g3(k21) + " (the chute's rate"), std::string::npos)
+      << c->evidence;
+  const bool both_within_3 = k25 / 1.5e4 < 3 && 1.5e4 / k25 < 3 && k21 / 2e6 < 3 && 2e6 / k21 < 3;
+  EXPECT_EQ(c->verdict, both_within_3 ? a::Verdict::held : a::Verdict::not_held) << c->evidence;
+}
+
 // A study refuses what would make its report wrong: two files of one run
 // (counted twice), an infinite number, a result file that is not a run.
 TEST_F(StudyTest, RefusesDuplicatesInfinitiesAndForeignKinds) {

@@ -100,6 +100,7 @@ struct StiffnessRow {
   Estimate nu_chute, nu_ed;            // collisions per particle per tau
   Estimate Z_binary_chute, Z_binary_ed;  // nu_c t_c
   double kn_crossover_ed = 0;          // t_c nu_ed = 1 (mg/d); NaN without ED at this phi
+  double kn_crossover_chute = 0;       // t_c nu_chute = 1 (mg/d); NaN without the chute's own rate
   // DE/ED with the error of the chute's phi carried through the ED curve's
   // slope (B rises ~2.4x per 0.01 of phi), at the bulk mean phi, and slab by
   // slab: sum over bulk slabs of P_slab over the sum of B_ED(phi_slab)
