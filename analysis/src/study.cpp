@@ -458,13 +458,24 @@ std::vector<Claim> verdicts(const Study& s) {
     return v;
   };
   const auto Ztext = [](const ChuteRun& r) { return "Z=" + pm_text(r.Z); };
+  // What a claim that finds no steady chute has instead: the runs that are
+  // not steady, with their Z and why they are not believed.
+  const auto without_steady = [&](std::string text, auto pred) {
+    std::string seen;
+    for (const auto& c : s.chute)
+      if (c.engine == "lammps" && !c.believed() && pred(c) && std::isfinite(c.Z.mean))
+        seen += (seen.empty() ? "" : "; ") + std::string("theta=") + fmt_g(c.theta) + ": " + Ztext(c) + ", " +
+                c.rejection();
+    return seen.empty() ? text : text + " (not steady: " + seen + ")";
+  };
+  const auto z_at_2e8_above_21 = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && c.theta > 21.0; };
+  const auto z_at_2e8_at_21 = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && std::fabs(c.theta - 21) < 1e-6; };
   claims.push_back(chute_claim("mean coordination number Z < 1 at k_n = 2e8 for theta > 21 deg",
-                               "no steady chute at k_n = 2e8, theta > 21 deg",
-                               chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e8) && c.theta > 21.0; }),
-                               [](const ChuteRun& r) { return r.Z.mean < 1.0; }, Ztext));
-  claims.push_back(chute_claim("at theta = 21 deg, Z < 1.5 at k_n = 2e8", "no steady chute at k_n = 2e8, theta = 21 deg",
-                               chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e8) && std::fabs(c.theta - 21) < 1e-6; }),
-                               [](const ChuteRun& r) { return r.Z.mean < 1.5; }, Ztext));
+                               without_steady("no steady chute at k_n = 2e8, theta > 21 deg", z_at_2e8_above_21),
+                               chute_at(z_at_2e8_above_21), [](const ChuteRun& r) { return r.Z.mean < 1.0; }, Ztext));
+  claims.push_back(chute_claim("at theta = 21 deg, Z < 1.5 at k_n = 2e8",
+                               without_steady("no steady chute at k_n = 2e8, theta = 21 deg", z_at_2e8_at_21),
+                               chute_at(z_at_2e8_at_21), [](const ChuteRun& r) { return r.Z.mean < 1.5; }, Ztext));
   const auto rows = stiffness_rows(s);
   {
     // "near": within a factor 3 (half a decade) of the published stiffness.

@@ -521,6 +521,14 @@ TEST_F(StudyTest, StiffnessRowsWithUnbelievedChutesFlagThem) {
   EXPECT_EQ(all[1].run->theta, 23.0);
   EXPECT_FALSE(all[1].believed);
   EXPECT_TRUE(all[2].believed);
+  // The claim at 21 deg stays not measured, and says what the unsteady run read.
+  const auto claims = a::verdicts(s);
+  const auto c = std::find_if(claims.begin(), claims.end(),
+                              [](const a::Claim& x) { return x.statement.rfind("at theta = 21 deg", 0) == 0; });
+  ASSERT_NE(c, claims.end());
+  EXPECT_EQ(c->verdict, a::Verdict::not_measured);
+  EXPECT_NE(c->evidence.find("(not steady: theta=21: Z=1.8"), std::string::npos) << c->evidence;
+  EXPECT_NE(c->evidence.find("status accelerating"), std::string::npos) << c->evidence;
 }
 
 // The crossover t_c nu_c = 1 (theory::crossover_stiffness): with ED's rate at
