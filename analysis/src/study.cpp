@@ -447,300 +447,345 @@ Claim chute_claim(std::string statement, std::string none, const std::vector<con
   return c;
 }
 
-}  // namespace
+// Believed LAMMPS chutes that pass pred.
+template <class Pred>
+std::vector<const ChuteRun*> believed_chutes(const Study& s, Pred pred) {
+  std::vector<const ChuteRun*> v;
+  for (const auto& c : s.chute)
+    if (c.engine == "lammps" && c.believed() && pred(c)) v.push_back(&c);
+  return v;
+}
 
-std::vector<Claim> verdicts(const Study& s) {
-  std::vector<Claim> claims;
-  auto chute_at = [&](auto pred) {  // believed LAMMPS chutes
-    std::vector<const ChuteRun*> v;
-    for (const auto& c : s.chute)
-      if (c.engine == "lammps" && c.believed() && pred(c)) v.push_back(&c);
-    return v;
-  };
-  const auto Ztext = [](const ChuteRun& r) { return "Z=" + pm_text(r.Z); };
-  // What a claim that finds no steady chute has instead: the runs that are
-  // not steady, with their Z and why they are not believed.
-  const auto without_steady = [&](std::string text, auto pred) {
-    std::string seen;
-    for (const auto& c : s.chute)
-      if (c.engine == "lammps" && !c.believed() && pred(c) && std::isfinite(c.Z.mean))
-        seen += (seen.empty() ? "" : "; ") + std::string("theta=") + fmt_g(c.theta) + ": " + Ztext(c) + ", " +
-                c.rejection();
-    return seen.empty() ? text : text + " (not steady: " + seen + ")";
-  };
-  const auto z_at_2e8_above_21 = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && c.theta > 21.0; };
-  const auto z_at_2e8_at_21 = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && std::fabs(c.theta - 21) < 1e-6; };
-  claims.push_back(chute_claim("mean coordination number Z < 1 at k_n = 2e8 for theta > 21 deg",
-                               without_steady("no steady chute at k_n = 2e8, theta > 21 deg", z_at_2e8_above_21),
-                               chute_at(z_at_2e8_above_21), [](const ChuteRun& r) { return r.Z.mean < 1.0; }, Ztext));
-  claims.push_back(chute_claim("at theta = 21 deg, Z < 1.5 at k_n = 2e8",
-                               without_steady("no steady chute at k_n = 2e8, theta = 21 deg", z_at_2e8_at_21),
-                               chute_at(z_at_2e8_at_21), [](const ChuteRun& r) { return r.Z.mean < 1.5; }, Ztext));
-  const auto rows = stiffness_rows(s);
-  {
-    // "near": within a factor 3 (half a decade) of the published stiffness.
-    Claim c{"binary-collision crossover t_c nu_c = 1 near k_n = 1.5e4 at 25 deg and near 2e6 at 21 deg (within a factor 3; nu_c from ED at the chute's phi and gammadot, else the chute's own rate of new contacts)",
-            Verdict::not_measured, "needs steady chutes at 21 and 25 deg with a collision rate (ED's at their phi, or their own)"};
-    const auto stiff = stiffest_per_angle(rows);
-    std::string ev;
-    bool all = true;
-    int found = 0;
-    std::vector<const ChuteRun*> used;
-    for (const auto& [theta, expected] : {std::pair{25.0, 1.5e4}, std::pair{21.0, 2e6}}) {
-      const auto it = stiff.find(theta);
-      if (it == stiff.end()) continue;
-      const StiffnessRow& r = *it->second;
-      // ED's rate where the chute's phi is inside the ED sweep (the hard-sphere
-      // rate the crossover is defined with); the chute's own rate elsewhere.
-      const bool ed = std::isfinite(r.kn_crossover_ed);
-      const double k = ed ? r.kn_crossover_ed : r.kn_crossover_chute;
-      if (!std::isfinite(k)) continue;
-      ++found;
-      used.push_back(r.run);
-      all = all && k / expected < 3.0 && expected / k < 3.0;
-      ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + (ed ? " (ED rate" : " (the chute's rate") +
-            (ed && std::isfinite(r.kn_crossover_chute) ? "; " + fmt_g(r.kn_crossover_chute, 3) + " with the chute's" : "") +
-            "; published " + fmt_g(expected, 2) + ", from the k_n = " + fmt_g(r.run->kn, 2) + " run at phi " +
-            fmt_g(r.run->phi, 4) + "); ";
-    }
-    if (found == 2) {
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = geometries(used) + ev;
-    } else if (found) {
-      c.evidence = geometries(used) + ev + "the other angle not measured";
-    }
-    claims.push_back(c);
-  }
-  {
-    Claim c{"B_ij change by less than 20 % when k_n goes from 2e5 to 2e8", Verdict::not_measured,
-            "needs steady chutes at 2e5 and 2e8 at one angle"};
-    std::string ev;
-    bool all = true;
-    std::vector<const ChuteRun*> used;
-    for (const auto* soft : chute_at([](const ChuteRun& x) { return near_kn(x.kn, 2e5); }))
-      for (const auto* hard : chute_at([](const ChuteRun& x) { return near_kn(x.kn, 2e8); })) {
-        if (hard->theta != soft->theta || hard->geometry != soft->geometry) continue;
-        used.insert(used.end(), {soft, hard});
-        ev += "theta=" + fmt_g(soft->theta) + ":";
-        for (const auto& [name, m] : {std::pair{"Byy", &Bagnold::yy}, std::pair{"Bxy", &Bagnold::xy},
-                                      std::pair{"Bxx", &Bagnold::xx}, std::pair{"Bzz", &Bagnold::zz}}) {
-          const Estimate r = ratio(hard->B.*m, soft->B.*m);
-          all = all && std::fabs(r.mean - 1.0) < 0.2;
-          ev += std::string(" ") + name + " " + pm_text(r);
-        }
-        ev += "; ";
-      }
-    if (!used.empty()) {
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = geometries(used) + "B(2e8)/B(2e5) " + ev;
-    }
-    claims.push_back(c);
-  }
-  {
-    Claim c{"DE (k_n = 2e5 and 2e8) and ED agree in the dense region, and theory with both (within 40 % normal, 20 % shear; DE/ED slab by slab at the chute's phi)",
-            Verdict::not_measured, "needs steady chutes at 2e5 and 2e8 inside the ED phi range"};
-    std::string ev;
-    bool all = true, soft = false, hard = false;
-    std::vector<const ChuteRun*> used;
-    for (const auto& r : rows) {
-      const bool is_soft = near_kn(r.run->kn, 2e5), is_hard = near_kn(r.run->kn, 2e8);
-      if (!(is_soft || is_hard) || !std::isfinite(r.de_over_ed_slabs.yy.mean)) continue;
-      soft = soft || is_soft;
-      hard = hard || is_hard;
-      used.push_back(r.run);
-      const Estimate yy = r.de_over_ed_slabs.yy, xy = r.de_over_ed_slabs.xy;
-      all = all && std::fabs(yy.mean - 1) <= 0.4 && std::fabs(xy.mean - 1) <= 0.2;
-      ev += "theta=" + fmt_g(r.run->theta) + " kn=" + fmt_g(r.run->kn, 2) + ": DE/ED Byy " + pm_text(yy) + ", Bxy " +
-            pm_text(xy) + "; ";
-      // Theory needs ED's g_c at the bulk phi, which the slabs' comparison
-      // does not: a bulk mean outside the ED sweep has none.
-      const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
-      if (std::isfinite(gc.mean) && gc.mean > 0) {
-        const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
-        const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
-        all = all && std::fabs(th_de_yy - 1) <= 0.4 && std::fabs(th_de_xy - 1) <= 0.2;
-        ev += "theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
-      } else {
-        ev += "theory/DE not measured (bulk phi " + fmt_g(r.run->phi, 4) + " outside the ED sweep); ";
-      }
-    }
-    if (soft && hard) {
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = geometries(used) + ev;
-    } else if (!used.empty()) {
-      c.evidence = geometries(used) + ev + (soft ? "no 2e8 run" : "no 2e5 run") + " inside the ED phi range";
-    }
-    claims.push_back(c);
-  }
-  {
-    // "~0.2": read as 0.15 <= ratio <= 0.25 (a quarter either side).
-    const auto runs = chute_at([](const ChuteRun& c) { return near_kn(c.kn, 2e5); });
-    Claim c = chute_claim("force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5, even at 21 deg (0.15-0.25)",
-                          "no steady chute at k_n = 2e5", runs,
-                          [](const ChuteRun& r) { return r.force_ratio.mean >= 0.15 && r.force_ratio.mean <= 0.25; },
-                          [](const ChuteRun& r) { return pm_text(r.force_ratio); });
-    if (!runs.empty() && std::none_of(runs.begin(), runs.end(), [](auto* r) { return std::fabs(r->theta - 21) < 1e-6; }))
-      c.evidence += "(no 21 deg run)";
-    claims.push_back(c);
-  }
-  {
-    Claim c{"theory with the measured g_c within 40 % (normal) and 20 % (shear) of ED",
-            Verdict::not_measured, "no complete ED run"};
-    double worst_normal = 0, worst_shear = 0;
-    int count = 0;
-    for (const auto& a : agreements(s)) {
-      if (a.comparison != "theory/ED" || !std::isfinite(a.ratio.mean)) continue;
-      ++count;
-      double& worst = a.quantity == "Bxy" ? worst_shear : worst_normal;
-      worst = std::max(worst, std::fabs(a.ratio.mean - 1.0));
-    }
-    if (count) {
-      c.verdict = worst_normal <= 0.4 && worst_shear <= 0.2 ? Verdict::held : Verdict::not_held;
-      c.evidence = "largest deviation: normal " + fmt_g(100 * worst_normal, 3) + " %, shear " +
-                   fmt_g(100 * worst_shear, 3) + " % over " + std::to_string(count / 4) + " ED runs";
-    }
-    claims.push_back(c);
-  }
+std::string z_text(const ChuteRun& r) { return "Z=" + pm_text(r.Z); }
+
+// What a claim that finds no steady chute has instead: the runs that are not
+// steady, with their Z and why they are not believed.
+template <class Pred>
+std::string without_steady(const Study& s, std::string text, Pred pred) {
+  std::string seen;
+  for (const auto& c : s.chute)
+    if (c.engine == "lammps" && !c.believed() && pred(c) && std::isfinite(c.Z.mean))
+      seen += (seen.empty() ? "" : "; ") + std::string("theta=") + fmt_g(c.theta) + ": " + z_text(c) + ", " +
+              c.rejection();
+  return seen.empty() ? text : text + " (not steady: " + seen + ")";
+}
+
+// Z at the stiffest spring: below 1 above 21 deg, below 1.5 at 21 deg.
+Claim claim_z_above_21(const Study& s) {
+  const auto at = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && c.theta > 21.0; };
+  return chute_claim("mean coordination number Z < 1 at k_n = 2e8 for theta > 21 deg",
+                     without_steady(s, "no steady chute at k_n = 2e8, theta > 21 deg", at), believed_chutes(s, at),
+                     [](const ChuteRun& r) { return r.Z.mean < 1.0; }, z_text);
+}
+
+Claim claim_z_at_21(const Study& s) {
+  const auto at = [](const ChuteRun& c) { return near_kn(c.kn, 2e8) && std::fabs(c.theta - 21) < 1e-6; };
+  return chute_claim("at theta = 21 deg, Z < 1.5 at k_n = 2e8",
+                     without_steady(s, "no steady chute at k_n = 2e8, theta = 21 deg", at), believed_chutes(s, at),
+                     [](const ChuteRun& r) { return r.Z.mean < 1.5; }, z_text);
+}
+
+std::vector<const EdRun*> sheared_runs(const Study& s) {
   std::vector<const EdRun*> sheared;
   for (const auto& e : s.ed)
     if (usable(e.status) && e.en < 1.0 && e.shear > 0) sheared.push_back(&e);
-  {
-    Claim c{"sheared g_c is 10-100x the equilibrium (Torquato) value", Verdict::not_measured, "no complete ED run"};
-    double lo = INFINITY, hi = 0;
-    for (const auto* e : sheared) {
-      if (!(e->gc_collision.mean > 0)) continue;
-      const double r = e->gc_collision.mean / theory::gc_torquato(e->phi);
-      lo = std::min(lo, r);
-      hi = std::max(hi, r);
-    }
-    if (hi > 0) {
-      c.verdict = lo >= 10 && hi <= 100 ? Verdict::held : Verdict::not_held;
-      c.evidence = "g_c(ED collisions)/g_c(Torquato) from " + fmt_g(lo, 3) + " to " + fmt_g(hi, 3);
-    }
-    claims.push_back(c);
-  }
-  {
-    // The study's two estimates: the collision rate (Enskog's chi) and g(r)
-    // extrapolated to contact from 60 bins on d < r < 3d. The structural pair
-    // of shared/SPEC.md (fine histogram, flux) is reported beside it.
-    Claim c{"the two g_c estimates agree within 10 % (the study's: collision rate vs g(r) at contact from 60 bins)",
-            Verdict::not_measured, "no complete ED run"};
-    bool all = true;
-    std::string ev;
-    for (const auto* e : sheared) {
-      if (!(e->gc_collision.mean > 0) || !std::isfinite(e->gc_rdf.mean)) continue;
-      const double r = e->gc_collision.mean / e->gc_rdf.mean;
-      all = all && std::fabs(r - 1) <= 0.1;
-      ev += "phi=" + fmt_g(e->phi, 3) + " N=" + std::to_string(e->n) + ": collision/g(r) " + fmt_g(r, 3);
-      if (std::isfinite(e->gc_flux.mean) && std::isfinite(e->gc_rdf_fine.mean))
-        ev += ", structural: fine histogram/flux " + fmt_g(e->gc_rdf_fine.mean / e->gc_flux.mean, 3) +
-              (std::fabs(e->gc_rdf_fine.mean / e->gc_flux.mean - 1) <= 0.1 ? " (agree)" : " (histogram does not resolve the peak)") +
-              ", collision/flux " + fmt_g(e->gc_collision.mean / e->gc_flux.mean, 3);
-      ev += "; ";
-    }
-    if (!ev.empty()) {
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = ev;
-    }
-    claims.push_back(c);
-  }
-  {
-    Claim c{"B_xx = B_yy within 1 % (or within the errors: 95 % family-wise) and B_zz < B_yy (ED)",
-            Verdict::not_measured, "no complete ED run"};
-    std::vector<const EdRun*> runs;
-    for (const auto& e : s.ed)
-      if (usable(e.status) && std::isfinite(e.B.xx.mean)) runs.push_back(&e);
-    if (!runs.empty()) {
-      const double z = familywise_z(static_cast<int>(runs.size()));
-      bool all = true;
-      double worst = 0, worst_sigma = 0;
-      for (const auto* e : runs) {
-        // The run's own block ratio where it has one (correlated errors);
-        // else B_xx/B_yy with the two errors taken as independent.
-        const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.err);
-        const auto r = own ? e->Bxx_over_Byy : ratio(e->B.xx, e->B.yy);
-        const double dev = std::fabs(r.mean - 1.0);
-        if (dev > worst) worst = dev, worst_sigma = dev / r.err;
-        all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;
-      }
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % (" + fmt_g(worst_sigma, 3) +
-                   " sigma) over " + std::to_string(runs.size()) + " runs (errors band " + fmt_g(z, 3) + " sigma)";
-    }
-    claims.push_back(c);
-  }
-  {
-    Claim c{"the sheared states are random (Q6 < 0.05, in-plane q6 < 0.01) and N = 2048 agrees with N = 500 within 2 %",
-            Verdict::not_measured, "no complete ED run"};
-    if (!sheared.empty()) {
-      double q6max = 0, Q6max = 0;
-      for (const auto* e : sheared) Q6max = std::max(Q6max, e->Q6), q6max = std::max(q6max, e->q6);
-      bool sizes = false, sizes_ok = true;
-      std::string ev = "largest Q6 " + fmt_g(Q6max, 3) + ", largest q6 " + fmt_g(q6max, 3) + "; ";
-      for (const auto* big : sheared)
-        for (const auto* small : sheared)
-          if (big->n == 2048 && small->n == 500 && std::fabs(big->phi - small->phi) < 1e-9) {
-            sizes = true;
-            const Estimate r = ratio(big->B.yy, small->B.yy);
-            sizes_ok = sizes_ok && (std::fabs(r.mean - 1) <= 0.02 || std::fabs(r.mean - 1) <= 1.96 * r.err);
-            ev += "phi=" + fmt_g(big->phi, 3) + ": B_yy(2048)/B_yy(500) " + pm_text(r) + "; ";
-          }
-      if (!sizes) ev += "no N = 2048 run beside an N = 500 one";
-      c.verdict = Q6max < 0.05 && q6max < 0.01 && sizes && sizes_ok ? Verdict::held : Verdict::not_held;
-      if (Q6max < 0.05 && q6max < 0.01 && !sizes) c.verdict = Verdict::not_measured;
-      c.evidence = ev;
-    }
-    claims.push_back(c);
-  }
-  {
-    Claim c{"ED fails (overlaps or collapse) above phi = 0.58 while DE reaches phi ~0.59",
-            Verdict::not_measured, "no ED run at phi >= 0.58 or no steady chute"};
-    bool ed_fails = true, any_dense = false, below_ok = true;
-    std::string ev;
-    for (const auto& e : s.ed) {
-      if (!(e.shear > 0) || e.tc_model()) continue;
-      if (e.phi >= 0.58 - 1e-9) {
-        any_dense = true;
-        const bool failed = e.status == status::collapsed || e.overlaps > 0;
-        ed_fails = ed_fails && failed;
-        ev += "ED phi=" + fmt_g(e.phi, 3) + " N=" + std::to_string(e.n) + ": " + e.status + "; ";
-      } else {
-        below_ok = below_ok && usable(e.status);
-      }
-    }
-    double de_max = 0;
-    const ChuteRun* densest = nullptr;
-    for (const auto* r : chute_at([](const ChuteRun&) { return true; }))
-      if (r->phi > de_max) de_max = r->phi, densest = r;
-    if (any_dense && densest) {
-      c.verdict = ed_fails && below_ok && de_max >= 0.585 ? Verdict::held : Verdict::not_held;
-      c.evidence = ev + (below_ok ? "every ED run below 0.58 usable; " : "an ED run below 0.58 failed too; ") +
-                   geometries({densest}) + "densest steady chute phi " + fmt_g(de_max, 4) + " (theta=" +
-                   fmt_g(densest->theta) + ", kn=" + fmt_g(densest->kn, 2) + ")";
-    }
-    claims.push_back(c);
-  }
-  {
-    std::vector<const ChuteRun*> runs;
-    for (const auto& run : s.chute)
-      if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
-    Claim c{"B_xy/B_yy = tan(theta) in every steady chute (within the errors: 95 % family-wise)", Verdict::not_measured,
-            "no steady chute"};
-    if (!runs.empty()) {
-      const double z = familywise_z(static_cast<int>(runs.size()));
-      bool all = true;
-      std::string ev = geometries(runs) + "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
-      for (const auto* r : runs) {
-        all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.err;
-        ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) + "+-" +
-              fmt_g(r->tan_theta_check.err, 2) + "; ";
-      }
-      c.verdict = all ? Verdict::held : Verdict::not_held;
-      c.evidence = ev;
-    }
-    claims.push_back(c);
-  }
-  return claims;
+  return sheared;
 }
 
+// The binary-collision crossover stiffness per angle, against the published ones.
+Claim claim_crossover(const std::vector<StiffnessRow>& rows) {
+  // "near": within a factor 3 (half a decade) of the published stiffness.
+  Claim c{"binary-collision crossover t_c nu_c = 1 near k_n = 1.5e4 at 25 deg and near 2e6 at 21 deg (within a factor 3; nu_c from ED at the chute's phi and gammadot, else the chute's own rate of new contacts)",
+          Verdict::not_measured, "needs steady chutes at 21 and 25 deg with a collision rate (ED's at their phi, or their own)"};
+  const auto stiff = stiffest_per_angle(rows);
+  std::string ev;
+  bool all = true;
+  int found = 0;
+  std::vector<const ChuteRun*> used;
+  for (const auto& [theta, expected] : {std::pair{25.0, 1.5e4}, std::pair{21.0, 2e6}}) {
+    const auto it = stiff.find(theta);
+    if (it == stiff.end()) continue;
+    const StiffnessRow& r = *it->second;
+    // ED's rate where the chute's phi is inside the ED sweep (the hard-sphere
+    // rate the crossover is defined with); the chute's own rate elsewhere.
+    const bool ed = std::isfinite(r.kn_crossover_ed);
+    const double k = ed ? r.kn_crossover_ed : r.kn_crossover_chute;
+    if (!std::isfinite(k)) continue;
+    ++found;
+    used.push_back(r.run);
+    all = all && k / expected < 3.0 && expected / k < 3.0;
+    ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + (ed ? " (ED rate" : " (the chute's rate") +
+          (ed && std::isfinite(r.kn_crossover_chute) ? "; " + fmt_g(r.kn_crossover_chute, 3) + " with the chute's" : "") +
+          "; published " + fmt_g(expected, 2) + ", from the k_n = " + fmt_g(r.run->kn, 2) + " run at phi " +
+          fmt_g(r.run->phi, 4) + "); ";
+  }
+  if (found == 2) {
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = geometries(used) + ev;
+  } else if (found) {
+    c.evidence = geometries(used) + ev + "the other angle not measured";
+  }
+  return c;
+}
+
+// B_ij between the softest and the stiffest spring, per angle.
+Claim claim_b_vs_kn(const Study& s) {
+  Claim c{"B_ij change by less than 20 % when k_n goes from 2e5 to 2e8", Verdict::not_measured,
+          "needs steady chutes at 2e5 and 2e8 at one angle"};
+  std::string ev;
+  bool all = true;
+  std::vector<const ChuteRun*> used;
+  for (const auto* soft : believed_chutes(s, [](const ChuteRun& x) { return near_kn(x.kn, 2e5); }))
+    for (const auto* hard : believed_chutes(s, [](const ChuteRun& x) { return near_kn(x.kn, 2e8); })) {
+      if (hard->theta != soft->theta || hard->geometry != soft->geometry) continue;
+      used.insert(used.end(), {soft, hard});
+      ev += "theta=" + fmt_g(soft->theta) + ":";
+      for (const auto& [name, m] : {std::pair{"Byy", &Bagnold::yy}, std::pair{"Bxy", &Bagnold::xy},
+                                    std::pair{"Bxx", &Bagnold::xx}, std::pair{"Bzz", &Bagnold::zz}}) {
+        const Estimate r = ratio(hard->B.*m, soft->B.*m);
+        all = all && std::fabs(r.mean - 1.0) < 0.2;
+        ev += std::string(" ") + name + " " + pm_text(r);
+      }
+      ev += "; ";
+    }
+  if (!used.empty()) {
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = geometries(used) + "B(2e8)/B(2e5) " + ev;
+  }
+  return c;
+}
+
+// DE against ED slab by slab at 2e5 and 2e8, and theory against DE.
+Claim claim_de_ed_theory(const Study& s, const std::vector<StiffnessRow>& rows) {
+  Claim c{"DE (k_n = 2e5 and 2e8) and ED agree in the dense region, and theory with both (within 40 % normal, 20 % shear; DE/ED slab by slab at the chute's phi)",
+          Verdict::not_measured, "needs steady chutes at 2e5 and 2e8 inside the ED phi range"};
+  std::string ev;
+  bool all = true, soft = false, hard = false;
+  std::vector<const ChuteRun*> used;
+  for (const auto& r : rows) {
+    const bool is_soft = near_kn(r.run->kn, 2e5), is_hard = near_kn(r.run->kn, 2e8);
+    if (!(is_soft || is_hard) || !std::isfinite(r.de_over_ed_slabs.yy.mean)) continue;
+    soft = soft || is_soft;
+    hard = hard || is_hard;
+    used.push_back(r.run);
+    const Estimate yy = r.de_over_ed_slabs.yy, xy = r.de_over_ed_slabs.xy;
+    all = all && std::fabs(yy.mean - 1) <= 0.4 && std::fabs(xy.mean - 1) <= 0.2;
+    ev += "theta=" + fmt_g(r.run->theta) + " kn=" + fmt_g(r.run->kn, 2) + ": DE/ED Byy " + pm_text(yy) + ", Bxy " +
+          pm_text(xy) + "; ";
+    // Theory needs ED's g_c at the bulk phi, which the slabs' comparison
+    // does not: a bulk mean outside the ED sweep has none.
+    const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
+    if (std::isfinite(gc.mean) && gc.mean > 0) {
+      const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
+      const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
+      all = all && std::fabs(th_de_yy - 1) <= 0.4 && std::fabs(th_de_xy - 1) <= 0.2;
+      ev += "theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
+    } else {
+      ev += "theory/DE not measured (bulk phi " + fmt_g(r.run->phi, 4) + " outside the ED sweep); ";
+    }
+  }
+  if (soft && hard) {
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = geometries(used) + ev;
+  } else if (!used.empty()) {
+    c.evidence = geometries(used) + ev + (soft ? "no 2e8 run" : "no 2e5 run") + " inside the ED phi range";
+  }
+  return c;
+}
+
+// The force ratio at 2e5.
+Claim claim_force_ratio(const Study& s) {
+  // "~0.2": read as 0.15 <= ratio <= 0.25 (a quarter either side).
+  const auto runs = believed_chutes(s, [](const ChuteRun& c) { return near_kn(c.kn, 2e5); });
+  Claim c = chute_claim("force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5, even at 21 deg (0.15-0.25)",
+                        "no steady chute at k_n = 2e5", runs,
+                        [](const ChuteRun& r) { return r.force_ratio.mean >= 0.15 && r.force_ratio.mean <= 0.25; },
+                        [](const ChuteRun& r) { return pm_text(r.force_ratio); });
+  if (!runs.empty() && std::none_of(runs.begin(), runs.end(), [](auto* r) { return std::fabs(r->theta - 21) < 1e-6; }))
+    c.evidence += "(no 21 deg run)";
+  return c;
+}
+
+// Theory with the measured g_c against ED.
+Claim claim_theory_vs_ed(const Study& s) {
+  Claim c{"theory with the measured g_c within 40 % (normal) and 20 % (shear) of ED",
+          Verdict::not_measured, "no complete ED run"};
+  double worst_normal = 0, worst_shear = 0;
+  int count = 0;
+  for (const auto& a : agreements(s)) {
+    if (a.comparison != "theory/ED" || !std::isfinite(a.ratio.mean)) continue;
+    ++count;
+    double& worst = a.quantity == "Bxy" ? worst_shear : worst_normal;
+    worst = std::max(worst, std::fabs(a.ratio.mean - 1.0));
+  }
+  if (count) {
+    c.verdict = worst_normal <= 0.4 && worst_shear <= 0.2 ? Verdict::held : Verdict::not_held;
+    c.evidence = "largest deviation: normal " + fmt_g(100 * worst_normal, 3) + " %, shear " +
+                 fmt_g(100 * worst_shear, 3) + " % over " + std::to_string(count / 4) + " ED runs";
+  }
+  return c;
+}
+
+// Sheared g_c against the equilibrium (Torquato) value.
+Claim claim_gc_vs_equilibrium(const std::vector<const EdRun*>& sheared) {
+  Claim c{"sheared g_c is 10-100x the equilibrium (Torquato) value", Verdict::not_measured, "no complete ED run"};
+  double lo = INFINITY, hi = 0;
+  for (const auto* e : sheared) {
+    if (!(e->gc_collision.mean > 0)) continue;
+    const double r = e->gc_collision.mean / theory::gc_torquato(e->phi);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  if (hi > 0) {
+    c.verdict = lo >= 10 && hi <= 100 ? Verdict::held : Verdict::not_held;
+    c.evidence = "g_c(ED collisions)/g_c(Torquato) from " + fmt_g(lo, 3) + " to " + fmt_g(hi, 3);
+  }
+  return c;
+}
+
+// The two g_c estimates of the study.
+Claim claim_gc_estimates(const std::vector<const EdRun*>& sheared) {
+  // The study's two estimates: the collision rate (Enskog's chi) and g(r)
+  // extrapolated to contact from 60 bins on d < r < 3d. The structural pair
+  // of shared/SPEC.md (fine histogram, flux) is reported beside it.
+  Claim c{"the two g_c estimates agree within 10 % (the study's: collision rate vs g(r) at contact from 60 bins)",
+          Verdict::not_measured, "no complete ED run"};
+  bool all = true;
+  std::string ev;
+  for (const auto* e : sheared) {
+    if (!(e->gc_collision.mean > 0) || !std::isfinite(e->gc_rdf.mean)) continue;
+    const double r = e->gc_collision.mean / e->gc_rdf.mean;
+    all = all && std::fabs(r - 1) <= 0.1;
+    ev += "phi=" + fmt_g(e->phi, 3) + " N=" + std::to_string(e->n) + ": collision/g(r) " + fmt_g(r, 3);
+    if (std::isfinite(e->gc_flux.mean) && std::isfinite(e->gc_rdf_fine.mean))
+      ev += ", structural: fine histogram/flux " + fmt_g(e->gc_rdf_fine.mean / e->gc_flux.mean, 3) +
+            (std::fabs(e->gc_rdf_fine.mean / e->gc_flux.mean - 1) <= 0.1 ? " (agree)" : " (histogram does not resolve the peak)") +
+            ", collision/flux " + fmt_g(e->gc_collision.mean / e->gc_flux.mean, 3);
+    ev += "; ";
+  }
+  if (!ev.empty()) {
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = ev;
+  }
+  return c;
+}
+
+// ED normal stress differences.
+Claim claim_normal_stresses(const Study& s) {
+  Claim c{"B_xx = B_yy within 1 % (or within the errors: 95 % family-wise) and B_zz < B_yy (ED)",
+          Verdict::not_measured, "no complete ED run"};
+  std::vector<const EdRun*> runs;
+  for (const auto& e : s.ed)
+    if (usable(e.status) && std::isfinite(e.B.xx.mean)) runs.push_back(&e);
+  if (!runs.empty()) {
+    const double z = familywise_z(static_cast<int>(runs.size()));
+    bool all = true;
+    double worst = 0, worst_sigma = 0;
+    for (const auto* e : runs) {
+      // The run's own block ratio where it has one (correlated errors);
+      // else B_xx/B_yy with the two errors taken as independent.
+      const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.err);
+      const auto r = own ? e->Bxx_over_Byy : ratio(e->B.xx, e->B.yy);
+      const double dev = std::fabs(r.mean - 1.0);
+      if (dev > worst) worst = dev, worst_sigma = dev / r.err;
+      all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;
+    }
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % (" + fmt_g(worst_sigma, 3) +
+                 " sigma) over " + std::to_string(runs.size()) + " runs (errors band " + fmt_g(z, 3) + " sigma)";
+  }
+  return c;
+}
+
+// Order parameters and system size of the sheared ED states.
+Claim claim_random_and_size(const std::vector<const EdRun*>& sheared) {
+  Claim c{"the sheared states are random (Q6 < 0.05, in-plane q6 < 0.01) and N = 2048 agrees with N = 500 within 2 %",
+          Verdict::not_measured, "no complete ED run"};
+  if (!sheared.empty()) {
+    double q6max = 0, Q6max = 0;
+    for (const auto* e : sheared) Q6max = std::max(Q6max, e->Q6), q6max = std::max(q6max, e->q6);
+    bool sizes = false, sizes_ok = true;
+    std::string ev = "largest Q6 " + fmt_g(Q6max, 3) + ", largest q6 " + fmt_g(q6max, 3) + "; ";
+    for (const auto* big : sheared)
+      for (const auto* small : sheared)
+        if (big->n == 2048 && small->n == 500 && std::fabs(big->phi - small->phi) < 1e-9) {
+          sizes = true;
+          const Estimate r = ratio(big->B.yy, small->B.yy);
+          sizes_ok = sizes_ok && (std::fabs(r.mean - 1) <= 0.02 || std::fabs(r.mean - 1) <= 1.96 * r.err);
+          ev += "phi=" + fmt_g(big->phi, 3) + ": B_yy(2048)/B_yy(500) " + pm_text(r) + "; ";
+        }
+    if (!sizes) ev += "no N = 2048 run beside an N = 500 one";
+    c.verdict = Q6max < 0.05 && q6max < 0.01 && sizes && sizes_ok ? Verdict::held : Verdict::not_held;
+    if (Q6max < 0.05 && q6max < 0.01 && !sizes) c.verdict = Verdict::not_measured;
+    c.evidence = ev;
+  }
+  return c;
+}
+
+// Where ED fails and how dense DE gets.
+Claim claim_ed_fails(const Study& s) {
+  Claim c{"ED fails (overlaps or collapse) above phi = 0.58 while DE reaches phi ~0.59",
+          Verdict::not_measured, "no ED run at phi >= 0.58 or no steady chute"};
+  bool ed_fails = true, any_dense = false, below_ok = true;
+  std::string ev;
+  for (const auto& e : s.ed) {
+    if (!(e.shear > 0) || e.tc_model()) continue;
+    if (e.phi >= 0.58 - 1e-9) {
+      any_dense = true;
+      const bool failed = e.status == status::collapsed || e.overlaps > 0;
+      ed_fails = ed_fails && failed;
+      ev += "ED phi=" + fmt_g(e.phi, 3) + " N=" + std::to_string(e.n) + ": " + e.status + "; ";
+    } else {
+      below_ok = below_ok && usable(e.status);
+    }
+  }
+  double de_max = 0;
+  const ChuteRun* densest = nullptr;
+  for (const auto* r : believed_chutes(s, [](const ChuteRun&) { return true; }))
+    if (r->phi > de_max) de_max = r->phi, densest = r;
+  if (any_dense && densest) {
+    c.verdict = ed_fails && below_ok && de_max >= 0.585 ? Verdict::held : Verdict::not_held;
+    c.evidence = ev + (below_ok ? "every ED run below 0.58 usable; " : "an ED run below 0.58 failed too; ") +
+                 geometries({densest}) + "densest steady chute phi " + fmt_g(de_max, 4) + " (theta=" +
+                 fmt_g(densest->theta) + ", kn=" + fmt_g(densest->kn, 2) + ")";
+  }
+  return c;
+}
+
+// Momentum balance of every steady chute.
+Claim claim_tan_theta(const Study& s) {
+  std::vector<const ChuteRun*> runs;
+  for (const auto& run : s.chute)
+    if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
+  Claim c{"B_xy/B_yy = tan(theta) in every steady chute (within the errors: 95 % family-wise)", Verdict::not_measured,
+          "no steady chute"};
+  if (!runs.empty()) {
+    const double z = familywise_z(static_cast<int>(runs.size()));
+    bool all = true;
+    std::string ev = geometries(runs) + "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
+    for (const auto* r : runs) {
+      all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.err;
+      ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) + "+-" +
+            fmt_g(r->tan_theta_check.err, 2) + "; ";
+    }
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = ev;
+  }
+  return c;
+}
+
+}  // namespace
+
+// One function per claim of the study; the report lists them in this order.
+std::vector<Claim> verdicts(const Study& s) {
+  const auto rows = stiffness_rows(s);
+  const auto sheared = sheared_runs(s);
+  return {claim_z_above_21(s),           claim_z_at_21(s),
+          claim_crossover(rows),         claim_b_vs_kn(s),
+          claim_de_ed_theory(s, rows),   claim_force_ratio(s),
+          claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
+          claim_gc_estimates(sheared),   claim_normal_stresses(s),
+          claim_random_and_size(sheared), claim_ed_fails(s),
+          claim_tan_theta(s)};
+}
 }  // namespace bagnold::analysis
