@@ -25,22 +25,30 @@ trap cleanup EXIT
 short=(--theta 24 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12)
 
 # Waits until the LAMMPS child in session $1 (started by setsid) has written
-# thermo output (it is mid-run), then kills every process group of the
-# session with -9 (a campaign runs each run in a group of its own); sets
-# engine_dir to the engine's working folder.
-kill_mid_run() {
-  local session="$1" pid=""
+# thermo output (it is mid-run); sets engine_pid, engine_dir (its working
+# folder) and chute_pid (the bagnold that started it).
+engine_mid_run() {
+  local session="$1"
+  engine_pid=""
   engine_dir=""
   for _ in $(seq 1 1200); do  # up to 120 s on a loaded machine
-    pid="$(pgrep -s "$session" -x bagnold-lmp | head -1 || true)"
-    if [[ -n "$pid" ]]; then
-      engine_dir="$(readlink "/proc/$pid/cwd" || true)"
+    engine_pid="$(pgrep -s "$session" -x bagnold-lmp | head -1 || true)"
+    if [[ -n "$engine_pid" ]]; then
+      engine_dir="$(readlink "/proc/$engine_pid/cwd" || true)"
       [[ -n "$engine_dir" ]] && grep -q '^ *Step' "$engine_dir/log.lammps" 2>/dev/null && break
     fi
-    kill -0 "$session" 2>/dev/null || { echo "run ended before the kill: test is not testing"; exit 1; }
+    kill -0 "$session" 2>/dev/null || { echo "run ended before the signal: test is not testing"; exit 1; }
     sleep 0.1
   done
-  [[ -n "$pid" ]] || { echo "no LAMMPS child in session $session"; exit 1; }
+  [[ -n "$engine_pid" ]] || { echo "no LAMMPS child in session $session"; exit 1; }
+  chute_pid="$(pgrep -s "$session" -x bagnold | head -1 || true)"
+}
+
+# The engine of session $1 mid-run, then every process group of the session
+# killed with -9 (a campaign runs each run in a group of its own).
+kill_mid_run() {
+  local session="$1"
+  engine_mid_run "$session"
   for group in $(ps -o pgid= -s "$session" | sort -u); do kill -9 -- -"$group" 2>/dev/null || true; done
   wait "$session" 2>/dev/null || true
   for _ in $(seq 1 50); do pgrep -s "$session" >/dev/null || break; sleep 0.1; done
@@ -94,21 +102,9 @@ mkdir -p "$work/b-report" && cp "$out/$id.h5" "$work/b-report/"
 if find "$out" -maxdepth 1 -name '*tmp*' | grep -q .; then echo "B: temporary result left"; ls -la "$out"; exit 1; fi
 
 # ----- C: a signal to bagnold alone, not to its group -----
-# Waits for the engine of session $1 to be mid-run; sets chute_pid, engine_pid.
-engine_mid_run() {
-  local session="$1"
-  engine_pid=""
-  for _ in $(seq 1 1200); do
-    engine_pid="$(pgrep -s "$session" -x bagnold-lmp | head -1 || true)"
-    if [[ -n "$engine_pid" ]]; then
-      engine_dir="$(readlink "/proc/$engine_pid/cwd" || true)"
-      [[ -n "$engine_dir" ]] && grep -q '^ *Step' "$engine_dir/log.lammps" 2>/dev/null && break
-    fi
-    kill -0 "$session" 2>/dev/null || { echo "C: run ended before the signal: test is not testing"; exit 1; }
-    sleep 0.1
-  done
-  chute_pid="$(pgrep -s "$session" -x bagnold | head -1 || true)"
-  [[ -n "$engine_pid" && -n "$chute_pid" ]] || { echo "C: no bagnold chute / LAMMPS in session $session"; exit 1; }
+# bagnold chute must not lead its group here: the signal goes to it alone.
+not_leader() {
+  [[ -n "$chute_pid" ]] || { echo "C: no bagnold chute in the session"; exit 1; }
   [[ "$(ps -o pgid= -p "$chute_pid" | tr -d ' ')" != "$chute_pid" ]] || { echo "C: bagnold leads its group"; exit 1; }
 }
 gone_within() {  # pid, seconds
@@ -121,6 +117,7 @@ export TMPDIR="$work/c/tmp" && mkdir -p "$TMPDIR"
 setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/x.h5' >/dev/null 2>'$work/c/term.err'; echo \$? >'$work/c/term.rc'" &
 leader=$!
 engine_mid_run "$leader"
+not_leader
 kill -TERM "$chute_pid"
 gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived SIGTERM to bagnold chute"; exit 1; }
 wait "$leader" || true
@@ -132,6 +129,7 @@ grep -q 'stopped by Terminated' "$work/c/term.err" || { echo "C: no 'stopped by'
 setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/y.h5' >/dev/null 2>&1; true" &
 leader=$!
 engine_mid_run "$leader"
+not_leader
 kill -KILL "$chute_pid"
 gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived kill -9 of bagnold chute (orphan engine)"; exit 1; }
 wait "$leader" || true
