@@ -49,6 +49,20 @@ void write_ed(const fs::path& dir, double phi, double gc, double scale, const ch
   w.commit();
 }
 
+// write_ed's run with ED's collision rate per particle per 1/gammadot added.
+void write_ed_with_rate(const fs::path& dir, double phi, double gc, double rate) {
+  write_ed(dir, phi, gc, 1.0);
+  const auto path = (dir / ("ed_" + std::to_string(phi) + ".h5")).string();
+  const a::ResultFile r = a::ResultFile::read(path);
+  a::ResultWriter w(path, "ed");
+  w.set_status("complete");
+  for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
+  for (const auto& [k, v] : r.summary()) w.summary(k, v);
+  w.summary("collision_rate", rate);
+  w.summary("collision_rate_err", 0.0);
+  w.commit();
+}
+
 void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
                  double Z, double fr, double tan_check = 1.0, double kn_start = 0,
                  const char* status = a::status::steady) {
@@ -361,19 +375,8 @@ TEST_F(StudyTest, NormalStressRatioUsesTheRunsOwnBlockError) {
 // slab: each bulk slab's B against ED at that slab's phi. Expected values are
 // computed here from the closed forms.
 TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
-  auto ed = [&](double phi, double gc, double rate) {
-    write_ed(dir, phi, gc, 1.0);
-    a::ResultFile r = a::ResultFile::read((dir / ("ed_" + std::to_string(phi) + ".h5")).string());
-    a::ResultWriter w((dir / ("ed_" + std::to_string(phi) + ".h5")).string(), "ed");
-    w.set_status("complete");
-    for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
-    for (const auto& [k, v] : r.summary()) w.summary(k, v);
-    w.summary("collision_rate", rate);
-    w.summary("collision_rate_err", 0.0);
-    w.commit();
-  };
-  ed(0.54, 60.0, 150.0);
-  ed(0.56, 150.0, 250.0);
+  write_ed_with_rate(dir, 0.54, 60.0, 150.0);
+  write_ed_with_rate(dir, 0.56, 150.0, 250.0);
   const auto lo = bagnold::theory::bagnold_coefficients(0.54, 60.0, 0.9, 0.9);
   const auto hi = bagnold::theory::bagnold_coefficients(0.56, 150.0, 0.9, 0.9);
   auto ed_byy = [&](double phi) {
@@ -535,18 +538,8 @@ TEST_F(StudyTest, StiffnessRowsWithUnbelievedChutesFlagThem) {
 // the chute's phi where ED covers it, with the chute's own rate of new
 // contacts where it does not (the dense 21 deg chutes lie above ED's sweep).
 TEST_F(StudyTest, CrossoverUsesTheChutesOwnRateOutsideTheEdSweep) {
-  for (const auto& [phi, rate] : {std::pair{0.54, 150.0}, std::pair{0.56, 250.0}}) {
-    write_ed(dir, phi, 60.0, 1.0);
-    const auto path = (dir / ("ed_" + std::to_string(phi) + ".h5")).string();
-    const a::ResultFile r = a::ResultFile::read(path);
-    a::ResultWriter w(path, "ed");
-    w.set_status("complete");
-    for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
-    for (const auto& [k, v] : r.summary()) w.summary(k, v);
-    w.summary("collision_rate", rate);
-    w.summary("collision_rate_err", 0.0);
-    w.commit();
-  }
+  write_ed_with_rate(dir, 0.54, 60.0, 150.0);
+  write_ed_with_rate(dir, 0.56, 60.0, 250.0);
   auto chute = [&](double theta, double kn, double phi, double gammadot, double nu) {
     a::ResultWriter w((dir / ("chute_" + std::to_string(theta) + ".h5")).string(), "chute");
     w.set_status(a::status::steady);

@@ -113,23 +113,26 @@ gone_within() {  # pid, seconds
 }
 mkdir -p "$work/c"
 export TMPDIR="$work/c/tmp" && mkdir -p "$TMPDIR"
-# (mktemp paths and the arguments hold no spaces or quotes)
-setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/x.h5' >/dev/null 2>'$work/c/term.err'; echo \$? >'$work/c/term.rc'" &
-leader=$!
-engine_mid_run "$leader"
-not_leader
+# Starts `bagnold chute --out $work/c/$1.h5` from a script (bagnold is then
+# not its group's leader), its stderr in $1.err and exit status in $1.rc,
+# and waits for its engine to be mid-run.
+start_from_script() {
+  # (mktemp paths and the arguments hold no spaces or quotes)
+  setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/$1.h5' >/dev/null 2>'$work/c/$1.err'; echo \$? >'$work/c/$1.rc'" &
+  leader=$!
+  engine_mid_run "$leader"
+  not_leader
+}
+start_from_script x
 kill -TERM "$chute_pid"
 gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived SIGTERM to bagnold chute"; exit 1; }
 wait "$leader" || true
-[[ "$(cat "$work/c/term.rc")" == 143 ]] || { echo "C: exit $(cat "$work/c/term.rc"), expected 143"; cat "$work/c/term.err"; exit 1; }
-grep -q 'stopped by Terminated' "$work/c/term.err" || { echo "C: no 'stopped by'"; cat "$work/c/term.err"; exit 1; }
+[[ "$(cat "$work/c/x.rc")" == 143 ]] || { echo "C: exit $(cat "$work/c/x.rc"), expected 143"; cat "$work/c/x.err"; exit 1; }
+grep -q 'stopped by Terminated' "$work/c/x.err" || { echo "C: no 'stopped by'"; cat "$work/c/x.err"; exit 1; }
 [[ ! -e "$work/c/x.h5" ]] || { echo "C: a stopped chute left a result file"; exit 1; }
 # (OpenMPI's own session folder, ompi.*, is MPI's to remove)
 ! ls "$TMPDIR" | grep -q bagnold-chute || { echo "C: a stopped chute left its temporary folder"; ls -la "$TMPDIR"; exit 1; }
-setsid bash -c "'$bagnold' chute ${short[*]} --out '$work/c/y.h5' >/dev/null 2>&1; true" &
-leader=$!
-engine_mid_run "$leader"
-not_leader
+start_from_script y
 kill -KILL "$chute_pid"
 gone_within "$engine_pid" 5 || { echo "C: LAMMPS outlived kill -9 of bagnold chute (orphan engine)"; exit 1; }
 wait "$leader" || true
