@@ -569,7 +569,6 @@ pid_t start_run(const RunSpec& s, const std::string& out_dir, const std::string&
   analysis::write_file_atomically(args_file(s, out_dir), args_of(s));
   const std::string log = (fs::path(out_dir) / "logs" / (s.id + ".log")).string();
   const std::string json = (fs::path(out_dir) / "logs" / (s.id + ".json")).string();
-  std::fflush(nullptr);  // the child must not re-emit our buffered output
   Launch launch;
   launch.argv.push_back(exe);
   launch.argv.insert(launch.argv.end(), cmd.begin(), cmd.end());

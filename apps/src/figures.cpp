@@ -1,6 +1,5 @@
 #include "figures.hpp"
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +29,6 @@ analysis::FigureDrawer python_figures(std::string python, std::string script) {
     launch.argv = {python, path, summary_h5, dir};
     launch.stdout_file = launch.stderr_file = log;
     launch.die_with_parent = true;
-    std::fflush(nullptr);
     try {
       if (!run(launch).ok()) return "figures.py failed (see " + log + ")";
     } catch (const std::runtime_error& e) {
