@@ -354,6 +354,13 @@ void run_chute(const ChuteOptions& o) {
     fs::create_directories(dir);
     dir = fs::absolute(dir).string();  // the engine runs inside it: every path it is given must be absolute
   }
+  // A run folder bagnold made itself goes once the run is over (kept by --keep,
+  // after a failure for its screen.txt, and always when given by --workdir).
+  const bool temporary_dir = !o.keep && o.workdir.empty();
+  const auto remove_temporary_dir = [&] {
+    std::error_code ec;
+    if (temporary_dir) fs::remove_all(dir, ec);
+  };
   const std::string json_path = dir + "/chute.json";
   fs::remove(json_path);
 
@@ -403,10 +410,7 @@ void run_chute(const ChuteOptions& o) {
   // Stopped, not failed: no result file, so a re-run (or the campaign's) redoes
   // it, and no temporary folder left behind.
   if (ended.stopped_by) {
-    if (!o.keep && o.workdir.empty()) {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
+    remove_temporary_dir();
     throw Interrupted(ended.stopped_by);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -556,9 +560,8 @@ void run_chute(const ChuteOptions& o) {
     out["out"] = o.out;
   }
 
-  if (!o.keep && o.workdir.empty()) {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
+  if (temporary_dir) {
+    remove_temporary_dir();
     out.erase("workdir");
   }
 
