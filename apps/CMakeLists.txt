@@ -12,8 +12,11 @@ add_library(bagnold_apps STATIC
   src/cmd_report.cpp
   src/cmd_campaign.cpp
   src/campaign.cpp
+  src/preset.cpp
+  src/slurm.cpp
   src/process.cpp
   src/figures.cpp
+  src/locations.cpp
   src/run_arguments.cpp)
 add_library(bagnold::apps ALIAS bagnold_apps)
 find_package(Threads REQUIRED)

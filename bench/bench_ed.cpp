@@ -31,6 +31,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
@@ -178,61 +180,47 @@ void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmu
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes{500, 2048, 16384, 131072};
   double warmup = 20, timed = 3e6;
-  ed::QueueKind queue = ed::QueueKind::tournament_tree;
+  std::string queue_name = "tree";
   std::string only;
   std::vector<double> renumber{0.0};
   int repeat = 1, rounds = 1;
   std::string state_dir;
-  for (int a = 1; a < argc; a += 2) {
-    const std::string flag = argv[a];
-    if (a + 1 >= argc) {
-      std::fprintf(stderr, "bench_ed: %s needs a value (flags: --n --warmup --collisions --queue --case --renumber --repeat --rounds --state-dir)\n",
-                   flag.c_str());
-      return 2;
-    }
-    const std::string value = argv[a + 1];
-    try {
-      if (flag == "--n") {
-        sizes.clear();
-        std::stringstream ss(value);
-        std::string item;
-        while (std::getline(ss, item, ',')) sizes.push_back(std::stoul(item));
-      } else if (flag == "--warmup") {
-        warmup = std::stod(value);
-      } else if (flag == "--collisions") {
-        timed = std::stod(value);
-      } else if (flag == "--queue") {
-        queue = ed::parse_queue_kind(value);
-      } else if (flag == "--case") {
-        only = value;
-      } else if (flag == "--renumber") {
-        renumber.clear();
-        std::stringstream ss(value);
-        std::string item;
-        while (std::getline(ss, item, ',')) renumber.push_back(std::stod(item));
-      } else if (flag == "--state-dir") {
-        state_dir = value;
-      } else if (flag == "--repeat") {
-        repeat = std::stoi(value);
-      } else if (flag == "--rounds") {
-        rounds = std::stoi(value);
-      } else {
-        std::fprintf(stderr, "bench_ed: unknown flag %s\n", flag.c_str());
-        return 2;
-      }
-    } catch (const std::exception&) {  // std::stod & co.: not a number
-      std::fprintf(stderr, "bench_ed: %s '%s' is not a valid value\n", flag.c_str(), value.c_str());
-      return 2;
-    }
+  CLI::App app{"bench_ed: collisions per second of the ED engine (docs/performance.md)", "bench_ed"};
+  app.add_option("--n", sizes, "sizes, comma-separated (each >= 64)")
+      ->delimiter(',')
+      ->check(CLI::Range(std::size_t{64}, std::size_t{1} << 31))
+      ->capture_default_str();
+  app.add_option("--warmup", warmup, "untimed warm-up, collisions per particle")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  const CLI::Validator positive(
+      [](std::string& text) {
+        try {
+          return std::stod(text) > 0 ? std::string() : "must be > 0, got " + text;
+        } catch (const std::exception&) {
+          return "not a number: " + text;
+        }
+      },
+      "> 0");
+  app.add_option("--collisions", timed, "collisions timed per measurement (> 0)")
+      ->check(positive)
+      ->capture_default_str();
+  app.add_option("--queue", queue_name, "event queue")->check(CLI::IsMember({"tree", "linear"}))->capture_default_str();
+  app.add_option("--case", only, "only this case")->check(CLI::IsMember({"elastic-smooth", "sheared-rough-0.9"}));
+  app.add_option("--renumber", renumber, "renumber cell by cell every K collisions per particle (0 = never)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  app.add_option("--repeat", repeat, "timings per renumbering value")->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--rounds", rounds, "interleaved rounds over the sizes")->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--state-dir", state_dir, "keep and reuse each case's initial state here");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // prints the help, or the error naming the flag and its range
+    return rc == 0 ? 0 : 2;
   }
-  if (sizes.empty() || std::any_of(sizes.begin(), sizes.end(), [](std::size_t n) { return n < 64; })) {
-    std::fprintf(stderr, "bench_ed: --n needs sizes >= 64\n");
-    return 2;
-  }
-  if (repeat < 1 || rounds < 1 || warmup < 0 || !(timed > 0) || renumber.empty()) {
-    std::fprintf(stderr, "bench_ed: --repeat and --rounds must be >= 1, --warmup >= 0, --collisions > 0\n");
-    return 2;
-  }
+  const ed::QueueKind queue = ed::parse_queue_kind(queue_name);
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
   std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
               "ev/coll", "stale/c", "setup_s", "cpu/wall", "renumber");

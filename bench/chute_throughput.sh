@@ -9,7 +9,7 @@
 #   bench/chute_throughput.sh [path/to/bagnold-lmp] [ranks...]    (default ranks: 1 2)
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
-lmp=$(realpath "${1:-$here/build/plugin/bagnold-lmp}")
+lmp=$(realpath "${1:-$here/build/plugin/lammps/bagnold-lmp}")
 [ $# -gt 0 ] && shift
 ranks=${*:-1 2}
 tau=${BENCH_TAU:-3}

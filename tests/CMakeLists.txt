@@ -15,6 +15,7 @@ function(bagnold_add_gtest name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     BAGNOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BAGNOLD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   bagnold_warnings(${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
@@ -31,6 +32,11 @@ function(bagnold_add_gtest name)
                          DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
+
+bagnold_add_gtest(schema_tests
+  SOURCES schema/test_schema.cpp
+  LIBS bagnold::schema
+  LABELS unit)
 
 bagnold_add_gtest(theory_tests
   SOURCES theory/test_kinetic.cpp theory/test_pair_distribution.cpp theory/test_enskog.cpp
@@ -53,9 +59,8 @@ add_subdirectory(cli)
 
 bagnold_add_gtest(analysis_tests
   SOURCES analysis/test_result_file.cpp analysis/test_study.cpp
-  LIBS bagnold::analysis ${HDF5_C_LIBRARIES}
+  LIBS bagnold::analysis hdf5::hdf5
   LABELS unit)
-target_include_directories(analysis_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 # The report's figures on a synthetic summary.h5: every axis labelled with units
 # and >= 3 tick labels, error bars on every simulation series, one symbol and
 # colour per angle (~6 s, Debian's matplotlib).
@@ -67,19 +72,16 @@ set_tests_properties(analysis.figures_readable PROPERTIES LABELS unit TIMEOUT 60
 # apps/: campaign bookkeeping without simulations.
 bagnold_add_gtest(apps_tests
   SOURCES apps/test_campaign.cpp apps/test_process.cpp
-  LIBS bagnold::apps ${HDF5_C_LIBRARIES}
+  LIBS bagnold::apps hdf5::hdf5
   LABELS unit)
-target_include_directories(apps_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(apps_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")
 
-# Diagnostics core (plugin/core): engine-independent, hand-built particles and contacts.
-if(TARGET bagnold::diagnostics)
-  bagnold_add_gtest(diagnostics_tests
-    SOURCES diagnostics/test_contacts.cpp diagnostics/test_statistics.cpp diagnostics/test_slab.cpp
-            diagnostics/test_verlet_collision.cpp
-    LIBS bagnold::diagnostics bagnold::theory
-    LABELS unit)
-endif()
+# Diagnostics (diagnostics/): engine-independent, hand-built particles and contacts.
+bagnold_add_gtest(diagnostics_tests
+  SOURCES diagnostics/test_contacts.cpp diagnostics/test_statistics.cpp diagnostics/test_slab.cpp
+          diagnostics/test_verlet_collision.cpp
+  LIBS bagnold::diagnostics bagnold::theory
+  LABELS unit)
 
 # LAMMPS styles through bagnold-lmp (run as a subprocess, also under mpirun -np 2).
 if(TARGET bagnold-lmp)

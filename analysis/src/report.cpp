@@ -7,12 +7,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
 namespace bagnold::analysis {
@@ -39,25 +41,21 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 
 namespace {
 
-std::string num(double v, int digits = 5) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
+// A table cell: empty where nothing was measured.
+std::string num(double v, int digits = 5) { return std::isfinite(v) ? schema::format_number(v, digits) : ""; }
 
 std::string pm(const Estimate& e, int digits = 4) {
   if (!std::isfinite(e.mean)) return "—";
-  if (!std::isfinite(e.err)) return num(e.mean, digits);
-  return num(e.mean, digits) + " ± " + num(e.err, 2);
+  if (!std::isfinite(e.error)) return num(e.mean, digits);
+  return num(e.mean, digits) + " ± " + num(e.error, 2);
 }
 
 // A ratio as its deviation from 1 in percent: 1.14 +- 0.06 -> "+14 ± 6 %".
 std::string percent(const Estimate& e) {
   if (!std::isfinite(e.mean)) return "—";
   char buf[64];
-  if (!std::isfinite(e.err)) std::snprintf(buf, sizeof buf, "%+.1f %%", 100.0 * (e.mean - 1.0));
-  else std::snprintf(buf, sizeof buf, "%+.1f ± %.1f %%", 100.0 * (e.mean - 1.0), 100.0 * e.err);
+  if (!std::isfinite(e.error)) std::snprintf(buf, sizeof buf, "%+.1f %%", 100.0 * (e.mean - 1.0));
+  else std::snprintf(buf, sizeof buf, "%+.1f ± %.1f %%", 100.0 * (e.mean - 1.0), 100.0 * e.error);
   return buf;
 }
 
@@ -76,13 +74,19 @@ struct Table {
   }
 };
 
-double status_code(const std::string& s) {
-  // Numeric status for the HDF5 tables (the figures script colours by it).
-  static const std::map<std::string, double> codes = {
-      {status::complete, 0}, {status::steady, 0}, {status::no_flow, 1}, {status::accelerating, 2},
-      {status::no_steady_state, 2}, {status::collapsed, 3}, {status::failed, 4}};
-  auto it = codes.find(s);
-  return it == codes.end() ? 4 : it->second;
+// Numeric status for the HDF5 tables (the figures script colours by it).
+double status_code(Status s) {
+  switch (s) {
+    case Status::complete:
+    case Status::steady: return 0;
+    case Status::no_flow: return 1;
+    case Status::accelerating:
+    case Status::no_steady_state: return 2;
+    case Status::collapsed: return 3;
+    case Status::failed:
+    case Status::running: return 4;
+  }
+  return 4;
 }
 
 double geometry_code(const std::string& g) { return g == "quick" ? 0 : g == "narrow" ? 1 : g == "paper" ? 2 : 3; }
@@ -92,11 +96,11 @@ Table ed_table(const Study& s) {
            "Bxy_err", "gc_collision", "gc_collision_err", "gc_rdf", "gc_rdf_err", "gc_torquato", "Q6", "q6",
            "overlaps"}, {}};
   for (const auto& e : s.ed)
-    t.rows.push_back({e.phi, double(e.n), e.en, e.et, status_code(e.status), e.T, e.B.xx.mean, e.B.xx.err,
-                      e.B.yy.mean, e.B.yy.err, e.B.zz.mean, e.B.zz.err, e.B.xy.mean, e.B.xy.err,
-                      e.gc_collision.mean, e.gc_collision.err, e.gc_rdf.mean, e.gc_rdf.err,
+    t.rows.push_back({e.phi, double(e.n), e.en, e.et, status_code(e.status), e.T.mean, e.Bxx.mean, e.Bxx.error,
+                      e.Byy.mean, e.Byy.error, e.Bzz.mean, e.Bzz.error, e.Bxy.mean, e.Bxy.error,
+                      e.gc_collision.mean, e.gc_collision.error, e.gc_rdf.mean, e.gc_rdf.error,
                       e.phi < theory::kPhiRandomClose ? theory::gc_torquato(e.phi) : NAN, e.Q6, e.q6,
-                      e.overlaps});
+                      static_cast<double>(e.overlaps)});
   return t;
 }
 
@@ -107,10 +111,10 @@ Table chute_table(const Study& s) {
   for (const auto& c : s.chute)
     // Status code 5: steady by its own test, but B_xy/B_yy != tan(theta) (not believed).
     t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn, c.kn_start,
-                      c.believed() || !(c.status == status::steady) ? status_code(c.status) : 5.0, c.phi,
-                      c.gammadot, c.B.xx.mean, c.B.xx.err, c.B.yy.mean, c.B.yy.err, c.B.zz.mean, c.B.zz.err,
-                      c.B.xy.mean, c.B.xy.err, c.Z.mean, c.Z.err, c.force_ratio.mean, c.force_ratio.err,
-                      c.tan_theta_check.mean, c.tan_theta_check.err, geometry_code(c.geometry)});
+                      c.believed() || !(c.status == Status::steady) ? status_code(c.status) : 5.0, c.phi.mean,
+                      c.gammadot.mean, c.Bxx.mean, c.Bxx.error, c.Byy.mean, c.Byy.error, c.Bzz.mean, c.Bzz.error,
+                      c.Bxy.mean, c.Bxy.error, c.Z.mean, c.Z.error, c.force_ratio.mean, c.force_ratio.error,
+                      c.tan_theta_check.mean, c.tan_theta_check.error, geometry_code(c.preset)});
   return t;
 }
 
@@ -125,12 +129,12 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
            "de_ed_slab_Bxy_err", "continued", "believed", "kn_crossover_chute"}, {}};
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
-    t.rows.push_back({c.theta, c.kn, geometry_code(c.geometry), c.phi, c.phi_err, r.phi_spread, c.gammadot,
-                      c.Z.mean, c.Z.err, r.t_c, r.nu_chute.mean, r.nu_chute.err, r.nu_ed.mean, r.nu_ed.err,
-                      r.Z_binary_chute.mean, r.Z_binary_chute.err, r.Z_binary_ed.mean, r.Z_binary_ed.err,
-                      r.kn_crossover_ed, c.B.yy.mean, c.B.yy.err, c.B.xy.mean, c.B.xy.err, r.de_over_ed.yy.mean,
-                      r.de_over_ed.yy.err, r.de_over_ed.xy.mean, r.de_over_ed.xy.err, r.de_over_ed_slabs.yy.mean,
-                      r.de_over_ed_slabs.yy.err, r.de_over_ed_slabs.xy.mean, r.de_over_ed_slabs.xy.err,
+    t.rows.push_back({c.theta, c.kn, geometry_code(c.preset), c.phi.mean, c.phi.error, r.phi_spread, c.gammadot.mean,
+                      c.Z.mean, c.Z.error, r.t_c, r.nu_chute.mean, r.nu_chute.error, r.nu_ed.mean, r.nu_ed.error,
+                      r.Z_binary_chute.mean, r.Z_binary_chute.error, r.Z_binary_ed.mean, r.Z_binary_ed.error,
+                      r.kn_crossover_ed, c.Byy.mean, c.Byy.error, c.Bxy.mean, c.Bxy.error, r.de_over_ed.yy.mean,
+                      r.de_over_ed.yy.error, r.de_over_ed.xy.mean, r.de_over_ed.xy.error, r.de_over_ed_slabs.yy.mean,
+                      r.de_over_ed_slabs.yy.error, r.de_over_ed_slabs.xy.mean, r.de_over_ed_slabs.xy.error,
                       c.continued() ? 1.0 : 0.0, r.believed ? 1.0 : 0.0, r.kn_crossover_chute});
   }
   return t;
@@ -145,27 +149,79 @@ Table theory_table(const std::vector<TheoryRow>& rows) {
   return t;
 }
 
-std::string csv_summary(const Study& s) {
-  std::ostringstream o;
-  o << "file,kind,engine,status,phi,n,en,et,theta,kn,gammadot,T,Bxx,Bxx_err,Byy,Byy_err,Bzz,Bzz_err,Bxy,Bxy_err,"
-       "gc_collision,gc_rdf,gc_rdf_err,gc_torquato,Q6,q6,overlaps,Z,Z_err,force_ratio,force_ratio_err,"
-       "tan_theta_check,tan_theta_check_err\n";
-  auto B = [](const Bagnold& b) {
-    return num(b.xx.mean) + "," + num(b.xx.err) + "," + num(b.yy.mean) + "," + num(b.yy.err) + "," +
-           num(b.zz.mean) + "," + num(b.zz.err) + "," + num(b.xy.mean) + "," + num(b.xy.err);
+// summary.csv: one row per run, ED and chute runs in one table; a column a
+// route does not measure is empty in its rows.
+struct CsvColumn {
+  std::string name;
+  std::function<std::string(const EdRun&)> ed;
+  std::function<std::string(const ChuteRun&)> chute;
+};
+
+std::string none_ed(const EdRun&) { return ""; }
+std::string none_chute(const ChuteRun&) { return ""; }
+
+// A Bagnold coefficient of both routes: <name>, <name>_err.
+void add_bagnold(std::vector<CsvColumn>& columns, const std::string& name, Estimate schema::EdSummary::*ed,
+                 Estimate schema::ChuteSummary::*chute) {
+  columns.push_back({name, [ed](const EdRun& e) { return num((e.*ed).mean); },
+                     [chute](const ChuteRun& c) { return num((c.*chute).mean); }});
+  columns.push_back({name + "_err", [ed](const EdRun& e) { return num((e.*ed).error); },
+                     [chute](const ChuteRun& c) { return num((c.*chute).error); }});
+}
+
+std::vector<CsvColumn> make_csv_columns() {
+  std::vector<CsvColumn> columns = {
+      {"file", [](const EdRun& e) { return e.file; }, [](const ChuteRun& c) { return c.file; }},
+      {"kind", [](const EdRun&) { return std::string("ed"); }, [](const ChuteRun&) { return std::string("chute"); }},
+      {"engine", [](const EdRun&) { return std::string("ed"); }, [](const ChuteRun& c) { return c.engine; }},
+      {"status", [](const EdRun& e) { return std::string(schema::to_string(e.status)); },
+       [](const ChuteRun& c) { return std::string(schema::to_string(c.status)); }},
+      {"phi", [](const EdRun& e) { return num(e.phi); }, [](const ChuteRun& c) { return num(c.phi.mean); }},
+      {"n", [](const EdRun& e) { return std::to_string(e.n); }, none_chute},
+      {"en", [](const EdRun& e) { return num(e.en); }, none_chute},
+      {"et", [](const EdRun& e) { return num(e.et); }, none_chute},
+      {"theta", none_ed, [](const ChuteRun& c) { return num(c.theta); }},
+      {"kn", none_ed, [](const ChuteRun& c) { return num(c.kn); }},
+      // An ED run's shear rate, a chute's bulk one.
+      {"gammadot", [](const EdRun& e) { return num(e.shear); }, [](const ChuteRun& c) { return num(c.gammadot.mean); }},
+      {"T", [](const EdRun& e) { return num(e.T.mean); }, none_chute}};
+  add_bagnold(columns, "Bxx", &schema::EdSummary::Bxx, &schema::ChuteSummary::Bxx);
+  add_bagnold(columns, "Byy", &schema::EdSummary::Byy, &schema::ChuteSummary::Byy);
+  add_bagnold(columns, "Bzz", &schema::EdSummary::Bzz, &schema::ChuteSummary::Bzz);
+  add_bagnold(columns, "Bxy", &schema::EdSummary::Bxy, &schema::ChuteSummary::Bxy);
+  const std::vector<CsvColumn> rest = {
+      {"gc_collision", [](const EdRun& e) { return num(e.gc_collision.mean); }, none_chute},
+      {"gc_rdf", [](const EdRun& e) { return num(e.gc_rdf.mean); }, none_chute},
+      {"gc_rdf_err", [](const EdRun& e) { return num(e.gc_rdf.error); }, none_chute},
+      {"gc_torquato",
+       [](const EdRun& e) { return e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi)) : std::string(); },
+       none_chute},
+      {"Q6", [](const EdRun& e) { return num(e.Q6); }, none_chute},
+      {"q6", [](const EdRun& e) { return num(e.q6); }, none_chute},
+      {"overlaps", [](const EdRun& e) { return num(static_cast<double>(e.overlaps)); }, none_chute},
+      {"Z", none_ed, [](const ChuteRun& c) { return num(c.Z.mean); }},
+      {"Z_err", none_ed, [](const ChuteRun& c) { return num(c.Z.error); }},
+      {"force_ratio", none_ed, [](const ChuteRun& c) { return num(c.force_ratio.mean); }},
+      {"force_ratio_err", none_ed, [](const ChuteRun& c) { return num(c.force_ratio.error); }},
+      {"tan_theta_check", none_ed, [](const ChuteRun& c) { return num(c.tan_theta_check.mean); }},
+      {"tan_theta_check_err", none_ed, [](const ChuteRun& c) { return num(c.tan_theta_check.error); }},
   };
-  for (const auto& e : s.ed)
-    o << e.file << ",ed,ed," << e.status << "," << num(e.phi) << "," << e.n << "," << num(e.en) << ","
-      << num(e.et) << ",,," << num(e.shear) << "," << num(e.T) << "," << B(e.B) << "," << num(e.gc_collision.mean)
-      << "," << num(e.gc_rdf.mean) << "," << num(e.gc_rdf.err) << ","
-      << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi)) : "") << "," << num(e.Q6) << ","
-      << num(e.q6) << "," << num(e.overlaps) << ",,,,,,\n";
-  for (const auto& c : s.chute)
-    o << c.file << ",chute," << c.engine << "," << c.status << "," << num(c.phi) << ",,,," << num(c.theta)
-      << "," << num(c.kn) << "," << num(c.gammadot) << ",," << B(c.B) << ",,,,,,,," << num(c.Z.mean) << ","
-      << num(c.Z.err) << "," << num(c.force_ratio.mean) << "," << num(c.force_ratio.err) << ","
-      << num(c.tan_theta_check.mean) << "," << num(c.tan_theta_check.err) << "\n";
-  return o.str();
+  columns.insert(columns.end(), rest.begin(), rest.end());
+  return columns;
+}
+
+std::string csv_summary(const Study& s) {
+  static const std::vector<CsvColumn> columns = make_csv_columns();
+  std::string out;
+  for (std::size_t k = 0; k < columns.size(); ++k) out += (k ? "," : "") + columns[k].name;
+  out += "\n";
+  auto row = [&](auto cell) {
+    for (std::size_t k = 0; k < columns.size(); ++k) out += (k ? "," : "") + cell(columns[k]);
+    out += "\n";
+  };
+  for (const auto& e : s.ed) row([&](const CsvColumn& c) { return c.ed(e); });
+  for (const auto& c : s.chute) row([&](const CsvColumn& col) { return col.chute(c); });
+  return out;
 }
 
 
@@ -182,8 +238,8 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
-    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.geometry
-      << " | " << num(c.phi, 4) << " ± " << num(c.phi_err, 1) << " (" << num(r.phi_spread, 2) << ") | " << pm(c.Z, 3)
+    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.preset
+      << " | " << num(c.phi.mean, 4) << " ± " << num(c.phi.error, 1) << " (" << num(r.phi_spread, 2) << ") | " << pm(c.Z, 3)
       << " | " << num(r.t_c, 3) << " | " << pm(r.nu_chute, 3) << " | " << pm(r.nu_ed, 3) << " | "
       << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
       << num(r.kn_crossover_chute, 3) << " | "
@@ -223,6 +279,93 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
   return o.str();
 }
 
+// Route over route, one row per (comparison, where), one column per quantity.
+std::string agreement_section(const std::vector<Agreement>& agree) {
+  std::ostringstream o;
+  o << "\n## Agreement between routes (first route over second, in percent, ± one standard error)\n\n";
+  if (agree.empty()) return o.str() + "No pair of routes measured at matching conditions.\n";
+  o << "| comparison | at | B_xx | B_yy | B_zz | B_xy | Z |\n|---|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, std::string>, std::map<std::string, Estimate>> grid;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& a : agree) {
+    auto key = std::make_pair(a.comparison, a.at);
+    if (!grid.count(key)) order.push_back(key);
+    grid[key][a.quantity] = a.ratio;
+  }
+  for (const auto& key : order) {
+    o << "| " << key.first << " | " << key.second;
+    for (const char* q : {"Bxx", "Byy", "Bzz", "Bxy", "Z"}) {
+      auto& m = grid[key];
+      o << " | " << (m.count(q) ? percent(m[q]) : "—");
+    }
+    o << " |\n";
+  }
+  o << "\n+14 % means the first route's value is 1.14 times the second's. Theory uses the ED collision-rate g_c; "
+       "DE/ED interpolates ED in (phi, ln B) to the chute's bulk phi (blank where the chute phi lies outside the "
+       "ED sweep); continued/direct compares a run continued from a softer stiffness with one started directly.\n";
+  return o.str();
+}
+
+// "## title", then the table of items (header with its separator line, one
+// row each), or "None.".
+template <class T, class Row>
+std::string table_section(const char* title, const std::vector<T>& items, const char* header, Row row) {
+  std::ostringstream o;
+  o << "\n## " << title << "\n\n";
+  if (items.empty()) return o.str() + "None.\n";
+  o << header;
+  for (const auto& x : items) o << row(x);
+  return o.str();
+}
+
+std::string runs_sections(const Study& s, const std::vector<TheoryRow>& th) {
+  const std::string ed = table_section(
+      "Event-driven runs", s.ed,
+      "| file | phi | N | status | T | B_xx | B_yy | B_zz | B_xy | g_c (collisions) | g_c (g(r)) | g_c Torquato | Q6 |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      [](const EdRun& e) {
+        std::ostringstream o;
+        o << "| " << e.file << " | " << num(e.phi, 4) << " | " << e.n << " | " << schema::to_string(e.status) << " | "
+          << num(e.T.mean, 4) << " | " << pm(e.Bxx) << " | " << pm(e.Byy) << " | " << pm(e.Bzz) << " | " << pm(e.Bxy)
+          << " | " << num(e.gc_collision.mean, 4) << " | " << pm(e.gc_rdf) << " | "
+          << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi), 4) : "—") << " | " << num(e.Q6, 3)
+          << " |\n";
+        return o.str();
+      });
+  const std::string theory = table_section(
+      "Theory (Kumaran 2006) at the ED volume fractions", th,
+      "| phi | g_c | g_c from | T/gammadot^2 | B_xx=B_yy | B_zz | B_xy |\n|---|---|---|---|---|---|---|\n",
+      [](const TheoryRow& r) {
+        return "| " + num(r.phi, 4) + " | " + num(r.gc, 4) + " | " + r.gc_source + " | " + num(r.T, 4) + " | " +
+               num(r.Byy, 4) + " | " + num(r.Bzz, 4) + " | " + num(r.Bxy, 4) + " |\n";
+      });
+  const std::string chute = table_section(
+      "Chute runs (DE)", s.chute,
+      "| file | engine | theta | k_n | status | phi | gammadot | B_xx | B_yy | B_zz | B_xy | Z | force ratio | "
+      "(B_xy/B_yy)/tan theta |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      [](const ChuteRun& c) {
+        return "| " + c.file + " | " + c.engine + " | " + num(c.theta) + " | " + num(c.kn, 3) + " | " +
+               schema::to_string(c.status) + " | " + num(c.phi.mean, 4) + " | " + num(c.gammadot.mean, 4) + " | " +
+               pm(c.Bxx) + " | " + pm(c.Byy) + " | " + pm(c.Bzz) + " | " + pm(c.Bxy) + " | " + pm(c.Z, 3) + " | " +
+               pm(c.force_ratio, 3) + " | " + pm(c.tan_theta_check, 4) + " |\n";
+      });
+  return ed + theory + chute;
+}
+
+std::string unusable_section(const Study& s) {
+  std::string unfinished;
+  for (const auto& e : s.ed)
+    if (e.status != Status::complete)
+      unfinished += "| " + e.file + " | " + schema::to_string(e.status) + " | " + e.reason + " |\n";
+  for (const auto& c : s.chute)
+    if (!c.believed())
+      unfinished += "| " + c.file + " | " + schema::to_string(c.status) + " | " +
+                    (c.reason.empty() ? c.rejection() : c.reason) + " |\n";
+  if (unfinished.empty()) return "";
+  return "\n## Runs without a usable result (left out of every comparison)\n\n| file | status | reason |\n|---|---|---|\n" +
+         unfinished;
+}
+
 std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std::vector<Agreement>& agree,
                      const std::vector<Claim>& claims, const ReportFiles& files) {
   std::ostringstream o;
@@ -230,78 +373,9 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   o << "# bagnold report: " << fs::path(s.dir).filename().string() << "\n\n";
   o << "Rebuilt by `bagnold report` " << prov.code_version << " (" << prov.git_commit << ") on " << prov.created
     << " from " << (s.ed.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
-
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
-
-  o << "\n## Agreement between routes (first route over second, in percent, ± one standard error)\n\n";
-  if (agree.empty()) o << "No pair of routes measured at matching conditions.\n";
-  else {
-    o << "| comparison | at | B_xx | B_yy | B_zz | B_xy | Z |\n|---|---|---|---|---|---|---|\n";
-    std::map<std::pair<std::string, std::string>, std::map<std::string, Estimate>> grid;
-    std::vector<std::pair<std::string, std::string>> order;
-    for (const auto& a : agree) {
-      auto key = std::make_pair(a.comparison, a.at);
-      if (!grid.count(key)) order.push_back(key);
-      grid[key][a.quantity] = a.ratio;
-    }
-    for (const auto& key : order) {
-      o << "| " << key.first << " | " << key.second;
-      for (const char* q : {"Bxx", "Byy", "Bzz", "Bxy", "Z"}) {
-        auto& m = grid[key];
-        o << " | " << (m.count(q) ? percent(m[q]) : "—");
-      }
-      o << " |\n";
-    }
-    o << "\n+14 % means the first route's value is 1.14 times the second's. Theory uses the ED collision-rate g_c; "
-         "DE/ED interpolates ED in (phi, ln B) to the chute's bulk phi (blank where the chute phi lies outside the "
-         "ED sweep); continued/direct compares a run continued from a softer stiffness with one started directly.\n";
-  }
-
-  o << stiff_end_section(stiffness_rows(s));
-
-  o << "\n## Event-driven runs\n\n";
-  if (s.ed.empty()) o << "None.\n";
-  else {
-    o << "| file | phi | N | status | T | B_xx | B_yy | B_zz | B_xy | g_c (collisions) | g_c (g(r)) | g_c Torquato | Q6 |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& e : s.ed)
-      o << "| " << e.file << " | " << num(e.phi, 4) << " | " << e.n << " | " << e.status << " | " << num(e.T, 4)
-        << " | " << pm(e.B.xx) << " | " << pm(e.B.yy) << " | " << pm(e.B.zz) << " | " << pm(e.B.xy) << " | "
-        << num(e.gc_collision.mean, 4) << " | " << pm(e.gc_rdf) << " | "
-        << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi), 4) : "—") << " | " << num(e.Q6, 3)
-        << " |\n";
-  }
-  o << "\n## Theory (Kumaran 2006) at the ED volume fractions\n\n";
-  if (th.empty()) o << "None.\n";
-  else {
-    o << "| phi | g_c | g_c from | T/gammadot^2 | B_xx=B_yy | B_zz | B_xy |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& r : th)
-      o << "| " << num(r.phi, 4) << " | " << num(r.gc, 4) << " | " << r.gc_source << " | " << num(r.T, 4) << " | "
-        << num(r.Byy, 4) << " | " << num(r.Bzz, 4) << " | " << num(r.Bxy, 4) << " |\n";
-  }
-  o << "\n## Chute runs (DE)\n\n";
-  if (s.chute.empty()) o << "None.\n";
-  else {
-    o << "| file | engine | theta | k_n | status | phi | gammadot | B_xx | B_yy | B_zz | B_xy | Z | force ratio | (B_xy/B_yy)/tan theta |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& c : s.chute)
-      o << "| " << c.file << " | " << c.engine << " | " << num(c.theta) << " | " << num(c.kn, 3) << " | " << c.status
-        << " | " << num(c.phi, 4) << " | " << num(c.gammadot, 4) << " | " << pm(c.B.xx) << " | " << pm(c.B.yy)
-        << " | " << pm(c.B.zz) << " | " << pm(c.B.xy) << " | " << pm(c.Z, 3) << " | " << pm(c.force_ratio, 3)
-        << " | " << pm(c.tan_theta_check, 4) << " |\n";
-  }
-  {
-    std::string unfinished;
-    for (const auto& e : s.ed)
-      if (e.status != status::complete) unfinished += "| " + e.file + " | " + e.status + " | " + e.reason + " |\n";
-    for (const auto& c : s.chute)
-      if (!c.believed())
-        unfinished += "| " + c.file + " | " + c.status + " | " + (c.reason.empty() ? c.rejection() : c.reason) + " |\n";
-    if (!unfinished.empty())
-      o << "\n## Runs without a usable result (left out of every comparison)\n\n| file | status | reason |\n|---|---|---|\n"
-        << unfinished;
-  }
+  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << runs_sections(s, th) << unusable_section(s);
   o << "\n## Figures\n\n";
   if (!files.figure_warning.empty()) o << "Figures not drawn: " << files.figure_warning << "\n";
   for (const auto& f : files.figures) o << "![" << fs::path(f).stem().string() << "](" << fs::path(f).filename().string() << ")\n\n";
@@ -328,7 +402,7 @@ ReportFiles write_report(const ReportOptions& options) {
   write_file_atomically(files.summary_csv, csv_summary(s));
   {
     ResultWriter w(files.summary_h5, "summary");
-    w.set_status(status::complete);
+    w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
     w.parameter("runs", std::int64_t(s.ed.size() + s.chute.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},

@@ -143,13 +143,6 @@ std::string string_of(const std::map<std::string, Value>& attrs, const std::stri
 
 }  // namespace
 
-bool is_known_status(const std::string& s) {
-  static const std::set<std::string> known = {status::complete, status::steady, status::no_flow,
-                                              status::accelerating, status::no_steady_state,
-                                              status::collapsed, status::failed};
-  return known.count(s) > 0;
-}
-
 Provenance current_provenance() {
   Provenance p;
   p.code_version = BAGNOLD_VERSION;
@@ -172,8 +165,8 @@ ResultWriter::ResultWriter(std::string path, std::string kind)
 
 ResultWriter::~ResultWriter() = default;
 
-void ResultWriter::set_status(const std::string& s, const std::string& reason) {
-  if (!is_known_status(s)) throw ResultFileError(path_ + ": unknown run status '" + s + "'");
+void ResultWriter::set_status(Status s, const std::string& reason) {
+  if (s == Status::running) throw ResultFileError(path_ + ": a running run has no result yet");
   status_ = s;
   reason_ = reason;
 }
@@ -212,7 +205,7 @@ void ResultWriter::commit() {
     write_attr(file.get(), "format", std::string(kResultFormat), path_);
     write_attr(file.get(), "format_version", std::int64_t{kResultFormatVersion}, path_);
     write_attr(file.get(), "kind", kind_, path_);
-    write_attr(file.get(), "status", status_, path_);
+    write_attr(file.get(), "status", std::string(schema::to_string(status_)), path_);
     write_attr(file.get(), "status_reason", reason_, path_);
     write_attr(file.get(), "code_version", prov.code_version, path_);
     write_attr(file.get(), "git_commit", prov.git_commit, path_);
@@ -264,8 +257,12 @@ ResultFile ResultFile::read(const std::string& path) {
     throw ResultFileError(path + ": result format version " + std::to_string(std::get<std::int64_t>(ver->second)) +
                           ", this bagnold reads version " + std::to_string(kResultFormatVersion));
   r.kind_ = string_of(root, "kind", path);
-  r.status_ = string_of(root, "status", path);
-  if (!is_known_status(r.status_)) throw ResultFileError(path + ": unknown run status '" + r.status_ + "'");
+  const std::string status = string_of(root, "status", path);
+  const auto known = schema::parse_status(status);
+  if (!known || *known == Status::running)
+    throw ResultFileError(path + ": unknown run status '" + status + "' (expected one of " +
+                          schema::status_spellings() + ")");
+  r.status_ = *known;
   r.reason_ = string_of(root, "status_reason", path);
   r.provenance_ = {string_of(root, "code_version", path), string_of(root, "git_commit", path),
                    string_of(root, "host", path), string_of(root, "created", path)};

@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/summary_file.hpp"
+#include "bagnold/schema/format.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "bagnold/theory/kinetic.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
@@ -32,14 +34,6 @@ double param(const ResultFile& r, const std::string& key) {
   auto it = r.parameters().find(key);
   if (it == r.parameters().end()) return kNaN;
   return r.parameter_number(key);
-}
-
-Estimate est(const ResultFile& r, const std::string& key) {
-  return {num(r, key), num(r, key + "_err")};
-}
-
-Bagnold bagnold_of(const ResultFile& r) {
-  return {est(r, "Bxx"), est(r, "Byy"), est(r, "Bzz"), est(r, "Bxy")};
 }
 
 // The slabs of the result's /series/profile whose centre lies in the bulk.
@@ -78,25 +72,16 @@ std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
   return out;
 }
 
-std::string fmt_g(double v, int digits = 4) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-bool usable(const std::string& status) {
-  return status == status::complete || status == status::steady;
-}
+std::string fmt_g(double v, int digits = 4) { return schema::format_number(v, digits); }
 
 // The ED runs an interpolation uses: usable, sheared, N = 500 (the study's
 // size) where there is one, sorted by phi.
 std::vector<const EdRun*> ed_curve(const Study& s) {
   std::vector<const EdRun*> runs;
   bool any500 = false;
-  for (const auto& e : s.ed) any500 = any500 || (usable(e.status) && e.n == 500);
+  for (const auto& e : s.ed) any500 = any500 || (schema::usable(e.status) && e.n == 500);
   for (const auto& e : s.ed)
-    if (usable(e.status) && e.shear > 0 && (!any500 || e.n == 500)) runs.push_back(&e);
+    if (schema::usable(e.status) && e.shear > 0 && (!any500 || e.n == 500)) runs.push_back(&e);
   std::sort(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->phi < b->phi; });
   return runs;
 }
@@ -119,26 +104,21 @@ Interpolated interpolate(const Study& s, double phi, const std::function<Estimat
     if (phi < pa || phi > pb || pb == pa) continue;
     const double w = (phi - pa) / (pb - pa);
     const double lv = (1 - w) * std::log(ea.mean) + w * std::log(eb.mean);
-    const double rel = std::hypot((1 - w) * ea.err / ea.mean, w * eb.err / eb.mean);
+    const double rel = std::hypot((1 - w) * ea.error / ea.mean, w * eb.error / eb.mean);
     const double v = std::exp(lv);
     return {{v, v * rel}, (std::log(eb.mean) - std::log(ea.mean)) / (pb - pa)};
   }
   return {};
 }
 
-// ED Bagnold coefficient at phi; NaN outside the ED sweep.
-Estimate ed_interpolate(const Study& s, double phi, Estimate Bagnold::*component) {
-  return interpolate(s, phi, [component](const EdRun& e) { return e.B.*component; }).value;
-}
-
 // DE / ED at the chute's bulk phi, the ED error including the chute's phi
 // error carried through the ED curve's slope.
 Estimate de_over_ed(const Study& s, const ChuteRun& c, Estimate Bagnold::*component) {
-  const auto ed = interpolate(s, c.phi, [component](const EdRun& e) { return e.B.*component; });
+  const auto ed = interpolate(s, c.phi.mean, [component](const EdRun& e) { return e.B().*component; });
   if (!std::isfinite(ed.value.mean)) return {kNaN, kNaN};
-  const double phi_term = std::isfinite(c.phi_err) ? ed.log_slope * c.phi_err : 0.0;
-  const Estimate ed_with_phi{ed.value.mean, ed.value.mean * std::hypot(ed.value.err / ed.value.mean, phi_term)};
-  return ratio(c.B.*component, ed_with_phi);
+  const double phi_term = std::isfinite(c.phi.error) ? ed.log_slope * c.phi.error : 0.0;
+  const Estimate ed_with_phi{ed.value.mean, ed.value.mean * std::hypot(ed.value.error / ed.value.mean, phi_term)};
+  return ratio(c.B().*component, ed_with_phi);
 }
 
 // Slab by slab over the bulk slabs inside the ED sweep: sum of P_slab over the
@@ -150,7 +130,7 @@ Estimate de_over_ed_slabs(const Study& s, const ChuteRun& c, double Slab::*stres
   double num = 0, den = 0;
   int n = 0;
   for (const auto& slab : c.bulk_slabs) {
-    const auto ed = interpolate(s, slab.phi, [component](const EdRun& e) { return e.B.*component; });
+    const auto ed = interpolate(s, slab.phi, [component](const EdRun& e) { return e.B().*component; });
     if (!std::isfinite(ed.value.mean) || !std::isfinite(slab.*stress) || !std::isfinite(slab.gammadot)) continue;
     num += slab.*stress;
     den += ed.value.mean * slab.gammadot * slab.gammadot;
@@ -160,7 +140,41 @@ Estimate de_over_ed_slabs(const Study& s, const ChuteRun& c, double Slab::*stres
   if (n == 0 || !(den > 0) || 2 * n < static_cast<int>(c.bulk_slabs.size()) || !std::isfinite(bulk.mean))
     return {kNaN, kNaN};
   const double m = num / den;
-  return {m, m * bulk.err / bulk.mean};
+  return {m, m * bulk.error / bulk.mean};
+}
+
+
+// A sheared ED run's summary. Files of older versions lack some keys (NaN) or
+// hold the run's size and TC duration only as parameters.
+EdRun ed_run_of(const ResultFile& r, const std::string& file) {
+  EdRun e;
+  static_cast<schema::EdSummary&>(e) = read_summary(r, schema::ed_fields());
+  e.file = file;
+  for (auto [key, member] : {std::pair{"phi", &EdRun::phi}, std::pair{"en", &EdRun::en}, std::pair{"et", &EdRun::et}})
+    e.*member = param(r, key);
+  e.shear = r.parameters().count("shear") ? param(r, "shear") : 1.0;
+  const double n = param(r, "n");
+  e.n = std::isfinite(n) ? static_cast<std::int64_t>(n) : 0;
+  e.tc = r.parameters().count("tc") ? param(r, "tc") : 0.0;
+  return e;
+}
+
+// A chute's summary; engine, geometry, restitutions and the starting
+// stiffness from its parameters (files of older versions lack them in the
+// summary).
+ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
+  ChuteRun c;
+  static_cast<schema::ChuteSummary&>(c) = read_summary(r, schema::chute_fields());
+  c.file = file;
+  c.engine = r.parameters().count("engine") ? r.parameter_string("engine") : "lammps";
+  c.theta = param(r, "theta");
+  c.kn = param(r, "kn");
+  c.kn_start = r.parameters().count("kn_start") ? param(r, "kn_start") : c.kn;
+  c.preset = r.parameters().count("preset") ? r.parameter_string("preset") : "";
+  c.en = r.parameters().count("en") ? param(r, "en") : 0.9;
+  c.et = r.parameters().count("et") ? param(r, "et") : 0.9;
+  c.bulk_slabs = bulk_slabs_of(r);
+  return c;
 }
 
 }  // namespace
@@ -179,11 +193,11 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
     r.run = &c;
     r.believed = believed;
     r.t_c = theory::silbert_contact(c.kn, c.en, c.et).t_c;
-    const Estimate per_gd = ed_at(s, c.phi, [](const EdRun& e) { return e.collision_rate; });
-    r.nu_ed = {per_gd.mean * c.gammadot, per_gd.err * c.gammadot};
+    const Estimate per_gd = ed_at(s, c.phi.mean, [](const EdRun& e) { return e.collision_rate; });
+    r.nu_ed = {per_gd.mean * c.gammadot.mean, per_gd.error * c.gammadot.mean};
     r.nu_chute = c.collision_rate;
-    r.Z_binary_ed = {r.nu_ed.mean * r.t_c, r.nu_ed.err * r.t_c};
-    r.Z_binary_chute = {r.nu_chute.mean * r.t_c, r.nu_chute.err * r.t_c};
+    r.Z_binary_ed = {r.nu_ed.mean * r.t_c, r.nu_ed.error * r.t_c};
+    r.Z_binary_chute = {r.nu_chute.mean * r.t_c, r.nu_chute.error * r.t_c};
     r.kn_crossover_ed = std::isfinite(r.nu_ed.mean) && r.nu_ed.mean > 0
                             ? theory::crossover_stiffness(r.nu_ed.mean, c.en)
                             : kNaN;
@@ -192,10 +206,10 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
                                : kNaN;
     r.de_over_ed = {de_over_ed(s, c, &Bagnold::xx), de_over_ed(s, c, &Bagnold::yy), de_over_ed(s, c, &Bagnold::zz),
                     de_over_ed(s, c, &Bagnold::xy)};
-    r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Pxx, &Bagnold::xx, c.B.xx),
-                          de_over_ed_slabs(s, c, &Slab::Pyy, &Bagnold::yy, c.B.yy, &r.slabs_used),
-                          de_over_ed_slabs(s, c, &Slab::Pzz, &Bagnold::zz, c.B.zz),
-                          de_over_ed_slabs(s, c, &Slab::Pxy, &Bagnold::xy, c.B.xy)};
+    r.de_over_ed_slabs = {de_over_ed_slabs(s, c, &Slab::Pxx, &Bagnold::xx, c.Bxx),
+                          de_over_ed_slabs(s, c, &Slab::Pyy, &Bagnold::yy, c.Byy, &r.slabs_used),
+                          de_over_ed_slabs(s, c, &Slab::Pzz, &Bagnold::zz, c.Bzz),
+                          de_over_ed_slabs(s, c, &Slab::Pxy, &Bagnold::xy, c.Bxy)};
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& slab : c.bulk_slabs) lo = std::min(lo, slab.phi), hi = std::max(hi, slab.phi);
     r.phi_spread = c.bulk_slabs.empty() ? kNaN : hi - lo;
@@ -223,8 +237,8 @@ double familywise_z(int k, double alpha) {
 bool ChuteRun::believed() const { return rejection().empty(); }
 
 std::string ChuteRun::rejection() const {
-  if (!usable(status)) return "status " + status;
-  const double m = tan_theta_check.mean, e = tan_theta_check.err;
+  if (!schema::usable(status)) return std::string("status ") + schema::to_string(status);
+  const double m = tan_theta_check.mean, e = tan_theta_check.error;
   if (!std::isfinite(m)) return "no B_xy/B_yy";
   const double dev = std::fabs(m - 1.0);
   if (dev > 0.05 && !(std::isfinite(e) && dev <= 3 * e))
@@ -282,51 +296,9 @@ Study load_study(const std::string& dir) {
                               "; keep one of them");
     }
     if (r.kind() == "ed") {
-      EdRun e;
-      e.file = path.filename().string();
-      e.status = r.status();
-      e.reason = r.status_reason();
-      e.phi = param(r, "phi");
-      e.en = param(r, "en");
-      e.et = param(r, "et");
-      e.shear = r.parameters().count("shear") ? param(r, "shear") : 1.0;
-      const double n = param(r, "n");
-      e.n = std::isfinite(n) ? static_cast<int>(n) : 0;
-      e.B = bagnold_of(r);
-      e.Bxx_over_Byy = est(r, "Bxx_over_Byy");
-      e.T = num(r, "T");
-      e.gc_collision = est(r, "gc_collision");
-      e.gc_rdf = est(r, "gc_rdf");
-      e.gc_rdf_fine = est(r, "gc_rdf_fine");
-      e.gc_flux = est(r, "gc_flux");
-      e.collision_rate = est(r, "collision_rate");
-      e.Q6 = num(r, "Q6");
-      e.q6 = num(r, "q6");
-      e.overlaps = num(r, "overlaps");
-      e.tc = r.parameters().count("tc") ? param(r, "tc") : 0.0;
-      s.ed.push_back(e);
+      s.ed.push_back(ed_run_of(r, path.filename().string()));
     } else if (r.kind() == "chute") {
-      ChuteRun c;
-      c.file = path.filename().string();
-      c.status = r.status();
-      c.reason = r.status_reason();
-      c.engine = r.parameters().count("engine") ? r.parameter_string("engine") : "lammps";
-      c.theta = param(r, "theta");
-      c.kn = param(r, "kn");
-      c.kn_start = r.parameters().count("kn_start") ? param(r, "kn_start") : c.kn;
-      c.geometry = r.parameters().count("preset") ? r.parameter_string("preset") : "";
-      if (r.parameters().count("en")) c.en = param(r, "en");
-      if (r.parameters().count("et")) c.et = param(r, "et");
-      c.phi = num(r, "phi");
-      c.phi_err = num(r, "phi_err");
-      c.gammadot = num(r, "gammadot");
-      c.collision_rate = est(r, "collision_rate");
-      c.bulk_slabs = bulk_slabs_of(r);
-      c.B = bagnold_of(r);
-      c.Z = est(r, "Z");
-      c.force_ratio = est(r, "force_ratio");
-      c.tan_theta_check = est(r, "tan_theta_check");
-      s.chute.push_back(c);
+      s.chute.push_back(chute_run_of(r, path.filename().string()));
     } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
       throw ResultFileError(path.string() + ": an unsheared ED result (kind '" + r.kind() +
                             "', bagnold ed --shear 0) has no Bagnold coefficients for the report to compare; "
@@ -347,7 +319,7 @@ std::vector<TheoryRow> theory_rows(const Study& s) {
     rows.push_back({phi, gc, source, b.T, b.Bxx, b.Byy, b.Bzz, b.Bxy});
   };
   for (const auto& e : s.ed) {
-    if (!usable(e.status) || !(e.en < 1.0)) continue;
+    if (!schema::usable(e.status) || !(e.en < 1.0)) continue;
     add(e.phi, e.gc_collision.mean, "ed-collision", e.en, e.et);
     add(e.phi, e.gc_rdf.mean, "ed-rdf", e.en, e.et);
     add(e.phi, theory::gc_torquato(e.phi), "torquato", e.en, e.et);
@@ -361,12 +333,12 @@ std::vector<Agreement> agreements(const Study& s) {
       {"Bxx", &Bagnold::xx}, {"Byy", &Bagnold::yy}, {"Bzz", &Bagnold::zz}, {"Bxy", &Bagnold::xy}};
   // theory (with the ED collision-rate g_c) / ED
   for (const auto& e : s.ed) {
-    if (!usable(e.status) || !(e.en < 1.0) || !(e.gc_collision.mean > 0)) continue;
+    if (!schema::usable(e.status) || !(e.en < 1.0) || !(e.gc_collision.mean > 0)) continue;
     const auto b = theory::bagnold_coefficients(e.phi, e.gc_collision.mean, e.en, e.et);
     const double th[] = {b.Bxx, b.Byy, b.Bzz, b.Bxy};
     for (int k = 0; k < 4; ++k)
       out.push_back({"theory/ED", "phi=" + fmt_g(e.phi) + " N=" + std::to_string(e.n), components[k].first,
-                     ratio({th[k], 0.0}, e.B.*components[k].second)});
+                     ratio({th[k], 0.0}, e.B().*components[k].second)});
   }
   // DE / ED at the chute's bulk phi
   for (const auto& c : s.chute) {
@@ -374,7 +346,7 @@ std::vector<Agreement> agreements(const Study& s) {
     for (const auto& [name, member] : components) {
       const Estimate r = de_over_ed(s, c, member);
       if (!std::isfinite(r.mean)) continue;
-      out.push_back({"DE/ED", "theta=" + fmt_g(c.theta) + " kn=" + fmt_g(c.kn) + " phi=" + fmt_g(c.phi), name, r});
+      out.push_back({"DE/ED", "theta=" + fmt_g(c.theta) + " kn=" + fmt_g(c.kn) + " phi=" + fmt_g(c.phi.mean), name, r});
     }
   }
   // LIGGGHTS / LAMMPS at equal theta, kn (both started directly)
@@ -385,7 +357,7 @@ std::vector<Agreement> agreements(const Study& s) {
         continue;
       for (const auto& [name, member] : components)
         out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), name,
-                       ratio(lg.B.*member, lm.B.*member)});
+                       ratio(lg.B().*member, lm.B().*member)});
       out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), "Z",
                      ratio(lg.Z, lm.Z)});
     }
@@ -397,9 +369,9 @@ std::vector<Agreement> agreements(const Study& s) {
     for (const auto& d : s.chute) {
       if (d.engine != "lammps" || d.continued() || !d.believed() || d.theta != ct.theta || d.kn != ct.kn) continue;
       const std::string at = "theta=" + fmt_g(ct.theta) + " kn=" + fmt_g(ct.kn) + " from kn=" + fmt_g(ct.kn_start);
-      for (const auto& [name, member] : components) out.push_back({"continued/direct", at, name, ratio(ct.B.*member, d.B.*member)});
+      for (const auto& [name, member] : components) out.push_back({"continued/direct", at, name, ratio(ct.B().*member, d.B().*member)});
       out.push_back({"continued/direct", at, "Z", ratio(ct.Z, d.Z)});
-      out.push_back({"continued/direct", at, "phi", ratio({ct.phi, 0.0}, {d.phi, 0.0})});
+      out.push_back({"continued/direct", at, "phi", ratio({ct.phi.mean, 0.0}, {d.phi.mean, 0.0})});
     }
   }
   return out;
@@ -412,14 +384,14 @@ bool near_kn(double kn, double target) { return std::fabs(kn / target - 1.0) < 1
 // "geometry narrow" / "geometries narrow, quick": the chutes a verdict rests on.
 std::string geometries(const std::vector<const ChuteRun*>& runs) {
   std::set<std::string> g;
-  for (const auto* r : runs) g.insert(r->geometry.empty() ? "?" : r->geometry);
+  for (const auto* r : runs) g.insert(r->preset.empty() ? "?" : r->preset);
   std::string out;
   for (const auto& x : g) out += (out.empty() ? "" : ", ") + x;
   return (g.size() > 1 ? "geometries " : "geometry ") + out + ": ";
 }
 
 std::string pm_text(const Estimate& e, int digits = 3) {
-  return fmt_g(e.mean, digits) + "+-" + fmt_g(e.err, 2);
+  return fmt_g(e.mean, digits) + "+-" + fmt_g(e.error, 2);
 }
 
 // The stiffest believed LAMMPS chute per angle.
@@ -488,7 +460,7 @@ Claim claim_z_at_21(const Study& s) {
 std::vector<const EdRun*> sheared_runs(const Study& s) {
   std::vector<const EdRun*> sheared;
   for (const auto& e : s.ed)
-    if (usable(e.status) && e.en < 1.0 && e.shear > 0) sheared.push_back(&e);
+    if (schema::usable(e.status) && e.en < 1.0 && e.shear > 0) sheared.push_back(&e);
   return sheared;
 }
 
@@ -517,7 +489,7 @@ Claim claim_crossover(const std::vector<StiffnessRow>& rows) {
     ev += "theta=" + fmt_g(theta) + ": k_n* = " + fmt_g(k, 3) + (ed ? " (ED rate" : " (the chute's rate") +
           (ed && std::isfinite(r.kn_crossover_chute) ? "; " + fmt_g(r.kn_crossover_chute, 3) + " with the chute's" : "") +
           "; published " + fmt_g(expected, 2) + ", from the k_n = " + fmt_g(r.run->kn, 2) + " run at phi " +
-          fmt_g(r.run->phi, 4) + "); ";
+          fmt_g(r.run->phi.mean, 4) + "); ";
   }
   if (found == 2) {
     c.verdict = all ? Verdict::held : Verdict::not_held;
@@ -537,12 +509,12 @@ Claim claim_b_vs_kn(const Study& s) {
   std::vector<const ChuteRun*> used;
   for (const auto* soft : believed_chutes(s, [](const ChuteRun& x) { return near_kn(x.kn, 2e5); }))
     for (const auto* hard : believed_chutes(s, [](const ChuteRun& x) { return near_kn(x.kn, 2e8); })) {
-      if (hard->theta != soft->theta || hard->geometry != soft->geometry) continue;
+      if (hard->theta != soft->theta || hard->preset != soft->preset) continue;
       used.insert(used.end(), {soft, hard});
       ev += "theta=" + fmt_g(soft->theta) + ":";
       for (const auto& [name, m] : {std::pair{"Byy", &Bagnold::yy}, std::pair{"Bxy", &Bagnold::xy},
                                     std::pair{"Bxx", &Bagnold::xx}, std::pair{"Bzz", &Bagnold::zz}}) {
-        const Estimate r = ratio(hard->B.*m, soft->B.*m);
+        const Estimate r = ratio(hard->B().*m, soft->B().*m);
         all = all && std::fabs(r.mean - 1.0) < 0.2;
         ev += std::string(" ") + name + " " + pm_text(r);
       }
@@ -574,14 +546,14 @@ Claim claim_de_ed_theory(const Study& s, const std::vector<StiffnessRow>& rows) 
           pm_text(xy) + "; ";
     // Theory needs ED's g_c at the bulk phi, which the slabs' comparison
     // does not: a bulk mean outside the ED sweep has none.
-    const Estimate gc = ed_at(s, r.run->phi, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
+    const Estimate gc = ed_at(s, r.run->phi.mean, [](const EdRun& e) { return Estimate{e.gc_collision.mean, 0.0}; });
     if (std::isfinite(gc.mean) && gc.mean > 0) {
-      const auto th = theory::bagnold_coefficients(r.run->phi, gc.mean, r.run->en, r.run->et);
-      const double th_de_yy = th.Byy / r.run->B.yy.mean, th_de_xy = th.Bxy / r.run->B.xy.mean;
+      const auto th = theory::bagnold_coefficients(r.run->phi.mean, gc.mean, r.run->en, r.run->et);
+      const double th_de_yy = th.Byy / r.run->Byy.mean, th_de_xy = th.Bxy / r.run->Bxy.mean;
       all = all && std::fabs(th_de_yy - 1) <= 0.4 && std::fabs(th_de_xy - 1) <= 0.2;
       ev += "theory/DE Byy " + fmt_g(th_de_yy, 3) + ", Bxy " + fmt_g(th_de_xy, 3) + "; ";
     } else {
-      ev += "theory/DE not measured (bulk phi " + fmt_g(r.run->phi, 4) + " outside the ED sweep); ";
+      ev += "theory/DE not measured (bulk phi " + fmt_g(r.run->phi.mean, 4) + " outside the ED sweep); ";
     }
   }
   if (soft && hard) {
@@ -676,7 +648,7 @@ Claim claim_normal_stresses(const Study& s) {
           Verdict::not_measured, "no complete ED run"};
   std::vector<const EdRun*> runs;
   for (const auto& e : s.ed)
-    if (usable(e.status) && std::isfinite(e.B.xx.mean)) runs.push_back(&e);
+    if (schema::usable(e.status) && std::isfinite(e.Bxx.mean)) runs.push_back(&e);
   if (!runs.empty()) {
     const double z = familywise_z(static_cast<int>(runs.size()));
     bool all = true;
@@ -684,11 +656,11 @@ Claim claim_normal_stresses(const Study& s) {
     for (const auto* e : runs) {
       // The run's own block ratio where it has one (correlated errors);
       // else B_xx/B_yy with the two errors taken as independent.
-      const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.err);
-      const auto r = own ? e->Bxx_over_Byy : ratio(e->B.xx, e->B.yy);
+      const bool own = std::isfinite(e->Bxx_over_Byy.mean) && std::isfinite(e->Bxx_over_Byy.error);
+      const auto r = own ? e->Bxx_over_Byy : ratio(e->Bxx, e->Byy);
       const double dev = std::fabs(r.mean - 1.0);
-      if (dev > worst) worst = dev, worst_sigma = dev / r.err;
-      all = all && (dev <= 0.01 || dev <= z * r.err) && e->B.zz.mean < e->B.yy.mean;
+      if (dev > worst) worst = dev, worst_sigma = dev / r.error;
+      all = all && (dev <= 0.01 || dev <= z * r.error) && e->Bzz.mean < e->Byy.mean;
     }
     c.verdict = all ? Verdict::held : Verdict::not_held;
     c.evidence = "largest |B_xx/B_yy - 1| = " + fmt_g(100 * worst, 3) + " % (" + fmt_g(worst_sigma, 3) +
@@ -710,8 +682,8 @@ Claim claim_random_and_size(const std::vector<const EdRun*>& sheared) {
       for (const auto* small : sheared)
         if (big->n == 2048 && small->n == 500 && std::fabs(big->phi - small->phi) < 1e-9) {
           sizes = true;
-          const Estimate r = ratio(big->B.yy, small->B.yy);
-          sizes_ok = sizes_ok && (std::fabs(r.mean - 1) <= 0.02 || std::fabs(r.mean - 1) <= 1.96 * r.err);
+          const Estimate r = ratio(big->Byy, small->Byy);
+          sizes_ok = sizes_ok && (std::fabs(r.mean - 1) <= 0.02 || std::fabs(r.mean - 1) <= 1.96 * r.error);
           ev += "phi=" + fmt_g(big->phi, 3) + ": B_yy(2048)/B_yy(500) " + pm_text(r) + "; ";
         }
     if (!sizes) ev += "no N = 2048 run beside an N = 500 one";
@@ -732,17 +704,17 @@ Claim claim_ed_fails(const Study& s) {
     if (!(e.shear > 0) || e.tc_model()) continue;
     if (e.phi >= 0.58 - 1e-9) {
       any_dense = true;
-      const bool failed = e.status == status::collapsed || e.overlaps > 0;
+      const bool failed = e.status == Status::collapsed || e.overlaps > 0;
       ed_fails = ed_fails && failed;
-      ev += "ED phi=" + fmt_g(e.phi, 3) + " N=" + std::to_string(e.n) + ": " + e.status + "; ";
+      ev += "ED phi=" + fmt_g(e.phi, 3) + " N=" + std::to_string(e.n) + ": " + schema::to_string(e.status) + "; ";
     } else {
-      below_ok = below_ok && usable(e.status);
+      below_ok = below_ok && schema::usable(e.status);
     }
   }
   double de_max = 0;
   const ChuteRun* densest = nullptr;
   for (const auto* r : believed_chutes(s, [](const ChuteRun&) { return true; }))
-    if (r->phi > de_max) de_max = r->phi, densest = r;
+    if (r->phi.mean > de_max) de_max = r->phi.mean, densest = r;
   if (any_dense && densest) {
     c.verdict = ed_fails && below_ok && de_max >= 0.585 ? Verdict::held : Verdict::not_held;
     c.evidence = ev + (below_ok ? "every ED run below 0.58 usable; " : "an ED run below 0.58 failed too; ") +
@@ -764,9 +736,9 @@ Claim claim_tan_theta(const Study& s) {
     bool all = true;
     std::string ev = geometries(runs) + "band " + fmt_g(z, 3) + " sigma over " + std::to_string(runs.size()) + " runs; ";
     for (const auto* r : runs) {
-      all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.err;
+      all = all && std::fabs(r->tan_theta_check.mean - 1.0) <= z * r->tan_theta_check.error;
       ev += "theta=" + fmt_g(r->theta) + " kn=" + fmt_g(r->kn) + ": " + fmt_g(r->tan_theta_check.mean, 4) + "+-" +
-            fmt_g(r->tan_theta_check.err, 2) + "; ";
+            fmt_g(r->tan_theta_check.error, 2) + "; ";
     }
     c.verdict = all ? Verdict::held : Verdict::not_held;
     c.evidence = ev;

@@ -6,24 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "locations.hpp"
+
 namespace bagnold::apps {
 
 std::string default_chute_deck(const std::string& engine) {
-#ifdef BAGNOLD_INPUTS_DIR
-  const std::string dir = BAGNOLD_INPUTS_DIR;
-#else
-  const std::string dir = "inputs";
-#endif
-  return engine == "liggghts" ? dir + "/liggghts/chute.liggghts" : dir + "/lammps/chute.lmp";
+  return inputs_dir() + (engine == "liggghts" ? "/liggghts/chute.liggghts" : "/lammps/chute.lmp");
 }
 
-std::string default_continue_deck() {
-#ifdef BAGNOLD_INPUTS_DIR
-  return std::string(BAGNOLD_INPUTS_DIR) + "/lammps/chute_continue.lmp";
-#else
-  return "inputs/lammps/chute_continue.lmp";
-#endif
-}
+std::string default_continue_deck() { return inputs_dir() + "/lammps/chute_continue.lmp"; }
 
 std::string deck_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

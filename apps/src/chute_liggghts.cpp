@@ -1,5 +1,7 @@
 #include "chute_liggghts.hpp"
 
+#include "locations.hpp"
+
 #include "chute_deck.hpp"
 
 #include <cstdlib>
@@ -8,21 +10,6 @@
 namespace bagnold::apps {
 
 namespace fs = std::filesystem;
-
-std::string default_liggghts_executable() {
-  if (const char* env = std::getenv("BAGNOLD_LIGGGHTS")) return env;
-#ifdef BAGNOLD_LIGGGHTS_PATH
-  if (fs::exists(BAGNOLD_LIGGGHTS_PATH)) return BAGNOLD_LIGGGHTS_PATH;
-#endif
-  std::error_code ec;
-  const auto self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const auto& candidate : {self.parent_path() / "bagnold-liggghts",
-                                  self.parent_path() / ".." / "plugin" / "liggghts" / "bagnold-liggghts"})
-      if (fs::exists(candidate)) return candidate.string();
-  }
-  return "bagnold-liggghts";
-}
 
 std::string default_liggghts_deck() { return default_chute_deck("liggghts"); }
 

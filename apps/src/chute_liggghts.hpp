@@ -3,13 +3,15 @@
 //
 // inputs/liggghts/chute.liggghts takes the same -var names as
 // inputs/lammps/chute.lmp and its fix bagnold/slab writes the same JSON
-// (plugin/core slab_json), so cmd_chute.cpp runs it exactly like the LAMMPS
+// (diagnostics slab_json), so cmd_chute.cpp runs it exactly like the LAMMPS
 // deck: only the executable, the deck, the seed variables and the log name
 // differ. These helpers supply those differences; nothing else changes, so
 // the result file and the JSON keys are identical for both engines.
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "locations.hpp"
 
 namespace bagnold::apps {
 
@@ -22,9 +24,6 @@ struct ChuteEngine {
   std::string log_file;    // -log name in the run directory
 };
 
-// bagnold-liggghts: $BAGNOLD_LIGGGHTS, the build's (BAGNOLD_LIGGGHTS_PATH),
-// next to this executable or in ../plugin/liggghts/, else "bagnold-liggghts" (PATH).
-std::string default_liggghts_executable();
 // inputs/liggghts/chute.liggghts (BAGNOLD_INPUTS_DIR when compiled in).
 std::string default_liggghts_deck();
 // The LIGGGHTS engine with its defaults (empty arguments: use the defaults).

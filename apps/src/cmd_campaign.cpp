@@ -38,15 +38,15 @@ int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 int summarize(const std::vector<RunOutcome>& outcomes) {
   int failed = 0, elsewhere = 0;
   for (const auto& r : outcomes) {
-    failed += r.status == "failed";
+    failed += r.status == schema::Status::failed;
     elsewhere += r.status == kRunningElsewhere;
   }
   fmt::print("{} runs: {} complete or skipped, {} failed", outcomes.size(), outcomes.size() - failed - elsewhere,
              failed);
   fmt::print(elsewhere ? fmt::format(", {} being run by another process\n", elsewhere) : std::string("\n"));
   for (const auto& r : outcomes)
-    if (r.status == "failed" || r.status == kRunningElsewhere)
-      fmt::print("  {} {}: {}\n", r.status == "failed" ? "failed" : "not started", r.id, r.reason);
+    if (r.status == schema::Status::failed || r.status == kRunningElsewhere)
+      fmt::print("  {} {}: {}\n", r.status == schema::Status::failed ? "failed" : "not started", r.id, r.reason);
   return failed || elsewhere ? 1 : 0;
 }
 
@@ -112,33 +112,41 @@ void add_common(CLI::App* cmd, CampaignCliOptions& o) {
 
 }  // namespace
 
-void register_campaign(CLI::App& app) {
+namespace {
+
+// `campaign` and `validate`: one command each over the same options; validate
+// always writes the report (run(..., true)).
+void register_campaign_command(CLI::App& app, const char* name, const char* help, const char* preset,
+                               const char* preset_help, bool validate) {
   auto o = std::make_shared<CampaignCliOptions>();
-  o->preset = "paper";
-  auto* cmd = app.add_subcommand("campaign", "Run a preset's whole study locally or emit Slurm jobs; re-runs skip complete runs");
-  cmd->add_option("--preset", o->preset, "quick, paper, or a TOML file (see inputs/presets/)")->capture_default_str();
+  o->preset = preset;
+  auto* cmd = app.add_subcommand(name, help);
+  cmd->add_option("--preset", o->preset, preset_help)->capture_default_str();
   add_common(cmd, *o);
-  cmd->add_option("--emit", o->emit, "emit job scripts instead of running: slurm DIR")->expected(2);
-  cmd->add_option("--run", o->only, "run only this run id (repeatable; see --list)");
-  cmd->add_flag("--report", o->report, "write the report when the runs are done");
+  if (!validate) {
+    cmd->add_option("--emit", o->emit, "emit job scripts instead of running: slurm DIR")->expected(2);
+    cmd->add_option("--run", o->only, "run only this run id (repeatable; see --list)");
+    cmd->add_flag("--report", o->report, "write the report when the runs are done");
+  }
   refuse_empty_values(*cmd);
-  cmd->callback([o] {
-    const int rc = run(*o, false);
+  cmd->callback([o, validate] {
+    const int rc = run(*o, validate);
     if (rc) throw CLI::RuntimeError(rc);
   });
 }
 
+}  // namespace
+
+void register_campaign(CLI::App& app) {
+  register_campaign_command(app, "campaign",
+                            "Run a preset's whole study locally or emit Slurm jobs; re-runs skip complete runs", "paper",
+                            "quick, paper, or a TOML file (see inputs/presets/)", false);
+}
+
 void register_validate(CLI::App& app) {
-  auto opts = std::make_shared<CampaignCliOptions>();
-  opts->preset = "quick";
-  auto* cmd = app.add_subcommand("validate", "The main job: run the three routes side by side and write the report (default: preset quick)");
-  cmd->add_option("--preset", opts->preset, "quick, paper, or a TOML file")->capture_default_str();
-  add_common(cmd, *opts);
-  refuse_empty_values(*cmd);
-  cmd->callback([opts] {
-    const int rc = run(*opts, true);
-    if (rc) throw CLI::RuntimeError(rc);
-  });
+  register_campaign_command(app, "validate",
+                            "The main job: run the three routes side by side and write the report (default: preset quick)",
+                            "quick", "quick, paper, or a TOML file", true);
 }
 
 }  // namespace bagnold::apps

@@ -27,12 +27,15 @@
 
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/summary_file.hpp"
 #include "chute_deck.hpp"
 #include "chute_liggghts.hpp"
 #include "cli_support.hpp"
 #include "campaign.hpp"
 #include "commands.hpp"
+#include "locations.hpp"
 #include "process.hpp"
+#include "summary_json.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -75,7 +78,7 @@ struct Preset {
 
 // 20 blocks per measurement: block means of a few tau are correlated by the
 // flow's slow breathing, and the AR(1) correction of the error bars and of the
-// steady-state trend test (plugin/core statistics, tests/diagnostics
+// steady-state trend test (diagnostics statistics, tests/diagnostics
 // test_statistics.cpp) needs ~20 values to work (false "accelerating" 30 % ->
 // 10 % at 20 blocks; only 15 % -> 11 % at 10).
 // Lengths (docs/accuracy.md, "DE: run length"): the quick chutes need 53 tau
@@ -117,20 +120,6 @@ std::vector<std::string> mpi_launcher(int np) {
     words.push_back(w);
   }
   return words;
-}
-
-std::string default_lmp() {
-  if (const char* env = std::getenv("BAGNOLD_LMP")) return env;
-#ifdef BAGNOLD_LMP_PATH
-  if (fs::exists(BAGNOLD_LMP_PATH)) return BAGNOLD_LMP_PATH;
-#endif
-  std::error_code ec;
-  const auto self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const auto& candidate : {self.parent_path() / "bagnold-lmp", self.parent_path() / ".." / "plugin" / "bagnold-lmp"})
-      if (fs::exists(candidate)) return candidate.string();
-  }
-  return "bagnold-lmp";  // from PATH
 }
 
 std::string default_deck(bool stage) { return stage ? default_continue_deck() : default_chute_deck("lammps"); }
@@ -235,20 +224,25 @@ class ChuteProgress {
 };
 
 double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
-double mean_of(const nlohmann::json& doc, const char* key) {
-  return doc.contains(key) && doc[key].is_object() ? number(doc[key]["mean"]) : std::nan("");
-}
-double err_of(const nlohmann::json& doc, const char* key) {
-  return doc.contains(key) && doc[key].is_object() ? number(doc[key]["err"]) : std::nan("");
-}
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-// fix bagnold/slab status -> result-file status (analysis/result_file.hpp).
-std::string result_status(const std::string& fix_status) {
-  if (fix_status == "steady") return analysis::status::steady;
-  if (fix_status == "no-flow") return analysis::status::no_flow;
-  if (fix_status == "accelerating") return analysis::status::accelerating;
-  return analysis::status::no_steady_state;  // too-short
+// A bulk estimate of fix bagnold/slab's JSON ({"mean": .., "err": ..}); NaN when absent or null.
+schema::Estimate estimate_of(const nlohmann::json& doc, const char* key) {
+  if (!doc.contains(key) || !doc[key].is_object()) return {std::nan(""), std::nan("")};
+  return {number(doc[key].value("mean", nlohmann::json())), number(doc[key].value("err", nlohmann::json()))};
+}
+
+// The fix's status; "too-short" is how bagnold-lmp builds before the one
+// status schema spelled no-steady-state.
+schema::Status fix_status_of(const nlohmann::json& doc, std::string& reason) {
+  const std::string text = doc.value("status", "unknown");
+  reason = doc.value("status_reason", "");
+  if (text == "too-short") {
+    reason = "fewer than 4 blocks sampled";
+    return schema::Status::no_steady_state;
+  }
+  const auto status = schema::parse_status(text);
+  if (!status) throw std::runtime_error("fix bagnold/slab wrote an unknown status '" + text + "'");
+  return *status;
 }
 
 // The engine must exist before a run folder is made: a missing one would
@@ -300,31 +294,27 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
         fmt::format("--kn-from {:g}: expected 1e2 <= k_n <= 1e10 (mg/d), the k_n of --restart-in", o.kn_from));
 }
 
-void run_chute(const ChuteOptions& o) {
-  const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
-  const Preset p = preset_named(o.preset);
-  validate_numbers(o, p);
-  const bool stage = !o.restart_in.empty();
-  const double t_equil = o.t_equil_given ? o.t_equil : stage ? p.t_stage_equil : p.t_equil;
-  const double t_sample = o.t_sample_given ? o.t_sample : p.t_sample;
-  if (o.engine != "lammps" && o.engine != "liggghts")
-    throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
-  const bool liggghts = o.engine == "liggghts";
-  const ChuteEngine engine = liggghts ? liggghts_engine(o.lmp, o.deck)
-                                      : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
-                                                    o.deck.empty() ? default_deck(stage) : o.deck, "log.lammps"};
-  const std::string deck = engine.deck;
-  if (!fs::exists(deck)) throw UsageError(fmt::format("--deck {}: no such file", deck));
-  const std::string lmp = engine.executable;
+// What a run needs once its options are checked: the geometry, the stage
+// lengths and the engine.
+struct ChutePlan {
+  OutputFormat format = OutputFormat::table;
+  Preset preset{};
+  bool stage = false, liggghts = false;
+  double t_equil = 0, t_sample = 0;
+  ChuteEngine engine;
+};
 
-  if (o.kn_start > 0) {  // checked before any run directory exists
-    if (liggghts) throw UsageError("--kn-start: stiffness continuation exists only in the LAMMPS deck");
+// The options a stiffness continuation or a ladder stage needs, checked
+// before any run directory exists.
+void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
+  if (o.kn_start > 0) {
+    if (plan.liggghts) throw UsageError("--kn-start: stiffness continuation exists only in the LAMMPS deck");
     if (!(o.kn_start < o.kn))
       throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
                                    o.kn_start, o.kn));
   }
-  if (stage) {
-    if (liggghts) throw UsageError("--restart-in: ladder stages exist only for the LAMMPS decks");
+  if (plan.stage) {
+    if (plan.liggghts) throw UsageError("--restart-in: ladder stages exist only for the LAMMPS decks");
     if (o.kn_start > 0) throw UsageError("--restart-in and --kn-start: a stage continues a restart, it builds nothing");
     if (!fs::is_regular_file(o.restart_in))
       throw UsageError(fmt::format("--restart-in {}: no such restart file", o.restart_in));
@@ -335,50 +325,83 @@ void run_chute(const ChuteOptions& o) {
   } else if (o.kn_from > 0) {
     throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
   }
+}
+
+// Every input checked, in the order a user fixes them: numbers, engine and
+// deck, continuation, outputs, and last the engine executable itself.
+ChutePlan plan_chute(const ChuteOptions& o) {
+  ChutePlan plan;
+  plan.format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
+  plan.preset = preset_named(o.preset);
+  validate_numbers(o, plan.preset);
+  plan.stage = !o.restart_in.empty();
+  plan.t_equil = o.t_equil_given ? o.t_equil : plan.stage ? plan.preset.t_stage_equil : plan.preset.t_equil;
+  plan.t_sample = o.t_sample_given ? o.t_sample : plan.preset.t_sample;
+  if (o.engine != "lammps" && o.engine != "liggghts")
+    throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
+  plan.liggghts = o.engine == "liggghts";
+  plan.engine = plan.liggghts ? liggghts_engine(o.lmp, o.deck)
+                              : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
+                                            o.deck.empty() ? default_deck(plan.stage) : o.deck, "log.lammps"};
+  if (!fs::exists(plan.engine.deck)) throw UsageError(fmt::format("--deck {}: no such file", plan.engine.deck));
+  check_continuation(o, plan);
   // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
   if (!o.out.empty()) check_writable_file("--out", o.out);
   if (!o.restart_out.empty()) check_writable_file("--restart-out", o.restart_out);
   if (!o.workdir.empty()) check_writable_dir("--workdir", o.workdir);
   // Last, after the user's own input: the engine must exist before a run folder is made.
   if (o.lmp.empty())
-    check_executable(std::getenv(liggghts ? "BAGNOLD_LIGGGHTS" : "BAGNOLD_LMP")
-                         ? std::string(liggghts ? "BAGNOLD_LIGGGHTS =" : "BAGNOLD_LMP =")
+    check_executable(std::getenv(plan.liggghts ? "BAGNOLD_LIGGGHTS" : "BAGNOLD_LMP")
+                         ? std::string(plan.liggghts ? "BAGNOLD_LIGGGHTS =" : "BAGNOLD_LMP =")
                          : std::string("the engine (not built? give --lmp)"),
-                     lmp);
-  std::string dir = o.workdir;
-  if (dir.empty()) {
-    std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();
-    if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory");
-    dir = tmpl;
-  } else {
-    fs::create_directories(dir);
-    dir = fs::absolute(dir).string();  // the engine runs inside it: every path it is given must be absolute
-  }
-  // A run folder bagnold made itself goes once the run is over (kept by --keep,
-  // after a failure for its screen.txt, and always when given by --workdir).
-  const bool temporary_dir = !o.keep && o.workdir.empty();
-  const auto remove_temporary_dir = [&] {
-    std::error_code ec;
-    if (temporary_dir) fs::remove_all(dir, ec);
-  };
-  const std::string json_path = dir + "/chute.json";
-  fs::remove(json_path);
+                     plan.engine.executable);
+  return plan;
+}
 
-  std::vector<std::pair<std::string, std::string>> vars = {
-      {"theta", fmt::format("{:.10g}", o.theta)}, {"kn", fmt::format("{:.10g}", o.kn)},
-      {"en", fmt::format("{:.10g}", o.en)},       {"et", fmt::format("{:.10g}", o.et)},
-      {"Lx", fmt::format("{:g}", p.Lx)},          {"Lz", fmt::format("{:g}", p.Lz)},
-      {"H", fmt::format("{:g}", p.H)},            {"exclude", fmt::format("{:g}", p.exclude)},
-      {"t_equil", fmt::format("{:g}", t_equil)},  {"t_sample", fmt::format("{:g}", t_sample)},
-      {"block_tau", fmt::format("{:g}", p.block_tau)},
-      {"dt_fraction", fmt::format("{:g}", o.dt_fraction)},
-      {"calibrated", o.calibrated ? "yes" : "no"},
-      {"u_surface", fmt::format("{:g}", o.u_surface)},
-      {"seed", std::to_string(o.seed)},
-      {"out", json_path},
-      {"restart_out", dir + "/chute.restart"}};
+// The folder a run works in: --workdir (kept), or a temporary one that goes
+// once the run is over unless --keep.
+class RunDir {
+ public:
+  explicit RunDir(const ChuteOptions& o) : temporary_(!o.keep && o.workdir.empty()) {
+    if (o.workdir.empty()) {
+      std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();
+      if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory");
+      path_ = tmpl;
+    } else {
+      fs::create_directories(o.workdir);
+      path_ = fs::absolute(o.workdir).string();  // the engine runs inside it: every path it is given must be absolute
+    }
+  }
+  const std::string& path() const { return path_; }
+  bool temporary() const { return temporary_; }
+  void remove_if_temporary() const {
+    std::error_code ec;
+    if (temporary_) fs::remove_all(path_, ec);
+  }
+
+ private:
+  std::string path_;
+  bool temporary_;
+};
+
+// The deck's -var values (inputs/README.md lists them).
+DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std::string& dir) {
+  const Preset& p = plan.preset;
+  DeckVars vars = {{"theta", fmt::format("{:.10g}", o.theta)}, {"kn", fmt::format("{:.10g}", o.kn)},
+                   {"en", fmt::format("{:.10g}", o.en)},       {"et", fmt::format("{:.10g}", o.et)},
+                   {"Lx", fmt::format("{:g}", p.Lx)},          {"Lz", fmt::format("{:g}", p.Lz)},
+                   {"H", fmt::format("{:g}", p.H)},            {"exclude", fmt::format("{:g}", p.exclude)},
+                   {"t_equil", fmt::format("{:g}", plan.t_equil)},
+                   {"t_sample", fmt::format("{:g}", plan.t_sample)},
+                   {"block_tau", fmt::format("{:g}", p.block_tau)},
+                   {"dt_fraction", fmt::format("{:g}", o.dt_fraction)},
+                   {"calibrated", o.calibrated ? "yes" : "no"},
+                   {"u_surface", fmt::format("{:g}", o.u_surface)},
+                   {"seed", std::to_string(o.seed)},
+                   {"out", dir + "/chute.json"},
+                   {"restart_out", dir + "/chute.restart"}};
   if (o.kn_start > 0) vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
-  if (stage) {
+  if (plan.stage) {
     // chute_continue.lmp reads the geometry from the restart; these are all it takes.
     vars.erase(std::remove_if(vars.begin(), vars.end(),
                               [](const auto& kv) {
@@ -389,201 +412,210 @@ void run_chute(const ChuteOptions& o) {
     vars.emplace_back("restart_in", fs::absolute(o.restart_in).string());
     vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
   }
-  if (liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
-  Launch launch;
-  launch.cwd = dir;
-  if (o.np > 1) launch.argv = mpi_launcher(o.np);
-  launch.argv.insert(launch.argv.end(), {lmp, "-in", fs::absolute(deck).string(), "-log", engine.log_file, "-echo", "none"});
-  for (const auto& [k, v] : vars) launch.argv.insert(launch.argv.end(), {"-var", k, v});
-  launch.stdout_file = launch.stderr_file = dir + "/screen.txt";
-  launch.die_with_parent = true;  // in bagnold's process group: a signal to the group reaches both
+  if (plan.liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
+  return vars;
+}
 
-  const auto start = std::chrono::steady_clock::now();
+// Runs the engine in dir with a progress line on a terminal; a stop by a
+// signal is passed on as Interrupted (no result: a re-run redoes it).
+Exit run_engine(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir) {
+  Launch launch;
+  launch.cwd = dir.path();
+  if (o.np > 1) launch.argv = mpi_launcher(o.np);
+  launch.argv.insert(launch.argv.end(), {plan.engine.executable, "-in", fs::absolute(plan.engine.deck).string(),
+                                         "-log", plan.engine.log_file, "-echo", "none"});
+  for (const auto& [k, v] : deck_variables(o, plan, dir.path())) launch.argv.insert(launch.argv.end(), {"-var", k, v});
+  launch.stdout_file = launch.stderr_file = dir.path() + "/screen.txt";
+  launch.die_with_parent = true;  // in bagnold's process group: a signal to the group reaches both
   Exit ended;
   {
     // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
-    const double planned = stage ? 2.0 + t_equil + t_sample : 5.2 + t_equil + t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
-    ChuteProgress progress(dir + "/" + engine.log_file, planned,
-                           fmt::format("chute {} theta={:g} kn={:g}", engine.name, o.theta, o.kn));
+    const double planned = plan.stage ? 2.0 + plan.t_equil + plan.t_sample
+                                      : 5.2 + plan.t_equil + plan.t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
+    ChuteProgress progress(dir.path() + "/" + plan.engine.log_file, planned,
+                           fmt::format("chute {} theta={:g} kn={:g}", plan.engine.name, o.theta, o.kn));
     ended = run(launch);
   }
-  // Stopped, not failed: no result file, so a re-run (or the campaign's) redoes
-  // it, and no temporary folder left behind.
   if (ended.stopped_by) {
-    remove_temporary_dir();
+    dir.remove_if_temporary();
     throw Interrupted(ended.stopped_by);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return ended;
+}
 
-  std::unique_ptr<analysis::ResultWriter> writer;
+// The stiffness the state was equilibrated at before it reached kn: a
+// stage's is its restart's (the study's continued/direct comparison).
+double kn_start_of(const ChuteOptions& o) {
+  return !o.restart_in.empty() ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn;
+}
+
+void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
+  const Preset& p = plan.preset;
+  for (const auto& [key, value] : {std::pair{"theta", o.theta}, std::pair{"kn", o.kn}, std::pair{"en", o.en},
+                                   std::pair{"et", o.et}})
+    w.parameter(key, value);
+  w.parameter("preset", o.preset);
+  w.parameter("np", static_cast<std::int64_t>(o.np));
+  for (const auto& [key, value] : {std::pair{"Lx", p.Lx}, std::pair{"Lz", p.Lz}, std::pair{"H", p.H},
+                                   std::pair{"exclude", p.exclude}, std::pair{"t_equil", plan.t_equil},
+                                   std::pair{"t_sample", plan.t_sample}, std::pair{"dt_fraction", o.dt_fraction},
+                                   std::pair{"kn_start", kn_start_of(o)}})
+    w.parameter(key, value);
+  if (plan.stage) {
+    w.parameter("kn_from", o.kn_from);
+    w.parameter("restart_in", fs::absolute(o.restart_in).string());
+    w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
+  }
+  w.parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
+  w.parameter("seed", static_cast<std::int64_t>(o.seed));
+  w.parameter("engine", plan.engine.name);
+  w.parameter("deck", fs::absolute(plan.engine.deck).string());
+  w.parameter("deck_fingerprint", deck_fingerprint(plan.engine.deck));
+}
+
+// A run that failed or wrote no summary: its result file says so (status
+// failed, with the engine's last ERROR line), and the command fails.
+[[noreturn]] void fail_run(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir, const Exit& ended) {
+  std::string tail;
+  std::ifstream screen(dir.path() + "/screen.txt");
+  for (std::string line; std::getline(screen, line);)
+    if (line.find("ERROR") != std::string::npos) tail = line;
+  const std::string how = ended.signal ? "was " + ended.describe() : fmt::format("exited with {}", ended.code);
+  const std::string reason =
+      fmt::format("{} {} ({}); see {}/screen.txt", fs::path(plan.engine.executable).filename().string(), how,
+                  tail.empty() ? "no fix bagnold/slab summary" : tail, dir.path());
   if (!o.out.empty()) {
-    writer = std::make_unique<analysis::ResultWriter>(o.out, "chute");
-    writer->parameter("theta", o.theta);
-    writer->parameter("kn", o.kn);
-    writer->parameter("en", o.en);
-    writer->parameter("et", o.et);
-    writer->parameter("preset", o.preset);
-    writer->parameter("np", static_cast<std::int64_t>(o.np));
-    writer->parameter("Lx", p.Lx);
-    writer->parameter("Lz", p.Lz);
-    writer->parameter("H", p.H);
-    writer->parameter("exclude", p.exclude);
-    writer->parameter("t_equil", t_equil);
-    writer->parameter("t_sample", t_sample);
-    writer->parameter("dt_fraction", o.dt_fraction);
-    // The stiffness the state was equilibrated at before it reached kn: a
-    // stage's is its restart's (the study's continued/direct comparison).
-    writer->parameter("kn_start", stage ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn);
-    if (stage) {
-      writer->parameter("kn_from", o.kn_from);
-      writer->parameter("restart_in", fs::absolute(o.restart_in).string());
-      writer->parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
-    }
-    writer->parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
-    writer->parameter("seed", static_cast<std::int64_t>(o.seed));
-    writer->parameter("engine", engine.name);
-    writer->parameter("deck", fs::absolute(deck).string());
-    writer->parameter("deck_fingerprint", deck_fingerprint(deck));
+    analysis::ResultWriter w(o.out, "chute");
+    write_parameters(w, o, plan);
+    w.set_status(schema::Status::failed, reason);
+    w.commit();
   }
+  throw std::runtime_error(reason);
+}
 
-  if (!ended.ok() || !fs::exists(json_path)) {
-    std::string tail;
-    std::ifstream screen(dir + "/screen.txt");
-    std::string line;
-    while (std::getline(screen, line))
-      if (line.find("ERROR") != std::string::npos) tail = line;
-    const std::string how = ended.signal ? "was " + ended.describe() : fmt::format("exited with {}", ended.code);
-    const std::string reason = fmt::format("{} {} ({}); see {}/screen.txt", fs::path(lmp).filename().string(), how,
-                                           tail.empty() ? "no fix bagnold/slab summary" : tail, dir);
-    if (writer) {
-      writer->set_status(analysis::status::failed, reason);
-      writer->commit();
-    }
-    throw std::runtime_error(reason);
-  }
-
-  std::ifstream in(json_path);
-  const nlohmann::json doc = nlohmann::json::parse(in);
-  const std::string fix_status = doc.value("status", "unknown");
+// The run's summary from the fix's JSON: B only where the layer flows,
+// (B_xy/B_yy)/tan(theta), and the steady-state test's inputs (the trend of
+// the block-mean bulk u_x per block and the change it fits over the run,
+// diagnostics slab.hpp StatusCriteria).
+schema::ChuteSummary chute_summary(const nlohmann::json& doc, const ChuteOptions& o, const ChutePlan& plan) {
+  schema::ChuteSummary c;
+  c.status = fix_status_of(doc, c.reason);
+  c.theta = o.theta;
+  c.kn = o.kn;
+  c.kn_start = kn_start_of(o);
+  c.en = o.en;
+  c.et = o.et;
+  c.preset = o.preset;
+  c.np = o.np;
+  c.engine = plan.engine.name;
+  for (auto [key, member] : {std::pair{"phi", &schema::ChuteSummary::phi}, std::pair{"ux", &schema::ChuteSummary::ux},
+                             std::pair{"gammadot", &schema::ChuteSummary::gammadot},
+                             std::pair{"Bxx", &schema::ChuteSummary::Bxx}, std::pair{"Byy", &schema::ChuteSummary::Byy},
+                             std::pair{"Bzz", &schema::ChuteSummary::Bzz}, std::pair{"Bxy", &schema::ChuteSummary::Bxy},
+                             std::pair{"Z", &schema::ChuteSummary::Z},
+                             std::pair{"force_ratio", &schema::ChuteSummary::force_ratio},
+                             std::pair{"force_ratio_multi", &schema::ChuteSummary::force_ratio_multi},
+                             // new contacts per particle per tau (docs/styles/compute_bagnold_coord.md)
+                             std::pair{"collision_rate", &schema::ChuteSummary::collision_rate},
+                             std::pair{"stress_ratio", &schema::ChuteSummary::stress_ratio}})
+    c.*member = estimate_of(doc, key);
+  if (c.status == schema::Status::no_flow)  // gammadot -> 0: no B
+    for (auto* b : {&c.Bxx, &c.Byy, &c.Bzz, &c.Bxy}) *b = {std::nan(""), std::nan("")};
   const double tan_theta = std::tan(o.theta * kPi / 180.0);
-  const double ratio = mean_of(doc, "stress_ratio"), ratio_err = err_of(doc, "stress_ratio");
-
-  nlohmann::json out = nlohmann::json::object();
-  out["status"] = result_status(fix_status);
-  out["theta"] = o.theta;
-  out["kn"] = o.kn;
-  out["kn_start"] = stage ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn;
-  out["en"] = o.en;
-  out["et"] = o.et;
-  out["preset"] = o.preset;
-  out["np"] = o.np;
-  out["engine"] = engine.name;
-  auto put = [&](const char* key, const char* src) {
-    out[key] = finite_or_null(mean_of(doc, src));
-    out[std::string(key) + "_err"] = finite_or_null(err_of(doc, src));
-  };
-  put("phi", "phi");
-  put("ux", "ux");
-  put("gammadot", "gammadot");
-  const bool flowing = fix_status != "no-flow";
-  for (const char* b : {"Bxx", "Byy", "Bzz", "Bxy"}) {
-    put(b, b);
-    if (!flowing) out[b] = out[std::string(b) + "_err"] = nullptr;  // gammadot -> 0: no B
-  }
-  put("Z", "Z");
-  put("force_ratio", "force_ratio");
-  put("force_ratio_multi", "force_ratio_multi");
-  put("collision_rate", "collision_rate");  // new contacts per particle per tau (docs/styles/compute_bagnold_coord.md)
-  out["stress_ratio"] = finite_or_null(ratio);
-  out["stress_ratio_err"] = finite_or_null(ratio_err);
-  out["tan_theta_check"] = finite_or_null(ratio / tan_theta);
-  out["tan_theta_check_err"] = finite_or_null(ratio_err / tan_theta);
-  // The steady-state test's inputs: trend of the block-mean bulk u_x per block
-  // and the fitted change over the run relative to u_x (status criteria:
-  // plugin/core slab.hpp StatusCriteria).
+  c.tan_theta_check = {c.stress_ratio.mean / tan_theta, c.stress_ratio.error / tan_theta};
+  c.ux_trend = {std::nan(""), std::nan("")};
+  c.ux_change = std::nan("");
   if (doc.contains("ux_trend_per_block") && doc["ux_trend_per_block"].is_object()) {
     const auto& t = doc["ux_trend_per_block"];
-    const double slope = number(t.value("slope", nlohmann::json())), slope_err = number(t.value("err", nlohmann::json()));
-    out["ux_trend"] = finite_or_null(slope);
-    out["ux_trend_err"] = finite_or_null(slope_err);
-    const double blocks = number(doc.value("blocks", nlohmann::json()));
-    out["ux_change"] = finite_or_null(std::fabs(slope) * blocks / std::fabs(mean_of(doc, "ux")));
+    c.ux_trend = {number(t.value("slope", nlohmann::json())), number(t.value("err", nlohmann::json()))};
+    c.ux_change = std::fabs(c.ux_trend.mean) * number(doc.value("blocks", nlohmann::json())) / std::fabs(c.ux.mean);
   }
-  out["surface"] = finite_or_null(number(doc.value("surface", nlohmann::json())));
-  out["bulk_lo"] = doc["bulk"][0];
-  out["bulk_hi"] = doc["bulk"][1];
-  out["samples"] = doc.value("samples", 0);
-  out["time_sampled"] = finite_or_null(number(doc.value("time_sampled", nlohmann::json())));
-  out["wall_seconds"] = wall;
-  out["workdir"] = dir;
-  if (fix_status == "too-short") out["status_reason"] = "fewer than 4 blocks sampled";
+  c.surface = number(doc.value("surface", nlohmann::json()));
+  c.bulk_lo = number(doc["bulk"][0]);
+  c.bulk_hi = number(doc["bulk"][1]);
+  c.samples = doc.value("samples", 0);
+  c.time_sampled = number(doc.value("time_sampled", nlohmann::json()));
+  return c;
+}
 
-  if (!o.restart_out.empty()) {
-    const std::string restart = dir + "/chute.restart";
-    if (!fs::exists(restart)) throw std::runtime_error(fmt::format("the run wrote no restart ({})", restart));
-    copy_atomically(restart, o.restart_out);
-    const nlohmann::json side = {{"preset", o.preset}, {"theta", o.theta}, {"kn", o.kn}, {"en", o.en}, {"et", o.et}};
-    analysis::write_file_atomically(sidecar_of(o.restart_out), side.dump(1) + "\n");
-  }
-  if (writer) {
-    writer->set_status(out["status"].get<std::string>(),
-                       fix_status == "too-short" ? "fewer than 4 blocks sampled" : "");
-    for (auto it = out.begin(); it != out.end(); ++it) {
-      if (it.value().is_number()) writer->summary(it.key(), it.value().get<double>());
-      else if (it.value().is_string()) writer->summary(it.key(), it.value().get<std::string>());
-      else if (it.value().is_null()) writer->summary(it.key(), std::nan(""));
-    }
-    const auto& prof = doc["profile"];
-    std::vector<std::string> cols;
-    for (auto it = prof.begin(); it != prof.end(); ++it) cols.push_back(it.key());
-    const std::size_t rows = prof["y"].size();
-    std::vector<double> data;
-    std::string names;
-    for (std::size_t r = 0; r < rows; ++r)
-      for (const auto& c : cols) data.push_back(number(prof[c][r]));
-    for (std::size_t c = 0; c < cols.size(); ++c) names += (c ? "," : "") + cols[c];
-    writer->matrix("profile", rows, cols.size(), data, names);
-    if (doc.contains("block_series") && doc["block_series"].is_object()) {
-      // One series per bulk quantity, block by block (block_tau apart), named block_<key>.
-      for (auto it = doc["block_series"].begin(); it != doc["block_series"].end(); ++it) {
-        std::vector<double> v;
-        for (const auto& x : it.value()) v.push_back(number(x));
-        writer->series("block_" + it.key(), v);
-      }
-    }
-    if (doc.contains("P_Z")) {
-      std::vector<double> pz;
-      for (const auto& v : doc["P_Z"]) pz.push_back(number(v));
-      writer->series("P_Z", pz);
-    }
-    writer->commit();
-    out["out"] = o.out;
-  }
+// The profile, the bulk block series and P(Z) beside the summary.
+void write_series(analysis::ResultWriter& w, const nlohmann::json& doc) {
+  const auto& prof = doc["profile"];
+  std::vector<std::string> cols;
+  for (auto it = prof.begin(); it != prof.end(); ++it) cols.push_back(it.key());
+  const std::size_t rows = prof["y"].size();
+  std::vector<double> data;
+  for (std::size_t r = 0; r < rows; ++r)
+    for (const auto& c : cols) data.push_back(number(prof[c][r]));
+  std::string names;
+  for (std::size_t c = 0; c < cols.size(); ++c) names += (c ? "," : "") + cols[c];
+  w.matrix("profile", rows, cols.size(), data, names);
+  auto numbers = [](const nlohmann::json& list) {
+    std::vector<double> v;
+    for (const auto& x : list) v.push_back(number(x));
+    return v;
+  };
+  // One series per bulk quantity, block by block (block_tau apart), named block_<key>.
+  if (doc.contains("block_series") && doc["block_series"].is_object())
+    for (auto it = doc["block_series"].begin(); it != doc["block_series"].end(); ++it)
+      w.series("block_" + it.key(), numbers(it.value()));
+  if (doc.contains("P_Z")) w.series("P_Z", numbers(doc["P_Z"]));
+}
 
-  if (temporary_dir) {
-    remove_temporary_dir();
-    out.erase("workdir");
-  }
+// --restart-out: the final state and its sidecar naming the chute it holds.
+void keep_restart(const ChuteOptions& o, const RunDir& dir) {
+  const std::string restart = dir.path() + "/chute.restart";
+  if (!fs::exists(restart)) throw std::runtime_error(fmt::format("the run wrote no restart ({})", restart));
+  copy_atomically(restart, o.restart_out);
+  const nlohmann::json side = {{"preset", o.preset}, {"theta", o.theta}, {"kn", o.kn}, {"en", o.en}, {"et", o.et}};
+  analysis::write_file_atomically(sidecar_of(o.restart_out), side.dump(1) + "\n");
+}
 
-  if (format == OutputFormat::json) {
-    fmt::print("{}\n", out.dump(2));
-    return;
-  }
-  auto pm = [&](const char* k) {
-    const auto& v = out[k];
-    const auto& e = out[std::string(k) + "_err"];
-    if (v.is_null()) return std::string("n/a");
-    return e.is_null() ? fmt::format("{:.5g}", v.get<double>())
-                       : fmt::format("{:.5g} +- {:.2g}", v.get<double>(), e.get<double>());
+void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
+  auto pm = [](const schema::Estimate& e) {
+    if (!std::isfinite(e.mean)) return std::string("n/a");
+    return !std::isfinite(e.error) ? fmt::format("{:.5g}", e.mean) : fmt::format("{:.5g} +- {:.2g}", e.mean, e.error);
   };
   fmt::print("# bagnold chute: theta = {} deg, k_n = {:g} mg/d, e_n = {}, e_t = {}, preset {}, {} rank(s)\n", o.theta,
              o.kn, o.en, o.et, o.preset, o.np);
-  fmt::print("status           {}\n", out["status"].get<std::string>());
-  for (const char* k : {"phi", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Z", "force_ratio", "tan_theta_check"})
-    fmt::print("{:<16} {}\n", k, pm(k));
-  fmt::print("bulk             {:g} < y < {:g}; {} samples over {:.4g} tau; {:.1f} s wall\n",
-             out["bulk_lo"].get<double>(), out["bulk_hi"].get<double>(), out["samples"].get<long>(),
-             out["time_sampled"].is_null() ? 0.0 : out["time_sampled"].get<double>(), wall);
+  fmt::print("status           {}\n", schema::to_string(c.status));
+  for (const auto& [label, e] : {std::pair{"phi", c.phi}, std::pair{"gammadot", c.gammadot}, std::pair{"Bxx", c.Bxx},
+                                 std::pair{"Byy", c.Byy}, std::pair{"Bzz", c.Bzz}, std::pair{"Bxy", c.Bxy},
+                                 std::pair{"Z", c.Z}, std::pair{"force_ratio", c.force_ratio},
+                                 std::pair{"tan_theta_check", c.tan_theta_check}})
+    fmt::print("{:<16} {}\n", label, pm(e));
+  fmt::print("bulk             {:g} < y < {:g}; {} samples over {:.4g} tau; {:.1f} s wall\n", c.bulk_lo, c.bulk_hi,
+             c.samples, std::isfinite(c.time_sampled) ? c.time_sampled : 0.0, c.wall_seconds);
+}
+
+void run_chute(const ChuteOptions& o) {
+  const ChutePlan plan = plan_chute(o);
+  const RunDir dir(o);
+  const std::string json_path = dir.path() + "/chute.json";
+  fs::remove(json_path);
+  const auto start = std::chrono::steady_clock::now();
+  const Exit ended = run_engine(o, plan, dir);
+  if (!ended.ok() || !fs::exists(json_path)) fail_run(o, plan, dir, ended);
+
+  std::ifstream in(json_path);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  schema::ChuteSummary summary = chute_summary(doc, o, plan);
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!dir.temporary()) summary.workdir = dir.path();
+  if (!o.restart_out.empty()) keep_restart(o, dir);
+  if (!o.out.empty()) {
+    analysis::ResultWriter w(o.out, "chute");
+    write_parameters(w, o, plan);
+    analysis::write_summary(w, summary, schema::chute_fields());
+    write_series(w, doc);
+    w.commit();
+    summary.out = o.out;
+  }
+  dir.remove_if_temporary();
+  if (plan.format == OutputFormat::json)
+    fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
+  else
+    print_chute(summary, o);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/ed/cooling.hpp"
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/run.hpp"
@@ -24,6 +26,7 @@
 #include "cli_support.hpp"
 #include "bagnold/analysis/report.hpp"
 #include "commands.hpp"
+#include "summary_json.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -167,8 +170,50 @@ void write_summary(analysis::ResultWriter& w, const nlohmann::json& summary) {
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+// The keys an unsheared run's summary starts with (equilibrium and cooling alike).
+struct RunHeader {
+  const char* mode;
+  schema::Status status;
+  const std::string& reason;
+  double phi;
+  std::size_t n;
+  double en, et, shear;
+  std::uint64_t seed;
+  double equilibrate, average;
+  std::uint64_t collisions;
+  double collisions_per_s, cpu_collisions_per_s, time;
+};
+
+nlohmann::json header_json(const RunHeader& h) {
+  nlohmann::json j = {{"mode", h.mode},
+                      {"status", schema::to_string(h.status)},
+                      {"phi", h.phi},
+                      {"n", h.n},
+                      {"en", h.en},
+                      {"et", h.et},
+                      {"shear", h.shear},
+                      {"seed", h.seed},
+                      {"equilibrate", h.equilibrate},
+                      {"average", h.average},
+                      {"collisions", h.collisions},
+                      {"collisions_per_s", h.collisions_per_s},
+                      {"cpu_collisions_per_s", h.cpu_collisions_per_s},
+                      {"time", h.time}};
+  if (!h.reason.empty()) j["reason"] = h.reason;
+  return j;
+}
+
+// Sets <name> and <name>_err of an estimate in j: null without a value (no
+// completed block or segment) and the error null without a spread (one).
+auto estimate_setter(nlohmann::json& j, bool any, bool spread) {
+  return [&j, any, spread](const std::string& name, const ed::Estimate& e) {
+    j[name] = any ? finite_or_null(e.mean) : nlohmann::json(nullptr);
+    j[name + "_err"] = spread ? finite_or_null(e.error) : nlohmann::json(nullptr);
+  };
+}
+
 // The ratio of an estimate to an exact reference value.
-ed::Estimate over(const ed::Estimate& e, double reference) { return {e.value / reference, e.error / reference}; }
+ed::Estimate over(const ed::Estimate& e, double reference) { return {e.mean / reference, e.error / reference}; }
 
 // ----- elastic equilibrium (unsheared, e_n = 1, e_t = +-1) -----
 //
@@ -182,23 +227,17 @@ struct EquilibriumReference {
 EquilibriumReference equilibrium_reference(const ed::RunSummary& s) {
   const double phi = s.config.phi, gc = theory::gc_carnahan_starling(phi);
   const double n_density = 6.0 * phi / M_PI;
-  return {gc, 1.0 + 4.0 * phi * gc, 4.0 * n_density * gc * std::sqrt(M_PI * s.T.value)};
+  return {gc, 1.0 + 4.0 * phi * gc, 4.0 * n_density * gc * std::sqrt(M_PI * s.T.mean)};
 }
 
 nlohmann::json equilibrium_json(const ed::RunSummary& s) {
   const auto& c = s.config;
   const auto ref = equilibrium_reference(s);
   const bool rough = c.et == 1.0;
-  nlohmann::json j = {{"mode", "equilibrium"}, {"status", s.status},       {"phi", c.phi},
-                      {"n", c.n},              {"en", c.en},               {"et", c.et},
-                      {"shear", c.shear},      {"seed", c.seed},           {"equilibrate", c.equilibrate},
-                      {"average", c.average},  {"collisions", s.collisions}, {"collisions_per_s", s.collisions_per_s},
-                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},    {"time", s.time}};
-  if (!s.reason.empty()) j["reason"] = s.reason;
-  auto est = [&](const std::string& name, const ed::Estimate& e) {
-    j[name] = s.blocks_done > 0 ? finite_or_null(e.value) : nlohmann::json(nullptr);
-    j[name + "_err"] = s.blocks_done > 1 ? finite_or_null(e.error) : nlohmann::json(nullptr);
-  };
+  nlohmann::json j = header_json({"equilibrium", s.status, s.reason, c.phi, c.n, c.en, c.et, c.shear, c.seed,
+                                  c.equilibrate, c.average, s.collisions, s.collisions_per_s, s.cpu_collisions_per_s,
+                                  s.time});
+  const auto est = estimate_setter(j, s.blocks_done > 0, s.blocks_done > 1);
   est("T", s.T);
   if (rough) est("Trot", s.Trot);
   est("pressure", s.pressure);
@@ -233,15 +272,15 @@ void print_equilibrium(const ed::RunSummary& s) {
   const auto ref = equilibrium_reference(s);
   fmt::print("# bagnold ed, unsheared elastic equilibrium: N = {}, phi = {}, e_n = {}, e_t = {} ({}), seed = {}\n", c.n,
              c.phi, c.en, c.et, c.et == 1.0 ? "perfectly rough" : "smooth", c.seed);
-  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("status          {}{}\n", schema::to_string(s.status), s.reason.empty() ? "" : "  (" + s.reason + ")");
   fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
              s.cpu_collisions_per_s);
   if (s.blocks_done == 0) return;
-  fmt::print("T               {:.5f} +- {:.5f}{}   (d = m = 1; velocities drawn at T = 1)\n", s.T.value, s.T.error,
-             c.et == 1.0 ? fmt::format("   Trot {:.5f} +- {:.5f}", s.Trot.value, s.Trot.error) : "");
+  fmt::print("T               {:.5f} +- {:.5f}{}   (d = m = 1; velocities drawn at T = 1)\n", s.T.mean, s.T.error,
+             c.et == 1.0 ? fmt::format("   Trot {:.5f} +- {:.5f}", s.Trot.mean, s.Trot.error) : "");
   auto line = [](const char* label, const ed::Estimate& e, const char* reference, double r) {
-    fmt::print("{:<15} {:.4f} +- {:.4f}   {} {:.4f}   ratio {:.4f} +- {:.4f}\n", label, e.value, e.error, reference,
-               r, e.value / r, e.error / r);
+    fmt::print("{:<15} {:.4f} +- {:.4f}   {} {:.4f}   ratio {:.4f} +- {:.4f}\n", label, e.mean, e.error, reference,
+               r, e.mean / r, e.error / r);
   };
   line("Z = p/(nT)", s.Z, "Carnahan-Starling", ref.Z_cs);
   line("collision rate", s.collision_rate, "Enskog (g_CS)", ref.collision_rate);
@@ -249,28 +288,25 @@ void print_equilibrium(const ed::RunSummary& s) {
   if (c.rdf) {
     fmt::print("g_c from g(r)   {:.4f} +- {:.4f} (60 bins, exponential)   {:.4f} +- {:.4f} (60 bins, quadratic)   "
                "{:.4f} +- {:.4f} (d/1000 bins)\n",
-               s.gc_rdf.value, s.gc_rdf.error, s.gc_rdf_quadratic.value, s.gc_rdf_quadratic.error, s.gc_rdf_fine.value,
+               s.gc_rdf.mean, s.gc_rdf.error, s.gc_rdf_quadratic.mean, s.gc_rdf_quadratic.error, s.gc_rdf_fine.mean,
                s.gc_rdf_fine.error);
     fmt::print("contact speeds  {:.4f} +- {:.4f} of Maxwellian (1 in equilibrium; gc_flux {:.4f} +- {:.4f}), {:.4f} "
                "approaching (1/2)\n",
-               s.contact_speed_ratio.value, s.contact_speed_ratio.error, s.gc_flux.value, s.gc_flux.error,
-               s.contact_approaching.value);
+               s.contact_speed_ratio.mean, s.contact_speed_ratio.error, s.gc_flux.mean, s.gc_flux.error,
+               s.contact_approaching.mean);
   }
   fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6,
              s.ordered ? "  ORDERED: not the fluid Carnahan-Starling describes" : "");
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
 }
 
-// One ED result file: the run's parameters, its summary, the time series and
-// the g(r) tables. `kind` names the mode ("ed" sheared, "ed-equilibrium");
-// t_c is a parameter only where the mode has one.
-void write_run_file(const std::string& path, const char* kind, const ed::RunSummary& s,
-                    const nlohmann::json& summary, bool with_tc) {
+// One ED result file: the run's parameters, its summary (written by
+// `write_summary`), the time series and the g(r) tables. `kind` names the mode
+// ("ed" sheared, "ed-equilibrium"); t_c is a parameter only where the mode has one.
+template <class WriteSummary>
+void write_run_file(const std::string& path, const char* kind, const ed::RunSummary& s, bool with_tc,
+                    WriteSummary write_summary) {
   analysis::ResultWriter w(path, kind);
-  w.set_status(s.status == "complete"          ? analysis::status::complete
-               : s.status == "no-steady-state" ? analysis::status::no_steady_state
-                                               : analysis::status::collapsed,
-               s.reason);
   const auto& c = s.config;
   w.parameter("phi", c.phi);
   w.parameter("n", static_cast<std::int64_t>(c.n));
@@ -285,7 +321,7 @@ void write_run_file(const std::string& path, const char* kind, const ed::RunSumm
   w.parameter("box_x", s.box.x);
   w.parameter("box_y", s.box.y);
   w.parameter("box_z", s.box.z);
-  write_summary(w, summary);
+  write_summary(w);
   w.matrix("time_series", s.series.size() / 4, 4, s.series, "time,collisions_per_particle,T,Trot");
   std::vector<double> rdf;
   for (std::size_t k = 0; k < s.rdf_r.size(); ++k) rdf.insert(rdf.end(), {s.rdf_r[k], s.rdf_g[k]});
@@ -298,7 +334,10 @@ void write_run_file(const std::string& path, const char* kind, const ed::RunSumm
 }
 
 void write_equilibrium(const std::string& path, const ed::RunSummary& s) {
-  write_run_file(path, "ed-equilibrium", s, equilibrium_json(s), false);
+  write_run_file(path, "ed-equilibrium", s, false, [&](analysis::ResultWriter& w) {
+    write_summary(w, equilibrium_json(s));
+    w.set_status(s.status, s.reason);
+  });
 }
 
 // ----- homogeneous cooling (unsheared, dissipative) -----
@@ -322,7 +361,7 @@ double hz_ratio(double en, double et) {
 
 CoolingReference cooling_reference(const ed::CoolingSummary& s) {
   const double gc = theory::gc_carnahan_starling(s.config.phi);
-  return {gc, s.zeta_enskog_per_gc * gc, s.zeta_enskog_per_gc * s.gc_collision.value,
+  return {gc, s.zeta_enskog_per_gc * gc, s.zeta_enskog_per_gc * s.gc_collision.mean,
           s.config.et > -1.0 ? hz_ratio(s.config.en, s.config.et) : 0.0};
 }
 
@@ -330,17 +369,10 @@ nlohmann::json cooling_json(const ed::CoolingSummary& s) {
   const auto& c = s.config;
   const auto ref = cooling_reference(s);
   const bool rough = c.et > -1.0;
-  nlohmann::json j = {{"mode", "cooling"},     {"status", s.status},        {"phi", c.phi},
-                      {"n", c.n},              {"en", c.en},                {"et", c.et},
-                      {"shear", 0.0},          {"seed", c.seed},            {"equilibrate", c.equilibrate},
-                      {"average", c.cool},     {"collisions", s.collisions}, {"collisions_per_s", s.collisions_per_s},
-                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},     {"time", s.time}};
-  if (!s.reason.empty()) j["reason"] = s.reason;
-  const bool any = s.segments_done > 0, spread = s.segments_done > 1;
-  auto est = [&](const std::string& name, const ed::Estimate& e) {
-    j[name] = any ? finite_or_null(e.value) : nlohmann::json(nullptr);
-    j[name + "_err"] = spread ? finite_or_null(e.error) : nlohmann::json(nullptr);
-  };
+  nlohmann::json j = header_json({"cooling", s.status, s.reason, c.phi, c.n, c.en, c.et, 0.0, c.seed, c.equilibrate,
+                                  c.cool, s.collisions, s.collisions_per_s, s.cpu_collisions_per_s, s.time});
+  const bool any = s.segments_done > 0;
+  const auto est = estimate_setter(j, any, s.segments_done > 1);
   auto val = [&](const std::string& name, double x) { j[name] = any ? finite_or_null(x) : nlohmann::json(nullptr); };
   val("T0", s.T0);
   val("T_end", s.T_end);
@@ -363,9 +395,9 @@ nlohmann::json cooling_json(const ed::CoolingSummary& s) {
   val("zeta_enskog_own_gc", ref.zeta_own);
   // Independent errors of zeta and g_c (they are positively correlated, so
   // this overstates the error of the ratio slightly).
-  const double r_own = s.zeta.value / ref.zeta_own;
+  const double r_own = s.zeta.mean / ref.zeta_own;
   est("zeta_over_enskog_own_gc",
-      {r_own, r_own * std::hypot(s.zeta.error / s.zeta.value, s.gc_collision.error / s.gc_collision.value)});
+      {r_own, r_own * std::hypot(s.zeta.error / s.zeta.mean, s.gc_collision.error / s.gc_collision.mean)});
   if (rough) {
     est("Trot_over_T_end", s.Trot_over_T_end);
     j["Trot_over_T_hz"] = ref.Trot_over_T_hz;
@@ -383,7 +415,7 @@ void print_cooling(const ed::CoolingSummary& s) {
   fmt::print("# bagnold ed, unsheared homogeneous cooling: N = {}, phi = {}, e_n = {}, e_t = {}{}, seed = {}; {:g} "
              "elastic smooth then {:g} cooling collisions per particle\n",
              c.n, c.phi, c.en, c.et, rough ? "" : " (smooth)", c.seed, c.equilibrate, c.cool);
-  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("status          {}{}\n", schema::to_string(s.status), s.reason.empty() ? "" : "  (" + s.reason + ")");
   fmt::print("collisions      {} cooling, over t = {:.4g}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions,
              s.time, s.collisions_per_s, s.cpu_collisions_per_s);
   if (s.segments_done == 0) return;
@@ -391,29 +423,29 @@ void print_cooling(const ed::CoolingSummary& s) {
              rough ? fmt::format("   Trot {:.5f} -> {:.5f}", s.Trot0, s.Trot_end) : "");
   fmt::print("Haff rate       zeta = {:.4f} +- {:.4f}  (dT/dt = -zeta T^3/2; t0 = {:.4g}; T(t) within {:.2f} % of "
              "T0/(1 + t/t0)^2)\n",
-             s.zeta.value, s.zeta.error, s.t0, 100 * s.haff_max_deviation);
+             s.zeta.mean, s.zeta.error, s.t0, 100 * s.haff_max_deviation);
   const char* theory_name = rough ? "Enskog-HZ" : "Enskog";
   fmt::print("{:<15} zeta = {:.4f} with g_CS = {:.4f}   measured/{} {:.4f} +- {:.4f}\n", theory_name, ref.zeta_cs,
-             ref.gc_cs, theory_name, s.zeta.value / ref.zeta_cs, s.zeta.error / ref.zeta_cs);
-  const double r_own = s.zeta.value / ref.zeta_own;
+             ref.gc_cs, theory_name, s.zeta.mean / ref.zeta_cs, s.zeta.error / ref.zeta_cs);
+  const double r_own = s.zeta.mean / ref.zeta_own;
   fmt::print("{:<15} zeta = {:.4f} with the collision-rate g_c = {:.4f} +- {:.4f} ({:.4f} of g_CS)   measured/{} "
              "{:.4f} +- {:.4f}\n",
-             theory_name, ref.zeta_own, s.gc_collision.value, s.gc_collision.error, s.gc_collision.value / ref.gc_cs,
+             theory_name, ref.zeta_own, s.gc_collision.mean, s.gc_collision.error, s.gc_collision.mean / ref.gc_cs,
              theory_name, r_own,
-             r_own * std::hypot(s.zeta.error / s.zeta.value, s.gc_collision.error / s.gc_collision.value));
-  fmt::print("halves          zeta {:.4f} +- {:.4f} then {:.4f} +- {:.4f}{}\n", s.zeta_first_half.value,
-             s.zeta_first_half.error, s.zeta_second_half.value, s.zeta_second_half.error,
+             r_own * std::hypot(s.zeta.error / s.zeta.mean, s.gc_collision.error / s.gc_collision.mean));
+  fmt::print("halves          zeta {:.4f} +- {:.4f} then {:.4f} +- {:.4f}{}\n", s.zeta_first_half.mean,
+             s.zeta_first_half.error, s.zeta_second_half.mean, s.zeta_second_half.error,
              s.homogeneous ? "  (homogeneous)"
                            : "  NOT HOMOGENEOUS: the cooling rate drifts (clustering?); shorten --average");
   if (rough)
     fmt::print("Trot/T          {:.4f} +- {:.4f} over the second half   Huthmann-Zippelius {:.4f}\n",
-               s.Trot_over_T_end.value, s.Trot_over_T_end.error, ref.Trot_over_T_hz);
+               s.Trot_over_T_end.mean, s.Trot_over_T_end.error, ref.Trot_over_T_hz);
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
 }
 
 void write_cooling(const std::string& path, const ed::CoolingSummary& s) {
   analysis::ResultWriter w(path, "ed-cooling");
-  w.set_status(s.status == "complete" ? analysis::status::complete : analysis::status::collapsed, s.reason);
+  w.set_status(s.status, s.reason);
   const auto& c = s.config;
   w.parameter("phi", c.phi);
   w.parameter("n", static_cast<std::int64_t>(c.n));
@@ -435,81 +467,81 @@ void write_cooling(const std::string& path, const ed::CoolingSummary& s) {
 
 // ----- sheared -----
 
-nlohmann::json to_json(const ed::RunSummary& s, double gc_torquato) {
+// The sheared run's summary as written and reported: no estimate without a
+// completed block, no error without two, none of the g(r) keys without g(r).
+schema::EdSummary ed_summary(const ed::RunSummary& s, double gc_torquato) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const auto& c = s.config;
-  nlohmann::json j = {{"status", s.status},
-                      {"phi", c.phi},
-                      {"n", c.n},
-                      {"en", c.en},
-                      {"et", c.et},
-                      {"shear", c.shear},
-                      {"tc", c.tc},
-                      {"seed", c.seed},
-                      {"equilibrate", c.equilibrate},
-                      {"average", c.average},
-                      {"collisions", s.collisions},
-                      {"collisions_per_s", s.collisions_per_s},
-                      {"cpu_collisions_per_s", s.cpu_collisions_per_s},
-                      {"time", s.time}};
-  if (!s.reason.empty()) j["reason"] = s.reason;
-  // No completed block (a run that collapsed early): no estimate, null.
-  auto est = [&](const std::string& name, const ed::Estimate& e) {
-    j[name] = s.blocks_done > 0 ? nlohmann::json(e.value) : nlohmann::json(nullptr);
-    j[name + "_err"] = s.blocks_done > 1 ? nlohmann::json(e.error) : nlohmann::json(nullptr);
-  };
-  est("T", s.T);
-  est("Trot", s.Trot);
-  est("Bxx", s.Bxx);
-  est("Byy", s.Byy);
-  est("Bzz", s.Bzz);
-  est("Bxy", s.Bxy);
-  est("Bxx_over_Byy", s.Bxx_over_Byy);
-  est("Z", s.Z);
-  est("collision_rate", s.collision_rate);
-  est("gc_collision", s.gc_collision);
-  // g(r)-based estimates: null when g(r) was not sampled (--no-rdf).
-  for (const auto& [name, e] : {std::pair{"gc_rdf", &s.gc_rdf}, std::pair{"gc_rdf_fine", &s.gc_rdf_fine},
-                                std::pair{"gc_rdf_quadratic", &s.gc_rdf_quadratic}, std::pair{"gc_flux", &s.gc_flux},
-                                std::pair{"contact_speed_ratio", &s.contact_speed_ratio},
-                                std::pair{"contact_approaching", &s.contact_approaching}}) {
-    est(name, *e);
-    if (!c.rdf) j[name] = j[std::string(name) + "_err"] = nullptr;
-  }
-  j["gc_torquato"] = gc_torquato;
-  j["blocks"] = s.blocks_done;
-  j["gc_over_torquato"] = s.blocks_done ? nlohmann::json(s.gc_collision.value / gc_torquato) : nlohmann::json(nullptr);
-  j["gc_agreement"] = s.blocks_done && c.rdf ? nlohmann::json(s.gc_rdf.value / s.gc_collision.value - 1.0)
-                                             : nlohmann::json(nullptr);
-  j["Q6"] = s.Q6;
-  j["q6"] = s.q6;
-  j["ordered"] = s.ordered;
-  j["overlaps"] = s.overlaps;
-  j["max_overlap"] = s.max_overlap;
-  j["tc_fraction"] = s.tc_fraction;
+  const bool any = s.blocks_done > 0, spread = s.blocks_done > 1;
+  schema::EdSummary e;
+  e.status = s.status;
+  e.reason = s.reason;
+  e.phi = c.phi;
+  e.n = static_cast<std::int64_t>(c.n);
+  e.en = c.en;
+  e.et = c.et;
+  e.shear = c.shear;
+  e.tc = c.tc;
+  e.seed = static_cast<std::int64_t>(c.seed);
+  e.equilibrate = c.equilibrate;
+  e.average = c.average;
+  e.collisions = static_cast<std::int64_t>(s.collisions);
+  e.collisions_per_s = s.collisions_per_s;
+  e.cpu_collisions_per_s = s.cpu_collisions_per_s;
+  e.time = s.time;
+  auto est = [&](const ed::Estimate& x) { return schema::Estimate{any ? x.mean : kNaN, spread ? x.error : kNaN}; };
+  auto rdf = [&](const ed::Estimate& x) { return c.rdf ? est(x) : schema::Estimate{kNaN, kNaN}; };
+  e.T = est(s.T);
+  e.Trot = est(s.Trot);
+  e.Bxx = est(s.Bxx);
+  e.Byy = est(s.Byy);
+  e.Bzz = est(s.Bzz);
+  e.Bxy = est(s.Bxy);
+  e.Bxx_over_Byy = est(s.Bxx_over_Byy);
+  e.Z = est(s.Z);
+  e.collision_rate = est(s.collision_rate);
+  e.gc_collision = est(s.gc_collision);
+  e.gc_rdf = rdf(s.gc_rdf);
+  e.gc_rdf_fine = rdf(s.gc_rdf_fine);
+  e.gc_rdf_quadratic = rdf(s.gc_rdf_quadratic);
+  e.gc_flux = rdf(s.gc_flux);
+  e.contact_speed_ratio = rdf(s.contact_speed_ratio);
+  e.contact_approaching = rdf(s.contact_approaching);
+  e.gc_torquato = gc_torquato;
+  e.blocks = s.blocks_done;
+  e.gc_over_torquato = any ? s.gc_collision.mean / gc_torquato : kNaN;
+  e.gc_agreement = any && c.rdf ? s.gc_rdf.mean / s.gc_collision.mean - 1.0 : kNaN;
+  e.Q6 = s.Q6;
+  e.q6 = s.q6;
+  e.ordered = s.ordered;
+  e.overlaps = static_cast<std::int64_t>(s.overlaps);
+  e.max_overlap = s.max_overlap;
+  e.tc_fraction = s.tc_fraction;
   // Energy balance of steady shear (dissipation = B_xy) and the jamming diagnostic.
-  j["dissipation"] = s.blocks_done ? nlohmann::json(s.dissipation) : nlohmann::json(nullptr);
-  j["strain"] = s.strain;
-  j["collisions_per_strain"] = s.collisions_per_strain;
-  return j;
+  e.dissipation = any ? s.dissipation : kNaN;
+  e.strain = s.strain;
+  e.collisions_per_strain = s.collisions_per_strain;
+  return e;
 }
 
-void write_result(const std::string& path, const ed::RunSummary& s, double gc_torquato) {
-  write_run_file(path, "ed", s, to_json(s, gc_torquato), true);
+void write_result(const std::string& path, const ed::RunSummary& s, const schema::EdSummary& summary) {
+  write_run_file(path, "ed", s, true,
+                 [&](analysis::ResultWriter& w) { analysis::write_summary(w, summary, schema::ed_fields()); });
 }
 
 void print_table(const ed::RunSummary& s, double gc_torquato) {
   const auto& c = s.config;
   fmt::print("# bagnold ed: N = {}, phi = {}, e_n = {}, e_t = {}, gammadot = {}, t_c = {}, seed = {}\n", c.n, c.phi,
              c.en, c.et, c.shear, c.tc, c.seed);
-  fmt::print("status          {}{}\n", s.status, s.reason.empty() ? "" : "  (" + s.reason + ")");
+  fmt::print("status          {}{}\n", schema::to_string(s.status), s.reason.empty() ? "" : "  (" + s.reason + ")");
   fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
              s.cpu_collisions_per_s);
   // What the JSON has as null (no completed block, g(r) not sampled, not a
   // finite number) is printed as a dash, never as a number such as 0.000.
   auto pm = [&](const ed::Estimate& e, int digits) -> std::string {
-    if (s.blocks_done == 0 || !std::isfinite(e.value)) return "\u2014";
-    if (s.blocks_done < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.value, digits);
-    return fmt::format("{:.{}f} +- {:.{}f}", e.value, digits, e.error, digits);
+    if (s.blocks_done == 0 || !std::isfinite(e.mean)) return "\u2014";
+    if (s.blocks_done < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.mean, digits);
+    return fmt::format("{:.{}f} +- {:.{}f}", e.mean, digits, e.error, digits);
   };
   auto value = [&](double x) -> std::string {
     return s.blocks_done > 0 && std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014";
@@ -532,7 +564,7 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
     fmt::print("contact speeds  \u2014 (--no-rdf: g(r) not sampled)\n");
   if (c.shear > 0)
     fmt::print("energy balance  dissipation {} vs B_xy {} (steady shear: equal); strain {:.4g}\n", value(s.dissipation),
-               value(s.Bxy.value), s.strain);
+               value(s.Bxy.mean), s.strain);
   fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6, s.ordered ? "  ORDERED: averages are not of a disordered state" : "");
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
   if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);
@@ -676,10 +708,11 @@ void run_ed(const EdOptions& o) {
     return;
   }
   const double gc_t = theory::gc_torquato(cfg.phi);
-  if (!o.out.empty()) write_result(o.out, s, gc_t);
+  const auto summary = ed_summary(s, gc_t);
+  if (!o.out.empty()) write_result(o.out, s, summary);
   if (ckpt_chunk) run->save_checkpoint(checkpoint_path);  // the finished state
   if (format == OutputFormat::json)
-    fmt::print("{}\n", to_json(s, gc_t).dump(2));
+    fmt::print("{}\n", summary_json(summary, schema::ed_fields()).dump(2));
   else
     print_table(s, gc_t);
 }

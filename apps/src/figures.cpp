@@ -5,20 +5,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "locations.hpp"
 #include "process.hpp"
-
-#ifndef BAGNOLD_PLOTS_DEFAULT
-#define BAGNOLD_PLOTS_DEFAULT ""
-#endif
 
 namespace bagnold::apps {
 
 namespace fs = std::filesystem;
-
-std::string default_plots_script() {
-  if (const char* env = std::getenv("BAGNOLD_PLOTS_DIR")) return std::string(env) + "/figures.py";
-  return BAGNOLD_PLOTS_DEFAULT;
-}
 
 analysis::FigureDrawer python_figures(std::string python, std::string script) {
   return [python, script](const std::string& summary_h5, const std::string& dir, std::vector<std::string>& figures) {

@@ -4,11 +4,9 @@
 #include <string>
 
 #include "bagnold/analysis/report.hpp"
+#include "locations.hpp"
 
 namespace bagnold::apps {
-
-// figures.py from $BAGNOLD_PLOTS_DIR, else the source tree's analysis/plots.
-std::string default_plots_script();
 
 // A drawer running `python script SUMMARY_H5 DIR` (its output in
 // DIR/figures.log, whose "wrote PATH" lines name the figures).

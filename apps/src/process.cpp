@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/core.h>
@@ -188,6 +189,12 @@ Exit run(const Launch& l) {
   Exit e = wait_for(pid);
   e.stopped_by = g_stopped;
   return e;
+}
+
+std::string self_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("bagnold") : p.string();
 }
 
 }  // namespace bagnold::apps

@@ -56,4 +56,7 @@ Exit run(const Launch& launch);
 // allocates). Unchanged when it holds a '/'; "" when nothing on PATH matches.
 std::string find_program(const std::string& name);
 
+// This executable (/proc/self/exe), or "bagnold" (from PATH) if unknown.
+std::string self_executable();
+
 }  // namespace bagnold::apps

@@ -10,19 +10,13 @@
 
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/format.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
 namespace bagnold::ed {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 double process_cpu_seconds() {
   timespec ts{};
@@ -61,27 +55,21 @@ Estimate weighted_mean(const std::vector<double>& x, const std::vector<double>& 
 bool conserves_energy(double en, double et) { return en == 1.0 && (et == -1.0 || et == 1.0); }
 
 void check_cooling_config(const CoolingConfig& c) {
-  check_phi(c.phi);
-  if (c.n < 2 || c.n > (std::size_t(1) << 31))
-    throw InvalidInput("n = " + std::to_string(c.n) + " is outside the valid range 2 <= n <= 2^31");
-  if (!(c.en > 0.0 && c.en <= 1.0)) throw InvalidInput("e_n = " + num(c.en) + " is outside the valid range 0 < e_n <= 1");
-  if (!(c.et >= -1.0 && c.et <= 1.0)) throw InvalidInput("e_t = " + num(c.et) + " is outside the valid range -1 <= e_t <= 1");
+  check_packing(c.n, c.phi, c.aspect);
+  check_restitution(c.en, c.et);
   if (conserves_energy(c.en, c.et))
-    throw InvalidInput("e_n = " + num(c.en) + ", e_t = " + num(c.et) + " conserve energy: nothing cools");
+    throw InvalidInput("e_n = " + schema::format_number(c.en) + ", e_t = " + schema::format_number(c.et) + " conserve energy: nothing cools");
   if (!(c.equilibrate >= 0.0 && c.equilibrate <= 1e9))
-    throw InvalidInput("equilibration = " + num(c.equilibrate) +
+    throw InvalidInput("equilibration = " + schema::format_number(c.equilibrate) +
                        " collisions per particle is outside the valid range 0 .. 1e9");
   if (!(c.cool > 0.0 && c.cool <= kMaxCoolingCollisions))
-    throw InvalidInput("cooling = " + num(c.cool) + " collisions per particle is outside the valid range 0 < .. <= " +
-                       num(kMaxCoolingCollisions) + " (a small box clusters and T underflows beyond)");
+    throw InvalidInput("cooling = " + schema::format_number(c.cool) + " collisions per particle is outside the valid range 0 < .. <= " +
+                       schema::format_number(kMaxCoolingCollisions) + " (a small box clusters and T underflows beyond)");
   if (c.segments < 4 || c.segments > 1000)
     throw InvalidInput("segments = " + std::to_string(c.segments) + " is outside the valid range 4 .. 1000");
   if (static_cast<double>(c.n) * c.cool < 10.0 * c.segments)
-    throw InvalidInput("cooling = " + num(c.cool) + " collisions per particle is too short for " +
+    throw InvalidInput("cooling = " + schema::format_number(c.cool) + " collisions per particle is too short for " +
                        std::to_string(c.segments) + " segments");
-  if (!(c.aspect.y > 0.1 && c.aspect.y < 10 && c.aspect.z > 0.1 && c.aspect.z < 10))
-    throw InvalidInput("box aspect ratios L_y/L_x = " + num(c.aspect.y) + ", L_z/L_x = " + num(c.aspect.z) +
-                       ": each must lie in 0.1 < ratio < 10");
   EngineConfig ec;
   ec.restitution = {c.en, c.et};
   ec.box = box_for(c.n, c.phi, c.aspect);
@@ -90,14 +78,13 @@ void check_cooling_config(const CoolingConfig& c) {
 
 CoolingRun::CoolingRun(const CoolingConfig& config) : config_(config) {
   check_cooling_config(config_);
-  const Vec3 box = box_for(config_.n, config_.phi, config_.aspect);
   Random rng(config_.seed);
-  const auto positions = random_packing(config_.n, box, rng);
+  const Packing packing = packing_for(config_.n, config_.phi, config_.aspect, rng);
   EngineConfig ec;
   ec.restitution = {1.0, -1.0};
-  ec.box = box;
+  ec.box = packing.box;
   ec.queue = config_.queue;
-  elastic_ = std::make_unique<Engine>(ec, thermal_state(positions, box, 1.0, 0.0, rng));
+  elastic_ = std::make_unique<Engine>(ec, thermal_state(packing.positions, packing.box, 1.0, 0.0, rng));
   const auto n = static_cast<double>(config_.n);
   equilibrate_end_ = static_cast<std::uint64_t>(std::llround(config_.equilibrate * n));
   end_ = equilibrate_end_ + static_cast<std::uint64_t>(std::llround(config_.cool * n));
@@ -199,10 +186,10 @@ CoolingSummary CoolingRun::summary() const {
   s.collisions_per_s = wall_seconds_ > 0 ? done / wall_seconds_ : 0.0;
   s.cpu_collisions_per_s = cpu_seconds_ > 0 ? done / cpu_seconds_ : 0.0;
   if (e.collapsed()) {
-    s.status = "collapsed";
+    s.status = Status::collapsed;
     s.reason = e.collapse_reason();
   } else {
-    s.status = finished() ? "complete" : "running";
+    s.status = finished() ? Status::complete : Status::running;
   }
   s.overlaps = e.overlaps_at_contact();
   s.max_overlap = e.max_overlap_at_contact();
@@ -254,8 +241,8 @@ CoolingSummary CoolingRun::summary() const {
   }
   s.zeta = weighted_mean(all.zeta, all.duration);  // = 2 (T_end^-1/2 - T0^-1/2) / t
   s.gc_collision = weighted_mean(all.gc, all.sqrtT);
-  s.zeta_enskog_per_gc = weighted_mean(all.per_gc, all.duration).value;
-  s.t0 = 2.0 / (s.zeta.value * std::sqrt(s.T0));
+  s.zeta_enskog_per_gc = weighted_mean(all.per_gc, all.duration).mean;
+  s.t0 = 2.0 / (s.zeta.mean * std::sqrt(s.T0));
   for (std::size_t r = 0; r + 3 < series_.size(); r += 4) {
     const double haff = s.T0 / std::pow(1.0 + series_[r] / s.t0, 2);
     s.haff_max_deviation = std::max(s.haff_max_deviation, std::abs(series_[r + 2] / haff - 1.0));
@@ -273,7 +260,7 @@ CoolingSummary CoolingRun::summary() const {
   };
   const Estimate h1 = normalised(first), h2 = normalised(second);
   if (std::isfinite(h1.error) && std::isfinite(h2.error))
-    s.homogeneous = std::abs(h1.value - h2.value) <= 3.0 * std::hypot(h1.error, h2.error);
+    s.homogeneous = std::abs(h1.mean - h2.mean) <= 3.0 * std::hypot(h1.error, h2.error);
   return s;
 }
 

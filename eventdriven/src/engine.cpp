@@ -7,31 +7,32 @@
 #include <stdexcept>
 
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 int wrap_index(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
 
 }  // namespace
 
+void check_restitution(double en, double et) {
+  if (!(en > 0.0 && en <= 1.0))
+    throw InvalidInput("e_n = " + schema::format_number(en) + " is outside the valid range 0 < e_n <= 1");
+  if (!(et >= -1.0 && et <= 1.0))
+    throw InvalidInput("e_t = " + schema::format_number(et) + " is outside the valid range -1 <= e_t <= 1");
+}
+
 void check_config(const EngineConfig& c, std::size_t n) {
   const auto& e = c.restitution;
   if (!(e.en > 0.0 && e.en <= 1.0))
-    throw InvalidInput("e_n = " + num(e.en) + " is outside the valid range 0 < e_n <= 1");
+    throw InvalidInput("e_n = " + schema::format_number(e.en) + " is outside the valid range 0 < e_n <= 1");
   if (!(e.et >= -1.0 && e.et <= 1.0))
-    throw InvalidInput("e_t = " + num(e.et) + " is outside the valid range -1 <= e_t <= 1");
+    throw InvalidInput("e_t = " + schema::format_number(e.et) + " is outside the valid range -1 <= e_t <= 1");
   if (!(c.shear >= 0.0 && std::isfinite(c.shear)))
-    throw InvalidInput("shear rate = " + num(c.shear) + " is outside the valid range >= 0");
+    throw InvalidInput("shear rate = " + schema::format_number(c.shear) + " is outside the valid range >= 0");
   if (!(c.tc >= 0.0 && std::isfinite(c.tc)))
-    throw InvalidInput("TC duration = " + num(c.tc) + " is outside the valid range >= 0");
+    throw InvalidInput("TC duration = " + schema::format_number(c.tc) + " is outside the valid range >= 0");
   if (n < 2) throw InvalidInput("n = " + std::to_string(n) + " particles: need at least 2");
   if (n > (std::size_t(1) << 31)) throw InvalidInput("n = " + std::to_string(n) + " is above 2^31");
   // Cells of side >= d; the neighbour search needs >= 4 cells per side so no
@@ -41,8 +42,8 @@ void check_config(const EngineConfig& c, std::size_t n) {
   for (int k = 0; k < 3; ++k) {
     const double minimum = (k == 0 && c.shear > 0.0) ? 6.0 : 4.0;
     if (!(c.box[k] >= minimum) || !std::isfinite(c.box[k]))
-      throw InvalidInput(std::string("box side ") + axis[k] + " = " + num(c.box[k]) +
-                         " d is too small for the cell lists (valid: >= " + num(minimum) +
+      throw InvalidInput(std::string("box side ") + axis[k] + " = " + schema::format_number(c.box[k]) +
+                         " d is too small for the cell lists (valid: >= " + schema::format_number(minimum) +
                          " d); use more particles");
   }
 }
@@ -55,7 +56,7 @@ std::string ValidationReport::describe() const {
 }
 
 Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& particles)
-    : config_(config) {
+    : config_(config), le_{config.box, config.shear} {
   check_config(config_, particles.size());
   const std::size_t n = particles.size();
   p_.resize(n);
@@ -131,10 +132,7 @@ void Engine::remove_from_cell(std::size_t i) {
   if (count > 0) --b[0];
 }
 
-double Engine::lees_edwards_offset() const {
-  if (config_.shear == 0.0) return 0.0;
-  return std::fmod(config_.shear * config_.box.y * now_, config_.box.x);
-}
+double Engine::lees_edwards_offset() const { return le_.offset(now_); }
 
 Vec3 Engine::position(std::size_t i) const { return p_[i].r + p_[i].v * (now_ - p_[i].t); }
 
@@ -149,23 +147,7 @@ void Engine::relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv
   const Particle& b = p_[j];
   dr = (a.r + a.v * (t - a.t)) - (b.r + b.v * (t - b.t));
   dv = a.v - b.v;
-  const Vec3& L = config_.box;
-  if (dr.y > 0.5 * L.y) {
-    dr.y -= L.y;
-    if (config_.shear != 0.0) {
-      dr.x -= std::fmod(config_.shear * L.y * t, L.x);
-      dv.x -= config_.shear * L.y;
-    }
-  } else if (dr.y < -0.5 * L.y) {
-    dr.y += L.y;
-    if (config_.shear != 0.0) {
-      dr.x += std::fmod(config_.shear * L.y * t, L.x);
-      dv.x += config_.shear * L.y;
-    }
-  }
-  // Minimum image (floor(x + 1/2) inlines; nearbyint is a libm call on baseline x86-64).
-  dr.x -= L.x * std::floor(dr.x / L.x + 0.5);
-  dr.z -= L.z * std::floor(dr.z / L.z + 0.5);
+  le_.minimum_image(dr, &dv, [&] { return std::fmod(config_.shear * config_.box.y * t, config_.box.x); });
 }
 
 std::vector<Vec3> Engine::positions() const {
@@ -176,16 +158,7 @@ std::vector<Vec3> Engine::positions() const {
 
 Vec3 Engine::minimum_image(Vec3 dr, double offset) const {
   // The same steps as relative() (one fmod for all pairs instead of one each).
-  const Vec3& L = config_.box;
-  if (dr.y > 0.5 * L.y) {
-    dr.y -= L.y;
-    if (config_.shear != 0.0) dr.x -= offset;
-  } else if (dr.y < -0.5 * L.y) {
-    dr.y += L.y;
-    if (config_.shear != 0.0) dr.x += offset;
-  }
-  dr.x -= L.x * std::floor(dr.x / L.x + 0.5);
-  dr.z -= L.z * std::floor(dr.z / L.z + 0.5);
+  le_.minimum_image(dr, nullptr, [offset] { return offset; });
   return dr;
 }
 
@@ -244,10 +217,11 @@ double Engine::offset_for_cells() const {
   return unwrapped - static_cast<double>(phase_count_ / nc_[0]) * config_.box.x;
 }
 
-void Engine::predict(std::size_t i) {
+// The next cell-face crossing of sphere i (its earliest event unless a
+// collision comes first).
+Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
   const Particle& q = p_[i];
   Pending best;
-  double best_dt = kNever;
   for (int k = 0; k < 3; ++k) {
     const double v = q.v[k];
     double dt = kNever;
@@ -262,38 +236,22 @@ void Engine::predict(std::size_t i) {
       best.face = static_cast<std::int8_t>(2 * k + (v > 0.0 ? 1 : 0));
     }
   }
-  // Every neighbour cell is visited with the explicit image shift S of its
-  // particles (position r_j + S, velocity v_j + sv e_x): no minimum-image
-  // rounding in the inner loop.
+  return best;
+}
+
+// The 27 cells around sphere i (30 across the sheared boundary), each with
+// the explicit image shift S of its spheres (position r_j + S, velocity
+// v_j + sv e_x): base = r_i - S and v_i,x - sv, so that no minimum-image
+// rounding is needed per pair.
+void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
-  const bool sheared = config_.shear != 0.0;
+  const bool sheared = le_.sheared();
   const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
   const double delta = sheared ? offset_for_cells() : 0.0;
-  const double boundary_speed = config_.shear * config_.box.y;
+  const double boundary_speed = le_.boundary_speed();
   const Vec3& L = config_.box;
-  const Vec3 ri = q.r, vi = q.v;
-  const double now = now_;
-  std::size_t partner = i;
-  // Pass 1: gather the candidates of the 27 (30 across the sheared boundary)
-  // cells into one array, with the cell's shifted base position and
-  // velocity; a fixed-length copy per cell, so no data-dependent branch.
-  const std::size_t need = 30 * stride_ + kGather;
-  if (cand_.size() < need) {
-    cand_.resize(need);
-    cand_cell_.resize(need);
-    surv_j_.resize(need);
-    surv_bb_.resize(need);
-    surv_c_.resize(need);
-    surv_v2_.resize(need);
-  }
-  std::uint32_t* cand = cand_.data();
-  std::uint8_t* cand_cell = cand_cell_.data();
-  // Per visited cell: base = r_i - S and v_i,x - sv (v_y, v_z are v_i's).
-  // Plain arrays: no per-call zero initialisation.
-  double base_x[30], base_y[30], base_z[30], vrel_x[30];
-  const std::int32_t* blocks[30];
-  std::size_t m = 0;
-  int ncell = 0;
+  const Vec3 ri = p_[i].r, vi = p_[i].v;
+  nb.ncell = 0;
   for (int dy = -1; dy <= 1; ++dy) {
     int ny = cy + dy;
     int first_x = cx - 1, nx_count = 3;
@@ -321,18 +279,36 @@ void Engine::predict(std::size_t i) {
         while (nx < 0) nx += ncx;
         while (nx >= ncx) nx -= ncx;
         const double sx = sx0 + static_cast<double>(rx - nx) * cw_[0];
-        base_x[ncell] = ri.x - sx;
-        base_y[ncell] = ri.y - sy;
-        base_z[ncell] = ri.z - sz;
-        vrel_x[ncell] = vrelx;
-        blocks[ncell] = cell_block(cell_index(nx, ny, nz));
-        __builtin_prefetch(blocks[ncell]);  // all blocks requested before the first is read
-        ++ncell;
+        const int cell = nb.ncell++;
+        nb.base_x[cell] = ri.x - sx;
+        nb.base_y[cell] = ri.y - sy;
+        nb.base_z[cell] = ri.z - sz;
+        nb.vrel_x[cell] = vrelx;
+        nb.blocks[cell] = cell_block(cell_index(nx, ny, nz));
+        __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
       }
     }
   }
-  for (int cell = 0; cell < ncell; ++cell) {
-    const std::int32_t* blk = blocks[cell];
+}
+
+// The members of the visited cells into one candidate array, with the index
+// of their cell; a fixed-length copy per cell, so no data-dependent branch.
+// Returns the number of candidates.
+std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
+  const std::size_t need = 30 * stride_ + kGather;
+  if (cand_.size() < need) {
+    cand_.resize(need);
+    cand_cell_.resize(need);
+    surv_j_.resize(need);
+    surv_bb_.resize(need);
+    surv_c_.resize(need);
+    surv_v2_.resize(need);
+  }
+  std::uint32_t* cand = cand_.data();
+  std::uint8_t* cand_cell = cand_cell_.data();
+  std::size_t m = 0;
+  for (int cell = 0; cell < nb.ncell; ++cell) {
+    const std::int32_t* blk = nb.blocks[cell];
     const auto count = static_cast<std::size_t>(blk[0]);
     std::memcpy(cand + m, blk + 1, kGather * sizeof(std::uint32_t));
     std::memset(cand_cell + m, cell, kGather);
@@ -342,27 +318,34 @@ void Engine::predict(std::size_t i) {
     }
     m += count;
   }
-  // Pass 2, branch-free: b = dr.dv, c = |dr|^2 - 1 for every candidate; keep
-  // the approaching ones that the bound dt >= c/(-2b) does not already rule
-  // out against the cell-crossing time. Everything this drops, the exact test
-  // below (with the running best, never larger) would drop too, so the
-  // result is the same as one exact pass.
+  return m;
+}
+
+// Branch-free over the m candidates: b = dr.dv, c = |dr|^2 - 1; keeps the
+// approaching ones that the bound dt >= c/(-2b) does not already rule out
+// against bound_dt (the crossing time). Everything this drops, the exact test
+// (with the running best, never larger) would drop too, so the result is
+// that of one exact pass. Returns the number of survivors.
+std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
+  const std::uint32_t* cand = cand_.data();
+  const std::uint8_t* cand_cell = cand_cell_.data();
   // Large N: the candidates' records are scattered in memory; request them
   // all before the arithmetic so the misses overlap.
   if (p_.size() > kPrefetchAbove)
     for (std::size_t k = 0; k < m; ++k) {
       __builtin_prefetch(&p_[cand[k]]);  // one aligned line per record
     }
-  const double bound_dt = best_dt;
+  const Vec3 vi = p_[i].v;
+  const double now = now_;
   std::size_t ns = 0;
   for (std::size_t k = 0; k < m; ++k) {
     const std::uint32_t j = cand[k];
     const Particle& b = p_[j];
     const std::uint8_t cell = cand_cell[k];
     const double tau = now - b.t;
-    const Vec3 dv{vrel_x[cell] - b.v.x, vi.y - b.v.y, vi.z - b.v.z};
-    const Vec3 dr{base_x[cell] - b.r.x - b.v.x * tau, base_y[cell] - b.r.y - b.v.y * tau,
-                  base_z[cell] - b.r.z - b.v.z * tau};
+    const Vec3 dv{nb.vrel_x[cell] - b.v.x, vi.y - b.v.y, vi.z - b.v.z};
+    const Vec3 dr{nb.base_x[cell] - b.r.x - b.v.x * tau, nb.base_y[cell] - b.r.y - b.v.y * tau,
+                  nb.base_z[cell] - b.r.z - b.v.z * tau};
     const double bb = dot(dr, dv);
     const double c = norm2(dr) - 1.0;
     surv_j_[ns] = j;
@@ -372,7 +355,14 @@ void Engine::predict(std::size_t i) {
     const bool keep = (j != i) & !(bb >= 0.0) & !((c > 0.0) & (c >= -2.0 * bb * bound_dt));
     ns += keep ? 1 : 0;
   }
-  // Pass 3: the exact prediction over the few survivors, in candidate order.
+  return ns;
+}
+
+// The exact prediction over the ns survivors, in candidate order: the
+// earliest contact before best_dt (lowered to it); returns its partner, or
+// `none` when no survivor collides first.
+std::size_t Engine::nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const {
+  std::size_t partner = none;
   for (std::size_t k = 0; k < ns; ++k) {
     const double bb = surv_bb_[k], c = surv_c_[k];
     double dt = 0.0;
@@ -388,6 +378,17 @@ void Engine::predict(std::size_t i) {
       partner = surv_j_[k];
     }
   }
+  return partner;
+}
+
+void Engine::predict(std::size_t i) {
+  double best_dt = kNever;
+  Pending best = crossing_event(i, best_dt);
+  Neighbourhood nb;
+  visit_neighbour_cells(i, nb);
+  const std::size_t m = gather_candidates(nb);
+  const std::size_t ns = screen_candidates(i, nb, m, best_dt);
+  const std::size_t partner = nearest_collision(ns, best_dt, i);
   if (partner != i) {
     best.kind = EventKind::collision;
     best.partner = static_cast<std::uint32_t>(partner);
@@ -439,11 +440,7 @@ void Engine::process_crossing(std::size_t i) {
     if (axis == 1 && config_.shear != 0.0) {
       // Leaving through the top (s = -1) puts the particle into the lower
       // image frame: x -= delta, v_x -= gammadot L_y.
-      q.r.x += s * lees_edwards_offset();
-      q.v.x += s * config_.shear * L.y;
-      boundary_px_ += s * config_.shear * L.y;
-      q.r.x -= L.x * std::floor(q.r.x / L.x);
-      if (q.r.x >= L.x) q.r.x -= L.x;
+      boundary_px_ += le_.cross_y(q.r, q.v, s, lees_edwards_offset());
       c[0] = std::clamp(static_cast<int>(std::floor(q.r.x / cw_[0])), 0, nc_[0] - 1);
     }
   }
@@ -498,7 +495,7 @@ void Engine::process_collision(std::size_t i) {
       collapsed_ = true;
       collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
                          std::to_string(c_[k].rapid) + " consecutive collisions less than " +
-                         num(config_.collapse_interval) + " apart at t = " + num(now_);
+                         schema::format_number(config_.collapse_interval) + " apart at t = " + schema::format_number(now_);
     }
   }
   ++collisions_;
@@ -521,7 +518,7 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
     }
     if (!std::isfinite(t)) {
       collapsed_ = true;
-      collapse_reason_ = "no further event (all particles at rest?) at t = " + num(now_);
+      collapse_reason_ = "no further event (all particles at rest?) at t = " + schema::format_number(now_);
       break;
     }
     now_ = t;
@@ -614,7 +611,7 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
       const double lo = c_[i].cc[k] * cw_[k], hi = lo + cw_[k], slack = 1e-9 * config_.box[k];
       if (r[k] < lo - slack || r[k] > hi + slack)
         problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
-                " (" + num(r[k]) + " not in [" + num(lo) + ", " + num(hi) + "])");
+                " (" + schema::format_number(r[k]) + " not in [" + schema::format_number(lo) + ", " + schema::format_number(hi) + "])");
     }
     if (cell_index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != p_[i].cell)
       problem("particle " + std::to_string(i) + " cell index inconsistent");
@@ -632,7 +629,7 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
           rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
         }
       });
-    if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + num(rep.max_overlap));
+    if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + schema::format_number(rep.max_overlap));
     return rep;
   }
   // Overlaps and the prediction invariant over all pairs, independent of the
@@ -655,11 +652,11 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
         const double t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
         const double earliest = std::min(ev_[i].time, ev_[j].time);
         if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
-          problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + num(t) +
-                  " before either pending event (" + num(earliest) + ")");
+          problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + schema::format_number(t) +
+                  " before either pending event (" + schema::format_number(earliest) + ")");
       }
     }
-  if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + num(rep.max_overlap));
+  if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + schema::format_number(rep.max_overlap));
   return rep;
 }
 
@@ -765,6 +762,7 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   } catch (const InvalidInput& err) {
     throw CheckpointError(std::string("checkpoint holds invalid parameters: ") + err.what());
   }
+  e->le_ = {c.box, c.shear};
   const auto spin = in.get_vector<Vec3>(kMax);
   const auto count = in.get_vector<std::uint32_t>(kMax);
   const auto last_collision = in.get_vector<double>(kMax);

@@ -1,5 +1,7 @@
 #include "bagnold/ed/initial_state.hpp"
 
+#include "bagnold/schema/format.hpp"
+
 #include <algorithm>
 #include <utility>
 #include <cmath>
@@ -22,6 +24,22 @@ void check_phi(double phi) {
     s << "phi = " << phi << " is outside the valid range 0 < phi <= 0.62";
     throw InvalidInput(s.str());
   }
+}
+
+void check_packing(std::size_t n, double phi, const Vec3& aspect) {
+  check_phi(phi);
+  if (n < 2 || n > (std::size_t(1) << 31))
+    throw InvalidInput("n = " + std::to_string(n) + " is outside the valid range 2 <= n <= 2^31");
+  if (!(aspect.y > 0.1 && aspect.y < 10 && aspect.z > 0.1 && aspect.z < 10))
+    throw InvalidInput("box aspect ratios L_y/L_x = " + schema::format_number(aspect.y) +
+                       ", L_z/L_x = " + schema::format_number(aspect.z) + ": each must lie in 0.1 < ratio < 10");
+}
+
+Packing packing_for(std::size_t n, double phi, const Vec3& aspect, Random& rng) {
+  Packing p;
+  p.box = box_for(n, phi, aspect);
+  p.positions = random_packing(n, p.box, rng);
+  return p;
 }
 
 double Random::normal() {

@@ -306,17 +306,5 @@ ContactFit contact_value_quadratic(const std::vector<double>& g, const std::vect
   return fit;
 }
 
-MeanError block_mean(const std::vector<double>& b) {
-  MeanError m;
-  if (b.empty()) return m;
-  for (double x : b) m.mean += x;
-  m.mean /= static_cast<double>(b.size());
-  if (b.size() < 2) return m;
-  double var = 0;
-  for (double x : b) var += (x - m.mean) * (x - m.mean);
-  var /= static_cast<double>(b.size() - 1);
-  m.error = std::sqrt(var / static_cast<double>(b.size()));
-  return m;
-}
 
 }  // namespace bagnold::ed

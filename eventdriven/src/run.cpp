@@ -12,16 +12,10 @@
 #include <time.h>
 
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
@@ -73,28 +67,22 @@ std::uint64_t fnv1a(const std::string& s, bool legacy = false) {
 }  // namespace
 
 void check_run_config(const RunConfig& c) {
-  check_phi(c.phi);
-  if (c.n < 2 || c.n > (std::size_t(1) << 31))
-    throw InvalidInput("n = " + std::to_string(c.n) + " is outside the valid range 2 <= n <= 2^31");
-  if (!(c.en > 0.0 && c.en <= 1.0)) throw InvalidInput("e_n = " + num(c.en) + " is outside the valid range 0 < e_n <= 1");
-  if (!(c.et >= -1.0 && c.et <= 1.0)) throw InvalidInput("e_t = " + num(c.et) + " is outside the valid range -1 <= e_t <= 1");
+  check_packing(c.n, c.phi, c.aspect);
+  check_restitution(c.en, c.et);
   if (!(c.shear >= 0.0 && c.shear <= 1e6))
-    throw InvalidInput("shear rate = " + num(c.shear) + " is outside the valid range 0 <= gammadot <= 1e6");
-  if (!(c.tc >= 0.0 && c.tc < 1.0)) throw InvalidInput("t_c = " + num(c.tc) + " is outside the valid range 0 <= t_c < 1");
+    throw InvalidInput("shear rate = " + schema::format_number(c.shear) + " is outside the valid range 0 <= gammadot <= 1e6");
+  if (!(c.tc >= 0.0 && c.tc < 1.0)) throw InvalidInput("t_c = " + schema::format_number(c.tc) + " is outside the valid range 0 <= t_c < 1");
   if (!(c.equilibrate >= 0.0 && c.equilibrate <= 1e9))
-    throw InvalidInput("equilibration = " + num(c.equilibrate) + " collisions per particle is outside the valid range 0 .. 1e9");
+    throw InvalidInput("equilibration = " + schema::format_number(c.equilibrate) + " collisions per particle is outside the valid range 0 .. 1e9");
   if (!(c.average > 0.0 && c.average <= 1e9))
-    throw InvalidInput("averaging = " + num(c.average) + " collisions per particle is outside the valid range 0 < .. <= 1e9");
+    throw InvalidInput("averaging = " + schema::format_number(c.average) + " collisions per particle is outside the valid range 0 < .. <= 1e9");
   if (c.blocks < 2 || c.blocks > 1000)
     throw InvalidInput("blocks = " + std::to_string(c.blocks) + " is outside the valid range 2 .. 1000");
   if (static_cast<double>(c.n) * c.average < 10.0 * c.blocks)
-    throw InvalidInput("averaging = " + num(c.average) + " collisions per particle is too short for " +
+    throw InvalidInput("averaging = " + schema::format_number(c.average) + " collisions per particle is too short for " +
                        std::to_string(c.blocks) + " blocks");
   if (!(c.temperature0 >= 0.0 && std::isfinite(c.temperature0)))
-    throw InvalidInput("initial temperature = " + num(c.temperature0) + " is outside the valid range >= 0");
-  if (!(c.aspect.y > 0.1 && c.aspect.y < 10 && c.aspect.z > 0.1 && c.aspect.z < 10))
-    throw InvalidInput("box aspect ratios L_y/L_x = " + num(c.aspect.y) + ", L_z/L_x = " + num(c.aspect.z) +
-                       ": each must lie in 0.1 < ratio < 10");
+    throw InvalidInput("initial temperature = " + schema::format_number(c.temperature0) + " is outside the valid range >= 0");
   const Vec3 box = box_for(c.n, c.phi, c.aspect);
   EngineConfig ec;
   ec.shear = c.shear;
@@ -105,12 +93,12 @@ void check_run_config(const RunConfig& c) {
 
 Run::Run(const RunConfig& config) : config_(config) {
   check_run_config(config_);
-  const Vec3 box = box_for(config_.n, config_.phi, config_.aspect);
   Random rng(config_.seed);
-  const auto positions = random_packing(config_.n, box, rng);
+  const Packing packing = packing_for(config_.n, config_.phi, config_.aspect, rng);
+  const Vec3& box = packing.box;
   const double t0 = config_.temperature0 > 0.0 ? config_.temperature0
                                                 : (config_.shear > 0.0 ? config_.shear * config_.shear : 1.0);
-  const auto state = thermal_state(positions, box, t0, config_.shear, rng);
+  const auto state = thermal_state(packing.positions, box, t0, config_.shear, rng);
   EngineConfig ec;
   ec.shear = config_.shear;
   ec.restitution = {config_.en, config_.et};
@@ -266,18 +254,18 @@ RunSummary Run::summary() const {
                                : 0.0;
   const bool jammed = config_.shear > 0.0 && gc_window > kJammedContactValue;
   if (engine_->collapsed()) {
-    s.status = "collapsed";
+    s.status = Status::collapsed;
     s.reason = engine_->collapse_reason();
   } else if (jammed) {
-    s.status = "collapsed";
-    s.reason = "jammed: the collision rate over the averaging window gives g_c = " + num(gc_window) + " (> " +
-               num(kJammedContactValue) + "; " + num(s.collisions_per_strain) +
-               " collisions per particle per unit strain, averaging strain " + num(s.strain) +
+    s.status = Status::collapsed;
+    s.reason = "jammed: the collision rate over the averaging window gives g_c = " + schema::format_number(gc_window) + " (> " +
+               schema::format_number(kJammedContactValue) + "; " + schema::format_number(s.collisions_per_strain) +
+               " collisions per particle per unit strain, averaging strain " + schema::format_number(s.strain) +
                "): the gaps close and the collision rate diverges";
   } else if (engine_->collisions() >= end_) {
-    s.status = "complete";
+    s.status = Status::complete;
   } else {
-    s.status = "running";
+    s.status = Status::running;
   }
   const double g2 = config_.shear > 0 ? config_.shear * config_.shear : 1.0;
   const double n_density = static_cast<double>(config_.n) / engine_->volume();
@@ -285,8 +273,7 @@ RunSummary Run::summary() const {
     std::vector<double> v;
     for (std::size_t k = first; k < blocks_.size(); ++k) v.push_back(f(blocks_[k]));
     if (first > 0 && v.empty()) return Estimate{kNaN, kNaN};  // resumed from an older checkpoint
-    const auto m = block_mean(v);
-    return Estimate{m.mean, m.error};
+    return schema::block_estimate(v);
   };
   s.T = collect([&](const Block& b) { return b.T / g2; });
   s.Trot = collect([&](const Block& b) { return b.Trot / g2; });
@@ -319,18 +306,18 @@ RunSummary Run::summary() const {
   // "ED: the extremes"). Where the collisions dissipate far less, nothing
   // holds T: it grows without bound (elastic e_n = 1 with e_t = +-1), and the
   // averages describe no state.
-  if (s.status == "complete" && config_.shear > 0.0 && std::isfinite(s.Bxy.value) && s.Bxy.value > 0.0 &&
-      s.dissipation < kSteadyDissipationFraction * s.Bxy.value) {
+  if (s.status == Status::complete && config_.shear > 0.0 && std::isfinite(s.Bxy.mean) && s.Bxy.mean > 0.0 &&
+      s.dissipation < kSteadyDissipationFraction * s.Bxy.mean) {
     const double T_first = blocks_.empty() ? kNaN : blocks_.front().T / g2;
     const double T_last = blocks_.empty() ? kNaN : blocks_.back().T / g2;
-    s.status = "no-steady-state";
-    s.reason = "energy balance fails: the collisions dissipate " + num(s.dissipation) + " of the shear work B_xy = " +
-               num(s.Bxy.value) + " (per gammadot^3; steady shear balances them); ";
+    s.status = Status::no_steady_state;
+    s.reason = "energy balance fails: the collisions dissipate " + schema::format_number(s.dissipation) + " of the shear work B_xy = " +
+               schema::format_number(s.Bxy.mean) + " (per gammadot^3; steady shear balances them); ";
     if (T_last > 1.5 * T_first)
-      s.reason += "heating: T/gammadot^2 rises from " + num(T_first) + " to " + num(T_last) + " over the averaging window";
+      s.reason += "heating: T/gammadot^2 rises from " + schema::format_number(T_first) + " to " + schema::format_number(T_last) + " over the averaging window";
     else
-      s.reason += "T/gammadot^2 " + num(T_first) + " -> " + num(T_last) + " while the collision rate gives g_c = " +
-                  num(gc_window) + ": stress bursts of a collapse in progress";
+      s.reason += "T/gammadot^2 " + schema::format_number(T_first) + " -> " + schema::format_number(T_last) + " while the collision rate gives g_c = " +
+                  schema::format_number(gc_window) + ": stress bursts of a collapse in progress";
   }
   s.Q6 = window_.Q6();
   s.q6 = window_.q6();

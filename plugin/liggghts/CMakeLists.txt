@@ -1,10 +1,11 @@
 # plugin/liggghts/: the LIGGGHTS 3.8 adapter of the diagnostic core, compiled
 # into `bagnold-liggghts` (LIGGGHTS' own `liggghts` with the bagnold/ styles
 # registered). LIGGGHTS and LAMMPS both define namespace LAMMPS_NS, so this
-# executable links libliggghts and the core only, never liblammps; nothing
-# here includes a LAMMPS header or a header from plugin/ itself. The styles
-# in plugin/shared/ (BAGNOLD_SHARED_STYLE_SOURCES) are compiled here a second
-# time, against LIGGGHTS' headers and liggghts_adapter.cpp.
+# executable links libliggghts and the diagnostics only, never liblammps;
+# nothing here includes a LAMMPS header or one from plugin/lammps/. The styles
+# in plugin/styles/ (BAGNOLD_STYLE_SOURCES) are compiled here a second time,
+# against LIGGGHTS' headers and liggghts_adapter.cpp. Builds without LAMMPS
+# (-DBAGNOLD_BUILD_LAMMPS=OFF).
 #
 # Debian's libliggghts-dev ships the complete headers in /usr/include/liggghts.
 
@@ -26,9 +27,9 @@ add_executable(bagnold-liggghts
   register_styles.cpp
   liggghts_adapter.cpp
   bagnold_silbert.cpp
-  ${BAGNOLD_SHARED_STYLE_SOURCES})
+  ${BAGNOLD_STYLE_SOURCES})
 target_include_directories(bagnold-liggghts BEFORE PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../shared" "${BAGNOLD_LIGGGHTS_INCLUDE_DIR}")
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${BAGNOLD_STYLES_DIR}" "${BAGNOLD_LIGGGHTS_INCLUDE_DIR}")
 target_link_libraries(bagnold-liggghts PRIVATE bagnold::diagnostics bagnold::theory
   "${BAGNOLD_LIGGGHTS_LIBRARY}" MPI::MPI_CXX)
 # LIGGGHTS' headers predate C++17 idioms; their own warnings are not ours.

@@ -1,7 +1,7 @@
 #ifndef LMP_BAGNOLD_LIGGGHTS_ADAPTER_H
 #define LMP_BAGNOLD_LIGGGHTS_ADAPTER_H
 
-// The LIGGGHTS 3.8 side of BagnoldAdapter (plugin/shared/bagnold_adapter.h):
+// The LIGGGHTS 3.8 side of BagnoldAdapter (plugin/styles/bagnold_adapter.h):
 // LIGGGHTS' granular pair (pair gran) and its contact forces as the
 // particles and contacts of bagnold::diagnostics, exactly as for LAMMPS.
 // gather_contacts() asks the pair to re-evaluate its forces without updating

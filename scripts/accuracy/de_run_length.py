@@ -36,7 +36,7 @@ def load(directory):
 
 
 def ar1_factor(values):
-    """The AR(1) error factor of plugin/core/src/statistics.cpp (ar1_error_factor)."""
+    """The AR(1) error factor of diagnostics/src/statistics.cpp (ar1_error_factor)."""
     n = len(values)
     if n < 6:
         return 1.0

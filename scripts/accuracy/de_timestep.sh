@@ -9,7 +9,7 @@
 #   scripts/accuracy/de_timestep.sh [path/to/bagnold-lmp] [F ...]
 set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
-lmp=$(realpath "${1:-$here/build/plugin/bagnold-lmp}")
+lmp=$(realpath "${1:-$here/build/plugin/lammps/bagnold-lmp}")
 [ $# -gt 0 ] && shift
 fractions=${*:-10 20 50 100}
 work=${DE_WORK:-$(mktemp -d)}

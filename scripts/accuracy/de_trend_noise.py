@@ -3,7 +3,7 @@
 least-squares change (slope x window) relative to the mean, over every window
 of a steady run's per-segment summaries (seg_<i>.json from chute_segments.lmp,
 docs/accuracy.md "DE: run length"). Sets fix bagnold/slab's trend_relative
-(plugin/core slab.hpp): a threshold below these values calls steady flows
+(diagnostics slab.hpp): a threshold below these values calls steady flows
 "accelerating".
 
     /usr/bin/python3 scripts/accuracy/de_trend_noise.py DIR [seg_tau]

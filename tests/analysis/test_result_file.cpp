@@ -39,7 +39,7 @@ TEST_F(ResultFileTest, RoundTrip) {
   const auto path = file("run.h5");
   {
     a::ResultWriter w(path, "ed");
-    w.set_status(a::status::complete);
+    w.set_status(bagnold::schema::Status::complete);
     w.parameter("phi", 0.55);
     w.parameter("n", std::int64_t{500});
     w.parameter("boundary", std::string("lees-edwards"));
@@ -50,7 +50,7 @@ TEST_F(ResultFileTest, RoundTrip) {
   }
   const auto r = a::ResultFile::read(path);
   EXPECT_EQ(r.kind(), "ed");
-  EXPECT_EQ(r.status(), "complete");
+  EXPECT_EQ(r.status(), bagnold::schema::Status::complete);
   EXPECT_EQ(r.status_reason(), "");
   EXPECT_DOUBLE_EQ(r.parameter_number("phi"), 0.55);
   EXPECT_DOUBLE_EQ(r.parameter_number("n"), 500.0);
@@ -81,12 +81,12 @@ TEST_F(ResultFileTest, UncommittedWriterLeavesNothing) {
 TEST_F(ResultFileTest, FailedStatusKeepsReason) {
   const auto path = file("failed.h5");
   a::ResultWriter w(path, "chute");
-  w.set_status(a::status::failed, "bagnold-lmp exited with status 1");
+  w.set_status(bagnold::schema::Status::failed, "bagnold-lmp exited with status 1");
   w.commit();
   const auto r = a::ResultFile::read(path);
-  EXPECT_EQ(r.status(), "failed");
+  EXPECT_EQ(r.status(), bagnold::schema::Status::failed);
   EXPECT_EQ(r.status_reason(), "bagnold-lmp exited with status 1");
-  EXPECT_THROW(w.set_status("finished-ish"), a::ResultFileError);
+  EXPECT_THROW(w.set_status(bagnold::schema::Status::running), a::ResultFileError);  // a run has no result before its end
 }
 
 TEST_F(ResultFileTest, ForeignTruncatedAndMissingFiles) {
@@ -98,7 +98,7 @@ TEST_F(ResultFileTest, ForeignTruncatedAndMissingFiles) {
   const auto good = file("good.h5");
   {
     a::ResultWriter w(good, "ed");
-    w.set_status(a::status::complete);
+    w.set_status(bagnold::schema::Status::complete);
     w.series("x", std::vector<double>(2000, 1.0));
     w.commit();
   }
@@ -121,7 +121,7 @@ TEST_F(ResultFileTest, OtherHdf5FilesAndVersionsAreRefused) {
   const auto future = file("future.h5");
   {
     a::ResultWriter w(future, "ed");
-    w.set_status(a::status::complete);
+    w.set_status(bagnold::schema::Status::complete);
     w.commit();
   }
   hid_t f = H5Fopen(future.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "temp_dir_test.hpp"
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/statistics.hpp"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_ed(const fs::path& dir, double phi, double gc, double scale, const char* status = "complete") {
+void write_ed(const fs::path& dir, double phi, double gc, double scale, bagnold::schema::Status status = bagnold::schema::Status::complete) {
   const auto th = bagnold::theory::bagnold_coefficients(phi, gc, 0.9, 0.9);
   a::ResultWriter w((dir / ("ed_" + std::to_string(phi) + ".h5")).string(), "ed");
   w.set_status(status);
@@ -55,7 +56,7 @@ void write_ed_with_rate(const fs::path& dir, double phi, double gc, double rate)
   const auto path = (dir / ("ed_" + std::to_string(phi) + ".h5")).string();
   const a::ResultFile r = a::ResultFile::read(path);
   a::ResultWriter w(path, "ed");
-  w.set_status("complete");
+  w.set_status(bagnold::schema::Status::complete);
   for (const auto& [k, v] : r.parameters()) w.parameter(k, v);
   for (const auto& [k, v] : r.summary()) w.summary(k, v);
   w.summary("collision_rate", rate);
@@ -65,7 +66,7 @@ void write_ed_with_rate(const fs::path& dir, double phi, double gc, double rate)
 
 void write_chute(const fs::path& dir, const char* engine, double theta, double kn, double phi, double byy,
                  double Z, double fr, double tan_check = 1.0, double kn_start = 0,
-                 const char* status = a::status::steady) {
+                 bagnold::schema::Status status = bagnold::schema::Status::steady) {
   a::ResultWriter w((dir / (std::string("chute_") + engine + std::to_string(theta) + "_" + std::to_string(kn) + "_" +
                             std::to_string(kn_start) + ".h5")).string(), "chute");
   w.set_status(status);
@@ -92,55 +93,24 @@ void write_chute(const fs::path& dir, const char* engine, double theta, double k
   w.commit();
 }
 
-class StudyTest : public ::testing::Test {
- protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::path(::testing::TempDir()) / ("bagnold_study_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
+// load_study refuses the folder with a message holding `needle`.
+void expect_refused(const fs::path& dir, const std::string& needle) {
+  try {
+    a::load_study(dir.string());
+    ADD_FAILURE() << "accepted; expected an error with: " << needle;
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
-  void TearDown() override { fs::remove_all(dir); }
-};
+}
+
+using StudyTest = bagnold::testing::TempDirTest;
 
 }  // namespace
-
-TEST(Statistics, BlockAverageOfWhiteNoiseMatchesNaiveError) {
-  // Deterministic pseudo-random series (LCG): uncorrelated, unit variance.
-  std::vector<double> x(1 << 14);
-  unsigned long s = 12345;
-  for (auto& v : x) {
-    s = s * 6364136223846793005ul + 1442695040888963407ul;
-    v = static_cast<double>((s >> 11) % 1000000) / 1e6 * std::sqrt(12.0);
-  }
-  const auto b = a::block_average(x);
-  // Naive error 1/sqrt(N) = 0.0078; its own relative error ~ 1/sqrt(2 N_blocks).
-  EXPECT_TRUE(b.plateau);
-  EXPECT_NEAR(b.err, 1.0 / std::sqrt(double(x.size())), 0.25 / std::sqrt(double(x.size())));
-}
-
-TEST(Statistics, BlockAverageSeesCorrelation) {
-  // AR(1) with rho = 0.9: error inflated by sqrt((1+rho)/(1-rho)) = 4.36.
-  std::vector<double> x(1 << 16);
-  unsigned long s = 99;
-  double y = 0;
-  for (auto& v : x) {
-    s = s * 6364136223846793005ul + 1442695040888963407ul;
-    const double u = (static_cast<double>((s >> 11) % 1000000) / 1e6 - 0.5) * std::sqrt(12.0);
-    y = 0.9 * y + std::sqrt(1 - 0.81) * u;
-    v = y;
-  }
-  const auto b = a::block_average(x);
-  const double expected = std::sqrt(1.9 / 0.1) / std::sqrt(double(x.size()));
-  EXPECT_NEAR(b.err / expected, 1.0, 0.25);
-  EXPECT_GT(b.block_size, 8u);
-  EXPECT_THROW(a::block_average({1.0}), std::invalid_argument);
-}
 
 TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
   write_ed(dir, 0.54, 60.0, 1.2);
   write_ed(dir, 0.56, 150.0, 1.2);
-  write_ed(dir, 0.58, 400.0, 1.0, "collapsed");  // not used in comparisons
+  write_ed(dir, 0.58, 400.0, 1.0, bagnold::schema::Status::collapsed);  // not used in comparisons
   const auto s = a::load_study(dir.string());
   ASSERT_EQ(s.ed.size(), 3u);
   int n = 0;
@@ -148,7 +118,7 @@ TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
     if (g.comparison != "theory/ED") continue;
     ++n;
     EXPECT_NEAR(g.ratio.mean, 1 / 1.2, 1e-12) << g.at << " " << g.quantity;
-    EXPECT_NEAR(g.ratio.err, 0.01 / 1.2 / 1.2, 1e-9);
+    EXPECT_NEAR(g.ratio.error, 0.01 / 1.2 / 1.2, 1e-9);
   }
   EXPECT_EQ(n, 8);
   const auto claims = a::verdicts(s);
@@ -342,7 +312,7 @@ TEST_F(StudyTest, NormalStressRatioUsesTheRunsOwnBlockError) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     a::ResultWriter w((dir / "ed_ratio.h5").string(), "ed");
-    w.set_status("complete");
+    w.set_status(bagnold::schema::Status::complete);
     w.parameter("phi", 0.55);
     w.parameter("n", std::int64_t{500});
     w.parameter("en", 0.9);
@@ -394,7 +364,7 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   {
     const double byy = ed_byy(0.55);
     a::ResultWriter w((dir / "chute_stiff.h5").string(), "chute");
-    w.set_status(a::status::steady);
+    w.set_status(bagnold::schema::Status::steady);
     w.parameter("engine", std::string("lammps"));
     w.parameter("theta", 24.0);
     w.parameter("kn", 2e8);
@@ -452,14 +422,14 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   const double slope = std::log(hi.Byy / lo.Byy) / 0.02;
   const double ed_rel = std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
   const double expected_rel = std::hypot(0.05 / 1.1, std::hypot(ed_rel, slope * 0.001));
-  EXPECT_NEAR(r.de_over_ed.yy.err / r.de_over_ed.yy.mean, expected_rel, 1e-9);
+  EXPECT_NEAR(r.de_over_ed.yy.error / r.de_over_ed.yy.mean, expected_rel, 1e-9);
 
   // The same chute with its bulk mean phi above the ED sweep (0.54-0.56)
   // while its slabs are inside it: the slab comparison stands, theory (which
   // needs ED's g_c at the bulk phi) is not measured, and nothing throws.
   {
     a::ResultWriter w((dir / "chute_stiff.h5").string(), "chute");
-    w.set_status(a::status::steady);
+    w.set_status(bagnold::schema::Status::steady);
     for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{{"theta", 24.0}, {"kn", 2e8}, {"en", 0.9}, {"et", 0.9}})
       w.parameter(k, v);
     w.parameter("engine", std::string("lammps"));
@@ -499,12 +469,12 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
 // are not steady flagged; the verdicts' rows are the believed chutes only.
 TEST_F(StudyTest, StiffnessRowsWithUnbelievedChutesFlagThem) {
   write_chute(dir, "lammps", 24, 2e5, 0.56, 100, 1.3, 0.25);
-  write_chute(dir, "lammps", 21, 2e8, 0.58, 1e5, 1.8, 0.37, 1.0, 2e7, a::status::accelerating);
+  write_chute(dir, "lammps", 21, 2e8, 0.58, 1e5, 1.8, 0.37, 1.0, 2e7, bagnold::schema::Status::accelerating);
   write_chute(dir, "lammps", 23, 2e6, 0.57, 400, 0.8, 0.14, 1.5);  // steady, B_xy/B_yy 50 % off tan(theta)
-  write_chute(dir, "liggghts", 24, 2e5, 0.56, 100, 1.3, 0.25, 1.0, 0, a::status::accelerating);
+  write_chute(dir, "liggghts", 24, 2e5, 0.56, 100, 1.3, 0.25, 1.0, 0, bagnold::schema::Status::accelerating);
   {
     a::ResultWriter w((dir / "chute_failed.h5").string(), "chute");  // no Z: nothing to draw
-    w.set_status(a::status::failed);
+    w.set_status(bagnold::schema::Status::failed);
     w.parameter("engine", std::string("lammps"));
     w.parameter("theta", 25.0);
     w.parameter("kn", 2e8);
@@ -542,7 +512,7 @@ TEST_F(StudyTest, CrossoverUsesTheChutesOwnRateOutsideTheEdSweep) {
   write_ed_with_rate(dir, 0.56, 60.0, 250.0);
   auto chute = [&](double theta, double kn, double phi, double gammadot, double nu) {
     a::ResultWriter w((dir / ("chute_" + std::to_string(theta) + ".h5")).string(), "chute");
-    w.set_status(a::status::steady);
+    w.set_status(bagnold::schema::Status::steady);
     w.parameter("engine", std::string("lammps"));
     for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{{"theta", theta}, {"kn", kn}, {"en", 0.9}, {"et", 0.9}})
       w.parameter(k, v);
@@ -596,37 +566,22 @@ TEST_F(StudyTest, CrossoverUsesTheChutesOwnRateOutsideTheEdSweep) {
 TEST_F(StudyTest, RefusesDuplicatesInfinitiesAndForeignKinds) {
   write_ed(dir, 0.55, 40.0, 1.0);
   fs::copy_file(dir / ("ed_" + std::to_string(0.55) + ".h5"), dir / "copy_of_the_same_run.h5");
-  try {
-    a::load_study(dir.string());
-    ADD_FAILURE() << "duplicate accepted";
-  } catch (const a::ResultFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("the same run (kind and parameters) as"), std::string::npos) << e.what();
-  }
+  expect_refused(dir, "the same run (kind and parameters) as");  // a run counted twice
   fs::remove(dir / "copy_of_the_same_run.h5");
   {
     a::ResultWriter w((dir / "infinite.h5").string(), "chute");
-    w.set_status(a::status::steady);
+    w.set_status(bagnold::schema::Status::steady);
     w.parameter("theta", 24.0);
     w.parameter("kn", 2e5);
     w.summary("Byy", std::numeric_limits<double>::infinity());
     w.commit();
   }
-  try {
-    a::load_study(dir.string());
-    ADD_FAILURE() << "infinity accepted";
-  } catch (const a::ResultFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("infinite.h5: summary 'Byy' is infinite"), std::string::npos) << e.what();
-  }
+  expect_refused(dir, "infinite.h5: summary 'Byy' is infinite");  // an infinity is never a result
   fs::remove(dir / "infinite.h5");
   {
     a::ResultWriter w((dir / "other.h5").string(), "summary");
-    w.set_status(a::status::complete);
+    w.set_status(bagnold::schema::Status::complete);
     w.commit();
   }
-  try {
-    a::load_study(dir.string());
-    ADD_FAILURE() << "foreign kind accepted";
-  } catch (const a::ResultFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("of kind 'summary', not a run"), std::string::npos) << e.what();
-  }
+  expect_refused(dir, "of kind 'summary', not a run");  // a summary.h5 is not a run
 }

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,7 @@ fs::path temp_dir() {
 }
 void write_chute(const fs::path& file, const char* fingerprint) {
   a::ResultWriter w(file.string(), "chute");
-  w.set_status(a::status::steady);
+  w.set_status(bagnold::schema::Status::steady);
   w.parameter("theta", 24.0);
   w.parameter("kn", 2e5);
   if (fingerprint) w.parameter("deck_fingerprint", std::string(fingerprint));
@@ -162,4 +163,33 @@ TEST(CostModel, TimeLimitIsThreeTimesTheEstimateInWholeMinutes) {
   EXPECT_EQ(apps::slurm_time(1439), "23:59:00");
   EXPECT_EQ(apps::slurm_time(1440), "1-00:00:00");
   EXPECT_EQ(apps::slurm_time(3 * 1440 + 61), "3-01:01:00");
+}
+
+// [ed] seed: one number keeps the ids of a single-seed sweep (finished runs
+// are found again); a list gives one run per seed, its id naming the seed.
+TEST(Preset, SeedListGivesOneRunPerSeed) {
+  const auto d = temp_dir();
+  auto load = [&](const std::string& seed_line) {
+    std::ofstream(d / "p.toml") << "name = \"seeds\"\n[ed]\nphi = [0.55]\nn = [500]\n" << seed_line << "\n";
+    return apps::load_preset((d / "p.toml").string(), 1);
+  };
+  const auto one = load("seed = 7");
+  ASSERT_EQ(one.runs.size(), 1u);
+  EXPECT_EQ(one.runs[0].id, "ed_phi0.550_n500");
+  const auto three = load("seed = [1, 2, 3]");
+  ASSERT_EQ(three.runs.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(three.runs[k].id, "ed_phi0.550_n500_seed" + std::to_string(k + 1));
+    const auto& args = three.runs[k].args;
+    const auto at = std::find(args.begin(), args.end(), "--seed");
+    ASSERT_NE(at, args.end());
+    EXPECT_EQ(*(at + 1), std::to_string(k + 1));
+  }
+  try {
+    load("seed = [1, \"two\"]");
+    ADD_FAILURE() << "a seed that is not a number was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("ed.seed"), std::string::npos) << e.what();
+  }
+  fs::remove_all(d);
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "temp_dir_test.hpp"
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "figures.hpp"
@@ -29,16 +30,7 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-class Process : public ::testing::Test {
- protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::path(::testing::TempDir()) / ("bagnold_process_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-};
+using Process = bagnold::testing::TempDirTest;
 
 }  // namespace
 
@@ -188,7 +180,7 @@ TEST_F(Process, DiesWithItsParent) {
 TEST_F(Process, PythonFiguresDrawTheReportsFigures) {
   {
     bagnold::analysis::ResultWriter w((dir / "chute.h5").string(), "chute");
-    w.set_status(bagnold::analysis::status::steady);
+    w.set_status(bagnold::schema::Status::steady);
     w.parameter("engine", std::string("lammps"));
     w.parameter("theta", 24.0);
     w.parameter("kn", 2e5);

@@ -8,21 +8,12 @@
 # they were started, not skipped.
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-cat > "$work/p.toml" <<'TOML'
-name = "ladder-test"
-[chute]
-geometry = "quick"
-[[chute.ladder]]
-theta = [24]
-kn = [2e5, 2e6]
-dt_fraction = [50, 20]
-t_equil_first = 0.5
-t_equil = 0.5
-t_sample = 15
-t_sample_first = 15
-TOML
+{ name_toml ladder-test
+  ladder_toml "2e5, 2e6" "dt_fraction = [50, 20]" "t_equil_first = 0.5" "t_equil = 0.5" "t_sample = 15" \
+    "t_sample_first = 15"; } > "$work/p.toml"
 out="$work/res"
 low=chute_lammps_theta24_kn2e5
 high=chute_lammps_theta24_kn2e6_from2e5

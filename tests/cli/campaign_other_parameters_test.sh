@@ -7,6 +7,7 @@
 # parameters it was made with.
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 preset() {  # seed, average
@@ -26,14 +27,8 @@ id=ed_phi0.300_n256
 preset 3 30000
 setsid "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/first.log" 2>&1 &
 leader=$!
-for _ in $(seq 1 3000); do
-  [[ -f "$out/work/$id.ckpt" ]] && break
-  kill -0 "$leader" 2>/dev/null || break
-  sleep 0.1
-done
-[[ -f "$out/work/$id.ckpt" ]] || { echo "the run wrote no checkpoint"; cat "$work/first.log"; exit 1; }
-kill -9 -- -"$leader" 2>/dev/null || true
-wait "$leader" 2>/dev/null || true
+wait_for "$out/work/$id.ckpt" "$leader" || { echo "the run wrote no checkpoint"; cat "$work/first.log"; exit 1; }
+kill_group "$leader"
 [[ ! -f "$out/$id.h5" ]] || { echo "the run finished before the kill: test is not testing"; exit 1; }
 
 preset 4 2000

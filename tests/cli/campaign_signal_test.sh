@@ -10,17 +10,10 @@
 #      campaign says so and exits 1, and runs it once the lock is free.
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 work="$(mktemp -d)"
 trap 'pkill -f -- "$work" 2>/dev/null || true; rm -rf "$work"' EXIT
-cat > "$work/p.toml" <<'TOML'
-name = "signal-test"
-[ed]
-phi = [0.30, 0.35]
-n = [256]
-equilibrate = 200
-average = 15000
-seed = 3
-TOML
+{ name_toml signal-test; ed_toml 15000; } > "$work/p.toml"
 runs_alive() { pgrep -f -- "ed .*$1" >/dev/null; }
 wait_for_runs() {  # until both runs have started (their logs exist), up to 120 s
   for _ in $(seq 1 1200); do

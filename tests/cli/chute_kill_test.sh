@@ -14,6 +14,7 @@
 # A tiny chute (quick geometry, 0.5 + 12 tau) so each run takes seconds.
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 work="$(mktemp -d)"
 cleanup() {
   if [[ ${leader:-0} -gt 0 ]]; then
@@ -73,16 +74,7 @@ grep -q 'report: 0 ED runs, 1 chute runs' "$work/a/report.log" || { cat "$work/a
 
 # ----- B: the same chute as a campaign run -----
 # A ladder's first stage takes t_equil_first/t_sample_first: the tiny chute.
-cat >"$work/p.toml" <<'TOML'
-name = "chute-kill-test"
-[chute]
-geometry = "quick"
-[[chute.ladder]]
-theta = [24]
-kn = [2e5, 2e6]
-t_equil_first = 0.5
-t_sample_first = 12
-TOML
+{ name_toml chute-kill-test; ladder_toml "2e5, 2e6" "t_equil_first = 0.5" "t_sample_first = 12"; } > "$work/p.toml"
 id=chute_lammps_theta24_kn2e5
 out="$work/b"
 setsid "$bagnold" campaign --preset "$work/p.toml" --out "$out" --run "$id" --jobs 1 >"$work/b-first.log" 2>&1 &

@@ -5,20 +5,15 @@
 # the resumed run writes the checkpoint again (here: at least at its end).
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 ckpt="$work/run.ckpt"
 setsid "$bagnold" ed --phi 0.30 --n 256 --equilibrate 200 --average 20000 --checkpoint-every 300 \
   --checkpoint "$ckpt" --format json >"$work/first.json" 2>"$work/first.err" &
 leader=$!
-for _ in $(seq 1 3000); do
-  [[ -f "$ckpt" ]] && break
-  kill -0 "$leader" 2>/dev/null || break
-  sleep 0.1
-done
-[[ -f "$ckpt" ]] || { echo "no checkpoint written"; cat "$work/first.err"; exit 1; }
-kill -9 -- -"$leader" 2>/dev/null || true
-wait "$leader" 2>/dev/null || true
+wait_for "$ckpt" "$leader" || { echo "no checkpoint written"; cat "$work/first.err"; exit 1; }
+kill_group "$leader"
 [[ -f "$ckpt.json" ]] || { echo "no schedule recorded beside the checkpoint"; ls "$work"; exit 1; }
 first=$(stat -c %Y%N "$ckpt"; md5sum < "$ckpt")
 "$bagnold" ed --resume "$ckpt" --format json >"$work/second.json" 2>"$work/second.err" || { cat "$work/second.err"; exit 1; }

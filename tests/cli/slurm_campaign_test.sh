@@ -18,6 +18,7 @@
 #   slurm_campaign_test.sh BAGNOLD [SLURM_LOCAL_SH]
 set -euo pipefail
 bagnold="$1"
+source "$(dirname "$0")/lib.sh"
 slurm_local="${2:-$(cd "$(dirname "$0")/../.." && pwd)/scripts/slurm-local.sh}"
 skip() { echo "SKIP: $*"; exit 77; }
 t0=$SECONDS
@@ -105,25 +106,10 @@ PY
 log "Slurm: $(sinfo -V), node $(sinfo -h -o '%n %c CPUs %T' | head -n 1), work folder $work"
 
 # ---- A: the job set against the same campaign run locally -------------------
-cat > "$work/a.toml" <<'TOML'
-name = "slurm-test"
-[ed]
-phi = [0.30, 0.35]
-n = [256]
-equilibrate = 200
-average = 3000
-seed = 3
-[chute]
-geometry = "quick"
-[[chute.ladder]]
-theta = [24]
-kn = [2e5, 4e5]
-dt_fraction = [20, 10]
-t_equil_first = 0
-t_sample_first = 12
-t_equil = 0
-t_sample = 15
-TOML
+{ name_toml slurm-test
+  ed_toml 3000
+  ladder_toml "2e5, 4e5" "dt_fraction = [20, 10]" "t_equil_first = 0" "t_sample_first = 12" "t_equil = 0" \
+    "t_sample = 15"; } > "$work/a.toml"
 runs_a=(ed_phi0.300_n256 ed_phi0.350_n256 chute_lammps_theta24_kn2e5 chute_lammps_theta24_kn4e5_from2e5)
 log "A: local reference: bagnold campaign --jobs 1 --np 2"
 "$bagnold" campaign --preset "$work/a.toml" --out "$work/local-a" --jobs 1 --np 2 >"$work/local-a.log" 2>&1 \

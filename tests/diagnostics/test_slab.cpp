@@ -177,7 +177,7 @@ TEST(Profile, BulkRangeFromFreeSurfaceOrGiven) {
   EXPECT_EQ(given.lo, 0.5);
   EXPECT_EQ(given.hi, 2.5);
   EXPECT_EQ(bd::slab_profile_column(prof[3], 1), 0.4);  // column 1 is phi
-  EXPECT_EQ(bd::flow_status_code(bd::FlowStatus::accelerating), 2);
+  EXPECT_EQ(bd::flow_status_code(bd::Status::accelerating), 2);
 }
 
 namespace {
@@ -210,15 +210,15 @@ TEST(SlabAverager, StatusSteadyAcceleratingNoFlow) {
   }
   EXPECT_EQ(steady.blocks(), 10u);
   const auto s = steady.summary();
-  EXPECT_EQ(s.status, bd::FlowStatus::steady);
+  EXPECT_EQ(s.status, bd::Status::steady);
   EXPECT_NEAR(s.gammadot.mean, 0.5, 1e-9);
   EXPECT_TRUE(std::isfinite(s.byy.mean));
-  EXPECT_EQ(accel.summary().status, bd::FlowStatus::accelerating);
-  EXPECT_EQ(still.summary().status, bd::FlowStatus::no_flow);
+  EXPECT_EQ(accel.summary().status, bd::Status::accelerating);
+  EXPECT_EQ(still.summary().status, bd::Status::no_flow);
 
   bd::SlabAverager short_run(g, {2.0, 8.0}, 100);
   short_run.add(sheared_sample(g, 1.0, 0.5));
-  EXPECT_EQ(short_run.summary().status, bd::FlowStatus::too_short);
+  EXPECT_EQ(short_run.summary().status, bd::Status::no_steady_state);
 }
 
 TEST(StyleArgs, SlabFixArgumentsDefaultsAndMessages) {

@@ -34,41 +34,6 @@ TEST(Trend, RecoversSlopeAndFlagsNone) {
   EXPECT_NEAR(bd::trend({1.0, 3.0, 5.0, 7.0}).slope, 2.0, 1e-14);
   EXPECT_NEAR(bd::trend({1.0, 3.0, 5.0, 7.0}).error, 0.0, 1e-14);
   EXPECT_TRUE(std::isnan(bd::trend({1.0, 2.0}).slope));
-  EXPECT_TRUE(std::isnan(bd::estimate({}).mean));
-  EXPECT_TRUE(std::isnan(bd::estimate({1.0}).error));
-}
-
-// Correlated block means (AR(1), rho = 0.6): the naive standard error of the
-// mean is too small by sqrt((1 + rho)/(1 - rho)) = 2 (Flyvbjerg & Petersen
-// 1989), so a 2-sigma interval covers the true mean far less than 95 % of the
-// time. With the AR(1) correction the coverage over 4000 series of 40 values
-// must be near the nominal 95 %: accept >= 90 % (the binomial error of the
-// coverage is 0.3 %; the residual bias of rho estimated from 40 values is what
-// the margin is for). Uncorrected, the same series cover ~70 %.
-TEST(Estimate, CorrelatedValuesGetAnHonestErrorBar) {
-  std::mt19937 rng(2024);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const double rho = 0.6;
-  int covered = 0, covered_naive = 0;
-  const int series = 4000;
-  for (int s = 0; s < series; ++s) {
-    std::vector<double> v(40);
-    double x = g(rng) / std::sqrt(1 - rho * rho);
-    for (auto& y : v) {
-      x = rho * x + g(rng);
-      y = x;
-    }
-    const auto e = bd::estimate(v);
-    double m = 0, var = 0;
-    for (double y : v) m += y;
-    m /= 40;
-    for (double y : v) var += (y - m) * (y - m);
-    const double naive = std::sqrt(var / 39 / 40);
-    covered += std::fabs(e.mean) < 2 * e.error;
-    covered_naive += std::fabs(m) < 2 * naive;
-  }
-  EXPECT_GE(covered, 0.90 * series);
-  EXPECT_LT(covered_naive, 0.85 * series);  // the test would catch the uncorrected error
 }
 
 // A steady (trend-free) but correlated series (AR(1), rho = 0.77: 20 blocks of

@@ -71,12 +71,12 @@ TEST(Checkpoint, ResumedRunIsBitwiseIdentical) {
   std::remove(path.c_str());
   EXPECT_EQ(a.collisions, b.collisions);
   EXPECT_EQ(a.time, b.time);
-  EXPECT_EQ(a.Bxx.value, b.Bxx.value);
-  EXPECT_EQ(a.Byy.value, b.Byy.value);
-  EXPECT_EQ(a.Bxy.value, b.Bxy.value);
+  EXPECT_EQ(a.Bxx.mean, b.Bxx.mean);
+  EXPECT_EQ(a.Byy.mean, b.Byy.mean);
+  EXPECT_EQ(a.Bxy.mean, b.Bxy.mean);
   EXPECT_EQ(a.Bxy.error, b.Bxy.error);
-  EXPECT_EQ(a.T.value, b.T.value);
-  EXPECT_EQ(a.gc_rdf.value, b.gc_rdf.value);
+  EXPECT_EQ(a.T.mean, b.T.mean);
+  EXPECT_EQ(a.gc_rdf.mean, b.gc_rdf.mean);
   EXPECT_EQ(a.Q6, b.Q6);
 }
 

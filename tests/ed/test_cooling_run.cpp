@@ -30,20 +30,20 @@ TEST(CoolingRun, HaffRateMatchesEnskogWithCarnahanStarling) {
   ed::CoolingConfig c;  // N = 500, phi = 0.40, e_n = 0.9, smooth, 100 + 10 collisions per particle
   c.seed = 1;
   const auto s = cool(c);
-  ASSERT_EQ(s.status, "complete");
+  ASSERT_EQ(s.status, bagnold::schema::Status::complete);
   EXPECT_EQ(s.overlaps, 0u);
   EXPECT_TRUE(s.homogeneous);
   const double enskog = 8 * (1 - c.en * c.en) * c.phi * g_cs(c.phi) / std::sqrt(M_PI);
   EXPECT_NEAR(s.zeta_enskog_per_gc * g_cs(c.phi), enskog, 1e-12 * enskog);
   // 5000 collisions: the segments' spread gives ~2 %; the test must be able to fail.
-  ASSERT_LT(s.zeta.error / s.zeta.value, 0.03);
+  ASSERT_LT(s.zeta.error / s.zeta.mean, 0.03);
   // 3 standard errors. Measured over 12 seeds (N = 500) the mean ratio is
   // 1.000 +- 0.008 at phi = 0.40; at N = 2000 it is ~0.98 (docs/ed.md).
-  EXPECT_NEAR(s.zeta.value / enskog, 1.0, 3 * s.zeta.error / enskog)
-      << "zeta = " << s.zeta.value << " +- " << s.zeta.error << ", Enskog (g_CS) " << enskog;
+  EXPECT_NEAR(s.zeta.mean / enskog, 1.0, 3 * s.zeta.error / enskog)
+      << "zeta = " << s.zeta.mean << " +- " << s.zeta.error << ", Enskog (g_CS) " << enskog;
   std::printf("phi %.2f e_n %.2f: zeta %.4f +- %.4f, Enskog(g_CS) %.4f, ratio %.4f +- %.4f; g_c(collisions) %.4f +- %.4f\n",
-              c.phi, c.en, s.zeta.value, s.zeta.error, enskog, s.zeta.value / enskog, s.zeta.error / enskog,
-              s.gc_collision.value, s.gc_collision.error);
+              c.phi, c.en, s.zeta.mean, s.zeta.error, enskog, s.zeta.mean / enskog, s.zeta.error / enskog,
+              s.gc_collision.mean, s.gc_collision.error);
 }
 
 TEST(CoolingRun, RateIsTheHaffFitThroughTheEndpointsAndTheCountsAddUp) {
@@ -53,14 +53,14 @@ TEST(CoolingRun, RateIsTheHaffFitThroughTheEndpointsAndTheCountsAddUp) {
   c.cool = 8;
   c.segments = 8;
   const auto s = cool(c);
-  ASSERT_EQ(s.status, "complete");
+  ASSERT_EQ(s.status, bagnold::schema::Status::complete);
   EXPECT_EQ(s.collisions, static_cast<std::uint64_t>(c.cool * static_cast<double>(c.n)));
   EXPECT_EQ(s.segments_done, c.segments);
   // The duration-weighted mean of the segments' rates telescopes to the
   // endpoints: zeta = 2 (T_end^-1/2 - T0^-1/2) / t.
   const double endpoints = 2 * (1 / std::sqrt(s.T_end) - 1 / std::sqrt(s.T0)) / s.time;
-  EXPECT_NEAR(s.zeta.value, endpoints, 1e-12 * endpoints);
-  EXPECT_NEAR(s.t0, 2 / (s.zeta.value * std::sqrt(s.T0)), 1e-12 * s.t0);
+  EXPECT_NEAR(s.zeta.mean, endpoints, 1e-12 * endpoints);
+  EXPECT_NEAR(s.t0, 2 / (s.zeta.mean * std::sqrt(s.T0)), 1e-12 * s.t0);
   // Haff's curve through both ends follows the whole series: T fluctuates by
   // the collisions' own noise (~1 % for 500 spheres) about it.
   EXPECT_LT(s.haff_max_deviation, 0.04);

@@ -3,6 +3,9 @@
 // boundaries, the random packing, collapse detection, bad input.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -180,9 +183,10 @@ TEST(EngineCollapse, StronglyInelasticCoolingEndsAsCollapsedNotHang) {
   while (!run.advance(100000)) {
   }
   const auto s = run.summary();
-  EXPECT_EQ(s.status, "collapsed");
+  EXPECT_EQ(s.status, bagnold::schema::Status::collapsed);
   EXPECT_NE(s.reason.find("collapse"), std::string::npos) << s.reason;
-  EXPECT_TRUE(std::isfinite(s.T.value));
+  // An estimate only from completed blocks: none is NaN ("not measured"), never a number.
+  EXPECT_TRUE(s.blocks_done > 0 ? std::isfinite(s.T.mean) : std::isnan(s.T.mean)) << s.blocks_done;
 }
 
 TEST(RunConfig, BadInputNamesValueAndRange) {
@@ -194,21 +198,18 @@ TEST(RunConfig, BadInputNamesValueAndRange) {
     }
     return std::string("no error");
   };
-  ed::RunConfig c;
-  c.phi = 0.7;
-  EXPECT_NE(message(c).find("phi = 0.7 is outside the valid range 0 < phi <= 0.62"), std::string::npos) << message(c);
-  c = {};
-  c.en = 0;
-  EXPECT_NE(message(c).find("e_n = 0 is outside"), std::string::npos) << message(c);
-  c = {};
-  c.et = 1.5;
-  EXPECT_NE(message(c).find("e_t = 1.5 is outside the valid range -1 <= e_t <= 1"), std::string::npos) << message(c);
-  c = {};
-  c.n = 50;
-  EXPECT_NE(message(c).find("too small"), std::string::npos) << message(c);
-  c = {};
-  c.shear = -1;
-  EXPECT_NE(message(c).find("shear rate = -1"), std::string::npos) << message(c);
+  const std::vector<std::pair<void (*)(ed::RunConfig&), const char*>> cases = {
+      {[](ed::RunConfig& c) { c.phi = 0.7; }, "phi = 0.7 is outside the valid range 0 < phi <= 0.62"},
+      {[](ed::RunConfig& c) { c.en = 0; }, "e_n = 0 is outside"},
+      {[](ed::RunConfig& c) { c.et = 1.5; }, "e_t = 1.5 is outside the valid range -1 <= e_t <= 1"},
+      {[](ed::RunConfig& c) { c.n = 50; }, "too small"},
+      {[](ed::RunConfig& c) { c.shear = -1; }, "shear rate = -1"},
+  };
+  for (const auto& [bad, expected] : cases) {
+    ed::RunConfig c;
+    bad(c);
+    EXPECT_NE(message(c).find(expected), std::string::npos) << message(c);
+  }
 }
 
 // TC model (Luding & McNamara 1998): a collision less than t_c after either

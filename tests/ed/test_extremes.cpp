@@ -46,7 +46,7 @@ ed::RunSummary run(double phi, double en, double et, double equilibrate, double 
 
 void expect_finite(const ed::RunSummary& s) {
   for (const auto* e : {&s.T, &s.Trot, &s.Bxx, &s.Byy, &s.Bzz, &s.Bxy, &s.gc_collision}) {
-    EXPECT_TRUE(std::isfinite(e->value));
+    EXPECT_TRUE(std::isfinite(e->mean));
     EXPECT_TRUE(std::isfinite(e->error));
   }
   EXPECT_TRUE(std::isfinite(s.dissipation));
@@ -58,13 +58,13 @@ void expect_finite(const ed::RunSummary& s) {
 // work = dissipation within 3 sigma.
 void expect_steady(const ed::RunSummary& s, const std::string& what, double max_rel_error = 0.05) {
   SCOPED_TRACE(what);
-  ASSERT_EQ(s.status, "complete") << s.reason;
+  ASSERT_EQ(s.status, bagnold::schema::Status::complete) << s.reason;
   expect_finite(s);
-  EXPECT_GT(s.Bxy.value, 0.0);
-  EXPECT_GT(s.Byy.value, 0.0);
-  EXPECT_LT(s.Bxy.error, max_rel_error * s.Bxy.value);
-  EXPECT_LT(std::abs(s.dissipation - s.Bxy.value), 3.0 * s.Bxy.error)
-      << "dissipation " << s.dissipation << " vs B_xy " << s.Bxy.value << " +- " << s.Bxy.error;
+  EXPECT_GT(s.Bxy.mean, 0.0);
+  EXPECT_GT(s.Byy.mean, 0.0);
+  EXPECT_LT(s.Bxy.error, max_rel_error * s.Bxy.mean);
+  EXPECT_LT(std::abs(s.dissipation - s.Bxy.mean), 3.0 * s.Bxy.error)
+      << "dissipation " << s.dissipation << " vs B_xy " << s.Bxy.mean << " +- " << s.Bxy.error;
   EXPECT_EQ(s.ordered, s.Q6 > 0.05);
 }
 }  // namespace
@@ -78,11 +78,11 @@ TEST(EdExtremes, NearlyElasticShearIsSteadyAndTendsToEquilibriumStructure) {
   const auto b = run(0.55, 0.999, 0.999, 5000, 5000);
   expect_steady(a, "e = 0.99");
   expect_steady(b, "e = 0.999");
-  EXPECT_GT(b.T.value, 5.0 * a.T.value);
-  EXPECT_GT(b.Byy.value, 5.0 * a.Byy.value);
+  EXPECT_GT(b.T.mean, 5.0 * a.T.mean);
+  EXPECT_GT(b.Byy.mean, 5.0 * a.Byy.mean);
   const double torquato = 9.486044834440253;
-  EXPECT_NEAR(b.gc_collision.value / torquato, 1.0, 0.05) << b.gc_collision.value;
-  EXPECT_GT(a.gc_collision.value, b.gc_collision.value);  // shear raises g_c above equilibrium
+  EXPECT_NEAR(b.gc_collision.mean / torquato, 1.0, 0.05) << b.gc_collision.mean;
+  EXPECT_GT(a.gc_collision.mean, b.gc_collision.mean);  // shear raises g_c above equilibrium
 }
 
 // e_n -> 1 at fixed e_t = 0.9: tangential dissipation keeps T finite.
@@ -96,14 +96,14 @@ TEST(EdExtremes, NearlyElasticNormalWithRoughDissipationIsSteady) {
 TEST(EdExtremes, StronglyInelasticCollapsesOrContinuesWithTc) {
   expect_steady(run(0.45, 0.5, 0.9, 2000, 2000), "e_n = 0.5, phi = 0.45");
   const auto half = run(0.55, 0.5, 0.9, 2000, 2000);
-  ASSERT_EQ(half.status, "complete") << half.reason;
+  ASSERT_EQ(half.status, bagnold::schema::Status::complete) << half.reason;
   expect_finite(half);  // strongly clustered: the balance is checked at 0.45 and with TC
   for (double phi : {0.45, 0.55}) {
     SCOPED_TRACE(phi);
     const auto c = run(phi, 0.1, 0.9, 2000, 2000);
-    EXPECT_EQ(c.status, "collapsed");
+    EXPECT_EQ(c.status, bagnold::schema::Status::collapsed);
     EXPECT_NE(c.reason.find("collapse"), std::string::npos) << c.reason;
-    EXPECT_TRUE(std::isfinite(c.T.value));
+    EXPECT_TRUE(std::isfinite(c.T.mean));
     EXPECT_EQ(c.overlaps, 0u);
     const auto t = run(phi, 0.1, 0.9, 2000, 2000, 1e-4);
     expect_steady(t, "e_n = 0.1 with t_c = 1e-4", 0.1);
@@ -119,14 +119,14 @@ TEST(EdExtremes, DensestPackingsJamOrCompleteWithTcAndPhi063IsRefused) {
   for (double phi : {0.60, 0.62}) {
     SCOPED_TRACE(phi);
     const auto s = run(phi, 0.9, 0.9, 2000, 2000);
-    EXPECT_EQ(s.status, "collapsed");
+    EXPECT_EQ(s.status, bagnold::schema::Status::collapsed);
     EXPECT_TRUE(s.reason.find("jammed") != std::string::npos || s.reason.find("collapse") != std::string::npos)
         << s.reason;
     EXPECT_EQ(s.overlaps, 0u);
   }
   const auto t = run(0.60, 0.9, 0.9, 2000, 2000, 1e-4);
   expect_steady(t, "phi = 0.60 with t_c = 1e-4");
-  EXPECT_LT(t.gc_collision.value, ed::kJammedContactValue);
+  EXPECT_LT(t.gc_collision.mean, ed::kJammedContactValue);
   ed::RunConfig c;
   c.phi = 0.63;
   try {
@@ -144,13 +144,13 @@ TEST(EdExtremes, DensestPackingsJamOrCompleteWithTcAndPhi063IsRefused) {
 TEST(EdExtremes, SmoothAndPerfectlyRoughShear) {
   const auto smooth = run(0.55, 0.9, -1.0, 2000, 2000);
   expect_steady(smooth, "e_t = -1");
-  EXPECT_LT(smooth.Trot.error, 1e-12 * smooth.Trot.value);
+  EXPECT_LT(smooth.Trot.error, 1e-12 * smooth.Trot.mean);
   const auto rough = run(0.55, 0.9, 1.0, 2000, 2000);
   expect_steady(rough, "e_t = +1");
   EXPECT_GT(rough.Trot.error, 0.0);
   // Rough spheres exchange energy with the spins (T_rot moves off its
   // initial gammadot^2), smooth ones cannot.
-  EXPECT_GT(std::abs(rough.Trot.value - 1.0), 10.0 * rough.Trot.error);
+  EXPECT_GT(std::abs(rough.Trot.mean - 1.0), 10.0 * rough.Trot.error);
 }
 
 // Elastic spheres under shear (e_n = 1 with e_t = +1 or -1) dissipate nothing:
@@ -161,14 +161,14 @@ TEST(EdExtremes, ElasticShearHeatsAndIsNotASteadyState) {
   for (const double et : {1.0, -1.0}) {
     const auto s = run(0.55, 1.0, et, 500, 2000);
     SCOPED_TRACE("e_t = " + std::to_string(et));
-    EXPECT_EQ(s.status, "no-steady-state") << s.reason;
+    EXPECT_EQ(s.status, bagnold::schema::Status::no_steady_state) << s.reason;
     EXPECT_NE(s.reason.find("heating"), std::string::npos) << s.reason;
-    EXPECT_LT(s.dissipation, 1e-9 * s.Bxy.value);  // energy conserved to round-off
+    EXPECT_LT(s.dissipation, 1e-9 * s.Bxy.mean);  // energy conserved to round-off
   }
   // T needs thousands of collisions per particle to grow to its steady ~300
   // gammadot^2 d^2 at e = 0.999 (docs/accuracy.md "ED: the extremes").
   const auto nearly = run(0.55, 0.999, 0.999, 5000, 5000);
-  EXPECT_EQ(nearly.status, "complete") << nearly.reason;
+  EXPECT_EQ(nearly.status, bagnold::schema::Status::complete) << nearly.reason;
 }
 
 // A collapse in progress (phi = 0.577, N = 500, seed 1; the study's collapse
@@ -182,10 +182,10 @@ TEST(EdExtremes, ElasticShearHeatsAndIsNotASteadyState) {
 // intermittent, and a run is only reported complete when its window balanced.
 TEST(EdExtremes, CollapseInProgressIsNotASteadyState) {
   const auto collapsing = run(0.577, 0.9, 0.9, 10000, 10000);
-  EXPECT_EQ(collapsing.status, "no-steady-state") << collapsing.reason << " dissipation " << collapsing.dissipation
-                                                  << " B_xy " << collapsing.Bxy.value;
+  EXPECT_EQ(collapsing.status, bagnold::schema::Status::no_steady_state) << collapsing.reason << " dissipation " << collapsing.dissipation
+                                                  << " B_xy " << collapsing.Bxy.mean;
   EXPECT_NE(collapsing.reason.find("energy balance fails"), std::string::npos) << collapsing.reason;
   const auto steady = run(0.55, 0.9, 0.9, 5000, 5000);
-  EXPECT_EQ(steady.status, "complete") << steady.reason;
-  EXPECT_NEAR(steady.dissipation / steady.Bxy.value, 1.0, 0.02);
+  EXPECT_EQ(steady.status, bagnold::schema::Status::complete) << steady.reason;
+  EXPECT_NEAR(steady.dissipation / steady.Bxy.mean, 1.0, 0.02);
 }

@@ -30,16 +30,16 @@ ed::RunSummary sheared(double shear, std::uint64_t seed) {
 
 void expect_same(const char* what, const ed::Estimate& a, const ed::Estimate& b) {
   const double sigma = std::sqrt(a.error * a.error + b.error * b.error);
-  EXPECT_LT(std::abs(a.value - b.value), 3 * sigma)
-      << what << ": " << a.value << " +- " << a.error << " vs " << b.value << " +- " << b.error;
-  EXPECT_LT(sigma, 0.05 * std::abs(a.value)) << what << ": errors too large for a meaningful test";
+  EXPECT_LT(std::abs(a.mean - b.mean), 3 * sigma)
+      << what << ": " << a.mean << " +- " << a.error << " vs " << b.mean << " +- " << b.error;
+  EXPECT_LT(sigma, 0.05 * std::abs(a.mean)) << what << ": errors too large for a meaningful test";
 }
 }  // namespace
 
 TEST(Shear, BagnoldScalingGammadotOneAndThree) {
   const auto a = sheared(1.0, 31), b = sheared(3.0, 32);
-  ASSERT_EQ(a.status, "complete");
-  ASSERT_EQ(b.status, "complete");
+  ASSERT_EQ(a.status, bagnold::schema::Status::complete);
+  ASSERT_EQ(b.status, bagnold::schema::Status::complete);
   EXPECT_EQ(a.overlaps + b.overlaps, 0u);
   expect_same("T", a.T, b.T);
   expect_same("B_xx", a.Bxx, b.Bxx);
@@ -47,8 +47,8 @@ TEST(Shear, BagnoldScalingGammadotOneAndThree) {
   expect_same("B_zz", a.Bzz, b.Bzz);
   expect_same("B_xy", a.Bxy, b.Bxy);
   // Sign conventions (SPEC): compression-positive normal, B_xy > 0.
-  EXPECT_GT(a.Byy.value, 0);
-  EXPECT_GT(a.Bxy.value, 0);
+  EXPECT_GT(a.Byy.mean, 0);
+  EXPECT_GT(a.Bxy.mean, 0);
 }
 
 // B_xx/B_yy from the blocks' ratios: the same ratio as B_xx/B_yy to within its
@@ -59,12 +59,13 @@ TEST(Shear, BagnoldScalingGammadotOneAndThree) {
 TEST(Shear, NormalStressRatioKeepsTheCorrelation) {
   const auto a = sheared(1.0, 31), b = sheared(3.0, 32);
   for (const auto* s : {&a, &b}) {
-    const double r = s->Bxx.value / s->Byy.value;
-    const double independent = r * std::hypot(s->Bxx.error / s->Bxx.value, s->Byy.error / s->Byy.value);
-    EXPECT_LT(std::abs(s->Bxx_over_Byy.value - r), 3 * s->Bxx_over_Byy.error);
-    // Measured 3.4x smaller at phi = 0.52 (docs/ed.md); 0.8 leaves room for
-    // the ~20 % scatter of a 15-block error estimate.
-    EXPECT_LT(s->Bxx_over_Byy.error, 0.8 * independent) << s->Bxx_over_Byy.error << " vs " << independent;
+    const double r = s->Bxx.mean / s->Byy.mean;
+    const double independent = r * std::hypot(s->Bxx.error / s->Bxx.mean, s->Byy.error / s->Byy.mean);
+    EXPECT_LT(std::abs(s->Bxx_over_Byy.mean - r), 3 * s->Bxx_over_Byy.error);
+    // Measured 3.4x smaller at phi = 0.52 (docs/ed.md). Each of the three
+    // errors carries its own AR(1) factor (schema::block_estimate), estimated
+    // from 15 blocks and scattering by ~30 %: the test asks only for smaller.
+    EXPECT_LT(s->Bxx_over_Byy.error, independent) << s->Bxx_over_Byy.error << " vs " << independent;
   }
   expect_same("B_xx/B_yy", a.Bxx_over_Byy, b.Bxx_over_Byy);
 }

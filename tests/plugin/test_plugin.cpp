@@ -1,4 +1,4 @@
-// The loadable plugin (plugin/lammps_plugin.cpp, bagnold_plugin.so) against
+// The loadable plugin (plugin/lammps/lammps_plugin.cpp, bagnold_plugin.so) against
 // the compiled-in styles of bagnold-lmp. Debian's LAMMPS has no PLUGIN
 // package, so bagnold-plugin-host (plugin_host.cpp) loads the .so exactly as
 // LAMMPS' PLUGIN/plugin.cpp does and registers what lammpsplugin_init()

@@ -25,6 +25,8 @@
 #include <variant>
 #include <vector>
 
+#include "bagnold/schema/status.hpp"
+
 namespace bagnold::analysis {
 
 inline constexpr const char* kResultFormat = "bagnold-result";
@@ -36,17 +38,7 @@ class ResultFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Run status values used across routes. `failed` carries a reason.
-namespace status {
-inline constexpr const char* complete = "complete";
-inline constexpr const char* steady = "steady";
-inline constexpr const char* no_flow = "no-flow";
-inline constexpr const char* accelerating = "accelerating";
-inline constexpr const char* no_steady_state = "no-steady-state";
-inline constexpr const char* collapsed = "collapsed";
-inline constexpr const char* failed = "failed";
-}  // namespace status
-bool is_known_status(const std::string& s);
+using schema::Status;
 
 using Value = std::variant<double, std::int64_t, std::string>;
 
@@ -73,7 +65,7 @@ class ResultWriter {
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
 
-  void set_status(const std::string& status, const std::string& reason = "");
+  void set_status(Status status, const std::string& reason = "");
   void parameter(const std::string& name, const Value& value);
   void summary(const std::string& name, const Value& value);
   void series(const std::string& name, const std::vector<double>& data,
@@ -86,7 +78,8 @@ class ResultWriter {
 
  private:
   std::string path_, kind_;
-  std::string status_ = status::failed, reason_ = "not committed";
+  Status status_ = Status::failed;
+  std::string reason_ = "not committed";
   std::map<std::string, Value> parameters_, summary_;
   std::map<std::string, Series> series_;
   bool committed_ = false;
@@ -100,7 +93,7 @@ class ResultFile {
 
   const std::string& path() const { return path_; }
   const std::string& kind() const { return kind_; }
-  const std::string& status() const { return status_; }
+  Status status() const { return status_; }
   const std::string& status_reason() const { return reason_; }
   const Provenance& provenance() const { return provenance_; }
   const std::map<std::string, Value>& parameters() const { return parameters_; }
@@ -115,7 +108,8 @@ class ResultFile {
   const Series& series_named(const std::string& name) const;
 
  private:
-  std::string path_, kind_, status_, reason_;
+  std::string path_, kind_, reason_;
+  Status status_ = Status::failed;
   Provenance provenance_;
   std::map<std::string, Value> parameters_, summary_;
   std::map<std::string, Series> series_;

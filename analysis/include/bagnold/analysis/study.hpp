@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bagnold/analysis/statistics.hpp"
+#include "bagnold/schema/summary.hpp"
 
 namespace bagnold::analysis {
 
@@ -14,24 +15,11 @@ struct Bagnold {
   Estimate xx, yy, zz, xy;
 };
 
-struct EdRun {
-  std::string file, status, reason;
-  double phi = 0, en = 0, et = 0, shear = 0;
-  int n = 0;
-  Bagnold B;
-  // B_xx/B_yy with its block error (NaN in files written before the key existed).
-  Estimate Bxx_over_Byy;
-  double T = 0;
-  // g_c from the collision rate and from g(r) at contact, each with its block error.
-  Estimate gc_collision, gc_rdf;
-  // Structural contact values (fine histogram extrapolated, collision rate over
-  // the measured approach speed) and the collision frequency per particle in
-  // units of gammadot (NaN in files written before the keys existed).
-  Estimate gc_rdf_fine, gc_flux, collision_rate;
-  double Q6 = 0, q6 = 0;
-  double overlaps = 0;
-  double tc = 0;  // TC-model duration (0: plain hard spheres)
-  bool tc_model() const { return tc > 0; }
+// One sheared ED run of a study: its result file's summary (schema::EdSummary).
+struct EdRun : schema::EdSummary {
+  std::string file;
+  Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
+  bool tc_model() const { return tc > 0; }  // TC-model duration (0: plain hard spheres)
 };
 
 // One bulk slab of a chute's time-averaged profile: its stresses
@@ -42,19 +30,15 @@ struct Slab {
   double Pxx = 0, Pyy = 0, Pzz = 0, Pxy = 0;
 };
 
-struct ChuteRun {
-  std::string file, status, reason, engine;  // engine: "lammps" or "liggghts"
-  std::string geometry;                      // the chute preset: quick, narrow, paper
-  double theta = 0, kn = 0, phi = 0, gammadot = 0;
-  double en = 0.9, et = 0.9;
-  double phi_err = 0;
-  // New contacts per particle per tau in the bulk (NaN where the run did not measure it).
-  Estimate collision_rate;
-  std::vector<Slab> bulk_slabs;  // the profile's slabs inside the bulk
-  double kn_start = 0;  // stiffness the run was built and equilibrated at (== kn: started directly)
+// One chute of a study: its result file's summary (schema::ChuteSummary;
+// `preset` is its geometry: quick, narrow or paper) and the slabs of its
+// profile inside the bulk.
+struct ChuteRun : schema::ChuteSummary {
+  std::string file;
+  std::vector<Slab> bulk_slabs;
+  Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
+  // Built and equilibrated at a softer kn_start than its kn (== kn: started directly).
   bool continued() const { return kn_start > 0 && kn_start < kn; }
-  Bagnold B;
-  Estimate Z, force_ratio, tan_theta_check;
   // SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds. believed()
   // is false when the status is not steady, or when (B_xy/B_yy)/tan(theta)
   // misses 1 by more than 3 standard errors and 5 %; rejection says why.

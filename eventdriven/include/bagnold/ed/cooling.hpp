@@ -51,7 +51,7 @@ void check_cooling_config(const CoolingConfig& c);
 bool conserves_energy(double en, double et);
 
 struct CoolingSummary {
-  std::string status;  // "complete", "collapsed" (or "running" before the end)
+  Status status = Status::running;  // complete or collapsed
   std::string reason;
   CoolingConfig config;
   Vec3 box;

@@ -31,6 +31,7 @@
 #include "bagnold/ed/cache_line.hpp"
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/event_queue.hpp"
+#include "bagnold/ed/lees_edwards.hpp"
 #include "bagnold/ed/observer.hpp"
 #include "bagnold/ed/vec3.hpp"
 
@@ -50,6 +51,8 @@ struct EngineConfig {
 
 // Checks the parameters; throws InvalidInput naming the bad value and range.
 void check_config(const EngineConfig& c, std::size_t n);
+// Checks 0 < e_n <= 1 and -1 <= e_t <= 1 (the same way).
+void check_restitution(double en, double et);
 
 struct ParticleState {
   Vec3 r, v, w;
@@ -191,6 +194,18 @@ class Engine {
   template <class F>
   void for_each_neighbor(std::size_t i, F&& f) const;
   void predict(std::size_t i);
+  // The steps of predict(), in order (engine.cpp says what each does).
+  // Per visited cell: base = r_i - S, v_i,x - sv, and its member block.
+  struct Neighbourhood {
+    double base_x[30], base_y[30], base_z[30], vrel_x[30];
+    const std::int32_t* blocks[30];
+    int ncell = 0;
+  };
+  Pending crossing_event(std::size_t i, double& best_dt) const;
+  void visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const;
+  std::size_t gather_candidates(const Neighbourhood& nb);
+  std::size_t screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt);
+  std::size_t nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const;
   double offset_for_cells() const;
   void schedule_phase_event();
   void process_collision(std::size_t i);
@@ -199,6 +214,7 @@ class Engine {
   void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
 
   EngineConfig config_;
+  LeesEdwards le_;  // the boundaries of config_'s box
   std::vector<Particle> p_;
   // The rest of a particle's state in one aligned line: the spin and the
   // collapse counters (read in its collisions) and its cell coordinates

@@ -16,6 +16,9 @@ Vec3 box_for(std::size_t n, double phi, const Vec3& aspect = {1, 1, 1});
 
 // Checks 0 < phi <= 0.62 (the highest fraction the packing reaches reliably).
 void check_phi(double phi);
+// Checks a packing's size 2 <= n <= 2^31, its phi and its side ratios
+// (each in (0.1, 10)); throws InvalidInput naming the bad value and range.
+void check_packing(std::size_t n, double phi, const Vec3& aspect);
 
 // Reproducible random numbers: std::mt19937_64 is specified bit for bit, and
 // the conversions below are ours (std:: distributions differ between
@@ -39,6 +42,14 @@ class Random {
 // result has every pair at distance >= 1. Throws InvalidInput if phi is out
 // of range, or std::runtime_error if the packing does not converge.
 std::vector<Vec3> random_packing(std::size_t n, const Vec3& box, Random& rng);
+
+// The start of a run: the box of n spheres at phi with these side ratios
+// (box_for) and a random packing in it drawn from rng.
+struct Packing {
+  Vec3 box;
+  std::vector<Vec3> positions;
+};
+Packing packing_for(std::size_t n, double phi, const Vec3& aspect, Random& rng);
 
 // Maxwellian velocities at temperature T (per component, m = 1) and spins at
 // the same rotational temperature (I w^2 = T per component), zero total

@@ -121,10 +121,5 @@ ContactFit contact_value_quadratic(const std::vector<double>& g, const std::vect
                                    double bin_width = (RadialDistribution::kRmax - RadialDistribution::kRmin) /
                                                       RadialDistribution::kBins);
 
-// Mean and standard error of the mean of block values.
-struct MeanError {
-  double mean = 0.0, error = 0.0;
-};
-MeanError block_mean(const std::vector<double>& blocks);
 
 }  // namespace bagnold::ed

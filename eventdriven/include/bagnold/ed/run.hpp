@@ -11,6 +11,8 @@
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
 #include "bagnold/ed/measurements.hpp"
+#include "bagnold/schema/estimate.hpp"
+#include "bagnold/schema/status.hpp"
 
 namespace bagnold::ed {
 
@@ -39,9 +41,8 @@ struct RunConfig {
 // Throws InvalidInput naming the bad value and its range.
 void check_run_config(const RunConfig& c);
 
-struct Estimate {
-  double value = 0.0, error = 0.0;
-};
+using schema::Estimate;
+using schema::Status;
 
 // A sheared run whose collision-rate g_c over the averaging window exceeds
 // this has jammed: the gaps close and the collision rate diverges without a
@@ -61,7 +62,7 @@ constexpr double kJammedContactValue = 1e5;
 constexpr double kSteadyDissipationFraction = 0.85;
 
 struct RunSummary {
-  std::string status;  // "complete", "collapsed" or "no-steady-state" (heating)
+  Status status = Status::running;  // complete, collapsed or no-steady-state (heating)
   std::string reason;
   RunConfig config;
   Vec3 box;

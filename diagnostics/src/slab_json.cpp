@@ -9,15 +9,19 @@ namespace {
 
 std::string integer(long long v) { return std::to_string(v); }
 
-std::string estimate_json(const Estimate& e) {
+std::string estimate_json(const Estimate& e, std::size_t blocks) {
   return "{\"mean\": " + json_number(e.mean) + ", \"err\": " + json_number(e.error) +
-         ", \"blocks\": " + std::to_string(e.blocks) + "}";
+         ", \"blocks\": " + std::to_string(blocks) + "}";
+}
+
+std::string estimate_json(const BlockSeries& series) {
+  return estimate_json(series.result(), series.block_means().size());
 }
 
 // A series with unmeasured (NaN) samples has no estimate: null, 0 blocks.
-Estimate measured_only(const Estimate& e) {
-  if (std::isfinite(e.mean)) return e;
-  return {e.mean, e.error, 0};
+std::string measured_json(const BlockSeries& series) {
+  const Estimate e = series.result();
+  return estimate_json(e, std::isfinite(e.mean) ? series.block_means().size() : 0);
 }
 
 template <class Get>
@@ -44,8 +48,11 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   const double time_sampled =
       run.first_step >= 0 ? static_cast<double>(run.last_step - run.first_step + run.nevery) * run.dt : 0.0;
 
+  const std::size_t nblocks = averager.blocks();
   std::string out = "{\n";
-  out += "  \"style\": \"bagnold/slab\",\n  \"status\": \"" + to_string(s.status) + "\",\n";
+  out += "  \"style\": \"bagnold/slab\",\n  \"status\": \"" + std::string(schema::to_string(s.status)) + "\",\n";
+  if (s.status == Status::no_steady_state)
+    out += "  \"status_reason\": \"fewer than " + std::to_string(StatusCriteria{}.min_blocks) + " blocks sampled\",\n";
   out += "  \"samples\": " + std::to_string(averager.samples()) + ",\n  \"blocks\": " +
          std::to_string(averager.blocks()) + ",\n  \"block_size\": " + std::to_string(run.block_size) +
          ",\n  \"nevery\": " + integer(run.nevery) + ",\n";
@@ -55,18 +62,18 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   out += "  \"ylo\": " + json_number(grid.y_lo) + ",\n  \"yhi\": " + json_number(grid.y_hi) + ",\n  \"nslab\": " +
          std::to_string(grid.slabs) + ",\n  \"surface\": " + json_number(surface) + ",\n";
   out += "  \"bulk\": [" + json_number(averager.bulk().lo) + ", " + json_number(averager.bulk().hi) + "],\n";
-  out += "  \"phi\": " + estimate_json(s.phi) + ",\n  \"ux\": " + estimate_json(s.ux) + ",\n  \"gammadot\": " +
-         estimate_json(s.gammadot) + ",\n";
-  out += "  \"Bxx\": " + estimate_json(s.bxx) + ",\n  \"Byy\": " + estimate_json(s.byy) + ",\n  \"Bzz\": " +
-         estimate_json(s.bzz) + ",\n  \"Bxy\": " + estimate_json(s.bxy) + ",\n";
-  out += "  \"stress_ratio\": " + estimate_json(s.stress_ratio) + ",\n";
+  out += "  \"phi\": " + estimate_json(s.phi, nblocks) + ",\n  \"ux\": " + estimate_json(s.ux, nblocks) + ",\n  \"gammadot\": " +
+         estimate_json(s.gammadot, nblocks) + ",\n";
+  out += "  \"Bxx\": " + estimate_json(s.bxx, nblocks) + ",\n  \"Byy\": " + estimate_json(s.byy, nblocks) + ",\n  \"Bzz\": " +
+         estimate_json(s.bzz, nblocks) + ",\n  \"Bxy\": " + estimate_json(s.bxy, nblocks) + ",\n";
+  out += "  \"stress_ratio\": " + estimate_json(s.stress_ratio, nblocks) + ",\n";
   out += "  \"ux_trend_per_block\": {\"slope\": " + json_number(s.ux_trend.slope) + ", \"err\": " +
          json_number(s.ux_trend.error) + "},\n";
   out += "  \"P\": [";
   for (int k = 0; k < 6; ++k) out += (k ? ", " : "") + json_number(s.mean.p[k]);
   out += "],\n";
   if (contacts.z != nullptr) {
-    out += "  \"Z\": " + estimate_json(contacts.z->result()) + ",\n";
+    out += "  \"Z\": " + estimate_json(*contacts.z) + ",\n";
     std::string pz;
     if (contacts.pz_sum != nullptr)
       for (std::size_t k = 0; k < contacts.pz_sum->size(); ++k)
@@ -74,12 +81,12 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
               json_number((*contacts.pz_sum)[k] / static_cast<double>(contacts.z->samples()));
     out += "  \"P_Z\": [" + pz + "],\n";
     if (contacts.collision_rate != nullptr)
-      out += "  \"collision_rate\": " + estimate_json(measured_only(contacts.collision_rate->result())) + ",\n";
+      out += "  \"collision_rate\": " + measured_json(*contacts.collision_rate) + ",\n";
   }
   if (contacts.force_ratio != nullptr) {
-    out += "  \"force_ratio\": " + estimate_json(contacts.force_ratio->result()) + ",\n";
+    out += "  \"force_ratio\": " + estimate_json(*contacts.force_ratio) + ",\n";
     if (contacts.force_ratio_multi != nullptr)
-      out += "  \"force_ratio_multi\": " + estimate_json(contacts.force_ratio_multi->result()) + ",\n";
+      out += "  \"force_ratio_multi\": " + estimate_json(*contacts.force_ratio_multi) + ",\n";
   }
   // Bulk values of every completed block in time order: how a run relaxes
   // (e.g. a ladder stage after its k_n ramp) is read from these.

@@ -4,14 +4,14 @@
 
 namespace bagnold::diagnostics {
 
-int flow_status_code(FlowStatus s) {
+int flow_status_code(Status s) {
   switch (s) {
-    case FlowStatus::steady: return 0;
-    case FlowStatus::no_flow: return 1;
-    case FlowStatus::accelerating: return 2;
-    case FlowStatus::too_short: return 3;
+    case Status::steady: return 0;
+    case Status::no_flow: return 1;
+    case Status::accelerating: return 2;
+    case Status::no_steady_state: return 3;
+    default: return -1;
   }
-  return -1;
 }
 
 YRange slab_bulk_range(const SlabGrid& grid, bool bulk_given, const YRange& bulk, double exclude,

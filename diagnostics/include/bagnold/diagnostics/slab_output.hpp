@@ -8,8 +8,9 @@
 
 namespace bagnold::diagnostics {
 
-// 0 steady, 1 no-flow, 2 accelerating, 3 too-short (fix output and docs/styles).
-int flow_status_code(FlowStatus s);
+// 0 steady, 1 no-flow, 2 accelerating, 3 no-steady-state (too short to
+// tell) (fix output and docs/styles); -1 for a status a chute never has.
+int flow_status_code(Status s);
 
 // The bulk: the given range, or the slabs from grid.y_lo + exclude up to the
 // free surface - exclude (grid.y_hi - exclude while no surface is found).

@@ -49,9 +49,9 @@ YRange SlabRecorder::bulk_range(const std::vector<SlabProfile>& profile) const {
   const YRange r = slab_bulk_range(grid_, args_.bulk_given, args_.bulk, args_.exclude, profile);
   if (slabs_in(args_, r) == 0)
     throw ArgumentError("fix bagnold/slab",
-                        "the bulk below the free surface is empty: ylo + exclude = " + shortest(r.lo) +
-                            " is not below surface - exclude = " + shortest(r.hi) + " (free surface at " +
-                            shortest(free_surface(profile)) + ", exclude = " + shortest(args_.exclude) +
+                        "the bulk below the free surface is empty: ylo + exclude = " + schema::format_number(r.lo) +
+                            " is not below surface - exclude = " + schema::format_number(r.hi) + " (free surface at " +
+                            schema::format_number(free_surface(profile)) + ", exclude = " + schema::format_number(args_.exclude) +
                             "): the layer is thinner than 2 x exclude; give a smaller exclude or bulk lo hi");
   return r;
 }

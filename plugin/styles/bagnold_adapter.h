@@ -1,8 +1,8 @@
 #ifndef LMP_BAGNOLD_ADAPTER_H
 #define LMP_BAGNOLD_ADAPTER_H
 
-// What the engine-generic styles in plugin/shared/ need from an engine: each
-// adapter (plugin/lammps_adapter.cpp for LAMMPS, plugin/liggghts/
+// What the engine-generic styles in plugin/styles/ need from an engine: each
+// adapter (plugin/lammps/lammps_adapter.cpp for LAMMPS, plugin/liggghts/
 // liggghts_adapter.cpp for LIGGGHTS 3.8) implements the "engine" functions
 // below against its own headers; the rest (bagnold_adapter.cpp) is compiled
 // once per engine from the same source. Both engines name their namespace

@@ -20,6 +20,7 @@
 
 #include "bagnold/diagnostics/particles.hpp"
 #include "bagnold/diagnostics/statistics.hpp"
+#include "bagnold/schema/status.hpp"
 
 namespace bagnold::diagnostics {
 
@@ -100,8 +101,9 @@ BulkValues bulk_values(const std::vector<SlabProfile>& profile, const YRange& bu
 // centres); NaN for an empty profile.
 double free_surface(const std::vector<SlabProfile>& profile, double fraction = 0.5);
 
-enum class FlowStatus { steady, no_flow, accelerating, too_short };
-std::string to_string(FlowStatus s);
+// A chute's status (schema::Status): steady, no-flow, accelerating, or
+// no-steady-state when too few blocks were sampled to tell.
+using schema::Status;
 
 struct StatusCriteria {
   double min_gammadot = 1e-3;      // below: no flow (1/tau)
@@ -131,7 +133,7 @@ class SlabAverager {
   std::vector<BulkValues> block_bulk() const;
 
   struct Summary {
-    FlowStatus status;
+    Status status;
     BulkValues mean;           // of the mean profile
     Estimate phi, ux, gammadot, bxx, byy, bzz, bxy, stress_ratio;  // over blocks
     Trend ux_trend;            // per block

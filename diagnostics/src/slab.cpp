@@ -6,6 +6,18 @@
 namespace bagnold::diagnostics {
 
 namespace {
+// B = P / gammadot^2 (B_xy = -P_xy / gammadot^2 > 0 in a chute): NaN without shear.
+template <class T>
+void set_bagnold(T& t, double g2) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  t.bxx = g2 > 0 ? t.p[0] / g2 : nan;
+  t.byy = g2 > 0 ? t.p[1] / g2 : nan;
+  t.bzz = g2 > 0 ? t.p[2] / g2 : nan;
+  t.bxy = g2 > 0 ? -t.p[3] / g2 : nan;
+}
+}  // namespace
+
+namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 enum : std::size_t { kN = 0, kMass = 1, kVolume = 2, kMomentum = 3, kMvv = 6, kVirial = 12 };
@@ -126,15 +138,7 @@ std::vector<SlabProfile> make_profile(const SlabGrid& grid, const std::vector<Sl
       const std::size_t hi = s + 1 == n ? s : s + 1;
       p.gammadot = (fields[hi].u[0] - fields[lo].u[0]) / (static_cast<double>(hi - lo) * w);
     }
-    const double g2 = p.gammadot * p.gammadot;
-    if (g2 > 0) {
-      p.bxx = p.p[0] / g2;
-      p.byy = p.p[1] / g2;
-      p.bzz = p.p[2] / g2;
-      p.bxy = -p.p[3] / g2;
-    } else {
-      p.bxx = p.byy = p.bzz = p.bxy = kNaN;
-    }
+    set_bagnold(p, p.gammadot * p.gammadot);
   }
   return out;
 }
@@ -160,14 +164,7 @@ BulkValues bulk_values(const std::vector<SlabProfile>& profile, const YRange& bu
   g2 /= n;
   for (auto& v : b.p) v /= n;
   b.gammadot = std::sqrt(g2);
-  if (g2 > 0) {
-    b.bxx = b.p[0] / g2;
-    b.byy = b.p[1] / g2;
-    b.bzz = b.p[2] / g2;
-    b.bxy = -b.p[3] / g2;
-  } else {
-    b.bxx = b.byy = b.bzz = b.bxy = kNaN;
-  }
+  set_bagnold(b, g2);
   b.stress_ratio = b.p[1] != 0 ? -b.p[3] / b.p[1] : kNaN;
   return b;
 }
@@ -185,16 +182,6 @@ double free_surface(const std::vector<SlabProfile>& profile, double fraction) {
     }
   }
   return kNaN;
-}
-
-std::string to_string(FlowStatus s) {
-  switch (s) {
-    case FlowStatus::steady: return "steady";
-    case FlowStatus::no_flow: return "no-flow";
-    case FlowStatus::accelerating: return "accelerating";
-    case FlowStatus::too_short: return "too-short";
-  }
-  return "unknown";
 }
 
 SlabAverager::SlabAverager(SlabGrid grid, YRange bulk, std::size_t block_size)
@@ -258,17 +245,17 @@ SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
     return v;
   };
   const auto ux = series([](const BulkValues& b) { return b.ux; });
-  out.phi = estimate(series([](const BulkValues& b) { return b.phi; }));
-  out.ux = estimate(ux);
-  out.gammadot = estimate(series([](const BulkValues& b) { return b.gammadot; }));
-  out.bxx = estimate(series([](const BulkValues& b) { return b.bxx; }));
-  out.byy = estimate(series([](const BulkValues& b) { return b.byy; }));
-  out.bzz = estimate(series([](const BulkValues& b) { return b.bzz; }));
-  out.bxy = estimate(series([](const BulkValues& b) { return b.bxy; }));
-  out.stress_ratio = estimate(series([](const BulkValues& b) { return b.stress_ratio; }));
+  out.phi = schema::block_estimate(series([](const BulkValues& b) { return b.phi; }));
+  out.ux = schema::block_estimate(ux);
+  out.gammadot = schema::block_estimate(series([](const BulkValues& b) { return b.gammadot; }));
+  out.bxx = schema::block_estimate(series([](const BulkValues& b) { return b.bxx; }));
+  out.byy = schema::block_estimate(series([](const BulkValues& b) { return b.byy; }));
+  out.bzz = schema::block_estimate(series([](const BulkValues& b) { return b.bzz; }));
+  out.bxy = schema::block_estimate(series([](const BulkValues& b) { return b.bxy; }));
+  out.stress_ratio = schema::block_estimate(series([](const BulkValues& b) { return b.stress_ratio; }));
   out.ux_trend = trend(ux);
   // Point values come from the mean profile (less biased by noise in gammadot^2 than block means).
-  if (out.bxx.blocks > 0) {
+  if (!blocks.empty()) {
     out.bxx.mean = out.mean.bxx;
     out.byy.mean = out.mean.byy;
     out.bzz.mean = out.mean.bzz;
@@ -277,7 +264,7 @@ SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
     out.stress_ratio.mean = out.mean.stress_ratio;
   }
   if (!(out.mean.gammadot >= c.min_gammadot)) {
-    out.status = FlowStatus::no_flow;
+    out.status = Status::no_flow;
     // B = P / gammadot^2 of a resting layer is noise over ~0 (measured at
     // 19 deg: gammadot 3e-8, B_yy 1e16): reported as null, as documented.
     // The stress ratio P_xy/P_yy needs no gammadot and stays (= tan(theta)
@@ -285,12 +272,12 @@ SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
     for (Estimate* e : {&out.bxx, &out.byy, &out.bzz, &out.bxy}) e->mean = e->error = std::nan("");
     for (double* b : {&out.mean.bxx, &out.mean.byy, &out.mean.bzz, &out.mean.bxy}) *b = std::nan("");
   } else if (blocks.size() < c.min_blocks) {
-    out.status = FlowStatus::too_short;
+    out.status = Status::no_steady_state;
   } else {
     const double change = std::fabs(out.ux_trend.slope) * static_cast<double>(blocks.size());
     const bool significant = std::fabs(out.ux_trend.slope) > c.trend_sigmas * out.ux_trend.error;
-    out.status = significant && change > c.trend_relative * std::fabs(out.mean.ux) ? FlowStatus::accelerating
-                                                                                  : FlowStatus::steady;
+    out.status = significant && change > c.trend_relative * std::fabs(out.mean.ux) ? Status::accelerating
+                                                                                  : Status::steady;
   }
   return out;
 }

@@ -10,12 +10,6 @@
 
 namespace bagnold::diagnostics {
 
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 namespace {
 
 // kt_ratio: a number or a fraction "a/b".
@@ -36,7 +30,7 @@ bool parse_range_keyword(const std::string& style, const std::vector<std::string
   if (i + 1 >= args.size()) throw ArgumentError(style, "keyword " + key + " needs a value (a y coordinate)");
   (key == "ylo" ? range.lo : range.hi) = parse_number(style, key, args[i + 1]);
   if (!(range.lo < range.hi))
-    throw ArgumentError(style, "ylo = " + shortest(range.lo) + " must be below yhi = " + shortest(range.hi));
+    throw ArgumentError(style, "ylo = " + schema::format_number(range.lo) + " must be below yhi = " + schema::format_number(range.hi));
   i += 2;
   return true;
 }
@@ -131,7 +125,7 @@ SilbertArgs parse_silbert_args(const std::vector<std::string>& args) {
   if (!en_given) throw ArgumentError(who, "missing required keyword en (normal restitution, (0,1])");
   if (!et_given) a.et = a.en;
   if (a.calibrated && a.mass != 1.0)
-    throw ArgumentError(who, "calibrated yes assumes mass 1 (reduced units); got mass " + shortest(a.mass));
+    throw ArgumentError(who, "calibrated yes assumes mass 1 (reduced units); got mass " + schema::format_number(a.mass));
   return a;
 }
 
@@ -165,7 +159,7 @@ double young_window(const std::string& style, const ContactComputeArgs& args, bo
   if (args.window_given) return args.window;
   if (!tc_defined) return std::numeric_limits<double>::quiet_NaN();
   if (!(std::isfinite(t_c) && t_c > 0.0))
-    throw ArgumentError(style, "variable bagnold_tc = " + shortest(t_c) +
+    throw ArgumentError(style, "variable bagnold_tc = " + schema::format_number(t_c) +
                                    " is not a contact duration (> 0); give the young-contact window with "
                                    "the window keyword");
   return kYoungWindowPerContactTime * t_c;
@@ -232,17 +226,17 @@ SlabFixArgs parse_slab_fix_args(const std::string& style, const std::vector<std:
   // The bulk averages over the slabs whose centres it contains: one without
   // any would report nothing but NaN for the whole run.
   const double width = (a.y_hi - a.y_lo) / a.slabs;
-  const auto grid = "the slab grid ylo = " + shortest(a.y_lo) + " .. yhi = " + shortest(a.y_hi) + " (" +
-                    std::to_string(a.slabs) + " slabs, centres " + shortest(a.y_lo + width / 2) + " .. " +
-                    shortest(a.y_hi - width / 2) + ")";
+  const auto grid = "the slab grid ylo = " + schema::format_number(a.y_lo) + " .. yhi = " + schema::format_number(a.y_hi) + " (" +
+                    std::to_string(a.slabs) + " slabs, centres " + schema::format_number(a.y_lo + width / 2) + " .. " +
+                    schema::format_number(a.y_hi - width / 2) + ")";
   const YRange bulk = a.bulk_given ? a.bulk : YRange{a.y_lo + a.exclude, a.y_hi - a.exclude};
   if (slabs_in(a, bulk) == 0) {
     if (a.bulk_given)
-      throw ArgumentError(style, "bulk " + shortest(a.bulk.lo) + " " + shortest(a.bulk.hi) +
+      throw ArgumentError(style, "bulk " + schema::format_number(a.bulk.lo) + " " + schema::format_number(a.bulk.hi) +
                                      " contains no slab of " + grid);
-    throw ArgumentError(style, "exclude = " + shortest(a.exclude) + " leaves no slab of " + grid +
-                                   " for the bulk (ylo + exclude = " + shortest(bulk.lo) +
-                                   ", yhi - exclude = " + shortest(bulk.hi) +
+    throw ArgumentError(style, "exclude = " + schema::format_number(a.exclude) + " leaves no slab of " + grid +
+                                   " for the bulk (ylo + exclude = " + schema::format_number(bulk.lo) +
+                                   ", yhi - exclude = " + schema::format_number(bulk.hi) +
                                    "): give a smaller exclude or bulk lo hi");
   }
   return a;

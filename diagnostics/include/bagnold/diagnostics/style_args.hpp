@@ -9,11 +9,9 @@
 #include <vector>
 
 #include "bagnold/diagnostics/particles.hpp"
+#include "bagnold/schema/format.hpp"
 
 namespace bagnold::diagnostics {
-
-// A number as a message shows it (printf %g).
-std::string shortest(double v);
 
 class ArgumentError : public std::runtime_error {
  public:

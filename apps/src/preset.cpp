@@ -1,0 +1,379 @@
+// Presets: a TOML file (inputs/presets/<name>.toml or a user's copy) read
+// into the campaign's run list, every value checked with the file, the key
+// and the valid range named.
+#include "preset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include "bagnold/schema/format.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "locations.hpp"
+
+namespace bagnold::apps {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- preset parsing ------------------------------------------------------
+
+class PresetReader {
+ public:
+  explicit PresetReader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw UsageError(path_ + ": " + key + " " + what);
+  }
+
+  // A number or an array of numbers, each checked against [lo, hi].
+  std::vector<double> numbers(const toml::table& t, const std::string& section, const char* key,
+                              double lo, double hi, const char* range, bool required = true,
+                              std::vector<double> fallback = {}) const {
+    const std::string name = section + "." + key;
+    const toml::node* node = t.get(key);
+    if (!node) {
+      if (required)
+        fail(name, std::string("is missing (expected a number or a list of numbers") +
+                       (std::string(range) == "a number" ? "" : std::string(", ") + range) + ")");
+      return fallback;
+    }
+    std::vector<double> out;
+    auto take = [&](const toml::node& n, const std::string& label) {
+      const auto v = n.value<double>();
+      if (!v) fail(label, std::string("is not a number (") + range + ")");
+      if (!std::isfinite(*v)) fail(label, "= " + fmt::format("{}", *v) + " is not a finite number");
+      if (!(*v >= lo && *v <= hi)) fail(label, "= " + fmt::format("{}", *v) + " is outside " + range);
+      out.push_back(*v);
+    };
+    if (const auto* arr = node->as_array()) {
+      if (arr->empty()) fail(name, "is an empty list");
+      for (std::size_t i = 0; i < arr->size(); ++i) take(*arr->get(i), name + "[" + std::to_string(i) + "]");
+    } else {
+      take(*node, name);
+    }
+    return out;
+  }
+
+  double number(const toml::table& t, const std::string& section, const char* key, double lo, double hi,
+                const char* range, std::optional<double> fallback = std::nullopt) const {
+    auto v = numbers(t, section, key, lo, hi, range, !fallback.has_value(),
+                     fallback ? std::vector<double>{*fallback} : std::vector<double>{});
+    if (v.size() != 1) fail(section + "." + key, "must be a single number, not a list");
+    return v[0];
+  }
+
+  std::string word(const toml::table& t, const std::string& section, const char* key,
+                   const std::set<std::string>& allowed, const std::string& fallback) const {
+    const toml::node* node = t.get(key);
+    if (!node) return fallback;
+    const auto v = node->value<std::string>();
+    std::string valid;
+    for (const auto& a : allowed) valid += (valid.empty() ? "" : "|") + a;
+    if (!v || !allowed.count(*v))
+      fail(section + "." + key, "must be one of " + valid);
+    return *v;
+  }
+
+  void only_keys(const toml::table& t, const std::string& section, const std::set<std::string>& keys) const {
+    for (const auto& [k, v] : t) {
+      (void)v;
+      if (!keys.count(std::string(k.str()))) {
+        std::string valid;
+        for (const auto& a : keys) valid += (valid.empty() ? "" : ", ") + a;
+        fail((section.empty() ? "" : section + ".") + std::string(k.str()), "is not a known key (valid: " + valid + ")");
+      }
+    }
+  }
+
+ private:
+  std::string path_;
+};
+
+// Enough digits that a value reaches the command unchanged (a seed of 2^32 - 1 too).
+// Numbers in a preset are type-checked here; their ranges are checked by the
+// command that reads them (check_run_arguments), so both accept the same values.
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
+std::string g(double v) { return schema::format_number(v, 15); }
+
+std::string kn_tag(double kn) {
+  // Only a stiffness > 0 has a decade; any other value is refused by the
+  // chute's own check (check_run_arguments) under an id that shows it.
+  if (!(kn > 0 && std::isfinite(kn))) return fmt::format("{:g}", kn);
+  const int e = static_cast<int>(std::floor(std::log10(kn) + 1e-9));
+  const double m = kn / std::pow(10.0, e);
+  return fmt::format("{:g}e{}", std::round(m * 1000) / 1000, e);
+}
+
+std::string chute_id(const std::string& engine, double theta, double kn) {
+  return fmt::format("chute_{}_theta{:g}_kn{}", engine, theta, kn_tag(kn));
+}
+
+// [[chute.ladder]]: per angle, one chain of stages climbing the k_n list,
+// each continued from the one below (bagnold chute --restart-in). The first
+// rung is an ordinary chute run (shared with the grid when the grid has it);
+// t_equil and t_sample set the later stages, t_equil_first and
+// t_sample_first the first.
+void add_ladders(const PresetReader& r, const toml::table& chute, int np, std::vector<RunSpec>& runs) {
+  const toml::node* node = chute.get("ladder");
+  if (!node) return;
+  const auto* arr = node->as_array();
+  if (!arr) r.fail("chute.ladder", "must be an array of tables [[chute.ladder]]");
+  const std::string geometry = r.word(chute, "chute", "geometry", {"quick", "narrow", "paper"}, "quick");
+  const double en = r.number(chute, "chute", "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(chute, "chute", "et", -kAny, kAny, "a number", 0.9);
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string sec = "chute.ladder[" + std::to_string(i) + "]";
+    const auto* c = arr->get(i)->as_table();
+    if (!c) r.fail(sec, "must be a table");
+    r.only_keys(*c, sec, {"theta", "kn", "dt_fraction", "t_equil_first", "t_sample_first", "t_equil", "t_sample"});
+    const auto thetas = r.numbers(*c, sec, "theta", -kAny, kAny, "a number");
+    const auto kns = r.numbers(*c, sec, "kn", -kAny, kAny, "a number");
+    if (kns.size() < 2) r.fail(sec + ".kn", "needs at least two stiffnesses (the first is built, the rest continued)");
+    for (std::size_t k = 1; k < kns.size(); ++k)
+      if (!(kns[k] > kns[k - 1])) r.fail(sec + ".kn[" + std::to_string(k) + "]", "must be stiffer than the one before (a ladder climbs)");
+    auto dts = r.numbers(*c, sec, "dt_fraction", -kAny, kAny, "a number", false, {50});
+    if (dts.size() == 1) dts.assign(kns.size(), dts[0]);
+    if (dts.size() != kns.size())
+      r.fail(sec + ".dt_fraction", fmt::format("has {} values for {} stiffnesses (give one, or one per stiffness)", dts.size(), kns.size()));
+    const auto t_equil = r.numbers(*c, sec, "t_equil", -kAny, kAny, "a number", false);
+    const auto t_first = r.numbers(*c, sec, "t_equil_first", -kAny, kAny, "a number", false);
+    const auto t_sample = r.numbers(*c, sec, "t_sample", -kAny, kAny, "a number", false);
+    const auto t_sample_first = r.numbers(*c, sec, "t_sample_first", -kAny, kAny, "a number", false);
+    if (t_equil.size() > 1 || t_sample.size() > 1 || t_first.size() > 1 || t_sample_first.size() > 1)
+      r.fail(sec, "t_equil_first, t_sample_first, t_equil and t_sample are single numbers");
+    for (double theta : thetas) {
+      std::string below;
+      for (std::size_t k = 0; k < kns.size(); ++k) {
+        RunSpec s;
+        s.kind = "chute";
+        s.ranks = np;
+        s.id = chute_id("lammps", theta, kns[k]) + (k ? "_from" + kn_tag(kns[k - 1]) : "");
+        s.args = {"chute", "--theta", g(theta), "--kn", g(kns[k]), "--en", g(en), "--et", g(et), "--preset", geometry,
+                  "--np", std::to_string(np)};
+        if (dts[k] != 50) s.args.insert(s.args.end(), {"--dt-fraction", g(dts[k])});
+        if (k) {
+          s.after = below;
+          s.args.insert(s.args.end(), {"--kn-from", g(kns[k - 1])});
+          if (!t_equil.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_equil[0])});
+          if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+        } else {
+          // The first stage is an ordinary run of its geometry unless told otherwise.
+          if (!t_first.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_first[0])});
+          if (!t_sample_first.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample_first[0])});
+        }
+        below = s.id;
+        const auto same = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& o) { return o.id == s.id; });
+        if (same == runs.end()) {
+          runs.push_back(std::move(s));
+        } else if (same->args != s.args || same->after != s.after) {
+          r.fail(sec, "stage '" + s.id + "' is also a run of another table with other settings");
+        }
+      }
+    }
+  }
+}
+
+// The file a preset name stands for; a missing one is refused with the presets there are.
+std::string preset_path(const std::string& name_or_path) {
+  std::string path = name_or_path;
+  if (name_or_path.find('/') == std::string::npos && name_or_path.find(".toml") == std::string::npos)
+    path = presets_dir() + "/" + name_or_path + ".toml";
+  if (fs::exists(path)) return path;
+  std::string known;
+  if (fs::is_directory(presets_dir()))
+    for (const auto& e : fs::directory_iterator(presets_dir()))
+      if (e.path().extension() == ".toml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+  throw UsageError("--preset = '" + name_or_path + "': no such preset or file (presets: " + known + ")");
+}
+
+toml::table parse_toml(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw UsageError(s.str());
+  }
+}
+
+// The top level: its keys, their types, and the preset's name and description.
+Preset preset_header(const PresetReader& r, const toml::table& root, const std::string& path) {
+  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts"});
+  for (const char* key : {"name", "description"})
+    if (root.get(key) && !root.get(key)->is_string()) r.fail(key, "must be a string, in quotes");
+  for (const char* key : {"ed", "chute", "liggghts"})
+    if (root.get(key) && !root.get(key)->is_table())
+      r.fail(key, std::string("must be a table ([") + key + "] and its keys below it)");
+  Preset p;
+  p.path = fs::absolute(path).string();
+  p.name = root["name"].value_or(fs::path(path).stem().string());
+  p.description = root["description"].value_or(std::string());
+  for (char c : p.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+      r.fail("name", "= '" + p.name + "' may hold only letters, digits, '-' and '_'");
+  return p;
+}
+
+// [ed]: the sweep n x phi (x seed: one run per seed, each id with its seed
+// when there are several, so that a single-seed preset keeps its ids).
+void add_ed_runs(const PresetReader& r, const toml::table& ed, std::vector<RunSpec>& runs) {
+  r.only_keys(ed, "ed", {"phi", "n", "en", "et", "shear", "equilibrate", "average", "seed", "tc"});
+  // Types here; ranges where `bagnold ed` reads them (check_run_arguments below).
+  const auto phis = r.numbers(ed, "ed", "phi", -kAny, kAny, "a number");
+  const auto ns = r.numbers(ed, "ed", "n", -kAny, kAny, "a number");
+  const double en = r.number(ed, "ed", "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(ed, "ed", "et", -kAny, kAny, "a number", 0.9);
+  const double shear = r.number(ed, "ed", "shear", -kAny, kAny, "a number", 1.0);
+  const double eq = r.number(ed, "ed", "equilibrate", -kAny, kAny, "a number", 2e4);
+  const double av = r.number(ed, "ed", "average", -kAny, kAny, "a number", 2e4);
+  const auto seeds = r.numbers(ed, "ed", "seed", -kAny, kAny, "a number", false, {1});
+  const double tc = r.number(ed, "ed", "tc", -kAny, kAny, "a number", 0);
+  for (double n : ns)
+    for (double phi : phis)
+      for (double seed : seeds) {
+        RunSpec s;
+        s.kind = "ed";
+        s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n) + (seeds.size() > 1 ? "_seed" + g(seed) : "");
+        s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
+                  "--equilibrate", g(eq), "--average", g(av), "--seed", g(seed)};
+        if (tc > 0) s.args.insert(s.args.end(), {"--tc", g(tc)});
+        runs.push_back(std::move(s));
+      }
+}
+
+// What every chute of one table ([chute] or [liggghts]) shares.
+struct ChuteTable {
+  std::string section, engine, geometry;
+  double en = 0.9, et = 0.9;
+  int np = 1;
+  RunSpec run(double theta, double kn) const {
+    RunSpec s;
+    s.kind = "chute";
+    s.ranks = np;
+    s.id = chute_id(engine, theta, kn);
+    s.args = {"chute", "--theta", g(theta), "--kn", g(kn), "--en", g(en), "--et", g(et), "--preset", geometry,
+              "--np", std::to_string(np)};
+    if (engine != "lammps") s.args.insert(s.args.end(), {"--engine", engine});
+    return s;
+  }
+};
+
+// The tables of an array key ([[<section>.<key>]]), each with its section name for messages.
+template <class Each>
+void for_each_table(const PresetReader& r, const toml::table& t, const std::string& section, const char* key,
+                    Each each) {
+  const auto* node = t.get(key);
+  if (!node) return;
+  const auto* arr = node->as_array();
+  if (!arr) r.fail(section + "." + key, std::string("must be an array of tables [[...") + key + "]]");
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string sec = section + "." + key + "[" + std::to_string(i) + "]";
+    const auto* c = arr->get(i)->as_table();
+    if (!c) r.fail(sec, "must be a table");
+    each(*c, sec);
+  }
+}
+
+// Single (theta, kn) points beside the grid, e.g. one stiff run.
+void add_points(const PresetReader& r, const toml::table& t, const ChuteTable& table, std::vector<RunSpec>& runs) {
+  for_each_table(r, t, table.section, "point", [&](const toml::table& c, const std::string& sec) {
+    r.only_keys(c, sec, {"theta", "kn", "dt_fraction"});
+    const auto thetas = r.numbers(c, sec, "theta", -kAny, kAny, "a number");
+    const double kn = r.number(c, sec, "kn", -kAny, kAny, "a number");
+    const double dt = r.number(c, sec, "dt_fraction", -kAny, kAny, "a number", 50);
+    for (double theta : thetas) {
+      RunSpec run = table.run(theta, kn);
+      if (dt != 50) run.args.insert(run.args.end(), {"--dt-fraction", g(dt)});
+      runs.push_back(std::move(run));
+    }
+  });
+}
+
+// Stiffness continuation inside one run: equilibrate at from_kn, ramp to kn.
+void add_continuations(const PresetReader& r, const toml::table& t, const ChuteTable& table,
+                       std::vector<RunSpec>& runs) {
+  if (t.get("continuation") && table.engine != "lammps")
+    r.fail(table.section + ".continuation", "exists only for LAMMPS ([chute])");
+  for_each_table(r, t, table.section, "continuation", [&](const toml::table& c, const std::string& sec) {
+    r.only_keys(c, sec, {"theta", "kn", "from_kn"});
+    const auto thetas = r.numbers(c, sec, "theta", -kAny, kAny, "a number");
+    const double kn = r.number(c, sec, "kn", -kAny, kAny, "a number");
+    const double from = r.number(c, sec, "from_kn", -kAny, kAny, "a number");
+    if (!(from < kn)) r.fail(sec + ".from_kn", "must be softer than kn (continuation goes stiffer)");
+    for (double theta : thetas) {
+      RunSpec s = table.run(theta, kn);
+      s.id += "_from" + kn_tag(from);
+      s.args.insert(s.args.end(), {"--kn-start", g(from)});
+      runs.push_back(std::move(s));
+    }
+  });
+}
+
+// [chute] or [liggghts]: the grid theta x kn, its points and continuations.
+void add_chute_runs(const PresetReader& r, const toml::table& root, const char* section, const std::string& engine,
+                    int np, std::vector<RunSpec>& runs) {
+  const auto* t = root[section].as_table();
+  if (!t) return;
+  r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "point", "continuation", "ladder"});
+  ChuteTable table;
+  table.section = section;
+  table.engine = engine;
+  table.geometry = r.word(*t, section, "geometry", {"quick", "narrow", "paper"}, "quick");
+  table.en = r.number(*t, section, "en", -kAny, kAny, "a number", 0.9);
+  table.et = r.number(*t, section, "et", -kAny, kAny, "a number", 0.9);
+  table.np = np;
+  // A table with ladders may have no grid.
+  const bool grid_required = !t->get("ladder");
+  const auto thetas = r.numbers(*t, section, "theta", -kAny, kAny, "a number", grid_required);
+  const auto kns = r.numbers(*t, section, "kn", -kAny, kAny, "a number", grid_required);
+  if (thetas.empty() != kns.empty()) r.fail(section, "needs both theta and kn for its grid, or neither");
+  for (double kn : kns)
+    for (double theta : thetas) runs.push_back(table.run(theta, kn));
+  add_points(r, *t, table, runs);
+  add_continuations(r, *t, table, runs);
+}
+
+// Every id once, and each run's arguments checked by the command that will
+// read them, so a preset and the command line accept the same values.
+void check_runs(const PresetReader& r, const std::string& path, const std::vector<RunSpec>& runs) {
+  std::set<std::string> ids;
+  for (const auto& s : runs)
+    if (!ids.insert(s.id).second) r.fail("runs", "repeat: '" + s.id + "' appears twice");
+  for (const auto& s : runs) {
+    try {
+      check_run_arguments(s.args);
+    } catch (const UsageError& e) {
+      throw UsageError(path + ": run '" + s.id + "': " + e.what());
+    }
+  }
+  if (runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute] or [liggghts] table)");
+}
+
+}  // namespace
+
+Preset load_preset(const std::string& name_or_path, int np) {
+  const std::string path = preset_path(name_or_path);
+  if (np < 1 || np > 4096) throw UsageError("--np = " + std::to_string(np) + " is outside 1..4096");
+  const toml::table root = parse_toml(path);
+  const PresetReader r(path);
+  Preset p = preset_header(r, root, path);
+  if (const auto* ed = root["ed"].as_table()) add_ed_runs(r, *ed, p.runs);
+  add_chute_runs(r, root, "chute", "lammps", np, p.runs);
+  add_chute_runs(r, root, "liggghts", "liggghts", np, p.runs);
+  if (const auto* t = root["chute"].as_table()) add_ladders(r, *t, np, p.runs);
+  check_runs(r, path, p.runs);
+  return p;
+}
+
+}  // namespace bagnold::apps

@@ -1,0 +1,42 @@
+#pragma once
+// Block averages of a time series: samples are grouped into consecutive
+// blocks of block_size, and the block means give the estimate
+// (schema::block_estimate, the one error model of every route). The trend
+// (least-squares slope of block means per block) is the steady-state test.
+#include <cstddef>
+#include <vector>
+
+#include "bagnold/schema/estimate.hpp"
+
+namespace bagnold::diagnostics {
+
+using schema::Estimate;
+
+// Least-squares slope of values against their index, and its standard error
+// (NaN with fewer than 3 values), inflated like the block estimate's
+// (schema::ar1_error_factor of the residuals): chute block means of 3 tau are
+// correlated by the flow's slow breathing.
+struct Trend {
+  double slope;
+  double error;
+};
+Trend trend(const std::vector<double>& values);
+
+class BlockSeries {
+ public:
+  explicit BlockSeries(std::size_t block_size = 10);
+  void add(double value);
+  const std::vector<double>& block_means() const { return blocks_; }
+  Estimate result() const { return schema::block_estimate(blocks_); }
+  std::size_t samples() const { return samples_; }
+  std::size_t block_size() const { return block_size_; }
+
+ private:
+  std::size_t block_size_;
+  std::size_t samples_ = 0;
+  std::size_t in_block_ = 0;
+  double block_sum_ = 0.0;
+  std::vector<double> blocks_;
+};
+
+}  // namespace bagnold::diagnostics
