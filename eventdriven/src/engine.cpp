@@ -217,9 +217,13 @@ double Engine::offset_for_cells() const {
   return unwrapped - static_cast<double>(phase_count_ / nc_[0]) * config_.box.x;
 }
 
+// predict() in its steps, each inlined into it: the engine's hot path, where
+// calls would reload what the steps share from registers (docs/performance.md,
+// "Restructuring: predict in steps").
+//
 // The next cell-face crossing of sphere i (its earliest event unless a
 // collision comes first).
-Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
+[[gnu::always_inline]] inline Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
   const Particle& q = p_[i];
   Pending best;
   for (int k = 0; k < 3; ++k) {
@@ -243,7 +247,7 @@ Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
 // the explicit image shift S of its spheres (position r_j + S, velocity
 // v_j + sv e_x): base = r_i - S and v_i,x - sv, so that no minimum-image
 // rounding is needed per pair.
-void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
+[[gnu::always_inline]] inline void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = le_.sheared();
   const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
@@ -294,7 +298,7 @@ void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
 // The members of the visited cells into one candidate array, with the index
 // of their cell; a fixed-length copy per cell, so no data-dependent branch.
 // Returns the number of candidates.
-std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
+[[gnu::always_inline]] inline std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
   const std::size_t need = 30 * stride_ + kGather;
   if (cand_.size() < need) {
     cand_.resize(need);
@@ -326,7 +330,7 @@ std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
 // against bound_dt (the crossing time). Everything this drops, the exact test
 // (with the running best, never larger) would drop too, so the result is
 // that of one exact pass. Returns the number of survivors.
-std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
+[[gnu::always_inline]] inline std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
   const std::uint32_t* cand = cand_.data();
   const std::uint8_t* cand_cell = cand_cell_.data();
   // Large N: the candidates' records are scattered in memory; request them
@@ -361,7 +365,7 @@ std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, st
 // The exact prediction over the ns survivors, in candidate order: the
 // earliest contact before best_dt (lowered to it); returns its partner, or
 // `none` when no survivor collides first.
-std::size_t Engine::nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const {
+[[gnu::always_inline]] inline std::size_t Engine::nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const {
   std::size_t partner = none;
   for (std::size_t k = 0; k < ns; ++k) {
     const double bb = surv_bb_[k], c = surv_c_[k];

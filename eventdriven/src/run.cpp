@@ -17,6 +17,14 @@
 namespace bagnold::ed {
 namespace {
 
+// The blocks of older checkpoint formats, read and converted by Run::load.
+struct BlockV2 {  // checkpoint format version 2
+  double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine, speed_ratio, approaching;
+};
+struct BlockV1 {  // checkpoint format version 1
+  double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
+};
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 // Version 2 adds the near-contact velocity sums of g(r), version 3 the

@@ -214,7 +214,6 @@ class Engine {
   void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
 
   EngineConfig config_;
-  LeesEdwards le_;  // the boundaries of config_'s box
   std::vector<Particle> p_;
   // The rest of a particle's state in one aligned line: the spin and the
   // collapse counters (read in its collisions) and its cell coordinates
@@ -249,6 +248,9 @@ class Engine {
   double max_overlap_ = 0.0, boundary_px_ = 0.0;
   bool collapsed_ = false;
   std::string collapse_reason_;
+  // The boundaries of config_'s box; last, so the hot members keep their
+  // places in the object (docs/performance.md, "Restructuring: predict in steps").
+  LeesEdwards le_;
 };
 
 }  // namespace bagnold::ed

@@ -137,12 +137,6 @@ class Run {
 
  private:
   Run() = default;
-  struct BlockV2 {  // checkpoint format version 2
-    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine, speed_ratio, approaching;
-  };
-  struct BlockV1 {  // checkpoint format version 1
-    double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
-  };
   struct Block {
     double pxx, pyy, pzz, pxy, T, Trot, nu, gc_rdf, gc_rdf_fine;
     double speed_ratio, approaching;  // bin 0 of the fine g(r), see RunSummary
