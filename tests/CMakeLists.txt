@@ -119,3 +119,7 @@ if(TARGET bagnold-liggghts)
     add_dependencies(liggghts_tests bagnold-lmp)
   endif()
 endif()
+
+# The installed rooms found by a project outside the tree (find_package(bagnold)).
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.find_package PROPERTIES LABELS unit TIMEOUT 300)
