@@ -22,6 +22,7 @@
 #include "bagnold/ed/cooling.hpp"
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/run.hpp"
+#include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 #include "cli_support.hpp"
 #include "bagnold/analysis/report.hpp"
@@ -31,12 +32,15 @@
 namespace bagnold::apps {
 namespace {
 
+// Typed as CLI11 reads them; counts (n, seed) as numbers checked to be
+// integers in range here, so a fraction or a negative is named with its range.
 struct EdOptions {
-  std::string phi = "0.55", n = "500", en = "0.9", et = "0.9", shear = "1";
-  std::string equilibrate = "2e4", average = "2e4", seed = "1", tc = "0", blocks = "auto";
+  double phi = 0.55, n = 500, en = 0.9, et = 0.9, shear = 1;
+  double equilibrate = 2e4, average = 2e4, seed = 1, tc = 0;
+  std::string blocks = "auto";  // auto or a count
   std::string out, checkpoint, resume, queue = "tree";
-  std::string checkpoint_every = "0";
-  std::string aspect = "1,1";
+  double checkpoint_every = 0;
+  std::vector<double> aspect{1, 1};
   std::string format = "table";
   bool no_rdf = false;
   // Which physics flags were given (they may not be combined with --resume).
@@ -46,12 +50,15 @@ struct EdOptions {
   bool checkpoint_every_given = false;
 };
 
-std::uint64_t parse_count(const std::string& flag, const std::string& text, double lo, double hi) {
-  const double v = parse_number(flag, text);
+std::uint64_t count_of(const std::string& flag, double v, double lo, double hi) {
   if (!(v >= lo && v <= hi) || std::floor(v) != v)
-    throw UsageError(fmt::format("{} = {} is outside the valid range: an integer {:.0f} <= {} <= {:.0f}", flag, text,
-                                 lo, flag, hi));
+    throw UsageError(fmt::format("{} = {} is outside the valid range: an integer {:.0f} <= {} <= {:.0f}", flag,
+                                 schema::format_number(v), lo, flag, hi));
   return static_cast<std::uint64_t>(v);
+}
+
+std::uint64_t parse_count(const std::string& flag, const std::string& text, double lo, double hi) {
+  return count_of(flag, parse_number(flag, text), lo, hi);
 }
 
 bool was_given(const EdOptions& o, const std::string& flag) {
@@ -65,10 +72,9 @@ enum class Mode { sheared, equilibrium, cooling };
 constexpr double kMaxShear = 1e6;  // as ed::check_run_config
 
 double shear_of(const EdOptions& o) {
-  const double v = parse_number("--shear", o.shear);
-  if (!(v >= 0.0 && v <= kMaxShear))
-    throw UsageError(fmt::format("--shear = {} is outside 0 <= gammadot <= 1e6", o.shear));
-  return v;
+  if (!(o.shear >= 0.0 && o.shear <= kMaxShear))
+    throw UsageError(fmt::format("--shear = {} is outside 0 <= gammadot <= 1e6", schema::format_number(o.shear)));
+  return o.shear;
 }
 
 Mode mode_of(double shear, double en, double et) {
@@ -80,36 +86,44 @@ Mode mode_of(double shear, double en, double et) {
 // start-up transient of an elastic box is a few tens of collisions per
 // particle, 5e3 of averaging gives g_c to ~0.1 %, and a cooling box must stop
 // long before it clusters.
-std::string length_default(Mode mode, bool averaging, const std::string& sheared) {
+double length_default(Mode mode, bool averaging, double sheared) {
   switch (mode) {
     case Mode::sheared: return sheared;
-    case Mode::equilibrium: return averaging ? "5000" : "200";
-    case Mode::cooling: return averaging ? "10" : "100";
+    case Mode::equilibrium: return averaging ? 5000 : 200;
+    case Mode::cooling: return averaging ? 10 : 100;
   }
   return sheared;
 }
 
 void refuse_tc_unsheared(const EdOptions& o) {
-  if (parse_number("--tc", o.tc) != 0.0)
+  if (o.tc != 0.0)
     throw UsageError(fmt::format("--tc = {}: the TC duration is in units of 1/gammadot, and --shear 0 has none "
                                  "(valid with --shear 0: --tc 0)",
-                                 o.tc));
+                                 schema::format_number(o.tc)));
+}
+
+ed::Vec3 aspect_of(const EdOptions& o) {
+  if (o.aspect.size() != 2) {
+    std::string text;
+    for (double r : o.aspect) text += (text.empty() ? "" : ",") + schema::format_number(r);
+    throw UsageError(fmt::format("--aspect = '{}' must be two ratios L_y/L_x,L_z/L_x", text));
+  }
+  return {1.0, o.aspect[0], o.aspect[1]};
 }
 
 ed::RunConfig config_from(const EdOptions& o) {
   ed::RunConfig c;
-  c.phi = parse_number("--phi", o.phi);
-  c.n = parse_count("--n", o.n, 2, 2147483648.0);
-  c.en = parse_number("--en", o.en);
-  c.et = parse_number("--et", o.et);
+  c.phi = o.phi;
+  c.n = count_of("--n", o.n, 2, 2147483648.0);
+  c.en = o.en;
+  c.et = o.et;
   c.shear = shear_of(o);
   const Mode mode = mode_of(c.shear, c.en, c.et);
   if (mode != Mode::sheared) refuse_tc_unsheared(o);
-  c.equilibrate = parse_number("--equilibrate", was_given(o, "--equilibrate") ? o.equilibrate
-                                                                              : length_default(mode, false, o.equilibrate));
-  c.average = parse_number("--average", was_given(o, "--average") ? o.average : length_default(mode, true, o.average));
-  c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
-  c.tc = parse_number("--tc", o.tc);
+  c.equilibrate = was_given(o, "--equilibrate") ? o.equilibrate : length_default(mode, false, o.equilibrate);
+  c.average = was_given(o, "--average") ? o.average : length_default(mode, true, o.average);
+  c.seed = count_of("--seed", o.seed, 0, 9007199254740992.0);
+  c.tc = o.tc;
   if (o.blocks == "auto") {
     // 20 blocks, but none shorter than 250 collisions per particle (at least
     // 4): stress fluctuations stay correlated over ~100 collisions per
@@ -122,36 +136,28 @@ ed::RunConfig config_from(const EdOptions& o) {
   }
   c.queue = ed::parse_queue_kind(o.queue);
   c.rdf = !o.no_rdf;
-  const auto ratios = parse_number_list("--aspect", o.aspect);
-  if (ratios.size() != 2)
-    throw UsageError(fmt::format("--aspect = '{}' must be two ratios L_y/L_x,L_z/L_x", o.aspect));
-  c.aspect = {1.0, ratios[0], ratios[1]};
+  c.aspect = aspect_of(o);
   ed::check_run_config(c);  // InvalidInput -> usage error
   return c;
 }
 
 ed::CoolingConfig cooling_config_from(const EdOptions& o) {
   ed::CoolingConfig c;
-  c.phi = parse_number("--phi", o.phi);
-  c.n = parse_count("--n", o.n, 2, 2147483648.0);
-  c.en = parse_number("--en", o.en);
-  c.et = parse_number("--et", o.et);
+  c.phi = o.phi;
+  c.n = count_of("--n", o.n, 2, 2147483648.0);
+  c.en = o.en;
+  c.et = o.et;
   refuse_tc_unsheared(o);
-  c.equilibrate = parse_number("--equilibrate", was_given(o, "--equilibrate") ? o.equilibrate
-                                                                              : length_default(Mode::cooling, false, ""));
-  const std::string average = was_given(o, "--average") ? o.average : length_default(Mode::cooling, true, "");
-  c.cool = parse_number("--average", average);
+  c.equilibrate = was_given(o, "--equilibrate") ? o.equilibrate : length_default(Mode::cooling, false, 0);
+  c.cool = was_given(o, "--average") ? o.average : length_default(Mode::cooling, true, 0);
   if (!(c.cool > 0.0 && c.cool <= ed::kMaxCoolingCollisions))
     throw UsageError(fmt::format("--average = {} is outside 0 < cooling <= {:g} collisions per particle (an unsheared "
                                  "box cooling longer clusters and its T underflows)",
-                                 average, ed::kMaxCoolingCollisions));
-  c.seed = parse_count("--seed", o.seed, 0, 9007199254740992.0);
+                                 schema::format_number(c.cool), ed::kMaxCoolingCollisions));
+  c.seed = count_of("--seed", o.seed, 0, 9007199254740992.0);
   c.segments = o.blocks == "auto" ? 10 : static_cast<int>(parse_count("--blocks", o.blocks, 4, 1000));
   c.queue = ed::parse_queue_kind(o.queue);
-  const auto ratios = parse_number_list("--aspect", o.aspect);
-  if (ratios.size() != 2)
-    throw UsageError(fmt::format("--aspect = '{}' must be two ratios L_y/L_x,L_z/L_x", o.aspect));
-  c.aspect = {1.0, ratios[0], ratios[1]};
+  c.aspect = aspect_of(o);
   ed::check_cooling_config(c);  // InvalidInput -> usage error
   return c;
 }
@@ -618,10 +624,10 @@ void run_cooling(const EdOptions& o, OutputFormat format) {
     if (std::find(o.files_given.begin(), o.files_given.end(), flag) != o.files_given.end())
       throw UsageError(std::string(flag) +
                        ": a cooling run (--shear 0, not e_n = 1 with e_t = +-1) is short and is not checkpointed");
-  if (parse_number("--checkpoint-every", o.checkpoint_every) != 0.0)
+  if (o.checkpoint_every != 0.0)
     throw UsageError(fmt::format("--checkpoint-every = {}: a cooling run (--shear 0, not e_n = 1 with e_t = +-1) is "
                                  "short and is not checkpointed (valid: 0)",
-                                 o.checkpoint_every));
+                                 schema::format_number(o.checkpoint_every)));
   std::unique_ptr<ed::CoolingRun> run;
   try {
     run = std::make_unique<ed::CoolingRun>(cooling_config_from(o));
@@ -648,14 +654,13 @@ void run_ed(const EdOptions& o) {
                                      std::pair{"--resume", &o.resume}})
     if (std::find(o.files_given.begin(), o.files_given.end(), flag) != o.files_given.end() && value->empty())
       throw UsageError(std::string(flag) + " is empty (expected a file path)");
-  if (o.resume.empty() && mode_of(shear_of(o), parse_number("--en", o.en), parse_number("--et", o.et)) == Mode::cooling)
-    return run_cooling(o, format);
-  double checkpoint_every = parse_number("--checkpoint-every", o.checkpoint_every);
+  if (o.resume.empty() && mode_of(shear_of(o), o.en, o.et) == Mode::cooling) return run_cooling(o, format);
+  double checkpoint_every = o.checkpoint_every;
   // As --equilibrate and --average: beyond 1e9 collisions per particle the
   // checkpoint interval in collisions overflows its integer.
   if (!(checkpoint_every >= 0.0 && checkpoint_every <= 1e9))
     throw UsageError(fmt::format("--checkpoint-every = {} is outside the valid range 0 <= K <= 1e9 collisions per particle",
-                                 o.checkpoint_every));
+                                 schema::format_number(o.checkpoint_every)));
   // A resumed run keeps the schedule it was started with (the checkpoint's
   // sidecar <checkpoint>.json) unless --checkpoint-every says otherwise.
   if (!o.resume.empty() && !o.checkpoint_every_given) checkpoint_every = recorded_checkpoint_every(o.resume);
@@ -723,36 +728,53 @@ void register_ed(CLI::App& app, bool check_only) {
   auto o = std::make_shared<EdOptions>();
   auto* cmd = app.add_subcommand("ed", "Event-driven simple shear of rough inelastic hard spheres (Lees-Edwards); "
                                        "--shear 0: unsheared equilibrium or homogeneous cooling");
-  struct Flag {
-    const char* name;
-    std::string* value;
-    const char* help;
+  // A physics flag: recorded as given (refused beside --resume, and no mode default replaces it).
+  // A number's text is checked before CLI11 converts it, so that a word is
+  // named as such (its range is checked, and named, once converted).
+  const CLI::Validator number(
+      [](std::string& text) {
+        std::size_t used = 0;
+        try {
+          (void)std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        return used == text.size() && !text.empty() ? std::string() : "'" + text + "' is not a number";
+      },
+      "NUMBER");
+  auto physics = [&](const char* name, auto& value, const char* help) {
+    const std::string flag = name;
+    auto* opt = cmd->add_option(name, value, help)->capture_default_str()->each(
+        [o, flag](const std::string&) { o->given.push_back(flag); });
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>>) opt->check(number);
+    return opt;
   };
-  const Flag physics[] = {
-      {"--phi", &o->phi, "volume fraction, 0 < phi <= 0.62"},
-      {"--n", &o->n, "number of spheres (box side >= 6 d)"},
-      {"--en", &o->en, "normal restitution, 0 < e_n <= 1"},
-      {"--et", &o->et, "tangential restitution, -1 (smooth) <= e_t <= 1 (rough)"},
-      {"--shear", &o->shear,
-       "shear rate 0 <= gammadot <= 1e6 (B and T are reported per gammadot^2); 0 = unsheared box: elastic "
-       "equilibrium for e_n = 1, e_t = +-1 (Z, g_c vs Carnahan-Starling), else homogeneous cooling (Haff rate vs Enskog)"},
-      {"--equilibrate", &o->equilibrate,
-       "equilibration, collisions per particle (unsheared default: 200 in equilibrium, 100 elastic smooth before a "
-       "cooling)"},
-      {"--average", &o->average,
-       "averaging, collisions per particle (unsheared default: 5000 in equilibrium; cooling: its length, default 10, "
-       "at most 200)"},
-      {"--seed", &o->seed, "random seed of the initial packing and velocities"},
-      {"--tc", &o->tc, "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off (sheared only)"},
-      {"--blocks", &o->blocks, "blocks for the error bars (auto: 20, fewer if a block would be shorter than 250 collisions per particle, at least 4; cooling: 10 segments, 4..1000)"},
-      {"--queue", &o->queue, "event queue: tree | linear (reference, slow)"},
-      {"--aspect", &o->aspect, "box side ratios L_y/L_x,L_z/L_x (each in (0.1, 10))"},
-  };
-  for (const auto& f : physics) {
-    auto* opt = cmd->add_option(f.name, *f.value, f.help)->capture_default_str();
-    const std::string name = f.name;
-    opt->each([o, name](const std::string&) { o->given.push_back(name); });
-  }
+  physics("--phi", o->phi, "volume fraction, 0 < phi <= 0.62");
+  physics("--n", o->n, "number of spheres (box side >= 6 d)");
+  physics("--en", o->en, "normal restitution, 0 < e_n <= 1");
+  physics("--et", o->et, "tangential restitution, -1 (smooth) <= e_t <= 1 (rough)");
+  physics("--shear", o->shear,
+          "shear rate 0 <= gammadot <= 1e6 (B and T are reported per gammadot^2); 0 = unsheared box: elastic "
+          "equilibrium for e_n = 1, e_t = +-1 (Z, g_c vs Carnahan-Starling), else homogeneous cooling (Haff rate vs "
+          "Enskog)");
+  physics("--equilibrate", o->equilibrate,
+          "equilibration, collisions per particle (unsheared default: 200 in equilibrium, 100 elastic smooth before "
+          "a cooling)");
+  physics("--average", o->average,
+          "averaging, collisions per particle (unsheared default: 5000 in equilibrium; cooling: its length, default "
+          "10, at most 200)");
+  physics("--seed", o->seed, "random seed of the initial packing and velocities");
+  physics("--tc", o->tc,
+          "TC model: collisions within t_c (units 1/gammadot) of a particle's previous one are elastic; 0 = off "
+          "(sheared only)");
+  physics("--blocks", o->blocks,
+          "blocks for the error bars (auto: 20, fewer if a block would be shorter than 250 collisions per particle, "
+          "at least 4; cooling: 10 segments, 4..1000)");
+  physics("--queue", o->queue, "event queue: tree | linear (reference, slow)");
+  physics("--aspect", o->aspect, "box side ratios L_y/L_x,L_z/L_x (each in (0.1, 10))")->delimiter(',');
+  // An empty value of a number is refused, never read as 0 (the file flags below name their own).
+  refuse_empty_values(*cmd);
   cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (the g(r)-based keys are null)");
   auto file_flag = [o](const char* name) { return [o, name](const std::string&) { o->files_given.push_back(name); }; };
   cmd->add_option("--out", o->out, "HDF5 result file (written atomically)")->each(file_flag("--out"));
