@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/seeds.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
@@ -94,13 +95,13 @@ double geometry_code(const std::string& g) { return g == "quick" ? 0 : g == "nar
 Table ed_table(const Study& s) {
   Table t{{"phi", "n", "en", "et", "status", "T", "Bxx", "Bxx_err", "Byy", "Byy_err", "Bzz", "Bzz_err", "Bxy",
            "Bxy_err", "gc_collision", "gc_collision_err", "gc_rdf", "gc_rdf_err", "gc_torquato", "Q6", "q6",
-           "overlaps"}, {}};
+           "overlaps", "seeds", "error_factor"}, {}};
   for (const auto& e : s.ed)
     t.rows.push_back({e.phi, double(e.n), e.en, e.et, status_code(e.status), e.T.mean, e.Bxx.mean, e.Bxx.error,
                       e.Byy.mean, e.Byy.error, e.Bzz.mean, e.Bzz.error, e.Bxy.mean, e.Bxy.error,
                       e.gc_collision.mean, e.gc_collision.error, e.gc_rdf.mean, e.gc_rdf.error,
                       e.phi < theory::kPhiRandomClose ? theory::gc_torquato(e.phi) : NAN, e.Q6, e.q6,
-                      static_cast<double>(e.overlaps)});
+                      static_cast<double>(e.overlaps), double(e.seeds), e.scatter_factor});
   return t;
 }
 
@@ -205,6 +206,9 @@ std::vector<CsvColumn> make_csv_columns() {
       {"force_ratio_err", none_ed, [](const ChuteRun& c) { return num(c.force_ratio.error); }},
       {"tan_theta_check", none_ed, [](const ChuteRun& c) { return num(c.tan_theta_check.mean); }},
       {"tan_theta_check_err", none_ed, [](const ChuteRun& c) { return num(c.tan_theta_check.error); }},
+      // How an ED row's errors include the seed scatter (seeds.hpp).
+      {"seeds", [](const EdRun& e) { return std::to_string(e.seeds); }, none_chute},
+      {"error_factor", [](const EdRun& e) { return num(e.scatter_factor); }, none_chute},
   };
   columns.insert(columns.end(), rest.begin(), rest.end());
   return columns;
@@ -318,14 +322,43 @@ std::string table_section(const char* title, const std::vector<T>& items, const 
   return o.str();
 }
 
+// How the ED error bars include the run-to-run scatter, and the scatter the
+// study's own seeds show (states with two seeds or more).
+std::string ed_errors_section(const Study& s) {
+  std::ostringstream o;
+  o << "\n## ED error bars and the seed scatter\n\n"
+       "An ED error is the run's block error times the factor measured for its size by the seed study "
+       "(studies/ed-seeds: ";
+  const auto& measured = measured_size_factors();
+  for (std::size_t i = 0; i < measured.size(); ++i)
+    o << (i ? ", " : "") << num(measured[i].factor, 3) << " at N = " << measured[i].n;
+  o << "; docs/accuracy.md). The seeds of one state are one point: their mean, with the larger of the seeds' "
+       "standard error and the factor times the block error over sqrt(seeds).\n";
+  const auto scatter = seed_scatter(s.ed_runs);
+  if (scatter.empty()) return o.str();
+  o << "\nThe seeds of this study (SD / block error: 1 when a run's block error covers the scatter):\n\n"
+       "| phi | N | seeds | quantity | mean | seed SD (%) | mean block error (%) | SD / block error |\n"
+       "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : scatter)
+    o << "| " << num(r.phi, 4) << " | " << r.n << " | " << r.seeds << " | " << r.quantity << " | " << num(r.mean, 4)
+      << " | " << num(100 * r.sd_rel, 3) << " | " << num(100 * r.block_rel, 3) << " | " << num(r.ratio(), 3) << " |\n";
+  o << "\nPer state, the root mean square of SD / block error over these quantities:\n\n"
+       "| phi | N | seeds | factor |\n|---|---|---|---|\n";
+  for (const auto& f : state_factors(scatter))
+    o << "| " << num(f.phi, 4) << " | " << f.n << " | " << f.seeds << " | " << num(f.factor, 3) << " |\n";
+  return o.str();
+}
+
 std::string runs_sections(const Study& s, const std::vector<TheoryRow>& th) {
   const std::string ed = table_section(
       "Event-driven runs", s.ed,
-      "| file | phi | N | status | T | B_xx | B_yy | B_zz | B_xy | g_c (collisions) | g_c (g(r)) | g_c Torquato | Q6 |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      "| file | phi | N | seeds | status | T | B_xx | B_yy | B_zz | B_xy | g_c (collisions) | g_c (g(r)) | g_c Torquato "
+      "| Q6 |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
       [](const EdRun& e) {
         std::ostringstream o;
-        o << "| " << e.file << " | " << num(e.phi, 4) << " | " << e.n << " | " << schema::to_string(e.status) << " | "
+        o << "| " << e.file << " | " << num(e.phi, 4) << " | " << e.n << " | " << e.seeds << " | "
+          << schema::to_string(e.status) << " | "
           << num(e.T.mean, 4) << " | " << pm(e.Bxx) << " | " << pm(e.Byy) << " | " << pm(e.Bzz) << " | " << pm(e.Bxy)
           << " | " << num(e.gc_collision.mean, 4) << " | " << pm(e.gc_rdf) << " | "
           << (e.phi < theory::kPhiRandomClose ? num(theory::gc_torquato(e.phi), 4) : "—") << " | " << num(e.Q6, 3)
@@ -349,7 +382,7 @@ std::string runs_sections(const Study& s, const std::vector<TheoryRow>& th) {
                pm(c.Bxx) + " | " + pm(c.Byy) + " | " + pm(c.Bzz) + " | " + pm(c.Bxy) + " | " + pm(c.Z, 3) + " | " +
                pm(c.force_ratio, 3) + " | " + pm(c.tan_theta_check, 4) + " |\n";
       });
-  return ed + theory + chute;
+  return ed + ed_errors_section(s) + theory + chute;
 }
 
 std::string unusable_section(const Study& s) {
@@ -372,7 +405,7 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   const auto prov = current_provenance();
   o << "# bagnold report: " << fs::path(s.dir).filename().string() << "\n\n";
   o << "Rebuilt by `bagnold report` " << prov.code_version << " (" << prov.git_commit << ") on " << prov.created
-    << " from " << (s.ed.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
+    << " from " << (s.ed_runs.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
   o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << runs_sections(s, th) << unusable_section(s);
@@ -404,7 +437,7 @@ ReportFiles write_report(const ReportOptions& options) {
     ResultWriter w(files.summary_h5, "summary");
     w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
-    w.parameter("runs", std::int64_t(s.ed.size() + s.chute.size()));
+    w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},
                                std::pair{"theory", theory_table(th)},
                                std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))}})

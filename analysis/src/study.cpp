@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/seeds.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/contact.hpp"
@@ -296,7 +297,7 @@ Study load_study(const std::string& dir) {
                               "; keep one of them");
     }
     if (r.kind() == "ed") {
-      s.ed.push_back(ed_run_of(r, path.filename().string()));
+      s.ed_runs.push_back(ed_run_of(r, path.filename().string()));
     } else if (r.kind() == "chute") {
       s.chute.push_back(chute_run_of(r, path.filename().string()));
     } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
@@ -308,6 +309,7 @@ Study load_study(const std::string& dir) {
                             "', not a run (kinds ed, chute); move it out of the folder");
     }
   }
+  s.ed = combine_seeds(s.ed_runs);
   return s;
 }
 

@@ -34,7 +34,8 @@ void run_report(const ReportCliOptions& o) {
   opts.draw_figures = python_figures();
   const auto files = analysis::write_report(opts);
   const auto study = analysis::load_study(o.dir);
-  fmt::print("report: {} ED runs, {} chute runs\n", study.ed.size(), study.chute.size());
+  fmt::print("report: {} ED runs, {} chute runs ({} ED states)\n", study.ed_runs.size(), study.chute.size(),
+             study.ed.size());
   for (const auto& c : analysis::verdicts(study))
     fmt::print("  [{}] {}\n", analysis::to_string(c.verdict), c.statement);
   fmt::print("wrote {}\nwrote {}\nwrote {}\n", files.summary_csv, files.summary_h5, files.report_md);

@@ -15,6 +15,7 @@
 #include "temp_dir_test.hpp"
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/seeds.hpp"
 #include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "bagnold/theory/contact.hpp"
@@ -118,7 +119,8 @@ TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
     if (g.comparison != "theory/ED") continue;
     ++n;
     EXPECT_NEAR(g.ratio.mean, 1 / 1.2, 1e-12) << g.at << " " << g.quantity;
-    EXPECT_NEAR(g.ratio.error, 0.01 / 1.2 / 1.2, 1e-9);
+    // The ED error includes the seed scatter: the block error times the measured factor.
+    EXPECT_NEAR(g.ratio.error, a::scatter_factor(500) * 0.01 / 1.2 / 1.2, 1e-9);
   }
   EXPECT_EQ(n, 8);
   const auto claims = a::verdicts(s);
@@ -420,7 +422,7 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
   EXPECT_NEAR(r.de_over_ed.yy.mean, 1.1, 1e-9);
   // The chute's phi error enters through the ED slope: d ln B / d phi = ln(hi/lo)/0.02.
   const double slope = std::log(hi.Byy / lo.Byy) / 0.02;
-  const double ed_rel = std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
+  const double ed_rel = a::scatter_factor(500) * std::hypot(0.5 * 0.01 * lo.Byy / lo.Byy, 0.5 * 0.01);
   const double expected_rel = std::hypot(0.05 / 1.1, std::hypot(ed_rel, slope * 0.001));
   EXPECT_NEAR(r.de_over_ed.yy.error / r.de_over_ed.yy.mean, expected_rel, 1e-9);
 

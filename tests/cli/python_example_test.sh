@@ -31,9 +31,20 @@ for k in ("Bxx", "Byy", "Bzz", "Bxy"):
     expect(f"  {k} = {run[k]:.6g} +- {run[k + '_err']:.6g}")
 expect("series rdf: (60, 2) columns r,g")
 expect("table ed: 2 rows, ")
+# The summary's ED errors are the runs' block errors times the seed-scatter
+# factor of their size (the table's column error_factor).
+import h5py
+with h5py.File(f"{work}/results/summary.h5") as h:
+    ds = h["series"]["ed"]
+    cols = ds.attrs["columns"]
+    cols = (cols.decode() if isinstance(cols, bytes) else cols).split(",")
+    rows = ds[()].reshape(-1, len(cols))
+    factors = {round(float(row[cols.index("phi")]), 3): float(row[cols.index("error_factor")]) for row in rows}
 for phi, r in runs.items():
-    expect(f"{r['phi']:6.3f} {r['n']:5.0f}  {r['Bxy']:8.4f} +- {r['Bxy_err']:.4f}"
-           f"  {r['gc_collision']:8.4f} +- {r['gc_collision_err']:.4f}")
+    f = factors[round(r["phi"], 3)]
+    assert f > 1, f"error_factor {f} of phi {phi}: the seed study measured a factor above 1"
+    expect(f"{r['phi']:6.3f} {r['n']:5.0f}  {r['Bxy']:8.4f} +- {f * r['Bxy_err']:.4f}"
+           f"  {r['gc_collision']:8.4f} +- {f * r['gc_collision_err']:.4f}")
 expect(f"wrote {work}/bxy.png")
 assert os.path.getsize(f"{work}/bxy.png") > 1000
 example = open(f"{src}/docs/examples/read_results.py").read()

@@ -15,9 +15,13 @@ struct Bagnold {
   Estimate xx, yy, zz, xy;
 };
 
-// One sheared ED run of a study: its result file's summary (schema::EdSummary).
+// One sheared ED state of a study: its result file's summary
+// (schema::EdSummary), or the seeds of one state combined (seeds.hpp), with
+// error bars that include the run-to-run scatter.
 struct EdRun : schema::EdSummary {
-  std::string file;
+  std::string file;             // the result file; for several seeds, their files joined by ';'
+  int seeds = 1;                // runs combined
+  double scatter_factor = 1.0;  // the block errors' factor (seeds.hpp; 1 in a file as read)
   Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
   bool tc_model() const { return tc > 0; }  // TC-model duration (0: plain hard spheres)
 };
@@ -48,7 +52,8 @@ struct ChuteRun : schema::ChuteSummary {
 
 struct Study {
   std::string dir;
-  std::vector<EdRun> ed;
+  std::vector<EdRun> ed;        // one per state, seeds combined (seeds.hpp)
+  std::vector<EdRun> ed_runs;   // every ED file as read, with its own block errors
   std::vector<ChuteRun> chute;
   std::vector<std::string> skipped;  // files that are not run results, with why
 };
