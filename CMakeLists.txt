@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Rooms, in dependency order (docs/design.md): schema and theory <- analysis
 # <- apps; eventdriven depends on schema only; diagnostics on schema and

@@ -58,7 +58,7 @@ bagnold_add_gtest(ed_tests
 add_subdirectory(cli)
 
 bagnold_add_gtest(analysis_tests
-  SOURCES analysis/test_result_file.cpp analysis/test_study.cpp
+  SOURCES analysis/test_result_file.cpp analysis/test_study.cpp analysis/test_seeds.cpp
   LIBS bagnold::analysis hdf5::hdf5
   LABELS unit)
 # The report's figures on a synthetic summary.h5: every axis labelled with units
@@ -80,7 +80,7 @@ target_compile_definitions(apps_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOUR
 bagnold_add_gtest(diagnostics_tests
   SOURCES diagnostics/test_contacts.cpp diagnostics/test_statistics.cpp diagnostics/test_slab.cpp
           diagnostics/test_verlet_collision.cpp
-  LIBS bagnold::diagnostics bagnold::theory
+  LIBS bagnold::diagnostics bagnold::theory nlohmann_json::nlohmann_json
   LABELS unit)
 
 # LAMMPS styles through bagnold-lmp (run as a subprocess, also under mpirun -np 2).

@@ -259,9 +259,12 @@ ResultFile ResultFile::read(const std::string& path) {
   r.kind_ = string_of(root, "kind", path);
   const std::string status = string_of(root, "status", path);
   const auto known = schema::parse_status(status);
-  if (!known || *known == Status::running)
+  if (!known)
     throw ResultFileError(path + ": unknown run status '" + status + "' (expected one of " +
                           schema::status_spellings() + ")");
+  if (*known == Status::running)
+    throw ResultFileError(path + ": run status 'running': the run had not finished when the file was written, "
+                          "so it holds no result; run it again or move the file out of the folder");
   r.status_ = *known;
   r.reason_ = string_of(root, "status_reason", path);
   r.provenance_ = {string_of(root, "code_version", path), string_of(root, "git_commit", path),

@@ -81,56 +81,21 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
 
 void Engine::build_cells() {
   const std::size_t n = p_.size();
-  for (int k = 0; k < 3; ++k) {
-    nc_[k] = std::max(1, static_cast<int>(std::floor(config_.box[k])));
-    cw_[k] = config_.box[k] / nc_[k];
-  }
-  ncells_ = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
-  allocate_cells(8);  // count + 7 members (half a 64-byte line); grown if a cell fills up
+  grid_.build(config_.box);
   for (auto& q : p_) q.cell = -1;
   for (auto& c : c_) c.cc = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k)
-      c_[i].cc[k] = std::clamp(static_cast<int>(std::floor(p_[i].r[k] / cw_[k])), 0, nc_[k] - 1);
-    insert_in_cell(i, cell_index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
+    for (int k = 0; k < 3; ++k) c_[i].cc[k] = grid_.coordinate(k, p_[i].r[k]);
+    insert_in_cell(i, grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
   }
-}
-
-// A cell block holds its members newest first (insertion at the front): the
-// order of the head-inserted linked lists of the first version, so the event
-// sequence (including exact ties and the order of advances) is unchanged,
-// with contiguous members instead of a pointer chain.
-void Engine::grow_cells() {
-  const std::size_t old_stride = stride_;
-  std::vector<std::int32_t> old;
-  old.swap(cells_);
-  const std::int32_t* from = aligned_cells(old);
-  allocate_cells(2 * old_stride);
-  for (std::size_t c = 0; c < ncells_; ++c)
-    std::copy(from + c * old_stride, from + (c + 1) * old_stride, cell_block(static_cast<int>(c)));
 }
 
 void Engine::insert_in_cell(std::size_t i, int cell) {
-  std::int32_t* b = cell_block(cell);
-  if (static_cast<std::size_t>(b[0]) + 1 >= stride_) {
-    grow_cells();
-    b = cell_block(cell);
-  }
-  for (std::int32_t k = b[0]; k >= 1; --k) b[k + 1] = b[k];
-  b[1] = static_cast<std::int32_t>(i);
-  ++b[0];
+  grid_.insert(static_cast<std::int32_t>(i), cell);
   p_[i].cell = cell;
 }
 
-void Engine::remove_from_cell(std::size_t i) {
-  std::int32_t* b = cell_block(p_[i].cell);
-  const auto ii = static_cast<std::int32_t>(i);
-  const std::int32_t count = b[0];
-  std::int32_t k = 0;
-  while (k < count && b[1 + k] != ii) ++k;
-  for (; k + 1 < count; ++k) b[1 + k] = b[2 + k];
-  if (count > 0) --b[0];
-}
+void Engine::remove_from_cell(std::size_t i) { grid_.remove(static_cast<std::int32_t>(i), p_[i].cell); }
 
 double Engine::lees_edwards_offset() const { return le_.offset(now_); }
 
@@ -185,23 +150,23 @@ template <class F>
 void Engine::for_each_neighbor(std::size_t i, F&& f) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = config_.shear != 0.0;
-  const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
+  const int phase = sheared ? static_cast<int>(phase_count_ % grid_.n(0)) : 0;
   for (int dy = -1; dy <= 1; ++dy) {
     int ny = cy + dy;
     int first_x = cx - 1, nx_count = 3;
     if (ny < 0) {
-      ny += nc_[1];
+      ny += grid_.n(1);
       if (sheared) first_x = cx + phase - 1, nx_count = 4;  // lower image, shifted by -delta
-    } else if (ny >= nc_[1]) {
-      ny -= nc_[1];
+    } else if (ny >= grid_.n(1)) {
+      ny -= grid_.n(1);
       if (sheared) first_x = cx - phase - 2, nx_count = 4;  // upper image, shifted by +delta
     }
     for (int dz = -1; dz <= 1; ++dz) {
-      const int nz = wrap_index(cz + dz, nc_[2]);
+      const int nz = wrap_index(cz + dz, grid_.n(2));
       for (int a = 0; a < nx_count; ++a) {
-        int nx = (first_x + a) % nc_[0];
-        if (nx < 0) nx += nc_[0];
-        const std::int32_t* b = cell_block(cell_index(nx, ny, nz));
+        int nx = (first_x + a) % grid_.n(0);
+        if (nx < 0) nx += grid_.n(0);
+        const std::int32_t* b = grid_.block(grid_.index(nx, ny, nz));
         for (std::int32_t k = 1; k <= b[0]; ++k)
           if (static_cast<std::size_t>(b[k]) != i) f(static_cast<std::size_t>(b[k]));
       }
@@ -214,7 +179,7 @@ double Engine::offset_for_cells() const {
   // so that it always lies in the phase's cell-width window [k w, (k+1) w)
   // (a plain fmod could wrap early by round-off and misplace images by L_x).
   const double unwrapped = config_.shear * config_.box.y * now_;
-  return unwrapped - static_cast<double>(phase_count_ / nc_[0]) * config_.box.x;
+  return unwrapped - static_cast<double>(phase_count_ / grid_.n(0)) * config_.box.x;
 }
 
 // predict() in its steps, each inlined into it: the engine's hot path, where
@@ -230,9 +195,9 @@ double Engine::offset_for_cells() const {
     const double v = q.v[k];
     double dt = kNever;
     if (v > 0.0)
-      dt = ((c_[i].cc[k] + 1) * cw_[k] - q.r[k]) / v;
+      dt = ((c_[i].cc[k] + 1) * grid_.width(k) - q.r[k]) / v;
     else if (v < 0.0)
-      dt = (c_[i].cc[k] * cw_[k] - q.r[k]) / v;
+      dt = (c_[i].cc[k] * grid_.width(k) - q.r[k]) / v;
     if (dt < 0.0) dt = 0.0;
     if (dt < best_dt) {
       best_dt = dt;
@@ -250,7 +215,7 @@ double Engine::offset_for_cells() const {
 [[gnu::always_inline]] inline void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = le_.sheared();
-  const int phase = sheared ? static_cast<int>(phase_count_ % nc_[0]) : 0;
+  const int phase = sheared ? static_cast<int>(phase_count_ % grid_.n(0)) : 0;
   const double delta = sheared ? offset_for_cells() : 0.0;
   const double boundary_speed = le_.boundary_speed();
   const Vec3& L = config_.box;
@@ -261,34 +226,34 @@ double Engine::offset_for_cells() const {
     int first_x = cx - 1, nx_count = 3;
     double sy = 0.0, sx0 = 0.0, svx = 0.0;
     if (ny < 0) {
-      ny += nc_[1];
+      ny += grid_.n(1);
       sy = -L.y;
       if (sheared) first_x = cx + phase - 1, nx_count = 4, sx0 = -delta, svx = -boundary_speed;
-    } else if (ny >= nc_[1]) {
-      ny -= nc_[1];
+    } else if (ny >= grid_.n(1)) {
+      ny -= grid_.n(1);
       sy = L.y;
       if (sheared) first_x = cx - phase - 2, nx_count = 4, sx0 = delta, svx = boundary_speed;
     }
     for (int dz = -1; dz <= 1; ++dz) {
       int nz = cz + dz;
       double sz = 0.0;
-      if (nz < 0) nz += nc_[2], sz = -L.z;
-      else if (nz >= nc_[2]) nz -= nc_[2], sz = L.z;
+      if (nz < 0) nz += grid_.n(2), sz = -L.z;
+      else if (nz >= grid_.n(2)) nz -= grid_.n(2), sz = L.z;
       const double vrelx = vi.x - svx;
-      const int ncx = nc_[0];
+      const int ncx = grid_.n(0);
       for (int a = 0; a < nx_count; ++a) {
         const int rx = first_x + a;
         // rx lies in [-ncx - 1, 2 ncx + 1): wrap without a division.
         int nx = rx;
         while (nx < 0) nx += ncx;
         while (nx >= ncx) nx -= ncx;
-        const double sx = sx0 + static_cast<double>(rx - nx) * cw_[0];
+        const double sx = sx0 + static_cast<double>(rx - nx) * grid_.width(0);
         const int cell = nb.ncell++;
         nb.base_x[cell] = ri.x - sx;
         nb.base_y[cell] = ri.y - sy;
         nb.base_z[cell] = ri.z - sz;
         nb.vrel_x[cell] = vrelx;
-        nb.blocks[cell] = cell_block(cell_index(nx, ny, nz));
+        nb.blocks[cell] = grid_.block(grid_.index(nx, ny, nz));
         __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
       }
     }
@@ -299,7 +264,7 @@ double Engine::offset_for_cells() const {
 // of their cell; a fixed-length copy per cell, so no data-dependent branch.
 // Returns the number of candidates.
 [[gnu::always_inline]] inline std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
-  const std::size_t need = 30 * stride_ + kGather;
+  const std::size_t need = 30 * grid_.stride() + CellGrid::kGather;
   if (cand_.size() < need) {
     cand_.resize(need);
     cand_cell_.resize(need);
@@ -314,9 +279,9 @@ double Engine::offset_for_cells() const {
   for (int cell = 0; cell < nb.ncell; ++cell) {
     const std::int32_t* blk = nb.blocks[cell];
     const auto count = static_cast<std::size_t>(blk[0]);
-    std::memcpy(cand + m, blk + 1, kGather * sizeof(std::uint32_t));
-    std::memset(cand_cell + m, cell, kGather);
-    for (std::size_t k = kGather; k < count; ++k) {  // rare: a crowded cell
+    std::memcpy(cand + m, blk + 1, CellGrid::kGather * sizeof(std::uint32_t));
+    std::memset(cand_cell + m, cell, CellGrid::kGather);
+    for (std::size_t k = CellGrid::kGather; k < count; ++k) {  // rare: a crowded cell
       cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
       cand_cell[m + k] = static_cast<std::uint8_t>(cell);
     }
@@ -409,7 +374,7 @@ void Engine::schedule_phase_event() {
     queue_update(slot, kNever);
     return;
   }
-  queue_update(slot, static_cast<double>(phase_count_ + 1) * cw_[0] / (config_.shear * config_.box.y));
+  queue_update(slot, static_cast<double>(phase_count_ + 1) * grid_.width(0) / (config_.shear * config_.box.y));
 }
 
 void Engine::process_phase_change() {
@@ -417,10 +382,10 @@ void Engine::process_phase_change() {
   // Every particle in the two boundary rows sees a new set of cells across the
   // boundary: re-predict them all.
   std::vector<std::size_t> boundary;
-  for (int row : {0, nc_[1] - 1})
-    for (int x = 0; x < nc_[0]; ++x)
-      for (int z = 0; z < nc_[2]; ++z)
-        for (const std::int32_t *b = cell_block(cell_index(x, row, z)), *m = b + 1; m <= b + b[0]; ++m)
+  for (int row : {0, grid_.n(1) - 1})
+    for (int x = 0; x < grid_.n(0); ++x)
+      for (int z = 0; z < grid_.n(2); ++z)
+        for (const std::int32_t *b = grid_.block(grid_.index(x, row, z)), *m = b + 1; m <= b + b[0]; ++m)
           boundary.push_back(static_cast<std::size_t>(*m));
   for (std::size_t i : boundary) {
     advance(i);
@@ -437,19 +402,19 @@ void Engine::process_crossing(std::size_t i) {
   auto& c = c_[i].cc;
   c[axis] += dir;
   const Vec3& L = config_.box;
-  if (c[axis] == nc_[axis] || c[axis] < 0) {
+  if (c[axis] == grid_.n(axis) || c[axis] < 0) {
     const double s = c[axis] < 0 ? 1.0 : -1.0;  // +1: re-enter at the top
-    c[axis] = c[axis] < 0 ? nc_[axis] - 1 : 0;
+    c[axis] = c[axis] < 0 ? grid_.n(axis) - 1 : 0;
     q.r[axis] += s * L[axis];
     if (axis == 1 && config_.shear != 0.0) {
       // Leaving through the top (s = -1) puts the particle into the lower
       // image frame: x -= delta, v_x -= gammadot L_y.
       boundary_px_ += le_.cross_y(q.r, q.v, s, lees_edwards_offset());
-      c[0] = std::clamp(static_cast<int>(std::floor(q.r.x / cw_[0])), 0, nc_[0] - 1);
+      c[0] = grid_.coordinate(0, q.r.x);
     }
   }
   remove_from_cell(i);
-  insert_in_cell(i, cell_index(c[0], c[1], c[2]));
+  insert_in_cell(i, grid_.index(c[0], c[1], c[2]));
   ++crossings_;
   predict(i);
 }
@@ -556,8 +521,8 @@ void Engine::renumber_by_cell() {
   const std::size_t n = p_.size();
   std::vector<std::uint32_t> order, inv(n);
   order.reserve(n);
-  for (std::size_t c = 0; c < ncells_; ++c) {
-    const std::int32_t* b = cell_block(static_cast<int>(c));
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    const std::int32_t* b = grid_.block(static_cast<int>(c));
     for (std::int32_t k = 1; k <= b[0]; ++k) order.push_back(static_cast<std::uint32_t>(b[k]));
   }
   if (order.size() != n) throw std::logic_error("renumber_by_cell: cell lists do not hold every particle");
@@ -572,8 +537,8 @@ void Engine::renumber_by_cell() {
   permute(ev_);
   for (auto& e : ev_)
     if (e.kind == EventKind::collision) e.partner = inv[e.partner];
-  for (std::size_t c = 0; c < ncells_; ++c) {
-    std::int32_t* b = cell_block(static_cast<int>(c));
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    std::int32_t* b = grid_.block(static_cast<int>(c));
     for (std::int32_t k = 1; k <= b[0]; ++k) b[k] = static_cast<std::int32_t>(inv[static_cast<std::size_t>(b[k])]);
   }
   const double phase_time = queue_->time(n);
@@ -590,9 +555,9 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
   };
   // Cell lists: every particle exactly once, in the list of its cell.
   std::vector<int> seen(n, 0);
-  for (std::size_t c = 0; c < ncells_; ++c) {
-    const std::int32_t* b = cell_block(static_cast<int>(c));
-    if (b[0] < 0 || static_cast<std::size_t>(b[0]) >= stride_) {
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    const std::int32_t* b = grid_.block(static_cast<int>(c));
+    if (b[0] < 0 || static_cast<std::size_t>(b[0]) >= grid_.stride()) {
       problem("cell " + std::to_string(c) + " has an invalid count");
       continue;
     }
@@ -612,12 +577,12 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(r[k]) || !std::isfinite(p_[i].v[k]) || !std::isfinite(c_[i].w[k]))
         problem("particle " + std::to_string(i) + " has a non-finite state");
-      const double lo = c_[i].cc[k] * cw_[k], hi = lo + cw_[k], slack = 1e-9 * config_.box[k];
+      const double lo = c_[i].cc[k] * grid_.width(k), hi = lo + grid_.width(k), slack = 1e-9 * config_.box[k];
       if (r[k] < lo - slack || r[k] > hi + slack)
         problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
                 " (" + schema::format_number(r[k]) + " not in [" + schema::format_number(lo) + ", " + schema::format_number(hi) + "])");
     }
-    if (cell_index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != p_[i].cell)
+    if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != p_[i].cell)
       problem("particle " + std::to_string(i) + " cell index inconsistent");
     if (queue_->time(i) != ev_[i].time) problem("queue time of particle " + std::to_string(i) + " differs from its event");
     if (ev_[i].time < now_) problem("particle " + std::to_string(i) + " has an event in the past");
@@ -662,200 +627,6 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
     }
   if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + schema::format_number(rep.max_overlap));
   return rep;
-}
-
-void Engine::save(BinaryWriter& out) const {
-  out.put(config_.shear);
-  out.put(config_.restitution.en);
-  out.put(config_.restitution.et);
-  out.put(config_.tc);
-  out.put(config_.box);
-  out.put(static_cast<std::uint8_t>(config_.queue));
-  out.put(config_.collapse_interval);
-  out.put(config_.collapse_count);
-  std::vector<StoredParticle> stored;
-  std::vector<std::uint32_t> collision_count;
-  std::vector<std::int32_t> cell;
-  for (const auto& q : p_) {
-    stored.push_back({q.r, q.v, q.t});
-    collision_count.push_back(q.count);
-    cell.push_back(q.cell);
-  }
-  out.put_vector(stored);
-  std::vector<Vec3> spin;
-  std::vector<double> last_collision;
-  std::vector<std::uint32_t> rapid;
-  std::vector<std::array<std::int32_t, 3>> cell_coords;
-  for (const auto& c : c_) {
-    spin.push_back(c.w);
-    last_collision.push_back(c.last);
-    rapid.push_back(c.rapid);
-    cell_coords.push_back(c.cc);
-  }
-  out.put_vector(spin);
-  out.put_vector(collision_count);
-  out.put_vector(last_collision);
-  out.put_vector(rapid);
-  std::vector<double> ev_time;
-  std::vector<std::uint32_t> ev_partner, ev_count;
-  std::vector<std::uint8_t> ev_kind;
-  std::vector<std::int8_t> ev_face;
-  for (const auto& e : ev_) {
-    ev_time.push_back(e.time);
-    ev_partner.push_back(e.partner);
-    ev_count.push_back(e.partner_count);
-    ev_kind.push_back(static_cast<std::uint8_t>(e.kind));
-    ev_face.push_back(e.face);
-  }
-  out.put_vector(ev_time);
-  out.put_vector(ev_partner);
-  out.put_vector(ev_count);
-  out.put_vector(ev_kind);
-  out.put_vector(ev_face);
-  // Cell lists in the format of version 1 (head-inserted doubly linked
-  // lists): head = first member of the block, next = the member after it.
-  {
-    const std::size_t n = p_.size();
-    std::vector<std::int32_t> next(n, -1), prev(n, -1), head(ncells_, -1);
-    for (std::size_t c = 0; c < ncells_; ++c) {
-      const std::int32_t* b = cell_block(static_cast<int>(c));
-      const std::int32_t count = b[0];
-      if (count > 0) head[c] = b[1];
-      for (std::int32_t k = 1; k <= count; ++k) {
-        next[b[k]] = k < count ? b[k + 1] : -1;
-        prev[b[k]] = k > 1 ? b[k - 1] : -1;
-      }
-    }
-    out.put_vector(cell);
-    out.put_vector(next);
-    out.put_vector(prev);
-    out.put_vector(head);
-  }
-  out.put_vector(cell_coords);
-  out.put(now_);
-  out.put(phase_count_);
-  out.put(collisions_);
-  out.put(events_);
-  out.put(stale_);
-  out.put(crossings_);
-  out.put(overlaps_);
-  out.put(max_overlap_);
-  out.put(boundary_px_);
-  out.put(static_cast<std::uint8_t>(collapsed_));
-  out.put_string(collapse_reason_);
-}
-
-std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
-  std::unique_ptr<Engine> e(new Engine());
-  auto& c = e->config_;
-  c.shear = in.get<double>();
-  c.restitution.en = in.get<double>();
-  c.restitution.et = in.get<double>();
-  c.tc = in.get<double>();
-  c.box = in.get<Vec3>();
-  const auto q = in.get<std::uint8_t>();
-  if (q > 1) throw CheckpointError("checkpoint names an unknown event queue");
-  c.queue = static_cast<QueueKind>(q);
-  c.collapse_interval = in.get<double>();
-  c.collapse_count = in.get<std::uint32_t>();
-  constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
-  const auto stored = in.get_vector<StoredParticle>(kMax);
-  const std::size_t n = stored.size();
-  try {
-    check_config(c, n);
-  } catch (const InvalidInput& err) {
-    throw CheckpointError(std::string("checkpoint holds invalid parameters: ") + err.what());
-  }
-  e->le_ = {c.box, c.shear};
-  const auto spin = in.get_vector<Vec3>(kMax);
-  const auto count = in.get_vector<std::uint32_t>(kMax);
-  const auto last_collision = in.get_vector<double>(kMax);
-  const auto rapid = in.get_vector<std::uint32_t>(kMax);
-  const auto ev_time = in.get_vector<double>(kMax);
-  const auto ev_partner = in.get_vector<std::uint32_t>(kMax);
-  const auto ev_count = in.get_vector<std::uint32_t>(kMax);
-  const auto ev_kind = in.get_vector<std::uint8_t>(kMax);
-  const auto ev_face = in.get_vector<std::int8_t>(kMax);
-  const auto cell_of = in.get_vector<std::int32_t>(kMax);
-  const auto next = in.get_vector<std::int32_t>(kMax);
-  const auto prev = in.get_vector<std::int32_t>(kMax);
-  const auto head = in.get_vector<std::int32_t>(kMax);
-  const auto cell_coords = in.get_vector<std::array<std::int32_t, 3>>(kMax);
-  for (std::size_t s : {spin.size(), count.size(), last_collision.size(), rapid.size(),
-                        ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
-                        ev_face.size(), cell_of.size(), next.size(), prev.size(), cell_coords.size()})
-    if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
-  e->p_.resize(n);
-  e->c_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    e->p_[i] = {stored[i].r, stored[i].v, stored[i].t, count[i], cell_of[i]};
-    e->c_[i].w = spin[i];
-    e->c_[i].last = last_collision[i];
-    e->c_[i].rapid = rapid[i];
-    e->c_[i].cc = cell_coords[i];
-  }
-  for (int k = 0; k < 3; ++k) {
-    e->nc_[k] = std::max(1, static_cast<int>(std::floor(c.box[k])));
-    e->cw_[k] = c.box[k] / e->nc_[k];
-  }
-  if (head.size() != static_cast<std::size_t>(e->nc_[0]) * e->nc_[1] * e->nc_[2])
-    throw CheckpointError("checkpoint cell grid does not match its box");
-  e->ev_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ev_kind[i] > 2 || ev_partner[i] >= n || ev_face[i] < 0 || ev_face[i] > 5)
-      throw CheckpointError("checkpoint holds an invalid event");
-    e->ev_[i] = Pending{ev_time[i], ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
-  }
-  auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!valid_link(next[i]) || !valid_link(prev[i]) || cell_of[i] < 0 ||
-        cell_of[i] >= static_cast<std::int32_t>(head.size()))
-      throw CheckpointError("checkpoint cell lists are corrupt");
-    for (int k = 0; k < 3; ++k)
-      if (e->c_[i].cc[k] < 0 || e->c_[i].cc[k] >= e->nc_[k]) throw CheckpointError("checkpoint cell lists are corrupt");
-  }
-  for (auto h : head)
-    if (!valid_link(h)) throw CheckpointError("checkpoint cell lists are corrupt");
-  // Rebuild the cell blocks from the lists (walked from the head, at most n
-  // steps each; every particle exactly once, in the list of its own cell).
-  e->ncells_ = head.size();
-  e->allocate_cells(8);
-  {
-    std::vector<std::uint8_t> listed(n, 0);
-    std::vector<std::int32_t> members;
-    for (std::size_t cell = 0; cell < e->ncells_; ++cell) {
-      members.clear();
-      for (std::int32_t j = head[cell]; j >= 0; j = next[j]) {
-        if (listed[j] || cell_of[j] != static_cast<std::int32_t>(cell))
-          throw CheckpointError("checkpoint cell lists are corrupt");
-        listed[j] = 1;
-        members.push_back(j);
-      }
-      for (auto m = members.rbegin(); m != members.rend(); ++m)
-        e->insert_in_cell(static_cast<std::size_t>(*m), static_cast<int>(cell));
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (!listed[i]) throw CheckpointError("checkpoint cell lists are corrupt");
-  }
-  e->now_ = in.get<double>();
-  e->phase_count_ = in.get<std::int64_t>();
-  e->collisions_ = in.get<std::uint64_t>();
-  e->events_ = in.get<std::uint64_t>();
-  e->stale_ = in.get<std::uint64_t>();
-  e->crossings_ = in.get<std::uint64_t>();
-  e->overlaps_ = in.get<std::uint64_t>();
-  e->max_overlap_ = in.get<double>();
-  e->boundary_px_ = in.get<double>();
-  e->collapsed_ = in.get<std::uint8_t>() != 0;
-  e->collapse_reason_ = in.get_string();
-  e->queue_ = make_event_queue(c.queue);
-  e->tree_ = dynamic_cast<TournamentTreeQueue*>(e->queue_.get());
-  e->queue_->reset(n + 1);
-  for (std::size_t i = 0; i < n; ++i) e->queue_->update(i, e->ev_[i].time);
-  e->schedule_phase_event();
-  const auto rep = e->validate_state(1e-6, false);
-  if (!rep.ok()) throw CheckpointError("checkpoint state fails validation: " + rep.describe());
-  return e;
 }
 
 }  // namespace bagnold::ed

@@ -1,5 +1,7 @@
 #include "bagnold/ed/measurements.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -211,7 +213,8 @@ void RadialDistribution::load(BinaryReader& r, bool with_flux) {
 ContactFit contact_value(const std::vector<double>& g, const std::vector<double>& counts, int bins, double bin_width) {
   ContactFit fit;
   const int k_max = std::min<int>(bins, static_cast<int>(g.size()));
-  // Weighted line ln(g_k) = a + s k; var(ln g_k) = 1/count_k.
+  // Weighted straight line ln(g_k) = a + s k, var(ln g_k) = 1/count_k, in
+  // its closed form (the 3-parameter fit below needs a matrix).
   double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   int used = 0;
   for (int k = 0; k < k_max; ++k) {
@@ -224,7 +227,7 @@ ContactFit contact_value(const std::vector<double>& g, const std::vector<double>
   if (used < 2) return fit;
   const double det = sw * sxx - sx * sx;
   const double a = (sxx * sy - sx * sxy) / det, s = (sw * sxy - sx * sy) / det;
-  const double var_a = sxx / det, var_s = sw / det, cov = -sx / det;
+  const double var_a = sxx / det, var_s = sw / det, cov_as = -sx / det;
   // Bin 0 averages g_c exp(-x/lambda) over x in [0, dr): mean = g_c (1 - e^s)/(-s),
   // with s = -dr/lambda the slope per bin. Hence g_c = exp(a) * (-s)/(1 - e^s).
   auto factor = [](double slope) { return std::abs(slope) < 1e-8 ? 1.0 - 0.5 * slope : -slope / -std::expm1(slope); };
@@ -232,7 +235,7 @@ ContactFit contact_value(const std::vector<double>& g, const std::vector<double>
   const double h = 1e-6;
   const double dfds = (factor(s + h) - factor(s - h)) / (2 * h) * std::exp(a);
   const double dfda = fit.value;
-  fit.error = std::sqrt(std::max(0.0, dfda * dfda * var_a + dfds * dfds * var_s + 2 * dfda * dfds * cov));
+  fit.error = std::sqrt(std::max(0.0, dfda * dfda * var_a + dfds * dfds * var_s + 2 * dfda * dfds * cov_as));
   fit.decay_length = s < 0 ? -bin_width / s : kNever;
   return fit;
 }
@@ -265,43 +268,29 @@ ContactFit contact_value_quadratic(const std::vector<double>& g, const std::vect
     }
     for (int p = 0; p < 3; ++p) m[p] /= 3.0 * n;
   };
-  double cov[3][3] = {};
+  // Gauss-Newton on ln(bin mean) with weights count_k; the inverse of the
+  // last normal matrix is the covariance of (c0, c1, c2).
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (int iter = 0; iter < 100; ++iter) {
-    double A[3][3] = {}, b[3] = {};
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
     for (int k : ks) {
       double m[3];
       moments(c, k, m);
       const double r = std::log(g[k]) - std::log(m[0]);
-      const double J[3] = {1.0, m[1] / m[0], m[2] / m[0]};  // d ln(mean) / d c_p
-      for (int p = 0; p < 3; ++p) {
-        b[p] += counts[k] * J[p] * r;
-        for (int q = 0; q < 3; ++q) A[p][q] += counts[k] * J[p] * J[q];
-      }
+      const Eigen::Vector3d J(1.0, m[1] / m[0], m[2] / m[0]);  // d ln(mean) / d c_p
+      rhs += counts[k] * r * J;
+      A.noalias() += counts[k] * J * J.transpose();
     }
-    // Invert the 3x3 normal matrix (cofactors).
-    const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-                       A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                       A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    const double det = A.determinant();
     if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return ContactFit{0.0, 0.0, 0.0, fit.bins_used};
-    double inv[3][3];
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) {
-        const int p1 = (q + 1) % 3, p2 = (q + 2) % 3, q1 = (p + 1) % 3, q2 = (p + 2) % 3;
-        inv[p][q] = (A[p1][q1] * A[p2][q2] - A[p1][q2] * A[p2][q1]) / det;
-      }
-    double step = 0.0;
-    for (int p = 0; p < 3; ++p) {
-      double d = 0.0;
-      for (int q = 0; q < 3; ++q) d += inv[p][q] * b[q];
-      c[p] += d;
-      step = std::max(step, std::abs(d));
-    }
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) cov[p][q] = inv[p][q];
-    if (step < 1e-12) break;
+    cov = A.inverse();
+    const Eigen::Vector3d d = cov * rhs;
+    for (int p = 0; p < 3; ++p) c[p] += d(p);
+    if (d.cwiseAbs().maxCoeff() < 1e-12) break;
   }
   fit.value = std::exp(c[0]);
-  fit.error = fit.value * std::sqrt(std::max(0.0, cov[0][0]));
+  fit.error = fit.value * std::sqrt(std::max(0.0, cov(0, 0)));
   if (!std::isfinite(fit.value)) return ContactFit{0.0, 0.0, 0.0, fit.bins_used};
   return fit;
 }

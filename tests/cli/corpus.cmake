@@ -47,6 +47,8 @@ bagnold_cli_result_test(corpus_report_kind_equilibrium 2 "kind_equilibrium/run\\
                         report --no-figures ${BAD}/kind_equilibrium)
 bagnold_cli_result_test(corpus_report_status_unknown 2 "status_unknown/run\\.h5: unknown run status 'half-done'"
                         report --no-figures ${BAD}/status_unknown)
+bagnold_cli_result_test(corpus_report_status_running 2 "status_running/run\\.h5: run status 'running': the run had not finished"
+                        report --no-figures ${BAD}/status_running)
 bagnold_cli_result_test(corpus_report_summary_inf 2 "summary_inf/run\\.h5: summary 'Byy' is infinite"
                         report --no-figures ${BAD}/summary_inf)
 bagnold_cli_result_test(corpus_report_summary_minus_inf 2 "summary_minus_inf/run\\.h5: summary 'Bxy' is infinite"

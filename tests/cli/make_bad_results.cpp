@@ -171,6 +171,8 @@ int main(int argc, char** argv) {
   variant(good, dir, "kind_unknown", [](hid_t f) { set_fixed_string(f, "kind", "frobnicate"); });
   variant(good, dir, "kind_equilibrium", [](hid_t f) { set_fixed_string(f, "kind", "ed-equilibrium"); });
   variant(good, dir, "status_unknown", [](hid_t f) { set_fixed_string(f, "status", "half-done"); });
+  // "running" is a status of the schema that no finished file may carry.
+  variant(good, dir, "status_running", [](hid_t f) { set_fixed_string(f, "status", "running"); });
   variant(good, dir, "summary_inf", [](hid_t f) { in_group(f, "summary", [](hid_t g) { set_double(g, "Byy", HUGE_VAL); }); });
   variant(good, dir, "summary_minus_inf",
           [](hid_t f) { in_group(f, "summary", [](hid_t g) { set_double(g, "Bxy", -HUGE_VAL); }); });

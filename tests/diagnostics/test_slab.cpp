@@ -1,6 +1,8 @@
 // Slab profiles and Bagnold coefficients on hand-built configurations.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "bagnold/diagnostics/contacts.hpp"
@@ -303,8 +305,8 @@ TEST(SlabRecorder, OutputsFollowTheSamples) {
   // slab 1 (1 <= y < 2) holds one sphere of volume pi/6 in a slab of volume 6.
   EXPECT_NEAR(rec.array(1, 1), kPi / 6.0 / 6.0, 1e-15);
   EXPECT_NEAR(rec.array(1, 3), 0.2, 1e-15);  // u_x
-  const std::string json = rec.json(0.01);
-  EXPECT_NE(json.find("\"samples\": 2"), std::string::npos) << json;
+  const auto json = nlohmann::json::parse(rec.json(0.01));
+  EXPECT_EQ(json.at("samples"), 2) << json;
   // Once sampled, set_box no longer rebuilds the averager.
   rec.set_box(12.0, 0.0);
   EXPECT_EQ(rec.vector(8), 2.0);
@@ -330,17 +332,16 @@ TEST(SlabRecorder, CollisionRateBesideZ) {
     }
     return rec.json(0.01);
   };
-  const std::string measured = json_for({1.0, 2.0, 3.0, 4.0});
-  EXPECT_NE(measured.find("\"Z\": {\"mean\": 1, \"err\": 0, \"blocks\": 2},\n"
-                          "  \"P_Z\": [0.25, 0.5, 0.25],\n"
-                          "  \"collision_rate\": {\"mean\": 2.5, \"err\": 1, \"blocks\": 2},\n"),
-            std::string::npos)
-      << measured;
-  EXPECT_NE(measured.find("    \"Z\": [1, 1],\n    \"collision_rate\": [1.5, 3.5],\n"), std::string::npos) << measured;
+  using nlohmann::json;
+  const json measured = json::parse(json_for({1.0, 2.0, 3.0, 4.0}));
+  EXPECT_EQ(measured.at("Z"), (json{{"mean", 1.0}, {"err", 0.0}, {"blocks", 2}})) << measured;
+  EXPECT_EQ(measured.at("P_Z"), (json{0.25, 0.5, 0.25})) << measured;
+  EXPECT_EQ(measured.at("collision_rate"), (json{{"mean", 2.5}, {"err", 1.0}, {"blocks", 2}})) << measured;
+  EXPECT_EQ(measured.at("block_series").at("Z"), (json{1.0, 1.0})) << measured;
+  EXPECT_EQ(measured.at("block_series").at("collision_rate"), (json{1.5, 3.5})) << measured;
 
   const double nan = std::nan("");
-  const std::string unmeasured = json_for({nan, nan, nan, nan});
-  EXPECT_NE(unmeasured.find("\"collision_rate\": {\"mean\": null, \"err\": null, \"blocks\": 0},\n"), std::string::npos)
-      << unmeasured;
-  EXPECT_NE(unmeasured.find("\"collision_rate\": [null, null],\n"), std::string::npos) << unmeasured;
+  const json unmeasured = json::parse(json_for({nan, nan, nan, nan}));
+  EXPECT_EQ(unmeasured.at("collision_rate"), (json{{"mean", nullptr}, {"err", nullptr}, {"blocks", 0}})) << unmeasured;
+  EXPECT_EQ(unmeasured.at("block_series").at("collision_rate"), (json{nullptr, nullptr})) << unmeasured;
 }

@@ -1,9 +1,8 @@
 #pragma once
 // The JSON summary of fix bagnold/slab, engine-independent so that the LAMMPS
 // and LIGGGHTS adapters write byte-identical files for identical samples.
-// The layout (keys, order, number format %.10g, null for non-finite) is the
-// one fix bagnold/slab writes in LAMMPS (plugin/fix_bagnold_slab.cpp);
-// `bagnold chute` parses it for either engine.
+// Keys in a fixed order, numbers to 10 significant digits, null where not
+// finite (docs/formats.md); `bagnold chute` parses it for either engine.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -31,9 +30,6 @@ struct SlabContactSeries {
   const BlockSeries* force_ratio = nullptr;
   const BlockSeries* force_ratio_multi = nullptr;
 };
-
-// "%.10g", or "null" when not finite.
-std::string json_number(double v);
 
 // The whole JSON document (ends with a newline). averager's bulk is used as
 // given: set it (e.g. from the free surface) before calling.

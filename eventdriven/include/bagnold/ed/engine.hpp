@@ -29,6 +29,7 @@
 
 #include "bagnold/ed/binary_io.hpp"
 #include "bagnold/ed/cache_line.hpp"
+#include "bagnold/ed/cell_grid.hpp"
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/event_queue.hpp"
 #include "bagnold/ed/lees_edwards.hpp"
@@ -161,21 +162,6 @@ class Engine {
 
   Engine() = default;
   void build_cells();
-  void grow_cells();  // doubles the per-cell capacity (rare; deterministic)
-  // cells_ is over-allocated so that the blocks start on a 64-byte boundary
-  // (a block of 8 ints never straddles two lines) and a fixed-length
-  // gather may read kGather ints past the last block.
-  static const std::int32_t* aligned_cells(const std::vector<std::int32_t>& v) { return cache_line_aligned(v.data()); }
-  void allocate_cells(std::size_t stride) {
-    stride_ = stride;
-    cells_.assign(ncells_ * stride_ + 16 + kGather, 0);
-  }
-  std::int32_t* cell_block(int cell) {
-    return const_cast<std::int32_t*>(aligned_cells(cells_)) + static_cast<std::size_t>(cell) * stride_;
-  }
-  const std::int32_t* cell_block(int cell) const {
-    return aligned_cells(cells_) + static_cast<std::size_t>(cell) * stride_;
-  }
   void queue_update(std::size_t slot, double t) {
     if (tree_)
       tree_->update_inline(slot, t);
@@ -184,7 +170,6 @@ class Engine {
   }
   void insert_in_cell(std::size_t i, int cell);
   void remove_from_cell(std::size_t i);
-  int cell_index(int cx, int cy, int cz) const { return (cx * nc_[1] + cy) * nc_[2] + cz; }
   void advance(std::size_t i) {
     Particle& q = p_[i];
     q.r += q.v * (now_ - q.t);
@@ -226,15 +211,11 @@ class Engine {
   };
   std::vector<Cold> c_;
   std::vector<Pending> ev_;
-  std::vector<std::int32_t> cells_;   // per cell: [count, member 0, member 1, ...], stride_ ints (aligned_cells)
-  std::size_t stride_ = 0, ncells_ = 0;
-  int nc_[3] = {0, 0, 0};
-  Vec3 cw_;  // cell widths
+  CellGrid grid_;
   std::unique_ptr<EventQueue> queue_;
   TournamentTreeQueue* tree_ = nullptr;  // queue_ when it is the tree (direct, inlined calls)
   // Scratch of predict() (not state): gathered candidates and the survivors
   // of the branch-free first test.
-  static constexpr std::size_t kGather = 8;  // fixed-length copy per cell
   static constexpr std::size_t kPrefetchAbove = 16384;  // particles (data beyond L2)
   std::vector<std::uint32_t> cand_, surv_j_;
   std::vector<std::uint8_t> cand_cell_;
