@@ -1,11 +1,17 @@
 // bench_ed: collisions per second of the ED engine (docs/performance.md).
 // Two cases per N: elastic smooth spheres at phi = 0.50 without shear, and
 // sheared rough inelastic spheres (e_n = e_t = 0.9, gammadot = 1) at
-// phi = 0.55. Each case: random packing, a warm-up of W collisions per
-// particle (untimed), then at least C collisions timed on one core.
+// phi = 0.55. Each case: random packing, an untimed warm-up of W collisions
+// per particle and, under shear, until the strain gammadot t reaches S (the
+// start-up transient of a large box ends in strain, not in collisions per
+// particle: docs/performance.md), then at least C collisions timed on one
+// core. The warm-up runs once per case and N; every timing starts from its
+// end state (a checkpoint in memory), so rounds and binaries time the same
+// trajectory.
 //
-//   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--collisions 3e6] [--queue tree|linear]
-//            [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--rounds 1] [--state-dir DIR]
+//   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--warmup-strain 1] [--collisions 3e6]
+//            [--queue tree|linear] [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--rounds 1]
+//            [--state-dir DIR]
 // --rounds R: time every N of a case once per round, R rounds interleaved
 // (N = 500, 2048, ..., 500, 2048, ...), then print per N the minimum and
 // median cost and its ratio to the first N: per round (same minute of the
@@ -33,6 +39,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bagnold/ed/binary_io.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
@@ -89,39 +96,53 @@ void save_state(const std::string& path, const std::vector<ed::ParticleState>& s
 }
 
 struct Prepared {
-  std::vector<ed::ParticleState> state;
-  ed::EngineConfig cfg;
-  double setup_s = 0;
+  std::string warmed;  // the engine after the warm-up (Engine::save)
+  double setup_s = 0, warmup_s = 0;
+  double strain = 0;   // gammadot t at the end of the warm-up
 };
 
-// The initial state of a case at N (from the --state-dir cache if there is one).
-Prepared prepare(const Case& c, std::size_t n, ed::QueueKind queue, const std::string& state_dir) {
+// The initial state of a case at N (from the --state-dir cache if there is
+// one), warmed up.
+Prepared prepare(const Case& c, std::size_t n, ed::QueueKind queue, const std::string& state_dir, double warmup,
+                 double warmup_strain) {
   const auto t_setup = std::chrono::steady_clock::now();
   const ed::Vec3 box = ed::box_for(n, c.phi);
   const std::string cache =
       state_dir.empty() ? "" : state_dir + "/bench_ed_" + c.name + "_" + std::to_string(n) + ".bin";
   Prepared p;
-  p.state = cache.empty() ? std::vector<ed::ParticleState>{} : load_state(cache, n, c.phi);
-  if (p.state.empty()) {
+  auto state = cache.empty() ? std::vector<ed::ParticleState>{} : load_state(cache, n, c.phi);
+  if (state.empty()) {
     ed::Random rng(12345);
     const auto pos = ed::random_packing(n, box, rng);
-    p.state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
-    if (!cache.empty()) save_state(cache, p.state, c.phi);
+    state = ed::thermal_state(pos, box, 1.0, c.shear, rng);
+    if (!cache.empty()) save_state(cache, state, c.phi);
   }
-  p.cfg.shear = c.shear;
-  p.cfg.restitution = {c.en, c.et};
-  p.cfg.box = box;
-  p.cfg.queue = queue;
-  p.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  ed::EngineConfig cfg;
+  cfg.shear = c.shear;
+  cfg.restitution = {c.en, c.et};
+  cfg.box = box;
+  cfg.queue = queue;
+  const auto t_warm = std::chrono::steady_clock::now();
+  p.setup_s = std::chrono::duration<double>(t_warm - t_setup).count();
+  ed::Engine e(cfg, state);
+  e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
+  if (c.shear > 0 && e.time() * c.shear < warmup_strain) e.run(UINT64_MAX, warmup_strain / c.shear);
+  p.strain = e.time() * c.shear;
+  ed::BinaryWriter w;
+  e.save(w);
+  p.warmed = w.bytes();
+  p.warmup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_warm).count();
   return p;
 }
 
 // One timed run from the prepared state (a fresh engine): prints its row and
 // returns its ns per collision.
-double time_one(const Case& c, std::size_t n, const Prepared& p, double warmup, double timed, double renumber) {
-  ed::Engine e(p.cfg, p.state);
+double time_one(const Case& c, std::size_t n, const Prepared& p, double timed, double renumber) {
+  ed::BinaryReader r(p.warmed);
+  const auto engine = ed::Engine::load(r);
+  ed::Engine& e = *engine;
   e.set_renumber_every(static_cast<std::uint64_t>(renumber * static_cast<double>(n)));
-  e.run(static_cast<std::uint64_t>(warmup * static_cast<double>(n)));
+  const double t0_sim = e.time();
   const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events();
   const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
   const auto t0 = std::chrono::steady_clock::now();
@@ -130,10 +151,10 @@ double time_one(const Case& c, std::size_t n, const Prepared& p, double warmup, 
   const double s = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double coll = static_cast<double>(e.collisions() - c0);
-  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.2f %8g %s\n", c.name, n, c.phi, coll / s,
-              coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
-              static_cast<double>(e.stale_events() - st0) / coll, p.setup_s, s / wall, renumber,
-              e.collapsed() ? "COLLAPSED" : "");
+  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.1f %8.3f %8.3f %8.2f %8g %s\n", c.name, n,
+              c.phi, coll / s, coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
+              static_cast<double>(e.stale_events() - st0) / coll, p.setup_s, p.warmup_s, p.strain,
+              (e.time() - t0_sim) * c.shear, s / wall, renumber, e.collapsed() ? "COLLAPSED" : "");
   std::fflush(stdout);
   return 1e9 * s / coll;
 }
@@ -147,16 +168,17 @@ double median(std::vector<double> v) {
 // All N of a case, `rounds` times interleaved; for each N and round, the
 // --renumber settings --repeat times each (in that order, as before). With
 // more than one N and one timing per (N, round), a flatness summary.
-void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmup, double timed, ed::QueueKind queue,
-              const std::vector<double>& renumber, int repeat, int rounds, const std::string& state_dir) {
+void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmup, double warmup_strain, double timed,
+              ed::QueueKind queue, const std::vector<double>& renumber, int repeat, int rounds,
+              const std::string& state_dir) {
   std::vector<Prepared> prepared;
-  for (auto n : sizes) prepared.push_back(prepare(c, n, queue, state_dir));
+  for (auto n : sizes) prepared.push_back(prepare(c, n, queue, state_dir, warmup, warmup_strain));
   std::vector<std::vector<double>> cost(sizes.size());  // [N][round]
   for (int round = 0; round < rounds; ++round)
     for (std::size_t k = 0; k < sizes.size(); ++k)
       for (int rep = 0; rep < repeat; ++rep)
         for (double r : renumber) {
-          const double ns = time_one(c, sizes[k], prepared[k], warmup, timed, r);
+          const double ns = time_one(c, sizes[k], prepared[k], timed, r);
           if (rep == 0 && r == renumber.front()) cost[k].push_back(ns);
         }
   if (sizes.size() < 2) return;
@@ -179,7 +201,7 @@ void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmu
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes{500, 2048, 16384, 131072};
-  double warmup = 20, timed = 3e6;
+  double warmup = 20, warmup_strain = 1.0, timed = 3e6;
   std::string queue_name = "tree";
   std::string only;
   std::vector<double> renumber{0.0};
@@ -192,6 +214,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--warmup", warmup, "untimed warm-up, collisions per particle")
       ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  app.add_option("--warmup-strain", warmup_strain,
+                 "untimed warm-up under shear: also until the strain gammadot t reaches this")
+      ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   const CLI::Validator positive(
       [](std::string& text) {
@@ -222,11 +248,11 @@ int main(int argc, char** argv) {
   }
   const ed::QueueKind queue = ed::parse_queue_kind(queue_name);
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
-  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s", "ns/coll",
-              "ev/coll", "stale/c", "setup_s", "cpu/wall", "renumber");
+  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s",
+              "ns/coll", "ev/coll", "stale/c", "setup_s", "warm_s", "strain0", "strain", "cpu/wall", "renumber");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
-    run_case(c, sizes, warmup, timed, queue, renumber, repeat, rounds, state_dir);
+    run_case(c, sizes, warmup, warmup_strain, timed, queue, renumber, repeat, rounds, state_dir);
   }
   return 0;
 }

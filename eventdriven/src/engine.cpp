@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "bagnold/ed/error.hpp"
+#include "bagnold/ed/select.hpp"
 #include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
@@ -58,6 +59,7 @@ std::string ValidationReport::describe() const {
 Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& particles)
     : config_(config), le_{config.box, config.shear} {
   check_config(config_, particles.size());
+  set_wide_vectors(true);
   const std::size_t n = particles.size();
   p_.resize(n);
   c_.resize(n);
@@ -191,19 +193,22 @@ double Engine::offset_for_cells() const {
 [[gnu::always_inline]] inline Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
   const Particle& q = p_[i];
   Pending best;
+  // Selects instead of branches (the signs of v are a coin toss for the
+  // branch predictor); v = 0 never crosses.
+  int face = -1;
   for (int k = 0; k < 3; ++k) {
     const double v = q.v[k];
-    double dt = kNever;
-    if (v > 0.0)
-      dt = ((c_[i].cc[k] + 1) * grid_.width(k) - q.r[k]) / v;
-    else if (v < 0.0)
-      dt = (c_[i].cc[k] * grid_.width(k) - q.r[k]) / v;
-    if (dt < 0.0) dt = 0.0;
-    if (dt < best_dt) {
-      best_dt = dt;
-      best.kind = EventKind::cell_crossing;
-      best.face = static_cast<std::int8_t>(2 * k + (v > 0.0 ? 1 : 0));
-    }
+    const int up = v > 0.0 ? 1 : 0;
+    double dt = ((c_[i].cc[k] + up) * grid_.width(k) - q.r[k]) / v;
+    dt = select(v != 0.0, dt, kNever);
+    dt = select(dt < 0.0, 0.0, dt);
+    const bool earlier = dt < best_dt;
+    best_dt = select(earlier, dt, best_dt);
+    face = select(earlier, 2 * k + up, face);
+  }
+  if (face >= 0) {
+    best.kind = EventKind::cell_crossing;
+    best.face = static_cast<std::int8_t>(face);
   }
   return best;
 }
@@ -221,39 +226,51 @@ double Engine::offset_for_cells() const {
   const Vec3& L = config_.box;
   const Vec3 ri = p_[i].r, vi = p_[i].v;
   nb.ncell = 0;
+  nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
   for (int dy = -1; dy <= 1; ++dy) {
-    int ny = cy + dy;
-    int first_x = cx - 1, nx_count = 3;
-    double sy = 0.0, sx0 = 0.0, svx = 0.0;
-    if (ny < 0) {
-      ny += grid_.n(1);
-      sy = -L.y;
-      if (sheared) first_x = cx + phase - 1, nx_count = 4, sx0 = -delta, svx = -boundary_speed;
-    } else if (ny >= grid_.n(1)) {
-      ny -= grid_.n(1);
-      sy = L.y;
-      if (sheared) first_x = cx - phase - 2, nx_count = 4, sx0 = delta, svx = boundary_speed;
+    const int ry = cy + dy;
+    if (sheared && (ry < 0 || ry >= grid_.n(1))) {
+      // A row across the sheared boundary: four cells in x, shifted by the
+      // Lees–Edwards offset in whole cells (the phase) and the rest (delta).
+      const int ny = ry < 0 ? ry + grid_.n(1) : ry - grid_.n(1);
+      const double sy = ry < 0 ? -L.y : L.y;
+      const int first_x = ry < 0 ? cx + phase - 1 : cx - phase - 2;
+      const double sx0 = ry < 0 ? -delta : delta;
+      const double vrelx = vi.x - (ry < 0 ? -boundary_speed : boundary_speed);
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto& z = grid_.wrapped(2, cz + dz);
+        const int ncx = grid_.n(0);
+        for (int a = 0; a < 4; ++a) {
+          const int rx = first_x + a;
+          // rx lies in [-ncx - 1, 2 ncx + 1): wrap without a division.
+          int nx = rx;
+          while (nx < 0) nx += ncx;
+          while (nx >= ncx) nx -= ncx;
+          const double sx = sx0 + static_cast<double>(rx - nx) * grid_.width(0);
+          const int cell = nb.ncell++;
+          nb.base_x[cell] = ri.x - sx;
+          nb.base_y[cell] = ri.y - sy;
+          nb.base_z[cell] = ri.z - z.shift;
+          nb.vrel_x[cell] = vrelx;
+          nb.blocks[cell] = grid_.block(grid_.index(nx, ny, 0) + z.index_part);
+          __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
+        }
+      }
+      continue;
     }
+    // Any other row: three cells in x, each coordinate wrapped by table.
+    const auto& y = grid_.wrapped(1, ry);
     for (int dz = -1; dz <= 1; ++dz) {
-      int nz = cz + dz;
-      double sz = 0.0;
-      if (nz < 0) nz += grid_.n(2), sz = -L.z;
-      else if (nz >= grid_.n(2)) nz -= grid_.n(2), sz = L.z;
-      const double vrelx = vi.x - svx;
-      const int ncx = grid_.n(0);
-      for (int a = 0; a < nx_count; ++a) {
-        const int rx = first_x + a;
-        // rx lies in [-ncx - 1, 2 ncx + 1): wrap without a division.
-        int nx = rx;
-        while (nx < 0) nx += ncx;
-        while (nx >= ncx) nx -= ncx;
-        const double sx = sx0 + static_cast<double>(rx - nx) * grid_.width(0);
+      const auto& z = grid_.wrapped(2, cz + dz);
+      const int yz = y.index_part + z.index_part;
+      for (int a = 0; a < 3; ++a) {
+        const auto& x = grid_.wrapped(0, cx - 1 + a);
         const int cell = nb.ncell++;
-        nb.base_x[cell] = ri.x - sx;
-        nb.base_y[cell] = ri.y - sy;
-        nb.base_z[cell] = ri.z - sz;
-        nb.vrel_x[cell] = vrelx;
-        nb.blocks[cell] = grid_.block(grid_.index(nx, ny, nz));
+        nb.base_x[cell] = ri.x - x.shift;
+        nb.base_y[cell] = ri.y - y.shift;
+        nb.base_z[cell] = ri.z - z.shift;
+        nb.vrel_x[cell] = vi.x;
+        nb.blocks[cell] = grid_.block(x.index_part + yz);
         __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
       }
     }
@@ -280,7 +297,7 @@ double Engine::offset_for_cells() const {
     const std::int32_t* blk = nb.blocks[cell];
     const auto count = static_cast<std::size_t>(blk[0]);
     std::memcpy(cand + m, blk + 1, CellGrid::kGather * sizeof(std::uint32_t));
-    std::memset(cand_cell + m, cell, CellGrid::kGather);
+    if (!nb.interior) std::memset(cand_cell + m, cell, CellGrid::kGather);
     for (std::size_t k = CellGrid::kGather; k < count; ++k) {  // rare: a crowded cell
       cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
       cand_cell[m + k] = static_cast<std::uint8_t>(cell);
@@ -295,7 +312,20 @@ double Engine::offset_for_cells() const {
 // against bound_dt (the crossing time). Everything this drops, the exact test
 // (with the running best, never larger) would drop too, so the result is
 // that of one exact pass. Returns the number of survivors.
-[[gnu::always_inline]] inline std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
+// W doubles in one vector register (GCC vector extensions).
+template <int W>
+struct DoubleVector;
+template <>
+struct DoubleVector<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct DoubleVector<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+
+template <bool Interior, int W>
+[[gnu::always_inline]] inline std::size_t Engine::screen(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
   const std::uint32_t* cand = cand_.data();
   const std::uint8_t* cand_cell = cand_cell_.data();
   // Large N: the candidates' records are scattered in memory; request them
@@ -305,27 +335,99 @@ double Engine::offset_for_cells() const {
       __builtin_prefetch(&p_[cand[k]]);  // one aligned line per record
     }
   const Vec3 vi = p_[i].v;
+  const Vec3 ri = p_[i].r;
   const double now = now_;
+  const Particle* p = p_.data();
+  // The per-cell base and x velocity; inside the box they are r_i and v_i,x
+  // for every cell (the same numbers: r_i - 0 and v_i,x - 0), read once.
+  const auto base_x = [&](std::uint8_t c) { return Interior ? ri.x : nb.base_x[c]; };
+  const auto base_y = [&](std::uint8_t c) { return Interior ? ri.y : nb.base_y[c]; };
+  const auto base_z = [&](std::uint8_t c) { return Interior ? ri.z : nb.base_z[c]; };
+  const auto vrel_x = [&](std::uint8_t c) { return Interior ? vi.x : nb.vrel_x[c]; };
+  std::uint32_t* surv_j = surv_j_.data();
+  double* surv_bb = surv_bb_.data();
+  double* surv_c = surv_c_.data();
+  double* surv_v2 = surv_v2_.data();
   std::size_t ns = 0;
-  for (std::size_t k = 0; k < m; ++k) {
+  // W candidates per step in the lanes of a vector of W doubles (W = 2:
+  // SSE2, the x86-64 baseline; W = 4: AVX2 where the CPU has it, without
+  // FMA): each lane does exactly the scalar arithmetic below, operation for
+  // operation, so the result is bitwise that of the scalar loop; the
+  // survivors are then stored lane by lane.
+  using vec = typename DoubleVector<W>::type;
+  std::size_t k = 0;
+  for (; k + W <= m; k += W) {
+    vec t, bvx, bvy, bvz, brx, bry, brz, sx, sy, sz, vx;
+    std::uint32_t j[W];
+    for (int l = 0; l < W; ++l) {
+      j[l] = cand[k + l];
+      const Particle& b = p[j[l]];
+      const std::uint8_t cl = Interior ? 0 : cand_cell[k + l];
+      t[l] = b.t;
+      bvx[l] = b.v.x, bvy[l] = b.v.y, bvz[l] = b.v.z;
+      brx[l] = b.r.x, bry[l] = b.r.y, brz[l] = b.r.z;
+      sx[l] = base_x(cl), sy[l] = base_y(cl), sz[l] = base_z(cl), vx[l] = vrel_x(cl);
+    }
+    const vec tau = now - t;
+    const vec dvx = vx - bvx;
+    const vec dvy = vi.y - bvy;
+    const vec dvz = vi.z - bvz;
+    const vec drx = sx - brx - bvx * tau;
+    const vec dry = sy - bry - bvy * tau;
+    const vec drz = sz - brz - bvz * tau;
+    const vec bb = drx * dvx + dry * dvy + drz * dvz;
+    const vec c = (drx * drx + dry * dry + drz * drz) - 1.0;
+    const vec v2 = dvx * dvx + dvy * dvy + dvz * dvz;
+    const auto ruled_out = (bb >= 0.0) | ((c > 0.0) & (c >= (-2.0 * bb) * bound_dt));
+    for (int l = 0; l < W; ++l) {
+      surv_j[ns] = j[l];
+      surv_bb[ns] = bb[l];
+      surv_c[ns] = c[l];
+      surv_v2[ns] = v2[l];
+      ns += (j[l] != i) & (ruled_out[l] == 0) ? 1 : 0;
+    }
+  }
+  for (; k < m; ++k) {
     const std::uint32_t j = cand[k];
-    const Particle& b = p_[j];
-    const std::uint8_t cell = cand_cell[k];
+    const Particle& b = p[j];
+    const std::uint8_t cell = Interior ? 0 : cand_cell[k];
     const double tau = now - b.t;
-    const Vec3 dv{nb.vrel_x[cell] - b.v.x, vi.y - b.v.y, vi.z - b.v.z};
-    const Vec3 dr{nb.base_x[cell] - b.r.x - b.v.x * tau, nb.base_y[cell] - b.r.y - b.v.y * tau,
-                  nb.base_z[cell] - b.r.z - b.v.z * tau};
+    const Vec3 dv{vrel_x(cell) - b.v.x, vi.y - b.v.y, vi.z - b.v.z};
+    const Vec3 dr{base_x(cell) - b.r.x - b.v.x * tau, base_y(cell) - b.r.y - b.v.y * tau,
+                  base_z(cell) - b.r.z - b.v.z * tau};
     const double bb = dot(dr, dv);
     const double c = norm2(dr) - 1.0;
-    surv_j_[ns] = j;
-    surv_bb_[ns] = bb;
-    surv_c_[ns] = c;
-    surv_v2_[ns] = norm2(dv);
+    surv_j[ns] = j;
+    surv_bb[ns] = bb;
+    surv_c[ns] = c;
+    surv_v2[ns] = norm2(dv);
     const bool keep = (j != i) & !(bb >= 0.0) & !((c > 0.0) & (c >= -2.0 * bb * bound_dt));
     ns += keep ? 1 : 0;
   }
   return ns;
 }
+
+[[gnu::always_inline]] inline std::size_t Engine::screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m,
+                                                                   double bound_dt) {
+  if (wide_)
+    return screen_wide(i, nb, m, bound_dt);
+  return nb.interior ? screen<true, 2>(i, nb, m, bound_dt) : screen<false, 2>(i, nb, m, bound_dt);
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("avx2"), gnu::noinline]] std::size_t Engine::screen_wide(std::size_t i, const Neighbourhood& nb,
+                                                                      std::size_t m, double bound_dt) {
+  return nb.interior ? screen<true, 4>(i, nb, m, bound_dt) : screen<false, 4>(i, nb, m, bound_dt);
+}
+
+void Engine::set_wide_vectors(bool on) { wide_ = on && __builtin_cpu_supports("avx2"); }
+#else
+std::size_t Engine::screen_wide(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt) {
+  return nb.interior ? screen<true, 2>(i, nb, m, bound_dt) : screen<false, 2>(i, nb, m, bound_dt);
+}
+
+void Engine::set_wide_vectors(bool) { wide_ = false; }
+#endif
 
 // The exact prediction over the ns survivors, in candidate order: the
 // earliest contact before best_dt (lowered to it); returns its partner, or

@@ -96,6 +96,7 @@ void Engine::save(BinaryWriter& out) const {
 
 std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   std::unique_ptr<Engine> e(new Engine());
+  e->set_wide_vectors(true);
   auto& c = e->config_;
   c.shear = in.get<double>();
   c.restitution.en = in.get<double>();

@@ -3,6 +3,8 @@
 // boundaries, the random packing, collapse detection, bad input.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <utility>
 #include <vector>
 
@@ -165,6 +167,29 @@ TEST(EngineQueues, TreeAndLinearScanGiveIdenticalRuns) {
     ASSERT_EQ(ra.x, rb.x);
     ASSERT_EQ(ra.y, rb.y);
     ASSERT_EQ(ra.z, rb.z);
+  }
+}
+
+// The candidate screen four at a time (AVX2, where the CPU has it) and two
+// at a time give the same trajectory bit for bit: each vector lane does the
+// scalar arithmetic exactly. Sheared rough (boundary cells with image shifts
+// and interior cells without) and elastic smooth.
+TEST(EngineVectors, WideAndNarrowGiveIdenticalRuns) {
+  for (const auto& [en, et, shear] : {std::tuple{0.9, 0.9, 1.0}, std::tuple{1.0, -1.0, 0.0}}) {
+    auto a = make_engine(500, 0.55, en, et, shear, 5, ed::QueueKind::tournament_tree);
+    auto b = make_engine(500, 0.55, en, et, shear, 5, ed::QueueKind::tournament_tree);
+    b->set_wide_vectors(false);
+    EXPECT_FALSE(b->wide_vectors());
+    a->run(50000);
+    b->run(50000);
+    ASSERT_EQ(a->events(), b->events());
+    EXPECT_EQ(a->time(), b->time());
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const Vec3 ra = a->position(i), rb = b->position(i);
+      ASSERT_EQ(ra.x, rb.x) << i;
+      ASSERT_EQ(ra.y, rb.y) << i;
+      ASSERT_EQ(ra.z, rb.z) << i;
+    }
   }
 }
 

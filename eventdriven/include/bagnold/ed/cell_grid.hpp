@@ -35,7 +35,27 @@ class CellGrid {
     }
     cells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
     allocate(8);
+    const int stride_of[3] = {n_[1] * n_[2], n_[2], 1};
+    for (int k = 0; k < 3; ++k) {
+      wrap_[k].clear();
+      for (int r = -1; r <= n_[k]; ++r) {
+        const int c = r < 0 ? r + n_[k] : (r >= n_[k] ? r - n_[k] : r);
+        // Along x the shift is counted in cell widths (as the sheared rows
+        // count theirs), along y and z it is the box length.
+        const double shift = k == 0 ? static_cast<double>(r - c) * width_[0] : (r < 0 ? -box[k] : (r >= n_[k] ? box[k] : 0.0));
+        wrap_[k].push_back({c * stride_of[k], shift});
+      }
+    }
   }
+
+  // A neighbour coordinate r in [-1, n] along an axis, wrapped periodically:
+  // its part of the cell index, and the image shift of the cell's members
+  // (position r_j + shift seen from the unwrapped coordinate).
+  struct Wrapped {
+    int index_part;
+    double shift;
+  };
+  const Wrapped& wrapped(int axis, int r) const { return wrap_[axis][static_cast<std::size_t>(r + 1)]; }
 
   int n(int axis) const { return n_[axis]; }
   double width(int axis) const { return width_[axis]; }
@@ -97,6 +117,7 @@ class CellGrid {
   std::size_t stride_ = 0, cells_ = 0;
   int n_[3] = {0, 0, 0};
   Vec3 width_;
+  std::vector<Wrapped> wrap_[3];
 };
 
 }  // namespace bagnold::ed

@@ -134,6 +134,12 @@ class Engine {
   // for the order of exact ties in the queue). Not stored in checkpoints: the
   // caller sets it again after load(); the schedule follows the collision count.
   void set_renumber_every(std::uint64_t collisions);
+
+  // Candidates screened four at a time (AVX2) where the CPU has it, else two
+  // (SSE2): the same numbers either way (tests/ed compares the two). On by
+  // default; off forces the narrow vectors.
+  void set_wide_vectors(bool on);
+  bool wide_vectors() const { return wide_; }
   void renumber_by_cell();
 
  private:
@@ -185,11 +191,17 @@ class Engine {
     double base_x[30], base_y[30], base_z[30], vrel_x[30];
     const std::int32_t* blocks[30];
     int ncell = 0;
+    // Every visited cell inside the box (no image shift, no boundary speed):
+    // each base is r_i and each relative x velocity v_i,x.
+    bool interior = false;
   };
   Pending crossing_event(std::size_t i, double& best_dt) const;
   void visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const;
   std::size_t gather_candidates(const Neighbourhood& nb);
   std::size_t screen_candidates(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt);
+  template <bool Interior, int W>
+  std::size_t screen(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt);
+  std::size_t screen_wide(std::size_t i, const Neighbourhood& nb, std::size_t m, double bound_dt);  // AVX2
   std::size_t nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const;
   double offset_for_cells() const;
   void schedule_phase_event();
@@ -228,6 +240,7 @@ class Engine {
   std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
   double max_overlap_ = 0.0, boundary_px_ = 0.0;
   bool collapsed_ = false;
+  bool wide_ = false;  // set_wide_vectors
   std::string collapse_reason_;
   // The boundaries of config_'s box; last, so the hot members keep their
   // places in the object (docs/performance.md, "Restructuring: predict in steps").

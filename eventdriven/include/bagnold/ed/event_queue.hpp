@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/ed/select.hpp"
+
 namespace bagnold::ed {
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
@@ -64,8 +66,12 @@ class TournamentTreeQueue final : public EventQueue {
     const double* g = times_ + base;
     std::size_t best = 0;
     double best_t = g[0];
-    for (std::size_t k = 1; k < kGroup; ++k)  // strict: the lowest slot wins ties
-      if (g[k] < best_t) best_t = g[k], best = k;
+    for (std::size_t k = 1; k < kGroup; ++k) {  // strict: the lowest slot wins ties
+      // Selects, not a branch: which slot of a group is earliest is unpredictable.
+      const bool lt = g[k] < best_t;
+      best = select(lt, k, best);
+      best_t = select(lt, g[k], best_t);
+    }
     Node w{best_t, static_cast<std::uint32_t>(base + best)};
     std::size_t child = leaves_ + slot / kGroup;
     // An unchanged winner that is not the updated slot has its old time: nothing above can change.
@@ -73,8 +79,10 @@ class TournamentTreeQueue final : public EventQueue {
     nodes_[child] = w;
     std::size_t node = child >> 1;
     while (node >= 1) {
-      const Node& sibling = nodes_[child ^ 1];
-      if (earlier(sibling, w)) w = sibling;
+      const Node sibling = nodes_[child ^ 1];
+      const bool take = earlier(sibling, w);
+      w.time = select(take, sibling.time, w.time);
+      w.slot = select(take, sibling.slot, w.slot);
       if (nodes_[node].slot == w.slot && w.slot != slot) break;
       nodes_[node] = w;
       child = node;
@@ -93,8 +101,9 @@ class TournamentTreeQueue final : public EventQueue {
     std::uint32_t slot;
   };
   // Earlier time first; ties to the lower slot (as the linear scan).
+  // Non-short-circuit operators: one flag, no branch.
   static bool earlier(const Node& a, const Node& b) {
-    return a.time < b.time || (a.time == b.time && a.slot < b.slot);
+    return (a.time < b.time) | ((a.time == b.time) & (a.slot < b.slot));
   }
   std::size_t slots_ = 0, leaves_ = 1;  // leaves_: groups, rounded up to a power of 2
   std::vector<Node> nodes_;              // 1-based heap layout, size 2*leaves_; group g at leaves_ + g
