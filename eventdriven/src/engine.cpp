@@ -298,10 +298,11 @@ double Engine::offset_for_cells() const {
     const auto count = static_cast<std::size_t>(blk[0]);
     std::memcpy(cand + m, blk + 1, CellGrid::kGather * sizeof(std::uint32_t));
     if (!nb.interior) std::memset(cand_cell + m, cell, CellGrid::kGather);
-    for (std::size_t k = CellGrid::kGather; k < count; ++k) {  // rare: a crowded cell
-      cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
-      cand_cell[m + k] = static_cast<std::uint8_t>(cell);
-    }
+    if (count > CellGrid::kGather) [[unlikely]]  // a crowded cell
+      for (std::size_t k = CellGrid::kGather; k < count; ++k) {
+        cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
+        cand_cell[m + k] = static_cast<std::uint8_t>(cell);
+      }
     m += count;
   }
   return m;
@@ -309,7 +310,9 @@ double Engine::offset_for_cells() const {
 
 // Branch-free over the m candidates: b = dr.dv, c = |dr|^2 - 1; keeps the
 // approaching ones that the bound dt >= c/(-2b) does not already rule out
-// against bound_dt (the crossing time). Everything this drops, the exact test
+// against bound_dt (the crossing time). Sphere i itself is among the
+// candidates (its own cell, never shifted) and always drops out: i is at
+// now_, so dv = 0 exactly and b = 0 is not approaching. Everything this drops, the exact test
 // (with the running best, never larger) would drop too, so the result is
 // that of one exact pass. Returns the number of survivors.
 // W doubles in one vector register (GCC vector extensions).
@@ -384,7 +387,7 @@ template <bool Interior, int W>
       surv_bb[ns] = bb[l];
       surv_c[ns] = c[l];
       surv_v2[ns] = v2[l];
-      ns += (j[l] != i) & (ruled_out[l] == 0) ? 1 : 0;
+      ns += ruled_out[l] == 0 ? 1 : 0;
     }
   }
   for (; k < m; ++k) {
@@ -401,7 +404,7 @@ template <bool Interior, int W>
     surv_bb[ns] = bb;
     surv_c[ns] = c;
     surv_v2[ns] = norm2(dv);
-    const bool keep = (j != i) & !(bb >= 0.0) & !((c > 0.0) & (c >= -2.0 * bb * bound_dt));
+    const bool keep = !(bb >= 0.0) & !((c > 0.0) & (c >= -2.0 * bb * bound_dt));
     ns += keep ? 1 : 0;
   }
   return ns;
