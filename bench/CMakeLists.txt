@@ -25,4 +25,9 @@ if(BAGNOLD_BUILD_TESTS)
   bench_ed_error_test(ed_queue_unknown "--queue: heap not in \\{tree,linear\\}" --queue heap)
   bench_ed_error_test(ed_flag_unknown "not expected:.*--fast" --fast 1)
   bench_ed_error_test(ed_flag_no_value "--rounds: 1 required INT.* missing" --rounds)
+  # The A/B script without its five arguments: its usage, exit 2.
+  add_test(NAME bench.ab_ed_usage
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 2 "usage: .*ab_ed.sh OLD NEW ROUNDS N CASE"
+                   ${PROJECT_SOURCE_DIR}/bench/ab_ed.sh $<TARGET_FILE:bench_ed> $<TARGET_FILE:bench_ed> 1)
+  set_tests_properties(bench.ab_ed_usage PROPERTIES LABELS unit TIMEOUT 30)
 endif()

@@ -6,7 +6,6 @@
 #include <map>
 #include <string_view>
 #include <tuple>
-#include <type_traits>
 
 namespace bagnold::analysis {
 
