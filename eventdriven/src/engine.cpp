@@ -148,6 +148,10 @@ double Engine::pair_time(std::size_t i, std::size_t j) const {
   return c / (-b + std::sqrt(disc));  // the stable root of v2 t^2 + 2 b t + c = 0
 }
 
+// The spheres of the 27 (30) cells around i, for validate_state's pair
+// invariant. Written apart from visit_neighbour_cells on purpose (plain
+// modulo wrapping, no tables): the check must not share a bug with the
+// neighbour search it checks.
 template <class F>
 void Engine::for_each_neighbor(std::size_t i, F&& f) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
