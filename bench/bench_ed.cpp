@@ -10,7 +10,7 @@
 // trajectory.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--warmup-strain 1] [--collisions 3e6]
-//            [--queue tree|linear] [--case NAME] [--renumber 0[,K...]] [--repeat 1] [--rounds 1]
+//            [--queue tree|linear] [--case NAME] [--repeat 1] [--rounds 1]
 //            [--state-dir DIR]
 // --rounds R: time every N of a case once per round, R rounds interleaved
 // (N = 500, 2048, ..., 500, 2048, ...), then print per N the minimum and
@@ -20,9 +20,7 @@
 // --state-dir: keep each case's initial state (packing + velocities) in
 // DIR/bench_ed_<case>_<N>.bin and reuse it (the N = 131072 packing takes
 // ~1 min; A/B runs of two binaries then start from the same state).
-// --renumber: renumber the spheres cell by cell every K collisions per
-// particle (0 = never); several values are timed interleaved on the same
-// packing, --repeat times each.
+// --repeat: timings per N and round (the flatness summary uses the first).
 #include <time.h>
 
 #include <algorithm>
@@ -137,11 +135,10 @@ Prepared prepare(const Case& c, std::size_t n, ed::QueueKind queue, const std::s
 
 // One timed run from the prepared state (a fresh engine): prints its row and
 // returns its ns per collision.
-double time_one(const Case& c, std::size_t n, const Prepared& p, double timed, double renumber) {
+double time_one(const Case& c, std::size_t n, const Prepared& p, double timed) {
   ed::BinaryReader r(p.warmed);
   const auto engine = ed::Engine::load(r);
   ed::Engine& e = *engine;
-  e.set_renumber_every(static_cast<std::uint64_t>(renumber * static_cast<double>(n)));
   const double t0_sim = e.time();
   const std::uint64_t c0 = e.collisions(), ev0 = e.events(), st0 = e.stale_events();
   const auto target = c0 + static_cast<std::uint64_t>(std::max(timed, 20.0 * static_cast<double>(n)));
@@ -151,10 +148,10 @@ double time_one(const Case& c, std::size_t n, const Prepared& p, double timed, d
   const double s = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double coll = static_cast<double>(e.collisions() - c0);
-  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.1f %8.3f %8.3f %8.2f %8g %s\n", c.name, n,
+  std::printf("%-22s %7zu %5.2f %12.3g %10.3f %8.1f %8.3f %8.3f %8.1f %8.1f %8.3f %8.3f %8.2f %s\n", c.name, n,
               c.phi, coll / s, coll / s / 1e6, 1e9 * s / coll, static_cast<double>(e.events() - ev0) / coll,
               static_cast<double>(e.stale_events() - st0) / coll, p.setup_s, p.warmup_s, p.strain,
-              (e.time() - t0_sim) * c.shear, s / wall, renumber, e.collapsed() ? "COLLAPSED" : "");
+              (e.time() - t0_sim) * c.shear, s / wall, e.collapsed() ? "COLLAPSED" : "");
   std::fflush(stdout);
   return 1e9 * s / coll;
 }
@@ -165,22 +162,21 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-// All N of a case, `rounds` times interleaved; for each N and round, the
-// --renumber settings --repeat times each (in that order, as before). With
+// All N of a case, `rounds` times interleaved; for each N and round,
+// --repeat timings. With
 // more than one N and one timing per (N, round), a flatness summary.
 void run_case(const Case& c, const std::vector<std::size_t>& sizes, double warmup, double warmup_strain, double timed,
-              ed::QueueKind queue, const std::vector<double>& renumber, int repeat, int rounds,
+              ed::QueueKind queue, int repeat, int rounds,
               const std::string& state_dir) {
   std::vector<Prepared> prepared;
   for (auto n : sizes) prepared.push_back(prepare(c, n, queue, state_dir, warmup, warmup_strain));
   std::vector<std::vector<double>> cost(sizes.size());  // [N][round]
   for (int round = 0; round < rounds; ++round)
     for (std::size_t k = 0; k < sizes.size(); ++k)
-      for (int rep = 0; rep < repeat; ++rep)
-        for (double r : renumber) {
-          const double ns = time_one(c, sizes[k], prepared[k], timed, r);
-          if (rep == 0 && r == renumber.front()) cost[k].push_back(ns);
-        }
+      for (int rep = 0; rep < repeat; ++rep) {
+        const double ns = time_one(c, sizes[k], prepared[k], timed);
+        if (rep == 0) cost[k].push_back(ns);
+      }
   if (sizes.size() < 2) return;
   std::printf("# %s flatness over %d round(s): ns per collision and its ratio to N = %zu\n", c.name, rounds, sizes[0]);
   std::printf("# %7s %10s %10s %14s %14s %14s\n", "N", "min_ns", "median_ns", "ratio_of_mins", "round_ratio_med",
@@ -204,7 +200,6 @@ int main(int argc, char** argv) {
   double warmup = 20, warmup_strain = 1.0, timed = 3e6;
   std::string queue_name = "tree";
   std::string only;
-  std::vector<double> renumber{0.0};
   int repeat = 1, rounds = 1;
   std::string state_dir;
   CLI::App app{"bench_ed: collisions per second of the ED engine (docs/performance.md)", "bench_ed"};
@@ -233,11 +228,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--queue", queue_name, "event queue")->check(CLI::IsMember({"tree", "linear"}))->capture_default_str();
   app.add_option("--case", only, "only this case")->check(CLI::IsMember({"elastic-smooth", "sheared-rough-0.9"}));
-  app.add_option("--renumber", renumber, "renumber cell by cell every K collisions per particle (0 = never)")
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 1e9))
-      ->capture_default_str();
-  app.add_option("--repeat", repeat, "timings per renumbering value")->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--repeat", repeat, "timings per N and round")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--rounds", rounds, "interleaved rounds over the sizes")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--state-dir", state_dir, "keep and reuse each case's initial state here");
   try {
@@ -248,11 +239,11 @@ int main(int argc, char** argv) {
   }
   const ed::QueueKind queue = ed::parse_queue_kind(queue_name);
   const Case cases[] = {{"elastic-smooth", 0.50, 1.0, -1.0, 0.0}, {"sheared-rough-0.9", 0.55, 0.9, 0.9, 1.0}};
-  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s",
-              "ns/coll", "ev/coll", "stale/c", "setup_s", "warm_s", "strain0", "strain", "cpu/wall", "renumber");
+  std::printf("%-22s %7s %5s %12s %10s %8s %8s %8s %8s %8s %8s %8s %8s\n", "case", "N", "phi", "coll/s", "Mcoll/s",
+              "ns/coll", "ev/coll", "stale/c", "setup_s", "warm_s", "strain0", "strain", "cpu/wall");
   for (const auto& c : cases) {
     if (!only.empty() && only != c.name) continue;
-    run_case(c, sizes, warmup, warmup_strain, timed, queue, renumber, repeat, rounds, state_dir);
+    run_case(c, sizes, warmup, warmup_strain, timed, queue, repeat, rounds, state_dir);
   }
   return 0;
 }

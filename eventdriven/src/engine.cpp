@@ -61,19 +61,23 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   check_config(config_, particles.size());
   set_wide_vectors(true);
   const std::size_t n = particles.size();
-  p_.resize(n);
   c_.resize(n);
+  grid_.build(config_.box, n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 r = particles[i].r;
     for (int k = 0; k < 3; ++k) {
       r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
       if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
+      c_[i].cc[k] = grid_.coordinate(k, r[k]);
     }
-    p_[i] = {r, particles[i].v, 0.0, 0, -1};
     c_[i].w = particles[i].w;
+    Particle rec;
+    rec.r = r;
+    rec.v = particles[i].v;
+    rec.id = static_cast<std::uint32_t>(i);
+    grid_.insert(rec, grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
   }
   ev_.assign(n, Pending{});
-  build_cells();
   queue_ = make_event_queue(config_.queue);
   tree_ = dynamic_cast<TournamentTreeQueue*>(queue_.get());
   queue_->reset(n + 1);
@@ -81,45 +85,30 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   schedule_phase_event();
 }
 
-void Engine::build_cells() {
-  const std::size_t n = p_.size();
-  grid_.build(config_.box);
-  for (auto& q : p_) q.cell = -1;
-  for (auto& c : c_) c.cc = {0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) c_[i].cc[k] = grid_.coordinate(k, p_[i].r[k]);
-    insert_in_cell(i, grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
-  }
-}
-
-void Engine::insert_in_cell(std::size_t i, int cell) {
-  grid_.insert(static_cast<std::int32_t>(i), cell);
-  p_[i].cell = cell;
-}
-
-void Engine::remove_from_cell(std::size_t i) { grid_.remove(static_cast<std::int32_t>(i), p_[i].cell); }
-
 double Engine::lees_edwards_offset() const { return le_.offset(now_); }
 
-Vec3 Engine::position(std::size_t i) const { return p_[i].r + p_[i].v * (now_ - p_[i].t); }
+Vec3 Engine::position(std::size_t i) const {
+  const Particle& q = grid_.of(i);
+  return q.r + q.v * (now_ - q.t);
+}
 
 Vec3 Engine::peculiar_velocity(std::size_t i) const {
-  Vec3 c = p_[i].v;
+  Vec3 c = grid_.of(i).v;
   c.x -= config_.shear * (position(i).y - 0.5 * config_.box.y);
   return c;
 }
 
 void Engine::relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const {
-  const Particle& a = p_[i];
-  const Particle& b = p_[j];
+  const Particle& a = grid_.of(i);
+  const Particle& b = grid_.of(j);
   dr = (a.r + a.v * (t - a.t)) - (b.r + b.v * (t - b.t));
   dv = a.v - b.v;
   le_.minimum_image(dr, &dv, [&] { return std::fmod(config_.shear * config_.box.y * t, config_.box.x); });
 }
 
 std::vector<Vec3> Engine::positions() const {
-  std::vector<Vec3> r(p_.size());
-  for (std::size_t i = 0; i < p_.size(); ++i) r[i] = position(i);
+  std::vector<Vec3> r(size());
+  for (std::size_t i = 0; i < size(); ++i) r[i] = position(i);
   return r;
 }
 
@@ -172,9 +161,11 @@ void Engine::for_each_neighbor(std::size_t i, F&& f) const {
       for (int a = 0; a < nx_count; ++a) {
         int nx = (first_x + a) % grid_.n(0);
         if (nx < 0) nx += grid_.n(0);
-        const std::int32_t* b = grid_.block(grid_.index(nx, ny, nz));
-        for (std::int32_t k = 1; k <= b[0]; ++k)
-          if (static_cast<std::size_t>(b[k]) != i) f(static_cast<std::size_t>(b[k]));
+        const int cell = grid_.index(nx, ny, nz);
+        for (int k = 0; k < grid_.count(cell); ++k) {
+          const std::size_t j = grid_.member(cell, k).id;
+          if (j != i) f(j);
+        }
       }
     }
   }
@@ -195,7 +186,7 @@ double Engine::offset_for_cells() const {
 // The next cell-face crossing of sphere i (its earliest event unless a
 // collision comes first).
 [[gnu::always_inline]] inline Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
-  const Particle& q = p_[i];
+  const Particle& q = grid_.of(i);
   Pending best;
   // Selects instead of branches (the signs of v are a coin toss for the
   // branch predictor); v = 0 never crosses.
@@ -228,7 +219,9 @@ double Engine::offset_for_cells() const {
   const double delta = sheared ? offset_for_cells() : 0.0;
   const double boundary_speed = le_.boundary_speed();
   const Vec3& L = config_.box;
-  const Vec3 ri = p_[i].r, vi = p_[i].v;
+  const Vec3 ri = grid_.of(i).r, vi = grid_.of(i).v;
+  const Particle* records = grid_.records();
+  const int log2k = grid_.capacity_log2();
   nb.ncell = 0;
   nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
   for (int dy = -1; dy <= 1; ++dy) {
@@ -256,8 +249,9 @@ double Engine::offset_for_cells() const {
           nb.base_y[cell] = ri.y - sy;
           nb.base_z[cell] = ri.z - z.shift;
           nb.vrel_x[cell] = vrelx;
-          nb.blocks[cell] = grid_.block(grid_.index(nx, ny, 0) + z.index_part);
-          __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
+          nb.cells[cell] = grid_.index(nx, ny, 0) + z.index_part;
+          // The first member of every cell requested before any is read.
+          __builtin_prefetch(records + (static_cast<std::size_t>(nb.cells[cell]) << log2k));
         }
       }
       continue;
@@ -274,18 +268,20 @@ double Engine::offset_for_cells() const {
         nb.base_y[cell] = ri.y - y.shift;
         nb.base_z[cell] = ri.z - z.shift;
         nb.vrel_x[cell] = vi.x;
-        nb.blocks[cell] = grid_.block(x.index_part + yz);
-        __builtin_prefetch(nb.blocks[cell]);  // all blocks requested before the first is read
+        nb.cells[cell] = x.index_part + yz;
+        __builtin_prefetch(records + (static_cast<std::size_t>(nb.cells[cell]) << log2k));
       }
     }
   }
 }
 
-// The members of the visited cells into one candidate array, with the index
-// of their cell; a fixed-length copy per cell, so no data-dependent branch.
-// Returns the number of candidates.
+// The slots of the visited cells' members into one candidate array, with
+// the index of their cell; a fixed-length write per cell (all of its slots,
+// the count only advancing the end), so no data-dependent branch. Returns
+// the number of candidates.
 [[gnu::always_inline]] inline std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
-  const std::size_t need = 30 * grid_.stride() + CellGrid::kGather;
+  const std::size_t slots = grid_.capacity();
+  const std::size_t need = 30 * slots + slots;
   if (cand_.size() < need) {
     cand_.resize(need);
     cand_cell_.resize(need);
@@ -296,18 +292,14 @@ double Engine::offset_for_cells() const {
   }
   std::uint32_t* cand = cand_.data();
   std::uint8_t* cand_cell = cand_cell_.data();
+  const std::uint8_t* count = grid_.counts();
+  const int log2k = grid_.capacity_log2();
   std::size_t m = 0;
   for (int cell = 0; cell < nb.ncell; ++cell) {
-    const std::int32_t* blk = nb.blocks[cell];
-    const auto count = static_cast<std::size_t>(blk[0]);
-    std::memcpy(cand + m, blk + 1, CellGrid::kGather * sizeof(std::uint32_t));
-    if (!nb.interior) std::memset(cand_cell + m, cell, CellGrid::kGather);
-    if (count > CellGrid::kGather) [[unlikely]]  // a crowded cell
-      for (std::size_t k = CellGrid::kGather; k < count; ++k) {
-        cand[m + k] = static_cast<std::uint32_t>(blk[1 + k]);
-        cand_cell[m + k] = static_cast<std::uint8_t>(cell);
-      }
-    m += count;
+    const auto first = static_cast<std::uint32_t>(nb.cells[cell]) << log2k;
+    for (std::uint32_t k = 0; k < slots; ++k) cand[m + k] = first + k;
+    if (!nb.interior) std::memset(cand_cell + m, cell, slots);
+    m += count[nb.cells[cell]];
   }
   return m;
 }
@@ -337,14 +329,14 @@ template <bool Interior, int W>
   const std::uint8_t* cand_cell = cand_cell_.data();
   // Large N: the candidates' records are scattered in memory; request them
   // all before the arithmetic so the misses overlap.
-  if (p_.size() > kPrefetchAbove)
+  const Particle* p = grid_.records();
+  if (size() > kPrefetchAbove)
     for (std::size_t k = 0; k < m; ++k) {
-      __builtin_prefetch(&p_[cand[k]]);  // one aligned line per record
+      __builtin_prefetch(p + cand[k]);  // one aligned line per record
     }
-  const Vec3 vi = p_[i].v;
-  const Vec3 ri = p_[i].r;
+  const Vec3 vi = grid_.of(i).v;
+  const Vec3 ri = grid_.of(i).r;
   const double now = now_;
-  const Particle* p = p_.data();
   // The per-cell base and x velocity; inside the box they are r_i and v_i,x
   // for every cell (the same numbers: r_i - 0 and v_i,x - 0), read once.
   const auto base_x = [&](std::uint8_t c) { return Interior ? ri.x : nb.base_x[c]; };
@@ -437,7 +429,7 @@ void Engine::set_wide_vectors(bool) { wide_ = false; }
 #endif
 
 // The exact prediction over the ns survivors, in candidate order: the
-// earliest contact before best_dt (lowered to it); returns its partner, or
+// earliest contact before best_dt (lowered to it); returns its slot, or
 // `none` when no survivor collides first.
 [[gnu::always_inline]] inline std::size_t Engine::nearest_collision(std::size_t ns, double& best_dt, std::size_t none) const {
   std::size_t partner = none;
@@ -466,11 +458,13 @@ void Engine::predict(std::size_t i) {
   visit_neighbour_cells(i, nb);
   const std::size_t m = gather_candidates(nb);
   const std::size_t ns = screen_candidates(i, nb, m, best_dt);
-  const std::size_t partner = nearest_collision(ns, best_dt, i);
-  if (partner != i) {
+  constexpr std::size_t none = ~std::size_t(0);
+  const std::size_t slot = nearest_collision(ns, best_dt, none);
+  if (slot != none) {
+    const Particle& partner = grid_.records()[slot];
     best.kind = EventKind::collision;
-    best.partner = static_cast<std::uint32_t>(partner);
-    best.partner_count = p_[partner].count;
+    best.partner = partner.id;
+    best.partner_count = partner.count;
   }
   best.time = now_ + best_dt;
   ev_[i] = best;
@@ -478,7 +472,7 @@ void Engine::predict(std::size_t i) {
 }
 
 void Engine::schedule_phase_event() {
-  const std::size_t slot = p_.size();
+  const std::size_t slot = size();
   if (config_.shear == 0.0) {
     queue_update(slot, kNever);
     return;
@@ -493,9 +487,10 @@ void Engine::process_phase_change() {
   std::vector<std::size_t> boundary;
   for (int row : {0, grid_.n(1) - 1})
     for (int x = 0; x < grid_.n(0); ++x)
-      for (int z = 0; z < grid_.n(2); ++z)
-        for (const std::int32_t *b = grid_.block(grid_.index(x, row, z)), *m = b + 1; m <= b + b[0]; ++m)
-          boundary.push_back(static_cast<std::size_t>(*m));
+      for (int z = 0; z < grid_.n(2); ++z) {
+        const int cell = grid_.index(x, row, z);
+        for (int k = 0; k < grid_.count(cell); ++k) boundary.push_back(grid_.member(cell, k).id);
+      }
   for (std::size_t i : boundary) {
     advance(i);
     predict(i);
@@ -505,7 +500,7 @@ void Engine::process_phase_change() {
 
 void Engine::process_crossing(std::size_t i) {
   advance(i);
-  Particle& q = p_[i];
+  Particle& q = grid_.of(i);
   const int axis = ev_[i].face / 2;
   const int dir = (ev_[i].face % 2) ? 1 : -1;
   auto& c = c_[i].cc;
@@ -522,15 +517,14 @@ void Engine::process_crossing(std::size_t i) {
       c[0] = grid_.coordinate(0, q.r.x);
     }
   }
-  remove_from_cell(i);
-  insert_in_cell(i, grid_.index(c[0], c[1], c[2]));
+  grid_.move(i, grid_.index(c[0], c[1], c[2]));
   ++crossings_;
   predict(i);
 }
 
 void Engine::process_collision(std::size_t i) {
   const std::size_t j = ev_[i].partner;
-  if (p_[j].count != ev_[i].partner_count) {  // j has collided since: re-predict
+  if (grid_.of(j).count != ev_[i].partner_count) {  // j has collided since: re-predict
     ++stale_;
     advance(i);
     predict(i);
@@ -561,14 +555,14 @@ void Engine::process_collision(std::size_t i) {
   const double energy_loss =
       0.25 * (norm2(dv) - norm2(dv_after)) +
       0.5 * kMomentOfInertia * (norm2(wi) + norm2(wj) - norm2(wi + dw) - norm2(wj + dw));
-  p_[i].v += J;
-  p_[j].v -= J;
+  grid_.of(i).v += J;
+  grid_.of(j).v -= J;
   wi += dw;
   wj += dw;
   for (std::size_t k : {i, j}) {
     c_[k].rapid = (now_ - c_[k].last < config_.collapse_interval) ? c_[k].rapid + 1 : 0;
     c_[k].last = now_;
-    ++p_[k].count;
+    ++grid_.of(k).count;
     if (c_[k].rapid >= config_.collapse_count && !collapsed_) {
       collapsed_ = true;
       collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
@@ -586,7 +580,7 @@ void Engine::process_collision(std::size_t i) {
 }
 
 bool Engine::run(std::uint64_t max_collisions, double t_stop) {
-  const std::size_t phase_slot = p_.size();
+  const std::size_t phase_slot = size();
   while (!collapsed_ && collisions_ < max_collisions) {
     const std::size_t slot = tree_ ? tree_->top_inline() : queue_->top();
     const double t = tree_ ? tree_->time_inline(slot) : queue_->time(slot);
@@ -613,89 +607,54 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
         predict(slot);
         break;
     }
-    if (renumber_every_ && collisions_ >= next_renumber_) {
-      renumber_by_cell();
-      next_renumber_ = (collisions_ / renumber_every_ + 1) * renumber_every_;
-    }
   }
   return !collapsed_;
 }
 
-void Engine::set_renumber_every(std::uint64_t collisions) {
-  renumber_every_ = collisions;
-  next_renumber_ = collisions ? (collisions_ / collisions + 1) * collisions : 0;
-}
-
-void Engine::renumber_by_cell() {
-  const std::size_t n = p_.size();
-  std::vector<std::uint32_t> order, inv(n);
-  order.reserve(n);
-  for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    const std::int32_t* b = grid_.block(static_cast<int>(c));
-    for (std::int32_t k = 1; k <= b[0]; ++k) order.push_back(static_cast<std::uint32_t>(b[k]));
-  }
-  if (order.size() != n) throw std::logic_error("renumber_by_cell: cell lists do not hold every particle");
-  for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
-  auto permute = [&](auto& v) {
-    std::remove_reference_t<decltype(v)> out(v.size());
-    for (std::size_t k = 0; k < n; ++k) out[k] = v[order[k]];
-    v.swap(out);
-  };
-  permute(p_);
-  permute(c_);
-  permute(ev_);
-  for (auto& e : ev_)
-    if (e.kind == EventKind::collision) e.partner = inv[e.partner];
-  for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    std::int32_t* b = grid_.block(static_cast<int>(c));
-    for (std::int32_t k = 1; k <= b[0]; ++k) b[k] = static_cast<std::int32_t>(inv[static_cast<std::size_t>(b[k])]);
-  }
-  const double phase_time = queue_->time(n);
-  queue_->reset(n + 1);
-  for (std::size_t i = 0; i < n; ++i) queue_update(i, ev_[i].time);
-  queue_update(n, phase_time);
-}
-
 ValidationReport Engine::validate_state(double overlap_tol, bool check_predictions) const {
   ValidationReport rep;
-  const std::size_t n = p_.size();
+  const std::size_t n = size();
   auto problem = [&](const std::string& s) {
     if (rep.problems.size() < 20) rep.problems.push_back(s);
   };
-  // Cell lists: every particle exactly once, in the list of its cell.
+  // Cells: every sphere's record exactly once, in its own slot.
   std::vector<int> seen(n, 0);
   for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    const std::int32_t* b = grid_.block(static_cast<int>(c));
-    if (b[0] < 0 || static_cast<std::size_t>(b[0]) >= grid_.stride()) {
+    const int cell = static_cast<int>(c);
+    if (static_cast<std::size_t>(grid_.count(cell)) > grid_.capacity()) {
       problem("cell " + std::to_string(c) + " has an invalid count");
       continue;
     }
-    for (std::int32_t k = 1; k <= b[0]; ++k) {
-      const std::int32_t j = b[k];
-      if (j < 0 || static_cast<std::size_t>(j) >= n) {
-        problem("cell " + std::to_string(c) + " lists an invalid particle");
+    for (int k = 0; k < grid_.count(cell); ++k) {
+      const std::size_t j = grid_.member(cell, k).id;
+      if (j >= n) {
+        problem("cell " + std::to_string(c) + " holds an invalid particle");
         continue;
       }
-      if (seen[j]++) problem("particle " + std::to_string(j) + " listed twice");
-      if (p_[j].cell != static_cast<int>(c)) problem("particle " + std::to_string(j) + " in the wrong cell list");
+      if (seen[j]++) problem("particle " + std::to_string(j) + " held twice");
+      if (grid_.slot(j) != (c << grid_.capacity_log2()) + static_cast<std::size_t>(k))
+        problem("particle " + std::to_string(j) + " is not where the grid says it is");
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (seen[i] != 1) problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cell lists");
+    if (seen[i] != 1 || grid_.slot(i) == CellGrid::kNone) {  // no record to check
+      problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cells");
+      continue;
+    }
     const Vec3 r = position(i);
     for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(r[k]) || !std::isfinite(p_[i].v[k]) || !std::isfinite(c_[i].w[k]))
+      if (!std::isfinite(r[k]) || !std::isfinite(velocity(i)[k]) || !std::isfinite(c_[i].w[k]))
         problem("particle " + std::to_string(i) + " has a non-finite state");
       const double lo = c_[i].cc[k] * grid_.width(k), hi = lo + grid_.width(k), slack = 1e-9 * config_.box[k];
       if (r[k] < lo - slack || r[k] > hi + slack)
         problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
                 " (" + schema::format_number(r[k]) + " not in [" + schema::format_number(lo) + ", " + schema::format_number(hi) + "])");
     }
-    if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != p_[i].cell)
+    if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != grid_.cell_of(i))
       problem("particle " + std::to_string(i) + " cell index inconsistent");
     if (queue_->time(i) != ev_[i].time) problem("queue time of particle " + std::to_string(i) + " differs from its event");
     if (ev_[i].time < now_) problem("particle " + std::to_string(i) + " has an event in the past");
-    if (p_[i].t > now_) problem("particle " + std::to_string(i) + " lives in the future");
+    if (grid_.of(i).t > now_) problem("particle " + std::to_string(i) + " lives in the future");
   }
   if (!check_predictions) {  // overlaps only, through the cell lists: O(N)
     for (std::size_t i = 0; i < n; ++i)

@@ -1,11 +1,12 @@
 // The engine's checkpoint: its whole state in the binary layout of format
 // version 1 (docs/ed.md), independent of the in-memory
-// layout — particles as StoredParticle, the cell blocks as the head-inserted
-// linked lists of that version — so a layout change never breaks a
+// layout — particles as StoredParticle, the cells' members as the
+// head-inserted linked lists of that version — so a layout change never breaks a
 // checkpoint. load() checks every index and finishes with validate_state.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "bagnold/ed/engine.hpp"
@@ -25,10 +26,11 @@ void Engine::save(BinaryWriter& out) const {
   std::vector<StoredParticle> stored;
   std::vector<std::uint32_t> collision_count;
   std::vector<std::int32_t> cell;
-  for (const auto& q : p_) {
+  for (std::size_t i = 0; i < size(); ++i) {
+    const Particle& q = grid_.of(i);
     stored.push_back({q.r, q.v, q.t});
     collision_count.push_back(q.count);
-    cell.push_back(q.cell);
+    cell.push_back(grid_.cell_of(i));
   }
   out.put_vector(stored);
   std::vector<Vec3> spin;
@@ -62,17 +64,17 @@ void Engine::save(BinaryWriter& out) const {
   out.put_vector(ev_kind);
   out.put_vector(ev_face);
   // Cell lists in the format of version 1 (head-inserted doubly linked
-  // lists): head = first member of the block, next = the member after it.
+  // lists): head = first member of the cell, next = the member after it.
   {
-    const std::size_t n = p_.size();
+    const std::size_t n = size();
     std::vector<std::int32_t> next(n, -1), prev(n, -1), head(grid_.cells(), -1);
     for (std::size_t c = 0; c < grid_.cells(); ++c) {
-      const std::int32_t* b = grid_.block(static_cast<int>(c));
-      const std::int32_t count = b[0];
-      if (count > 0) head[c] = b[1];
-      for (std::int32_t k = 1; k <= count; ++k) {
-        next[b[k]] = k < count ? b[k + 1] : -1;
-        prev[b[k]] = k > 1 ? b[k - 1] : -1;
+      const int members = grid_.count(static_cast<int>(c));
+      auto id = [&](int k) { return static_cast<std::int32_t>(grid_.member(static_cast<int>(c), k).id); };
+      if (members > 0) head[c] = id(0);
+      for (int k = 0; k < members; ++k) {
+        next[id(k)] = k + 1 < members ? id(k + 1) : -1;
+        prev[id(k)] = k > 0 ? id(k - 1) : -1;
       }
     }
     out.put_vector(cell);
@@ -135,16 +137,14 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
                         ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
                         ev_face.size(), cell_of.size(), next.size(), prev.size(), cell_coords.size()})
     if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
-  e->p_.resize(n);
   e->c_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    e->p_[i] = {stored[i].r, stored[i].v, stored[i].t, count[i], cell_of[i]};
     e->c_[i].w = spin[i];
     e->c_[i].last = last_collision[i];
     e->c_[i].rapid = rapid[i];
     e->c_[i].cc = cell_coords[i];
   }
-  e->grid_.build(c.box);
+  e->grid_.build(c.box, n);
   if (head.size() != static_cast<std::size_t>(e->grid_.n(0)) * e->grid_.n(1) * e->grid_.n(2))
     throw CheckpointError("checkpoint cell grid does not match its box");
   e->ev_.resize(n);
@@ -176,8 +176,20 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
         listed[j] = 1;
         members.push_back(j);
       }
-      for (auto m = members.rbegin(); m != members.rend(); ++m)
-        e->insert_in_cell(static_cast<std::size_t>(*m), static_cast<int>(cell));
+      for (auto m = members.rbegin(); m != members.rend(); ++m) {
+        const auto j = static_cast<std::size_t>(*m);
+        Particle rec;
+        rec.r = stored[j].r;
+        rec.v = stored[j].v;
+        rec.t = stored[j].t;
+        rec.count = count[j];
+        rec.id = static_cast<std::uint32_t>(j);
+        try {
+          e->grid_.insert(rec, static_cast<int>(cell));
+        } catch (const std::length_error&) {
+          throw CheckpointError("checkpoint cell lists are corrupt (more than 128 spheres in one cell)");
+        }
+      }
     }
     for (std::size_t i = 0; i < n; ++i)
       if (!listed[i]) throw CheckpointError("checkpoint cell lists are corrupt");

@@ -278,34 +278,3 @@ TEST(EngineSeparation, BatchMinimumImageIsBitwiseEqualToSeparation) {
   EXPECT_EQ(mismatches, 0u);
   EXPECT_TRUE(e->validate_state().ok());
 }
-
-// Renumbering the spheres cell by cell (locality under shear) changes only
-// their numbering: the same events at the same times, so after 1e5 sheared
-// collisions with a renumbering every 2000 the time is bitwise the same and
-// the set of positions (sorted) equal, and the invariants hold (the
-// renumbered state also passes the all-pairs prediction check).
-TEST(EngineRenumber, RenumberingByCellKeepsTheTrajectory) {
-  auto a = make_engine(500, 0.55, 0.9, 0.9, 1.0, 9);
-  auto b = make_engine(500, 0.55, 0.9, 0.9, 1.0, 9);
-  b->set_renumber_every(2000);
-  a->run(100000);
-  b->run(100000);
-  EXPECT_EQ(a->time(), b->time());
-  EXPECT_EQ(a->events(), b->events());
-  auto sorted = [](const ed::Engine& e) {
-    std::vector<std::array<double, 3>> r;
-    for (std::size_t i = 0; i < e.size(); ++i) {
-      const Vec3 p = e.position(i);
-      r.push_back({p.x, p.y, p.z});
-    }
-    std::sort(r.begin(), r.end());
-    return r;
-  };
-  EXPECT_EQ(sorted(*a), sorted(*b));
-  const auto rep = b->validate_state(1e-9, true);
-  EXPECT_TRUE(rep.ok()) << rep.describe();
-  // The numbering did change (cell order after shear differs from the start).
-  bool moved = false;
-  for (std::size_t i = 0; i < a->size() && !moved; ++i) moved = a->position(i).x != b->position(i).x;
-  EXPECT_TRUE(moved);
-}

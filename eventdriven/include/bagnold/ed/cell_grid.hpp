@@ -1,40 +1,59 @@
 #pragma once
 // The engine's cell grid: a box divided into n_x x n_y x n_z cells of side
-// >= d, each a fixed-stride block [count, member, member, ...] of ints on
-// aligned half lines (no pointer chasing; docs/ed.md, "Cells"). A block
-// holds its members newest first, the order a head-inserted linked list
-// would have, which fixes the order in which a prediction meets them (and so
-// the event sequence, exact ties included). z is the fastest index.
+// >= d that holds the spheres' hot records themselves, cell by cell. Each
+// cell owns a fixed run of `capacity()` aligned 64-byte slots, its members
+// in the first `count(cell)` of them, newest first (the order a
+// head-inserted linked list would have, which fixes the order in which a
+// prediction meets them, and so the event sequence, exact ties included).
+// z is the fastest cell index.
 //
-// The grid knows cells and members only; which particle is in which cell,
-// and the Lees–Edwards neighbourhood of a cell, are the engine's.
+// Why the records live in their cells (docs/performance.md, sixth round): a
+// prediction reads the records of the ~28 spheres in the 27 cells around
+// it. Stored by cell, those are the first slots of 27 runs whose addresses
+// follow from the cell indices alone, so all of them can be requested at
+// once; stored by sphere, the grid would first have to be read for the
+// members' numbers (one more memory line per cell, and one more round trip
+// before the records can be requested).
+//
+// The grid knows cells, records and where each sphere's record is; the
+// Lees–Edwards neighbourhood of a cell is the engine's.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
-#include "bagnold/ed/cache_line.hpp"
 #include "bagnold/ed/vec3.hpp"
 
 namespace bagnold::ed {
 
+// What a prediction reads of every candidate (r, v at its own time t) and
+// what the stale test reads of a partner (its collision count), with the
+// sphere's number: one aligned cache line.
+struct alignas(64) SphereRecord {
+  Vec3 r, v;
+  double t = 0.0;
+  std::uint32_t count = 0;  // collisions of this sphere
+  std::uint32_t id = 0;     // the sphere's number
+};
+static_assert(sizeof(SphereRecord) == 64, "one cache line per sphere");
+
 class CellGrid {
  public:
-  // Members a prediction copies from every block without looking at the
-  // count (a fixed-length, branch-free copy); the storage ends with this
-  // many ints of slack so the copy of the last block stays inside it.
-  static constexpr std::size_t kGather = 8;
-
   // The most cells of side >= 1 that fit along each edge of the box, all
-  // empty, blocks of 8 ints (count + 7 members: half a line).
-  void build(const Vec3& box) {
+  // empty, room for `spheres` records (4 slots per cell to start: the grid
+  // grows when a cell is full).
+  void build(const Vec3& box, std::size_t spheres) {
     for (int k = 0; k < 3; ++k) {
       n_[k] = std::max(1, static_cast<int>(std::floor(box[k])));
       width_[k] = box[k] / n_[k];
     }
     cells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
-    allocate(8);
+    count_.assign(cells_, 0);
+    slot_.assign(spheres, kNone);
+    shift_ = 2;
+    records_.assign(cells_ << shift_, SphereRecord{});
     const int stride_of[3] = {n_[1] * n_[2], n_[2], 1};
     for (int k = 0; k < 3; ++k) {
       wrap_[k].clear();
@@ -60,61 +79,85 @@ class CellGrid {
   int n(int axis) const { return n_[axis]; }
   double width(int axis) const { return width_[axis]; }
   std::size_t cells() const { return cells_; }
-  std::size_t stride() const { return stride_; }  // ints per block (>= members + 1)
+  std::size_t spheres() const { return slot_.size(); }
   int index(int cx, int cy, int cz) const { return (cx * n_[1] + cy) * n_[2] + cz; }
   // The cell coordinate of x along axis (clamped into the grid).
   int coordinate(int axis, double x) const {
     return std::clamp(static_cast<int>(std::floor(x / width_[axis])), 0, n_[axis] - 1);
   }
 
-  std::int32_t* block(int cell) {
-    return cache_line_aligned(data_.data()) + static_cast<std::size_t>(cell) * stride_;
+  // Slots per cell (a power of two); the first slot of a cell is cell << log2.
+  std::size_t capacity() const { return std::size_t(1) << shift_; }
+  int capacity_log2() const { return shift_; }
+  int count(int cell) const { return count_[static_cast<std::size_t>(cell)]; }
+  const std::uint8_t* counts() const { return count_.data(); }
+  // All slots, cell by cell; the members of cell c are
+  // records()[(c << capacity_log2()) + k] for k < count(c).
+  SphereRecord* records() { return records_.data(); }
+  const SphereRecord* records() const { return records_.data(); }
+  const SphereRecord& member(int cell, int k) const { return records_[(static_cast<std::size_t>(cell) << shift_) + k]; }
+
+  // Sphere i's record, its slot and its cell.
+  SphereRecord& of(std::size_t i) { return records_[slot_[i]]; }
+  const SphereRecord& of(std::size_t i) const { return records_[slot_[i]]; }
+  std::uint32_t slot(std::size_t i) const { return slot_[i]; }
+  int cell_of(std::size_t i) const { return static_cast<int>(slot_[i] >> shift_); }
+  bool placed(std::size_t i) const { return slot_[i] != kNone; }
+
+  // The record at the front of the cell (the members after it move one slot
+  // on; the grid grows when the cell is full: rare, and deterministic).
+  void insert(const SphereRecord& rec, int cell) {
+    if (count_[static_cast<std::size_t>(cell)] == capacity()) grow();
+    const std::size_t first = static_cast<std::size_t>(cell) << shift_;
+    for (std::size_t k = first + count_[static_cast<std::size_t>(cell)]; k > first; --k) {
+      records_[k] = records_[k - 1];
+      slot_[records_[k].id] = static_cast<std::uint32_t>(k);
+    }
+    records_[first] = rec;
+    slot_[rec.id] = static_cast<std::uint32_t>(first);
+    ++count_[static_cast<std::size_t>(cell)];
   }
-  const std::int32_t* block(int cell) const {
-    return cache_line_aligned(data_.data()) + static_cast<std::size_t>(cell) * stride_;
+  // Sphere i's record out of its cell (the others keep their order), moved
+  // to the front of `cell`.
+  void move(std::size_t i, int cell) {
+    const SphereRecord rec = of(i);
+    remove(i);
+    insert(rec, cell);
+  }
+  void remove(std::size_t i) {
+    const std::size_t s = slot_[i];
+    const std::size_t c = s >> shift_;
+    const std::size_t end = (c << shift_) + count_[c];
+    for (std::size_t k = s; k + 1 < end; ++k) {
+      records_[k] = records_[k + 1];
+      slot_[records_[k].id] = static_cast<std::uint32_t>(k);
+    }
+    --count_[c];
+    slot_[i] = kNone;
   }
 
-  // Member i at the front of the cell's block (the block grows when full:
-  // rare, and deterministic).
-  void insert(std::int32_t i, int cell) {
-    std::int32_t* b = block(cell);
-    if (static_cast<std::size_t>(b[0]) + 1 >= stride_) {
-      grow();
-      b = block(cell);
-    }
-    for (std::int32_t k = b[0]; k >= 1; --k) b[k + 1] = b[k];
-    b[1] = i;
-    ++b[0];
-  }
-  // Member i out of the cell's block, the others keeping their order.
-  void remove(std::int32_t i, int cell) {
-    std::int32_t* b = block(cell);
-    const std::int32_t count = b[0];
-    std::int32_t k = 0;
-    while (k < count && b[1 + k] != i) ++k;
-    for (; k + 1 < count; ++k) b[1 + k] = b[2 + k];
-    if (count > 0) --b[0];
-  }
+  static constexpr std::uint32_t kNone = ~std::uint32_t(0);
 
  private:
-  // Over-allocated by a line (so the blocks start on a 64-byte boundary and
-  // a block of 8 ints never straddles two lines) and by kGather ints.
-  void allocate(std::size_t stride) {
-    stride_ = stride;
-    data_.assign(cells_ * stride_ + 16 + kGather, 0);
-  }
+  // Twice the slots per cell, every member keeping its place in its cell.
   void grow() {
-    const std::size_t old_stride = stride_;
-    std::vector<std::int32_t> old;
-    old.swap(data_);
-    const std::int32_t* from = cache_line_aligned(old.data());
-    allocate(2 * old_stride);
+    if (shift_ >= 7) throw std::length_error("cell grid: more than 128 spheres in one cell");
+    std::vector<SphereRecord> old(cells_ << (shift_ + 1));
+    old.swap(records_);
+    const int old_shift = shift_++;
     for (std::size_t c = 0; c < cells_; ++c)
-      std::copy(from + c * old_stride, from + (c + 1) * old_stride, block(static_cast<int>(c)));
+      for (std::size_t k = 0; k < count_[c]; ++k) {
+        const std::size_t s = (c << shift_) + k;
+        records_[s] = old[(c << old_shift) + k];
+        slot_[records_[s].id] = static_cast<std::uint32_t>(s);
+      }
   }
 
-  std::vector<std::int32_t> data_;
-  std::size_t stride_ = 0, cells_ = 0;
+  std::vector<SphereRecord> records_;
+  std::vector<std::uint8_t> count_;
+  std::vector<std::uint32_t> slot_;  // sphere -> slot
+  std::size_t cells_ = 0;
+  int shift_ = 2;
   int n_[3] = {0, 0, 0};
   Vec3 width_;
   std::vector<Wrapped> wrap_[3];

@@ -15,11 +15,11 @@
 //   detected by that count and triggers a re-prediction;
 // - a tournament tree over the particles' event times (+1 global slot for the
 //   Lees–Edwards cell-phase change);
-// - cells of side >= d, each a fixed-stride block [count, members...] (one
-//   or two cache lines, no pointer chasing; the members keep the order a
-//   head-inserted linked list would have); across the sheared boundary
-//   four cells in x are neighbours, valid until the offset has moved by one
-//   cell width, which is the global "phase" event.
+// - cells of side >= d that hold the spheres' hot records themselves (a
+//   fixed run of 64-byte slots per cell, members newest first: the order a
+//   head-inserted linked list would have; cell_grid.hpp says why); across
+//   the sheared boundary four cells in x are neighbours, valid until the
+//   offset has moved by one cell width, which is the global "phase" event.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +28,6 @@
 #include <vector>
 
 #include "bagnold/ed/binary_io.hpp"
-#include "bagnold/ed/cache_line.hpp"
 #include "bagnold/ed/cell_grid.hpp"
 #include "bagnold/ed/collision_rule.hpp"
 #include "bagnold/ed/event_queue.hpp"
@@ -83,10 +82,10 @@ class Engine {
   bool run(std::uint64_t max_collisions, double t_stop = kNever);
 
   // Current state, computed without modifying the lazy store.
-  std::size_t size() const { return p_.size(); }
+  std::size_t size() const { return grid_.spheres(); }
   double time() const { return now_; }
   Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
-  Vec3 velocity(std::size_t i) const { return p_[i].v; }
+  Vec3 velocity(std::size_t i) const { return grid_.of(i).v; }
   Vec3 spin(std::size_t i) const { return c_[i].w; }
   Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
   // r_i - r_j at time(), with the Lees–Edwards minimum image.
@@ -125,34 +124,15 @@ class Engine {
   void save(BinaryWriter& w) const;
   static std::unique_ptr<Engine> load(BinaryReader& r);
 
-  // Memory locality under shear: renumber the spheres cell by cell (the order
-  // of the cell lists) whenever the collision count passes a multiple of
-  // `collisions` (0 = never, the default). Shear scrambles the initial
-  // cell-ordered numbering in x within a strain of ~0.1 (docs/performance.md,
-  // renumbering). Only the numbering changes: positions, velocities, events and
-  // times are permuted with it, so the physics is the same (bitwise, except
-  // for the order of exact ties in the queue). Not stored in checkpoints: the
-  // caller sets it again after load(); the schedule follows the collision count.
-  void set_renumber_every(std::uint64_t collisions);
-
   // Candidates screened four at a time (AVX2) where the CPU has it, else two
   // (SSE2): the same numbers either way (tests/ed compares the two). On by
   // default; off forces the narrow vectors.
   void set_wide_vectors(bool on);
   bool wide_vectors() const { return wide_; }
-  void renumber_by_cell();
 
  private:
-  // The hot record, one aligned 64-byte cache line: what a prediction reads
-  // of every candidate (r, v, t) and what the stale test reads of the
-  // partner (count), plus the particle's cell (updated on every crossing).
-  struct alignas(64) Particle {
-    Vec3 r, v;
-    double t;
-    std::uint32_t count;  // collisions of this particle
-    std::int32_t cell;    // index of its cell
-  };
-  static_assert(sizeof(Particle) == 64, "one cache line per particle");
+  // The hot record of a sphere, stored in its cell (cell_grid.hpp).
+  using Particle = SphereRecord;
   // The checkpoint layout of a particle (format version 1; independent of Particle).
   struct StoredParticle {
     Vec3 r, v;
@@ -174,10 +154,8 @@ class Engine {
     else
       queue_->update(slot, t);
   }
-  void insert_in_cell(std::size_t i, int cell);
-  void remove_from_cell(std::size_t i);
   void advance(std::size_t i) {
-    Particle& q = p_[i];
+    Particle& q = grid_.of(i);
     q.r += q.v * (now_ - q.t);
     q.t = now_;
   }
@@ -186,10 +164,10 @@ class Engine {
   void for_each_neighbor(std::size_t i, F&& f) const;
   void predict(std::size_t i);
   // The steps of predict(), in order (engine.cpp says what each does).
-  // Per visited cell: base = r_i - S, v_i,x - sv, and its member block.
+  // Per visited cell: base = r_i - S, v_i,x - sv, and its index.
   struct Neighbourhood {
     double base_x[30], base_y[30], base_z[30], vrel_x[30];
-    const std::int32_t* blocks[30];
+    int cells[30];
     int ncell = 0;
     // Every visited cell inside the box (no image shift, no boundary speed):
     // each base is r_i and each relative x velocity v_i,x.
@@ -211,7 +189,6 @@ class Engine {
   void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
 
   EngineConfig config_;
-  std::vector<Particle> p_;
   // The rest of a particle's state in one aligned line: the spin and the
   // collapse counters (read in its collisions) and its cell coordinates
   // (read by each of its own predictions).
@@ -226,15 +203,14 @@ class Engine {
   CellGrid grid_;
   std::unique_ptr<EventQueue> queue_;
   TournamentTreeQueue* tree_ = nullptr;  // queue_ when it is the tree (direct, inlined calls)
-  // Scratch of predict() (not state): gathered candidates and the survivors
-  // of the branch-free first test.
+  // Scratch of predict() (not state): the gathered candidates' slots and the
+  // survivors of the branch-free first test.
   static constexpr std::size_t kPrefetchAbove = 16384;  // particles (data beyond L2)
   std::vector<std::uint32_t> cand_, surv_j_;
   std::vector<std::uint8_t> cand_cell_;
   std::vector<double> surv_bb_, surv_c_, surv_v2_;
   std::vector<CollisionObserver*> observers_;
 
-  std::uint64_t renumber_every_ = 0, next_renumber_ = 0;
   double now_ = 0.0;
   std::int64_t phase_count_ = 0;  // cell widths the LE offset has moved
   std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
