@@ -221,7 +221,6 @@ double Engine::offset_for_cells() const {
   const Vec3& L = config_.box;
   const Vec3 ri = grid_.of(i).r, vi = grid_.of(i).v;
   const Particle* records = grid_.records();
-  const int log2k = grid_.capacity_log2();
   nb.ncell = 0;
   nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
   for (int dy = -1; dy <= 1; ++dy) {
@@ -251,7 +250,7 @@ double Engine::offset_for_cells() const {
           nb.vrel_x[cell] = vrelx;
           nb.cells[cell] = grid_.index(nx, ny, 0) + z.index_part;
           // The first member of every cell requested before any is read.
-          __builtin_prefetch(records + (static_cast<std::size_t>(nb.cells[cell]) << log2k));
+          __builtin_prefetch(records + nb.cells[cell]);
         }
       }
       continue;
@@ -269,19 +268,21 @@ double Engine::offset_for_cells() const {
         nb.base_z[cell] = ri.z - z.shift;
         nb.vrel_x[cell] = vi.x;
         nb.cells[cell] = x.index_part + yz;
-        __builtin_prefetch(records + (static_cast<std::size_t>(nb.cells[cell]) << log2k));
+        __builtin_prefetch(records + nb.cells[cell]);
       }
     }
   }
 }
 
 // The slots of the visited cells' members into one candidate array, with
-// the index of their cell; a fixed-length write per cell (all of its slots,
-// the count only advancing the end), so no data-dependent branch. Returns
-// the number of candidates.
+// the index of their cell: a fixed-length write per cell (eight slots in one
+// vector store, the count only advancing the end), so no data-dependent
+// branch; a generic loop if a cell ever needs more than eight. Returns the
+// number of candidates.
 [[gnu::always_inline]] inline std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
+  constexpr std::size_t kFixed = 8;
   const std::size_t slots = grid_.capacity();
-  const std::size_t need = 30 * slots + slots;
+  const std::size_t need = 30 * std::max(slots, kFixed) + kFixed;
   if (cand_.size() < need) {
     cand_.resize(need);
     cand_cell_.resize(need);
@@ -293,12 +294,28 @@ double Engine::offset_for_cells() const {
   std::uint32_t* cand = cand_.data();
   std::uint8_t* cand_cell = cand_cell_.data();
   const std::uint8_t* count = grid_.counts();
-  const int log2k = grid_.capacity_log2();
+  const auto plane = static_cast<std::uint32_t>(grid_.cells());
   std::size_t m = 0;
+  if (slots <= kFixed) [[likely]] {
+    typedef std::uint32_t Slots __attribute__((vector_size(4 * kFixed)));
+    const Slots offset = Slots{0, 1, 2, 3, 4, 5, 6, 7} * plane;
+    for (int cell = 0; cell < nb.ncell; ++cell) {
+      const Slots members = offset + static_cast<std::uint32_t>(nb.cells[cell]);
+      std::memcpy(cand + m, &members, sizeof members);
+      if (!nb.interior) {
+        const std::uint64_t tag = 0x0101010101010101ull * static_cast<std::uint64_t>(cell);
+        std::memcpy(cand_cell + m, &tag, sizeof tag);
+      }
+      m += count[nb.cells[cell]];
+    }
+    return m;
+  }
   for (int cell = 0; cell < nb.ncell; ++cell) {
-    const auto first = static_cast<std::uint32_t>(nb.cells[cell]) << log2k;
-    for (std::uint32_t k = 0; k < slots; ++k) cand[m + k] = first + k;
-    if (!nb.interior) std::memset(cand_cell + m, cell, slots);
+    const auto first = static_cast<std::uint32_t>(nb.cells[cell]);
+    for (std::uint32_t k = 0; k < slots; ++k) {
+      cand[m + k] = first + k * plane;
+      cand_cell[m + k] = static_cast<std::uint8_t>(cell);
+    }
     m += count[nb.cells[cell]];
   }
   return m;
@@ -632,7 +649,7 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
         continue;
       }
       if (seen[j]++) problem("particle " + std::to_string(j) + " held twice");
-      if (grid_.slot(j) != (c << grid_.capacity_log2()) + static_cast<std::size_t>(k))
+      if (grid_.slot(j) != static_cast<std::size_t>(k) * grid_.cells() + c || grid_.cell_of(j) != cell)
         problem("particle " + std::to_string(j) + " is not where the grid says it is");
     }
   }

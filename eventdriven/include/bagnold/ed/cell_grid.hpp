@@ -1,19 +1,22 @@
 #pragma once
 // The engine's cell grid: a box divided into n_x x n_y x n_z cells of side
-// >= d that holds the spheres' hot records themselves, cell by cell. Each
-// cell owns a fixed run of `capacity()` aligned 64-byte slots, its members
-// in the first `count(cell)` of them, newest first (the order a
-// head-inserted linked list would have, which fixes the order in which a
-// prediction meets them, and so the event sequence, exact ties included).
-// z is the fastest cell index.
+// >= d that holds the spheres' hot records themselves. The records are kept
+// in planes: plane k holds the k-th member of every cell, cell by cell, so
+// the first members of neighbouring cells are neighbouring lines in memory
+// (the three cells of a z column are three consecutive lines). A cell's
+// members are newest first (the order a head-inserted linked list would
+// have, which fixes the order in which a prediction meets them, and so the
+// event sequence, exact ties included). z is the fastest cell index.
 //
 // Why the records live in their cells (docs/performance.md, sixth round): a
 // prediction reads the records of the ~28 spheres in the 27 cells around
-// it. Stored by cell, those are the first slots of 27 runs whose addresses
-// follow from the cell indices alone, so all of them can be requested at
-// once; stored by sphere, the grid would first have to be read for the
-// members' numbers (one more memory line per cell, and one more round trip
-// before the records can be requested).
+// it. Stored by cell, their addresses follow from the cell indices alone,
+// so all of them can be requested at once; stored by sphere, the grid would
+// first have to be read for the members' numbers (one more memory line per
+// cell, and one more round trip before the records can be requested). Why
+// planes and not a run of slots per cell: runs of a power-of-two number of
+// lines put every cell's first member into the same few cache sets, and a
+// cache then holds a fraction of the records it could.
 //
 // The grid knows cells, records and where each sphere's record is; the
 // Lees–Edwards neighbourhood of a cell is the engine's.
@@ -42,8 +45,8 @@ static_assert(sizeof(SphereRecord) == 64, "one cache line per sphere");
 class CellGrid {
  public:
   // The most cells of side >= 1 that fit along each edge of the box, all
-  // empty, room for `spheres` records (4 slots per cell to start: the grid
-  // grows when a cell is full).
+  // empty, room for `spheres` records (two planes to start: the grid gains
+  // a plane whenever a cell is full).
   void build(const Vec3& box, std::size_t spheres) {
     for (int k = 0; k < 3; ++k) {
       n_[k] = std::max(1, static_cast<int>(std::floor(box[k])));
@@ -52,8 +55,10 @@ class CellGrid {
     cells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
     count_.assign(cells_, 0);
     slot_.assign(spheres, kNone);
-    shift_ = 2;
-    records_.assign(cells_ << shift_, SphereRecord{});
+    cell_.assign(spheres, -1);
+    planes_ = 0;
+    records_.clear();
+    for (int k = 0; k < 2; ++k) add_plane();
     const int stride_of[3] = {n_[1] * n_[2], n_[2], 1};
     for (int k = 0; k < 3; ++k) {
       wrap_[k].clear();
@@ -86,78 +91,72 @@ class CellGrid {
     return std::clamp(static_cast<int>(std::floor(x / width_[axis])), 0, n_[axis] - 1);
   }
 
-  // Slots per cell (a power of two); the first slot of a cell is cell << log2.
-  std::size_t capacity() const { return std::size_t(1) << shift_; }
-  int capacity_log2() const { return shift_; }
+  // Members a cell can hold (the number of planes).
+  std::size_t capacity() const { return planes_; }
   int count(int cell) const { return count_[static_cast<std::size_t>(cell)]; }
   const std::uint8_t* counts() const { return count_.data(); }
-  // All slots, cell by cell; the members of cell c are
-  // records()[(c << capacity_log2()) + k] for k < count(c).
+  // All slots, plane by plane: member k of cell c is records()[k * cells() + c],
+  // for k < count(c).
   SphereRecord* records() { return records_.data(); }
   const SphereRecord* records() const { return records_.data(); }
-  const SphereRecord& member(int cell, int k) const { return records_[(static_cast<std::size_t>(cell) << shift_) + k]; }
+  const SphereRecord& member(int cell, int k) const { return records_[k * cells_ + static_cast<std::size_t>(cell)]; }
 
   // Sphere i's record, its slot and its cell.
   SphereRecord& of(std::size_t i) { return records_[slot_[i]]; }
   const SphereRecord& of(std::size_t i) const { return records_[slot_[i]]; }
   std::uint32_t slot(std::size_t i) const { return slot_[i]; }
-  int cell_of(std::size_t i) const { return static_cast<int>(slot_[i] >> shift_); }
-  bool placed(std::size_t i) const { return slot_[i] != kNone; }
+  int cell_of(std::size_t i) const { return cell_[i]; }
 
   // The record at the front of the cell (the members after it move one slot
-  // on; the grid grows when the cell is full: rare, and deterministic).
+  // on; the grid gains a plane when the cell is full: rare, and
+  // deterministic; no record moves then).
   void insert(const SphereRecord& rec, int cell) {
-    if (count_[static_cast<std::size_t>(cell)] == capacity()) grow();
-    const std::size_t first = static_cast<std::size_t>(cell) << shift_;
-    for (std::size_t k = first + count_[static_cast<std::size_t>(cell)]; k > first; --k) {
-      records_[k] = records_[k - 1];
-      slot_[records_[k].id] = static_cast<std::uint32_t>(k);
+    const auto c = static_cast<std::size_t>(cell);
+    if (count_[c] == planes_) add_plane();
+    for (std::size_t k = count_[c]; k > 0; --k) {
+      records_[k * cells_ + c] = records_[(k - 1) * cells_ + c];
+      slot_[records_[k * cells_ + c].id] = static_cast<std::uint32_t>(k * cells_ + c);
     }
-    records_[first] = rec;
-    slot_[rec.id] = static_cast<std::uint32_t>(first);
-    ++count_[static_cast<std::size_t>(cell)];
+    records_[c] = rec;
+    slot_[rec.id] = static_cast<std::uint32_t>(c);
+    cell_[rec.id] = cell;
+    ++count_[c];
   }
-  // Sphere i's record out of its cell (the others keep their order), moved
-  // to the front of `cell`.
+  // Sphere i's record out of its cell (the others keep their order).
+  void remove(std::size_t i) {
+    const auto c = static_cast<std::size_t>(cell_[i]);
+    for (std::size_t k = slot_[i] / cells_; k + 1 < count_[c]; ++k) {
+      records_[k * cells_ + c] = records_[(k + 1) * cells_ + c];
+      slot_[records_[k * cells_ + c].id] = static_cast<std::uint32_t>(k * cells_ + c);
+    }
+    --count_[c];
+    slot_[i] = kNone;
+    cell_[i] = -1;
+  }
+  // Sphere i's record moved to the front of `cell`.
   void move(std::size_t i, int cell) {
     const SphereRecord rec = of(i);
     remove(i);
     insert(rec, cell);
   }
-  void remove(std::size_t i) {
-    const std::size_t s = slot_[i];
-    const std::size_t c = s >> shift_;
-    const std::size_t end = (c << shift_) + count_[c];
-    for (std::size_t k = s; k + 1 < end; ++k) {
-      records_[k] = records_[k + 1];
-      slot_[records_[k].id] = static_cast<std::uint32_t>(k);
-    }
-    --count_[c];
-    slot_[i] = kNone;
-  }
 
   static constexpr std::uint32_t kNone = ~std::uint32_t(0);
 
  private:
-  // Twice the slots per cell, every member keeping its place in its cell.
-  void grow() {
-    if (shift_ >= 7) throw std::length_error("cell grid: more than 128 spheres in one cell");
-    std::vector<SphereRecord> old(cells_ << (shift_ + 1));
-    old.swap(records_);
-    const int old_shift = shift_++;
-    for (std::size_t c = 0; c < cells_; ++c)
-      for (std::size_t k = 0; k < count_[c]; ++k) {
-        const std::size_t s = (c << shift_) + k;
-        records_[s] = old[(c << old_shift) + k];
-        slot_[records_[s].id] = static_cast<std::uint32_t>(s);
-      }
+  void add_plane() {
+    // A cell of side < 2 d holds fewer than 27 non-overlapping spheres; the
+    // counts are bytes, and the slots 32-bit numbers.
+    if (planes_ >= 255 || (planes_ + 1) * cells_ >= kNone)
+      throw std::length_error("cell grid: too many spheres in one cell, or too many cells");
+    records_.resize((planes_ + 1) * cells_);
+    ++planes_;
   }
 
   std::vector<SphereRecord> records_;
   std::vector<std::uint8_t> count_;
   std::vector<std::uint32_t> slot_;  // sphere -> slot
-  std::size_t cells_ = 0;
-  int shift_ = 2;
+  std::vector<std::int32_t> cell_;   // sphere -> cell
+  std::size_t cells_ = 0, planes_ = 0;
   int n_[3] = {0, 0, 0};
   Vec3 width_;
   std::vector<Wrapped> wrap_[3];
