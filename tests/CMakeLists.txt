@@ -47,7 +47,7 @@ bagnold_add_gtest(theory_tests
 # Event-driven engine (eventdriven/): collision rule, queue, invariants and
 # physics against the literature. Whole suite ~2-3 min on 2 cores (Release).
 bagnold_add_gtest(ed_tests
-  SOURCES ed/test_collision_rule.cpp ed/test_event_queue.cpp ed/test_engine.cpp
+  SOURCES ed/test_collision_rule.cpp ed/test_event_queue.cpp ed/test_cell_grid.cpp ed/test_engine.cpp
           ed/test_equilibrium.cpp ed/test_cooling.cpp ed/test_shear.cpp ed/test_checkpoint.cpp
           ed/test_measurements.cpp ed/test_extremes.cpp ed/test_cooling_run.cpp
   LIBS bagnold::ed

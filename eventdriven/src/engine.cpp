@@ -468,24 +468,33 @@ void Engine::set_wide_vectors(bool) { wide_ = false; }
   return partner;
 }
 
-void Engine::predict(std::size_t i) {
-  double best_dt = kNever;
-  Pending best = crossing_event(i, best_dt);
-  Neighbourhood nb;
-  visit_neighbour_cells(i, nb);
-  const std::size_t m = gather_candidates(nb);
-  const std::size_t ns = screen_candidates(i, nb, m, best_dt);
+[[gnu::always_inline]] inline void Engine::start_prediction(std::size_t i, Prediction& p) const {
+  p.best_dt = kNever;
+  p.best = crossing_event(i, p.best_dt);
+  visit_neighbour_cells(i, p.nb);
+}
+
+[[gnu::always_inline]] inline void Engine::finish_prediction(std::size_t i, Prediction& p) {
+  const std::size_t m = gather_candidates(p.nb);
+  const std::size_t ns = screen_candidates(i, p.nb, m, p.best_dt);
   constexpr std::size_t none = ~std::size_t(0);
-  const std::size_t slot = nearest_collision(ns, best_dt, none);
+  const std::size_t slot = nearest_collision(ns, p.best_dt, none);
+  Pending& best = p.best;
   if (slot != none) {
     const Particle& partner = grid_.records()[slot];
     best.kind = EventKind::collision;
     best.partner = partner.id;
     best.partner_count = partner.count;
   }
-  best.time = now_ + best_dt;
+  best.time = now_ + p.best_dt;
   ev_[i] = best;
   queue_update(i, best.time);
+}
+
+void Engine::predict(std::size_t i) {
+  Prediction p;
+  start_prediction(i, p);
+  finish_prediction(i, p);
 }
 
 void Engine::schedule_phase_event() {
@@ -592,8 +601,13 @@ void Engine::process_collision(std::size_t i) {
     const CollisionRecord rec{now_, i, j, dr, n, J, energy_loss, tc};
     for (auto* o : observers_) o->on_collision(rec);
   }
-  predict(i);
-  predict(j);
+  // Both spheres' cells requested before the first is screened (neither
+  // prediction reads what the other writes).
+  Prediction pi, pj;
+  start_prediction(i, pi);
+  start_prediction(j, pj);
+  finish_prediction(i, pi);
+  finish_prediction(j, pj);
 }
 
 bool Engine::run(std::uint64_t max_collisions, double t_stop) {

@@ -173,6 +173,17 @@ class Engine {
     // each base is r_i and each relative x velocity v_i,x.
     bool interior = false;
   };
+  // predict() in two halves, so that a collision can request the second
+  // sphere's cells before it screens the first's: start = the crossing
+  // event and the neighbour cells (their first records requested), finish =
+  // the candidates, the nearest collision and the event.
+  struct Prediction {
+    Pending best;
+    double best_dt = kNever;
+    Neighbourhood nb;
+  };
+  void start_prediction(std::size_t i, Prediction& p) const;
+  void finish_prediction(std::size_t i, Prediction& p);
   Pending crossing_event(std::size_t i, double& best_dt) const;
   void visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const;
   std::size_t gather_candidates(const Neighbourhood& nb);
