@@ -214,15 +214,28 @@ double Engine::offset_for_cells() const {
 // rounding is needed per pair.
 [[gnu::always_inline]] inline void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
   const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
+  const Particle* records = grid_.records();
+  nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
+  if (nb.interior) {
+    // No wrap and no image shift: the 27 cells are fixed offsets from i's
+    // own, in the order of the general loops below (the screen does not
+    // read the per-cell bases then).
+    const int own = grid_.index(cx, cy, cz);
+    const int* offset = grid_.interior_offsets();
+    for (int cell = 0; cell < 27; ++cell) {
+      nb.cells[cell] = own + offset[cell];
+      __builtin_prefetch(records + nb.cells[cell]);
+    }
+    nb.ncell = 27;
+    return;
+  }
   const bool sheared = le_.sheared();
   const int phase = sheared ? static_cast<int>(phase_count_ % grid_.n(0)) : 0;
   const double delta = sheared ? offset_for_cells() : 0.0;
   const double boundary_speed = le_.boundary_speed();
   const Vec3& L = config_.box;
   const Vec3 ri = grid_.of(i).r, vi = grid_.of(i).v;
-  const Particle* records = grid_.records();
   nb.ncell = 0;
-  nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
   for (int dy = -1; dy <= 1; ++dy) {
     const int ry = cy + dy;
     if (sheared && (ry < 0 || ry >= grid_.n(1))) {

@@ -70,6 +70,12 @@ class CellGrid {
         wrap_[k].push_back({c * stride_of[k], shift});
       }
     }
+    // y outermost, then z, then x: the order in which the engine visits the
+    // neighbour cells.
+    int k = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dx = -1; dx <= 1; ++dx) interior_offset_[k++] = dx * stride_of[0] + dy * stride_of[1] + dz * stride_of[2];
   }
 
   // A neighbour coordinate r in [-1, n] along an axis, wrapped periodically:
@@ -80,6 +86,11 @@ class CellGrid {
     double shift;
   };
   const Wrapped& wrapped(int axis, int r) const { return wrap_[axis][static_cast<std::size_t>(r + 1)]; }
+
+  // The 27 cells around an interior cell (one with a neighbour on every
+  // side inside the box), as offsets from its index, in the engine's visit
+  // order (dy outermost, then dz, then dx).
+  const int* interior_offsets() const { return interior_offset_; }
 
   int n(int axis) const { return n_[axis]; }
   double width(int axis) const { return width_[axis]; }
@@ -160,6 +171,7 @@ class CellGrid {
   int n_[3] = {0, 0, 0};
   Vec3 width_;
   std::vector<Wrapped> wrap_[3];
+  int interior_offset_[27] = {};
 };
 
 }  // namespace bagnold::ed
