@@ -288,10 +288,46 @@ double Engine::offset_for_cells() const {
 }
 
 // The slots of the visited cells' members into one candidate array, with
-// the index of their cell: a fixed-length write per cell (eight slots in one
-// vector store, the count only advancing the end), so no data-dependent
-// branch; a generic loop if a cell ever needs more than eight. Returns the
-// number of candidates.
+// the index of their cell: a fixed-length write per cell (all K slots of a
+// cell in one vector store, the count only advancing the end), so no
+// data-dependent branch. K = 4 while no cell has held more than four
+// spheres (at phi <= 0.55 nearly always), 8 up to eight, and a generic loop
+// beyond. Returns the number of candidates.
+namespace {
+
+template <std::size_t K>
+struct SlotVector;
+template <>
+struct SlotVector<4> {
+  typedef std::uint32_t type __attribute__((vector_size(16)));
+};
+template <>
+struct SlotVector<8> {
+  typedef std::uint32_t type __attribute__((vector_size(32)));
+};
+
+template <std::size_t K>
+[[gnu::always_inline]] inline std::size_t gather_fixed(const int* cells, int ncell, bool interior, std::uint32_t plane,
+                                                       const std::uint8_t* count, std::uint32_t* cand,
+                                                       std::uint8_t* cand_cell) {
+  using Slots = typename SlotVector<K>::type;
+  Slots offset;
+  for (std::size_t k = 0; k < K; ++k) offset[k] = static_cast<std::uint32_t>(k) * plane;
+  std::size_t m = 0;
+  for (int cell = 0; cell < ncell; ++cell) {
+    const Slots members = offset + static_cast<std::uint32_t>(cells[cell]);
+    std::memcpy(cand + m, &members, sizeof members);
+    if (!interior) {
+      const std::uint64_t tag = 0x0101010101010101ull * static_cast<std::uint64_t>(cell);
+      std::memcpy(cand_cell + m, &tag, K);
+    }
+    m += count[cells[cell]];
+  }
+  return m;
+}
+
+}  // namespace
+
 [[gnu::always_inline]] inline std::size_t Engine::gather_candidates(const Neighbourhood& nb) {
   constexpr std::size_t kFixed = 8;
   const std::size_t slots = grid_.capacity();
@@ -308,21 +344,10 @@ double Engine::offset_for_cells() const {
   std::uint8_t* cand_cell = cand_cell_.data();
   const std::uint8_t* count = grid_.counts();
   const auto plane = static_cast<std::uint32_t>(grid_.cells());
+  if (slots <= 4) [[likely]]
+    return gather_fixed<4>(nb.cells, nb.ncell, nb.interior, plane, count, cand, cand_cell);
+  if (slots <= kFixed) return gather_fixed<kFixed>(nb.cells, nb.ncell, nb.interior, plane, count, cand, cand_cell);
   std::size_t m = 0;
-  if (slots <= kFixed) [[likely]] {
-    typedef std::uint32_t Slots __attribute__((vector_size(4 * kFixed)));
-    const Slots offset = Slots{0, 1, 2, 3, 4, 5, 6, 7} * plane;
-    for (int cell = 0; cell < nb.ncell; ++cell) {
-      const Slots members = offset + static_cast<std::uint32_t>(nb.cells[cell]);
-      std::memcpy(cand + m, &members, sizeof members);
-      if (!nb.interior) {
-        const std::uint64_t tag = 0x0101010101010101ull * static_cast<std::uint64_t>(cell);
-        std::memcpy(cand_cell + m, &tag, sizeof tag);
-      }
-      m += count[nb.cells[cell]];
-    }
-    return m;
-  }
   for (int cell = 0; cell < nb.ncell; ++cell) {
     const auto first = static_cast<std::uint32_t>(nb.cells[cell]);
     for (std::uint32_t k = 0; k < slots; ++k) {
