@@ -188,17 +188,20 @@ double Engine::offset_for_cells() const {
 [[gnu::always_inline]] inline Engine::Pending Engine::crossing_event(std::size_t i, double& best_dt) const {
   const Particle& q = grid_.of(i);
   Pending best;
-  // Selects instead of branches (the signs of v are a coin toss for the
-  // branch predictor); v = 0 never crosses.
+  // No branch on what the predictor cannot learn (the signs of v, the
+  // earliest face): min/max compile to minsd/maxsd (std::min(a, b) is
+  // b < a ? b : a, exactly the select it replaces), the face is a select;
+  // v = 0 never crosses (and does not happen in a moving state, so that
+  // test may branch).
   int face = -1;
   for (int k = 0; k < 3; ++k) {
     const double v = q.v[k];
     const int up = v > 0.0 ? 1 : 0;
     double dt = ((c_[i].cc[k] + up) * grid_.width(k) - q.r[k]) / v;
-    dt = select(v != 0.0, dt, kNever);
-    dt = select(dt < 0.0, 0.0, dt);
+    dt = v != 0.0 ? dt : kNever;
+    dt = std::max(dt, 0.0);
     const bool earlier = dt < best_dt;
-    best_dt = select(earlier, dt, best_dt);
+    best_dt = std::min(best_dt, dt);
     face = select(earlier, 2 * k + up, face);
   }
   if (face >= 0) {

@@ -6,6 +6,7 @@
 // Ties are broken by the lower slot index, so every implementation pops the
 // same sequence for the same inputs (a test runs each against the reference,
 // and bitwise-reproducible resumes depend on it).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -70,7 +71,7 @@ class TournamentTreeQueue final : public EventQueue {
       // Selects, not a branch: which slot of a group is earliest is unpredictable.
       const bool lt = g[k] < best_t;
       best = select(lt, k, best);
-      best_t = select(lt, g[k], best_t);
+      best_t = std::min(best_t, g[k]);  // lt ? g[k] : best_t, as minsd
     }
     Node w{best_t, static_cast<std::uint32_t>(base + best)};
     std::size_t child = leaves_ + slot / kGroup;
