@@ -294,8 +294,8 @@ double Engine::offset_for_cells() const {
 // the index of their cell: a fixed-length write per cell (all K slots of a
 // cell in one vector store, the count only advancing the end), so no
 // data-dependent branch. K = 4 while no cell has held more than four
-// spheres (at phi <= 0.55 nearly always), 8 up to eight, and a generic loop
-// beyond. Returns the number of candidates.
+// spheres (the grid has four planes or fewer), 8 up to eight, and a generic
+// loop beyond. Returns the number of candidates.
 namespace {
 
 template <std::size_t K>

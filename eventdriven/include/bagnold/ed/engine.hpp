@@ -15,9 +15,10 @@
 //   detected by that count and triggers a re-prediction;
 // - a tournament tree over the particles' event times (+1 global slot for the
 //   Lees–Edwards cell-phase change);
-// - cells of side >= d that hold the spheres' hot records themselves (a
-//   fixed run of 64-byte slots per cell, members newest first: the order a
-//   head-inserted linked list would have; cell_grid.hpp says why); across
+// - cells of side >= d that hold the spheres' hot records themselves (in
+//   planes: the k-th member of every cell side by side; members newest
+//   first, the order a head-inserted linked list would have;
+//   cell_grid.hpp says why); across
 //   the sheared boundary four cells in x are neighbours, valid until the
 //   offset has moved by one cell width, which is the global "phase" event.
 #include <array>
@@ -170,7 +171,8 @@ class Engine {
     int cells[30];
     int ncell = 0;
     // Every visited cell inside the box (no image shift, no boundary speed):
-    // each base is r_i and each relative x velocity v_i,x.
+    // each base would be r_i and each relative x velocity v_i,x, so the
+    // arrays are not filled and the screen uses r_i and v_i,x.
     bool interior = false;
   };
   // predict() in two halves, so that a collision can request the second
