@@ -186,8 +186,8 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
         rec.id = static_cast<std::uint32_t>(j);
         try {
           e->grid_.insert(rec, static_cast<int>(cell));
-        } catch (const std::length_error&) {
-          throw CheckpointError("checkpoint cell lists are corrupt (more than 128 spheres in one cell)");
+        } catch (const std::length_error& err) {
+          throw CheckpointError(std::string("checkpoint cell lists are corrupt (") + err.what() + ")");
         }
       }
     }

@@ -55,7 +55,6 @@ class CellGrid {
     cells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
     count_.assign(cells_, 0);
     slot_.assign(spheres, kNone);
-    cell_.assign(spheres, -1);
     planes_ = 0;
     records_.clear();
     for (int k = 0; k < 2; ++k) add_plane();
@@ -116,7 +115,7 @@ class CellGrid {
   SphereRecord& of(std::size_t i) { return records_[slot_[i]]; }
   const SphereRecord& of(std::size_t i) const { return records_[slot_[i]]; }
   std::uint32_t slot(std::size_t i) const { return slot_[i]; }
-  int cell_of(std::size_t i) const { return cell_[i]; }
+  int cell_of(std::size_t i) const { return static_cast<int>(slot_[i] % cells_); }
 
   // The record at the front of the cell (the members after it move one slot
   // on; the grid gains a plane when the cell is full: rare, and
@@ -130,19 +129,17 @@ class CellGrid {
     }
     records_[c] = rec;
     slot_[rec.id] = static_cast<std::uint32_t>(c);
-    cell_[rec.id] = cell;
     ++count_[c];
   }
   // Sphere i's record out of its cell (the others keep their order).
   void remove(std::size_t i) {
-    const auto c = static_cast<std::size_t>(cell_[i]);
+    const std::size_t c = slot_[i] % cells_;
     for (std::size_t k = slot_[i] / cells_; k + 1 < count_[c]; ++k) {
       records_[k * cells_ + c] = records_[(k + 1) * cells_ + c];
       slot_[records_[k * cells_ + c].id] = static_cast<std::uint32_t>(k * cells_ + c);
     }
     --count_[c];
     slot_[i] = kNone;
-    cell_[i] = -1;
   }
   // Sphere i's record moved to the front of `cell`.
   void move(std::size_t i, int cell) {
@@ -165,8 +162,7 @@ class CellGrid {
 
   std::vector<SphereRecord> records_;
   std::vector<std::uint8_t> count_;
-  std::vector<std::uint32_t> slot_;  // sphere -> slot
-  std::vector<std::int32_t> cell_;   // sphere -> cell
+  std::vector<std::uint32_t> slot_;  // sphere -> slot (its cell is slot % cells)
   std::size_t cells_ = 0, planes_ = 0;
   int n_[3] = {0, 0, 0};
   Vec3 width_;
