@@ -77,7 +77,6 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
     rec.id = static_cast<std::uint32_t>(i);
     grid_.insert(rec, grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
   }
-  ev_.assign(n, Pending{});
   queue_ = make_event_queue(config_.queue);
   tree_ = dynamic_cast<TournamentTreeQueue*>(queue_.get());
   queue_->reset(n + 1);
@@ -527,9 +526,8 @@ void Engine::set_wide_vectors(bool) { wide_ = false; }
     best.partner = partner.id;
     best.partner_count = partner.count;
   }
-  best.time = now_ + p.best_dt;
-  ev_[i] = best;
-  queue_update(i, best.time);
+  c_[i].ev = best;
+  queue_update(i, now_ + p.best_dt);
 }
 
 void Engine::predict(std::size_t i) {
@@ -568,8 +566,8 @@ void Engine::process_phase_change() {
 void Engine::process_crossing(std::size_t i) {
   advance(i);
   Particle& q = grid_.of(i);
-  const int axis = ev_[i].face / 2;
-  const int dir = (ev_[i].face % 2) ? 1 : -1;
+  const int axis = c_[i].ev.face / 2;
+  const int dir = (c_[i].ev.face % 2) ? 1 : -1;
   auto& c = c_[i].cc;
   c[axis] += dir;
   const Vec3& L = config_.box;
@@ -590,8 +588,8 @@ void Engine::process_crossing(std::size_t i) {
 }
 
 void Engine::process_collision(std::size_t i) {
-  const std::size_t j = ev_[i].partner;
-  if (grid_.of(j).count != ev_[i].partner_count) {  // j has collided since: re-predict
+  const std::size_t j = c_[i].ev.partner;
+  if (grid_.of(j).count != c_[i].ev.partner_count) {  // j has collided since: re-predict
     ++stale_;
     advance(i);
     predict(i);
@@ -671,7 +669,7 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
       process_phase_change();
       continue;
     }
-    switch (ev_[slot].kind) {
+    switch (c_[slot].ev.kind) {
       case EventKind::collision: process_collision(slot); break;
       case EventKind::cell_crossing: process_crossing(slot); break;
       case EventKind::none:
@@ -724,8 +722,7 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
     }
     if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != grid_.cell_of(i))
       problem("particle " + std::to_string(i) + " cell index inconsistent");
-    if (queue_->time(i) != ev_[i].time) problem("queue time of particle " + std::to_string(i) + " differs from its event");
-    if (ev_[i].time < now_) problem("particle " + std::to_string(i) + " has an event in the past");
+    if (queue_->time(i) < now_) problem("particle " + std::to_string(i) + " has an event in the past");
     if (grid_.of(i).t > now_) problem("particle " + std::to_string(i) + " lives in the future");
   }
   if (!check_predictions) {  // overlaps only, through the cell lists: O(N)
@@ -759,7 +756,7 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
         const double c = r2 - 1.0, v2 = norm2(dv), disc = b * b - v2 * c;
         if (disc <= 0.0) continue;
         const double t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
-        const double earliest = std::min(ev_[i].time, ev_[j].time);
+        const double earliest = std::min(queue_->time(i), queue_->time(j));
         if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
           problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + schema::format_number(t) +
                   " before either pending event (" + schema::format_number(earliest) + ")");

@@ -51,8 +51,9 @@ void Engine::save(BinaryWriter& out) const {
   std::vector<std::uint32_t> ev_partner, ev_count;
   std::vector<std::uint8_t> ev_kind;
   std::vector<std::int8_t> ev_face;
-  for (const auto& e : ev_) {
-    ev_time.push_back(e.time);
+  for (std::size_t i = 0; i < size(); ++i) {
+    const Pending& e = c_[i].ev;
+    ev_time.push_back(queue_->time(i));
     ev_partner.push_back(e.partner);
     ev_count.push_back(e.partner_count);
     ev_kind.push_back(static_cast<std::uint8_t>(e.kind));
@@ -147,11 +148,10 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   e->grid_.build(c.box, n);
   if (head.size() != static_cast<std::size_t>(e->grid_.n(0)) * e->grid_.n(1) * e->grid_.n(2))
     throw CheckpointError("checkpoint cell grid does not match its box");
-  e->ev_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (ev_kind[i] > 2 || ev_partner[i] >= n || ev_face[i] < 0 || ev_face[i] > 5)
       throw CheckpointError("checkpoint holds an invalid event");
-    e->ev_[i] = Pending{ev_time[i], ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
+    e->c_[i].ev = Pending{ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
   }
   auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
   for (std::size_t i = 0; i < n; ++i) {
@@ -208,7 +208,7 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   e->queue_ = make_event_queue(c.queue);
   e->tree_ = dynamic_cast<TournamentTreeQueue*>(e->queue_.get());
   e->queue_->reset(n + 1);
-  for (std::size_t i = 0; i < n; ++i) e->queue_->update(i, e->ev_[i].time);
+  for (std::size_t i = 0; i < n; ++i) e->queue_->update(i, ev_time[i]);
   e->schedule_phase_event();
   const auto rep = e->validate_state(1e-6, false);
   if (!rep.ok()) throw CheckpointError("checkpoint state fails validation: " + rep.describe());

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bagnold/ed/huge_pages.hpp"
 #include "bagnold/ed/vec3.hpp"
 
 namespace bagnold::ed {
@@ -160,7 +161,7 @@ class CellGrid {
     ++planes_;
   }
 
-  std::vector<SphereRecord> records_;
+  std::vector<SphereRecord, HugePageAllocator<SphereRecord>> records_;
   std::vector<std::uint8_t> count_;
   std::vector<std::uint32_t> slot_;  // sphere -> slot (its cell is slot % cells)
   std::size_t cells_ = 0, planes_ = 0;

@@ -139,8 +139,8 @@ class Engine {
     Vec3 r, v;
     double t;
   };
+  // A sphere's pending event; its time is the queue's (one copy).
   struct Pending {
-    double time = kNever;
     std::uint32_t partner = 0;
     std::uint32_t partner_count = 0;
     EventKind kind = EventKind::none;
@@ -203,16 +203,19 @@ class Engine {
 
   EngineConfig config_;
   // The rest of a particle's state in one aligned line: the spin and the
-  // collapse counters (read in its collisions) and its cell coordinates
-  // (read by each of its own predictions).
+  // collapse counters (read in its collisions), its cell coordinates (read
+  // by each of its own predictions) and its pending event (written by its
+  // predictions, read when the queue pops it). One line instead of two
+  // arrays: at large N each is a memory miss per access.
   struct alignas(64) Cold {
     Vec3 w;
     double last = -kNever;    // time of the last collision
     std::uint32_t rapid = 0;  // consecutive collisions closer than collapse_interval
     std::array<std::int32_t, 3> cc{0, 0, 0};
+    Pending ev;
   };
-  std::vector<Cold> c_;
-  std::vector<Pending> ev_;
+  static_assert(sizeof(Cold) == 64, "one cache line per sphere");
+  std::vector<Cold, HugePageAllocator<Cold>> c_;
   CellGrid grid_;
   std::unique_ptr<EventQueue> queue_;
   TournamentTreeQueue* tree_ = nullptr;  // queue_ when it is the tree (direct, inlined calls)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/ed/huge_pages.hpp"
 #include "bagnold/ed/select.hpp"
 
 namespace bagnold::ed {
@@ -107,8 +108,8 @@ class TournamentTreeQueue final : public EventQueue {
     return (a.time < b.time) | ((a.time == b.time) & (a.slot < b.slot));
   }
   std::size_t slots_ = 0, leaves_ = 1;  // leaves_: groups, rounded up to a power of 2
-  std::vector<Node> nodes_;              // 1-based heap layout, size 2*leaves_; group g at leaves_ + g
-  std::vector<double> storage_;          // the times, over-allocated for alignment
+  std::vector<Node, HugePageAllocator<Node>> nodes_;  // 1-based heap layout, size 2*leaves_; group g at leaves_ + g
+  std::vector<double, HugePageAllocator<double>> storage_;  // the times, over-allocated for alignment
   double* times_ = nullptr;              // 64-byte aligned view of storage_, leaves_ * kGroup slots
 };
 
