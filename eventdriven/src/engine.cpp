@@ -61,20 +61,21 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
   check_config(config_, particles.size());
   set_wide_vectors(true);
   const std::size_t n = particles.size();
+  c_.resize(n);
   grid_.build(config_.box, n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 r = particles[i].r;
     for (int k = 0; k < 3; ++k) {
       r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
       if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
-      grid_.line(i).cc[k] = grid_.coordinate(k, r[k]);
+      c_[i].cc[k] = grid_.coordinate(k, r[k]);
     }
-    grid_.line(i).w = particles[i].w;
+    c_[i].w = particles[i].w;
     Particle rec;
     rec.r = r;
     rec.v = particles[i].v;
     rec.id = static_cast<std::uint32_t>(i);
-    grid_.insert(rec, grid_.index(grid_.line(i).cc[0], grid_.line(i).cc[1], grid_.line(i).cc[2]));
+    grid_.insert(rec, grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]));
   }
   queue_ = make_event_queue(config_.queue);
   tree_ = dynamic_cast<TournamentTreeQueue*>(queue_.get());
@@ -141,7 +142,7 @@ double Engine::pair_time(std::size_t i, std::size_t j) const {
 // neighbour search it checks.
 template <class F>
 void Engine::for_each_neighbor(std::size_t i, F&& f) const {
-  const int cx = grid_.line(i).cc[0], cy = grid_.line(i).cc[1], cz = grid_.line(i).cc[2];
+  const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const bool sheared = config_.shear != 0.0;
   const int phase = sheared ? static_cast<int>(phase_count_ % grid_.n(0)) : 0;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -195,7 +196,7 @@ double Engine::offset_for_cells() const {
   for (int k = 0; k < 3; ++k) {
     const double v = q.v[k];
     const int up = v > 0.0 ? 1 : 0;
-    double dt = ((grid_.line(i).cc[k] + up) * grid_.width(k) - q.r[k]) / v;
+    double dt = ((c_[i].cc[k] + up) * grid_.width(k) - q.r[k]) / v;
     dt = v != 0.0 ? dt : kNever;
     dt = std::max(dt, 0.0);
     const bool earlier = dt < best_dt;
@@ -214,7 +215,7 @@ double Engine::offset_for_cells() const {
 // v_j + sv e_x): base = r_i - S and v_i,x - sv, so that no minimum-image
 // rounding is needed per pair.
 [[gnu::always_inline]] inline void Engine::visit_neighbour_cells(std::size_t i, Neighbourhood& nb) const {
-  const int cx = grid_.line(i).cc[0], cy = grid_.line(i).cc[1], cz = grid_.line(i).cc[2];
+  const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
   const Particle* records = grid_.records();
   nb.interior = cx >= 1 && cx + 1 < grid_.n(0) && cy >= 1 && cy + 1 < grid_.n(1) && cz >= 1 && cz + 1 < grid_.n(2);
   if (nb.interior) {
@@ -525,7 +526,7 @@ void Engine::set_wide_vectors(bool) { wide_ = false; }
     best.partner = partner.id;
     best.partner_count = partner.count;
   }
-  grid_.line(i).ev = best;
+  c_[i].ev = best;
   queue_update(i, now_ + p.best_dt);
 }
 
@@ -565,9 +566,9 @@ void Engine::process_phase_change() {
 void Engine::process_crossing(std::size_t i) {
   advance(i);
   Particle& q = grid_.of(i);
-  const int axis = grid_.line(i).ev.face / 2;
-  const int dir = (grid_.line(i).ev.face % 2) ? 1 : -1;
-  auto& c = grid_.line(i).cc;
+  const int axis = c_[i].ev.face / 2;
+  const int dir = (c_[i].ev.face % 2) ? 1 : -1;
+  auto& c = c_[i].cc;
   c[axis] += dir;
   const Vec3& L = config_.box;
   if (c[axis] == grid_.n(axis) || c[axis] < 0) {
@@ -587,8 +588,8 @@ void Engine::process_crossing(std::size_t i) {
 }
 
 void Engine::process_collision(std::size_t i) {
-  const std::size_t j = grid_.line(i).ev.partner;
-  if (grid_.of(j).count != grid_.line(i).ev.partner_count) {  // j has collided since: re-predict
+  const std::size_t j = c_[i].ev.partner;
+  if (grid_.of(j).count != c_[i].ev.partner_count) {  // j has collided since: re-predict
     ++stale_;
     advance(i);
     predict(i);
@@ -607,12 +608,12 @@ void Engine::process_collision(std::size_t i) {
   Restitution e = config_.restitution;
   bool tc = false;
   if (config_.tc > 0.0 &&
-      (now_ - grid_.line(i).last < config_.tc || now_ - grid_.line(j).last < config_.tc)) {
+      (now_ - c_[i].last < config_.tc || now_ - c_[j].last < config_.tc)) {
     e = Restitution{1.0, -1.0};
     tc = true;
   }
-  Vec3& wi = grid_.line(i).w;
-  Vec3& wj = grid_.line(j).w;
+  Vec3& wi = c_[i].w;
+  Vec3& wj = c_[j].w;
   const Vec3 J = collision_impulse(n, e, dv, wi, wj);
   const Vec3 dw = spin_change(n, J);
   const Vec3 dv_after = dv + 2.0 * J;
@@ -624,13 +625,13 @@ void Engine::process_collision(std::size_t i) {
   wi += dw;
   wj += dw;
   for (std::size_t k : {i, j}) {
-    grid_.line(k).rapid = (now_ - grid_.line(k).last < config_.collapse_interval) ? grid_.line(k).rapid + 1 : 0;
-    grid_.line(k).last = now_;
+    c_[k].rapid = (now_ - c_[k].last < config_.collapse_interval) ? c_[k].rapid + 1 : 0;
+    c_[k].last = now_;
     ++grid_.of(k).count;
-    if (grid_.line(k).rapid >= config_.collapse_count && !collapsed_) {
+    if (c_[k].rapid >= config_.collapse_count && !collapsed_) {
       collapsed_ = true;
       collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
-                         std::to_string(grid_.line(k).rapid) + " consecutive collisions less than " +
+                         std::to_string(c_[k].rapid) + " consecutive collisions less than " +
                          schema::format_number(config_.collapse_interval) + " apart at t = " + schema::format_number(now_);
     }
   }
@@ -668,7 +669,7 @@ bool Engine::run(std::uint64_t max_collisions, double t_stop) {
       process_phase_change();
       continue;
     }
-    switch (grid_.line(slot).ev.kind) {
+    switch (c_[slot].ev.kind) {
       case EventKind::collision: process_collision(slot); break;
       case EventKind::cell_crossing: process_crossing(slot); break;
       case EventKind::none:
@@ -706,20 +707,20 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (seen[i] != 1 || grid_.slot(i) == grid_.kNone) {  // no record to check
+    if (seen[i] != 1 || grid_.slot(i) == CellGrid::kNone) {  // no record to check
       problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cells");
       continue;
     }
     const Vec3 r = position(i);
     for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(r[k]) || !std::isfinite(velocity(i)[k]) || !std::isfinite(grid_.line(i).w[k]))
+      if (!std::isfinite(r[k]) || !std::isfinite(velocity(i)[k]) || !std::isfinite(c_[i].w[k]))
         problem("particle " + std::to_string(i) + " has a non-finite state");
-      const double lo = grid_.line(i).cc[k] * grid_.width(k), hi = lo + grid_.width(k), slack = 1e-9 * config_.box[k];
+      const double lo = c_[i].cc[k] * grid_.width(k), hi = lo + grid_.width(k), slack = 1e-9 * config_.box[k];
       if (r[k] < lo - slack || r[k] > hi + slack)
         problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
                 " (" + schema::format_number(r[k]) + " not in [" + schema::format_number(lo) + ", " + schema::format_number(hi) + "])");
     }
-    if (grid_.index(grid_.line(i).cc[0], grid_.line(i).cc[1], grid_.line(i).cc[2]) != grid_.cell_of(i))
+    if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != grid_.cell_of(i))
       problem("particle " + std::to_string(i) + " cell index inconsistent");
     if (queue_->time(i) < now_) problem("particle " + std::to_string(i) + " has an event in the past");
     if (grid_.of(i).t > now_) problem("particle " + std::to_string(i) + " lives in the future");

@@ -37,8 +37,7 @@ void Engine::save(BinaryWriter& out) const {
   std::vector<double> last_collision;
   std::vector<std::uint32_t> rapid;
   std::vector<std::array<std::int32_t, 3>> cell_coords;
-  for (std::size_t i = 0; i < size(); ++i) {
-    const Cold& c = grid_.line(i);
+  for (const auto& c : c_) {
     spin.push_back(c.w);
     last_collision.push_back(c.last);
     rapid.push_back(c.rapid);
@@ -53,7 +52,7 @@ void Engine::save(BinaryWriter& out) const {
   std::vector<std::uint8_t> ev_kind;
   std::vector<std::int8_t> ev_face;
   for (std::size_t i = 0; i < size(); ++i) {
-    const Pending& e = grid_.line(i).ev;
+    const Pending& e = c_[i].ev;
     ev_time.push_back(queue_->time(i));
     ev_partner.push_back(e.partner);
     ev_count.push_back(e.partner_count);
@@ -139,19 +138,20 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
                         ev_time.size(), ev_partner.size(), ev_count.size(), ev_kind.size(),
                         ev_face.size(), cell_of.size(), next.size(), prev.size(), cell_coords.size()})
     if (s != n) throw CheckpointError("checkpoint arrays have inconsistent lengths");
+  e->c_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    e->c_[i].w = spin[i];
+    e->c_[i].last = last_collision[i];
+    e->c_[i].rapid = rapid[i];
+    e->c_[i].cc = cell_coords[i];
+  }
   e->grid_.build(c.box, n);
   if (head.size() != static_cast<std::size_t>(e->grid_.n(0)) * e->grid_.n(1) * e->grid_.n(2))
     throw CheckpointError("checkpoint cell grid does not match its box");
   for (std::size_t i = 0; i < n; ++i) {
-    e->grid_.line(i).w = spin[i];
-    e->grid_.line(i).last = last_collision[i];
-    e->grid_.line(i).rapid = rapid[i];
-    e->grid_.line(i).cc = cell_coords[i];
-  }
-  for (std::size_t i = 0; i < n; ++i) {
     if (ev_kind[i] > 2 || ev_partner[i] >= n || ev_face[i] < 0 || ev_face[i] > 5)
       throw CheckpointError("checkpoint holds an invalid event");
-    e->grid_.line(i).ev = Pending{ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
+    e->c_[i].ev = Pending{ev_partner[i], ev_count[i], static_cast<EventKind>(ev_kind[i]), ev_face[i]};
   }
   auto valid_link = [n](std::int32_t v) { return v >= -1 && v < static_cast<std::int32_t>(n); };
   for (std::size_t i = 0; i < n; ++i) {
@@ -159,7 +159,7 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
         cell_of[i] >= static_cast<std::int32_t>(head.size()))
       throw CheckpointError("checkpoint cell lists are corrupt");
     for (int k = 0; k < 3; ++k)
-      if (e->grid_.line(i).cc[k] < 0 || e->grid_.line(i).cc[k] >= e->grid_.n(k)) throw CheckpointError("checkpoint cell lists are corrupt");
+      if (e->c_[i].cc[k] < 0 || e->c_[i].cc[k] >= e->grid_.n(k)) throw CheckpointError("checkpoint cell lists are corrupt");
   }
   for (auto h : head)
     if (!valid_link(h)) throw CheckpointError("checkpoint cell lists are corrupt");

@@ -1,8 +1,7 @@
 // CellGrid against a reference model of its contract (cell_grid.hpp): each
 // cell's members newest first, the order of a head-inserted linked list;
 // every sphere's record findable by its number, with its contents intact
-// through moves and through the grid gaining planes; the user's members of
-// a sphere's line untouched by the grid's slot updates.
+// through moves and through the grid gaining planes.
 #include <gtest/gtest.h>
 
 #include <deque>
@@ -15,14 +14,6 @@ namespace ed = bagnold::ed;
 
 namespace {
 
-// A line with a member of the user's on each side of the grid's slot.
-struct TaggedLine {
-  std::uint32_t before = 0;
-  std::uint32_t slot = 0;
-  std::uint32_t after = 0;
-};
-using Grid = ed::CellGrid<TaggedLine>;
-
 ed::SphereRecord record_of(std::uint32_t id, std::uint32_t moves) {
   ed::SphereRecord r;
   r.r = {1.0 * id, 2.0 * id, 3.0 * id};
@@ -34,7 +25,7 @@ ed::SphereRecord record_of(std::uint32_t id, std::uint32_t moves) {
 }
 
 // The grid agrees with the model: counts, member order, slots, contents.
-void expect_matches(const Grid& g, const std::vector<std::deque<std::uint32_t>>& model,
+void expect_matches(const ed::CellGrid& g, const std::vector<std::deque<std::uint32_t>>& model,
                     const std::vector<std::uint32_t>& moves, int op) {
   for (std::size_t c = 0; c < g.cells(); ++c) {
     const int cell = static_cast<int>(c);
@@ -45,8 +36,6 @@ void expect_matches(const Grid& g, const std::vector<std::deque<std::uint32_t>>&
       ASSERT_EQ(g.member(cell, static_cast<int>(k)).id, id) << "cell " << c << " member " << k << " op " << op;
       ASSERT_EQ(g.cell_of(id), cell);
       ASSERT_EQ(g.slot(id), k * g.cells() + c);
-      ASSERT_EQ(g.line(id).before, 3 * id + 1);
-      ASSERT_EQ(g.line(id).after, 5 * id + 2);
       const ed::SphereRecord want = record_of(id, moves[id]);
       const ed::SphereRecord& got = g.of(id);
       ASSERT_EQ(got.r.x, want.r.x);
@@ -60,15 +49,11 @@ void expect_matches(const Grid& g, const std::vector<std::deque<std::uint32_t>>&
 }  // namespace
 
 TEST(CellGrid, MembersNewestFirstThroughMovesAndGrowth) {
-  Grid g;
+  ed::CellGrid g;
   const std::size_t n = 200;
   g.build({4.5, 4.5, 4.5}, n);  // 4 x 4 x 4 cells of side 1.125
   ASSERT_EQ(g.cells(), 64u);
   ASSERT_EQ(g.capacity(), 2u);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    g.line(i).before = 3 * i + 1;
-    g.line(i).after = 5 * i + 2;
-  }
   std::vector<std::deque<std::uint32_t>> model(g.cells());
   std::vector<std::uint32_t> moves(n, 0);
   ed::Random rng(7);
@@ -106,7 +91,7 @@ TEST(CellGrid, MembersNewestFirstThroughMovesAndGrowth) {
 }
 
 TEST(CellGrid, RemoveLeavesOthersInOrder) {
-  Grid g;
+  ed::CellGrid g;
   g.build({4.0, 4.0, 4.0}, 4);
   for (std::uint32_t i = 0; i < 4; ++i) g.insert(record_of(i, 0), 9);  // order 3 2 1 0
   g.remove(2);
@@ -114,6 +99,6 @@ TEST(CellGrid, RemoveLeavesOthersInOrder) {
   EXPECT_EQ(g.member(9, 0).id, 3u);
   EXPECT_EQ(g.member(9, 1).id, 1u);
   EXPECT_EQ(g.member(9, 2).id, 0u);
-  EXPECT_EQ(g.slot(2), Grid::kNone);
+  EXPECT_EQ(g.slot(2), ed::CellGrid::kNone);
   EXPECT_EQ(g.slot(0), 2 * g.cells() + 9);
 }

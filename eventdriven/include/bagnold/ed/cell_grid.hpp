@@ -19,11 +19,7 @@
 // cache then holds a fraction of the records it could.
 //
 // The grid knows cells, records and where each sphere's record is; the
-// Lees–Edwards neighbourhood of a cell is the engine's. Where a sphere's
-// record is (its slot) the grid keeps in a line per sphere whose other
-// members are the user's (Line: a type with a std::uint32_t member `slot`):
-// the engine keeps its per-sphere state there, so that finding a sphere's
-// record and reading the rest of its state is one memory line, not two.
+// Lees–Edwards neighbourhood of a cell is the engine's.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -47,12 +43,6 @@ struct alignas(64) SphereRecord {
 };
 static_assert(sizeof(SphereRecord) == 64, "one cache line per sphere");
 
-// The line of a grid that keeps nothing else per sphere.
-struct SlotLine {
-  std::uint32_t slot;
-};
-
-template <class Line>
 class CellGrid {
  public:
   // The most cells of side >= 1 that fit along each edge of the box, all
@@ -65,8 +55,7 @@ class CellGrid {
     }
     cells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
     count_.assign(cells_, 0);
-    lines_.assign(spheres, Line{});
-    for (auto& l : lines_) l.slot = kNone;
+    slot_.assign(spheres, kNone);
     planes_ = 0;
     records_.clear();
     for (int k = 0; k < 2; ++k) add_plane();
@@ -106,7 +95,7 @@ class CellGrid {
   int n(int axis) const { return n_[axis]; }
   double width(int axis) const { return width_[axis]; }
   std::size_t cells() const { return cells_; }
-  std::size_t spheres() const { return lines_.size(); }
+  std::size_t spheres() const { return slot_.size(); }
   int index(int cx, int cy, int cz) const { return (cx * n_[1] + cy) * n_[2] + cz; }
   // The cell coordinate of x along axis (clamped into the grid).
   int coordinate(int axis, double x) const {
@@ -123,14 +112,11 @@ class CellGrid {
   const SphereRecord* records() const { return records_.data(); }
   const SphereRecord& member(int cell, int k) const { return records_[k * cells_ + static_cast<std::size_t>(cell)]; }
 
-  // Sphere i's line (its slot is the grid's; do not write it), record,
-  // slot and cell.
-  Line& line(std::size_t i) { return lines_[i]; }
-  const Line& line(std::size_t i) const { return lines_[i]; }
-  SphereRecord& of(std::size_t i) { return records_[lines_[i].slot]; }
-  const SphereRecord& of(std::size_t i) const { return records_[lines_[i].slot]; }
-  std::uint32_t slot(std::size_t i) const { return lines_[i].slot; }
-  int cell_of(std::size_t i) const { return static_cast<int>(lines_[i].slot % cells_); }
+  // Sphere i's record, its slot and its cell.
+  SphereRecord& of(std::size_t i) { return records_[slot_[i]]; }
+  const SphereRecord& of(std::size_t i) const { return records_[slot_[i]]; }
+  std::uint32_t slot(std::size_t i) const { return slot_[i]; }
+  int cell_of(std::size_t i) const { return static_cast<int>(slot_[i] % cells_); }
 
   // The record at the front of the cell (the members after it move one slot
   // on; the grid gains a plane when the cell is full: rare, and
@@ -140,21 +126,21 @@ class CellGrid {
     if (count_[c] == planes_) add_plane();
     for (std::size_t k = count_[c]; k > 0; --k) {
       records_[k * cells_ + c] = records_[(k - 1) * cells_ + c];
-      lines_[records_[k * cells_ + c].id].slot = static_cast<std::uint32_t>(k * cells_ + c);
+      slot_[records_[k * cells_ + c].id] = static_cast<std::uint32_t>(k * cells_ + c);
     }
     records_[c] = rec;
-    lines_[rec.id].slot = static_cast<std::uint32_t>(c);
+    slot_[rec.id] = static_cast<std::uint32_t>(c);
     ++count_[c];
   }
   // Sphere i's record out of its cell (the others keep their order).
   void remove(std::size_t i) {
-    const std::size_t c = lines_[i].slot % cells_;
-    for (std::size_t k = lines_[i].slot / cells_; k + 1 < count_[c]; ++k) {
+    const std::size_t c = slot_[i] % cells_;
+    for (std::size_t k = slot_[i] / cells_; k + 1 < count_[c]; ++k) {
       records_[k * cells_ + c] = records_[(k + 1) * cells_ + c];
-      lines_[records_[k * cells_ + c].id].slot = static_cast<std::uint32_t>(k * cells_ + c);
+      slot_[records_[k * cells_ + c].id] = static_cast<std::uint32_t>(k * cells_ + c);
     }
     --count_[c];
-    lines_[i].slot = kNone;
+    slot_[i] = kNone;
   }
   // Sphere i's record moved to the front of `cell`.
   void move(std::size_t i, int cell) {
@@ -177,7 +163,7 @@ class CellGrid {
 
   std::vector<SphereRecord, HugePageAllocator<SphereRecord>> records_;
   std::vector<std::uint8_t> count_;
-  std::vector<Line, HugePageAllocator<Line>> lines_;  // sphere -> its line (slot: its cell is slot % cells)
+  std::vector<std::uint32_t> slot_;  // sphere -> slot (its cell is slot % cells)
   std::size_t cells_ = 0, planes_ = 0;
   int n_[3] = {0, 0, 0};
   Vec3 width_;

@@ -87,7 +87,7 @@ class Engine {
   double time() const { return now_; }
   Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
   Vec3 velocity(std::size_t i) const { return grid_.of(i).v; }
-  Vec3 spin(std::size_t i) const { return grid_.line(i).w; }
+  Vec3 spin(std::size_t i) const { return c_[i].w; }
   Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
   // r_i - r_j at time(), with the Lees–Edwards minimum image.
   Vec3 separation(std::size_t i, std::size_t j) const;
@@ -202,11 +202,10 @@ class Engine {
   void relative(std::size_t i, std::size_t j, double t, Vec3& dr, Vec3& dv) const;
 
   EngineConfig config_;
-  // The rest of a particle's state in one aligned line, the grid's line of
-  // the sphere: where its record is (the grid's slot), the spin and the
+  // The rest of a particle's state in one aligned line: the spin and the
   // collapse counters (read in its collisions), its cell coordinates (read
   // by each of its own predictions) and its pending event (written by its
-  // predictions, read when the queue pops it). One line instead of three
+  // predictions, read when the queue pops it). One line instead of two
   // arrays: at large N each is a memory miss per access.
   struct alignas(64) Cold {
     Vec3 w;
@@ -214,10 +213,10 @@ class Engine {
     std::uint32_t rapid = 0;  // consecutive collisions closer than collapse_interval
     std::array<std::int32_t, 3> cc{0, 0, 0};
     Pending ev;
-    std::uint32_t slot = 0;  // the grid's
   };
   static_assert(sizeof(Cold) == 64, "one cache line per sphere");
-  CellGrid<Cold> grid_;
+  std::vector<Cold, HugePageAllocator<Cold>> c_;
+  CellGrid grid_;
   std::unique_ptr<EventQueue> queue_;
   TournamentTreeQueue* tree_ = nullptr;  // queue_ when it is the tree (direct, inlined calls)
   // Scratch of predict() (not state): the gathered candidates' slots and the
