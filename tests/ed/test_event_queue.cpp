@@ -8,7 +8,7 @@
 namespace ed = bagnold::ed;
 
 TEST(EventQueue, TournamentTreeMatchesLinearScan) {
-  for (std::size_t slots : {1u, 2u, 3u, 7u, 500u, 1025u}) {
+  for (std::size_t slots : {1u, 2u, 3u, 7u, 9u, 33u, 500u, 1025u, 8200u}) {
     ed::LinearScanQueue ref;
     auto tree = ed::make_event_queue(ed::QueueKind::tournament_tree);
     ref.reset(slots);
