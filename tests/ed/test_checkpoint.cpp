@@ -3,12 +3,17 @@
 // a clear CheckpointError.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include "bagnold/ed/binary_io.hpp"
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/initial_state.hpp"
 #include "bagnold/ed/run.hpp"
 
 namespace ed = bagnold::ed;
@@ -159,4 +164,81 @@ TEST(Checkpoint, ChecksumIsStandardFnv1a64AndOldVersionsStillVerify) {
   write_all(path, with_version_and_checksum(good, 5, legacy));
   EXPECT_NE(resume_error(path).find("corrupt"), std::string::npos) << resume_error(path);
   std::remove(path.c_str());
+}
+
+// A checkpoint whose cell lists are consistent (every sphere listed once, in
+// the cell it names) but put all 300 spheres into one cell: more than a cell
+// can hold (the grid's 255 planes), which only a damaged or hand-made file
+// can say. Load must refuse it with the grid's reason, not crash or
+// allocate without bound. The file is the engine's own checkpoint with its
+// four cell-list arrays replaced, field by field in the format's order
+// (docs/ed.md, checkpoint format version 1).
+TEST(Checkpoint, OverfullCellIsRefused) {
+  const std::size_t n = 300;
+  ed::Random rng(5);
+  const auto packing = ed::packing_for(n, 0.3, {1, 1, 1}, rng);
+  ed::EngineConfig c;
+  c.box = packing.box;
+  ed::Engine engine(c, ed::thermal_state(packing.positions, packing.box, 1.0, 0.0, rng));
+  ed::BinaryWriter saved;
+  engine.save(saved);
+
+  // The checkpoint field by field; with all_in_one, its cell lists replaced.
+  auto transcode = [&](bool all_in_one) {
+    ed::BinaryReader in(saved.bytes());
+    ed::BinaryWriter out;
+    constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
+    auto copy = [&](auto tag) { out.put(in.get<decltype(tag)>()); };
+    auto copy_vector = [&](auto tag) { out.put_vector(in.get_vector<decltype(tag)>(kMax)); };
+    for (int k = 0; k < 4; ++k) copy(double{});  // shear, e_n, e_t, tc
+    copy(ed::Vec3{});                             // box
+    copy(std::uint8_t{});                         // queue
+    copy(double{});                               // collapse interval
+    copy(std::uint32_t{});                        // collapse count
+    copy_vector(std::array<double, 7>{});         // r, v, t
+    copy_vector(ed::Vec3{});                      // spin
+    copy_vector(std::uint32_t{});                 // collision counts
+    copy_vector(double{});                        // last collision
+    copy_vector(std::uint32_t{});                 // rapid
+    copy_vector(double{});                        // event times
+    copy_vector(std::uint32_t{});                 // partners
+    copy_vector(std::uint32_t{});                 // partners' counts
+    copy_vector(std::uint8_t{});                  // kinds
+    copy_vector(std::int8_t{});                   // faces
+    auto cell_of = in.get_vector<std::int32_t>(kMax);
+    auto next = in.get_vector<std::int32_t>(kMax);
+    auto prev = in.get_vector<std::int32_t>(kMax);
+    auto head = in.get_vector<std::int32_t>(kMax);
+    if (all_in_one) {  // every sphere in cell 0, listed 0 -> 1 -> ... -> n-1
+      for (std::size_t i = 0; i < cell_of.size(); ++i) {
+        cell_of[i] = 0;
+        next[i] = i + 1 < cell_of.size() ? static_cast<std::int32_t>(i + 1) : -1;
+        prev[i] = static_cast<std::int32_t>(i) - 1;
+      }
+      std::fill(head.begin(), head.end(), -1);
+      head[0] = 0;
+    }
+    for (const auto* v : {&cell_of, &next, &prev, &head}) out.put_vector(*v);
+    copy_vector(std::array<std::int32_t, 3>{});  // cell coordinates (inside the grid either way)
+    copy(double{});                               // now
+    copy(std::int64_t{});                         // phase count
+    for (int k = 0; k < 5; ++k) copy(std::uint64_t{});  // collisions, events, stale, crossings, overlaps
+    for (int k = 0; k < 2; ++k) copy(double{});  // max overlap, boundary momentum
+    copy(std::uint8_t{});                         // collapsed
+    out.put_string(in.get_string());              // collapse reason
+    EXPECT_TRUE(in.at_end()) << "the test no longer follows the checkpoint format";
+    return out.bytes();
+  };
+  // The transcoder reproduces the file, so the refusal below is the cells'.
+  ASSERT_EQ(transcode(false), saved.bytes());
+  const std::string bytes = transcode(true);
+  ed::BinaryReader damaged(bytes);
+  try {
+    ed::Engine::load(damaged);
+    FAIL() << "an overfull cell was accepted";
+  } catch (const ed::CheckpointError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("corrupt"), std::string::npos) << what;
+    EXPECT_NE(what.find("too many spheres in one cell"), std::string::npos) << what;
+  }
 }
