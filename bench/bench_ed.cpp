@@ -4,8 +4,8 @@
 // phi = 0.55. Each case: random packing, an untimed warm-up of W collisions
 // per particle and, under shear, until the strain gammadot t reaches S (the
 // start-up transient of a large box ends in strain, not in collisions per
-// particle: docs/performance.md), then at least C collisions timed on one
-// core. The warm-up runs once per case and N; every timing starts from its
+// particle: docs/performance.md), then max(C, 20 N) collisions timed on
+// one core (20 per particle, so that every sphere takes part in a timing). The warm-up runs once per case and N; every timing starts from its
 // end state (a checkpoint in memory), so rounds and binaries time the same
 // trajectory.
 //
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
         }
       },
       "> 0");
-  app.add_option("--collisions", timed, "collisions timed per measurement (> 0)")
+  app.add_option("--collisions", timed, "collisions timed per measurement (> 0; at least 20 per particle)")
       ->check(positive)
       ->capture_default_str();
   app.add_option("--queue", queue_name, "event queue")->check(CLI::IsMember({"tree", "linear"}))->capture_default_str();
