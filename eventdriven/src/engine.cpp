@@ -722,7 +722,9 @@ ValidationReport Engine::validate_state(double overlap_tol, bool check_predictio
     }
     if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != grid_.cell_of(i))
       problem("particle " + std::to_string(i) + " cell index inconsistent");
-    if (queue_->time(i) < now_) problem("particle " + std::to_string(i) + " has an event in the past");
+    if (!(queue_->time(i) >= now_))  // NaN included (a checkpoint's times are the queue's)
+      problem("particle " + std::to_string(i) + " has an event in the past or at no time (t = " +
+              schema::format_number(queue_->time(i)) + ")");
     if (grid_.of(i).t > now_) problem("particle " + std::to_string(i) + " lives in the future");
   }
   if (!check_predictions) {  // overlaps only, through the cell lists: O(N)

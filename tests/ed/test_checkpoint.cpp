@@ -3,7 +3,9 @@
 // a clear CheckpointError.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -134,6 +136,85 @@ std::string with_version_and_checksum(std::string file, std::uint32_t version, s
   std::memcpy(&file[file.size() - 8], &checksum, 8);
   return file;
 }
+// The engine's checkpoint rewritten field by field in the format's order
+// (docs/ed.md, checkpoint format version 1), with one kind of damage that
+// only a hand-made file can carry (the file checksum is the Run's, not the
+// engine's): all spheres in one cell with cell lists that are otherwise
+// consistent, or a NaN event time.
+enum class Damage { none, all_in_one_cell, nan_event_time };
+
+std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
+  ed::BinaryReader in(bytes);
+  ed::BinaryWriter out;
+  constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
+  auto copy = [&](auto tag) { out.put(in.get<decltype(tag)>()); };
+  auto copy_vector = [&](auto tag) { out.put_vector(in.get_vector<decltype(tag)>(kMax)); };
+  for (int k = 0; k < 4; ++k) copy(double{});  // shear, e_n, e_t, tc
+  copy(ed::Vec3{});                             // box
+  copy(std::uint8_t{});                         // queue
+  copy(double{});                               // collapse interval
+  copy(std::uint32_t{});                        // collapse count
+  copy_vector(std::array<double, 7>{});         // r, v, t
+  copy_vector(ed::Vec3{});                      // spin
+  copy_vector(std::uint32_t{});                 // collision counts
+  copy_vector(double{});                        // last collision
+  copy_vector(std::uint32_t{});                 // rapid
+  auto times = in.get_vector<double>(kMax);     // event times
+  if (damage == Damage::nan_event_time) times[times.size() / 2] = std::nan("");
+  out.put_vector(times);
+  copy_vector(std::uint32_t{});  // partners
+  copy_vector(std::uint32_t{});  // partners' counts
+  copy_vector(std::uint8_t{});   // kinds
+  copy_vector(std::int8_t{});    // faces
+  auto cell_of = in.get_vector<std::int32_t>(kMax);
+  auto next = in.get_vector<std::int32_t>(kMax);
+  auto prev = in.get_vector<std::int32_t>(kMax);
+  auto head = in.get_vector<std::int32_t>(kMax);
+  if (damage == Damage::all_in_one_cell) {  // every sphere in cell 0, listed 0 -> 1 -> ... -> n-1
+    for (std::size_t i = 0; i < cell_of.size(); ++i) {
+      cell_of[i] = 0;
+      next[i] = i + 1 < cell_of.size() ? static_cast<std::int32_t>(i + 1) : -1;
+      prev[i] = static_cast<std::int32_t>(i) - 1;
+    }
+    std::fill(head.begin(), head.end(), -1);
+    head[0] = 0;
+  }
+  for (const auto* v : {&cell_of, &next, &prev, &head}) out.put_vector(*v);
+  copy_vector(std::array<std::int32_t, 3>{});  // cell coordinates (inside the grid either way)
+  copy(double{});                               // now
+  copy(std::int64_t{});                         // phase count
+  for (int k = 0; k < 5; ++k) copy(std::uint64_t{});  // collisions, events, stale, crossings, overlaps
+  for (int k = 0; k < 2; ++k) copy(double{});  // max overlap, boundary momentum
+  copy(std::uint8_t{});                         // collapsed
+  out.put_string(in.get_string());              // collapse reason
+  EXPECT_TRUE(in.at_end()) << "the test no longer follows the checkpoint format";
+  return out.bytes();
+}
+
+// A small dilute engine's checkpoint (300 spheres, phi = 0.3).
+std::string engine_checkpoint() {
+  const std::size_t n = 300;
+  ed::Random rng(5);
+  const auto packing = ed::packing_for(n, 0.3, {1, 1, 1}, rng);
+  ed::EngineConfig c;
+  c.box = packing.box;
+  ed::Engine engine(c, ed::thermal_state(packing.positions, packing.box, 1.0, 0.0, rng));
+  engine.run(2000);
+  ed::BinaryWriter saved;
+  engine.save(saved);
+  return saved.bytes();
+}
+
+std::string load_error(const std::string& bytes) {
+  ed::BinaryReader in(bytes);
+  try {
+    ed::Engine::load(in);
+  } catch (const ed::CheckpointError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 }  // namespace
 
 TEST(Checkpoint, ChecksumIsStandardFnv1a64AndOldVersionsStillVerify) {
@@ -166,79 +247,24 @@ TEST(Checkpoint, ChecksumIsStandardFnv1a64AndOldVersionsStillVerify) {
   std::remove(path.c_str());
 }
 
-// A checkpoint whose cell lists are consistent (every sphere listed once, in
-// the cell it names) but put all 300 spheres into one cell: more than a cell
-// can hold (the grid's 255 planes), which only a damaged or hand-made file
-// can say. Load must refuse it with the grid's reason, not crash or
-// allocate without bound. The file is the engine's own checkpoint with its
-// four cell-list arrays replaced, field by field in the format's order
-// (docs/ed.md, checkpoint format version 1).
-TEST(Checkpoint, OverfullCellIsRefused) {
-  const std::size_t n = 300;
-  ed::Random rng(5);
-  const auto packing = ed::packing_for(n, 0.3, {1, 1, 1}, rng);
-  ed::EngineConfig c;
-  c.box = packing.box;
-  ed::Engine engine(c, ed::thermal_state(packing.positions, packing.box, 1.0, 0.0, rng));
-  ed::BinaryWriter saved;
-  engine.save(saved);
 
-  // The checkpoint field by field; with all_in_one, its cell lists replaced.
-  auto transcode = [&](bool all_in_one) {
-    ed::BinaryReader in(saved.bytes());
-    ed::BinaryWriter out;
-    constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
-    auto copy = [&](auto tag) { out.put(in.get<decltype(tag)>()); };
-    auto copy_vector = [&](auto tag) { out.put_vector(in.get_vector<decltype(tag)>(kMax)); };
-    for (int k = 0; k < 4; ++k) copy(double{});  // shear, e_n, e_t, tc
-    copy(ed::Vec3{});                             // box
-    copy(std::uint8_t{});                         // queue
-    copy(double{});                               // collapse interval
-    copy(std::uint32_t{});                        // collapse count
-    copy_vector(std::array<double, 7>{});         // r, v, t
-    copy_vector(ed::Vec3{});                      // spin
-    copy_vector(std::uint32_t{});                 // collision counts
-    copy_vector(double{});                        // last collision
-    copy_vector(std::uint32_t{});                 // rapid
-    copy_vector(double{});                        // event times
-    copy_vector(std::uint32_t{});                 // partners
-    copy_vector(std::uint32_t{});                 // partners' counts
-    copy_vector(std::uint8_t{});                  // kinds
-    copy_vector(std::int8_t{});                   // faces
-    auto cell_of = in.get_vector<std::int32_t>(kMax);
-    auto next = in.get_vector<std::int32_t>(kMax);
-    auto prev = in.get_vector<std::int32_t>(kMax);
-    auto head = in.get_vector<std::int32_t>(kMax);
-    if (all_in_one) {  // every sphere in cell 0, listed 0 -> 1 -> ... -> n-1
-      for (std::size_t i = 0; i < cell_of.size(); ++i) {
-        cell_of[i] = 0;
-        next[i] = i + 1 < cell_of.size() ? static_cast<std::int32_t>(i + 1) : -1;
-        prev[i] = static_cast<std::int32_t>(i) - 1;
-      }
-      std::fill(head.begin(), head.end(), -1);
-      head[0] = 0;
-    }
-    for (const auto* v : {&cell_of, &next, &prev, &head}) out.put_vector(*v);
-    copy_vector(std::array<std::int32_t, 3>{});  // cell coordinates (inside the grid either way)
-    copy(double{});                               // now
-    copy(std::int64_t{});                         // phase count
-    for (int k = 0; k < 5; ++k) copy(std::uint64_t{});  // collisions, events, stale, crossings, overlaps
-    for (int k = 0; k < 2; ++k) copy(double{});  // max overlap, boundary momentum
-    copy(std::uint8_t{});                         // collapsed
-    out.put_string(in.get_string());              // collapse reason
-    EXPECT_TRUE(in.at_end()) << "the test no longer follows the checkpoint format";
-    return out.bytes();
-  };
-  // The transcoder reproduces the file, so the refusal below is the cells'.
-  ASSERT_EQ(transcode(false), saved.bytes());
-  const std::string bytes = transcode(true);
-  ed::BinaryReader damaged(bytes);
-  try {
-    ed::Engine::load(damaged);
-    FAIL() << "an overfull cell was accepted";
-  } catch (const ed::CheckpointError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("corrupt"), std::string::npos) << what;
-    EXPECT_NE(what.find("too many spheres in one cell"), std::string::npos) << what;
-  }
+
+// More spheres in one cell than a cell can hold (the grid's 255 planes):
+// load refuses it with the grid's reason, neither crashing nor allocating
+// without bound.
+TEST(Checkpoint, OverfullCellIsRefused) {
+  const std::string saved = engine_checkpoint();
+  // The rewrite reproduces the file, so the refusals are the damage's.
+  ASSERT_EQ(rewrite_checkpoint(saved, Damage::none), saved);
+  EXPECT_EQ(load_error(saved), "no error");
+  const std::string what = load_error(rewrite_checkpoint(saved, Damage::all_in_one_cell));
+  EXPECT_NE(what.find("corrupt"), std::string::npos) << what;
+  EXPECT_NE(what.find("too many spheres in one cell"), std::string::npos) << what;
+}
+
+// An event at no time would break the queue's order; load names it.
+TEST(Checkpoint, NanEventTimeIsRefused) {
+  const std::string what = load_error(rewrite_checkpoint(engine_checkpoint(), Damage::nan_event_time));
+  EXPECT_NE(what.find("fails validation"), std::string::npos) << what;
+  EXPECT_NE(what.find("at no time"), std::string::npos) << what;
 }
