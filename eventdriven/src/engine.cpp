@@ -25,11 +25,7 @@ void check_restitution(double en, double et) {
 }
 
 void check_config(const EngineConfig& c, std::size_t n) {
-  const auto& e = c.restitution;
-  if (!(e.en > 0.0 && e.en <= 1.0))
-    throw InvalidInput("e_n = " + schema::format_number(e.en) + " is outside the valid range 0 < e_n <= 1");
-  if (!(e.et >= -1.0 && e.et <= 1.0))
-    throw InvalidInput("e_t = " + schema::format_number(e.et) + " is outside the valid range -1 <= e_t <= 1");
+  check_restitution(c.restitution.en, c.restitution.et);
   if (!(c.shear >= 0.0 && std::isfinite(c.shear)))
     throw InvalidInput("shear rate = " + schema::format_number(c.shear) + " is outside the valid range >= 0");
   if (!(c.tc >= 0.0 && std::isfinite(c.tc)))
