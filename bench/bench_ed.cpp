@@ -5,8 +5,9 @@
 // per particle and, under shear, until the strain gammadot t reaches S (the
 // start-up transient of a large box ends in strain, not in collisions per
 // particle: docs/performance.md), then max(C, 20 N) collisions timed on
-// one core (20 per particle, so that every sphere takes part in a timing). The warm-up runs once per case and N; every timing starts from its
-// end state (a checkpoint in memory), so rounds and binaries time the same
+// one core (20 per particle, so that every sphere takes part in a timing).
+// The warm-up runs once per case and N; every timing starts from its end
+// state (a checkpoint in memory), so rounds and binaries time the same
 // trajectory.
 //
 //   bench_ed [--n 500,2048,16384,131072] [--warmup 20] [--warmup-strain 1] [--collisions 3e6]
