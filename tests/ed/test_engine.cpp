@@ -193,6 +193,41 @@ TEST(EngineVectors, WideAndNarrowGiveIdenticalRuns) {
   }
 }
 
+// The three candidate gathers (cells of up to 4 members, up to 8, and the
+// general loop for more, which only overlapping states reach by themselves)
+// give the same trajectory bit for bit: each lists a cell's members in the
+// same order. Sheared rough and elastic smooth, as above.
+TEST(EngineGather, FixedAndGeneralGathersGiveIdenticalRuns) {
+  for (const auto& [en, et, shear] : {std::tuple{0.9, 0.9, 1.0}, std::tuple{1.0, -1.0, 0.0}}) {
+    auto a = make_engine(500, 0.55, en, et, shear, 5);
+    auto b = make_engine(500, 0.55, en, et, shear, 5);
+    auto c = make_engine(500, 0.55, en, et, shear, 5);
+    ASSERT_LE(a->cell_capacity(), 4u);
+    b->reserve_cell_capacity(6);
+    c->reserve_cell_capacity(12);
+    EXPECT_EQ(b->cell_capacity(), 6u);
+    EXPECT_EQ(c->cell_capacity(), 12u);
+    a->run(50000);
+    b->run(50000);
+    c->run(50000);
+    ASSERT_LE(a->cell_capacity(), 4u);  // a kept the narrowest gather throughout
+    ASSERT_EQ(a->events(), b->events());
+    ASSERT_EQ(a->events(), c->events());
+    EXPECT_EQ(a->time(), b->time());
+    EXPECT_EQ(a->time(), c->time());
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const Vec3 ra = a->position(i), rb = b->position(i), rc = c->position(i);
+      ASSERT_EQ(ra.x, rb.x) << i;
+      ASSERT_EQ(ra.y, rb.y) << i;
+      ASSERT_EQ(ra.z, rb.z) << i;
+      ASSERT_EQ(ra.x, rc.x) << i;
+      ASSERT_EQ(ra.y, rc.y) << i;
+      ASSERT_EQ(ra.z, rc.z) << i;
+    }
+    EXPECT_TRUE(c->validate_state().ok()) << c->validate_state().describe();
+  }
+}
+
 TEST(EngineCollapse, StronglyInelasticCoolingEndsAsCollapsedNotHang) {
   ed::RunConfig c;
   c.n = 500;

@@ -104,6 +104,10 @@ class CellGrid {
 
   // Members a cell can hold (the number of planes).
   std::size_t capacity() const { return planes_; }
+  // Planes added (empty) until a cell can hold `members`; no record moves.
+  void reserve(std::size_t members) {
+    while (planes_ < members) add_plane();
+  }
   int count(int cell) const { return count_[static_cast<std::size_t>(cell)]; }
   const std::uint8_t* counts() const { return count_.data(); }
   // All slots, plane by plane: member k of cell c is records()[k * cells() + c],

@@ -130,6 +130,12 @@ class Engine {
   // default; off forces the narrow vectors.
   void set_wide_vectors(bool on);
   bool wide_vectors() const { return wide_; }
+  // Room for `members` spheres in every cell. The grid grows by itself when
+  // a cell fills; growing it beforehand selects the wider candidate gather
+  // (cells of up to 4, up to 8, or more members) with the same trajectory
+  // (tests/ed compares them). Members per cell: 1 to 255.
+  void reserve_cell_capacity(std::size_t members) { grid_.reserve(members); }
+  std::size_t cell_capacity() const { return grid_.capacity(); }
 
  private:
   // The hot record of a sphere, stored in its cell (cell_grid.hpp).
