@@ -241,9 +241,9 @@ nlohmann::json equilibrium_json(const ed::RunSummary& s) {
   const auto ref = equilibrium_reference(s);
   const bool rough = c.et == 1.0;
   nlohmann::json j = header_json({"equilibrium", s.status, s.reason, c.phi, c.n, c.en, c.et, c.shear, c.seed,
-                                  c.equilibrate, c.average, s.collisions, s.collisions_per_s, s.cpu_collisions_per_s,
-                                  s.time});
-  const auto est = estimate_setter(j, s.blocks_done > 0, s.blocks_done > 1);
+                                  c.equilibrate, c.average, static_cast<std::uint64_t>(s.collisions),
+                                  s.collisions_per_s, s.cpu_collisions_per_s, s.time});
+  const auto est = estimate_setter(j, s.blocks > 0, s.blocks > 1);
   est("T", s.T);
   if (rough) est("Trot", s.Trot);
   est("pressure", s.pressure);
@@ -251,7 +251,7 @@ nlohmann::json equilibrium_json(const ed::RunSummary& s) {
   j["Z_cs"] = ref.Z_cs;
   est("Z_over_cs", over(s.Z, ref.Z_cs));
   est("collision_rate", s.collision_rate);
-  j["collision_rate_enskog"] = s.blocks_done > 0 ? finite_or_null(ref.collision_rate) : nlohmann::json(nullptr);
+  j["collision_rate_enskog"] = s.blocks > 0 ? finite_or_null(ref.collision_rate) : nlohmann::json(nullptr);
   est("collision_rate_over_enskog", over(s.collision_rate, ref.collision_rate));
   j["gc_cs"] = ref.gc_cs;
   est("gc_collision", s.gc_collision);
@@ -264,7 +264,7 @@ nlohmann::json equilibrium_json(const ed::RunSummary& s) {
     if (!c.rdf) j[name] = j[std::string(name) + "_err"] = nullptr;
   }
   if (c.rdf) est("gc_rdf_quadratic_over_cs", over(s.gc_rdf_quadratic, ref.gc_cs));
-  j["blocks"] = s.blocks_done;
+  j["blocks"] = s.blocks;
   j["Q6"] = s.Q6;
   j["q6"] = s.q6;
   j["ordered"] = s.ordered;
@@ -281,7 +281,7 @@ void print_equilibrium(const ed::RunSummary& s) {
   fmt::print("status          {}{}\n", schema::to_string(s.status), s.reason.empty() ? "" : "  (" + s.reason + ")");
   fmt::print("collisions      {}  ({:.3g} per second, {:.3g} per CPU second)\n", s.collisions, s.collisions_per_s,
              s.cpu_collisions_per_s);
-  if (s.blocks_done == 0) return;
+  if (s.blocks == 0) return;
   fmt::print("T               {:.5f} +- {:.5f}{}   (d = m = 1; velocities drawn at T = 1)\n", s.T.mean, s.T.error,
              c.et == 1.0 ? fmt::format("   Trot {:.5f} +- {:.5f}", s.Trot.mean, s.Trot.error) : "");
   auto line = [](const char* label, const ed::Estimate& e, const char* reference, double r) {
@@ -473,60 +473,12 @@ void write_cooling(const std::string& path, const ed::CoolingSummary& s) {
 
 // ----- sheared -----
 
-// The sheared run's summary as written and reported: no estimate without a
-// completed block, no error without two, none of the g(r) keys without g(r).
+// The sheared run's record (the engine's, in the form it is written) with
+// the theory columns, which the engine leaves to its caller.
 schema::EdSummary ed_summary(const ed::RunSummary& s, double gc_torquato) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  const auto& c = s.config;
-  const bool any = s.blocks_done > 0, spread = s.blocks_done > 1;
-  schema::EdSummary e;
-  e.status = s.status;
-  e.reason = s.reason;
-  e.phi = c.phi;
-  e.n = static_cast<std::int64_t>(c.n);
-  e.en = c.en;
-  e.et = c.et;
-  e.shear = c.shear;
-  e.tc = c.tc;
-  e.seed = static_cast<std::int64_t>(c.seed);
-  e.equilibrate = c.equilibrate;
-  e.average = c.average;
-  e.collisions = static_cast<std::int64_t>(s.collisions);
-  e.collisions_per_s = s.collisions_per_s;
-  e.cpu_collisions_per_s = s.cpu_collisions_per_s;
-  e.time = s.time;
-  auto est = [&](const ed::Estimate& x) { return schema::Estimate{any ? x.mean : kNaN, spread ? x.error : kNaN}; };
-  auto rdf = [&](const ed::Estimate& x) { return c.rdf ? est(x) : schema::Estimate{kNaN, kNaN}; };
-  e.T = est(s.T);
-  e.Trot = est(s.Trot);
-  e.Bxx = est(s.Bxx);
-  e.Byy = est(s.Byy);
-  e.Bzz = est(s.Bzz);
-  e.Bxy = est(s.Bxy);
-  e.Bxx_over_Byy = est(s.Bxx_over_Byy);
-  e.Z = est(s.Z);
-  e.collision_rate = est(s.collision_rate);
-  e.gc_collision = est(s.gc_collision);
-  e.gc_rdf = rdf(s.gc_rdf);
-  e.gc_rdf_fine = rdf(s.gc_rdf_fine);
-  e.gc_rdf_quadratic = rdf(s.gc_rdf_quadratic);
-  e.gc_flux = rdf(s.gc_flux);
-  e.contact_speed_ratio = rdf(s.contact_speed_ratio);
-  e.contact_approaching = rdf(s.contact_approaching);
+  schema::EdSummary e = s;
   e.gc_torquato = gc_torquato;
-  e.blocks = s.blocks_done;
-  e.gc_over_torquato = any ? s.gc_collision.mean / gc_torquato : kNaN;
-  e.gc_agreement = any && c.rdf ? s.gc_rdf.mean / s.gc_collision.mean - 1.0 : kNaN;
-  e.Q6 = s.Q6;
-  e.q6 = s.q6;
-  e.ordered = s.ordered;
-  e.overlaps = static_cast<std::int64_t>(s.overlaps);
-  e.max_overlap = s.max_overlap;
-  e.tc_fraction = s.tc_fraction;
-  // Energy balance of steady shear (dissipation = B_xy) and the jamming diagnostic.
-  e.dissipation = any ? s.dissipation : kNaN;
-  e.strain = s.strain;
-  e.collisions_per_strain = s.collisions_per_strain;
+  e.gc_over_torquato = s.blocks > 0 ? s.gc_collision.mean / gc_torquato : std::numeric_limits<double>::quiet_NaN();
   return e;
 }
 
@@ -545,12 +497,12 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   // What the JSON has as null (no completed block, g(r) not sampled, not a
   // finite number) is printed as a dash, never as a number such as 0.000.
   auto pm = [&](const ed::Estimate& e, int digits) -> std::string {
-    if (s.blocks_done == 0 || !std::isfinite(e.mean)) return "\u2014";
-    if (s.blocks_done < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.mean, digits);
+    if (s.blocks == 0 || !std::isfinite(e.mean)) return "\u2014";
+    if (s.blocks < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.mean, digits);
     return fmt::format("{:.{}f} +- {:.{}f}", e.mean, digits, e.error, digits);
   };
   auto value = [&](double x) -> std::string {
-    return s.blocks_done > 0 && std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014";
+    return s.blocks > 0 && std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014";
   };
   fmt::print("T/gd^2          {}   Trot/gd^2 {}\n", pm(s.T, 5), pm(s.Trot, 5));
   fmt::print("B_xx            {}\n", pm(s.Bxx, 4));

@@ -238,8 +238,17 @@ bool Run::advance(std::uint64_t chunk) {
 RunSummary Run::summary() const {
   RunSummary s;
   s.config = config_;
+  s.phi = config_.phi;
+  s.n = static_cast<std::int64_t>(config_.n);
+  s.en = config_.en;
+  s.et = config_.et;
+  s.shear = config_.shear;
+  s.tc = config_.tc;
+  s.seed = static_cast<std::int64_t>(config_.seed);
+  s.equilibrate = config_.equilibrate;
+  s.average = config_.average;
   s.box = engine_->box();
-  s.collisions = engine_->collisions();
+  s.collisions = static_cast<std::int64_t>(engine_->collisions());
   s.events = engine_->events();
   s.time = engine_->time();
   s.wall_seconds = wall_seconds_;
@@ -331,10 +340,9 @@ RunSummary Run::summary() const {
   s.q6 = window_.q6();
   // Flag on Q6 (SPEC: < 0.05 for a disordered state); q6 is reported, see docs/ed.md.
   s.ordered = s.Q6 > 0.05;
-  s.overlaps = engine_->overlaps_at_contact();
-  s.max_overlap = engine_->max_overlap_at_contact();
   const auto rep = engine_->validate_state(1e-9, false);
-  s.overlaps += rep.overlaps;
+  s.overlaps = static_cast<std::int64_t>(engine_->overlaps_at_contact() + rep.overlaps);
+  s.max_overlap = engine_->max_overlap_at_contact();
   s.max_overlap = std::max(s.max_overlap, rep.max_overlap);
   s.tc_fraction = window_.collisions() ? static_cast<double>(window_.tc_collisions()) /
                                              static_cast<double>(window_.collisions())
@@ -358,7 +366,24 @@ RunSummary Run::summary() const {
                                         : in > 0 ? rdf_.fine_approach_speed_sum()[b] / in : 0.0);
   }
   s.series = series_;
-  s.blocks_done = static_cast<int>(blocks_.size());
+  s.blocks = static_cast<std::int64_t>(blocks_.size());
+  // The record as written and reported: no estimate without a completed
+  // block, no error without two, none of the g(r) quantities without g(r).
+  const bool any = !blocks_.empty(), spread = blocks_.size() > 1;
+  for (Estimate* e : {&s.T, &s.Trot, &s.Bxx, &s.Byy, &s.Bzz, &s.Bxy, &s.Bxx_over_Byy, &s.Z, &s.collision_rate,
+                      &s.gc_collision, &s.gc_rdf, &s.gc_rdf_fine, &s.gc_rdf_quadratic, &s.gc_flux,
+                      &s.contact_speed_ratio, &s.contact_approaching}) {
+    if (!any) e->mean = kNaN;
+    if (!spread) e->error = kNaN;
+  }
+  if (!config_.rdf)
+    for (Estimate* e : {&s.gc_rdf, &s.gc_rdf_fine, &s.gc_rdf_quadratic, &s.gc_flux, &s.contact_speed_ratio,
+                        &s.contact_approaching})
+      *e = Estimate{kNaN, kNaN};
+  if (!any) s.dissipation = kNaN;
+  s.gc_agreement = any && config_.rdf ? s.gc_rdf.mean / s.gc_collision.mean - 1.0 : kNaN;
+  // The theory columns are the caller's (the engine knows no theory).
+  s.gc_torquato = s.gc_over_torquato = kNaN;
   return s;
 }
 

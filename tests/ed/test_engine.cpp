@@ -246,7 +246,7 @@ TEST(EngineCollapse, StronglyInelasticCoolingEndsAsCollapsedNotHang) {
   EXPECT_EQ(s.status, bagnold::schema::Status::collapsed);
   EXPECT_NE(s.reason.find("collapse"), std::string::npos) << s.reason;
   // An estimate only from completed blocks: none is NaN ("not measured"), never a number.
-  EXPECT_TRUE(s.blocks_done > 0 ? std::isfinite(s.T.mean) : std::isnan(s.T.mean)) << s.blocks_done;
+  EXPECT_TRUE(s.blocks > 0 ? std::isfinite(s.T.mean) : std::isnan(s.T.mean)) << s.blocks;
 }
 
 TEST(RunConfig, BadInputNamesValueAndRange) {

@@ -37,7 +37,7 @@ TEST_P(Equilibrium, CarnahanStarlingPressureAndEnskogCollisionRate) {
   }
   const auto s = run.summary();
   ASSERT_EQ(s.status, bagnold::schema::Status::complete);
-  EXPECT_EQ(s.overlaps, 0u);
+  EXPECT_EQ(s.overlaps, 0);
   const double z_cs = 1 + 4 * phi * g_cs(phi);
   // The test can fail: the statistical error must be well below the 1 % band.
   ASSERT_LT(s.Z.error / z_cs, 0.003) << "run too short for a 1 % test";

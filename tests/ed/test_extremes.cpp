@@ -50,7 +50,7 @@ void expect_finite(const ed::RunSummary& s) {
     EXPECT_TRUE(std::isfinite(e->error));
   }
   EXPECT_TRUE(std::isfinite(s.dissipation));
-  EXPECT_EQ(s.overlaps, 0u) << "max overlap " << s.max_overlap;
+  EXPECT_EQ(s.overlaps, 0) << "max overlap " << s.max_overlap;
 }
 
 // A complete steady run: finite, no overlap, B_xy > 0, error bars below 5 %
@@ -104,7 +104,7 @@ TEST(EdExtremes, StronglyInelasticCollapsesOrContinuesWithTc) {
     EXPECT_EQ(c.status, bagnold::schema::Status::collapsed);
     EXPECT_NE(c.reason.find("collapse"), std::string::npos) << c.reason;
     EXPECT_TRUE(std::isfinite(c.T.mean));
-    EXPECT_EQ(c.overlaps, 0u);
+    EXPECT_EQ(c.overlaps, 0);
     const auto t = run(phi, 0.1, 0.9, 2000, 2000, 1e-4);
     expect_steady(t, "e_n = 0.1 with t_c = 1e-4", 0.1);
     EXPECT_GT(t.tc_fraction, 0.05);
@@ -122,7 +122,7 @@ TEST(EdExtremes, DensestPackingsJamOrCompleteWithTcAndPhi063IsRefused) {
     EXPECT_EQ(s.status, bagnold::schema::Status::collapsed);
     EXPECT_TRUE(s.reason.find("jammed") != std::string::npos || s.reason.find("collapse") != std::string::npos)
         << s.reason;
-    EXPECT_EQ(s.overlaps, 0u);
+    EXPECT_EQ(s.overlaps, 0);
   }
   const auto t = run(0.60, 0.9, 0.9, 2000, 2000, 1e-4);
   expect_steady(t, "phi = 0.60 with t_c = 1e-4");

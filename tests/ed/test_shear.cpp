@@ -40,7 +40,7 @@ TEST(Shear, BagnoldScalingGammadotOneAndThree) {
   const auto a = sheared(1.0, 31), b = sheared(3.0, 32);
   ASSERT_EQ(a.status, bagnold::schema::Status::complete);
   ASSERT_EQ(b.status, bagnold::schema::Status::complete);
-  EXPECT_EQ(a.overlaps + b.overlaps, 0u);
+  EXPECT_EQ(a.overlaps + b.overlaps, 0);
   expect_same("T", a.T, b.T);
   expect_same("B_xx", a.Bxx, b.Bxx);
   expect_same("B_yy", a.Byy, b.Byy);

@@ -13,6 +13,7 @@
 #include "bagnold/ed/measurements.hpp"
 #include "bagnold/schema/estimate.hpp"
 #include "bagnold/schema/status.hpp"
+#include "bagnold/schema/summary.hpp"
 
 namespace bagnold::ed {
 
@@ -61,51 +62,41 @@ constexpr double kJammedContactValue = 1e5;
 // extremes").
 constexpr double kSteadyDissipationFraction = 0.85;
 
-struct RunSummary {
-  Status status = Status::running;  // complete, collapsed or no-steady-state (heating)
-  std::string reason;
+// A run's result: the quantities of schema::EdSummary (the reported and
+// written record, in the form it is written: no estimate without a completed
+// block, no error without two, none of the g(r) quantities without g(r)),
+// filled here except the theory columns (gc_torquato, gc_over_torquato: the
+// engine knows no theory), and what else a run's file and the unsheared
+// reports need. Stresses as Bagnold coefficients (B_ii = P_ii / gammadot^2,
+// B_xy = -P_xy / gammadot^2) when sheared; T, Trot in gammadot^2 d^2 when
+// sheared. B_xx/B_yy comes from the blocks' own ratios: its error includes
+// the strong positive correlation of the two normal stresses (same
+// collisions), which propagating Bxx_err and Byy_err as independent would
+// overestimate. gc_rdf is the 60-bin extrapolation of SPEC, gc_rdf_fine the
+// fit to the d/1000 histogram next to contact, gc_rdf_quadratic the 60 bins
+// with a quadratic ln g through 5 bins.
+//
+// Pairs with r < 1.001 d: contact_speed_ratio is the mean inward normal speed
+// <max(0, -g_n)> over all of them divided by the Maxwellian, uncorrelated
+// sqrt(T/pi) the collision-rate formula assumes (1 in elastic equilibrium;
+// 2 e_n/(1 + e_n) with molecular chaos, from the slower receding pairs), and
+// contact_approaching the fraction approaching (chaos: e_n/(1 + e_n); 1/2
+// elastic). gc_flux = gc_collision / contact_speed_ratio =
+// nu / (4 pi n <max(0, -g_n)>): the contact value of g implied by the
+// collision rate (the flux of pairs through r = d) with the measured contact
+// velocities (docs/ed.md). dissipation: energy dissipated in collisions per
+// unit volume and time over the averaging window, in Bagnold units
+// (/gammadot^3 when sheared); steady simple shear balances it with the shear
+// work: dissipation = B_xy. collisions_per_s counts this process only (a
+// resumed run counts from the resume).
+struct RunSummary : schema::EdSummary {
   RunConfig config;
   Vec3 box;
-  std::uint64_t collisions = 0;  // whole run
   std::uint64_t events = 0;
-  double time = 0.0;
-  double collisions_per_s = 0.0;  // this process only (a resumed run counts from the resume)
   double wall_seconds = 0.0;
-  double cpu_collisions_per_s = 0.0;  // the same per CPU second of this process (shared machines)
-  // Averages over the averaging window with block errors. Stresses as Bagnold
-  // coefficients (B_ii = P_ii / gammadot^2, B_xy = -P_xy / gammadot^2) when
-  // sheared; T, Trot in gammadot^2 d^2 when sheared.
-  Estimate T, Trot, Bxx, Byy, Bzz, Bxy, pressure, Z, collision_rate;
-  // B_xx/B_yy from the blocks' own ratios: its error includes the strong
-  // positive correlation of the two normal stresses (same collisions), which
-  // propagating Bxx_err and Byy_err as independent would overestimate.
-  Estimate Bxx_over_Byy;
-  Estimate gc_collision, gc_rdf;  // gc_rdf: the 60-bin extrapolation of SPEC
-  Estimate gc_rdf_fine;            // from the d/1000 histogram next to contact
-  Estimate gc_rdf_quadratic;       // the 60 bins, quadratic ln g through 5 bins
-  // Pairs with r < 1.001 d: mean inward normal speed <max(0, -g_n)> over all
-  // of them divided by the Maxwellian, uncorrelated sqrt(T/pi) the
-  // collision-rate formula assumes (1 in elastic equilibrium; 2 e_n/(1 + e_n)
-  // with molecular chaos, from the slower receding pairs), and the fraction
-  // approaching (chaos: e_n/(1 + e_n); 1/2 elastic). gc_flux =
-  // gc_collision / contact_speed_ratio = nu / (4 pi n <max(0, -g_n)>): the
-  // contact value of g implied by the collision rate (the flux of pairs
-  // through r = d) with the measured contact velocities (docs/ed.md).
-  Estimate contact_speed_ratio, contact_approaching, gc_flux;
+  Estimate pressure;  // (P_xx + P_yy + P_zz)/3, raw units (the unsheared report's)
   double gc_rdf_decay_length = 0.0;
-  double Q6 = 0.0, q6 = 0.0;
-  bool ordered = false;  // Q6 > 0.05
-  std::uint64_t overlaps = 0;
-  double max_overlap = 0.0;
-  double tc_fraction = 0.0;       // fraction of collisions made elastic by the TC model
-  // Energy dissipated in collisions per unit volume and time over the
-  // averaging window, in Bagnold units (/gammadot^3 when sheared). Steady
-  // simple shear balances it with the shear work: dissipation = B_xy.
-  double dissipation = 0.0;
-  double strain = 0.0;                 // gammadot x averaging time (0 unsheared)
-  double collisions_per_strain = 0.0;  // per particle, over the averaging window
   double averaged_collisions_per_particle = 0.0;
-  int blocks_done = 0;  // blocks behind the estimates (0: no estimate)
   std::vector<double> rdf_r, rdf_g, rdf_fine_r, rdf_fine_g;
   // Per fine bin: fraction of the pairs approaching, and their mean |g_n|.
   std::vector<double> rdf_fine_approaching, rdf_fine_approach_speed;
