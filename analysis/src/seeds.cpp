@@ -161,10 +161,10 @@ std::vector<SizeFactor> size_factors(const std::vector<StateFactor>& states) {
 }
 
 const std::vector<SizeFactor>& measured_size_factors() {
-  // studies/ed-seeds (5 seeds at phi = 0.52, 0.55, 0.57; the worst state is
+  // studies/ed-seeds (10 seeds at phi = 0.52, 0.55, 0.57; the worst state is
   // phi = 0.57 at N = 500 and phi = 0.55 at N = 2048); tests/analysis
   // recomputes them from its result files.
-  static const std::vector<SizeFactor> f = {{500, 1.18}, {2048, 1.78}};
+  static const std::vector<SizeFactor> f = {{500, 1.11}, {2048, 1.56}};
   return f;
 }
 

@@ -104,7 +104,7 @@ TEST(Seeds, FactorOfAnUnmeasuredSizeIsTheNearestMeasured) {
 TEST(Seeds, MeasuredFactorsAreTheSeedStudys) {
   const auto dir = std::filesystem::path(BAGNOLD_SOURCE_DIR) / "studies" / "ed-seeds";
   const auto study = a::load_study(dir.string());
-  ASSERT_EQ(study.ed_runs.size(), 30u);
+  ASSERT_EQ(study.ed_runs.size(), 60u);
   const auto states = a::state_factors(a::seed_scatter(study.ed_runs));
   ASSERT_EQ(states.size(), 6u);
   const auto sizes = a::size_factors(states);
