@@ -478,7 +478,7 @@ void write_cooling(const std::string& path, const ed::CoolingSummary& s) {
 schema::EdSummary ed_summary(const ed::RunSummary& s, double gc_torquato) {
   schema::EdSummary e = s;
   e.gc_torquato = gc_torquato;
-  e.gc_over_torquato = s.blocks > 0 ? s.gc_collision.mean / gc_torquato : std::numeric_limits<double>::quiet_NaN();
+  e.gc_over_torquato = s.gc_collision.mean / gc_torquato;  // NaN without a block, as g_c
   return e;
 }
 
@@ -496,14 +496,13 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
              s.cpu_collisions_per_s);
   // What the JSON has as null (no completed block, g(r) not sampled, not a
   // finite number) is printed as a dash, never as a number such as 0.000.
-  auto pm = [&](const ed::Estimate& e, int digits) -> std::string {
-    if (s.blocks == 0 || !std::isfinite(e.mean)) return "\u2014";
-    if (s.blocks < 2 || !std::isfinite(e.error)) return fmt::format("{:.{}f}", e.mean, digits);
+  // The summary is already in that form (Run::summary()): NaN where not measured.
+  auto pm = [](const ed::Estimate& e, int digits) -> std::string {
+    if (!std::isfinite(e.mean)) return "\u2014";
+    if (!std::isfinite(e.error)) return fmt::format("{:.{}f}", e.mean, digits);
     return fmt::format("{:.{}f} +- {:.{}f}", e.mean, digits, e.error, digits);
   };
-  auto value = [&](double x) -> std::string {
-    return s.blocks > 0 && std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014";
-  };
+  auto value = [](double x) -> std::string { return std::isfinite(x) ? fmt::format("{:.4f}", x) : "\u2014"; };
   fmt::print("T/gd^2          {}   Trot/gd^2 {}\n", pm(s.T, 5), pm(s.Trot, 5));
   fmt::print("B_xx            {}\n", pm(s.Bxx, 4));
   fmt::print("B_yy            {}\n", pm(s.Byy, 4));

@@ -381,7 +381,7 @@ RunSummary Run::summary() const {
                         &s.contact_approaching})
       *e = Estimate{kNaN, kNaN};
   if (!any) s.dissipation = kNaN;
-  s.gc_agreement = any && config_.rdf ? s.gc_rdf.mean / s.gc_collision.mean - 1.0 : kNaN;
+  s.gc_agreement = s.gc_rdf.mean / s.gc_collision.mean - 1.0;  // NaN where either is not measured
   // The theory columns are the caller's (the engine knows no theory).
   s.gc_torquato = s.gc_over_torquato = kNaN;
   return s;
