@@ -128,12 +128,15 @@ void check_writable_dir(const std::string& flag, const std::string& path) {
   if (const auto why = probe(path); !why.empty()) throw UsageError(flag + " " + path + ": " + why);
 }
 
+CLI::Option* refuse_empty_value(CLI::Option* opt) {
+  return opt->check(CLI::Validator(
+      [](std::string& value) { return value.empty() ? std::string("is empty (expected a value)") : std::string(); },
+      "", "non-empty"));
+}
+
 void refuse_empty_values(CLI::App& cmd) {
   for (CLI::Option* opt : cmd.get_options())
-    if (opt->get_expected_min() > 0)
-      opt->check(CLI::Validator(
-          [](std::string& value) { return value.empty() ? std::string("is empty (expected a value)") : std::string(); },
-          "", "non-empty"));
+    if (opt->get_expected_min() > 0) refuse_empty_value(opt);
 }
 
 }  // namespace bagnold::apps

@@ -7,6 +7,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace bagnold::apps {
@@ -39,5 +40,7 @@ void check_writable_dir(const std::string& flag, const std::string& path);
 // would parse '' as 0 for a number, and an empty path would fall back to a
 // default): call after the options are added.
 void refuse_empty_values(CLI::App& cmd);
+// The same for one option (one added after that call); returns it.
+CLI::Option* refuse_empty_value(CLI::Option* opt);
 
 }  // namespace bagnold::apps

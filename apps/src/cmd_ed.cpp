@@ -729,8 +729,9 @@ void register_ed(CLI::App& app, bool check_only) {
   cmd->add_flag("--no-rdf", o->no_rdf, "skip g(r) sampling (the g(r)-based keys are null)");
   auto file_flag = [o](const char* name) { return [o, name](const std::string&) { o->files_given.push_back(name); }; };
   cmd->add_option("--out", o->out, "HDF5 result file (written atomically)")->each(file_flag("--out"));
-  cmd->add_option("--checkpoint-every", o->checkpoint_every,
-                  "write a checkpoint every K collisions per particle (0 = never; a resumed run keeps its schedule)")
+  refuse_empty_value(cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                                     "write a checkpoint every K collisions per particle (0 = never; a resumed run "
+                                     "keeps its schedule)"))
       ->capture_default_str()
       ->each([o](const std::string&) { o->checkpoint_every_given = true; });
   cmd->add_option("--checkpoint", o->checkpoint, "checkpoint path (default: the --resume file, else <out>.ckpt or ed.ckpt)")

@@ -526,6 +526,8 @@ bagnold_cli_empty_test(corpus_empty_chute_workdir "--workdir: is empty" "chute -
 bagnold_cli_empty_test(corpus_empty_chute_deck "--deck: is empty" "chute --preset quick --deck ''")
 bagnold_cli_empty_test(corpus_empty_ed_phi "--phi: .. is not a number" "ed --phi ''")
 bagnold_cli_empty_test(corpus_empty_ed_out "--out is empty \\(expected a file path\\)" "ed --out ''")
+bagnold_cli_empty_test(corpus_empty_ed_checkpoint_every "--checkpoint-every: is empty \\(expected a value\\)"
+                       "ed --phi 0.5 --n 256 --equilibrate 2 --average 4 --checkpoint-every ''")
 bagnold_cli_empty_test(corpus_empty_campaign_out "--out: is empty \\(expected a value\\)" "campaign --preset quick --out '' --list")
 bagnold_cli_empty_test(corpus_empty_validate_out "--out: is empty \\(expected a value\\)" "validate --out ''")
 bagnold_cli_empty_test(corpus_empty_campaign_run "--run: is empty" "campaign --preset quick --run ''")
