@@ -7,6 +7,8 @@ add_library(bagnold_apps STATIC
   src/cmd_contact.cpp
   src/cmd_chute.cpp
   src/chute_liggghts.cpp
+  src/chute_ed.cpp
+  src/chute_ed_measure.cpp
   src/chute_deck.cpp
   src/cmd_ed.cpp
   src/cmd_report.cpp
@@ -21,7 +23,7 @@ add_library(bagnold_apps STATIC
 add_library(bagnold::apps ALIAS bagnold_apps)
 find_package(Threads REQUIRED)
 target_include_directories(bagnold_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bagnold_apps PUBLIC Threads::Threads bagnold::theory bagnold::analysis bagnold::ed CLI11::CLI11
+target_link_libraries(bagnold_apps PUBLIC Threads::Threads bagnold::theory bagnold::analysis bagnold::ed bagnold::diagnostics CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_definitions(bagnold_apps PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs"
   BAGNOLD_PLOTS_DEFAULT="${PROJECT_SOURCE_DIR}/analysis/plots/figures.py")

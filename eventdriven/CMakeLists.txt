@@ -1,6 +1,6 @@
 # eventdriven: the ED engine for rough inelastic hard spheres (shared/DESIGN.md).
 # Depends on schema only (never on theory: engine and theory meet in apps/analysis).
-bagnold_library(ed SOURCES src/cooling.cpp src/engine.cpp src/engine_checkpoint.cpp src/event_queue.cpp src/initial_state.cpp
+bagnold_library(ed SOURCES src/chute_engine.cpp src/chute_start.cpp src/checkpoint_file.cpp src/gravity.cpp src/cooling.cpp src/engine.cpp src/engine_checkpoint.cpp src/event_queue.cpp src/initial_state.cpp
                            src/measurements.cpp src/run.cpp)
 target_link_libraries(bagnold_ed PUBLIC bagnold::schema)
 # Eigen (header-only) for the fits of g(r) and their covariance; never in a

@@ -28,7 +28,9 @@
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/summary_file.hpp"
+#include "bagnold/theory/contact.hpp"
 #include "chute_deck.hpp"
+#include "chute_ed.hpp"
 #include "chute_liggghts.hpp"
 #include "cli_support.hpp"
 #include "campaign.hpp"
@@ -52,7 +54,12 @@ struct ChuteOptions {
   std::string preset = "paper";
   std::string out;
   std::string format = "table";
-  std::string engine = "lammps";  // lammps | liggghts
+  std::string engine = "lammps";  // lammps | liggghts | ed
+  // --engine ed: the TC duration (tau; < 0: the DE contact time of --kn, 0:
+  // none), checkpoints every this many tau of flow (0: never), and a resume.
+  double tc = -1;
+  double checkpoint_every = 0;
+  std::string checkpoint, resume;
   std::string lmp;     // bagnold-lmp (or bagnold-liggghts) path
   std::string deck;    // chute deck
   std::string workdir;
@@ -327,6 +334,61 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
   }
 }
 
+// The TC duration of an ED chute: --tc, else the DE contact time of --kn
+// (shared/SPEC.md, "Binary-collision crossover").
+double ed_tc(const ChuteOptions& o) {
+  return o.tc >= 0 ? o.tc : theory::contact_duration(o.kn, theory::normal_damping(o.kn, o.en));
+}
+
+// The stiffness an ED chute stands for: the k_n whose DE contact time is its
+// TC duration (t_c ∝ k_n^-1/2 at fixed e_n), 0 for hard spheres without TC.
+double ed_kn(const ChuteOptions& o) {
+  if (o.tc < 0) return o.kn;
+  if (o.tc == 0) return 0.0;
+  const double ref = 2e5;
+  const double t_ref = theory::contact_duration(ref, theory::normal_damping(ref, o.en));
+  return ref * (t_ref / o.tc) * (t_ref / o.tc);
+}
+
+EdChuteConfig ed_chute_config(const ChuteOptions& o, const ChutePlan& plan) {
+  EdChuteConfig c;
+  c.geometry.Lx = plan.preset.Lx;
+  c.geometry.Lz = plan.preset.Lz;
+  c.geometry.H = plan.preset.H;
+  c.exclude = plan.preset.exclude;
+  c.block_tau = plan.preset.block_tau;
+  c.theta = o.theta;
+  c.restitution = {o.en, o.et};
+  c.tc = ed_tc(o);
+  c.t_equil = plan.t_equil;
+  c.t_sample = plan.t_sample;
+  c.u_surface = o.u_surface;
+  c.seed = static_cast<std::uint64_t>(o.seed);
+  return c;
+}
+
+// --engine ed: the event-driven chute, run in this process.
+ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
+  plan.engine = ChuteEngine{"ed", "", "", ""};
+  if (o.kn_start > 0) throw UsageError("--kn-start: an ED chute has no stiffness to ramp (--kn sets its TC duration)");
+  if (!o.restart_in.empty() || o.kn_from > 0)
+    throw UsageError("--restart-in / --kn-from: an ED chute starts from its own packing (a DE state as its start is not built yet)");
+  if (!o.lmp.empty() || !o.deck.empty()) throw UsageError("--lmp / --deck: an ED chute runs no engine executable or deck");
+  if (!(o.tc == -1 || (o.tc >= 0 && o.tc <= 1)))
+    throw UsageError(fmt::format("--tc {:g}: expected 0 <= t_c <= 1 tau (0: no TC model; not given: t_c of --kn)", o.tc));
+  if (!(o.checkpoint_every >= 0 && o.checkpoint_every <= 1e5))
+    throw UsageError(fmt::format("--checkpoint-every {:g}: expected 0 (never) <= tau <= 1e5", o.checkpoint_every));
+  if (o.checkpoint_every > 0 && o.checkpoint.empty() && o.resume.empty())
+    throw UsageError("--checkpoint-every: give the file with --checkpoint (or --resume)");
+  if (!o.resume.empty() && !fs::is_regular_file(o.resume))
+    throw UsageError(fmt::format("--resume {}: no such checkpoint file", o.resume));
+  check_ed_chute(ed_chute_config(o, plan));
+  if (!o.out.empty()) check_writable_file("--out", o.out);
+  if (!o.checkpoint.empty()) check_writable_file("--checkpoint", o.checkpoint);
+  if (!o.restart_out.empty()) throw UsageError("--restart-out: an ED chute keeps its state with --checkpoint");
+  return plan;
+}
+
 // Every input checked, in the order a user fixes them: numbers, engine and
 // deck, continuation, outputs, and last the engine executable itself.
 ChutePlan plan_chute(const ChuteOptions& o) {
@@ -337,8 +399,9 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.stage = !o.restart_in.empty();
   plan.t_equil = o.t_equil_given ? o.t_equil : plan.stage ? plan.preset.t_stage_equil : plan.preset.t_equil;
   plan.t_sample = o.t_sample_given ? o.t_sample : plan.preset.t_sample;
-  if (o.engine != "lammps" && o.engine != "liggghts")
-    throw UsageError(fmt::format("--engine {}: expected lammps or liggghts", o.engine));
+  if (o.engine != "lammps" && o.engine != "liggghts" && o.engine != "ed")
+    throw UsageError(fmt::format("--engine {}: expected lammps, liggghts or ed", o.engine));
+  if (o.engine == "ed") return plan_ed_chute(o, plan);
   plan.liggghts = o.engine == "liggghts";
   plan.engine = plan.liggghts ? liggghts_engine(o.lmp, o.deck)
                               : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
@@ -588,8 +651,11 @@ void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
              c.samples, std::isfinite(c.time_sampled) ? c.time_sampled : 0.0, c.wall_seconds);
 }
 
+void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan);
+
 void run_chute(const ChuteOptions& o) {
   const ChutePlan plan = plan_chute(o);
+  if (plan.engine.name == "ed") return run_ed_chute(o, plan);
   const RunDir dir(o);
   const std::string json_path = dir.path() + "/chute.json";
   fs::remove(json_path);
@@ -616,6 +682,122 @@ void run_chute(const ChuteOptions& o) {
     fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
   else
     print_chute(summary, o);
+}
+
+void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
+  const Preset& p = plan.preset;
+  const EdChuteConfig c = ed_chute_config(o, plan);
+  for (const auto& [key, value] : {std::pair{"theta", o.theta}, std::pair{"kn", ed_kn(o)}, std::pair{"en", o.en},
+                                   std::pair{"et", o.et}, std::pair{"tc", c.tc}})
+    w.parameter(key, value);
+  w.parameter("preset", o.preset);
+  w.parameter("np", static_cast<std::int64_t>(1));
+  for (const auto& [key, value] :
+       {std::pair{"Lx", p.Lx}, std::pair{"Lz", p.Lz}, std::pair{"H", p.H}, std::pair{"exclude", p.exclude},
+        std::pair{"t_equil", plan.t_equil}, std::pair{"t_sample", plan.t_sample}, std::pair{"kn_start", ed_kn(o)},
+        std::pair{"sample_every", c.sample_every}, std::pair{"max_collision_rate", c.max_collision_rate}})
+    w.parameter(key, value);
+  w.parameter("seed", static_cast<std::int64_t>(o.seed));
+  w.parameter("engine", std::string("ed"));
+}
+
+// A progress line on a terminal, at most once a second.
+class EdProgress {
+ public:
+  explicit EdProgress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+  ~EdProgress() {
+    if (tty_ && shown_) fmt::print(stderr, "\r\033[K");
+  }
+  void show(const EdChute& run) {
+    if (!tty_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::seconds(1)) return;
+    last_ = now;
+    shown_ = true;
+    fmt::print(stderr, "\r\033[K{}: t = {:.1f} of {:.0f} tau ({:.0f}%), {:.3g} collisions", label_, run.time(),
+               run.planned_time(), std::min(100.0, 100.0 * run.time() / run.planned_time()),
+               static_cast<double>(run.engine().collisions()));
+  }
+
+ private:
+  std::string label_;
+  bool tty_, shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
+  const EdChuteConfig config = ed_chute_config(o, plan);
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<EdChute> chute;
+  try {
+    chute = o.resume.empty() ? std::make_unique<EdChute>(config) : EdChute::resume(o.resume, config);
+  } catch (const ed::InvalidInput& e) {
+    throw UsageError(e.what());
+  } catch (const ed::CheckpointError& e) {
+    throw UsageError(e.what());
+  }
+  const std::string checkpoint = !o.checkpoint.empty() ? o.checkpoint : o.resume;
+  {
+    EdProgress progress(fmt::format("chute ed theta={:g} t_c={:g}", o.theta, config.tc));
+    double next_checkpoint = o.checkpoint_every > 0
+                                 ? (std::floor(chute->time() / o.checkpoint_every) + 1) * o.checkpoint_every
+                                 : ed::kNever;
+    while (chute->advance(std::min(1.0, std::max(1e-9, next_checkpoint - chute->time())))) {
+      progress.show(*chute);
+      if (chute->time() >= next_checkpoint - 1e-12) {
+        chute->save_checkpoint(checkpoint);
+        next_checkpoint += o.checkpoint_every;
+      }
+    }
+  }
+  const ed::ChuteEngine& engine = chute->engine();
+  const std::string text = chute->json();
+  schema::ChuteSummary summary;
+  nlohmann::json doc;
+  if (!text.empty()) doc = nlohmann::json::parse(text);
+  if (chute->failure() == schema::Status::running) {
+    summary = chute_summary(doc, o, plan);
+  } else {
+    summary.status = chute->failure();
+    summary.reason = chute->reason();
+    summary.engine = "ed";
+    summary.theta = o.theta;
+    summary.en = o.en;
+    summary.et = o.et;
+    summary.preset = o.preset;
+  }
+  summary.kn = summary.kn_start = ed_kn(o);
+  summary.np = 1;
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.out.empty()) {
+    analysis::ResultWriter w(o.out, "chute");
+    write_ed_parameters(w, o, plan);
+    w.parameter("collisions", static_cast<std::int64_t>(engine.collisions()));
+    w.parameter("base_collisions", static_cast<std::int64_t>(engine.base_collisions()));
+    w.parameter("tc_collisions", static_cast<std::int64_t>(engine.tc_collisions()));
+    w.parameter("events", static_cast<std::int64_t>(engine.events()));
+    w.parameter("overlaps", static_cast<std::int64_t>(engine.overlaps_at_contact()));
+    w.parameter("max_overlap", engine.max_overlap_at_contact());
+    if (chute->failure() == schema::Status::running) {
+      analysis::write_summary(w, summary, schema::chute_fields());
+      write_series(w, doc);
+    } else {
+      w.set_status(summary.status, summary.reason);
+    }
+    w.commit();
+    summary.out = o.out;
+  }
+  if (plan.format == OutputFormat::json)
+    fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
+  else
+    print_chute(summary, o);
+  if (plan.format != OutputFormat::json)
+    fmt::print("ed               {} collisions ({} with the base, {} elastic by TC), {} events, t_c = {:g} tau, "
+               "max overlap {:.3g}\n",
+               engine.collisions(), engine.base_collisions(), engine.tc_collisions(), engine.events(), config.tc,
+               engine.max_overlap_at_contact());
+  if (chute->failure() != schema::Status::running)
+    throw std::runtime_error(fmt::format("ED chute {}: {}", schema::to_string(summary.status), summary.reason));
 }
 
 }  // namespace
@@ -649,7 +831,12 @@ void register_chute(CLI::App& app, bool check_only) {
                   "building a chute (inputs/lammps/chute_continue.lmp)");
   cmd->add_option("--kn-from", o->kn_from, "k_n of --restart-in (the stage ramps from it to --kn)");
   cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
-  cmd->add_option("--engine", o->engine, "lammps (bagnold-lmp, inputs/lammps/chute.lmp) | liggghts (bagnold-liggghts, inputs/liggghts/chute.liggghts)")
+  cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--checkpoint", o->checkpoint, "--engine ed: checkpoint file (written atomically)");
+  cmd->add_option("--resume", o->resume, "--engine ed: continue from this checkpoint (bitwise the uninterrupted run)");
+  cmd->add_option("--engine", o->engine, "lammps (bagnold-lmp, inputs/lammps/chute.lmp) | liggghts (bagnold-liggghts, inputs/liggghts/chute.liggghts) | ed (event-driven hard spheres, in this process)")
       ->capture_default_str();
   cmd->add_option("--lmp", o->lmp, "engine executable (default: $BAGNOLD_LMP / $BAGNOLD_LIGGGHTS, the build's, or PATH)");
   cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace bagnold::diagnostics {
 
@@ -203,6 +205,18 @@ void SlabAverager::add(const SlabSums& global_sample) {
     std::fill(block_sum_.begin(), block_sum_.end(), 0.0);
     in_block_ = 0;
   }
+}
+
+void SlabAverager::restore(const State& s) {
+  const std::size_t values = grid_.slabs * SlabFields::kValues;
+  bool ok = s.run_sum.size() == values && s.block_sum.size() == values && s.in_block < block_size_;
+  for (const auto& b : s.block_fields) ok = ok && b.size() == values;
+  if (!ok) throw std::invalid_argument("slab averager state does not match its grid of " + std::to_string(grid_.slabs) + " slabs");
+  samples_ = s.samples;
+  in_block_ = s.in_block;
+  run_sum_ = s.run_sum;
+  block_sum_ = s.block_sum;
+  block_fields_ = s.block_fields;
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include <time.h>
 
+#include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/ed/error.hpp"
 #include "bagnold/schema/format.hpp"
 
@@ -26,7 +27,6 @@ struct BlockV1 {  // checkpoint format version 1
 };
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 // Version 2 adds the near-contact velocity sums of g(r), version 3 the
 // quadratic contact fit per block, version 4 the first blocks that hold
 // them. Versions 1-3 are still read: the new quantities then come from the
@@ -38,7 +38,8 @@ constexpr char kMagic[8] = {'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'};
 constexpr std::uint32_t kCheckpointVersion = 5;
 constexpr std::uint32_t kFirstStandardChecksumVersion = 5;
 constexpr int kFineFitBins = 5;  // r < 1.005 d
-constexpr std::uint32_t kEndianMarker = 0x01020304u;
+constexpr CheckpointKind kCheckpointKind{{'B', 'G', 'N', 'L', 'D', 'E', 'D', '\0'}, "bagnold ED checkpoint", kCheckpointVersion,
+                                         kFirstStandardChecksumVersion};
 
 // Mean block temperature (raw units), 0 without blocks.
 template <class B>
@@ -61,16 +62,6 @@ double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// FNV-1a 64 (Fowler, Noll, Vo: offset basis 14695981039346656037, prime
-// 1099511628211); `legacy`: the offset basis of format versions 1-4.
-std::uint64_t fnv1a(const std::string& s, bool legacy = false) {
-  std::uint64_t h = legacy ? 1469598103934665603ull : 14695981039346656037ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 }  // namespace
 
@@ -497,59 +488,12 @@ void Run::load(BinaryReader& r, std::uint32_t version) {
 void Run::save_checkpoint(const std::string& path) const {
   BinaryWriter payload;
   save(payload);
-  BinaryWriter file;
-  for (char ch : kMagic) file.put(ch);
-  file.put(kCheckpointVersion);
-  file.put(kEndianMarker);
-  file.put<std::uint64_t>(payload.bytes().size());
-  std::string bytes = file.bytes() + payload.bytes();
-  BinaryWriter tail;
-  tail.put(fnv1a(payload.bytes()));
-  bytes += tail.bytes();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CheckpointError("cannot write checkpoint '" + tmp + "'");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw CheckpointError("writing checkpoint '" + tmp + "' failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw CheckpointError("cannot rename checkpoint onto '" + path + "'");
-  }
+  write_checkpoint_file(path, kCheckpointKind, payload.bytes());
 }
 
 std::unique_ptr<Run> Run::resume(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw CheckpointError("checkpoint '" + path + "' is not a file" + (ec ? " (" + ec.message() + ")" : ""));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError("checkpoint '" + path + "' cannot be opened");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t header = sizeof(kMagic) + 4 + 4 + 8;
-  if (bytes.size() < header + 8 || bytes.compare(0, sizeof(kMagic), std::string(kMagic, sizeof(kMagic))) != 0)
-    throw CheckpointError("'" + path + "' is not a bagnold ED checkpoint");
-  BinaryReader head(bytes);
-  for (std::size_t k = 0; k < sizeof(kMagic); ++k) head.get<char>();
-  const auto version = head.get<std::uint32_t>();
-  const auto endian = head.get<std::uint32_t>();
-  const auto length = head.get<std::uint64_t>();
-  if (endian != kEndianMarker) throw CheckpointError("checkpoint '" + path + "' was written on a machine of other byte order");
-  if (version < 1 || version > kCheckpointVersion)
-    throw CheckpointError("checkpoint '" + path + "' has format version " + std::to_string(version) +
-                          "; this build reads versions 1 to " + std::to_string(kCheckpointVersion));
-  if (length != bytes.size() - header - 8)
-    throw CheckpointError("checkpoint '" + path + "' is truncated (payload " + std::to_string(bytes.size() - header - 8) +
-                          " of " + std::to_string(length) + " bytes)");
-  const std::string payload = bytes.substr(header, length);
-  std::uint64_t stored;
-  std::memcpy(&stored, bytes.data() + header + length, 8);
-  if (stored != fnv1a(payload, version < kFirstStandardChecksumVersion))
-    throw CheckpointError("checkpoint '" + path + "' is corrupt (checksum mismatch)");
+  std::uint32_t version = 0;
+  const std::string payload = read_checkpoint_file(path, kCheckpointKind, version);
   std::unique_ptr<Run> run(new Run());
   BinaryReader r(payload);
   try {

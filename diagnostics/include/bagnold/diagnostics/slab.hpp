@@ -131,6 +131,16 @@ class SlabAverager {
   std::vector<SlabProfile> profile() const;
   // Bulk values per completed block.
   std::vector<BulkValues> block_bulk() const;
+  // Everything the averager keeps besides its grid, bulk and block size, for
+  // checkpoints (restored, it continues bitwise as the original).
+  struct State {
+    std::size_t samples = 0, in_block = 0;
+    std::vector<double> run_sum, block_sum;
+    std::vector<std::vector<double>> block_fields;
+  };
+  State state() const { return {samples_, in_block_, run_sum_, block_sum_, block_fields_}; }
+  // Throws std::invalid_argument when the state is not of this grid.
+  void restore(const State& s);
 
   struct Summary {
     Status status;

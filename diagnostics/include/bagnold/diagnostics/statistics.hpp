@@ -30,6 +30,21 @@ class BlockSeries {
   Estimate result() const { return schema::block_estimate(blocks_); }
   std::size_t samples() const { return samples_; }
   std::size_t block_size() const { return block_size_; }
+  // Everything the series keeps, for checkpoints (a series restored from its
+  // state continues bitwise as the original).
+  struct State {
+    std::size_t block_size, samples, in_block;
+    double block_sum;
+    std::vector<double> blocks;
+  };
+  State state() const { return {block_size_, samples_, in_block_, block_sum_, blocks_}; }
+  void restore(const State& s) {
+    block_size_ = s.block_size == 0 ? 1 : s.block_size;
+    samples_ = s.samples;
+    in_block_ = s.in_block;
+    block_sum_ = s.block_sum;
+    blocks_ = s.blocks;
+  }
 
  private:
   std::size_t block_size_;

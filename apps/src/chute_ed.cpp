@@ -1,0 +1,204 @@
+#include "chute_ed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/core.h>
+
+#include "bagnold/ed/checkpoint_file.hpp"
+#include "bagnold/ed/error.hpp"
+#include "cli_support.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+constexpr ed::CheckpointKind kChuteCheckpoint{{'B', 'G', 'N', 'L', 'D', 'E', 'C', 'H'}, "bagnold ED chute checkpoint", 1};
+
+// The run's parameters as a checkpoint keeps them, to refuse a resume with others.
+void put_config(ed::BinaryWriter& w, const EdChuteConfig& c) {
+  for (double v : {c.geometry.Lx, c.geometry.Lz, c.geometry.H, c.geometry.base_cut, c.geometry.phi_insert, c.exclude,
+                   c.theta, c.restitution.en, c.restitution.et, c.tc, c.t_equil, c.t_sample, c.block_tau,
+                   c.sample_every, c.u_surface, c.max_collision_rate})
+    w.put(v);
+  w.put(c.seed);
+}
+
+EdChuteConfig get_config(ed::BinaryReader& r) {
+  EdChuteConfig c;
+  for (double* v : {&c.geometry.Lx, &c.geometry.Lz, &c.geometry.H, &c.geometry.base_cut, &c.geometry.phi_insert,
+                    &c.exclude, &c.theta, &c.restitution.en, &c.restitution.et, &c.tc, &c.t_equil, &c.t_sample,
+                    &c.block_tau, &c.sample_every, &c.u_surface, &c.max_collision_rate})
+    *v = r.get<double>();
+  c.seed = r.get<std::uint64_t>();
+  return c;
+}
+
+ed::ChuteConfig engine_config(const EdChuteConfig& c, double height) {
+  ed::ChuteConfig e;
+  e.theta = c.theta;
+  e.restitution = c.restitution;
+  e.tc = c.tc;
+  e.box = {c.geometry.Lx, height, c.geometry.Lz};
+  return e;
+}
+
+}  // namespace
+
+void check_ed_chute(const EdChuteConfig& c) {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) throw UsageError(what);
+  };
+  check(c.theta >= 0 && c.theta < 90, fmt::format("--theta {}: expected 0 <= theta < 90 (degrees)", c.theta));
+  check(c.restitution.en > 0 && c.restitution.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", c.restitution.en));
+  check(c.restitution.et >= -1 && c.restitution.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", c.restitution.et));
+  check(c.tc >= 0 && c.tc <= 1, fmt::format("--tc {:g}: expected 0 <= t_c <= 1 tau (0: no TC model)", c.tc));
+  check(c.sample_every > 0 && c.sample_every <= c.block_tau,
+        fmt::format("sample interval {:g}: expected 0 < interval <= the block length {:g} tau", c.sample_every,
+                    c.block_tau));
+  check(c.t_equil >= 0 && c.t_equil <= 1e5, fmt::format("--t-equil {:g}: expected 0 <= t_equil <= 1e5 tau", c.t_equil));
+  check(c.t_sample >= 4 * c.block_tau && c.t_sample <= 1e5,
+        fmt::format("--t-sample {:g}: expected {:g} <= t_sample <= 1e5 tau (at least 4 blocks of {:g} tau)",
+                    c.t_sample, 4 * c.block_tau, c.block_tau));
+  check(2 * c.exclude < c.geometry.H,
+        fmt::format("exclude {:g}: the bulk is empty for H = {:g} (need 2 exclude < H)", c.exclude, c.geometry.H));
+  check(c.max_collision_rate > 0, fmt::format("collision-rate limit {:g}: expected > 0", c.max_collision_rate));
+}
+
+EdChute::EdChute(const EdChuteConfig& c) : config_(c) {
+  check_ed_chute(c);
+  ed::ChuteStartConfig sc;
+  sc.geometry = c.geometry;
+  sc.theta = c.theta;
+  sc.u_surface = c.u_surface;
+  sc.seed = c.seed;
+  const ed::ChuteStart start = ed::chute_start(sc);
+  engine_ = std::make_unique<ed::ChuteEngine>(engine_config(c, start.height), start.spheres);
+  t0_ = engine_->time();
+  start_collisions_ = start.settle_collisions;
+  attach();
+}
+
+EdChute::EdChute(const EdChuteConfig& c, const std::vector<ed::ChuteSphere>& spheres) : config_(c) {
+  check_ed_chute(c);
+  double top = 0.0;
+  for (const auto& s : spheres) top = std::max(top, s.r.y);
+  engine_ = std::make_unique<ed::ChuteEngine>(engine_config(c, std::max(top + 3.0, 3.0)), spheres);
+  t0_ = engine_->time();
+  attach();
+}
+
+ChuteMeasureConfig EdChute::measure_config() const {
+  const auto& g = config_.geometry;
+  ChuteMeasureConfig m;
+  // The DE deck's slabs: one d wide from the base cut to H + 8 above it.
+  m.y_lo = g.base_cut;
+  m.slabs = static_cast<std::size_t>(std::llround(g.H + 8));
+  m.y_hi = g.base_cut + static_cast<double>(m.slabs);
+  m.bulk = {g.base_cut + config_.exclude, g.base_cut + g.H - config_.exclude};
+  m.area = g.Lx * g.Lz;
+  m.sample_every = config_.sample_every;
+  m.block_samples = static_cast<std::size_t>(std::max(1.0, std::round(config_.block_tau / config_.sample_every)));
+  m.tc = config_.tc;
+  return m;
+}
+
+void EdChute::attach() {
+  measure_ = std::make_unique<ChuteMeasurement>(measure_config(), *engine_);
+  rate_window_start_ = engine_->time();
+  rate_window_collisions_ = engine_->collisions();
+}
+
+double EdChute::time() const { return engine_->time() - t0_; }
+
+bool EdChute::advance(double dt) {
+  if (finished_) return false;
+  const double measure_start = t0_ + config_.t_equil;
+  const auto samples = static_cast<long long>(std::llround(config_.t_sample / config_.sample_every));
+  const double target = engine_->time() + dt;
+  auto run_to = [&](double t) {
+    if (!engine_->run(~std::uint64_t(0), t)) {
+      failure_ = schema::Status::collapsed;
+      reason_ = engine_->collapse_reason();
+      finished_ = true;
+      return false;
+    }
+    // The event-rate guard, over windows of one tau.
+    if (engine_->time() - rate_window_start_ >= 1.0) {
+      const double rate = static_cast<double>(engine_->collisions() - rate_window_collisions_) /
+                          (static_cast<double>(engine_->flowing()) * (engine_->time() - rate_window_start_));
+      if (rate > config_.max_collision_rate) {
+        failure_ = schema::Status::failed;
+        reason_ = fmt::format(
+            "the collision rate exploded: {:.4g} collisions per flowing sphere per tau over t = {:.4g}..{:.4g} tau "
+            "(limit {:g}): a region at rest collides every ~t_c = {:g} tau under the TC model",
+            rate, rate_window_start_ - t0_, engine_->time() - t0_, config_.max_collision_rate, config_.tc);
+        finished_ = true;
+        return false;
+      }
+      rate_window_start_ = engine_->time();
+      rate_window_collisions_ = engine_->collisions();
+    }
+    return true;
+  };
+  if (!measuring_) {
+    // Equilibration in steps of at most a tau (the rate guard's window).
+    while (engine_->time() < std::min(target, measure_start)) {
+      if (!run_to(std::min({target, measure_start, engine_->time() + 1.0}))) return false;
+    }
+    if (engine_->time() < measure_start) return true;
+    measuring_ = true;
+    engine_->add_observer(measure_.get());
+    measure_->start(engine_->time());
+  }
+  while (static_cast<long long>(measure_->samples()) < samples) {
+    const double next = measure_start + static_cast<double>(measure_->samples() + 1) * config_.sample_every;
+    if (next > target) return true;
+    if (!run_to(next)) return false;
+    measure_->sample();
+  }
+  finished_ = true;
+  return false;
+}
+
+void EdChute::save_checkpoint(const std::string& path) const {
+  ed::BinaryWriter w;
+  put_config(w, config_);
+  w.put(t0_);
+  w.put<std::uint8_t>(measuring_ ? 1 : 0);
+  w.put(rate_window_start_);
+  w.put(rate_window_collisions_);
+  w.put(start_collisions_);
+  engine_->save(w);
+  measure_->save(w);
+  ed::write_checkpoint_file(path, kChuteCheckpoint, w.bytes());
+}
+
+std::unique_ptr<EdChute> EdChute::resume(const std::string& path, const EdChuteConfig& expected) {
+  std::uint32_t version = 0;
+  const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);
+  ed::BinaryReader r(payload);
+  std::unique_ptr<EdChute> run(new EdChute());
+  try {
+    run->config_ = get_config(r);
+    ed::BinaryWriter a, b;
+    put_config(a, run->config_);
+    put_config(b, expected);
+    if (a.bytes() != b.bytes())
+      throw ed::CheckpointError("it holds a chute of other parameters (theta, e_n, e_t, t_c, geometry, lengths or seed)");
+    run->t0_ = r.get<double>();
+    run->measuring_ = r.get<std::uint8_t>() != 0;
+    run->rate_window_start_ = r.get<double>();
+    run->rate_window_collisions_ = r.get<std::uint64_t>();
+    run->start_collisions_ = r.get<std::uint64_t>();
+    run->engine_ = ed::ChuteEngine::load(r);
+    run->measure_ = std::make_unique<ChuteMeasurement>(run->measure_config(), *run->engine_);
+    run->measure_->load(r);
+    if (!r.at_end()) throw ed::CheckpointError("trailing data");
+  } catch (const ed::CheckpointError& e) {
+    throw ed::CheckpointError("checkpoint '" + path + "': " + e.what());
+  }
+  if (run->measuring_) run->engine_->add_observer(run->measure_.get());
+  return run;
+}
+
+}  // namespace bagnold::apps

@@ -1,0 +1,79 @@
+#pragma once
+// `bagnold chute --engine ed`: the event-driven chute (eventdriven/
+// chute_engine.hpp) run through the DE chute's stages (equilibration, then
+// measurement by ChuteMeasurement), checkpointed between chunks.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bagnold/ed/chute_engine.hpp"
+#include "bagnold/ed/chute_start.hpp"
+#include "bagnold/schema/status.hpp"
+#include "chute_ed_measure.hpp"
+
+namespace bagnold::apps {
+
+struct EdChuteConfig {
+  ed::ChuteGeometry geometry;
+  double exclude = 10.0;      // bulk: base_cut + exclude < y < base_cut + H - exclude
+  double theta = 24.0;
+  ed::Restitution restitution{0.9, 0.9};
+  double tc = 0.0;            // TC duration, tau (0: none)
+  double t_equil = 120.0, t_sample = 60.0, block_tau = 3.0, sample_every = 0.01;
+  double u_surface = -1.0;
+  std::uint64_t seed = 52391;
+  // A resting region under the TC model collides every ~t_c: the run stops
+  // (status failed, with the numbers) when the collisions per flowing sphere
+  // per tau over one tau exceed this.
+  double max_collision_rate = 2e4;
+};
+
+// Checks every number; throws UsageError naming the value and its range.
+void check_ed_chute(const EdChuteConfig& c);
+
+class EdChute {
+ public:
+  // The chute's own start (chute_start.hpp).
+  explicit EdChute(const EdChuteConfig& c);
+  // From given spheres (a DE state, its overlaps removed): the grid height
+  // from the highest sphere.
+  EdChute(const EdChuteConfig& c, const std::vector<ed::ChuteSphere>& spheres);
+  // Throws ed::CheckpointError naming the file.
+  static std::unique_ptr<EdChute> resume(const std::string& path, const EdChuteConfig& expected);
+  void save_checkpoint(const std::string& path) const;
+
+  // Advances by up to dt tau of simulated time (stopping at the end of a
+  // stage); false when the run is over.
+  bool advance(double dt);
+  bool finished() const { return finished_; }
+  double time() const;            // since the start of the flow
+  double planned_time() const { return config_.t_equil + config_.t_sample; }
+  schema::Status failure() const { return failure_; }
+  const std::string& reason() const { return reason_; }
+  // fix bagnold/slab's JSON of the measurement (valid once finished, and
+  // for a failed run: what was sampled before it stopped).
+  std::string json() const { return measure_ ? measure_->json() : std::string(); }
+  const ed::ChuteEngine& engine() const { return *engine_; }
+  const EdChuteConfig& config() const { return config_; }
+  std::uint64_t start_collisions() const { return start_collisions_; }
+
+ private:
+  EdChute() = default;
+  void attach();
+  ChuteMeasureConfig measure_config() const;
+
+  EdChuteConfig config_;
+  std::unique_ptr<ed::ChuteEngine> engine_;
+  std::unique_ptr<ChuteMeasurement> measure_;
+  double t0_ = 0.0;  // engine time at the start of the flow
+  bool measuring_ = false, finished_ = false;
+  double next_sample_ = 0.0;
+  double rate_window_start_ = 0.0;
+  std::uint64_t rate_window_collisions_ = 0, start_collisions_ = 0;
+  schema::Status failure_ = schema::Status::running;
+  std::string reason_;
+};
+
+}  // namespace bagnold::apps

@@ -1,0 +1,157 @@
+#pragma once
+// The event-driven chute: identical rough inelastic hard spheres in free
+// flight under gravity tilted by theta (gravity.hpp), periodic in x and z,
+// above a base of frozen spheres (frozen_base.hpp), with a free surface; the
+// k_n -> infinity limit of the DE chute (shared/SPEC.md, "ED chute").
+//
+// Units d = m = g = 1 (time in tau = sqrt(d/g), as the DE chute). Axes: x
+// flow, y normal to the base, z span. y is not periodic: the cells' bottom
+// row reaches down and their top row up without bound, and a centre-
+// reflecting floor at y = floor (the DE deck's wall/reflect while it builds
+// its base) keeps a sphere that falls through the base in the box.
+//
+// The same design as the sheared engine (engine.hpp), kept apart so its hot
+// path stays as it is: lazy spheres, one pending event per sphere (a stale
+// one is known by its partner's collision count), a tournament tree over the
+// event times, cells of side >= d. Frozen spheres live in the cells beside
+// the flowing ones and have no events.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bagnold/ed/binary_io.hpp"
+#include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/engine.hpp"
+#include "bagnold/ed/event_queue.hpp"
+#include "bagnold/ed/gravity.hpp"
+#include "bagnold/ed/observer.hpp"
+#include "bagnold/ed/vec3.hpp"
+
+namespace bagnold::ed {
+
+struct ChuteConfig {
+  double theta = 24.0;       // incline angle, degrees, 0 <= theta < 90
+  double g = 1.0;            // |gravity|
+  Restitution restitution{0.9, 0.9};
+  double tc = 0.0;           // TC model duration (0 = off)
+  Vec3 box{10, 60, 5};       // L_x, height of the cell grid, L_z
+  bool floor = true;         // centre-reflecting floor at y = floor_y
+  double floor_y = 0.0;
+  double collapse_interval = 1e-9;
+  std::uint32_t collapse_count = 1000;
+};
+
+// Throws InvalidInput naming the bad value and range.
+void check_chute_config(const ChuteConfig& c);
+
+struct ChuteSphere {
+  Vec3 r, v, w;
+  bool frozen = false;
+};
+
+enum class ChuteEventKind : std::uint8_t { none, collision, cell_crossing, floor };
+
+class ChuteEngine {
+ public:
+  ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSphere>& spheres);
+  ChuteEngine(const ChuteEngine&) = delete;
+  ChuteEngine& operator=(const ChuteEngine&) = delete;
+
+  void add_observer(CollisionObserver* o) { observers_.push_back(o); }
+  // Events until collisions() reaches max_collisions, the next event lies
+  // beyond t_stop (then time() = t_stop), or the run collapsed. Returns false
+  // on collapse.
+  bool run(std::uint64_t max_collisions, double t_stop = kNever);
+
+  std::size_t size() const { return r_.size(); }
+  std::size_t flowing() const { return flowing_; }
+  bool frozen(std::size_t i) const { return frozen_[i] != 0; }
+  double time() const { return now_; }
+  Vec3 position(std::size_t i) const;  // at time(), x and z in [0, L)
+  Vec3 velocity(std::size_t i) const;
+  Vec3 spin(std::size_t i) const { return w_[i]; }
+  const ChuteConfig& config() const { return config_; }
+  const Gravity& gravity() const { return gravity_; }
+  // r_i - r_j at time(), minimum image in x and z.
+  Vec3 separation(std::size_t i, std::size_t j) const;
+  // Kinetic (translational + rotational) plus potential energy of the flowing spheres.
+  double energy() const;
+
+  std::uint64_t collisions() const { return collisions_; }
+  std::uint64_t base_collisions() const { return base_collisions_; }
+  std::uint64_t floor_events() const { return floor_events_; }
+  std::uint64_t events() const { return events_; }
+  std::uint64_t stale_events() const { return stale_; }
+  std::uint64_t cell_crossings() const { return crossings_; }
+  std::uint64_t tc_collisions() const { return tc_collisions_; }
+  std::uint64_t overlaps_at_contact() const { return overlaps_; }
+  double max_overlap_at_contact() const { return max_overlap_; }
+  bool collapsed() const { return collapsed_; }
+  const std::string& collapse_reason() const { return collapse_reason_; }
+
+  // Finite state, spheres in their cells, cell lists consistent, no event in
+  // the past, no overlap beyond overlap_tol and, if check_predictions, no pair
+  // (flowing-flowing or flowing-frozen) that meets before both of its pending
+  // events (O(N^2): for tests).
+  ValidationReport validate_state(double overlap_tol = 1e-9, bool check_predictions = true) const;
+
+  void save(BinaryWriter& w) const;
+  static std::unique_ptr<ChuteEngine> load(BinaryReader& r);
+
+ private:
+  struct Pending {
+    std::uint32_t partner = 0;
+    std::uint32_t partner_count = 0;
+    ChuteEventKind kind = ChuteEventKind::none;
+    std::int8_t face = 0;  // cell crossing: 2*axis + (upper ? 1 : 0)
+  };
+  ChuteEngine() = default;
+  void build_grid();
+  int cell_index(int cx, int cy, int cz) const { return (cy * n_[2] + cz) * n_[0] + cx; }
+  int coordinate(int axis, double x) const;
+  void cell_insert(std::size_t i);
+  void cell_remove(std::size_t i);
+  void advance(std::size_t i);
+  void predict(std::size_t i);
+  void process_collision(std::size_t i);
+  void process_crossing(std::size_t i);
+  void process_floor(std::size_t i);
+  // Position and velocity of j at time t (frozen: where it is).
+  void state_at(std::size_t j, double t, Vec3& r, Vec3& v) const;
+  void minimum_image(Vec3& dr) const;
+  Restitution restitution_for(std::size_t i, std::size_t j, bool& tc) const;
+  void after_collision(std::size_t k);
+
+  ChuteConfig config_;
+  Gravity gravity_;
+  std::size_t flowing_ = 0;
+  // Per sphere: lazy state (r, v at own time t), spin, collision count,
+  // collapse counters, cell coordinates and pending event.
+  std::vector<Vec3> r_, v_, w_;
+  std::vector<double> t_, last_;
+  std::vector<std::uint32_t> count_, rapid_;
+  std::vector<std::uint8_t> frozen_;
+  std::vector<std::array<std::int32_t, 3>> cc_;
+  std::vector<Pending> ev_;
+  std::vector<std::array<std::int64_t, 2>> image_;  // periodic images crossed in x and z (energy(): unwrapped x)
+  // Cells: members of each cell (order fixed by the insert/remove sequence,
+  // kept in checkpoints), and each sphere's place in its cell's list.
+  int n_[3] = {1, 1, 1};
+  double width_[3] = {1, 1, 1};
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> place_;
+  TournamentTreeQueue queue_;
+  std::vector<CollisionObserver*> observers_;
+
+  double now_ = 0.0;
+  std::uint64_t collisions_ = 0, base_collisions_ = 0, floor_events_ = 0, events_ = 0, stale_ = 0, crossings_ = 0;
+  std::uint64_t tc_collisions_ = 0, overlaps_ = 0;
+  double max_overlap_ = 0.0;
+  bool collapsed_ = false;
+  std::string collapse_reason_;
+};
+
+}  // namespace bagnold::ed

@@ -1,0 +1,563 @@
+#include "bagnold/ed/chute_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bagnold/ed/error.hpp"
+#include "bagnold/ed/frozen_base.hpp"
+#include "bagnold/schema/format.hpp"
+
+namespace bagnold::ed {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using schema::format_number;
+
+}  // namespace
+
+void check_chute_config(const ChuteConfig& c) {
+  check_restitution(c.restitution.en, c.restitution.et);
+  if (!(c.theta >= 0.0 && c.theta < 90.0))
+    throw InvalidInput("theta = " + format_number(c.theta) + " deg is outside the valid range 0 <= theta < 90");
+  if (!(c.g > 0.0 && std::isfinite(c.g)))
+    throw InvalidInput("g = " + format_number(c.g) + " is outside the valid range g > 0");
+  if (!(c.tc >= 0.0 && std::isfinite(c.tc)))
+    throw InvalidInput("TC duration = " + format_number(c.tc) + " is outside the valid range >= 0");
+  // Cells of side >= d; >= 3 along each periodic side, so that no pair is
+  // seen through two images.
+  const char* axis[3] = {"L_x", "height", "L_z"};
+  for (int k = 0; k < 3; ++k)
+    if (!(c.box[k] >= 3.0 && c.box[k] <= 1e6))
+      throw InvalidInput(std::string("chute box ") + axis[k] + " = " + format_number(c.box[k]) +
+                         " d is outside the valid range 3 <= " + axis[k] + " <= 1e6 d");
+  if (!std::isfinite(c.floor_y)) throw InvalidInput("floor y = " + format_number(c.floor_y) + " is not finite");
+}
+
+std::vector<Vec3> cut_base(const std::vector<Vec3>& settled, double cut) {
+  std::vector<Vec3> base;
+  for (const auto& r : settled)
+    if (r.y < cut) base.push_back(r);
+  return base;
+}
+
+ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSphere>& spheres) : config_(config) {
+  check_chute_config(config_);
+  const std::size_t n = spheres.size();
+  if (n > (std::size_t(1) << 31)) throw InvalidInput("chute: " + std::to_string(n) + " spheres is above 2^31");
+  const double th = config_.theta * kPi / 180.0;
+  gravity_.a = {config_.g * std::sin(th), -config_.g * std::cos(th), 0.0};
+  r_.resize(n);
+  v_.resize(n);
+  w_.resize(n);
+  t_.assign(n, 0.0);
+  last_.assign(n, -kNever);
+  count_.assign(n, 0);
+  rapid_.assign(n, 0);
+  frozen_.assign(n, 0);
+  cc_.resize(n);
+  ev_.assign(n, Pending{});
+  image_.assign(n, {0, 0});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = spheres[i];
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(s.r[k]) || !std::isfinite(s.v[k]) || !std::isfinite(s.w[k]))
+        throw InvalidInput("chute: sphere " + std::to_string(i) + " has a non-finite position, velocity or spin");
+    Vec3 r = s.r;
+    for (int k : {0, 2}) {
+      r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
+      if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
+    }
+    r_[i] = r;
+    frozen_[i] = s.frozen ? 1 : 0;
+    v_[i] = s.frozen ? Vec3{} : s.v;
+    w_[i] = s.frozen ? Vec3{} : s.w;
+    if (!s.frozen) ++flowing_;
+  }
+  if (flowing_ == 0) throw InvalidInput("chute: no flowing sphere (all " + std::to_string(n) + " are frozen)");
+  build_grid();
+  queue_.reset(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!frozen_[i]) predict(i);
+}
+
+void ChuteEngine::build_grid() {
+  for (int k = 0; k < 3; ++k) {
+    n_[k] = std::max(1, static_cast<int>(std::floor(config_.box[k])));
+    width_[k] = config_.box[k] / n_[k];
+  }
+  cells_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], {});
+  place_.assign(size(), 0);
+  for (std::size_t i = 0; i < size(); ++i) {
+    for (int k = 0; k < 3; ++k) cc_[i][k] = coordinate(k, r_[i][k]);
+    cell_insert(i);
+  }
+}
+
+int ChuteEngine::coordinate(int axis, double x) const {
+  return std::clamp(static_cast<int>(std::floor(x / width_[axis])), 0, n_[axis] - 1);
+}
+
+void ChuteEngine::cell_insert(std::size_t i) {
+  auto& members = cells_[static_cast<std::size_t>(cell_index(cc_[i][0], cc_[i][1], cc_[i][2]))];
+  place_[i] = static_cast<std::uint32_t>(members.size());
+  members.push_back(static_cast<std::uint32_t>(i));
+}
+
+void ChuteEngine::cell_remove(std::size_t i) {
+  auto& members = cells_[static_cast<std::size_t>(cell_index(cc_[i][0], cc_[i][1], cc_[i][2]))];
+  const std::uint32_t at = place_[i];
+  members[at] = members.back();
+  place_[members[at]] = at;
+  members.pop_back();
+}
+
+void ChuteEngine::advance(std::size_t i) {
+  const double dt = now_ - t_[i];
+  r_[i] = gravity_.position(r_[i], v_[i], dt);
+  v_[i] = gravity_.velocity(v_[i], dt);
+  t_[i] = now_;
+}
+
+void ChuteEngine::state_at(std::size_t j, double t, Vec3& r, Vec3& v) const {
+  if (frozen_[j]) {
+    r = r_[j];
+    v = Vec3{};
+    return;
+  }
+  const double dt = t - t_[j];
+  r = gravity_.position(r_[j], v_[j], dt);
+  v = gravity_.velocity(v_[j], dt);
+}
+
+Vec3 ChuteEngine::position(std::size_t i) const {
+  Vec3 r, v;
+  state_at(i, now_, r, v);
+  return r;
+}
+
+Vec3 ChuteEngine::velocity(std::size_t i) const {
+  Vec3 r, v;
+  state_at(i, now_, r, v);
+  return v;
+}
+
+void ChuteEngine::minimum_image(Vec3& dr) const {
+  for (int k : {0, 2}) dr[k] -= config_.box[k] * std::round(dr[k] / config_.box[k]);
+}
+
+Vec3 ChuteEngine::separation(std::size_t i, std::size_t j) const {
+  Vec3 dr = position(i) - position(j);
+  minimum_image(dr);
+  return dr;
+}
+
+double ChuteEngine::energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (frozen_[i]) continue;
+    Vec3 r = position(i);
+    r.x += static_cast<double>(image_[i][0]) * config_.box.x;
+    r.z += static_cast<double>(image_[i][1]) * config_.box.z;
+    e += 0.5 * norm2(velocity(i)) + 0.5 * kMomentOfInertia * norm2(w_[i]) - dot(gravity_.a, r);
+  }
+  return e;
+}
+
+void ChuteEngine::predict(std::size_t i) {
+  // i is at now_.
+  const Vec3 ri = r_[i], vi = v_[i];
+  const Vec3& a = gravity_.a;
+  double best = kNever;
+  Pending ev;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = cc_[i][k] * width_[k], hi = lo + width_[k];
+    const bool has_lo = k != 1 || cc_[i][1] > 0, has_hi = k != 1 || cc_[i][1] + 1 < n_[1];
+    bool upper = false;
+    const double dt = exit_time(ri[k], vi[k], a[k], lo, hi, has_lo, has_hi, upper);
+    if (dt < best) {
+      best = dt;
+      ev.kind = ChuteEventKind::cell_crossing;
+      ev.face = static_cast<std::int8_t>(2 * k + (upper ? 1 : 0));
+    }
+  }
+  if (config_.floor) {
+    const double dt = first_rise(-0.5 * a.y, -vi.y, config_.floor_y - ri.y);
+    if (dt < best) {
+      best = dt;
+      ev.kind = ChuteEventKind::floor;
+    }
+  }
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int ry = cc_[i][1] + dy;
+    if (ry < 0 || ry >= n_[1]) continue;
+    for (int dz = -1; dz <= 1; ++dz) {
+      int rz = cc_[i][2] + dz;
+      double sz = 0.0;
+      if (rz < 0) rz += n_[2], sz = -config_.box.z;
+      if (rz >= n_[2]) rz -= n_[2], sz = config_.box.z;
+      for (int dx = -1; dx <= 1; ++dx) {
+        int rx = cc_[i][0] + dx;
+        double sx = 0.0;
+        if (rx < 0) rx += n_[0], sx = -config_.box.x;
+        if (rx >= n_[0]) rx -= n_[0], sx = config_.box.x;
+        for (const std::uint32_t j : cells_[static_cast<std::size_t>(cell_index(rx, ry, rz))]) {
+          if (j == i) continue;
+          Vec3 rj, vj;
+          state_at(j, now_, rj, vj);
+          const Vec3 dr{ri.x - rj.x - sx, ri.y - rj.y, ri.z - rj.z - sz};
+          double dt;
+          if (frozen_[j]) {
+            dt = frozen_contact_time(dr, vi, a, best);
+          } else {
+            const Vec3 dv = vi - vj;
+            const double b = dot(dr, dv);
+            if (b >= 0.0) continue;
+            const double c = norm2(dr) - 1.0;
+            if (c <= 0.0) {
+              dt = 0.0;
+            } else {
+              if (c >= -2.0 * b * best) continue;
+              const double disc = b * b - norm2(dv) * c;
+              if (disc <= 0.0) continue;
+              dt = c / (-b + std::sqrt(disc));
+            }
+          }
+          if (dt < best) {
+            best = dt;
+            ev.kind = ChuteEventKind::collision;
+            ev.partner = j;
+            ev.partner_count = count_[j];
+          }
+        }
+      }
+    }
+  }
+  ev_[i] = ev;
+  queue_.update_inline(i, now_ + best);
+}
+
+Restitution ChuteEngine::restitution_for(std::size_t i, std::size_t j, bool& tc) const {
+  tc = config_.tc > 0.0 &&
+       (now_ - last_[i] < config_.tc || (j < size() && !frozen_[j] && now_ - last_[j] < config_.tc));
+  return tc ? Restitution{1.0, -1.0} : config_.restitution;
+}
+
+void ChuteEngine::after_collision(std::size_t k) {
+  rapid_[k] = (now_ - last_[k] < config_.collapse_interval) ? rapid_[k] + 1 : 0;
+  last_[k] = now_;
+  ++count_[k];
+  if (rapid_[k] >= config_.collapse_count && !collapsed_) {
+    collapsed_ = true;
+    collapse_reason_ = "inelastic collapse: sphere " + std::to_string(k) + " had " + std::to_string(rapid_[k]) +
+                       " consecutive collisions less than " + format_number(config_.collapse_interval) +
+                       " apart at t = " + format_number(now_);
+  }
+}
+
+void ChuteEngine::process_collision(std::size_t i) {
+  const std::size_t j = ev_[i].partner;
+  const bool base = frozen_[j] != 0;
+  if (!base && count_[j] != ev_[i].partner_count) {  // j has collided since: re-predict
+    ++stale_;
+    advance(i);
+    predict(i);
+    return;
+  }
+  advance(i);
+  if (!base) advance(j);
+  Vec3 dr = r_[i] - r_[j];
+  minimum_image(dr);
+  const double r = norm(dr);
+  const Vec3 n = dr * (1.0 / r);
+  if (r < 1.0 - 1e-9) {
+    ++overlaps_;
+    max_overlap_ = std::max(max_overlap_, 1.0 - r);
+  }
+  bool tc = false;
+  const Restitution e = restitution_for(i, j, tc);
+  if (tc) ++tc_collisions_;
+  Vec3 J;
+  double energy_loss;
+  if (base) {
+    J = frozen_impulse(n, e, v_[i], w_[i]);
+    const Vec3 dw = spin_change(n, J);
+    energy_loss = 0.5 * (norm2(v_[i]) - norm2(v_[i] + J)) +
+                  0.5 * kMomentOfInertia * (norm2(w_[i]) - norm2(w_[i] + dw));
+    v_[i] += J;
+    w_[i] += dw;
+    after_collision(i);
+    ++base_collisions_;
+  } else {
+    const Vec3 dv = v_[i] - v_[j];
+    J = collision_impulse(n, e, dv, w_[i], w_[j]);
+    const Vec3 dw = spin_change(n, J);
+    energy_loss = 0.25 * (norm2(dv) - norm2(dv + 2.0 * J)) +
+                  0.5 * kMomentOfInertia * (norm2(w_[i]) + norm2(w_[j]) - norm2(w_[i] + dw) - norm2(w_[j] + dw));
+    v_[i] += J;
+    v_[j] -= J;
+    w_[i] += dw;
+    w_[j] += dw;
+    after_collision(i);
+    after_collision(j);
+  }
+  ++collisions_;
+  if (!observers_.empty()) {
+    const CollisionRecord rec{now_, i, j, dr, n, J, energy_loss, tc};
+    for (auto* o : observers_) o->on_collision(rec);
+  }
+  predict(i);
+  if (!base) predict(j);
+}
+
+void ChuteEngine::process_crossing(std::size_t i) {
+  advance(i);
+  const int axis = ev_[i].face / 2;
+  const bool upper = ev_[i].face % 2 != 0;
+  cell_remove(i);
+  auto& c = cc_[i][axis];
+  c += upper ? 1 : -1;
+  if (axis != 1) {
+    const int im = axis == 0 ? 0 : 1;
+    if (c == n_[axis]) {
+      c = 0;
+      r_[i][axis] -= config_.box[axis];
+      ++image_[i][im];
+    } else if (c < 0) {
+      c = n_[axis] - 1;
+      r_[i][axis] += config_.box[axis];
+      --image_[i][im];
+    }
+  }
+  cell_insert(i);
+  ++crossings_;
+  predict(i);
+}
+
+void ChuteEngine::process_floor(std::size_t i) {
+  advance(i);
+  bool tc = false;
+  const Restitution e = restitution_for(i, size(), tc);
+  // The floor reflects the centre (wall/reflect): smooth, normal restitution only.
+  if (v_[i].y < 0.0) v_[i].y = -e.en * v_[i].y;
+  last_[i] = now_;
+  ++count_[i];  // its partners' predictions are stale
+  ++floor_events_;
+  predict(i);
+}
+
+bool ChuteEngine::run(std::uint64_t max_collisions, double t_stop) {
+  while (!collapsed_ && collisions_ < max_collisions) {
+    const std::size_t slot = queue_.top_inline();
+    const double t = queue_.time_inline(slot);
+    if (t > t_stop) {
+      if (std::isfinite(t_stop)) now_ = t_stop;
+      break;
+    }
+    if (!std::isfinite(t)) {
+      collapsed_ = true;
+      collapse_reason_ = "no further event at t = " + format_number(now_);
+      break;
+    }
+    now_ = t;
+    ++events_;
+    switch (ev_[slot].kind) {
+      case ChuteEventKind::collision: process_collision(slot); break;
+      case ChuteEventKind::cell_crossing: process_crossing(slot); break;
+      case ChuteEventKind::floor: process_floor(slot); break;
+      case ChuteEventKind::none:
+        advance(slot);
+        predict(slot);
+        break;
+    }
+  }
+  return !collapsed_;
+}
+
+ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_predictions) const {
+  ValidationReport rep;
+  const std::size_t n = size();
+  auto problem = [&](const std::string& s) {
+    if (rep.problems.size() < 20) rep.problems.push_back(s);
+  };
+  std::vector<int> seen(n, 0);
+  for (std::size_t c = 0; c < cells_.size(); ++c)
+    for (std::size_t k = 0; k < cells_[c].size(); ++k) {
+      const std::size_t j = cells_[c][k];
+      if (j >= n) {
+        problem("cell " + std::to_string(c) + " holds an invalid sphere");
+        continue;
+      }
+      ++seen[j];
+      if (place_[j] != k || static_cast<std::size_t>(cell_index(cc_[j][0], cc_[j][1], cc_[j][2])) != c)
+        problem("sphere " + std::to_string(j) + " is not where its cell list says it is");
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (seen[i] != 1) problem("sphere " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cells");
+    const Vec3 r = position(i), v = velocity(i);
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(r[k]) || !std::isfinite(v[k]) || !std::isfinite(w_[i][k]))
+        problem("sphere " + std::to_string(i) + " has a non-finite state");
+      const double lo = cc_[i][k] * width_[k], hi = lo + width_[k], slack = 1e-9 * std::max(1.0, config_.box[k]);
+      const bool bottom = k == 1 && cc_[i][1] == 0, top = k == 1 && cc_[i][1] + 1 == n_[1];
+      if ((!bottom && r[k] < lo - slack) || (!top && r[k] > hi + slack))
+        problem("sphere " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) + " (" +
+                format_number(r[k]) + " not in [" + format_number(lo) + ", " + format_number(hi) + "])");
+    }
+    if (!frozen_[i]) {
+      if (!(queue_.time(i) >= now_))
+        problem("sphere " + std::to_string(i) + " has an event in the past or at no time (t = " +
+                format_number(queue_.time(i)) + ")");
+      if (t_[i] > now_) problem("sphere " + std::to_string(i) + " lives in the future");
+      if (config_.floor && r.y < config_.floor_y - 1e-9) problem("sphere " + std::to_string(i) + " is below the floor");
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (frozen_[i] && frozen_[j]) continue;
+      Vec3 ri, vi, rj, vj;
+      state_at(i, now_, ri, vi);
+      state_at(j, now_, rj, vj);
+      Vec3 dr = ri - rj;
+      minimum_image(dr);
+      const double r = norm(dr);
+      if (r < 1.0 - overlap_tol) {
+        ++rep.overlaps;
+        rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
+      }
+      if (!check_predictions) continue;
+      double t;
+      if (frozen_[i] || frozen_[j]) {
+        const std::size_t f = frozen_[i] ? j : i;  // the flowing one
+        const Vec3 d = frozen_[i] ? Vec3{} - dr : dr;
+        const double horizon = queue_.time(f) - now_;
+        t = now_ + frozen_contact_time(d, frozen_[i] ? vj : vi, gravity_.a, horizon);
+        if (t < queue_.time(f) - 1e-9 * (1.0 + std::abs(t)))
+          problem("spheres " + std::to_string(i) + "," + std::to_string(j) + " meet at t = " + format_number(t) +
+                  " before the flowing one's pending event (" + format_number(queue_.time(f)) + ")");
+        continue;
+      }
+      const Vec3 dv = vi - vj;
+      const double b = dot(dr, dv);
+      if (b >= 0.0) continue;
+      const double c = norm2(dr) - 1.0, disc = b * b - norm2(dv) * c;
+      if (disc <= 0.0) continue;
+      t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
+      const double earliest = std::min(queue_.time(i), queue_.time(j));
+      if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
+        problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + format_number(t) +
+                " before either pending event (" + format_number(earliest) + ")");
+    }
+  if (rep.overlaps)
+    problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + format_number(rep.max_overlap));
+  return rep;
+}
+
+// Checkpoint payload (the file's header and checksum are the caller's):
+// everything the event sequence depends on, so that a resumed run is
+// bitwise the uninterrupted one.
+void ChuteEngine::save(BinaryWriter& w) const {
+  w.put(config_);
+  w.put<std::uint64_t>(size());
+  for (std::size_t i = 0; i < size(); ++i) {
+    w.put(r_[i]);
+    w.put(v_[i]);
+    w.put(w_[i]);
+    w.put(t_[i]);
+    w.put(last_[i]);
+    w.put(count_[i]);
+    w.put(rapid_[i]);
+    w.put(frozen_[i]);
+    w.put(cc_[i]);
+    w.put(ev_[i]);
+    w.put(image_[i]);
+    w.put(queue_.time(i));
+  }
+  for (const auto& members : cells_) w.put_vector(members);
+  w.put(now_);
+  for (auto c : {collisions_, base_collisions_, floor_events_, events_, stale_, crossings_, tc_collisions_, overlaps_})
+    w.put(c);
+  w.put(max_overlap_);
+  w.put<std::uint8_t>(collapsed_ ? 1 : 0);
+  w.put_string(collapse_reason_);
+}
+
+std::unique_ptr<ChuteEngine> ChuteEngine::load(BinaryReader& in) {
+  std::unique_ptr<ChuteEngine> e(new ChuteEngine());
+  e->config_ = in.get<ChuteConfig>();
+  try {
+    check_chute_config(e->config_);
+  } catch (const InvalidInput& x) {
+    throw CheckpointError(std::string("chute parameters: ") + x.what());
+  }
+  const double th = e->config_.theta * kPi / 180.0;
+  e->gravity_.a = {e->config_.g * std::sin(th), -e->config_.g * std::cos(th), 0.0};
+  const auto n = in.get<std::uint64_t>();
+  if (n == 0 || n > (std::uint64_t(1) << 31)) throw CheckpointError("implausible sphere count " + std::to_string(n));
+  e->r_.resize(n);
+  e->v_.resize(n);
+  e->w_.resize(n);
+  e->t_.resize(n);
+  e->last_.resize(n);
+  e->count_.resize(n);
+  e->rapid_.resize(n);
+  e->frozen_.resize(n);
+  e->cc_.resize(n);
+  e->ev_.resize(n);
+  e->image_.resize(n);
+  std::vector<double> times(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    e->r_[i] = in.get<Vec3>();
+    e->v_[i] = in.get<Vec3>();
+    e->w_[i] = in.get<Vec3>();
+    e->t_[i] = in.get<double>();
+    e->last_[i] = in.get<double>();
+    e->count_[i] = in.get<std::uint32_t>();
+    e->rapid_[i] = in.get<std::uint32_t>();
+    e->frozen_[i] = in.get<std::uint8_t>();
+    e->cc_[i] = in.get<std::array<std::int32_t, 3>>();
+    e->ev_[i] = in.get<Pending>();
+    e->image_[i] = in.get<std::array<std::int64_t, 2>>();
+    times[i] = in.get<double>();
+    if (!e->frozen_[i]) ++e->flowing_;
+    if (e->ev_[i].kind == ChuteEventKind::collision && e->ev_[i].partner >= n)
+      throw CheckpointError("sphere " + std::to_string(i) + " has a pending collision with no sphere");
+  }
+  for (int k = 0; k < 3; ++k) {
+    e->n_[k] = std::max(1, static_cast<int>(std::floor(e->config_.box[k])));
+    e->width_[k] = e->config_.box[k] / e->n_[k];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (e->cc_[i][k] < 0 || e->cc_[i][k] >= e->n_[k])
+        throw CheckpointError("sphere " + std::to_string(i) + " has a cell outside the grid");
+  e->cells_.resize(static_cast<std::size_t>(e->n_[0]) * e->n_[1] * e->n_[2]);
+  e->place_.assign(n, 0);
+  std::vector<int> seen(n, 0);
+  for (std::size_t c = 0; c < e->cells_.size(); ++c) {
+    e->cells_[c] = in.get_vector<std::uint32_t>(n);
+    for (std::size_t k = 0; k < e->cells_[c].size(); ++k) {
+      const std::uint32_t j = e->cells_[c][k];
+      if (j >= n || seen[j]++ ||
+          static_cast<std::size_t>(e->cell_index(e->cc_[j][0], e->cc_[j][1], e->cc_[j][2])) != c)
+        throw CheckpointError("inconsistent cell lists");
+      e->place_[j] = static_cast<std::uint32_t>(k);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (seen[i] != 1) throw CheckpointError("sphere " + std::to_string(i) + " is in no cell");
+  e->now_ = in.get<double>();
+  for (auto* c : {&e->collisions_, &e->base_collisions_, &e->floor_events_, &e->events_, &e->stale_, &e->crossings_,
+                  &e->tc_collisions_, &e->overlaps_})
+    *c = in.get<std::uint64_t>();
+  e->max_overlap_ = in.get<double>();
+  e->collapsed_ = in.get<std::uint8_t>() != 0;
+  e->collapse_reason_ = in.get_string();
+  if (e->flowing_ == 0) throw CheckpointError("no flowing sphere");
+  e->queue_.reset(n);
+  for (std::size_t i = 0; i < n; ++i) e->queue_.update_inline(i, times[i]);
+  const auto rep = e->validate_state(1e-6, false);
+  if (!rep.ok()) throw CheckpointError("state is inconsistent: " + rep.describe());
+  return e;
+}
+
+}  // namespace bagnold::ed
