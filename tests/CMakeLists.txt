@@ -58,7 +58,7 @@ bagnold_add_gtest(ed_tests
 add_subdirectory(cli)
 
 bagnold_add_gtest(analysis_tests
-  SOURCES analysis/test_result_file.cpp analysis/test_study.cpp analysis/test_seeds.cpp
+  SOURCES analysis/test_result_file.cpp analysis/test_study.cpp analysis/test_seeds.cpp analysis/test_rheology.cpp
   LIBS bagnold::analysis hdf5::hdf5
   LABELS unit)
 # The report's figures on a synthetic summary.h5: every axis labelled with units

@@ -12,8 +12,10 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
@@ -141,6 +143,41 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
   return t;
 }
 
+double route_code(Route r) { return r == Route::de ? 0 : r == Route::ed ? 1 : 2; }
+
+// mu(I), phi(I) per route (figure fig_mu_phi_of_I): route 0 DE, 1 ED, 2 theory;
+// engine 0 LAMMPS, 1 LIGGGHTS (NaN off DE).
+Table rheology_table(const std::vector<RheologyPoint>& points) {
+  Table t{{"route", "engine", "theta", "kn", "n", "geometry", "phi", "phi_err", "I", "I_err", "mu", "mu_err",
+           "stress_ratio", "stress_ratio_err"}, {}};
+  for (const auto& p : points) {
+    const bool de = p.route == Route::de;
+    t.rows.push_back({route_code(p.route), de ? (p.engine == "liggghts" ? 1.0 : 0.0) : NAN, de ? p.theta : NAN,
+                      de ? p.kn : NAN, de ? NAN : double(p.n), de ? geometry_code(p.geometry) : NAN, p.phi.mean,
+                      p.phi.error, p.I.mean, p.I.error, p.mu.mean, p.mu.error, p.stress_ratio.mean,
+                      p.stress_ratio.error});
+  }
+  return t;
+}
+
+// The fits, NaN where there is no fit; I_lo, I_hi the fitted range of each.
+Table rheology_fit_table(const std::vector<RheologyFit>& fits) {
+  Table t{{"route", "engine", "kn", "n", "geometry", "mu_points", "mu_s", "mu_s_err", "mu_2", "mu_2_err", "I_0",
+           "I_0_err", "mu_I_lo", "mu_I_hi", "phi_points", "phi_c", "phi_c_err", "b", "b_err", "phi_I_lo", "phi_I_hi"},
+          {}};
+  for (const auto& f : fits) {
+    const bool de = f.route == Route::de;
+    auto p = [](const Fit& fit, std::size_t k) { return fit.ok ? fit.params[k] : Estimate{NAN, NAN}; };
+    t.rows.push_back({route_code(f.route), de ? (f.engine == "liggghts" ? 1.0 : 0.0) : NAN, de ? f.kn : NAN,
+                      de ? NAN : double(f.n), de ? geometry_code(f.geometry) : NAN, double(f.mu.points),
+                      p(f.mu, 0).mean, p(f.mu, 0).error, p(f.mu, 1).mean, p(f.mu, 1).error, p(f.mu, 2).mean,
+                      p(f.mu, 2).error, f.mu.ok ? f.mu.x_lo : NAN, f.mu.ok ? f.mu.x_hi : NAN, double(f.phi.points),
+                      p(f.phi, 0).mean, p(f.phi, 0).error, p(f.phi, 1).mean, p(f.phi, 1).error,
+                      f.phi.ok ? f.phi.x_lo : NAN, f.phi.ok ? f.phi.x_hi : NAN});
+  }
+  return t;
+}
+
 Table theory_table(const std::vector<TheoryRow>& rows) {
   Table t{{"phi", "gc", "source", "T", "Bxx", "Byy", "Bzz", "Bxy"}, {}};
   for (const auto& r : rows) {
@@ -209,6 +246,24 @@ std::vector<CsvColumn> make_csv_columns() {
       // How an ED row's errors include the seed scatter (seeds.hpp).
       {"seeds", [](const EdRun& e) { return std::to_string(e.seeds); }, none_chute},
       {"error_factor", [](const EdRun& e) { return num(e.scatter_factor); }, none_chute},
+      // The field's convention (rheology.hpp): I = sqrt(rho_p / B_yy), rho_p = 6/pi; mu = tan(theta) for a
+      // believed chute (empty for the others), B_xy/B_yy for ED; stress_ratio the measured B_xy/B_yy.
+      {"I", [](const EdRun& e) { return num(inertial_number(e.Byy).mean); },
+       [](const ChuteRun& c) { return num(inertial_number(c.Byy).mean); }},
+      {"I_err", [](const EdRun& e) { return num(inertial_number(e.Byy).error); },
+       [](const ChuteRun& c) { return num(inertial_number(c.Byy).error); }},
+      {"mu", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
+       [](const ChuteRun& c) { return c.believed() ? num(std::tan(c.theta * M_PI / 180.0)) : std::string(); }},
+      {"mu_err", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).error); },
+       [](const ChuteRun& c) { return c.believed() ? num(0.0) : std::string(); }},
+      {"stress_ratio", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
+       [](const ChuteRun& c) {
+         return num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.mean : friction_coefficient(c.Bxy, c.Byy).mean);
+       }},
+      {"stress_ratio_err", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).error); },
+       [](const ChuteRun& c) {
+         return num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.error : friction_coefficient(c.Bxy, c.Byy).error);
+       }},
   };
   columns.insert(columns.end(), rest.begin(), rest.end());
   return columns;
@@ -399,6 +454,130 @@ std::string unusable_section(const Study& s) {
          unfinished;
 }
 
+// A fit's parameter k, or why there is none.
+std::string fit_cell(const Fit& f, std::size_t k) { return f.ok ? pm(f.params[k], 4) : std::string("—"); }
+
+// The first parameter's cell: its value, or "not enough points" / "no fit" (the reason in the notes).
+std::string first_cell(const Fit& f) {
+  if (f.ok) return fit_cell(f, 0);
+  return f.reason.rfind("not enough points", 0) == 0 ? "not enough points" : "no fit";
+}
+
+std::string chi2_cell(const Fit& f) {
+  if (!f.ok) return "—";
+  return f.dof > 0 ? num(f.chi2 / f.dof, 3) : std::string("— (dof 0)");
+}
+
+std::string fit_note(const char* what, const Fit& f) {
+  if (!f.ok) return std::string(what) + ": " + f.reason;
+  return f.note.empty() ? "" : std::string(what) + ": " + f.note;
+}
+
+std::string rheology_section(const Study& s) {
+  std::ostringstream o;
+  const auto points = rheology_points(s);
+  o << "\n## Inertial number: mu(I) and phi(I)\n\n"
+       "The field's convention: I = gammadot d / sqrt(P / rho_p) with P = sigma_yy = B_yy gammadot^2 and rho_p = 6/pi "
+       "m/d^3 (m = d = 1), so I = sqrt(rho_p / B_yy) for every route. A steady chute has mu = tan(theta) at its bulk "
+       "I (its measured B_xy/B_yy beside it); a sheared ED state mu = B_xy/B_yy; theory mu = B_xy/B_yy of Kumaran's "
+       "coefficients with the ED state's collision-rate g_c (errors from g_c's error). Errors by the delta method: "
+       "dI/I = dB_yy/(2 B_yy); B_xy/B_yy with the two errors independent (for ED an upper bound: both stresses come "
+       "from the same collisions). Believed chutes only (steady, B_xy/B_yy = tan theta).\n\n";
+  if (points.empty()) return o.str() + "No steady chute and no usable ED run.\n";
+  o << "| route | at | phi | I | mu | B_xy/B_yy (measured) |\n|---|---|---|---|---|---|\n";
+  for (const auto& p : points) {
+    std::string at;
+    if (p.route == Route::de)
+      at = p.engine + " " + p.geometry + " theta=" + num(p.theta) + " kn=" + num(p.kn, 3) +
+           (p.chute && p.chute->continued() ? " (ladder)" : "");
+    else
+      at = "phi=" + num(p.phi.mean, 4) + " N=" + std::to_string(p.n);
+    o << "| " << to_string(p.route) << " | " << at << " | " << pm(p.phi, 4) << " | " << pm(p.I, 4) << " | "
+      << (p.route == Route::de ? num(p.mu.mean, 4) + " (tan theta)" : pm(p.mu, 4)) << " | "
+      << (p.route == Route::de ? pm(p.stress_ratio, 4) : std::string("= mu")) << " |\n";
+  }
+  const auto fits = rheology_fits(points);
+  o << "\n### Fits\n\n"
+       "mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) (Jop, Forterre & Pouliquen, Nature 441, 727, 2006; at least 3 "
+       "points) and phi(I) = phi_c - b I (GDR MiDi, Eur. Phys. J. E 14, 341, 2004; da Cruz et al., PRE 72, 021309, "
+       "2005; at least 2 points), by route: DE per engine, geometry and k_n, ED and theory per N. Weighted least "
+       "squares with the errors of both coordinates (effective variance sigma_y^2 + f'(I)^2 sigma_I^2, iterated; "
+       "a chute's mu = tan theta is exact, so its weight comes from its I error alone); parameter errors from the "
+       "covariance, times sqrt(chi^2/dof) where chi^2/dof > 1.\n\n"
+       "| route | I range | points | mu_s | mu_2 | I_0 | chi^2/dof (mu) | phi_c | b | chi^2/dof (phi) | notes |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& f : fits) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : points) {
+      const bool mine = p.route == f.route &&
+                        (f.route == Route::de ? p.engine == f.engine && p.geometry == f.geometry && p.kn == f.kn
+                                              : p.n == f.n);
+      if (mine) lo = std::min(lo, p.I.mean), hi = std::max(hi, p.I.mean);
+    }
+    std::string notes = fit_note("mu(I)", f.mu);
+    const std::string pn = fit_note("phi(I)", f.phi);
+    if (!pn.empty()) notes += (notes.empty() ? "" : "; ") + pn;
+    o << "| " << f.label << " | " << num(lo, 3) << "-" << num(hi, 3) << " | " << f.mu.points << " | "
+      << first_cell(f.mu) << " | " << fit_cell(f.mu, 1) << " | "
+      << fit_cell(f.mu, 2) << " | " << chi2_cell(f.mu) << " | " << first_cell(f.phi)
+      << " | " << fit_cell(f.phi, 1) << " | " << chi2_cell(f.phi) << " | " << notes << " |\n";
+  }
+  o << "\n";
+  bool any_de = false;
+  for (const auto& f : fits) any_de = any_de || f.route == Route::de;
+  if (any_de) {
+    o << "### mu_s and the angle where the chutes stop\n\n"
+         "The lowest angle at which a chute of the same engine, geometry and k_n flows (status steady or "
+         "accelerating: creeping counts as flowing) bounds the stopping angle from above, the highest angle with a "
+         "no-flow chute from below: mu_s should not exceed the tan of the first. Read from the result files on "
+         "disk (the published repose angle, 20 deg, is not a run here).\n\n"
+         "| route | mu_s | lowest flowing angle | tan | (mu_s - tan) / error | highest no-flow angle | tan |\n"
+         "|---|---|---|---|---|---|---|\n";
+    for (const auto& f : fits) {
+      if (f.route != Route::de) continue;
+      const auto a = stop_angle(s, f);
+      const double t_flow = std::tan(a.lowest_flowing * M_PI / 180.0), t_stop = std::tan(a.highest_no_flow * M_PI / 180.0);
+      const Estimate ms = f.mu.ok ? f.mu.params[0] : Estimate{NAN, NAN};
+      o << "| " << f.label << " | " << (f.mu.ok ? pm(ms, 4) : f.mu.reason) << " | "
+        << (std::isfinite(a.lowest_flowing) ? num(a.lowest_flowing) + " deg (" + a.lowest_flowing_status + ")" : "—")
+        << " | " << num(t_flow, 4) << " | "
+        << (f.mu.ok && std::isfinite(t_flow) && ms.error > 0 ? num((ms.mean - t_flow) / ms.error, 3) : "—") << " | "
+        << (std::isfinite(a.highest_no_flow) ? num(a.highest_no_flow) + " deg" : "no no-flow run on disk") << " | "
+        << (std::isfinite(a.highest_no_flow) ? num(t_stop, 4) : "—") << " |\n";
+    }
+  }
+  const auto rows = equal_i_rows(s);
+  const auto range = ed_I_range(s);
+  o << "\n### DE against ED at equal I (no phi matching)\n\n"
+       "ED's mu and phi at the chute's own I, interpolated linearly in I between the two ED states that bracket it "
+       "(the ED curve of the other comparisons: N = 500 where present), not the ED fit; a chute beyond ED's I range ("
+    << num(range.first, 4) << "-" << num(range.second, 4)
+    << ") is \"outside ED range\", never extrapolated. The ED errors carry the ED states' mu errors and the I "
+       "errors of the chute and of the ED states through the local slope. At equal I the two have the same B_yy, so "
+       "mu DE/ED is their B_xy ratio at equal normal stress, and phi DE - ED is the phi shift between them; the "
+       "tolerance is the shift that moves ED's B_yy by 40 % (ln 1.4 over ED's d ln B_yy / d phi there).\n\n";
+  if (rows.empty()) return o.str() + "No steady chute.\n";
+  o << "| theta | k_n | engine, geometry | I | mu_DE = tan theta | B_xy/B_yy | mu_ED(I) | mu DE/ED | phi_DE | "
+       "phi_ED(I) | phi DE - ED | tolerance |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto sorted = rows;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const EqualIRow& a, const EqualIRow& b) {
+    return std::tie(a.run->engine, a.run->theta, a.run->kn) < std::tie(b.run->engine, b.run->theta, b.run->kn);
+  });
+  for (const auto& r : sorted) {
+    const ChuteRun& c = *r.run;
+    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.engine
+      << ", " << c.preset << " | " << pm(r.I, 4) << " | " << num(r.mu_de.mean, 4) << " | " << pm(r.stress_ratio, 4)
+      << " | ";
+    if (!r.inside) {
+      o << "outside ED range | — | " << pm(r.phi_de, 4) << " | outside ED range | — | — |\n";
+      continue;
+    }
+    o << pm(r.mu_ed, 4) << " | " << percent(r.mu_ratio) << " | " << pm(r.phi_de, 4) << " | " << pm(r.phi_ed, 4)
+      << " | " << pm(r.phi_diff, 2) << " | " << num(r.phi_tolerance, 2) << " |\n";
+  }
+  return o.str();
+}
+
 std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std::vector<Agreement>& agree,
                      const std::vector<Claim>& claims, const ReportFiles& files) {
   std::ostringstream o;
@@ -408,7 +587,8 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     << " from " << (s.ed_runs.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
-  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << runs_sections(s, th) << unusable_section(s);
+  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << rheology_section(s) << runs_sections(s, th)
+    << unusable_section(s);
   o << "\n## Figures\n\n";
   if (!files.figure_warning.empty()) o << "Figures not drawn: " << files.figure_warning << "\n";
   for (const auto& f : files.figures) o << "![" << fs::path(f).stem().string() << "](" << fs::path(f).filename().string() << ")\n\n";
@@ -426,6 +606,7 @@ ReportFiles write_report(const ReportOptions& options) {
   const auto th = theory_rows(s);
   const auto agree = agreements(s);
   const auto claims = verdicts(s);
+  const auto points = rheology_points(s);
   ReportFiles files;
   const fs::path dir(options.dir);
   files.summary_csv = (dir / "summary.csv").string();
@@ -440,7 +621,9 @@ ReportFiles write_report(const ReportOptions& options) {
     w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},
                                std::pair{"theory", theory_table(th)},
-                               std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))}})
+                               std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},
+                               std::pair{"rheology", rheology_table(points)},
+                               std::pair{"rheology_fits", rheology_fit_table(rheology_fits(points))}})
       w.matrix(name, table.rows.size(), table.columns.size(), table.flat(), table.column_list());
     for (std::size_t i = 0; i < claims.size(); ++i)
       w.summary("verdict_" + std::to_string(i), claims[i].statement + ": " + to_string(claims[i].verdict));

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/schema/format.hpp"
@@ -74,18 +75,6 @@ std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
 }
 
 std::string fmt_g(double v, int digits = 4) { return schema::format_number(v, digits); }
-
-// The ED runs an interpolation uses: usable, sheared, N = 500 (the study's
-// size) where there is one, sorted by phi.
-std::vector<const EdRun*> ed_curve(const Study& s) {
-  std::vector<const EdRun*> runs;
-  bool any500 = false;
-  for (const auto& e : s.ed) any500 = any500 || (schema::usable(e.status) && e.n == 500);
-  for (const auto& e : s.ed)
-    if (schema::usable(e.status) && e.shear > 0 && (!any500 || e.n == 500)) runs.push_back(&e);
-  std::sort(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->phi < b->phi; });
-  return runs;
-}
 
 // Linear interpolation in (phi, ln value) between the bracketing runs, with
 // the local slope d ln value / d phi.
@@ -179,6 +168,16 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
 }
 
 }  // namespace
+
+std::vector<const EdRun*> ed_curve(const Study& s) {
+  std::vector<const EdRun*> runs;
+  bool any500 = false;
+  for (const auto& e : s.ed) any500 = any500 || (schema::usable(e.status) && e.n == 500);
+  for (const auto& e : s.ed)
+    if (schema::usable(e.status) && e.shear > 0 && (!any500 || e.n == 500)) runs.push_back(&e);
+  std::sort(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->phi < b->phi; });
+  return runs;
+}
 
 Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&)) {
   return interpolate(s, phi, get).value;
@@ -756,7 +755,8 @@ std::vector<Claim> verdicts(const Study& s) {
   const auto sheared = sheared_runs(s);
   return {claim_z_above_21(s),           claim_z_at_21(s),
           claim_crossover(rows),         claim_b_vs_kn(s),
-          claim_de_ed_theory(s, rows),   claim_force_ratio(s),
+          claim_de_ed_theory(s, rows),   claim_equal_i(s),
+          claim_force_ratio(s),
           claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
           claim_gc_estimates(sheared),   claim_normal_stresses(s),
           claim_random_and_size(sheared), claim_ed_fails(s),

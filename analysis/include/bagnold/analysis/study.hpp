@@ -106,6 +106,9 @@ struct StiffnessRow {
 // accelerating) but measured a finite Z, flagged `believed = false`: a figure
 // of Z vs k_n shows them as what they are rather than leave a gap.
 std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved = false);
+// The ED states every interpolation in ED uses: usable, sheared, N = 500
+// (the study's size) where there is one, sorted by phi.
+std::vector<const EdRun*> ed_curve(const Study& s);
 // ED value of a per-run quantity at phi: linear in (phi, ln value) between the
 // two bracketing usable ED runs (N = 500 where present); NaN outside them.
 Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&));

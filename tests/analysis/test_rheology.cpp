@@ -1,0 +1,383 @@
+// mu(I) and phi(I) (analysis/rheology.hpp): the inertial number and friction
+// coefficient from known Bagnold coefficients, the fits on synthetic data of
+// known parameters, the equal-I interpolation in ED, and what the report
+// says when there are too few points.
+//
+// Definitions (shared/SPEC.md, "Inertial number and mu(I)"): I = gammadot d /
+// sqrt(P / rho_p), P = sigma_yy, rho_p = 6/pi for m = d = 1; mu(I) = mu_s +
+// (mu_2 - mu_s)/(1 + I_0/I) (Jop, Forterre & Pouliquen, Nature 441, 727,
+// 2006); phi(I) = phi_c - b I (GDR MiDi, Eur. Phys. J. E 14, 341, 2004; da
+// Cruz et al., Phys. Rev. E 72, 021309, 2005).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "temp_dir_test.hpp"
+#include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/rheology.hpp"
+#include "bagnold/analysis/seeds.hpp"
+#include "bagnold/analysis/study.hpp"
+
+namespace a = bagnold::analysis;
+namespace fs = std::filesystem;
+using bagnold::schema::Estimate;
+using bagnold::schema::Status;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Jop, Forterre & Pouliquen (2006), glass beads: mu_s = tan 20.9 deg,
+// mu_2 = tan 32.76 deg, I_0 = 0.279.
+const double kMuS = std::tan(20.9 * kPi / 180), kMu2 = std::tan(32.76 * kPi / 180), kI0 = 0.279;
+
+std::vector<double> log_spaced(double lo, double hi, int n) {
+  std::vector<double> v;
+  for (int k = 0; k < n; ++k) v.push_back(lo * std::pow(hi / lo, double(k) / (n - 1)));
+  return v;
+}
+
+// Standard deviation of the pulls (estimate - truth) / error over many
+// synthetic data sets: 1 when the computed errors are right. With R sets
+// the sample SD of a unit normal scatters by 1/sqrt(2R): R = 400 gives 0.035,
+// and the band 0.8-1.2 is ~6 of those (the chi^2/dof > 1 scaling lowers
+// the pulls' SD by a few per cent by design).
+struct Pulls {
+  std::vector<double> v;
+  double sd() const {
+    double m = 0, q = 0;
+    for (double x : v) m += x;
+    m /= double(v.size());
+    for (double x : v) q += (x - m) * (x - m);
+    return std::sqrt(q / double(v.size() - 1));
+  }
+  double mean() const {
+    double m = 0;
+    for (double x : v) m += x;
+    return m / double(v.size());
+  }
+};
+
+void write_ed(const fs::path& dir, double phi, double byy, double bxy, double rel_err, std::int64_t n = 500) {
+  a::ResultWriter w((dir / ("ed_" + std::to_string(phi) + "_" + std::to_string(n) + ".h5")).string(), "ed");
+  w.set_status(Status::complete);
+  w.parameter("phi", phi);
+  w.parameter("n", n);
+  w.parameter("en", 0.9);
+  w.parameter("et", 0.9);
+  for (const auto& [k, v] : {std::pair{"Bxx", byy}, std::pair{"Byy", byy}, std::pair{"Bzz", 0.85 * byy},
+                             std::pair{"Bxy", bxy}}) {
+    w.summary(k, v);
+    w.summary(std::string(k) + "_err", rel_err * v);
+  }
+  w.summary("gc_collision", 40.0);
+  w.summary("Q6", 0.02);
+  w.commit();
+}
+
+void write_chute(const fs::path& dir, double theta, double kn, double phi, double byy, double byy_err,
+                 Status status = Status::steady) {
+  a::ResultWriter w((dir / ("chute_" + std::to_string(theta) + "_" + std::to_string(kn) + ".h5")).string(), "chute");
+  w.set_status(status);
+  w.parameter("engine", std::string("lammps"));
+  w.parameter("preset", std::string("narrow"));
+  w.parameter("theta", theta);
+  w.parameter("kn", kn);
+  const double t = std::tan(theta * kPi / 180);
+  for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
+           {"phi", phi}, {"phi_err", 0.001}, {"gammadot", 0.3}, {"Byy", byy}, {"Byy_err", byy_err},
+           {"Bxx", byy}, {"Bxx_err", byy_err}, {"Bzz", 0.9 * byy}, {"Bzz_err", byy_err},
+           {"Bxy", 1.01 * t * byy}, {"Bxy_err", t * byy_err}, {"stress_ratio", 1.01 * t},
+           {"stress_ratio_err", 0.004}, {"tan_theta_check", 1.01}, {"tan_theta_check_err", 0.01}})
+    w.summary(k, v);
+  w.commit();
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+using RheologyStudyTest = bagnold::testing::TempDirTest;
+
+}  // namespace
+
+// I = gammadot d / sqrt(P / rho_p) with P = B_yy gammadot^2 and rho_p = 6/pi
+// (SPEC), computed here from a shear rate and a stress, against
+// sqrt(rho_p / B_yy); its error by the delta method is half B_yy's relative
+// error. mu = B_xy/B_yy with independent errors.
+TEST(Rheology, InertialNumberAndFrictionFromKnownB) {
+  const Estimate Byy{50.0, 1.0}, Bxy{22.0, 0.5};
+  const double gammadot = 0.3, P = Byy.mean * gammadot * gammadot, rho_p = 1.0 / (kPi / 6.0);
+  const Estimate I = a::inertial_number(Byy);
+  EXPECT_NEAR(I.mean, gammadot / std::sqrt(P / rho_p), 1e-15);
+  EXPECT_NEAR(I.mean, 0.195441004761, 1e-11);
+  EXPECT_NEAR(I.error, I.mean * 0.5 * 1.0 / 50.0, 1e-15);
+  const Estimate mu = a::friction_coefficient(Bxy, Byy);
+  EXPECT_DOUBLE_EQ(mu.mean, 0.44);
+  EXPECT_NEAR(mu.error, 0.44 * std::hypot(1.0 / 50.0, 0.5 / 22.0), 1e-15);
+  // No flow (B_yy not positive or not measured): no number.
+  EXPECT_TRUE(std::isnan(a::inertial_number({0.0, 1.0}).mean));
+  EXPECT_TRUE(std::isnan(a::inertial_number({NAN, NAN}).mean));
+  EXPECT_TRUE(std::isnan(a::friction_coefficient({1.0, 0.1}, {NAN, NAN}).mean));
+}
+
+// Jop et al.'s parameters from data with errors in mu only (as ED gives
+// them, in size): every parameter within 3 of its computed errors in one
+// set, and over 400 sets the pulls have mean ~0 and SD ~1.
+TEST(Rheology, MuOfIFitRecoversKnownParametersWithinTheirErrors) {
+  const auto Is = log_spaced(0.01, 2.0, 12);
+  const double sigma = 0.004;
+  std::mt19937 rng(20061);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Pulls pulls[3];
+  const double truth[3] = {kMuS, kMu2, kI0};
+  for (int set = 0; set < 400; ++set) {
+    std::vector<a::DataPoint> pts;
+    for (double I : Is) pts.push_back({{I, 0.0}, {a::mu_of_I(I, kMuS, kMu2, kI0) + sigma * noise(rng), sigma}});
+    const a::Fit f = a::fit_mu_of_I(pts);
+    ASSERT_TRUE(f.ok) << f.reason;
+    ASSERT_EQ(f.names, (std::vector<std::string>{"mu_s", "mu_2", "I_0"}));
+    EXPECT_EQ(f.dof, 9);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GT(f.params[k].error, 0.0);
+      pulls[k].v.push_back((f.params[k].mean - truth[k]) / f.params[k].error);
+      if (set == 0) {
+        EXPECT_NEAR(f.params[k].mean, truth[k], 3 * f.params[k].error) << f.names[k];
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(pulls[k].mean(), 0.0, 0.2) << k;  // 0.05 expected scatter of the mean; a nonlinear bias is allowed 0.2
+    EXPECT_GT(pulls[k].sd(), 0.8) << k;
+    EXPECT_LT(pulls[k].sd(), 1.2) << k;
+  }
+}
+
+// A chute's mu = tan(theta) is exact and its I carries the error: the fit
+// weights by the effective variance f'(I)^2 sigma_I^2 (Orear 1982). Data
+// with noise in I only recover the parameters with pulls of SD ~1.
+TEST(Rheology, MuOfIFitWithErrorsInIOnly) {
+  const auto Is = log_spaced(0.02, 2.0, 10);
+  std::mt19937 rng(441727);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Pulls pulls[3];
+  const double truth[3] = {kMuS, kMu2, kI0};
+  for (int set = 0; set < 400; ++set) {
+    std::vector<a::DataPoint> pts;
+    for (double I : Is) {
+      const double sI = 0.01 * I;  // 1 % in I, i.e. 2 % in B_yy
+      pts.push_back({{I + sI * noise(rng), sI}, {a::mu_of_I(I, kMuS, kMu2, kI0), 0.0}});
+    }
+    const a::Fit f = a::fit_mu_of_I(pts);
+    ASSERT_TRUE(f.ok) << f.reason;
+    for (int k = 0; k < 3; ++k) pulls[k].v.push_back((f.params[k].mean - truth[k]) / f.params[k].error);
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(pulls[k].mean(), 0.0, 0.2) << k;
+    EXPECT_GT(pulls[k].sd(), 0.8) << k;
+    EXPECT_LT(pulls[k].sd(), 1.2) << k;
+  }
+}
+
+// phi(I) = phi_c - b I with errors on both coordinates (a chute's phi and
+// I): phi_c = 0.60, b = 0.33 recovered with pulls of SD ~1; two points are
+// fitted exactly (no degree of freedom, no error scaling).
+TEST(Rheology, PhiOfIFitRecoversKnownParametersWithinTheirErrors) {
+  const double phi_c = 0.60, b = 0.33;
+  std::mt19937 rng(2004);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Pulls pulls[2];
+  for (int set = 0; set < 400; ++set) {
+    std::vector<a::DataPoint> pts;
+    for (double I : {0.01, 0.03, 0.06, 0.1, 0.15, 0.2, 0.3}) {
+      const double sI = 0.02 * I, sphi = 0.001;
+      pts.push_back({{I + sI * noise(rng), sI}, {phi_c - b * I + sphi * noise(rng), sphi}});
+    }
+    const a::Fit f = a::fit_phi_of_I(pts);
+    ASSERT_TRUE(f.ok) << f.reason;
+    ASSERT_EQ(f.names, (std::vector<std::string>{"phi_c", "b"}));
+    pulls[0].v.push_back((f.params[0].mean - phi_c) / f.params[0].error);
+    pulls[1].v.push_back((f.params[1].mean - b) / f.params[1].error);
+    if (set == 0) {
+      EXPECT_NEAR(f.params[0].mean, phi_c, 3 * f.params[0].error);
+      EXPECT_NEAR(f.params[1].mean, b, 3 * f.params[1].error);
+    }
+  }
+  for (auto& p : pulls) {
+    EXPECT_NEAR(p.mean(), 0.0, 0.2);
+    EXPECT_GT(p.sd(), 0.8);
+    EXPECT_LT(p.sd(), 1.2);
+  }
+  const a::Fit two = a::fit_phi_of_I({{{0.1, 0.0}, {0.567, 0.001}}, {{0.3, 0.0}, {0.501, 0.001}}});
+  ASSERT_TRUE(two.ok);
+  EXPECT_EQ(two.dof, 0);
+  EXPECT_NEAR(two.params[1].mean, 0.33, 1e-12);
+  EXPECT_NEAR(two.params[0].mean, 0.6, 1e-12);
+  // Errors from the two points alone: sigma_b = sqrt(2) 0.001 / 0.2.
+  EXPECT_NEAR(two.params[1].error, std::sqrt(2.0) * 0.001 / 0.2, 1e-12);
+}
+
+// Too few points give no number, with the reason; so does a set whose I_0
+// the data cannot fix (mu linear in I: the best I_0 runs off to infinity).
+TEST(Rheology, NotEnoughPointsGivesNoNumber) {
+  const a::Fit mu2 = a::fit_mu_of_I({{{0.1, 0.01}, {0.4, 0.0}}, {{0.2, 0.01}, {0.45, 0.0}}});
+  EXPECT_FALSE(mu2.ok);
+  EXPECT_EQ(mu2.reason, "not enough points (2; mu(I) needs 3)");
+  ASSERT_EQ(mu2.params.size(), 3u);
+  for (const auto& p : mu2.params) EXPECT_TRUE(std::isnan(p.mean));
+  const a::Fit same_I = a::fit_mu_of_I(
+      {{{0.1, 0.01}, {0.4, 0.0}}, {{0.1, 0.01}, {0.41, 0.0}}, {{0.2, 0.01}, {0.45, 0.0}}});
+  EXPECT_FALSE(same_I.ok);
+  EXPECT_EQ(same_I.reason, "not enough points (fewer than 3 values of I)");
+  const a::Fit phi1 = a::fit_phi_of_I({{{0.1, 0.01}, {0.56, 0.001}}});
+  EXPECT_FALSE(phi1.ok);
+  EXPECT_EQ(phi1.reason, "not enough points (1; phi(I) needs 2)");
+  EXPECT_FALSE(a::fit_phi_of_I({}).ok);
+  std::vector<a::DataPoint> linear;
+  for (double I : {0.01, 0.02, 0.04, 0.08}) linear.push_back({{I, 0.0}, {0.38 + 0.5 * I, 0.001}});
+  const a::Fit lin = a::fit_mu_of_I(linear);
+  EXPECT_FALSE(lin.ok);
+  EXPECT_NE(lin.reason.find("I_0 not constrained"), std::string::npos) << lin.reason;
+}
+
+// Linear interpolation in x between the bracketing points (given in any
+// order), never beyond them; the error carries the points' y errors and
+// the x errors through the slope.
+TEST(Rheology, InterpolationInIBetweenBracketingPointsOnly) {
+  const std::vector<a::DataPoint> curve = {
+      {{0.30, 0.003}, {0.47, 0.002}}, {{0.10, 0.001}, {0.42, 0.004}}, {{0.20, 0.002}, {0.45, 0.002}}};
+  const Estimate x{0.125, 0.0025};
+  const Estimate y = a::interpolate_in_x(curve, x);
+  const double w = 0.25, slope = (0.45 - 0.42) / 0.1;
+  EXPECT_NEAR(y.mean, 0.75 * 0.42 + 0.25 * 0.45, 1e-15);
+  const double ey2 = std::pow(0.75 * 0.004, 2) + std::pow(w * 0.002, 2);
+  const double ex2 = std::pow(0.0025, 2) + std::pow(0.75 * 0.001, 2) + std::pow(w * 0.002, 2);
+  EXPECT_NEAR(y.error, std::sqrt(ey2 + slope * slope * ex2), 1e-15);
+  EXPECT_NEAR(a::interpolate_in_x(curve, {0.3, 0.0}).mean, 0.47, 1e-15);  // the end point itself
+  EXPECT_TRUE(std::isnan(a::interpolate_in_x(curve, {0.0999, 0.0}).mean));
+  EXPECT_TRUE(std::isnan(a::interpolate_in_x(curve, {0.31, 0.0}).mean));
+  EXPECT_TRUE(std::isnan(a::interpolate_in_x({curve[0]}, {0.3, 0.0}).mean));
+}
+
+// The study: ED states of known B give I and mu per state; a chute inside
+// ED's I range is compared with ED interpolated in I at its own I, one
+// outside is "outside ED range"; the equal-I verdict needs 2e5 and 2e8.
+TEST_F(RheologyStudyTest, EqualIComparisonAndVerdict) {
+  // ED: I = sqrt(rho_p/B_yy) = 0.1954 (B_yy 50) and 0.1235 (B_yy 125).
+  write_ed(dir, 0.55, 50.0, 22.5, 0.01);
+  write_ed(dir, 0.57, 125.0, 53.75, 0.01);
+  // A chute halfway in I between them (B_yy from the I wanted) at 2e8, one
+  // far below ED's range at 2e5.
+  const double I_ed55 = std::sqrt(a::kParticleDensity / 50.0), I_ed57 = std::sqrt(a::kParticleDensity / 125.0);
+  const double I_mid = 0.5 * (I_ed55 + I_ed57), byy_mid = a::kParticleDensity / (I_mid * I_mid);
+  write_chute(dir, 25, 2e8, 0.556, byy_mid, 0.02 * byy_mid);
+  write_chute(dir, 22, 2e5, 0.577, 1250, 90);
+  const auto s = a::load_study(dir.string());
+
+  const auto points = a::rheology_points(s);
+  int ed = 0, theory = 0, de = 0;
+  for (const auto& p : points) {
+    if (p.route == a::Route::ed) {
+      ++ed;
+      const double byy = p.phi.mean < 0.56 ? 50.0 : 125.0;
+      EXPECT_NEAR(p.I.mean, std::sqrt(a::kParticleDensity / byy), 1e-14);
+      EXPECT_NEAR(p.mu.mean, 0.45 - (p.phi.mean < 0.56 ? 0.0 : 0.02), 1e-14);
+      // The ED error includes the seed-scatter factor (seeds.hpp).
+      EXPECT_NEAR(p.I.error, p.I.mean * 0.5 * 0.01 * a::scatter_factor(500), 1e-14);
+    }
+    if (p.route == a::Route::theory) ++theory;
+    if (p.route == a::Route::de) {
+      ++de;
+      EXPECT_DOUBLE_EQ(p.mu.mean, std::tan(p.theta * kPi / 180));
+      EXPECT_EQ(p.mu.error, 0.0);
+      EXPECT_NEAR(p.stress_ratio.mean, 1.01 * std::tan(p.theta * kPi / 180), 1e-12);
+    }
+  }
+  EXPECT_EQ(ed, 2);
+  EXPECT_EQ(theory, 2);
+  EXPECT_EQ(de, 2);
+
+  const auto rows = a::equal_i_rows(s);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    if (r.run->kn == 2e8) {
+      ASSERT_TRUE(r.inside);
+      EXPECT_NEAR(r.I.mean, I_mid, 1e-12);
+      EXPECT_NEAR(r.mu_ed.mean, 0.5 * (0.45 + 0.43), 1e-12);
+      EXPECT_NEAR(r.phi_ed.mean, 0.56, 1e-12);
+      EXPECT_NEAR(r.mu_ratio.mean, std::tan(25 * kPi / 180) / 0.44, 1e-12);
+      EXPECT_NEAR(r.phi_diff.mean, -0.004, 1e-12);
+      EXPECT_NEAR(r.phi_tolerance, std::log(1.4) / (std::log(125.0 / 50.0) / 0.02), 1e-12);
+    } else {
+      EXPECT_FALSE(r.inside);
+      EXPECT_TRUE(std::isnan(r.mu_ed.mean));
+    }
+  }
+  // Only the 2e8 chute lies inside ED's I range: not measured, never held.
+  auto claim = [&]() {
+    for (const auto& c : a::verdicts(a::load_study(dir.string())))
+      if (c.statement.find("equal inertial number") != std::string::npos) return c;
+    ADD_FAILURE() << "no equal-I claim";
+    return a::Claim{};
+  };
+  const auto c1 = claim();
+  EXPECT_EQ(c1.verdict, a::Verdict::not_measured) << c1.evidence;
+  EXPECT_NE(c1.evidence.find("outside ED range: theta=22 kn=2e+05"), std::string::npos) << c1.evidence;
+  EXPECT_NE(c1.evidence.find("no 2e5 chute inside ED's I range"), std::string::npos) << c1.evidence;
+  // A 2e5 chute at ED's own I and phi (the end of ED's range): mu 1.3 %
+  // above (tan 24.5 / 0.45) and phi equal: held, both 2e5 and 2e8 measured.
+  write_chute(dir, 24.5, 2e5, 0.55, 50.0, 1.0);
+  const auto c2 = claim();
+  EXPECT_EQ(c2.verdict, a::Verdict::held) << c2.evidence;
+  // The same chute 0.01 denser than ED at its I: beyond the tolerance
+  // (ln 1.4 / 45.8 = 0.0073): not held.
+  fs::remove(dir / ("chute_" + std::to_string(24.5) + "_" + std::to_string(2e5) + ".h5"));
+  write_chute(dir, 24.5, 2e5, 0.56, 50.0, 1.0);
+  const auto c3 = claim();
+  EXPECT_EQ(c3.verdict, a::Verdict::not_held) << c3.evidence;
+  EXPECT_NE(c3.evidence.find("phi off"), std::string::npos) << c3.evidence;
+}
+
+// No ED at all: the claim is not measured, and the report writes the
+// section with "not enough points" where a route has too few points and
+// "outside ED range" for the chutes.
+TEST_F(RheologyStudyTest, ReportSaysNotEnoughPointsAndOutsideEdRange) {
+  write_chute(dir, 24, 2e5, 0.565, 210, 4.5);
+  write_chute(dir, 25, 2e5, 0.555, 96, 1.7);
+  write_ed(dir, 0.52, 21.8, 10.2, 0.01);
+  write_ed(dir, 0.54, 36.2, 16.5, 0.01);
+  a::ReportOptions o;
+  o.dir = dir.string();
+  o.figures = false;
+  const auto files = a::write_report(o);
+  const std::string md = read(files.report_md);
+  EXPECT_NE(md.find("## Inertial number: mu(I) and phi(I)"), std::string::npos);
+  EXPECT_NE(md.find("rho_p = 6/pi"), std::string::npos);
+  EXPECT_NE(md.find("I = sqrt(rho_p / B_yy)"), std::string::npos);
+  // Two chutes at 2e5: a phi(I) fit, no mu(I) fit; two ED states likewise.
+  EXPECT_NE(md.find("| DE lammps narrow k_n = 2e+05 | 0.0954-0.141 | 2 | not enough points | — | — | — |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("mu(I): not enough points (2; mu(I) needs 3)"), std::string::npos);
+  EXPECT_NE(md.find("outside ED range"), std::string::npos);
+  EXPECT_NE(md.find("no no-flow run on disk"), std::string::npos);
+  for (const auto& c : a::verdicts(a::load_study(dir.string())))
+    if (c.statement.find("equal inertial number") != std::string::npos) {
+      EXPECT_EQ(c.verdict, a::Verdict::not_measured);
+    }
+  // summary.csv: the new columns at the end, a chute's mu = tan(theta).
+  const std::string csv = read(files.summary_csv);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",seeds,error_factor,I,I_err,mu,mu_err,stress_ratio,stress_ratio_err"), std::string::npos)
+      << header;
+}
