@@ -11,7 +11,9 @@ column left out) and on an empty one, and checks in every figure:
   - a figure with data has a legend;
   - a chute series uses its angle's symbol and colour in every figure;
   - the Z vs k_n figure draws the chutes that are not steady as hollow
-    symbols, and the B and DE/ED vs k_n figures leave them out.
+    symbols, and the B and DE/ED vs k_n figures leave them out;
+  - the mu(I), phi(I) figure draws every point of the rheology table and a
+    fitted curve only where the fit has numbers.
 Usage: figures_test.py FIGURES_PY
 """
 import importlib.util
@@ -42,7 +44,7 @@ def write_table(group, name, rows):
 
 
 def synthetic_summary(path, empty=False):
-    ed, chute, stiff, theory = [], [], [], []
+    ed, chute, stiff, theory, rheo, fits = [], [], [], [], [], []
     if not empty:
         for phi in (0.52, 0.54, 0.56, 0.58):
             b = 20 * np.exp(40 * (phi - 0.52))
@@ -80,6 +82,31 @@ def synthetic_summary(path, empty=False):
                                           de_ed_slab_Bxy_err=0.05,
                                           continued=1.0 if kn > 2e5 else 0.0,
                                           believed=0.0 if (theta, kn) in UNSTEADY else 1.0))
+        # mu(I), phi(I): DE per angle and k_n, ED at two sizes, theory; fits
+        # for DE 2e5 and ED 500, none (NaN) for DE 2e8 (not enough points).
+        for theta in ANGLES:
+            for kn in KNS:
+                i = 0.02 * (theta - 20) * (1 + 0.05 * np.log10(kn / 2e5))
+                rheo.append(dict(route=0, engine=0, theta=theta, kn=kn, n=np.nan, geometry=1,
+                                 phi=0.6 - 0.3 * i, phi_err=0.001, I=i, I_err=0.02 * i,
+                                 mu=np.tan(np.radians(theta)), mu_err=0.0,
+                                 stress_ratio=np.tan(np.radians(theta)), stress_ratio_err=0.003))
+        for n in (500, 2048):
+            for phi in (0.52, 0.55, 0.57):
+                i = (0.6 - phi) / 0.28
+                rheo.append(dict(route=1, engine=np.nan, theta=np.nan, kn=np.nan, n=n, geometry=np.nan, phi=phi,
+                                 phi_err=0.0, I=i, I_err=0.01 * i, mu=0.38 + 0.3 * i, mu_err=0.005,
+                                 stress_ratio=0.38 + 0.3 * i, stress_ratio_err=0.005))
+                rheo.append(dict(route=2, engine=np.nan, theta=np.nan, kn=np.nan, n=n, geometry=np.nan, phi=phi,
+                                 phi_err=0.0, I=0.9 * i, I_err=0.002, mu=0.445, mu_err=1e-5,
+                                 stress_ratio=0.445, stress_ratio_err=1e-5))
+        nan = np.nan
+        for route, kn, n, ok in ((0, 2e5, nan, True), (0, 2e8, nan, False), (1, nan, 500, True)):
+            v = (lambda x: x) if ok else (lambda x: nan)
+            fits.append(dict(route=route, engine=0 if route == 0 else nan, kn=kn, n=n, geometry=1, mu_points=5,
+                             mu_s=v(0.37), mu_s_err=v(0.01), mu_2=v(0.6), mu_2_err=v(0.05), I_0=v(0.2),
+                             I_0_err=v(0.05), mu_I_lo=v(0.02), mu_I_hi=v(0.3), phi_points=5, phi_c=v(0.6),
+                             phi_c_err=v(0.001), b=v(0.3), b_err=v(0.01), phi_I_lo=v(0.02), phi_I_hi=v(0.3)))
         # A summary from before an error column existed: the figure draws no bar there.
         for r in ed:
             del r["gc_collision_err"]
@@ -87,7 +114,8 @@ def synthetic_summary(path, empty=False):
         f.attrs["format"] = "bagnold-result"
         f.attrs["kind"] = "summary"
         g = f.create_group("series")
-        for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory)):
+        for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory),
+                           ("rheology", rheo), ("rheology_fits", fits)):
             write_table(g, name, rows)
 
 
@@ -191,6 +219,20 @@ def check_unsteady(name, fig, has_data, problems):
                     problems.append(f"{name}, axes {k}: {n} points, expected the {expected} steady rows")
 
 
+def check_rheology(name, fig, has_data, problems):
+    """Every rheology point drawn in each panel (20 DE + 6 ED + 6 theory), and
+    one fitted curve per fit with numbers (two of the three)."""
+    if name != "fig_mu_phi_of_I.png" or not has_data:
+        return
+    for k, ax in enumerate(fig.axes):
+        points = sum(len(c.lines[0].get_xdata()) for c in ax.containers if isinstance(c, ErrorbarContainer))
+        if points != 32:
+            problems.append(f"{name}, axes {k}: {points} points, expected 32")
+        curves = [ln for ln in ax.lines if ln.get_marker() in (None, "None", "none", "", " ") and len(ln.get_xdata()) == 100]
+        if len(curves) != 2:
+            problems.append(f"{name}, axes {k}: {len(curves)} fitted curves, expected 2")
+
+
 def run(summary, outdir, has_data):
     problems = []
     drawn = []
@@ -198,13 +240,14 @@ def run(summary, outdir, has_data):
     def capture(fig, _outdir, name):
         check_figure(name, fig, has_data, problems)
         check_unsteady(name, fig, has_data, problems)
+        check_rheology(name, fig, has_data, problems)
         drawn.append(name)
         plt.close(fig)
 
     figures.save = capture
     rc = figures.main(["figures.py", summary, outdir])
     assert rc == 0, rc
-    assert len(drawn) == 6, drawn
+    assert len(drawn) == 7, drawn
     return drawn, problems
 
 
