@@ -3,6 +3,10 @@
 add_executable(bench_ed bench_ed.cpp)
 target_link_libraries(bench_ed PRIVATE bagnold::ed CLI11::CLI11)
 bagnold_warnings(bench_ed)
+# bench_ed_chute: collisions per CPU second of the ED chute, narrow and paper geometry.
+add_executable(bench_ed_chute bench_ed_chute.cpp)
+target_link_libraries(bench_ed_chute PRIVATE bagnold::ed CLI11::CLI11)
+bagnold_warnings(bench_ed_chute)
 # de_timestep_binary: binary e_n, e_t and elastic energy error vs dt (docs/accuracy.md).
 if(TARGET bagnold::diagnostics)
   add_executable(de_timestep_binary de_timestep_binary.cpp)

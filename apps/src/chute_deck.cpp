@@ -16,6 +16,8 @@ std::string default_chute_deck(const std::string& engine) {
 
 std::string default_continue_deck() { return inputs_dir() + "/lammps/chute_continue.lmp"; }
 
+std::string default_state_deck() { return inputs_dir() + "/lammps/chute_state.lmp"; }
+
 std::string deck_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "";

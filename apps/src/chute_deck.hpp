@@ -12,6 +12,8 @@ namespace bagnold::apps {
 std::string default_chute_deck(const std::string& engine);
 // inputs/lammps/chute_continue.lmp: one stage of a stiffness ladder.
 std::string default_continue_deck();
+// inputs/lammps/chute_state.lmp: a restart's spheres as text dumps (the ED chute's DE start).
+std::string default_state_deck();
 
 // FNV-1a 64 of the file's bytes as 16 hex digits; "" if it cannot be read.
 std::string deck_fingerprint(const std::string& path);

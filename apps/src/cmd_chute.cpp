@@ -274,7 +274,9 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
     if (!ok) throw UsageError(what);
   };
   check(o.theta > 0 && o.theta < 90, fmt::format("--theta {}: expected 0 < theta < 90 (degrees)", o.theta));
-  check(o.kn >= 1e2 && o.kn <= 1e10, fmt::format("--kn {:g}: expected 1e2 <= k_n <= 1e10 (mg/d)", o.kn));
+  // An ED chute's --kn only sets its TC duration: stiffer than any DE run may go.
+  const double kn_max = o.engine == "ed" ? 1e14 : 1e10;
+  check(o.kn >= 1e2 && o.kn <= kn_max, fmt::format("--kn {:g}: expected 1e2 <= k_n <= {:g} (mg/d)", o.kn, kn_max));
   check(o.en > 0 && o.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
   check(o.et >= -1 && o.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
   check(o.np >= 1 && o.np <= 4096, fmt::format("--np {}: expected 1 <= np <= 4096", o.np));
@@ -371,9 +373,21 @@ EdChuteConfig ed_chute_config(const ChuteOptions& o, const ChutePlan& plan) {
 ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
   plan.engine = ChuteEngine{"ed", "", "", ""};
   if (o.kn_start > 0) throw UsageError("--kn-start: an ED chute has no stiffness to ramp (--kn sets its TC duration)");
-  if (!o.restart_in.empty() || o.kn_from > 0)
-    throw UsageError("--restart-in / --kn-from: an ED chute starts from its own packing (a DE state as its start is not built yet)");
-  if (!o.lmp.empty() || !o.deck.empty()) throw UsageError("--lmp / --deck: an ED chute runs no engine executable or deck");
+  if (!o.deck.empty()) throw UsageError("--deck: an ED chute runs no deck");
+  if (plan.stage) {
+    // A DE state as the start: bagnold-lmp reads the restart (chute_state.lmp).
+    if (!fs::is_regular_file(o.restart_in))
+      throw UsageError(fmt::format("--restart-in {}: no such restart file", o.restart_in));
+    if (!(o.kn_from > 0))
+      throw UsageError("--restart-in needs --kn-from: the k_n of the DE state it holds");
+    check_restart_matches(o);
+    check_executable(o.lmp.empty() ? "the engine that reads --restart-in (not built? give --lmp)" : "--lmp",
+                     o.lmp.empty() ? default_lmp() : o.lmp);
+  } else if (o.kn_from > 0) {
+    throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
+  } else if (!o.lmp.empty()) {
+    throw UsageError("--lmp: an ED chute runs bagnold-lmp only to read a DE --restart-in");
+  }
   if (!(o.tc == -1 || (o.tc >= 0 && o.tc <= 1)))
     throw UsageError(fmt::format("--tc {:g}: expected 0 <= t_c <= 1 tau (0: no TC model; not given: t_c of --kn)", o.tc));
   if (!(o.checkpoint_every >= 0 && o.checkpoint_every <= 1e5))
@@ -684,6 +698,92 @@ void run_chute(const ChuteOptions& o) {
     print_chute(summary, o);
 }
 
+// One text dump of chute_state.lmp: the box along x and z, and one sphere a row.
+struct DumpSpheres {
+  double Lx = 0, Lz = 0;
+  std::vector<ed::ChuteSphere> spheres;
+};
+
+DumpSpheres read_dump(const std::string& path, bool frozen) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("the DE state dump {} was not written", path));
+  DumpSpheres d;
+  std::string line;
+  std::vector<std::string> cols;
+  double bounds[3][2] = {};
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: BOX BOUNDS", 0) == 0) {
+      for (auto& b : bounds) {
+        std::getline(in, line);
+        std::istringstream(line) >> b[0] >> b[1];
+      }
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream words(line.substr(11));
+      for (std::string w; words >> w;) cols.push_back(w);
+      break;
+    }
+  }
+  auto col = [&](const char* name) {
+    const auto it = std::find(cols.begin(), cols.end(), name);
+    return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
+  };
+  const int x = col("x"), vx = col("vx"), wx = col("omegax"), rad = col("radius");
+  if (x < 0 || rad < 0 || (!frozen && (vx < 0 || wx < 0)))
+    throw std::runtime_error(fmt::format("{}: not a dump of chute_state.lmp (columns '{}')", path, line));
+  d.Lx = bounds[0][1] - bounds[0][0];
+  d.Lz = bounds[2][1] - bounds[2][0];
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::vector<double> v;
+    for (double value; words >> value;) v.push_back(value);
+    if (v.empty()) continue;
+    if (v.size() != cols.size()) throw std::runtime_error(fmt::format("{}: a row of {} values, not {}", path, v.size(), cols.size()));
+    if (std::fabs(v[static_cast<std::size_t>(rad)] - 0.5) > 1e-12)
+      throw std::runtime_error(fmt::format("{}: a sphere of diameter {:g}: the ED chute has d = 1 only", path,
+                                           2 * v[static_cast<std::size_t>(rad)]));
+    ed::ChuteSphere s;
+    const auto at = [&](int c, int k) { return v[static_cast<std::size_t>(c + k)]; };
+    s.r = {at(x, 0) - bounds[0][0], at(x, 1), at(x, 2) - bounds[2][0]};
+    if (!frozen) {
+      s.v = {at(vx, 0), at(vx, 1), at(vx, 2)};
+      s.w = {at(wx, 0), at(wx, 1), at(wx, 2)};
+    }
+    s.frozen = frozen;
+    d.spheres.push_back(s);
+  }
+  return d;
+}
+
+// The spheres of a DE chute restart (its base frozen), overlaps removed.
+std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& plan, ed::OverlapRemoval& removed) {
+  const RunDir dir(o);
+  Launch launch;
+  launch.cwd = dir.path();
+  launch.argv = {o.lmp.empty() ? default_lmp() : o.lmp, "-in", fs::absolute(default_state_deck()).string(), "-log",
+                 "log.lammps", "-echo", "none", "-var", "restart_in", fs::absolute(o.restart_in).string(),
+                 "-var", "base", dir.path() + "/base.dump", "-var", "flow", dir.path() + "/flow.dump"};
+  launch.stdout_file = launch.stderr_file = dir.path() + "/screen.txt";
+  launch.die_with_parent = true;
+  const Exit ended = run(launch);
+  if (ended.stopped_by) {
+    dir.remove_if_temporary();
+    throw Interrupted(ended.stopped_by);
+  }
+  if (!ended.ok())
+    throw std::runtime_error(fmt::format("reading --restart-in {} with {} failed ({}); see {}/screen.txt",
+                                         o.restart_in, launch.argv[0], ended.describe(), dir.path()));
+  DumpSpheres base = read_dump(dir.path() + "/base.dump", true);
+  DumpSpheres flow = read_dump(dir.path() + "/flow.dump", false);
+  dir.remove_if_temporary();
+  if (std::fabs(flow.Lx - plan.preset.Lx) > 1e-9 || std::fabs(flow.Lz - plan.preset.Lz) > 1e-9)
+    throw UsageError(fmt::format("--restart-in {}: a box of {:g} x {:g} d, not --preset {}'s {:g} x {:g} d",
+                                 o.restart_in, flow.Lx, flow.Lz, o.preset, plan.preset.Lx, plan.preset.Lz));
+  std::vector<ed::ChuteSphere> spheres = base.spheres;
+  spheres.insert(spheres.end(), flow.spheres.begin(), flow.spheres.end());
+  removed = ed::remove_overlaps(spheres, plan.preset.Lx, plan.preset.Lz);
+  return spheres;
+}
+
 void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
   const Preset& p = plan.preset;
   const EdChuteConfig c = ed_chute_config(o, plan);
@@ -694,11 +794,17 @@ void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const
   w.parameter("np", static_cast<std::int64_t>(1));
   for (const auto& [key, value] :
        {std::pair{"Lx", p.Lx}, std::pair{"Lz", p.Lz}, std::pair{"H", p.H}, std::pair{"exclude", p.exclude},
-        std::pair{"t_equil", plan.t_equil}, std::pair{"t_sample", plan.t_sample}, std::pair{"kn_start", ed_kn(o)},
+        std::pair{"t_equil", plan.t_equil}, std::pair{"t_sample", plan.t_sample},
+        std::pair{"kn_start", plan.stage ? o.kn_from : ed_kn(o)},
         std::pair{"sample_every", c.sample_every}, std::pair{"max_collision_rate", c.max_collision_rate}})
     w.parameter(key, value);
   w.parameter("seed", static_cast<std::int64_t>(o.seed));
   w.parameter("engine", std::string("ed"));
+  if (plan.stage) {
+    w.parameter("kn_from", o.kn_from);
+    w.parameter("restart_in", fs::absolute(o.restart_in).string());
+    w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
+  }
 }
 
 // A progress line on a terminal, at most once a second.
@@ -730,7 +836,18 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<EdChute> chute;
   try {
-    chute = o.resume.empty() ? std::make_unique<EdChute>(config) : EdChute::resume(o.resume, config);
+    if (!o.resume.empty()) {
+      chute = EdChute::resume(o.resume, config);
+    } else if (plan.stage) {
+      ed::OverlapRemoval removed;
+      const auto spheres = de_state(o, plan, removed);
+      if (plan.format != OutputFormat::json)
+        fmt::print(stderr, "chute ed: {} spheres from {} ({} overlapping pairs removed, the largest {:.3g} d)\n",
+                   spheres.size(), o.restart_in, removed.overlapping, removed.max_overlap);
+      chute = std::make_unique<EdChute>(config, spheres);
+    } else {
+      chute = std::make_unique<EdChute>(config);
+    }
   } catch (const ed::InvalidInput& e) {
     throw UsageError(e.what());
   } catch (const ed::CheckpointError& e) {
@@ -766,7 +883,8 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
     summary.et = o.et;
     summary.preset = o.preset;
   }
-  summary.kn = summary.kn_start = ed_kn(o);
+  summary.kn = ed_kn(o);
+  summary.kn_start = plan.stage ? o.kn_from : ed_kn(o);
   summary.np = 1;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.out.empty()) {

@@ -1,6 +1,9 @@
 #include "bagnold/ed/chute_start.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/frozen_base.hpp"
@@ -72,6 +75,51 @@ ChuteStart chute_start(const ChuteStartConfig& c) {
   out.flowing = nflow;
   out.height = y0 + h_insert + 3.0;
   return out;
+}
+
+OverlapRemoval remove_overlaps(std::vector<ChuteSphere>& s, double Lx, double Lz, double margin) {
+  OverlapRemoval out;
+  const std::size_t n = s.size();
+  auto image = [&](Vec3 d) {
+    d.x -= Lx * std::round(d.x / Lx);
+    d.z -= Lz * std::round(d.z / Lz);
+    return d;
+  };
+  // Pairs within reach of each other (overlaps are a small fraction of d).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> near;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (s[i].frozen && s[j].frozen) continue;
+      const double r = norm(image(s[i].r - s[j].r));
+      if (r < 1.5) near.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+      if (r < 1.0) {
+        ++out.overlapping;
+        out.max_overlap = std::max(out.max_overlap, 1.0 - r);
+      }
+    }
+  for (; out.sweeps < 1000; ++out.sweeps) {
+    bool any = false;
+    for (const auto& [i, j] : near) {
+      const Vec3 d = image(s[i].r - s[j].r);
+      const double r = norm(d);
+      if (r >= 1.0) continue;
+      any = true;
+      if (r == 0.0) throw std::runtime_error("remove_overlaps: spheres " + std::to_string(i) + " and " +
+                                             std::to_string(j) + " are at the same place");
+      const Vec3 push = d * ((1.0 + margin - r) / r);
+      if (s[i].frozen) {
+        s[j].r -= push;
+      } else if (s[j].frozen) {
+        s[i].r += push;
+      } else {
+        s[i].r += 0.5 * push;
+        s[j].r -= 0.5 * push;
+      }
+    }
+    if (!any) return out;
+  }
+  throw std::runtime_error("remove_overlaps: overlaps left after 1000 sweeps (" + std::to_string(out.overlapping) +
+                           " pairs overlapped, the largest by " + schema::format_number(out.max_overlap) + " d)");
 }
 
 }  // namespace bagnold::ed

@@ -46,6 +46,18 @@ struct ChuteStart {
 // Throws InvalidInput naming a bad value and its range.
 ChuteStart chute_start(const ChuteStartConfig& c);
 
+// A DE state as the start of an ED chute: its overlaps removed, pair by
+// pair along the line of centres (both flowing: each moves half the
+// overlap; one frozen: the flowing one moves all of it) to a distance of
+// 1 + margin, sweep after sweep until none is left. Periodic in x and z.
+// Throws std::runtime_error when 1000 sweeps do not remove them.
+struct OverlapRemoval {
+  std::size_t overlapping = 0;  // pairs overlapping at the start
+  double max_overlap = 0.0;     // the largest of them, d
+  int sweeps = 0;
+};
+OverlapRemoval remove_overlaps(std::vector<ChuteSphere>& spheres, double Lx, double Lz, double margin = 1e-9);
+
 // The deck's empirical steady surface velocity (inputs/lammps/chute.lmp).
 double bagnold_surface_velocity(double theta, double H);
 
