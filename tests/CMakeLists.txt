@@ -54,6 +54,14 @@ bagnold_add_gtest(ed_tests
   LABELS ed
   TIMEOUT 300)
 
+# The event-driven chute (eventdriven/chute_engine.hpp): closed forms of a
+# bouncing sphere, the quartic root, energy, invariants, resume (~30 s).
+bagnold_add_gtest(ed_chute_tests
+  SOURCES ed/test_chute_engine.cpp
+  LIBS bagnold::ed
+  LABELS ed
+  TIMEOUT 300)
+
 # Command-line tests: run the built `bagnold` and check its output and exit codes.
 add_subdirectory(cli)
 
