@@ -49,6 +49,7 @@ bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
   std::string engine = "lammps";
   for (std::size_t i = 0; i + 1 < spec.args.size(); ++i)
     if (spec.args[i] == "--engine") engine = spec.args[i + 1];
+  if (engine == "ed") return false;  // no deck: the engine is this build's
   const bool stage = !spec.after.empty();
   const std::string now = deck_fingerprint(stage ? default_continue_deck() : default_chute_deck(engine));
   try {
@@ -84,6 +85,8 @@ bool stage_is_stale(const std::string& result_path, const RunSpec& spec, const s
 // per particle; a run killed part-way resumes from it on the next invocation
 // (bitwise identical to an uninterrupted run, tests/ed/test_checkpoint.cpp).
 constexpr const char* kCheckpointEvery = "2000";
+// ED chutes: every 10 tau of flow (~5-10 s of a narrow chute).
+constexpr const char* kChuteCheckpointTau = "10";
 
 std::string checkpoint_of(const RunSpec& s, const std::string& out_dir) {
   return (fs::path(out_dir) / "work" / (s.id + ".ckpt")).string();
@@ -126,6 +129,16 @@ std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir
     if (fs::exists(ckpt))
       cmd = {"ed", "--resume", ckpt};  // the checkpoint fixes the run's parameters
     cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kCheckpointEvery});
+  }
+  const bool ed_chute = s.kind == "chute" && std::find(s.args.begin(), s.args.end(), "ed") != s.args.end() &&
+                        std::find(s.args.begin(), s.args.end(), "--engine") != s.args.end();
+  if (ed_chute) {
+    // Checkpointed every kChuteCheckpointTau of flow, resumed after a kill.
+    const std::string ckpt = checkpoint_of(s, out_dir);
+    if (fs::exists(ckpt) && recorded_args(s, out_dir) == "other") fs::rename(ckpt, ckpt + ".other-parameters");
+    if (fs::exists(ckpt)) cmd.insert(cmd.end(), {"--resume", ckpt});
+    cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kChuteCheckpointTau});
+    if (!s.after.empty()) cmd.insert(cmd.end(), {"--restart-in", (fs::path(out_dir) / "work" / (s.after + ".restart")).string()});
   }
   if (s.kind == "chute" && s.args.size() > 0 && std::find(s.args.begin(), s.args.end(), "--engine") == s.args.end()) {
     // Every LAMMPS chute keeps its final state: a ladder stage continues it.

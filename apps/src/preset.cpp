@@ -209,10 +209,10 @@ toml::table parse_toml(const std::string& path) {
 
 // The top level: its keys, their types, and the preset's name and description.
 Preset preset_header(const PresetReader& r, const toml::table& root, const std::string& path) {
-  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts"});
+  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts", "edchute"});
   for (const char* key : {"name", "description"})
     if (root.get(key) && !root.get(key)->is_string()) r.fail(key, "must be a string, in quotes");
-  for (const char* key : {"ed", "chute", "liggghts"})
+  for (const char* key : {"ed", "chute", "liggghts", "edchute"})
     if (root.get(key) && !root.get(key)->is_table())
       r.fail(key, std::string("must be a table ([") + key + "] and its keys below it)");
   Preset p;
@@ -344,6 +344,54 @@ void add_chute_runs(const PresetReader& r, const toml::table& root, const char* 
   add_continuations(r, *t, table, runs);
 }
 
+// [edchute]: event-driven chutes (bagnold chute --engine ed), the grid theta
+// x kn (kn: the stiffness whose DE contact time is the TC duration; 0: no
+// TC), each from its own start or, with from_kn, from the final state of
+// the DE chute (a [chute] run or ladder stage) at that angle and k_n.
+void add_ed_chute_runs(const PresetReader& r, const toml::table& root, std::vector<RunSpec>& runs) {
+  const auto* t = root["edchute"].as_table();
+  if (!t) return;
+  const std::string sec = "edchute";
+  r.only_keys(*t, sec, {"geometry", "theta", "kn", "en", "et", "t_equil", "t_sample", "from_kn"});
+  const std::string geometry = r.word(*t, sec, "geometry", {"quick", "narrow", "paper"}, "quick");
+  const double en = r.number(*t, sec, "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(*t, sec, "et", -kAny, kAny, "a number", 0.9);
+  const auto thetas = r.numbers(*t, sec, "theta", -kAny, kAny, "a number");
+  const auto kns = r.numbers(*t, sec, "kn", -kAny, kAny, "a number");
+  const auto t_equil = r.numbers(*t, sec, "t_equil", -kAny, kAny, "a number", false);
+  const auto t_sample = r.numbers(*t, sec, "t_sample", -kAny, kAny, "a number", false);
+  const auto from = r.numbers(*t, sec, "from_kn", -kAny, kAny, "a number", false);
+  if (t_equil.size() > 1 || t_sample.size() > 1 || from.size() > 1)
+    r.fail(sec, "t_equil, t_sample and from_kn are single numbers");
+  for (double theta : thetas)
+    for (double kn : kns) {
+      RunSpec s;
+      s.kind = "chute";
+      s.id = fmt::format("chute_ed_theta{:g}_kn{}", theta, kn > 0 ? kn_tag(kn) : std::string("inf"));
+      s.args = {"chute", "--engine", "ed", "--theta", g(theta), "--en", g(en), "--et", g(et), "--preset", geometry};
+      if (kn > 0)
+        s.args.insert(s.args.end(), {"--kn", g(kn)});
+      else
+        s.args.insert(s.args.end(), {"--tc", "0"});
+      if (!t_equil.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_equil[0])});
+      if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+      if (!from.empty()) {
+        // The DE run at (theta, from_kn): a grid run or a ladder stage (its id then ends in _from<below>).
+        const std::string de = chute_id("lammps", theta, from[0]);
+        const auto it = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& o) {
+          return o.id == de || o.id.rfind(de + "_from", 0) == 0;
+        });
+        if (it == runs.end())
+          r.fail(sec + ".from_kn", fmt::format("= {}: the preset has no LAMMPS chute at theta = {} and k_n = {} to start from",
+                                               g(from[0]), g(theta), g(from[0])));
+        s.after = it->id;
+        s.id += "_from" + kn_tag(from[0]);
+        s.args.insert(s.args.end(), {"--kn-from", g(from[0])});
+      }
+      runs.push_back(std::move(s));
+    }
+}
+
 // Every id once, and each run's arguments checked by the command that will
 // read them, so a preset and the command line accept the same values.
 void check_runs(const PresetReader& r, const std::string& path, const std::vector<RunSpec>& runs) {
@@ -357,7 +405,7 @@ void check_runs(const PresetReader& r, const std::string& path, const std::vecto
       throw UsageError(path + ": run '" + s.id + "': " + e.what());
     }
   }
-  if (runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute] or [liggghts] table)");
+  if (runs.empty()) r.fail("preset", "defines no runs (add an [ed], [chute], [liggghts] or [edchute] table)");
 }
 
 }  // namespace
@@ -372,6 +420,7 @@ Preset load_preset(const std::string& name_or_path, int np) {
   add_chute_runs(r, root, "chute", "lammps", np, p.runs);
   add_chute_runs(r, root, "liggghts", "liggghts", np, p.runs);
   if (const auto* t = root["chute"].as_table()) add_ladders(r, *t, np, p.runs);
+  add_ed_chute_runs(r, root, p.runs);
   check_runs(r, path, p.runs);
   return p;
 }
