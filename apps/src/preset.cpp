@@ -212,7 +212,9 @@ Preset preset_header(const PresetReader& r, const toml::table& root, const std::
   r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts", "edchute"});
   for (const char* key : {"name", "description"})
     if (root.get(key) && !root.get(key)->is_string()) r.fail(key, "must be a string, in quotes");
-  for (const char* key : {"ed", "chute", "liggghts", "edchute"})
+  if (root.get("edchute") && !root.get("edchute")->is_table() && !root.get("edchute")->is_array())
+    r.fail("edchute", "must be a table [edchute] or an array of tables [[edchute]]");
+  for (const char* key : {"ed", "chute", "liggghts"})
     if (root.get(key) && !root.get(key)->is_table())
       r.fail(key, std::string("must be a table ([") + key + "] and its keys below it)");
   Preset p;
@@ -344,23 +346,20 @@ void add_chute_runs(const PresetReader& r, const toml::table& root, const char* 
   add_continuations(r, *t, table, runs);
 }
 
-// [edchute]: event-driven chutes (bagnold chute --engine ed), the grid theta
-// x kn (kn: the stiffness whose DE contact time is the TC duration; 0: no
-// TC), each from its own start or, with from_kn, from the final state of
-// the DE chute (a [chute] run or ladder stage) at that angle and k_n.
-void add_ed_chute_runs(const PresetReader& r, const toml::table& root, std::vector<RunSpec>& runs) {
-  const auto* t = root["edchute"].as_table();
-  if (!t) return;
-  const std::string sec = "edchute";
-  r.only_keys(*t, sec, {"geometry", "theta", "kn", "en", "et", "t_equil", "t_sample", "from_kn"});
-  const std::string geometry = r.word(*t, sec, "geometry", {"quick", "narrow", "paper"}, "quick");
-  const double en = r.number(*t, sec, "en", -kAny, kAny, "a number", 0.9);
-  const double et = r.number(*t, sec, "et", -kAny, kAny, "a number", 0.9);
-  const auto thetas = r.numbers(*t, sec, "theta", -kAny, kAny, "a number");
-  const auto kns = r.numbers(*t, sec, "kn", -kAny, kAny, "a number");
-  const auto t_equil = r.numbers(*t, sec, "t_equil", -kAny, kAny, "a number", false);
-  const auto t_sample = r.numbers(*t, sec, "t_sample", -kAny, kAny, "a number", false);
-  const auto from = r.numbers(*t, sec, "from_kn", -kAny, kAny, "a number", false);
+// [[edchute]]: event-driven chutes (bagnold chute --engine ed), each table
+// a grid theta x kn (kn: the stiffness whose DE contact time is the TC
+// duration; 0: no TC), from their own start or, with from_kn, from the final
+// state of the DE chute (a [chute] run or ladder stage) at that angle and k_n.
+void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::string& sec, std::vector<RunSpec>& runs) {
+  r.only_keys(t, sec, {"geometry", "theta", "kn", "en", "et", "t_equil", "t_sample", "from_kn"});
+  const std::string geometry = r.word(t, sec, "geometry", {"quick", "narrow", "paper"}, "quick");
+  const double en = r.number(t, sec, "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(t, sec, "et", -kAny, kAny, "a number", 0.9);
+  const auto thetas = r.numbers(t, sec, "theta", -kAny, kAny, "a number");
+  const auto kns = r.numbers(t, sec, "kn", -kAny, kAny, "a number");
+  const auto t_equil = r.numbers(t, sec, "t_equil", -kAny, kAny, "a number", false);
+  const auto t_sample = r.numbers(t, sec, "t_sample", -kAny, kAny, "a number", false);
+  const auto from = r.numbers(t, sec, "from_kn", -kAny, kAny, "a number", false);
   if (t_equil.size() > 1 || t_sample.size() > 1 || from.size() > 1)
     r.fail(sec, "t_equil, t_sample and from_kn are single numbers");
   for (double theta : thetas)
@@ -390,6 +389,15 @@ void add_ed_chute_runs(const PresetReader& r, const toml::table& root, std::vect
       }
       runs.push_back(std::move(s));
     }
+}
+
+void add_ed_chute_runs(const PresetReader& r, const toml::table& root, std::vector<RunSpec>& runs) {
+  const toml::node* node = root.get("edchute");
+  if (!node) return;
+  if (const auto* t = node->as_table()) return add_ed_chute_table(r, *t, "edchute", runs);
+  for_each_table(r, root, "", "edchute", [&](const toml::table& c, const std::string& sec) {
+    add_ed_chute_table(r, c, sec.substr(1), runs);
+  });
 }
 
 // Every id once, and each run's arguments checked by the command that will
