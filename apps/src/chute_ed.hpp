@@ -56,6 +56,7 @@ class EdChute {
   // for a failed run: what was sampled before it stopped).
   std::string json() const { return measure_ ? measure_->json() : std::string(); }
   const ed::ChuteEngine& engine() const { return *engine_; }
+  const ChuteMeasurement& measurement() const { return *measure_; }
   const EdChuteConfig& config() const { return config_; }
   std::uint64_t start_collisions() const { return start_collisions_; }
 

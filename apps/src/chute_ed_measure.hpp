@@ -46,6 +46,8 @@ class ChuteMeasurement : public ed::CollisionObserver {
   void save(ed::BinaryWriter& w) const;
   void load(ed::BinaryReader& r);
   void start(double t) { interval_start_ = t; }
+  const diagnostics::SlabAverager& averager() const { return averager_; }
+  const diagnostics::SlabGrid& grid() const { return grid_; }
 
  private:
   ChuteMeasureConfig config_;

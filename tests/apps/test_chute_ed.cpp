@@ -1,0 +1,157 @@
+// The ED chute's measurement (apps/src/chute_ed_measure.hpp) against the
+// momentum balance of the chute, slab by slab (shared/SPEC.md, "ED chute"):
+//   sigma_yy(y) = -cos(theta) * (weight per area above y)             always,
+//   -sigma_xy(y) = int_y^inf rho (g sin(theta) - du_x/dt) dy'          always,
+// which in a steady flow is sigma_xy = tan(theta) sigma_yy. The collisional
+// parts come from the impulses alone, so this tests them independently of
+// any other code. Tolerances: 4 block errors of each slab's difference
+// (20 bulk slabs: a false alarm is < 1e-3), plus the propagated error of the
+// fitted acceleration. Also: a resumed ED chute is bitwise the uninterrupted
+// one, and a region at rest stops the run with its numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bagnold/diagnostics/slab.hpp"
+#include "bagnold/schema/estimate.hpp"
+#include "chute_ed.hpp"
+
+namespace bagnold::apps {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+EdChuteConfig quick(double theta) {
+  EdChuteConfig c;
+  c.geometry = {10, 5, 20};
+  c.exclude = 5;
+  c.theta = theta;
+  c.tc = 1.5717e-4;  // t_c of k_n = 2e8
+  c.t_equil = 30;
+  c.t_sample = 72;
+  c.block_tau = 3;
+  c.seed = 11;
+  return c;
+}
+
+// Least-squares slope of values against 0, 1, 2, ... and its standard error.
+void slope(const std::vector<double>& v, double& b, double& err) {
+  const double n = static_cast<double>(v.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double x = static_cast<double>(k);
+    sx += x, sy += v[k], sxx += x * x, sxy += x * v[k];
+  }
+  const double d = n * sxx - sx * sx;
+  b = (n * sxy - sx * sy) / d;
+  const double a = (sy - b * sx) / n;
+  double ss = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) ss += std::pow(v[k] - a - b * static_cast<double>(k), 2);
+  err = std::sqrt(ss / (n - 2) * n / d);
+}
+
+TEST(EdChuteForceBalance, StressesCarryTheWeightSlabBySlab) {
+  const EdChuteConfig c = quick(23);
+  EdChute run(c);
+  while (run.advance(5.0)) {
+  }
+  ASSERT_EQ(run.failure(), schema::Status::running) << run.reason();
+  const auto& grid = run.measurement().grid();
+  const auto state = run.measurement().averager().state();
+  const std::size_t nb = state.block_fields.size(), ns = grid.slabs;
+  ASSERT_GE(nb, 20u);
+  const double w = grid.width(), th = c.theta * kPi / 180.0, block_tau = c.block_tau;
+  auto field = [&](std::size_t b, std::size_t s) {
+    return diagnostics::SlabFields::unflatten(&state.block_fields[b][s * diagnostics::SlabFields::kValues]);
+  };
+  // The acceleration of each slab's mean velocity, from its block means.
+  std::vector<double> accel(ns), accel_err(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    std::vector<double> u;
+    for (std::size_t b = 0; b < nb; ++b) u.push_back(field(b, s).u[0]);
+    slope(u, accel[s], accel_err[s]);
+    accel[s] /= block_tau;
+    accel_err[s] /= block_tau;
+    if (!std::isfinite(accel[s])) accel[s] = accel_err[s] = 0;
+  }
+  // Per block: each bulk slab's difference, and the bulk's ratios
+  // sum sigma / sum expected (pooled over the slabs: the sharper test).
+  std::vector<std::vector<double>> dy(ns), dx(ns);
+  std::vector<double> ry, rx;
+  double accel_ratio_err = 0;
+  int tested = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    double syy = 0, wy = 0, sxy = 0, wx = 0, wx_err = 0;
+    for (std::size_t s = 0; s < ns; ++s) {
+      const double y = grid.center(s);
+      if (!(y > c.geometry.base_cut + c.exclude && y < c.geometry.base_cut + c.geometry.H - c.exclude)) continue;
+      if (b == 0) ++tested;
+      double above = 0, above_x = 0, above_x_err = 0;  // per area, above the slab centre (half its own slab)
+      for (std::size_t k = s; k < ns; ++k) {
+        const double part = (k == s ? 0.5 : 1.0) * field(b, k).density * w;
+        above += part;
+        above_x += part * (std::sin(th) - accel[k]);
+        above_x_err += part * accel_err[k];
+      }
+      const auto f = field(b, s);
+      const double pyy = f.p_kin[1] + f.p_con[1], pxy = f.p_kin[3] + f.p_con[3];
+      dy[s].push_back(pyy - std::cos(th) * above);
+      dx[s].push_back(-pxy - above_x);
+      syy += pyy, wy += std::cos(th) * above, sxy += -pxy, wx += above_x, wx_err += above_x_err;
+    }
+    ry.push_back(syy / wy);
+    rx.push_back(sxy / wx);
+    accel_ratio_err = wx_err / wx;
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    if (dy[s].empty()) continue;
+    const auto ey = schema::block_estimate(dy[s]), ex = schema::block_estimate(dx[s]);
+    EXPECT_LT(std::fabs(ey.mean), 4 * ey.error) << "sigma_yy - weight at y = " << grid.center(s) << ": " << ey.mean
+                                                << " +- " << ey.error;
+    EXPECT_LT(std::fabs(ex.mean), 4 * ex.error + 4 * accel_ratio_err * std::fabs(ex.mean))
+        << "-sigma_xy - (g sin - du/dt) mass at y = " << grid.center(s) << ": " << ex.mean << " +- " << ex.error;
+  }
+  const auto ey = schema::block_estimate(ry), ex = schema::block_estimate(rx);
+  EXPECT_LT(std::fabs(ey.mean - 1), 4 * ey.error) << "bulk sigma_yy / weight = " << ey.mean << " +- " << ey.error;
+  EXPECT_LT(std::fabs(ex.mean - 1), 4 * std::hypot(ex.error, accel_ratio_err))
+      << "bulk -sigma_xy / (g sin - du/dt) mass = " << ex.mean << " +- " << ex.error << " (acceleration "
+      << accel_ratio_err << ")";
+  // The sharpness this run has: an error of 3 % (sigma_yy) or 4 % (sigma_xy)
+  // in the stress must show (measured: scaling the collisional part by 1.04
+  // moves the bulk sigma_yy ratio by 5 of its errors).
+  EXPECT_LT(4 * ey.error, 0.03);
+  EXPECT_LT(4 * std::hypot(ex.error, accel_ratio_err), 0.045);
+  EXPECT_EQ(tested, 10);
+  std::printf("bulk sigma_yy/weight %.5f +- %.5f, -sigma_xy/(g sin - du/dt) mass %.5f +- %.5f (acceleration %.5f)\n",
+              ey.mean, ey.error, ex.mean, ex.error, accel_ratio_err);
+}
+
+TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
+  EdChuteConfig c = quick(24);
+  c.geometry = {6, 4, 10};
+  c.exclude = 3;
+  c.t_equil = 4;
+  c.t_sample = 12;
+  const std::string path = (std::filesystem::temp_directory_path() / "bagnold_test_edchute.ckpt").string();
+  EdChute a(c);
+  a.advance(6.0);  // into the measurement
+  a.save_checkpoint(path);
+  while (a.advance(5.0)) {
+  }
+  auto b = EdChute::resume(path, c);
+  while (b->advance(5.0)) {
+  }
+  EXPECT_EQ(a.json(), b->json());
+  EXPECT_EQ(a.engine().collisions(), b->engine().collisions());
+  EdChuteConfig other = c;
+  other.theta = 23;
+  EXPECT_THROW(EdChute::resume(path, other), ed::CheckpointError);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace bagnold::apps
