@@ -92,6 +92,9 @@ double status_code(Status s) {
   return 4;
 }
 
+// engine 0 LAMMPS, 1 LIGGGHTS, 2 the event-driven chute.
+double engine_code(const std::string& e) { return e == "liggghts" ? 1.0 : e == "ed" ? 2.0 : 0.0; }
+
 double geometry_code(const std::string& g) { return g == "quick" ? 0 : g == "narrow" ? 1 : g == "paper" ? 2 : 3; }
 
 Table ed_table(const Study& s) {
@@ -113,7 +116,7 @@ Table chute_table(const Study& s) {
            "tan_theta_check_err", "geometry"}, {}};
   for (const auto& c : s.chute)
     // Status code 5: steady by its own test, but B_xy/B_yy != tan(theta) (not believed).
-    t.rows.push_back({c.engine == "liggghts" ? 1.0 : 0.0, c.theta, c.kn, c.kn_start,
+    t.rows.push_back({engine_code(c.engine), c.theta, c.kn, c.kn_start,
                       c.believed() || !(c.status == Status::steady) ? status_code(c.status) : 5.0, c.phi.mean,
                       c.gammadot.mean, c.Bxx.mean, c.Bxx.error, c.Byy.mean, c.Byy.error, c.Bzz.mean, c.Bzz.error,
                       c.Bxy.mean, c.Bxy.error, c.Z.mean, c.Z.error, c.force_ratio.mean, c.force_ratio.error,
@@ -143,6 +146,19 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
   return t;
 }
 
+// Every chute's slab profile (figure fig_profiles_de_ed): one row a slab;
+// `chute` is the row of the chute table.
+Table profiles_table(const Study& s) {
+  Table t{{"chute", "engine", "theta", "kn", "from_state", "geometry", "believed", "y", "phi", "ux"}, {}};
+  for (std::size_t k = 0; k < s.chute.size(); ++k) {
+    const ChuteRun& c = s.chute[k];
+    for (const auto& sl : c.profile)
+      t.rows.push_back({double(k), engine_code(c.engine), c.theta, c.kn, c.from_state ? 1.0 : 0.0,
+                        geometry_code(c.preset), c.believed() ? 1.0 : 0.0, sl.y, sl.phi, sl.ux});
+  }
+  return t;
+}
+
 double route_code(Route r) { return r == Route::de ? 0 : r == Route::ed ? 1 : 2; }
 
 // mu(I), phi(I) per route (figure fig_mu_phi_of_I): route 0 DE, 1 ED, 2 theory;
@@ -152,7 +168,7 @@ Table rheology_table(const std::vector<RheologyPoint>& points) {
            "stress_ratio", "stress_ratio_err"}, {}};
   for (const auto& p : points) {
     const bool de = p.route == Route::de;
-    t.rows.push_back({route_code(p.route), de ? (p.engine == "liggghts" ? 1.0 : 0.0) : NAN, de ? p.theta : NAN,
+    t.rows.push_back({route_code(p.route), de ? engine_code(p.engine) : NAN, de ? p.theta : NAN,
                       de ? p.kn : NAN, de ? NAN : double(p.n), de ? geometry_code(p.geometry) : NAN, p.phi.mean,
                       p.phi.error, p.I.mean, p.I.error, p.mu.mean, p.mu.error, p.stress_ratio.mean,
                       p.stress_ratio.error});
@@ -168,7 +184,7 @@ Table rheology_fit_table(const std::vector<RheologyFit>& fits) {
   for (const auto& f : fits) {
     const bool de = f.route == Route::de;
     auto p = [](const Fit& fit, std::size_t k) { return fit.ok ? fit.params[k] : Estimate{NAN, NAN}; };
-    t.rows.push_back({route_code(f.route), de ? (f.engine == "liggghts" ? 1.0 : 0.0) : NAN, de ? f.kn : NAN,
+    t.rows.push_back({route_code(f.route), de ? engine_code(f.engine) : NAN, de ? f.kn : NAN,
                       de ? NAN : double(f.n), de ? geometry_code(f.geometry) : NAN, double(f.mu.points),
                       p(f.mu, 0).mean, p(f.mu, 0).error, p(f.mu, 1).mean, p(f.mu, 1).error, p(f.mu, 2).mean,
                       p(f.mu, 2).error, f.mu.ok ? f.mu.x_lo : NAN, f.mu.ok ? f.mu.x_hi : NAN, double(f.phi.points),
@@ -578,6 +594,41 @@ std::string rheology_section(const Study& s) {
   return o.str();
 }
 
+// Like for like: every ED chute, then DE over the ED chute of its angle as
+// k_n grows.
+std::string like_for_like_section(const Study& s) {
+  std::ostringstream o;
+  std::vector<const ChuteRun*> eds;
+  for (const auto& c : s.chute)
+    if (c.engine == "ed") eds.push_back(&c);
+  if (eds.empty()) return "";
+  std::stable_sort(eds.begin(), eds.end(), [](auto* a, auto* b) {
+    return std::tie(a->preset, a->theta, a->from_state, a->kn) < std::tie(b->preset, b->theta, b->from_state, b->kn);
+  });
+  o << "\n## Like for like: DE against the hard-sphere (ED) chute\n\n"
+       "The k_n -> infinity limit of the DE chute is a chute of hard spheres: the event-driven chute "
+       "(`bagnold chute --engine ed`, docs/ed.md) of the same geometry, angle, base construction and depth, measured "
+       "by the same slabs, bulk and blocks. Its k_n is the stiffness whose DE contact time is its TC duration (0: no "
+       "TC); its Z is nu_c t_c. Started from its own packing, or from the final state of the DE chute (\"DE state\").\n\n"
+       "| file | theta | TC of k_n | start | status | phi | gammadot | B_yy | B_xy | (B_xy/B_yy)/tan theta | nu_c t_c | "
+       "believed |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto* e : eds)
+    o << "| " << e->file << " | " << num(e->theta) << " | " << (e->kn > 0 ? num(e->kn, 3) : std::string("none")) << " | "
+      << (e->from_state ? "DE state" : "own") << " | " << schema::to_string(e->status) << " | " << pm(e->phi, 4) << " | "
+      << pm(e->gammadot, 3) << " | " << pm(e->Byy, 3) << " | " << pm(e->Bxy, 3) << " | " << pm(e->tan_theta_check, 3)
+      << " | " << pm(e->Z, 2) << " | " << (e->believed() ? "yes" : e->rejection()) << " |\n";
+  const auto rows = like_for_like(s);
+  o << "\nDE over the ED chute of the same angle (the believed ED chute at the TC duration of 2e8 from its own start "
+       "where there is one; a reference that is not believed is marked, and its rows enter no verdict):\n\n";
+  if (rows.empty()) return o.str() + "No steady DE chute beside a steady ED chute.\n";
+  o << "| theta | k_n | ED reference | DE/ED B_yy | DE/ED B_xy | DE/ED gammadot | phi DE - ED |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    o << "| " << num(r.de->theta) << " | " << num(r.de->kn, 3) << (r.de->continued() ? " (ladder)" : "") << " | "
+      << r.ed->file << (r.ed_believed ? "" : " (not believed)") << " | " << percent(r.byy) << " | " << percent(r.bxy)
+      << " | " << percent(r.gammadot) << " | " << pm(r.dphi, 2) << " |\n";
+  return o.str();
+}
+
 std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std::vector<Agreement>& agree,
                      const std::vector<Claim>& claims, const ReportFiles& files) {
   std::ostringstream o;
@@ -587,7 +638,8 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     << " from " << (s.ed_runs.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
-  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << rheology_section(s) << runs_sections(s, th)
+  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << rheology_section(s)
+    << runs_sections(s, th)
     << unusable_section(s);
   o << "\n## Figures\n\n";
   if (!files.figure_warning.empty()) o << "Figures not drawn: " << files.figure_warning << "\n";
@@ -619,7 +671,7 @@ ReportFiles write_report(const ReportOptions& options) {
     w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
     w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size()));
-    for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)},
+    for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)}, std::pair{"profiles", profiles_table(s)},
                                std::pair{"theory", theory_table(th)},
                                std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},
                                std::pair{"rheology", rheology_table(points)},

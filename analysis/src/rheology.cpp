@@ -356,8 +356,11 @@ std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points)
     f.geometry = std::get<2>(k);
     f.kn = std::get<3>(k);
     f.n = std::get<4>(k);
-    f.label = f.route == Route::de ? "DE " + f.engine + " " + (f.geometry.empty() ? "?" : f.geometry) +
-                                         " k_n = " + fmt_g(f.kn, 3)
+    // An ED chute (engine "ed") is a chute of hard spheres: its k_n names its TC duration.
+    f.label = f.route == Route::de ? (f.engine == "ed" ? "ED chute " + (f.geometry.empty() ? "?" : f.geometry) +
+                                                             " TC of k_n = " + fmt_g(f.kn, 3)
+                                                       : "DE " + f.engine + " " + (f.geometry.empty() ? "?" : f.geometry) +
+                                                             " k_n = " + fmt_g(f.kn, 3))
               : f.route == Route::ed ? "ED N = " + std::to_string(f.n)
                                      : "theory (ED g_c) N = " + std::to_string(f.n);
     std::vector<DataPoint> mu, phi;

@@ -39,7 +39,7 @@ double param(const ResultFile& r, const std::string& key) {
 }
 
 // The slabs of the result's /series/profile whose centre lies in the bulk.
-std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
+std::vector<Slab> slabs_of(const ResultFile& r, bool bulk_only) {
   std::vector<Slab> out;
   if (!r.series().count("profile")) return out;
   const Series& p = r.series_named("profile");
@@ -50,20 +50,21 @@ std::vector<Slab> bulk_slabs_of(const ResultFile& r) {
     const auto it = std::find(cols.begin(), cols.end(), name);
     return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
   };
-  const int y = col("y"), phi = col("phi"), gd = col("gammadot");
+  const int y = col("y"), phi = col("phi"), gd = col("gammadot"), ux = col("ux");
   const int kxx = col("Pkin_xx"), cxx = col("Pcon_xx"), kyy = col("Pkin_yy"), cyy = col("Pcon_yy");
   const int kzz = col("Pkin_zz"), czz = col("Pcon_zz"), kxy = col("Pkin_xy"), cxy = col("Pcon_xy");
   const double lo = num(r, "bulk_lo"), hi = num(r, "bulk_hi");
   for (const int c : {y, phi, gd, kxx, cxx, kyy, cyy, kzz, czz, kxy, cxy})
     if (c < 0) return out;
-  if (!(hi > lo) || p.cols != cols.size()) return out;
+  if ((bulk_only && !(hi > lo)) || p.cols != cols.size()) return out;
   for (std::size_t k = 0; k < p.rows; ++k) {
     const double* row = &p.data[k * p.cols];
-    if (!(row[y] >= lo && row[y] < hi)) continue;
+    if (bulk_only && !(row[y] >= lo && row[y] < hi)) continue;
     Slab sl;
     sl.y = row[y];
     sl.phi = row[phi];
     sl.gammadot = row[gd];
+    sl.ux = ux >= 0 ? row[ux] : kNaN;
     // P is compression-positive (the LAMMPS convention); B_xy = -P_xy / gammadot^2 > 0.
     sl.Pxx = row[kxx] + row[cxx];
     sl.Pyy = row[kyy] + row[cyy];
@@ -163,7 +164,9 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   c.preset = r.parameters().count("preset") ? r.parameter_string("preset") : "";
   c.en = r.parameters().count("en") ? param(r, "en") : 0.9;
   c.et = r.parameters().count("et") ? param(r, "et") : 0.9;
-  c.bulk_slabs = bulk_slabs_of(r);
+  c.bulk_slabs = slabs_of(r, true);
+  c.profile = slabs_of(r, false);
+  c.from_state = c.engine == "ed" && r.parameters().count("restart_in") > 0;
   return c;
 }
 
@@ -214,6 +217,41 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
     for (const auto& slab : c.bulk_slabs) lo = std::min(lo, slab.phi), hi = std::max(hi, slab.phi);
     r.phi_spread = c.bulk_slabs.empty() ? kNaN : hi - lo;
     r.slabs_bulk = static_cast<int>(c.bulk_slabs.size());
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+namespace {
+// How well an ED chute serves as the reference of its (geometry, theta):
+// lower is better.
+int reference_rank(const ChuteRun& e) {
+  const bool hard = std::fabs(e.kn / 2e8 - 1.0) < 1e-3;
+  return (e.believed() ? 0 : 8) + (hard ? 0 : 4) + (e.from_state ? 2 : 0);
+}
+}  // namespace
+
+std::vector<LikeRow> like_for_like(const Study& s) {
+  std::vector<LikeRow> rows;
+  for (const auto& d : s.chute) {
+    if (d.engine != "lammps" || !d.believed()) continue;
+    const ChuteRun* best = nullptr;
+    for (const auto& e : s.chute) {
+      if (e.engine != "ed" || e.preset != d.preset || std::fabs(e.theta - d.theta) > 1e-6 || !schema::usable(e.status))
+        continue;
+      if (!best || reference_rank(e) < reference_rank(*best) ||
+          (reference_rank(e) == reference_rank(*best) && e.kn > best->kn))
+        best = &e;
+    }
+    if (!best) continue;
+    LikeRow r;
+    r.de = &d;
+    r.ed = best;
+    r.ed_believed = best->believed();
+    r.byy = ratio(d.Byy, best->Byy);
+    r.bxy = ratio(d.Bxy, best->Bxy);
+    r.gammadot = ratio(d.gammadot, best->gammadot);
+    r.dphi = {d.phi.mean - best->phi.mean, std::hypot(d.phi.error, best->phi.error)};
     rows.push_back(r);
   }
   return rows;
@@ -566,16 +604,54 @@ Claim claim_de_ed_theory(const Study& s, const std::vector<StiffnessRow>& rows) 
   return c;
 }
 
+// The same claim measured like for like: DE against the hard-sphere chute
+// of the same geometry and angle, no phi matching.
+Claim claim_like_for_like(const Study& s) {
+  Claim c{"like for like: DE (k_n = 2e5 and 2e8) and the ED chute of the same angle, base and depth agree in the "
+          "dense region (within 40 % normal, 20 % shear)",
+          Verdict::not_measured, "needs steady DE chutes at 2e5 and 2e8 and a steady ED chute (B_xy/B_yy = tan theta) at one angle"};
+  std::string ev;
+  bool all = true, soft = false, hard = false, unbelieved = false;
+  for (const auto& r : like_for_like(s)) {
+    const bool is_soft = near_kn(r.de->kn, 2e5), is_hard = near_kn(r.de->kn, 2e8);
+    if (!(is_soft || is_hard)) continue;
+    if (!r.ed_believed) {
+      unbelieved = true;
+      continue;
+    }
+    soft = soft || is_soft;
+    hard = hard || is_hard;
+    all = all && std::fabs(r.byy.mean - 1) <= 0.4 && std::fabs(r.bxy.mean - 1) <= 0.2;
+    ev += "theta=" + fmt_g(r.de->theta) + " kn=" + fmt_g(r.de->kn, 2) + ": DE/ED Byy " + pm_text(r.byy) + ", Bxy " +
+          pm_text(r.bxy) + ", phi DE-ED " + pm_text(r.dphi) + "; ";
+  }
+  if (soft && hard) {
+    c.verdict = all ? Verdict::held : Verdict::not_held;
+    c.evidence = ev;
+  } else if (!ev.empty()) {
+    c.evidence = ev + (soft ? "no 2e8 run" : "no 2e5 run") + " beside a steady ED chute";
+  }
+  if (unbelieved) c.evidence += (c.evidence.empty() ? "" : " ") + std::string("(ED chutes not steady at some angles: not used)");
+  return c;
+}
+
 // The force ratio at 2e5.
 Claim claim_force_ratio(const Study& s) {
   // "~0.2": read as 0.15 <= ratio <= 0.25 (a quarter either side).
   const auto runs = believed_chutes(s, [](const ChuteRun& c) { return near_kn(c.kn, 2e5); });
-  Claim c = chute_claim("force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5, even at 21 deg (0.15-0.25)",
+  // The seed's Fig. 6 gives k_t = k_n = 2e5 with e_t = 0.9, which a linear
+  // tangential spring cannot reach (bagnold contact --kt-ratio 1 names the
+  // reachable range): the runs use k_t = (2/7) k_n, which gives e_t = e_n.
+  Claim c = chute_claim("force ratio (2nd largest / largest contact force) ~0.2 at k_n = 2e5, even at 21 deg (0.15-0.25; "
+                        "k_t = 2/7 k_n: the seed's k_t = k_n cannot give e_t = 0.9)",
                         "no steady chute at k_n = 2e5", runs,
                         [](const ChuteRun& r) { return r.force_ratio.mean >= 0.15 && r.force_ratio.mean <= 0.25; },
                         [](const ChuteRun& r) { return pm_text(r.force_ratio); });
-  if (!runs.empty() && std::none_of(runs.begin(), runs.end(), [](auto* r) { return std::fabs(r->theta - 21) < 1e-6; }))
+  // "Even at 21 deg" is part of the claim: without a 21 deg run it is not measured.
+  if (!runs.empty() && std::none_of(runs.begin(), runs.end(), [](auto* r) { return std::fabs(r->theta - 21) < 1e-6; })) {
+    c.verdict = Verdict::not_measured;
     c.evidence += "(no 21 deg run)";
+  }
   return c;
 }
 
@@ -755,7 +831,7 @@ std::vector<Claim> verdicts(const Study& s) {
   const auto sheared = sheared_runs(s);
   return {claim_z_above_21(s),           claim_z_at_21(s),
           claim_crossover(rows),         claim_b_vs_kn(s),
-          claim_de_ed_theory(s, rows),   claim_equal_i(s),
+          claim_de_ed_theory(s, rows),   claim_like_for_like(s), claim_equal_i(s),
           claim_force_ratio(s),
           claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
           claim_gc_estimates(sheared),   claim_normal_stresses(s),

@@ -169,8 +169,12 @@ TEST_F(StudyTest, DeOverEdInterpolatesAndLiggghtsPairs) {
   };
   const auto z = find("Z < 1 at k_n = 2e8");
   EXPECT_EQ(z.verdict, a::Verdict::held) << z.evidence;  // Z = 0.5 < 1 at 2e8, 24 deg
+  // Force ratio 0.2 at 2e5, but the claim says "even at 21 deg" and the only
+  // chute is at 24 deg: not measured, never held.
   const auto fr = find("force ratio");
-  EXPECT_EQ(fr.verdict, a::Verdict::held) << fr.evidence;  // force ratio 0.2 at 2e5
+  EXPECT_EQ(fr.verdict, a::Verdict::not_measured) << fr.evidence;
+  EXPECT_NE(fr.evidence.find("no 21 deg run"), std::string::npos) << fr.evidence;
+  EXPECT_NE(fr.statement.find("k_t = 2/7 k_n"), std::string::npos) << fr.statement;
   // B(2e8)/B(2e5) = 0.5 for every component: a 50 % change, not held.
   const auto change = find("change by less than 20 %");
   EXPECT_EQ(change.verdict, a::Verdict::not_held) << change.evidence;
@@ -586,4 +590,39 @@ TEST_F(StudyTest, RefusesDuplicatesInfinitiesAndForeignKinds) {
     w.commit();
   }
   expect_refused(dir, "of kind 'summary', not a run");  // a summary.h5 is not a run
+}
+
+// Like for like (study.hpp): each believed LAMMPS chute against the ED chute
+// of the same angle; a steady but unbelieved ED chute is a reference marked
+// as such and enters no verdict; a believed one makes the verdict.
+TEST_F(StudyTest, LikeForLikeComparesTheEdChuteOfTheSameAngle) {
+  write_chute(dir, "lammps", 24, 2e5, 0.560, 180, 1.3, 0.2);
+  write_chute(dir, "lammps", 24, 2e8, 0.566, 150, 0.05, 0.1);
+  write_chute(dir, "ed", 24, 2e8, 0.568, 120, 0.04, 0.0, 0.85);  // accelerating: (B_xy/B_yy)/tan = 0.85 +- 0.03
+  auto s = a::load_study(dir.string());
+  auto rows = a::like_for_like(s);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].ed_believed);
+  auto find = [](const std::vector<a::Claim>& claims) {
+    for (const auto& c : claims)
+      if (c.statement.rfind("like for like", 0) == 0) return c;
+    return a::Claim{};
+  };
+  EXPECT_EQ(find(a::verdicts(s)).verdict, a::Verdict::not_measured);
+  // Now a believed ED chute at the same angle: DE/ED B (every component) = 180/160 and 150/160.
+  write_chute(dir, "ed", 24, 2e10, 0.567, 160, 0.004, 0.0, 1.0);
+  s = a::load_study(dir.string());
+  rows = a::like_for_like(s);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    EXPECT_TRUE(r.ed_believed);
+    EXPECT_DOUBLE_EQ(r.ed->kn, 2e10);
+    EXPECT_NEAR(r.byy.mean, r.de->Byy.mean / 160, 1e-12);
+    EXPECT_NEAR(r.byy.error, r.byy.mean * std::sqrt(2.0) * 0.02, 1e-12);  // two 2 % errors
+    EXPECT_NEAR(r.dphi.mean, r.de->phi.mean - 0.567, 1e-12);
+  }
+  const auto claim = find(a::verdicts(s));
+  EXPECT_EQ(claim.verdict, a::Verdict::held) << claim.evidence;  // +12.5 % and -6 %: within 20 % and 40 %
+  write_chute(dir, "lammps", 24, 2e5, 0.560, 200, 1.3, 0.2);  // +25 %: B_xy beyond 20 %
+  EXPECT_EQ(find(a::verdicts(a::load_study(dir.string()))).verdict, a::Verdict::not_held);
 }

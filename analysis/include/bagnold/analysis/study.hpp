@@ -30,7 +30,7 @@ struct EdRun : schema::EdSummary {
 // (compression-positive normal stresses, shear stress of the sign of B_xy)
 // and shear rate, so that B_slab = P / gammadot^2.
 struct Slab {
-  double y = 0, phi = 0, gammadot = 0;
+  double y = 0, phi = 0, gammadot = 0, ux = 0;
   double Pxx = 0, Pyy = 0, Pzz = 0, Pxy = 0;
 };
 
@@ -40,6 +40,10 @@ struct Slab {
 struct ChuteRun : schema::ChuteSummary {
   std::string file;
   std::vector<Slab> bulk_slabs;
+  std::vector<Slab> profile;  // every slab, base to surface
+  // An event-driven chute (engine "ed") started from a DE chute's final
+  // state (--restart-in) rather than from its own packing.
+  bool from_state = false;
   Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
   // Built and equilibrated at a softer kn_start than its kn (== kn: started directly).
   bool continued() const { return kn_start > 0 && kn_start < kn; }
@@ -112,6 +116,21 @@ std::vector<const EdRun*> ed_curve(const Study& s);
 // ED value of a per-run quantity at phi: linear in (phi, ln value) between the
 // two bracketing usable ED runs (N = 500 where present); NaN outside them.
 Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&));
+
+// Like for like: the DE chute against the event-driven chute (the
+// k_n -> infinity limit) of the same geometry and angle: same base, depth
+// and weight, no phi matching. One ED reference per (geometry, theta): the
+// believed ED chute at the TC duration of 2e8 from its own start, else from
+// a DE state, else any believed ED chute (the stiffest TC first); without a
+// believed one, the steady one nearest to it (rows marked ed_believed =
+// false). DE/ED of B_yy, B_xy, gammadot; DE - ED of the bulk phi.
+struct LikeRow {
+  const ChuteRun* de = nullptr;
+  const ChuteRun* ed = nullptr;
+  bool ed_believed = false;
+  Estimate byy, bxy, gammadot, dphi;
+};
+std::vector<LikeRow> like_for_like(const Study& s);
 
 enum class Verdict { held, not_held, not_measured };
 struct Claim {
