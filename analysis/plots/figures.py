@@ -7,10 +7,13 @@ Writes the analogues of the study's figures and prints 'wrote PATH' per file:
   fig_gc_vs_phi.png         g_c from collisions and from g(r), Torquato curve
   fig_coordination_vs_kn.png  Z vs k_n per angle (the study's Fig. 2; chutes that are not
                             steady hollow), with the binary-collision estimate Z ~ nu_c t_c
-                            and the crossover t_c nu_c = 1
+                            and the crossover t_c nu_c = 1; the event-driven chutes' nu_c t_c at
+                            the stiffness of their TC duration (stars)
   fig_bagnold_vs_kn.png     B_yy and B_xy vs k_n per angle (steady chutes only)
   fig_de_over_ed_vs_kn.png  DE/ED at matched phi (slab by slab) vs k_n per angle
   fig_force_ratio_vs_theta.png  force ratio vs angle per k_n
+  fig_profiles_de_ed.png    velocity and phi profiles per angle: DE at the stiffest k_n beside the
+                            event-driven (hard-sphere) chutes of the same angle and geometry
   fig_mu_phi_of_I.png       mu(I) and phi(I): DE per k_n and angle, ED, theory at ED's g_c, with
                             the fitted mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) and phi(I) = phi_c - b I
                             drawn over each route's fitted range (I = sqrt(rho_p/B_yy), rho_p = 6/pi)
@@ -280,9 +283,22 @@ def kn_axis(ax):
     ax.set_xlabel(KN_LABEL)
 
 
-def fig_coordination(stiff, outdir):
+def ed_chute_rows(chute):
+    """Rows of the event-driven chutes (engine 2) with a TC duration (k_n > 0)."""
+    if not chute:
+        return np.array([], dtype=int)
+    return np.flatnonzero((chute["engine"] == 2) & (chute["kn"] > 0) & np.isfinite(chute["Z"]))
+
+
+def fig_coordination(stiff, outdir, chute=None):
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     angles = per_angle_vs_kn(ax, stiff, "Z", with_unbelieved=True)
+    ed_rows = ed_chute_rows(chute)
+    for j in ed_rows:
+        steady = chute["status"][j] == 0
+        colour = angle_colour(chute["theta"][j])
+        errorbar(ax, chute["kn"][j:j + 1], chute["Z"][j:j + 1], errors(chute, "Z")[j:j + 1], fmt=ED_MARKER,
+                 color=colour, ms=10, capsize=2, mfc=colour if steady else "none")
     if angles:
         for theta in angles:
             sel = (stiff["theta"] == theta) & believed(stiff)
@@ -302,6 +318,8 @@ def fig_coordination(stiff, outdir):
         handles = [h for h in handles if not h.get_label().endswith("not steady")]
         if not believed(stiff).all():
             handles.append(marker_proxy("o", "hollow: not steady (creeping or accelerating)", "k"))
+        if len(ed_rows):
+            handles.append(marker_proxy(ED_MARKER, r"ED chute: $\nu_c t_c$ at the $t_c$ of $k_n$", "k", filled=True))
         handles += [marker_proxy("x", r"$\nu_c t_c$, $\nu_c$ from ED", "k", ls="--"),
                     marker_proxy("+", r"$\nu_c t_c$, $\nu_c$ from the chute", "k", ls=":"),
                     Line2D([], [], color="k", lw=0.8, alpha=0.6, label=r"$t_c \nu_c = 1$ (ED)")]
@@ -379,6 +397,55 @@ def fig_force_ratio(chute, outdir):
 
 ROUTE_DE, ROUTE_ED, ROUTE_THEORY = 0, 1, 2
 I_LABEL = r"inertial number $I = \dot\gamma d/\sqrt{P/\rho_p}$ (dimensionless)"
+
+
+def fig_profiles_de_ed(chute, profiles, outdir):
+    """u_x(y) and phi(y) per angle: the stiffest steady LAMMPS chute and every
+    event-driven chute of the same angle and geometry."""
+    fig = None
+    if chute and profiles:
+        ed = np.flatnonzero(chute["engine"] == 2)
+        angles = sorted(set(float(t) for t in chute["theta"][ed]))
+        if angles:
+            fig, axes = plt.subplots(2, len(angles), figsize=(3.2 * len(angles), 7.5), squeeze=False)
+            for col, theta in enumerate(angles):
+                ax_u, ax_p = axes[0][col], axes[1][col]
+                rows = [int(j) for j in ed if chute["theta"][j] == theta]
+                geo = chute["geometry"][rows[0]]
+                de = np.flatnonzero((chute["engine"] == 0) & (chute["theta"] == theta) & (chute["geometry"] == geo) &
+                                    (chute["status"] == 0))
+                if len(de):
+                    rows = [int(de[np.argmax(chute["kn"][de])])] + rows
+                for j in rows:
+                    sel = profiles["chute"] == j
+                    y, phi, ux = profiles["y"][sel], profiles["phi"][sel], profiles["ux"][sel]
+                    keep = phi > 0.05
+                    if chute["engine"][j] == 0:
+                        label, style = f"DE $k_n$ = {sci(chute['kn'][j])}", dict(color="k", ls="-", lw=1.6)
+                    else:
+                        from_state = bool(profiles["from_state"][sel][0]) if sel.any() else False
+                        tc = "no TC" if chute["kn"][j] <= 0 else f"TC of {sci(chute['kn'][j])}"
+                        label = "ED, " + tc + (", DE start" if from_state else ", own start")
+                        style = dict(color=kn_colour(chute["kn"][j]) if chute["kn"][j] > 0 else "tab:gray",
+                                     ls=":" if from_state else "--", lw=1.4)
+                    if chute["status"][j] != 0:
+                        label += " (not steady)"
+                    ax_u.plot(ux[keep], y[keep], label=label, **style)
+                    ax_p.plot(phi[keep], y[keep], label=label, **style)
+                ax_u.set_title(f"theta = {theta:g} deg, {GEOMETRY[int(geo)]}", fontsize=9)
+                ax_u.set_xlabel(r"$u_x$ ($(g d)^{1/2}$)")
+                ax_p.set_xlabel(PHI_LABEL)
+                for ax in (ax_u, ax_p):
+                    ax.set_ylabel("height y (d)")
+                    ax.grid(alpha=0.3)
+                ax_u.legend(fontsize=7, loc="upper left")
+            fig.suptitle("DE and hard-sphere (ED) chutes of the same angle, base and depth")
+    if fig is None:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        not_measured(ax, "no event-driven chute")
+        ax.set_xlabel(r"$u_x$ ($(g d)^{1/2}$)")
+        ax.set_ylabel("height y (d)")
+    save(fig, outdir, "fig_profiles_de_ed.png")
 
 
 def mu_of_I(i, mu_s, mu_2, i_0):
@@ -478,13 +545,15 @@ def main(argv):
             return 1
         ed, chute, th, stiff = table(f, "ed"), table(f, "chute"), table(f, "theory"), table(f, "stiffness")
         rheo, fits = table(f, "rheology"), table(f, "rheology_fits")
+        profiles = table(f, "profiles")
     fig_bagnold(ed, chute, th, outdir)
     fig_gc(ed, outdir)
-    fig_coordination(stiff, outdir)
+    fig_coordination(stiff, outdir, chute)
     fig_bagnold_vs_kn(stiff, outdir)
     fig_de_over_ed(stiff, outdir)
     fig_force_ratio(chute, outdir)
     fig_mu_phi_of_I(rheo, fits, outdir)
+    fig_profiles_de_ed(chute, profiles, outdir)
     return 0
 
 
