@@ -13,7 +13,10 @@ column left out) and on an empty one, and checks in every figure:
   - the Z vs k_n figure draws the chutes that are not steady as hollow
     symbols, and the B and DE/ED vs k_n figures leave them out;
   - the mu(I), phi(I) figure draws every point of the rheology table and a
-    fitted curve only where the fit has numbers.
+    fitted curve only where the fit has numbers;
+  - the profile figure has one column per angle with an event-driven chute,
+    and in each panel the stiffest steady DE chute's profile and every ED
+    chute's of that angle; the Z vs k_n figure draws each ED chute's nu_c t_c.
 Usage: figures_test.py FIGURES_PY
 """
 import importlib.util
@@ -34,6 +37,7 @@ ANGLES = [21.0, 22.0, 23.0, 24.0, 25.0]
 KNS = [2e5, 2e6, 2e7, 2e8]
 # Stiff-end rows flagged not steady (as the fig2 study's creeping 21 deg stages).
 UNSTEADY = {(21.0, 2e6), (21.0, 2e8), (22.0, 2e6)}
+ED_CHUTE_ANGLES = [23.0, 24.0]
 
 
 def write_table(group, name, rows):
@@ -44,7 +48,7 @@ def write_table(group, name, rows):
 
 
 def synthetic_summary(path, empty=False):
-    ed, chute, stiff, theory, rheo, fits = [], [], [], [], [], []
+    ed, chute, stiff, theory, rheo, fits, profiles = [], [], [], [], [], [], []
     if not empty:
         for phi in (0.52, 0.54, 0.56, 0.58):
             b = 20 * np.exp(40 * (phi - 0.52))
@@ -82,6 +86,19 @@ def synthetic_summary(path, empty=False):
                                           de_ed_slab_Bxy_err=0.05,
                                           continued=1.0 if kn > 2e5 else 0.0,
                                           believed=0.0 if (theta, kn) in UNSTEADY else 1.0))
+        # Event-driven chutes (engine 2) at 23 and 24 deg, TC of 2e8 and 2e10
+        # (one not steady), and the slab profiles of them and of every DE chute.
+        for theta in ED_CHUTE_ANGLES:
+            for kn, status in ((2e8, 0), (2e10, 2)):
+                chute.append(dict(engine=2, theta=theta, kn=kn, kn_start=kn, status=status, phi=0.56, gammadot=0.5,
+                                  Bxx=70, Bxx_err=2, Byy=70, Byy_err=2, Bzz=60, Bzz_err=2, Bxy=30, Bxy_err=1,
+                                  Z=0.03 * (2e8 / kn) ** 0.5, Z_err=0.001, force_ratio=np.nan, force_ratio_err=np.nan,
+                                  tan_theta_check=0.97, tan_theta_check_err=0.003, geometry=1))
+        for j, row in enumerate(chute):
+            for y in np.arange(2.5, 46.0, 1.0):
+                profiles.append(dict(chute=j, engine=row["engine"], theta=row["theta"], kn=row["kn"], from_state=0,
+                                     geometry=1, believed=1, y=y, phi=0.57 if y < 42 else 0.01,
+                                     ux=row["gammadot"] * (y - 2)))
         # mu(I), phi(I): DE per angle and k_n, ED at two sizes, theory; fits
         # for DE 2e5 and ED 500, none (NaN) for DE 2e8 (not enough points).
         for theta in ANGLES:
@@ -115,7 +132,7 @@ def synthetic_summary(path, empty=False):
         f.attrs["kind"] = "summary"
         g = f.create_group("series")
         for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory),
-                           ("rheology", rheo), ("rheology_fits", fits)):
+                           ("rheology", rheo), ("rheology_fits", fits), ("profiles", profiles)):
             write_table(g, name, rows)
 
 
@@ -233,6 +250,25 @@ def check_rheology(name, fig, has_data, problems):
             problems.append(f"{name}, axes {k}: {len(curves)} fitted curves, expected 2")
 
 
+def check_profiles(name, fig, has_data, problems):
+    """One column per ED angle; each panel: the DE chute at 2e8 and the two ED chutes."""
+    if name == "fig_coordination_vs_kn.png" and has_data:
+        stars = sum(len(c.lines[0].get_xdata()) for ax in fig.axes for c in ax.containers
+                    if isinstance(c, ErrorbarContainer) and c.lines[0].get_marker() == figures.ED_MARKER)
+        if stars != 2 * len(ED_CHUTE_ANGLES):
+            problems.append(f"{name}: {stars} ED chute points, expected {2 * len(ED_CHUTE_ANGLES)}")
+    if name != "fig_profiles_de_ed.png" or not has_data:
+        return
+    if len(fig.axes) != 2 * len(ED_CHUTE_ANGLES):
+        problems.append(f"{name}: {len(fig.axes)} panels, expected {2 * len(ED_CHUTE_ANGLES)}")
+    for ax in fig.axes:
+        labels = [ln.get_label() for ln in ax.lines]
+        if len(labels) != 3 or not any(lb.startswith("DE") for lb in labels) or sum(lb.startswith("ED") for lb in labels) != 2:
+            problems.append(f"{name}: panel '{ax.get_title()}' draws {labels}")
+        if not any("not steady" in lb for lb in labels):
+            problems.append(f"{name}: panel '{ax.get_title()}' does not mark the unsteady ED chute")
+
+
 def run(summary, outdir, has_data):
     problems = []
     drawn = []
@@ -241,13 +277,14 @@ def run(summary, outdir, has_data):
         check_figure(name, fig, has_data, problems)
         check_unsteady(name, fig, has_data, problems)
         check_rheology(name, fig, has_data, problems)
+        check_profiles(name, fig, has_data, problems)
         drawn.append(name)
         plt.close(fig)
 
     figures.save = capture
     rc = figures.main(["figures.py", summary, outdir])
     assert rc == 0, rc
-    assert len(drawn) == 7, drawn
+    assert len(drawn) == 8, drawn
     return drawn, problems
 
 
