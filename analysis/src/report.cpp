@@ -617,6 +617,23 @@ std::string like_for_like_section(const Study& s) {
       << (e->from_state ? "DE state" : "own") << " | " << schema::to_string(e->status) << " | " << pm(e->phi, 4) << " | "
       << pm(e->gammadot, 3) << " | " << pm(e->Byy, 3) << " | " << pm(e->Bxy, 3) << " | " << pm(e->tan_theta_check, 3)
       << " | " << pm(e->Z, 2) << " | " << (e->believed() ? "yes" : e->rejection()) << " |\n";
+  const auto local = local_rheology(s);
+  o << "\nLocal rheology on hard spheres alone: each ED chute's bulk against homogeneous-shear ED (Lees-Edwards, no "
+       "gravity, no TC) at the chute's own bulk phi, interpolated between the ED states as every DE/ED comparison; "
+       "T from the bulk slabs' kinetic stress (tr P_kin / 3n), over the bulk gammadot^2:\n\n";
+  if (local.empty()) {
+    o << "No ED chute with its bulk phi inside the ED sweep.\n";
+  } else {
+    o << "| file | phi | chute/shear B_yy | chute/shear B_xy | T/gammadot^2 chute | T/gammadot^2 shear | chute/shear T | "
+         "mu chute | mu shear |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : local) {
+      const ChuteRun& c = *r.chute;
+      const Estimate shear_mu = ratio(Estimate{c.Bxy.mean / r.bxy.mean, 0.0}, Estimate{c.Byy.mean / r.byy.mean, 0.0});
+      o << "| " << c.file << " | " << pm(c.phi, 4) << " | " << percent(r.byy) << " | " << percent(r.bxy) << " | "
+        << num(r.t_chute, 4) << " | " << pm(r.t_shear, 3) << " | " << percent(r.t_over_gd2) << " | "
+        << num(c.Bxy.mean / c.Byy.mean, 4) << " | " << num(shear_mu.mean, 4) << " |\n";
+    }
+  }
   const auto rows = like_for_like(s);
   o << "\nDE over the ED chute of the same angle (the believed ED chute at the TC duration of 2e8 from its own start "
        "where there is one; a reference that is not believed is marked, and its rows enter no verdict):\n\n";

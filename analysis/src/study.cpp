@@ -65,6 +65,8 @@ std::vector<Slab> slabs_of(const ResultFile& r, bool bulk_only) {
     sl.phi = row[phi];
     sl.gammadot = row[gd];
     sl.ux = ux >= 0 ? row[ux] : kNaN;
+    constexpr double kPi = 3.14159265358979323846;
+    sl.T = row[phi] > 0 ? (row[kxx] + row[kyy] + row[kzz]) / (3.0 * 6.0 * row[phi] / kPi) : kNaN;
     // P is compression-positive (the LAMMPS convention); B_xy = -P_xy / gammadot^2 > 0.
     sl.Pxx = row[kxx] + row[cxx];
     sl.Pyy = row[kyy] + row[cyy];
@@ -252,6 +254,29 @@ std::vector<LikeRow> like_for_like(const Study& s) {
     r.bxy = ratio(d.Bxy, best->Bxy);
     r.gammadot = ratio(d.gammadot, best->gammadot);
     r.dphi = {d.phi.mean - best->phi.mean, std::hypot(d.phi.error, best->phi.error)};
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<LocalRheologyRow> local_rheology(const Study& s) {
+  std::vector<LocalRheologyRow> rows;
+  for (const auto& c : s.chute) {
+    if (c.engine != "ed" || !schema::usable(c.status) || c.bulk_slabs.empty()) continue;
+    const double phi = c.phi.mean;
+    const Estimate byy = ed_at(s, phi, [](const EdRun& e) { return e.Byy; });
+    const Estimate bxy = ed_at(s, phi, [](const EdRun& e) { return e.Bxy; });
+    const Estimate t = ed_at(s, phi, [](const EdRun& e) { return e.T; });
+    if (!std::isfinite(byy.mean)) continue;
+    LocalRheologyRow r;
+    r.chute = &c;
+    r.byy = ratio(c.Byy, byy);
+    r.bxy = ratio(c.Bxy, bxy);
+    double t_sum = 0, g2 = 0;
+    for (const auto& sl : c.bulk_slabs) t_sum += sl.T, g2 += sl.gammadot * sl.gammadot;
+    r.t_chute = g2 > 0 ? t_sum / g2 : kNaN;
+    r.t_shear = t;
+    r.t_over_gd2 = ratio({r.t_chute, 0.0}, t);
     rows.push_back(r);
   }
   return rows;

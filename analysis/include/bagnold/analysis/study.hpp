@@ -31,6 +31,7 @@ struct EdRun : schema::EdSummary {
 // and shear rate, so that B_slab = P / gammadot^2.
 struct Slab {
   double y = 0, phi = 0, gammadot = 0, ux = 0;
+  double T = 0;  // granular temperature per component, tr(P_kin) / (3 n), n = 6 phi / pi
   double Pxx = 0, Pyy = 0, Pzz = 0, Pxy = 0;
 };
 
@@ -131,6 +132,19 @@ struct LikeRow {
   Estimate byy, bxy, gammadot, dphi;
 };
 std::vector<LikeRow> like_for_like(const Study& s);
+
+// Local rheology on hard spheres alone: an ED chute's bulk against the
+// homogeneous-shear ED states at the chute's own bulk phi (interpolated as
+// every DE/ED comparison: ed_at). Chute over shear of B_yy, B_xy and
+// T/gammadot^2 (the chute's T from its bulk slabs' kinetic stress, without
+// an error of its own), and mu = B_xy/B_yy of both.
+struct LocalRheologyRow {
+  const ChuteRun* chute = nullptr;
+  Estimate byy, bxy, t_over_gd2;
+  double t_chute = 0;  // bulk T / gammadot^2 of the chute
+  Estimate t_shear;    // ED's T/gammadot^2 at the chute's phi
+};
+std::vector<LocalRheologyRow> local_rheology(const Study& s);
 
 enum class Verdict { held, not_held, not_measured };
 struct Claim {
