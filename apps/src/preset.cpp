@@ -230,7 +230,7 @@ Preset preset_header(const PresetReader& r, const toml::table& root, const std::
 // [ed]: the sweep n x phi (x seed: one run per seed, each id with its seed
 // when there are several, so that a single-seed preset keeps its ids).
 void add_ed_runs(const PresetReader& r, const toml::table& ed, std::vector<RunSpec>& runs) {
-  r.only_keys(ed, "ed", {"phi", "n", "en", "et", "shear", "equilibrate", "average", "seed", "tc"});
+  r.only_keys(ed, "ed", {"phi", "n", "en", "et", "shear", "equilibrate", "average", "seed", "tc", "tc_phi", "tc_extra"});
   // Types here; ranges where `bagnold ed` reads them (check_run_arguments below).
   const auto phis = r.numbers(ed, "ed", "phi", -kAny, kAny, "a number");
   const auto ns = r.numbers(ed, "ed", "n", -kAny, kAny, "a number");
@@ -241,6 +241,22 @@ void add_ed_runs(const PresetReader& r, const toml::table& ed, std::vector<RunSp
   const double av = r.number(ed, "ed", "average", -kAny, kAny, "a number", 2e4);
   const auto seeds = r.numbers(ed, "ed", "seed", -kAny, kAny, "a number", false, {1});
   const double tc = r.number(ed, "ed", "tc", -kAny, kAny, "a number", 0);
+  // tc_phi: further states run with the TC model at tc_extra (where plain
+  // hard spheres collapse, beyond phi = 0.58).
+  const auto tc_phis = r.numbers(ed, "ed", "tc_phi", -kAny, kAny, "a number", false);
+  const double tc_extra = r.number(ed, "ed", "tc_extra", -kAny, kAny, "a number", 1e-5);
+  if (!tc_phis.empty() && !(tc_extra > 0)) r.fail("ed.tc_extra", "must be > 0 (the TC duration of the tc_phi states)");
+  for (double n : ns)
+    for (double phi : tc_phis) {
+      if (std::find(phis.begin(), phis.end(), phi) != phis.end())
+        r.fail("ed.tc_phi", fmt::format("phi = {} is also in ed.phi: a state is run once", g(phi)));
+      RunSpec s;
+      s.kind = "ed";
+      s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n);
+      s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
+                "--equilibrate", g(eq), "--average", g(av), "--seed", g(seeds.front()), "--tc", g(tc_extra)};
+      runs.push_back(std::move(s));
+    }
   for (double n : ns)
     for (double phi : phis)
       for (double seed : seeds) {
