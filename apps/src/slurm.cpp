@@ -91,6 +91,24 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     c.basis = fmt::format("{} collisions (N = {:g}, {:g} + {:g} per particle; {:.2g}e6/s equilibrating, "
                           "{:.2g}e6/s averaging): ~{} on 1 rank",
                           sci(c.work), n, eq, av, kEdEquilibrationRate / 1e6, averaging / 1e6, duration_words(c.seconds));
+  } else if (arg_word(spec.args, "--engine", "lammps") == "ed") {
+    // The event-driven chute, serial: measured on the narrow geometry
+    // (docs/ed.md, "The chute"), ~2.8e-4 CPU s per flowing sphere and tau of
+    // flow at 24 deg, rising ~1.7x per degree below it as the layer densifies
+    // (21 deg: ~4.6x).
+    const ChuteGeometry geom = chute_geometry(arg_word(spec.args, "--preset", "paper"));
+    const bool stage = !spec.after.empty() || arg_word(spec.args, "--restart-in", "") != "";
+    const double t_equil = arg_number(spec.args, "--t-equil", stage ? kStageEquil : geom.t_equil);
+    const double t_sample = arg_number(spec.args, "--t-sample", geom.t_sample);
+    const double theta = arg_number(spec.args, "--theta", 24);
+    const double per = 2.8e-4 * std::pow(1.7, std::max(0.0, 24.0 - theta));
+    c.work = geom.particles * (t_equil + t_sample + (stage ? 0.0 : 6.0));
+    c.single_rank_seconds = c.work * per;
+    c.ranks = 1;
+    c.seconds = c.single_rank_seconds;
+    c.basis = fmt::format("{:g} spheres x {:g} tau of flow at {:.2g} s per sphere and tau (event-driven, theta = {:g}): "
+                          "~{} on 1 rank",
+                          geom.particles, t_equil + t_sample, per, theta, duration_words(c.seconds));
   } else {
     const ChuteGeometry geom = chute_geometry(arg_word(spec.args, "--preset", "paper"));
     const bool stage = !spec.after.empty() || arg_word(spec.args, "--restart-in", "") != "";
