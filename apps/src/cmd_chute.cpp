@@ -275,8 +275,9 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
   };
   check(o.theta > 0 && o.theta < 90, fmt::format("--theta {}: expected 0 < theta < 90 (degrees)", o.theta));
   // An ED chute's --kn only sets its TC duration: stiffer than any DE run may go.
-  const double kn_max = o.engine == "ed" ? 1e14 : 1e10;
-  check(o.kn >= 1e2 && o.kn <= kn_max, fmt::format("--kn {:g}: expected 1e2 <= k_n <= {:g} (mg/d)", o.kn, kn_max));
+  const bool ed = o.engine == "ed";
+  check(o.kn >= 1e2 && o.kn <= (ed ? 1e14 : 1e10),
+        fmt::format("--kn {:g}: expected 1e2 <= k_n <= {} (mg/d)", o.kn, ed ? "1e14" : "1e10"));
   check(o.en > 0 && o.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", o.en));
   check(o.et >= -1 && o.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", o.et));
   check(o.np >= 1 && o.np <= 4096, fmt::format("--np {}: expected 1 <= np <= 4096", o.np));

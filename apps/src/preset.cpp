@@ -397,8 +397,8 @@ void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::
           return o.id == de || o.id.rfind(de + "_from", 0) == 0;
         });
         if (it == runs.end())
-          r.fail(sec + ".from_kn", fmt::format("= {}: the preset has no LAMMPS chute at theta = {} and k_n = {} to start from",
-                                               g(from[0]), g(theta), g(from[0])));
+          r.fail(sec + ".from_kn", fmt::format("= {:g}: the preset has no LAMMPS chute at theta = {:g} and k_n = {:g} to start from",
+                                               from[0], theta, from[0]));
         s.after = it->id;
         s.id += "_from" + kn_tag(from[0]);
         s.args.insert(s.args.end(), {"--kn-from", g(from[0])});

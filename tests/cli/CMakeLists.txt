@@ -125,6 +125,29 @@ bagnold_cli_test(preset_ladder_one_rung 2 "chute.ladder\\[0\\].kn needs at least
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_one_rung.toml --list)
 bagnold_cli_test(preset_ladder_conflict 2 "stage 'chute_lammps_theta24_kn2e5' is also a run of another table with other settings"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_conflict.toml --list)
+# bagnold chute --engine ed: its own options, refused before any packing is built.
+bagnold_cli_test(chute_ed_tc_range 2 "--tc 5: expected 0 <= t_c <= 1 tau"
+                 chute --engine ed --tc 5 --preset quick)
+bagnold_cli_test(chute_ed_kn_range 2 "--kn 1e\\+15: expected 1e2 <= k_n <= 1e14"
+                 chute --engine ed --kn 1e15 --preset quick)
+bagnold_cli_test(chute_ed_kn_start 2 "--kn-start: an ED chute has no stiffness to ramp"
+                 chute --engine ed --kn 2e8 --kn-start 2e5 --preset quick)
+bagnold_cli_test(chute_ed_restart_needs_kn_from 2 "--restart-in needs --kn-from"
+                 chute --engine ed --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_ed_checkpoint_every_alone 2 "--checkpoint-every: give the file with --checkpoint"
+                 chute --engine ed --checkpoint-every 5 --preset quick)
+bagnold_cli_test(chute_ed_resume_missing 2 "--resume /nonexistent/c.ckpt: no such checkpoint file"
+                 chute --engine ed --resume /nonexistent/c.ckpt --preset quick)
+bagnold_cli_test(chute_ed_resume_foreign 2 "is not a bagnold ED chute checkpoint"
+                 chute --engine ed --resume ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_ed_t_sample_short 2 "--t-sample 5: expected 12 <= t_sample"
+                 chute --engine ed --t-sample 5 --preset quick)
+bagnold_cli_test(chute_ed_restart_out 2 "--restart-out: an ED chute keeps its state with --checkpoint"
+                 chute --engine ed --restart-out /tmp/x.restart --preset quick)
+bagnold_cli_test(preset_edchute_no_de 2 "edchute\\[0\\].from_kn = 2e\\+08: the preset has no LAMMPS chute at theta = 24 and k_n = 2e\\+08"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_edchute_no_de.toml --list)
+bagnold_cli_test(preset_edchute_badkey 2 "edchute\\[0\\].*lengths"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_edchute_badkey.toml --list)
 # Outputs are checked before any work starts (a run is never lost at its end).
 bagnold_cli_test(ed_out_unwritable 2 "--out /proc/x.h5: cannot create a file in /proc"
                  ed --out /proc/x.h5 --equilibrate 10 --average 10)

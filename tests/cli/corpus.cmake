@@ -201,7 +201,7 @@ bagnold_cli_test(corpus_chute_en_two 2 "--en 2: expected 0 < e_n <= 1" chute --p
 bagnold_cli_test(corpus_chute_et_low 2 "--et -3: expected -1 <= e_t <= 1" chute --preset quick --et -3)
 bagnold_cli_test(corpus_chute_np_negative 2 "--np -1: expected 1 <= np <= 4096" chute --preset quick --np -1)
 bagnold_cli_test(corpus_chute_np_word 2 "Could not convert: --np = abc" chute --preset quick --np abc)
-bagnold_cli_test(corpus_chute_engine_unknown 2 "--engine foo: expected lammps or liggghts" chute --preset quick --engine foo)
+bagnold_cli_test(corpus_chute_engine_unknown 2 "--engine foo: expected lammps, liggghts or ed" chute --preset quick --engine foo)
 bagnold_cli_test(corpus_chute_format_csv 2 "--format = 'csv' is not a known format" chute --preset quick --format csv)
 bagnold_cli_test(corpus_chute_dt_inf 2 "--dt-fraction inf: expected 1 <= dt_fraction <= 1e4" chute --preset quick --dt-fraction inf)
 bagnold_cli_test(corpus_chute_t_sample_inf 2 "--t-sample inf: expected 12 <= t_sample" chute --preset quick --t-sample inf)
@@ -487,7 +487,7 @@ theta = [24]
 kn = [2e5, 2e6]
 steps = 3
 ]=])
-bagnold_preset_case(top_unknown_key "runs is not a known key \\(valid: chute, description, ed, liggghts, name\\)" [=[
+bagnold_preset_case(top_unknown_key "runs is not a known key \\(valid: chute, description, ed, edchute, liggghts, name\\)" [=[
 name = "t"
 runs = 3
 [ed]
