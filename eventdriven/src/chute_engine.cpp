@@ -46,14 +46,10 @@ ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSpher
   if (n > (std::size_t(1) << 31)) throw InvalidInput("chute: " + std::to_string(n) + " spheres is above 2^31");
   const double th = config_.theta * kPi / 180.0;
   gravity_.a = {config_.g * std::sin(th), -config_.g * std::cos(th), 0.0};
-  r_.resize(n);
-  v_.resize(n);
+  hot_.assign(n, Hot{});
   w_.resize(n);
-  t_.assign(n, 0.0);
   last_.assign(n, -kNever);
-  count_.assign(n, 0);
   rapid_.assign(n, 0);
-  frozen_.assign(n, 0);
   cc_.resize(n);
   ev_.assign(n, Pending{});
   image_.assign(n, {0, 0});
@@ -67,9 +63,9 @@ ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSpher
       r[k] -= config_.box[k] * std::floor(r[k] / config_.box[k]);
       if (r[k] >= config_.box[k]) r[k] -= config_.box[k];
     }
-    r_[i] = r;
-    frozen_[i] = s.frozen ? 1 : 0;
-    v_[i] = s.frozen ? Vec3{} : s.v;
+    hot_[i].r = r;
+    hot_[i].frozen = s.frozen ? 1 : 0;
+    hot_[i].v = s.frozen ? Vec3{} : s.v;
     w_[i] = s.frozen ? Vec3{} : s.w;
     if (!s.frozen) ++flowing_;
   }
@@ -77,7 +73,7 @@ ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSpher
   build_grid();
   queue_.reset(n);
   for (std::size_t i = 0; i < n; ++i)
-    if (!frozen_[i]) predict(i);
+    if (!hot_[i].frozen) predict(i);
 }
 
 void ChuteEngine::build_grid() {
@@ -88,7 +84,7 @@ void ChuteEngine::build_grid() {
   cells_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], {});
   place_.assign(size(), 0);
   for (std::size_t i = 0; i < size(); ++i) {
-    for (int k = 0; k < 3; ++k) cc_[i][k] = coordinate(k, r_[i][k]);
+    for (int k = 0; k < 3; ++k) cc_[i][k] = coordinate(k, hot_[i].r[k]);
     cell_insert(i);
   }
 }
@@ -112,21 +108,10 @@ void ChuteEngine::cell_remove(std::size_t i) {
 }
 
 void ChuteEngine::advance(std::size_t i) {
-  const double dt = now_ - t_[i];
-  r_[i] = gravity_.position(r_[i], v_[i], dt);
-  v_[i] = gravity_.velocity(v_[i], dt);
-  t_[i] = now_;
-}
-
-void ChuteEngine::state_at(std::size_t j, double t, Vec3& r, Vec3& v) const {
-  if (frozen_[j]) {
-    r = r_[j];
-    v = Vec3{};
-    return;
-  }
-  const double dt = t - t_[j];
-  r = gravity_.position(r_[j], v_[j], dt);
-  v = gravity_.velocity(v_[j], dt);
+  const double dt = now_ - hot_[i].t;
+  hot_[i].r = gravity_.position(hot_[i].r, hot_[i].v, dt);
+  hot_[i].v = gravity_.velocity(hot_[i].v, dt);
+  hot_[i].t = now_;
 }
 
 Vec3 ChuteEngine::position(std::size_t i) const {
@@ -154,7 +139,7 @@ Vec3 ChuteEngine::separation(std::size_t i, std::size_t j) const {
 double ChuteEngine::energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
-    if (frozen_[i]) continue;
+    if (hot_[i].frozen) continue;
     Vec3 r = position(i);
     r.x += static_cast<double>(image_[i][0]) * config_.box.x;
     r.z += static_cast<double>(image_[i][1]) * config_.box.z;
@@ -165,7 +150,7 @@ double ChuteEngine::energy() const {
 
 void ChuteEngine::predict(std::size_t i) {
   // i is at now_.
-  const Vec3 ri = r_[i], vi = v_[i];
+  const Vec3 ri = hot_[i].r, vi = hot_[i].v;
   const Vec3& a = gravity_.a;
   double best = kNever;
   Pending ev;
@@ -206,7 +191,7 @@ void ChuteEngine::predict(std::size_t i) {
           state_at(j, now_, rj, vj);
           const Vec3 dr{ri.x - rj.x - sx, ri.y - rj.y, ri.z - rj.z - sz};
           double dt;
-          if (frozen_[j]) {
+          if (hot_[j].frozen) {
             dt = frozen_contact_time(dr, vi, a, best);
           } else {
             const Vec3 dv = vi - vj;
@@ -226,7 +211,7 @@ void ChuteEngine::predict(std::size_t i) {
             best = dt;
             ev.kind = ChuteEventKind::collision;
             ev.partner = j;
-            ev.partner_count = count_[j];
+            ev.partner_count = hot_[j].count;
           }
         }
       }
@@ -238,14 +223,14 @@ void ChuteEngine::predict(std::size_t i) {
 
 Restitution ChuteEngine::restitution_for(std::size_t i, std::size_t j, bool& tc) const {
   tc = config_.tc > 0.0 &&
-       (now_ - last_[i] < config_.tc || (j < size() && !frozen_[j] && now_ - last_[j] < config_.tc));
+       (now_ - last_[i] < config_.tc || (j < size() && !hot_[j].frozen && now_ - last_[j] < config_.tc));
   return tc ? Restitution{1.0, -1.0} : config_.restitution;
 }
 
 void ChuteEngine::after_collision(std::size_t k) {
   rapid_[k] = (now_ - last_[k] < config_.collapse_interval) ? rapid_[k] + 1 : 0;
   last_[k] = now_;
-  ++count_[k];
+  ++hot_[k].count;
   if (rapid_[k] >= config_.collapse_count && !collapsed_) {
     collapsed_ = true;
     collapse_reason_ = "inelastic collapse: sphere " + std::to_string(k) + " had " + std::to_string(rapid_[k]) +
@@ -256,8 +241,8 @@ void ChuteEngine::after_collision(std::size_t k) {
 
 void ChuteEngine::process_collision(std::size_t i) {
   const std::size_t j = ev_[i].partner;
-  const bool base = frozen_[j] != 0;
-  if (!base && count_[j] != ev_[i].partner_count) {  // j has collided since: re-predict
+  const bool base = hot_[j].frozen != 0;
+  if (!base && hot_[j].count != ev_[i].partner_count) {  // j has collided since: re-predict
     ++stale_;
     advance(i);
     predict(i);
@@ -265,7 +250,7 @@ void ChuteEngine::process_collision(std::size_t i) {
   }
   advance(i);
   if (!base) advance(j);
-  Vec3 dr = r_[i] - r_[j];
+  Vec3 dr = hot_[i].r - hot_[j].r;
   minimum_image(dr);
   const double r = norm(dr);
   const Vec3 n = dr * (1.0 / r);
@@ -279,22 +264,22 @@ void ChuteEngine::process_collision(std::size_t i) {
   Vec3 J;
   double energy_loss;
   if (base) {
-    J = frozen_impulse(n, e, v_[i], w_[i]);
+    J = frozen_impulse(n, e, hot_[i].v, w_[i]);
     const Vec3 dw = spin_change(n, J);
-    energy_loss = 0.5 * (norm2(v_[i]) - norm2(v_[i] + J)) +
+    energy_loss = 0.5 * (norm2(hot_[i].v) - norm2(hot_[i].v + J)) +
                   0.5 * kMomentOfInertia * (norm2(w_[i]) - norm2(w_[i] + dw));
-    v_[i] += J;
+    hot_[i].v += J;
     w_[i] += dw;
     after_collision(i);
     ++base_collisions_;
   } else {
-    const Vec3 dv = v_[i] - v_[j];
+    const Vec3 dv = hot_[i].v - hot_[j].v;
     J = collision_impulse(n, e, dv, w_[i], w_[j]);
     const Vec3 dw = spin_change(n, J);
     energy_loss = 0.25 * (norm2(dv) - norm2(dv + 2.0 * J)) +
                   0.5 * kMomentOfInertia * (norm2(w_[i]) + norm2(w_[j]) - norm2(w_[i] + dw) - norm2(w_[j] + dw));
-    v_[i] += J;
-    v_[j] -= J;
+    hot_[i].v += J;
+    hot_[j].v -= J;
     w_[i] += dw;
     w_[j] += dw;
     after_collision(i);
@@ -320,11 +305,11 @@ void ChuteEngine::process_crossing(std::size_t i) {
     const int im = axis == 0 ? 0 : 1;
     if (c == n_[axis]) {
       c = 0;
-      r_[i][axis] -= config_.box[axis];
+      hot_[i].r[axis] -= config_.box[axis];
       ++image_[i][im];
     } else if (c < 0) {
       c = n_[axis] - 1;
-      r_[i][axis] += config_.box[axis];
+      hot_[i].r[axis] += config_.box[axis];
       --image_[i][im];
     }
   }
@@ -338,9 +323,9 @@ void ChuteEngine::process_floor(std::size_t i) {
   bool tc = false;
   const Restitution e = restitution_for(i, size(), tc);
   // The floor reflects the centre (wall/reflect): smooth, normal restitution only.
-  if (v_[i].y < 0.0) v_[i].y = -e.en * v_[i].y;
+  if (hot_[i].v.y < 0.0) hot_[i].v.y = -e.en * hot_[i].v.y;
   last_[i] = now_;
-  ++count_[i];  // its partners' predictions are stale
+  ++hot_[i].count;  // its partners' predictions are stale
   ++floor_events_;
   predict(i);
 }
@@ -403,17 +388,17 @@ ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_pred
         problem("sphere " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) + " (" +
                 format_number(r[k]) + " not in [" + format_number(lo) + ", " + format_number(hi) + "])");
     }
-    if (!frozen_[i]) {
+    if (!hot_[i].frozen) {
       if (!(queue_.time(i) >= now_))
         problem("sphere " + std::to_string(i) + " has an event in the past or at no time (t = " +
                 format_number(queue_.time(i)) + ")");
-      if (t_[i] > now_) problem("sphere " + std::to_string(i) + " lives in the future");
+      if (hot_[i].t > now_) problem("sphere " + std::to_string(i) + " lives in the future");
       if (config_.floor && r.y < config_.floor_y - 1e-9) problem("sphere " + std::to_string(i) + " is below the floor");
     }
   }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (frozen_[i] && frozen_[j]) continue;
+      if (hot_[i].frozen && hot_[j].frozen) continue;
       Vec3 ri, vi, rj, vj;
       state_at(i, now_, ri, vi);
       state_at(j, now_, rj, vj);
@@ -426,11 +411,11 @@ ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_pred
       }
       if (!check_predictions) continue;
       double t;
-      if (frozen_[i] || frozen_[j]) {
-        const std::size_t f = frozen_[i] ? j : i;  // the flowing one
-        const Vec3 d = frozen_[i] ? Vec3{} - dr : dr;
+      if (hot_[i].frozen || hot_[j].frozen) {
+        const std::size_t f = hot_[i].frozen ? j : i;  // the flowing one
+        const Vec3 d = hot_[i].frozen ? Vec3{} - dr : dr;
         const double horizon = queue_.time(f) - now_;
-        t = now_ + frozen_contact_time(d, frozen_[i] ? vj : vi, gravity_.a, horizon);
+        t = now_ + frozen_contact_time(d, hot_[i].frozen ? vj : vi, gravity_.a, horizon);
         if (t < queue_.time(f) - 1e-9 * (1.0 + std::abs(t)))
           problem("spheres " + std::to_string(i) + "," + std::to_string(j) + " meet at t = " + format_number(t) +
                   " before the flowing one's pending event (" + format_number(queue_.time(f)) + ")");
@@ -459,14 +444,14 @@ void ChuteEngine::save(BinaryWriter& w) const {
   w.put(config_);
   w.put<std::uint64_t>(size());
   for (std::size_t i = 0; i < size(); ++i) {
-    w.put(r_[i]);
-    w.put(v_[i]);
+    w.put(hot_[i].r);
+    w.put(hot_[i].v);
     w.put(w_[i]);
-    w.put(t_[i]);
+    w.put(hot_[i].t);
     w.put(last_[i]);
-    w.put(count_[i]);
+    w.put(hot_[i].count);
     w.put(rapid_[i]);
-    w.put(frozen_[i]);
+    w.put(hot_[i].frozen);
     w.put(cc_[i]);
     w.put(ev_[i]);
     w.put(image_[i]);
@@ -493,32 +478,28 @@ std::unique_ptr<ChuteEngine> ChuteEngine::load(BinaryReader& in) {
   e->gravity_.a = {e->config_.g * std::sin(th), -e->config_.g * std::cos(th), 0.0};
   const auto n = in.get<std::uint64_t>();
   if (n == 0 || n > (std::uint64_t(1) << 31)) throw CheckpointError("implausible sphere count " + std::to_string(n));
-  e->r_.resize(n);
-  e->v_.resize(n);
+  e->hot_.resize(n);
   e->w_.resize(n);
-  e->t_.resize(n);
   e->last_.resize(n);
-  e->count_.resize(n);
   e->rapid_.resize(n);
-  e->frozen_.resize(n);
   e->cc_.resize(n);
   e->ev_.resize(n);
   e->image_.resize(n);
   std::vector<double> times(n);
   for (std::size_t i = 0; i < n; ++i) {
-    e->r_[i] = in.get<Vec3>();
-    e->v_[i] = in.get<Vec3>();
+    e->hot_[i].r = in.get<Vec3>();
+    e->hot_[i].v = in.get<Vec3>();
     e->w_[i] = in.get<Vec3>();
-    e->t_[i] = in.get<double>();
+    e->hot_[i].t = in.get<double>();
     e->last_[i] = in.get<double>();
-    e->count_[i] = in.get<std::uint32_t>();
+    e->hot_[i].count = in.get<std::uint32_t>();
     e->rapid_[i] = in.get<std::uint32_t>();
-    e->frozen_[i] = in.get<std::uint8_t>();
+    e->hot_[i].frozen = in.get<std::uint8_t>();
     e->cc_[i] = in.get<std::array<std::int32_t, 3>>();
     e->ev_[i] = in.get<Pending>();
     e->image_[i] = in.get<std::array<std::int64_t, 2>>();
     times[i] = in.get<double>();
-    if (!e->frozen_[i]) ++e->flowing_;
+    if (!e->hot_[i].frozen) ++e->flowing_;
     if (e->ev_[i].kind == ChuteEventKind::collision && e->ev_[i].partner >= n)
       throw CheckpointError("sphere " + std::to_string(i) + " has a pending collision with no sphere");
   }

@@ -66,9 +66,9 @@ class ChuteEngine {
   // on collapse.
   bool run(std::uint64_t max_collisions, double t_stop = kNever);
 
-  std::size_t size() const { return r_.size(); }
+  std::size_t size() const { return hot_.size(); }
   std::size_t flowing() const { return flowing_; }
-  bool frozen(std::size_t i) const { return frozen_[i] != 0; }
+  bool frozen(std::size_t i) const { return hot_[i].frozen != 0; }
   double time() const { return now_; }
   Vec3 position(std::size_t i) const;  // at time(), x and z in [0, L)
   Vec3 velocity(std::size_t i) const;
@@ -120,7 +120,17 @@ class ChuteEngine {
   void process_crossing(std::size_t i);
   void process_floor(std::size_t i);
   // Position and velocity of j at time t (frozen: where it is).
-  void state_at(std::size_t j, double t, Vec3& r, Vec3& v) const;
+  void state_at(std::size_t j, double t, Vec3& r, Vec3& v) const {
+    const Hot& h = hot_[j];
+    if (h.frozen) {
+      r = h.r;
+      v = Vec3{};
+      return;
+    }
+    const double dt = t - h.t;
+    r = gravity_.position(h.r, h.v, dt);
+    v = gravity_.velocity(h.v, dt);
+  }
   void minimum_image(Vec3& dr) const;
   Restitution restitution_for(std::size_t i, std::size_t j, bool& tc) const;
   void after_collision(std::size_t k);
@@ -128,12 +138,22 @@ class ChuteEngine {
   ChuteConfig config_;
   Gravity gravity_;
   std::size_t flowing_ = 0;
-  // Per sphere: lazy state (r, v at own time t), spin, collision count,
-  // collapse counters, cell coordinates and pending event.
-  std::vector<Vec3> r_, v_, w_;
-  std::vector<double> t_, last_;
-  std::vector<std::uint32_t> count_, rapid_;
-  std::vector<std::uint8_t> frozen_;
+  // What a prediction reads of every candidate, in one cache line: the lazy
+  // state (r, v at the sphere's own time t), its collision count (the stale
+  // test) and whether it is frozen.
+  struct alignas(64) Hot {
+    Vec3 r;
+    double t = 0.0;
+    Vec3 v;
+    std::uint32_t count = 0;
+    std::uint8_t frozen = 0;
+  };
+  // Per sphere: the hot line, spin, collapse counters, cell coordinates and
+  // pending event.
+  std::vector<Hot> hot_;
+  std::vector<Vec3> w_;
+  std::vector<double> last_;
+  std::vector<std::uint32_t> rapid_;
   std::vector<std::array<std::int32_t, 3>> cc_;
   std::vector<Pending> ev_;
   std::vector<std::array<std::int64_t, 2>> image_;  // periodic images crossed in x and z (energy(): unwrapped x)
