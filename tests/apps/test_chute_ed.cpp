@@ -155,3 +155,31 @@ TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
 
 }  // namespace
 }  // namespace bagnold::apps
+
+namespace bagnold::apps {
+namespace {
+
+// Below the angle of repose the layer comes to rest, and under the TC model
+// a sphere at rest on others collides every ~t_c: the run stops with status
+// failed and the rate in its reason instead of stalling.
+TEST(EdChute, ALayerAtRestStopsWithItsCollisionRate) {
+  EdChuteConfig c;
+  c.geometry = {6, 4, 8};
+  c.exclude = 2;
+  c.theta = 5;
+  c.tc = 1e-3;
+  c.t_equil = 40;
+  c.t_sample = 12;
+  c.u_surface = 0;
+  c.max_collision_rate = 500;
+  EdChute run(c);
+  while (run.advance(5.0)) {
+  }
+  EXPECT_EQ(run.failure(), schema::Status::failed);
+  EXPECT_NE(run.reason().find("the collision rate exploded"), std::string::npos) << run.reason();
+  EXPECT_NE(run.reason().find("limit 500"), std::string::npos) << run.reason();
+  EXPECT_LT(run.time(), c.t_equil);
+}
+
+}  // namespace
+}  // namespace bagnold::apps
