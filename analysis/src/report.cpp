@@ -635,8 +635,9 @@ std::string like_for_like_section(const Study& s) {
     }
   }
   const auto rows = like_for_like(s);
-  o << "\nDE over the ED chute of the same angle (the believed ED chute at the TC duration of 2e8 from its own start "
-       "where there is one; a reference that is not believed is marked, and its rows enter no verdict):\n\n";
+  o << "\nDE over the ED chute of the same angle (the believed ED chute from its own start with the shortest TC "
+       "duration, the closest to plain hard spheres; a reference that is not believed is marked, and its rows enter no "
+       "verdict):\n\n";
   if (rows.empty()) return o.str() + "No steady DE chute beside a steady ED chute.\n";
   o << "| theta | k_n | ED reference | DE/ED B_yy | DE/ED B_xy | DE/ED gammadot | phi DE - ED |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)

@@ -226,11 +226,10 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
 
 namespace {
 // How well an ED chute serves as the reference of its (geometry, theta):
-// lower is better.
-int reference_rank(const ChuteRun& e) {
-  const bool hard = std::fabs(e.kn / 2e8 - 1.0) < 1e-3;
-  return (e.believed() ? 0 : 8) + (hard ? 0 : 4) + (e.from_state ? 2 : 0);
-}
+// lower is better; ties go to the shortest TC duration (the largest k_n, no
+// TC at all first), the closest to plain hard spheres.
+int reference_rank(const ChuteRun& e) { return (e.believed() ? 0 : 2) + (e.from_state ? 1 : 0); }
+double tc_stiffness(const ChuteRun& e) { return e.kn > 0 ? e.kn : INFINITY; }
 }  // namespace
 
 std::vector<LikeRow> like_for_like(const Study& s) {
@@ -242,7 +241,7 @@ std::vector<LikeRow> like_for_like(const Study& s) {
       if (e.engine != "ed" || e.preset != d.preset || std::fabs(e.theta - d.theta) > 1e-6 || !schema::usable(e.status))
         continue;
       if (!best || reference_rank(e) < reference_rank(*best) ||
-          (reference_rank(e) == reference_rank(*best) && e.kn > best->kn))
+          (reference_rank(e) == reference_rank(*best) && tc_stiffness(e) > tc_stiffness(*best)))
         best = &e;
     }
     if (!best) continue;
