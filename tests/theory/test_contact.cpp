@@ -3,6 +3,8 @@
 // the sticking contact checked against a direct numerical integration.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cmath>
 
 #include "bagnold/theory/contact.hpp"
@@ -84,6 +86,28 @@ TEST(Contact, SmoothAndUnreachableTangentialTargets) {
   // Elastic normal contact: the periods match exactly and e_t = 1 is gamma_t = 0.
   const auto rough = t::silbert_contact(2e5, 1.0, 1.0);
   EXPECT_NEAR(rough.gamma_t, 0.0, 1e-9);
+}
+
+// k_t = k_n (the seed's Fig. 6): the tangential spring is faster than the
+// normal contact, the undamped rebound is reversed (e_t(gamma_t = 0) =
+// -0.920085), damping moves e_t up to ~0.018 (a scan over gamma_t of the
+// closed form: tangential_restitution), and the message gives that range
+// with its bounds in order.
+TEST(Contact, StiffTangentialSpringNamesItsRangeInOrder) {
+  try {
+    t::silbert_contact(2e5, 0.9, 0.9, 1.0);
+    ADD_FAILURE() << "e_t = 0.9 accepted with k_t = k_n";
+  } catch (const t::InvalidInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("-0.920085 <= e_t <= 0.018"), std::string::npos) << m;
+    EXPECT_EQ(m.find("0 < e_t <= -"), std::string::npos) << m;
+  }
+  try {
+    t::silbert_contact(2e5, 0.9, 1.0);  // k_t = 2/7 k_n: the range is above 0
+    ADD_FAILURE() << "e_t = 1 accepted";
+  } catch (const t::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("0 < e_t <= 0."), std::string::npos) << e.what();
+  }
 }
 
 TEST(Contact, TimestepAndCrossover) {

@@ -93,9 +93,24 @@ double tangential_damping(double kn, double kt, double gamma_n, double et, doubl
   const double e_max = tangential_restitution(kn, kt, gamma_n, 0.0, mass);
   if (!(et > 0.0 && et <= e_max)) {
     std::ostringstream s;
-    s << "e_t = " << et << " cannot be reached with k_t = " << kt << " (k_t/k_n = " << kt / kn
-      << "): a tangential dashpot gives 0 < e_t <= " << e_max
-      << "; use e_t = -1 for smooth spheres or another k_t/k_n";
+    s << "e_t = " << et << " cannot be reached with k_t = " << kt << " (k_t/k_n = " << kt / kn << "): ";
+    if (e_max > 0.0) {
+      s << "a tangential dashpot gives 0 < e_t <= " << e_max;
+    } else {
+      // A stiff k_t (e.g. k_t = k_n) reverses the undamped rebound, e_max < 0,
+      // and damping does not bring e_t down monotonically from it: the range
+      // is scanned over the damping, from none to overdamped.
+      double lo = e_max, hi = e_max;
+      const double scale = 2.0 * std::sqrt(kt / (kTangentialMassRatio * 0.5 * mass));
+      for (int k = 1; k <= 4000; ++k) {
+        const double e = tangential_restitution(kn, kt, gamma_n, scale * 50.0 * k / 4000.0, mass);
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+      }
+      s << "a tangential dashpot gives " << lo << " <= e_t <= " << hi << " (scanned over gamma_t; the undamped "
+        << "rebound is reversed, e_t = " << e_max << "), and this set-up solves for 0 < e_t <= e_t(gamma_t = 0) only";
+    }
+    s << "; use e_t = -1 for smooth spheres or another k_t/k_n (2/7 gives e_t = e_n)";
     throw InvalidInput(s.str());
   }
   if (et == e_max) return 0.0;
