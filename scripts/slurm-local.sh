@@ -63,12 +63,15 @@ if [[ "$mode" == stop ]]; then
       [[ -s "$pidfile" ]] && kill -0 "$(cat "$pidfile")" 2>/dev/null || break
       sleep 0.2
     done
-    if [[ -s "$pidfile" ]] && kill -0 "$(cat "$pidfile")" 2>/dev/null; then
-      kill "$(cat "$pidfile")" && say "stopped $(basename "$pidfile" .pid) (pid $(cat "$pidfile"))"
+    # The pid is read once: a daemon removes its pid file as it exits.
+    pid=$(cat "$pidfile" 2>/dev/null || true)
+    if [[ -n "$pid" ]] && kill -0 "$pid" 2>/dev/null; then
+      kill "$pid" && say "stopped $(basename "$pidfile" .pid) (pid $pid)"
     fi
   done
-  if [[ -s "$munge_pid" ]] && kill -0 "$(cat "$munge_pid")" 2>/dev/null; then
-    kill "$(cat "$munge_pid")" && say "stopped munged (pid $(cat "$munge_pid"))"
+  pid=$(cat "$munge_pid" 2>/dev/null || true)
+  if [[ -n "$pid" ]] && kill -0 "$pid" 2>/dev/null; then
+    kill "$pid" && say "stopped munged (pid $pid)"
   fi
   say "stopped"
   exit 0
