@@ -29,9 +29,16 @@ std::vector<double> slab_bulk_vector(const SlabAverager& averager, const std::ve
   const double samples = static_cast<double>(averager.samples());
   const double status = static_cast<double>(flow_status_code(s.status));
   if (averager.blocks() == 0) {
-    // No completed block: point values from the running mean, flagged too-short.
+    // No completed block: point values from the running mean, flagged
+    // no-steady-state (3). A value not computed yet (nothing sampled, or no
+    // shear to divide by) is 0, LAMMPS' convention for thermo output, never
+    // NaN; the status element says the values are not measured.
     const auto b = bulk_values(profile, averager.bulk());
-    return {b.phi, b.ux, b.gammadot, b.bxx, b.byy, b.bzz, b.bxy, b.stress_ratio, samples, status};
+    const double too_few = static_cast<double>(flow_status_code(Status::no_steady_state));
+    std::vector<double> v = {b.phi, b.ux, b.gammadot, b.bxx, b.byy, b.bzz, b.bxy, b.stress_ratio, samples, too_few};
+    for (double& x : v)
+      if (!std::isfinite(x)) x = 0.0;
+    return v;
   }
   return {s.phi.mean, s.ux.mean,  s.gammadot.mean, s.bxx.mean,          s.byy.mean,
           s.bzz.mean, s.bxy.mean, s.stress_ratio.mean, samples, status};

@@ -345,3 +345,29 @@ TEST(SlabRecorder, CollisionRateBesideZ) {
   EXPECT_EQ(unmeasured.at("collision_rate"), (json{{"mean", nullptr}, {"err", nullptr}, {"blocks", 0}})) << unmeasured;
   EXPECT_EQ(unmeasured.at("block_series").at("collision_rate"), (json{nullptr, nullptr})) << unmeasured;
 }
+
+// Before the first block, and with nothing to divide by (no shear in the one
+// sample), the global vector holds 0, not NaN (LAMMPS' convention for a
+// value not yet computed), with status 3 (no-steady-state: too few blocks).
+TEST(SlabOutput, VectorBeforeTheFirstBlockIsZeroNotNan) {
+  bd::SlabGrid grid;
+  grid.y_lo = 0;
+  grid.y_hi = 12;
+  grid.slabs = 6;
+  grid.area = 10;
+  bd::SlabAverager averager(grid, bd::YRange{2, 8}, 2);
+  const auto empty = bd::slab_bulk_vector(averager, averager.profile());
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(empty[k], 0.0) << "element " << k + 1 << " with no sample";
+  EXPECT_EQ(empty[8], 0.0);
+  EXPECT_EQ(empty[9], 3.0);
+  std::vector<bd::Particle> resting;
+  for (int k = 0; k < 12; ++k) resting.push_back({{double(k % 3), 0.5 + k, 1.0}, {0, 0, 0}});
+  averager.add(bd::sample_slabs(grid, resting, resting.size(), {}));
+  const auto one = bd::slab_bulk_vector(averager, averager.profile());
+  for (int k = 0; k < 10; ++k) EXPECT_TRUE(std::isfinite(one[k])) << "element " << k + 1;
+  EXPECT_GT(one[0], 0.0);  // phi is measured
+  EXPECT_EQ(one[4], 0.0);  // B_yy: no shear yet
+  EXPECT_EQ(one[7], 0.0);  // stress ratio: no stress yet
+  EXPECT_EQ(one[8], 1.0);
+  EXPECT_EQ(one[9], 3.0);
+}
