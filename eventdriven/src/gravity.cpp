@@ -81,6 +81,11 @@ double frozen_contact_time(const Vec3& d, const Vec3& u, const Vec3& a, double t
     double lo = knots[k], hi = knots[k + 1];
     double flo = q.f(lo);
     const double fhi = q.f(hi);
+    // In contact (f <= 0, by round-off: a sphere resting on a frozen one)
+    // where the distance starts to fall again: they meet there. Without
+    // this, a sphere that touches, rises by less than round-off and falls
+    // back would pass into the frozen sphere.
+    if (flo <= 0.0 && fhi < flo) return lo;
     if (!(flo > 0.0 && fhi <= 0.0)) continue;
     // Newton's method inside the bracket [lo, hi] (f(lo) > 0 >= f(hi)),
     // bisecting when a step would leave it.

@@ -89,6 +89,17 @@ TEST(FrozenContact, TouchingAndApproachingIsNow) {
   EXPECT_NEAR(t, 4.0, 1e-12);
 }
 
+// A sphere resting on a frozen one, overlapping by round-off (1e-13) and
+// rising by less than that (v^2/2g = 5e-17) before gravity turns it back:
+// it meets the frozen sphere at its apex (t = v/g), never passes into it.
+TEST(FrozenContact, ARestingSphereThatTurnsBackWhileTouchingCollides) {
+  const Vec3 a{0, -1, 0};
+  const double t = frozen_contact_time({0, 1.0 - 1e-13, 0}, {0, 1e-8, 0}, a, 1.0);
+  EXPECT_NEAR(t, 1e-8, 1e-12);
+  // Touching and separating fast enough to leave contact: the next contact is the return.
+  EXPECT_NEAR(frozen_contact_time({0, 1.0 - 1e-13, 0}, {0, 0.1, 0}, a, 1.0), 0.2, 1e-9);
+}
+
 struct Recorder : CollisionObserver {
   std::vector<CollisionRecord> hits;
   void on_collision(const CollisionRecord& c) override { hits.push_back(c); }

@@ -58,8 +58,9 @@ inline double exit_time(double x, double v, double a, double lo, double hi, bool
 // which f' is monotonic; the root of f' on each (bisection) splits them into
 // pieces on which f is monotonic; the first piece on which f goes from > 0
 // to <= 0 holds the contact, found by Newton's method kept inside its
-// bracket. A grazing contact whose minimum of f lies below 0 is found
-// however shallow it is; none is skipped by a step size.
+// bracket; a piece that starts in contact (f <= 0, by round-off) with f
+// falling is a contact at its start. A grazing contact whose minimum of f
+// lies below 0 is found however shallow it is; none is skipped by a step size.
 double frozen_contact_time(const Vec3& d, const Vec3& u, const Vec3& a, double t_max);
 
 }  // namespace bagnold::ed
