@@ -399,6 +399,14 @@ ROUTE_DE, ROUTE_ED, ROUTE_THEORY = 0, 1, 2
 I_LABEL = r"inertial number $I = \dot\gamma d/\sqrt{P/\rho_p}$ (dimensionless)"
 
 
+def ed_tc_colour(kn):
+    """One colour per TC duration of an event-driven chute (its k_n): they
+    are not DE stiffnesses, so not on the DE colour scale."""
+    if kn <= 0:
+        return "tab:gray"
+    return {2e8: "tab:green", 2e10: "tab:blue"}.get(float(kn), "tab:brown")
+
+
 def fig_profiles_de_ed(chute, profiles, outdir):
     """u_x(y) and phi(y) per angle: the stiffest steady LAMMPS chute and every
     event-driven chute of the same angle and geometry."""
@@ -407,7 +415,7 @@ def fig_profiles_de_ed(chute, profiles, outdir):
         ed = np.flatnonzero(chute["engine"] == 2)
         angles = sorted(set(float(t) for t in chute["theta"][ed]))
         if angles:
-            fig, axes = plt.subplots(2, len(angles), figsize=(3.2 * len(angles), 7.5), squeeze=False)
+            fig, axes = plt.subplots(2, len(angles), figsize=(3.6 * len(angles), 8.0), squeeze=False)
             for col, theta in enumerate(angles):
                 ax_u, ax_p = axes[0][col], axes[1][col]
                 rows = [int(j) for j in ed if chute["theta"][j] == theta]
@@ -418,6 +426,8 @@ def fig_profiles_de_ed(chute, profiles, outdir):
                     rows = [int(de[np.argmax(chute["kn"][de])])] + rows
                 for j in rows:
                     sel = profiles["chute"] == j
+                    if not sel.any():
+                        continue  # no profile: the run collapsed or failed
                     y, phi, ux = profiles["y"][sel], profiles["phi"][sel], profiles["ux"][sel]
                     keep = phi > 0.05
                     if chute["engine"][j] == 0:
@@ -426,8 +436,7 @@ def fig_profiles_de_ed(chute, profiles, outdir):
                         from_state = bool(profiles["from_state"][sel][0]) if sel.any() else False
                         tc = "no TC" if chute["kn"][j] <= 0 else f"TC of {sci(chute['kn'][j])}"
                         label = "ED, " + tc + (", DE start" if from_state else ", own start")
-                        style = dict(color=kn_colour(chute["kn"][j]) if chute["kn"][j] > 0 else "tab:gray",
-                                     ls=":" if from_state else "--", lw=1.4)
+                        style = dict(color=ed_tc_colour(chute["kn"][j]), ls=":" if from_state else "--", lw=1.4)
                     if chute["status"][j] != 0:
                         label += " (not steady)"
                     ax_u.plot(ux[keep], y[keep], label=label, **style)
@@ -438,7 +447,7 @@ def fig_profiles_de_ed(chute, profiles, outdir):
                 for ax in (ax_u, ax_p):
                     ax.set_ylabel("height y (d)")
                     ax.grid(alpha=0.3)
-                ax_u.legend(fontsize=7, loc="upper left")
+                ax_u.legend(fontsize=6, loc="lower right", framealpha=0.8)
             fig.suptitle("DE and hard-sphere (ED) chutes of the same angle, base and depth")
     if fig is None:
         fig, ax = plt.subplots(figsize=(6, 4))
