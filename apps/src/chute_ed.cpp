@@ -157,6 +157,15 @@ bool EdChute::advance(double dt) {
     measure_->sample();
   }
   finished_ = true;
+  // Hard spheres never overlap: a collision found overlapping beyond
+  // round-off means a contact was missed, and the run is not one of hard
+  // spheres.
+  if (engine_->max_overlap_at_contact() > kMaxOverlap) {
+    failure_ = schema::Status::failed;
+    reason_ = fmt::format("{} collisions found the spheres overlapping, the deepest by {:.3g} d (limit {:g}): a "
+                          "contact was missed, so this is not a run of hard spheres",
+                          engine_->overlaps_at_contact(), engine_->max_overlap_at_contact(), kMaxOverlap);
+  }
   return false;
 }
 

@@ -33,6 +33,10 @@ struct EdChuteConfig {
 // Checks every number; throws UsageError naming the value and its range.
 void check_ed_chute(const EdChuteConfig& c);
 
+// The deepest overlap a collision may find (d) before the run is failed: the
+// engine's own tolerance is 1e-9, round-off near a collapse reaches ~1e-12.
+inline constexpr double kMaxOverlap = 1e-6;
+
 class EdChute {
  public:
   // The chute's own start (chute_start.hpp).
