@@ -39,6 +39,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bagnold/ed/binary_io.hpp"
+#include "cpu_seconds.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
@@ -46,13 +47,7 @@ namespace ed = bagnold::ed;
 
 namespace {
 
-// CPU time of this process: the machine is shared, so wall time would
-// measure the neighbours' builds as well.
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bagnold::bench::cpu_seconds;
 
 struct Case {
   const char* name;

@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bagnold/ed/binary_io.hpp"
+#include "cpu_seconds.hpp"
 #include "bagnold/ed/chute_engine.hpp"
 #include "bagnold/ed/chute_start.hpp"
 
@@ -28,11 +29,7 @@ namespace ed = bagnold::ed;
 
 namespace {
 
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bagnold::bench::cpu_seconds;
 
 ed::ChuteGeometry geometry_named(const std::string& name) {
   if (name == "narrow") return {10, 5, 40};
