@@ -375,6 +375,7 @@ ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
   plan.engine = ChuteEngine{"ed", "", "", ""};
   if (o.kn_start > 0) throw UsageError("--kn-start: an ED chute has no stiffness to ramp (--kn sets its TC duration)");
   if (!o.deck.empty()) throw UsageError("--deck: an ED chute runs no deck");
+  if (o.np != 1) throw UsageError(fmt::format("--np {}: the ED chute is serial (valid: 1)", o.np));
   if (plan.stage) {
     // A DE state as the start: bagnold-lmp reads the restart (chute_state.lmp).
     if (!fs::is_regular_file(o.restart_in))
