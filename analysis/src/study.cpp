@@ -230,6 +230,12 @@ namespace {
 // TC at all first), the closest to plain hard spheres.
 int reference_rank(const ChuteRun& e) { return (e.believed() ? 0 : 2) + (e.from_state ? 1 : 0); }
 double tc_stiffness(const ChuteRun& e) { return e.kn > 0 ? e.kn : INFINITY; }
+// How far from steady: |(B_xy/B_yy)/tan theta - 1| in its errors (then the
+// steadier of two starts of the same chute is the reference).
+double unsteadiness(const ChuteRun& e) {
+  const auto& t = e.tan_theta_check;
+  return std::isfinite(t.mean) && t.error > 0 ? std::fabs(t.mean - 1.0) / t.error : INFINITY;
+}
 }  // namespace
 
 std::vector<LikeRow> like_for_like(const Study& s) {
@@ -240,8 +246,10 @@ std::vector<LikeRow> like_for_like(const Study& s) {
     for (const auto& e : s.chute) {
       if (e.engine != "ed" || e.preset != d.preset || std::fabs(e.theta - d.theta) > 1e-6 || !schema::usable(e.status))
         continue;
+      const bool same_rank = best && reference_rank(e) == reference_rank(*best);
       if (!best || reference_rank(e) < reference_rank(*best) ||
-          (reference_rank(e) == reference_rank(*best) && tc_stiffness(e) > tc_stiffness(*best)))
+          (same_rank && tc_stiffness(e) > tc_stiffness(*best)) ||
+          (same_rank && tc_stiffness(e) == tc_stiffness(*best) && unsteadiness(e) < unsteadiness(*best)))
         best = &e;
     }
     if (!best) continue;

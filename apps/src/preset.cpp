@@ -367,7 +367,7 @@ void add_chute_runs(const PresetReader& r, const toml::table& root, const char* 
 // duration; 0: no TC), from their own start or, with from_kn, from the final
 // state of the DE chute (a [chute] run or ladder stage) at that angle and k_n.
 void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::string& sec, std::vector<RunSpec>& runs) {
-  r.only_keys(t, sec, {"geometry", "theta", "kn", "en", "et", "t_equil", "t_sample", "from_kn"});
+  r.only_keys(t, sec, {"geometry", "theta", "kn", "en", "et", "t_equil", "t_sample", "from_kn", "u_surface"});
   const std::string geometry = r.word(t, sec, "geometry", {"quick", "narrow", "paper"}, "quick");
   const double en = r.number(t, sec, "en", -kAny, kAny, "a number", 0.9);
   const double et = r.number(t, sec, "et", -kAny, kAny, "a number", 0.9);
@@ -376,10 +376,17 @@ void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::
   const auto t_equil = r.numbers(t, sec, "t_equil", -kAny, kAny, "a number", false);
   const auto t_sample = r.numbers(t, sec, "t_sample", -kAny, kAny, "a number", false);
   const auto from = r.numbers(t, sec, "from_kn", -kAny, kAny, "a number", false);
+  // u_surface: the start's surface velocity, one per angle (a start near the
+  // hard-sphere flow, which the DE deck's estimate underestimates above 23 deg).
+  const auto us = r.numbers(t, sec, "u_surface", -kAny, kAny, "a number", false);
   if (t_equil.size() > 1 || t_sample.size() > 1 || from.size() > 1)
     r.fail(sec, "t_equil, t_sample and from_kn are single numbers");
-  for (double theta : thetas)
+  if (!us.empty() && us.size() != thetas.size())
+    r.fail(sec + ".u_surface", fmt::format("has {} values for {} angles (give one per angle)", us.size(), thetas.size()));
+  if (!us.empty() && !from.empty()) r.fail(sec, "u_surface is the start of an own packing: not with from_kn");
+  for (std::size_t a = 0; a < thetas.size(); ++a)
     for (double kn : kns) {
+      const double theta = thetas[a];
       RunSpec s;
       s.kind = "chute";
       s.id = fmt::format("chute_ed_theta{:g}_kn{}", theta, kn > 0 ? kn_tag(kn) : std::string("inf"));
@@ -390,6 +397,10 @@ void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::
         s.args.insert(s.args.end(), {"--tc", "0"});
       if (!t_equil.empty()) s.args.insert(s.args.end(), {"--t-equil", g(t_equil[0])});
       if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+      if (!us.empty()) {
+        s.id += fmt::format("_us{:g}", us[a]);
+        s.args.insert(s.args.end(), {"--u-surface", g(us[a])});
+      }
       if (!from.empty()) {
         // The DE run at (theta, from_kn): a grid run or a ladder stage (its id then ends in _from<below>).
         const std::string de = chute_id("lammps", theta, from[0]);

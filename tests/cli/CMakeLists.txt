@@ -148,6 +148,8 @@ bagnold_cli_test(chute_ed_restart_out 2 "--restart-out: an ED chute keeps its st
                  chute --engine ed --restart-out /tmp/x.restart --preset quick)
 bagnold_cli_test(preset_edchute_no_de 2 "edchute\\[0\\].from_kn = 2e\\+08: the preset has no LAMMPS chute at theta = 24 and k_n = 2e\\+08"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_edchute_no_de.toml --list)
+bagnold_cli_test(preset_edchute_us_count 2 "edchute\\[0\\].u_surface has 1 values for 2 angles"
+                 campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_edchute_us_count.toml --list)
 bagnold_cli_test(preset_edchute_badkey 2 "edchute\\[0\\].*lengths"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_edchute_badkey.toml --list)
 # Outputs are checked before any work starts (a run is never lost at its end).

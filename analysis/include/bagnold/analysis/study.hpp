@@ -121,10 +121,12 @@ Estimate ed_at(const Study& s, double phi, Estimate (*get)(const EdRun&));
 // Like for like: the DE chute against the event-driven chute (the
 // k_n -> infinity limit) of the same geometry and angle: same base, depth
 // and weight, no phi matching. One ED reference per (geometry, theta): the
-// believed ED chute at the TC duration of 2e8 from its own start, else from
-// a DE state, else any believed ED chute (the stiffest TC first); without a
-// believed one, the steady one nearest to it (rows marked ed_believed =
-// false). DE/ED of B_yy, B_xy, gammadot; DE - ED of the bulk phi.
+// believed ED chute from its own start with the shortest TC duration (the
+// closest to plain hard spheres: the TC model itself lowers B, docs/ed.md),
+// else one from a DE state; of two starts of the same chute, the one whose
+// B_xy/B_yy is nearer tan theta in its errors; without a believed one, a
+// steady one, marked ed_believed = false. DE/ED of B_yy, B_xy, gammadot;
+// DE - ED of the bulk phi.
 struct LikeRow {
   const ChuteRun* de = nullptr;
   const ChuteRun* ed = nullptr;
