@@ -44,11 +44,19 @@ bool run_is_complete(const std::string& result_path) {
   }
 }
 
-bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
-  if (spec.kind != "chute") return false;
+namespace {
+// A chute run's engine: its --engine, lammps when not given.
+std::string chute_engine_of(const RunSpec& spec) {
   std::string engine = "lammps";
   for (std::size_t i = 0; i + 1 < spec.args.size(); ++i)
     if (spec.args[i] == "--engine") engine = spec.args[i + 1];
+  return engine;
+}
+}  // namespace
+
+bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
+  if (spec.kind != "chute") return false;
+  const std::string engine = chute_engine_of(spec);
   if (engine == "ed") return false;  // no deck: the engine is this build's
   const bool stage = !spec.after.empty();
   const std::string now = deck_fingerprint(stage ? default_continue_deck() : default_chute_deck(engine));
@@ -130,9 +138,7 @@ std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir
       cmd = {"ed", "--resume", ckpt};  // the checkpoint fixes the run's parameters
     cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kCheckpointEvery});
   }
-  const bool ed_chute = s.kind == "chute" && std::find(s.args.begin(), s.args.end(), "ed") != s.args.end() &&
-                        std::find(s.args.begin(), s.args.end(), "--engine") != s.args.end();
-  if (ed_chute) {
+  if (s.kind == "chute" && chute_engine_of(s) == "ed") {
     // Checkpointed every kChuteCheckpointTau of flow, resumed after a kill.
     const std::string ckpt = checkpoint_of(s, out_dir);
     if (fs::exists(ckpt) && recorded_args(s, out_dir) == "other") fs::rename(ckpt, ckpt + ".other-parameters");

@@ -1,6 +1,7 @@
 #include "chute_ed.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/core.h>
@@ -14,21 +15,22 @@ namespace {
 
 constexpr ed::CheckpointKind kChuteCheckpoint{{'B', 'G', 'N', 'L', 'D', 'E', 'C', 'H'}, "bagnold ED chute checkpoint", 1};
 
-// The run's parameters as a checkpoint keeps them, to refuse a resume with others.
-void put_config(ed::BinaryWriter& w, const EdChuteConfig& c) {
-  for (double v : {c.geometry.Lx, c.geometry.Lz, c.geometry.H, c.geometry.base_cut, c.geometry.phi_insert, c.exclude,
-                   c.theta, c.restitution.en, c.restitution.et, c.tc, c.t_equil, c.t_sample, c.block_tau,
-                   c.sample_every, c.u_surface, c.max_collision_rate})
-    w.put(v);
+// The run's parameters as a checkpoint keeps them, to refuse a resume with
+// others: every number but the seed, in one order for writing and reading.
+std::array<double*, 16> numbers_of(EdChuteConfig& c) {
+  return {&c.geometry.Lx, &c.geometry.Lz, &c.geometry.H, &c.geometry.base_cut, &c.geometry.phi_insert,
+          &c.exclude, &c.theta, &c.restitution.en, &c.restitution.et, &c.tc, &c.t_equil, &c.t_sample,
+          &c.block_tau, &c.sample_every, &c.u_surface, &c.max_collision_rate};
+}
+
+void put_config(ed::BinaryWriter& w, EdChuteConfig c) {
+  for (const double* v : numbers_of(c)) w.put(*v);
   w.put(c.seed);
 }
 
 EdChuteConfig get_config(ed::BinaryReader& r) {
   EdChuteConfig c;
-  for (double* v : {&c.geometry.Lx, &c.geometry.Lz, &c.geometry.H, &c.geometry.base_cut, &c.geometry.phi_insert,
-                    &c.exclude, &c.theta, &c.restitution.en, &c.restitution.et, &c.tc, &c.t_equil, &c.t_sample,
-                    &c.block_tau, &c.sample_every, &c.u_surface, &c.max_collision_rate})
-    *v = r.get<double>();
+  for (double* v : numbers_of(c)) *v = r.get<double>();
   c.seed = r.get<std::uint64_t>();
   return c;
 }
@@ -48,10 +50,14 @@ void check_ed_chute(const EdChuteConfig& c) {
   auto check = [](bool ok, const std::string& what) {
     if (!ok) throw UsageError(what);
   };
-  check(c.theta >= 0 && c.theta < 90, fmt::format("--theta {}: expected 0 <= theta < 90 (degrees)", c.theta));
-  check(c.restitution.en > 0 && c.restitution.en <= 1, fmt::format("--en {}: expected 0 < e_n <= 1", c.restitution.en));
-  check(c.restitution.et >= -1 && c.restitution.et <= 1, fmt::format("--et {}: expected -1 <= e_t <= 1", c.restitution.et));
-  check(c.tc >= 0 && c.tc <= 1, fmt::format("--tc {:g}: expected 0 <= t_c <= 1 tau (0: no TC model)", c.tc));
+  // The angle, e_n, e_t and t_c >= 0 as the engine checks them (before the
+  // start is built); the rest is the run's.
+  try {
+    ed::check_chute_config(engine_config(c, 3.0));
+  } catch (const ed::InvalidInput& e) {
+    throw UsageError(e.what());
+  }
+  check(c.tc <= 1, fmt::format("--tc {:g}: expected 0 <= t_c <= 1 tau (0: no TC model)", c.tc));
   check(c.sample_every > 0 && c.sample_every <= c.block_tau,
         fmt::format("sample interval {:g}: expected 0 < interval <= the block length {:g} tau", c.sample_every,
                     c.block_tau));

@@ -418,6 +418,10 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   if (o.engine != "lammps" && o.engine != "liggghts" && o.engine != "ed")
     throw UsageError(fmt::format("--engine {}: expected lammps, liggghts or ed", o.engine));
   if (o.engine == "ed") return plan_ed_chute(o, plan);
+  if (o.tc != -1 || o.checkpoint_every != 0 || !o.checkpoint.empty() || !o.resume.empty())
+    throw UsageError(fmt::format("--tc, --checkpoint, --checkpoint-every and --resume are options of --engine ed, "
+                                 "not of --engine {} (a DE chute keeps its state with --restart-out)",
+                                 o.engine));
   plan.liggghts = o.engine == "liggghts";
   plan.engine = plan.liggghts ? liggghts_engine(o.lmp, o.deck)
                               : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
@@ -528,26 +532,34 @@ double kn_start_of(const ChuteOptions& o) {
   return !o.restart_in.empty() ? o.kn_from : o.kn_start > 0 ? o.kn_start : o.kn;
 }
 
-void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
+// The parameters every chute's result file records: the chute, its
+// geometry and lengths, the stiffness it stands for and the one it started
+// from, and the state a stage continues.
+void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan, double kn,
+                            double kn_start, std::int64_t np) {
   const Preset& p = plan.preset;
-  for (const auto& [key, value] : {std::pair{"theta", o.theta}, std::pair{"kn", o.kn}, std::pair{"en", o.en},
+  for (const auto& [key, value] : {std::pair{"theta", o.theta}, std::pair{"kn", kn}, std::pair{"en", o.en},
                                    std::pair{"et", o.et}})
     w.parameter(key, value);
   w.parameter("preset", o.preset);
-  w.parameter("np", static_cast<std::int64_t>(o.np));
+  w.parameter("np", np);
   for (const auto& [key, value] : {std::pair{"Lx", p.Lx}, std::pair{"Lz", p.Lz}, std::pair{"H", p.H},
                                    std::pair{"exclude", p.exclude}, std::pair{"t_equil", plan.t_equil},
-                                   std::pair{"t_sample", plan.t_sample}, std::pair{"dt_fraction", o.dt_fraction},
-                                   std::pair{"kn_start", kn_start_of(o)}})
+                                   std::pair{"t_sample", plan.t_sample}, std::pair{"kn_start", kn_start}})
     w.parameter(key, value);
   if (plan.stage) {
     w.parameter("kn_from", o.kn_from);
     w.parameter("restart_in", fs::absolute(o.restart_in).string());
     w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
   }
-  w.parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
   w.parameter("seed", static_cast<std::int64_t>(o.seed));
   w.parameter("engine", plan.engine.name);
+}
+
+void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
+  write_chute_parameters(w, o, plan, o.kn, kn_start_of(o), o.np);
+  w.parameter("dt_fraction", o.dt_fraction);
+  w.parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
   w.parameter("deck", fs::absolute(plan.engine.deck).string());
   w.parameter("deck_fingerprint", deck_fingerprint(plan.engine.deck));
 }
@@ -787,26 +799,11 @@ std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& pl
 }
 
 void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
-  const Preset& p = plan.preset;
   const EdChuteConfig c = ed_chute_config(o, plan);
-  for (const auto& [key, value] : {std::pair{"theta", o.theta}, std::pair{"kn", ed_kn(o)}, std::pair{"en", o.en},
-                                   std::pair{"et", o.et}, std::pair{"tc", c.tc}})
+  write_chute_parameters(w, o, plan, ed_kn(o), plan.stage ? o.kn_from : ed_kn(o), 1);
+  for (const auto& [key, value] : {std::pair{"tc", c.tc}, std::pair{"sample_every", c.sample_every},
+                                   std::pair{"max_collision_rate", c.max_collision_rate}})
     w.parameter(key, value);
-  w.parameter("preset", o.preset);
-  w.parameter("np", static_cast<std::int64_t>(1));
-  for (const auto& [key, value] :
-       {std::pair{"Lx", p.Lx}, std::pair{"Lz", p.Lz}, std::pair{"H", p.H}, std::pair{"exclude", p.exclude},
-        std::pair{"t_equil", plan.t_equil}, std::pair{"t_sample", plan.t_sample},
-        std::pair{"kn_start", plan.stage ? o.kn_from : ed_kn(o)},
-        std::pair{"sample_every", c.sample_every}, std::pair{"max_collision_rate", c.max_collision_rate}})
-    w.parameter(key, value);
-  w.parameter("seed", static_cast<std::int64_t>(o.seed));
-  w.parameter("engine", std::string("ed"));
-  if (plan.stage) {
-    w.parameter("kn_from", o.kn_from);
-    w.parameter("restart_in", fs::absolute(o.restart_in).string());
-    w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
-  }
 }
 
 // A progress line on a terminal, at most once a second.
@@ -907,15 +904,15 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
     w.commit();
     summary.out = o.out;
   }
-  if (plan.format == OutputFormat::json)
+  if (plan.format == OutputFormat::json) {
     fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
-  else
+  } else {
     print_chute(summary, o);
-  if (plan.format != OutputFormat::json)
     fmt::print("ed               {} collisions ({} with the base, {} elastic by TC), {} events, t_c = {:g} tau, "
                "max overlap {:.3g}\n",
                engine.collisions(), engine.base_collisions(), engine.tc_collisions(), engine.events(), config.tc,
                engine.max_overlap_at_contact());
+  }
   if (chute->failure() != schema::Status::running)
     throw std::runtime_error(fmt::format("ED chute {}: {}", schema::to_string(summary.status), summary.reason));
 }

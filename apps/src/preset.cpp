@@ -246,28 +246,26 @@ void add_ed_runs(const PresetReader& r, const toml::table& ed, std::vector<RunSp
   const auto tc_phis = r.numbers(ed, "ed", "tc_phi", -kAny, kAny, "a number", false);
   const double tc_extra = r.number(ed, "ed", "tc_extra", -kAny, kAny, "a number", 1e-5);
   if (!tc_phis.empty() && !(tc_extra > 0)) r.fail("ed.tc_extra", "must be > 0 (the TC duration of the tc_phi states)");
+  // One run of the sweep: its id (with its seed where the sweep has several)
+  // and arguments.
+  auto ed_run = [&](double phi, double n, double seed, double tc_run, bool seed_in_id) {
+    RunSpec s;
+    s.kind = "ed";
+    s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n) + (seed_in_id ? "_seed" + g(seed) : "");
+    s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
+              "--equilibrate", g(eq), "--average", g(av), "--seed", g(seed)};
+    if (tc_run > 0) s.args.insert(s.args.end(), {"--tc", g(tc_run)});
+    runs.push_back(std::move(s));
+  };
+  for (double phi : tc_phis)
+    if (std::find(phis.begin(), phis.end(), phi) != phis.end())
+      r.fail("ed.tc_phi", fmt::format("phi = {} is also in ed.phi: a state is run once", g(phi)));
+  // The TC states run the first seed only.
   for (double n : ns)
-    for (double phi : tc_phis) {
-      if (std::find(phis.begin(), phis.end(), phi) != phis.end())
-        r.fail("ed.tc_phi", fmt::format("phi = {} is also in ed.phi: a state is run once", g(phi)));
-      RunSpec s;
-      s.kind = "ed";
-      s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n);
-      s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
-                "--equilibrate", g(eq), "--average", g(av), "--seed", g(seeds.front()), "--tc", g(tc_extra)};
-      runs.push_back(std::move(s));
-    }
+    for (double phi : tc_phis) ed_run(phi, n, seeds.front(), tc_extra, false);
   for (double n : ns)
     for (double phi : phis)
-      for (double seed : seeds) {
-        RunSpec s;
-        s.kind = "ed";
-        s.id = fmt::format("ed_phi{:.3f}_n{:g}", phi, n) + (seeds.size() > 1 ? "_seed" + g(seed) : "");
-        s.args = {"ed", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et), "--shear", g(shear),
-                  "--equilibrate", g(eq), "--average", g(av), "--seed", g(seed)};
-        if (tc > 0) s.args.insert(s.args.end(), {"--tc", g(tc)});
-        runs.push_back(std::move(s));
-      }
+      for (double seed : seeds) ed_run(phi, n, seed, tc, seeds.size() > 1);
 }
 
 // What every chute of one table ([chute] or [liggghts]) shares.

@@ -76,6 +76,23 @@ std::string sci(double v) {
 
 }  // namespace
 
+namespace {
+// What every chute's cost starts from: its geometry, whether it continues a
+// state, and its lengths (the preset's unless given).
+struct ChuteLengths {
+  ChuteGeometry geom;
+  bool stage;
+  double t_equil, t_sample;
+};
+ChuteLengths chute_lengths(const RunSpec& spec) {
+  ChuteLengths l{chute_geometry(arg_word(spec.args, "--preset", "paper")), false, 0, 0};
+  l.stage = !spec.after.empty() || arg_word(spec.args, "--restart-in", "") != "";
+  l.t_equil = arg_number(spec.args, "--t-equil", l.stage ? kStageEquil : l.geom.t_equil);
+  l.t_sample = arg_number(spec.args, "--t-sample", l.geom.t_sample);
+  return l;
+}
+}  // namespace
+
 RunCost estimate_run_cost(const RunSpec& spec) {
   RunCost c;
   const int np = std::max(1, spec.ranks);
@@ -96,10 +113,10 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     // (docs/ed.md, "The chute"), ~2.8e-4 CPU s per flowing sphere and tau of
     // flow at 24 deg, rising ~1.7x per degree below it as the layer densifies
     // (21 deg: ~4.6x).
-    const ChuteGeometry geom = chute_geometry(arg_word(spec.args, "--preset", "paper"));
-    const bool stage = !spec.after.empty() || arg_word(spec.args, "--restart-in", "") != "";
-    const double t_equil = arg_number(spec.args, "--t-equil", stage ? kStageEquil : geom.t_equil);
-    const double t_sample = arg_number(spec.args, "--t-sample", geom.t_sample);
+    const ChuteLengths l = chute_lengths(spec);
+    const ChuteGeometry& geom = l.geom;
+    const bool stage = l.stage;
+    const double t_equil = l.t_equil, t_sample = l.t_sample;
     const double theta = arg_number(spec.args, "--theta", 24);
     const double per = 2.8e-4 * std::pow(1.7, std::max(0.0, 24.0 - theta));
     c.work = geom.particles * (t_equil + t_sample + (stage ? 0.0 : 6.0));
@@ -110,11 +127,11 @@ RunCost estimate_run_cost(const RunSpec& spec) {
                           "~{} on 1 rank",
                           geom.particles, t_equil + t_sample, per, theta, duration_words(c.seconds));
   } else {
-    const ChuteGeometry geom = chute_geometry(arg_word(spec.args, "--preset", "paper"));
-    const bool stage = !spec.after.empty() || arg_word(spec.args, "--restart-in", "") != "";
+    const ChuteLengths l = chute_lengths(spec);
+    const ChuteGeometry& geom = l.geom;
+    const bool stage = l.stage;
+    const double t_equil = l.t_equil, t_sample = l.t_sample;
     const double kn = arg_number(spec.args, "--kn", 2e5), dt_fraction = arg_number(spec.args, "--dt-fraction", 50);
-    const double t_equil = arg_number(spec.args, "--t-equil", stage ? kStageEquil : geom.t_equil);
-    const double t_sample = arg_number(spec.args, "--t-sample", geom.t_sample);
     const double lead = (stage ? kRampTau : kSetupTau) + (arg_number(spec.args, "--kn-start", 0) > 0 ? kContinuationTau : 0);
     const double t_c = theory::silbert_contact(kn, arg_number(spec.args, "--en", 0.9), arg_number(spec.args, "--et", 0.9)).t_c;
     const double steps = (lead + t_equil + t_sample) * dt_fraction / t_c;
