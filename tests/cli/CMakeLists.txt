@@ -144,7 +144,7 @@ bagnold_cli_test(chute_ed_t_sample_short 2 "--t-sample 5: expected 12 <= t_sampl
                  chute --engine ed --t-sample 5 --preset quick)
 # A --restart-in that bagnold-lmp cannot read: the run fails (exit 1) naming the file and the log.
 if(TARGET bagnold-lmp)
-  bagnold_cli_test(chute_ed_restart_unreadable 1 "reading --restart-in .*CMakeLists.txt with .*bagnold-lmp failed \\(exit status 1\\); see .*screen.txt"
+  bagnold_cli_test(chute_ed_restart_unreadable 1 "reading --restart-in .*CMakeLists.txt with .*bagnold-lmp failed \\(exit status 1\\). see .*screen.txt"
                    chute --engine ed --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e8 --preset quick)
 endif()
 bagnold_cli_test(chute_tc_not_ed 2 "--tc, --checkpoint, --checkpoint-every and --resume are options of --engine ed, not of --engine lammps"
