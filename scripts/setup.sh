@@ -3,16 +3,21 @@
 # Idempotent; meant for a fresh Debian bookworm machine, run as root.
 #   scripts/setup.sh            install packages + build (Release) into build/
 #   scripts/setup.sh --deps     install packages only
+#   scripts/setup.sh --lammps-from-source
+#                               also build LAMMPS with PLUGIN from Debian's source
+#                               (scripts/build-lammps.sh; cached, ~7 min once)
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BAGNOLD_BUILD_DIR:-$here/build}"
 deps_only=0
+lammps_from_source=0
 for arg in "$@"; do
   case "$arg" in
     --deps) deps_only=1 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
-    *) echo "setup.sh: unknown argument '$arg' (valid: --deps, --help)" >&2; exit 2 ;;
+    --lammps-from-source) lammps_from_source=1 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$arg' (valid: --deps, --lammps-from-source, --help)" >&2; exit 2 ;;
   esac
 done
 
@@ -48,6 +53,7 @@ fi
 # come from Debian's source package of the installed version; see cmake/FetchLammpsSource.sh.
 bash "$here/cmake/fetch_lammps_source.sh" "${BAGNOLD_LAMMPS_SRC_CACHE:-$here/.cache/lammps-src}"
 
+((lammps_from_source)) && "$here/scripts/build-lammps.sh" >/dev/null
 ((deps_only)) && exit 0
 
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release

@@ -61,6 +61,7 @@ struct ChuteOptions {
   double checkpoint_every = 0;
   std::string checkpoint, resume;
   std::string lmp;     // bagnold-lmp (or bagnold-liggghts) path
+  std::string plugin;  // bagnold_plugin.so, for an --lmp with the PLUGIN package
   std::string deck;    // chute deck
   std::string workdir;
   // dt = t_c/50: docs/accuracy.md "DE: time step" (bulk values of a steady chute unchanged from t_c/10 to
@@ -417,6 +418,8 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.t_sample = o.t_sample_given ? o.t_sample : plan.preset.t_sample;
   if (o.engine != "lammps" && o.engine != "liggghts" && o.engine != "ed")
     throw UsageError(fmt::format("--engine {}: expected lammps, liggghts or ed", o.engine));
+  if (o.engine == "ed" && !o.plugin.empty())
+    throw UsageError("--plugin is an option of --engine lammps (an ED chute runs in this process)");
   if (o.engine == "ed") return plan_ed_chute(o, plan);
   if (o.tc != -1 || o.checkpoint_every != 0 || !o.checkpoint.empty() || !o.resume.empty())
     throw UsageError(fmt::format("--tc, --checkpoint, --checkpoint-every and --resume are options of --engine ed, "
@@ -427,6 +430,15 @@ ChutePlan plan_chute(const ChuteOptions& o) {
                               : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
                                             o.deck.empty() ? default_deck(plan.stage) : o.deck, "log.lammps"};
   if (!fs::exists(plan.engine.deck)) throw UsageError(fmt::format("--deck {}: no such file", plan.engine.deck));
+  if (!o.plugin.empty()) {
+    if (plan.liggghts)
+      throw UsageError("--plugin: LIGGGHTS has no plugin loader (bagnold-liggghts has the styles built in)");
+    if (o.lmp.empty())
+      throw UsageError("--plugin needs --lmp: bagnold-lmp has the styles built in; --plugin loads them into another "
+                       "LAMMPS (one built with the PLUGIN package, docs/styles/README.md)");
+    if (!fs::is_regular_file(o.plugin))
+      throw UsageError(fmt::format("--plugin {}: no such file (bagnold_plugin.so of this build)", o.plugin));
+  }
   check_continuation(o, plan);
   // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
   if (!o.out.empty()) check_writable_file("--out", o.out);
@@ -495,6 +507,7 @@ DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std:
     vars.emplace_back("restart_in", fs::absolute(o.restart_in).string());
     vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
   }
+  if (!o.plugin.empty()) vars.emplace_back("plugin", fs::absolute(o.plugin).string());
   if (plan.liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   return vars;
 }
@@ -956,6 +969,8 @@ void register_chute(CLI::App& app, bool check_only) {
   cmd->add_option("--engine", o->engine, "lammps (bagnold-lmp, inputs/lammps/chute.lmp) | liggghts (bagnold-liggghts, inputs/liggghts/chute.liggghts) | ed (event-driven hard spheres, in this process)")
       ->capture_default_str();
   cmd->add_option("--lmp", o->lmp, "engine executable (default: $BAGNOLD_LMP / $BAGNOLD_LIGGGHTS, the build's, or PATH)");
+  cmd->add_option("--plugin", o->plugin,
+                  "bagnold_plugin.so to load into --lmp, a LAMMPS built with the PLUGIN package (docs/styles/README.md)");
   cmd->add_option("--deck", o->deck, "LAMMPS deck (default: inputs/lammps/chute.lmp)");
   cmd->add_option("--workdir", o->workdir, "run directory (kept; default: a temporary one, removed)");
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");

@@ -149,6 +149,14 @@ if(TARGET bagnold-lmp)
 endif()
 bagnold_cli_test(chute_tc_not_ed 2 "--tc, --checkpoint, --checkpoint-every and --resume are options of --engine ed, not of --engine lammps"
                  chute --tc 0.1 --preset quick)
+bagnold_cli_test(chute_plugin_needs_lmp 2 "--plugin needs --lmp: bagnold-lmp has the styles built in"
+                 chute --plugin ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_plugin_missing 2 "--plugin /nonexistent/bagnold_plugin.so: no such file"
+                 chute --lmp /bin/true --plugin /nonexistent/bagnold_plugin.so --preset quick)
+bagnold_cli_test(chute_plugin_ed 2 "--plugin is an option of --engine lammps"
+                 chute --engine ed --plugin /nonexistent/bagnold_plugin.so --preset quick)
+bagnold_cli_test(chute_plugin_liggghts 2 "--plugin: LIGGGHTS has no plugin loader"
+                 chute --engine liggghts --lmp /bin/true --plugin /nonexistent/bagnold_plugin.so --preset quick)
 bagnold_cli_test(chute_ed_np 2 "--np 2: the ED chute is serial \\(valid: 1\\)"
                  chute --engine ed --np 2 --preset quick)
 bagnold_cli_test(chute_ed_restart_out 2 "--restart-out: an ED chute keeps its state with --checkpoint"

@@ -28,23 +28,34 @@ add_test(NAME ChuteCommand.BadArgumentsAreUsageErrors
          COMMAND lammps_chute_tests --gtest_filter=ChuteCommand.BadArgumentsAreUsageErrors)
 set_tests_properties(ChuteCommand.BadArgumentsAreUsageErrors PROPERTIES LABELS "lammps" TIMEOUT 120)
 
-# The loadable plugin, loaded by a stand-in for LAMMPS' `plugin load` (Debian's
-# LAMMPS has no PLUGIN package) and compared with bagnold-lmp (test_plugin.cpp).
+# The loadable plugin in a real LAMMPS: `lmp` built from Debian's source of the
+# installed version with PLUGIN (scripts/build-lammps.sh), against bagnold-lmp
+# (test_plugin.cpp). The tests find that lmp themselves ($BAGNOLD_PLUGIN_LMP or
+# build-lammps.sh --print) and skip where it is not built; .ci/run builds it and
+# sets BAGNOLD_REQUIRE_PLUGIN_LMP=1 so that they run. Labels lammps and plugin
+# (add_test per case for the two-label list, see above).
 if(TARGET bagnold_plugin)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  find_package(LAMMPS REQUIRED CONFIG)
-  add_executable(bagnold-plugin-host plugin_host.cpp)
-  target_include_directories(bagnold-plugin-host BEFORE PRIVATE "${BAGNOLD_LAMMPS_SOURCE_DIR}")
-  target_link_libraries(bagnold-plugin-host PRIVATE LAMMPS::lammps MPI::MPI_CXX ${CMAKE_DL_LIBS})
-  target_compile_definitions(bagnold-plugin-host PRIVATE LAMMPS_SMALLBIG)
-  bagnold_add_gtest(lammps_plugin_tests
-    SOURCES lmp_runner.cpp test_plugin.cpp
-    LABELS lammps
-    TIMEOUT 300)
+  add_executable(lammps_plugin_tests lmp_runner.cpp test_plugin.cpp)
+  target_link_libraries(lammps_plugin_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(lammps_plugin_tests PRIVATE
     BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
-    BAGNOLD_PLUGIN_HOST="$<TARGET_FILE:bagnold-plugin-host>" BAGNOLD_PLUGIN_SO="$<TARGET_FILE:bagnold_plugin>")
-  add_dependencies(lammps_plugin_tests bagnold-lmp bagnold-plugin-host bagnold_plugin)
+    BAGNOLD_INPUTS="${PROJECT_SOURCE_DIR}/inputs" BAGNOLD_PLUGIN_SO="$<TARGET_FILE:bagnold_plugin>"
+    BAGNOLD_BUILD_LAMMPS_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/build-lammps.sh")
+  bagnold_warnings(lammps_plugin_tests)
+  add_dependencies(lammps_plugin_tests bagnold-lmp bagnold_plugin)
+  foreach(case PluginChute/SummaryEqualsBagnoldLmpBitForBit PluginStatic/ReloadedPluginGivesTheBuiltInResults
+               PluginLmp.ShearHistoryAcrossRestart PluginLmp.WithoutThePluginTheStylesAreUnknown
+               PluginLmp.ABadPluginPathIsReported)
+    string(REGEX REPLACE "[/.].*" "" _suite "${case}")
+    string(REGEX REPLACE "^[^/.]*[/.]" "" _name "${case}")
+    if(case MATCHES "/")
+      set(_filter "*/${_suite}.${_name}/*")
+    else()
+      set(_filter "${_suite}.${_name}")
+    endif()
+    add_test(NAME Plugin.${_suite}.${_name} COMMAND lammps_plugin_tests --gtest_filter=${_filter})
+    set_tests_properties(Plugin.${_suite}.${_name} PROPERTIES LABELS "lammps;plugin" TIMEOUT 900 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endforeach()
 endif()
 
 # DE extremes (docs/accuracy.md "DE: the extremes"): the two-sphere
