@@ -14,6 +14,7 @@ add_library(bagnold_apps STATIC
   src/cmd_report.cpp
   src/cmd_campaign.cpp
   src/campaign.cpp
+  src/campaign_estimate.cpp
   src/preset.cpp
   src/slurm.cpp
   src/process.cpp

@@ -2,6 +2,7 @@
 // up to --jobs at once, each locked, checkpointed (ED) and recorded.
 #include "campaign.hpp"
 
+#include "campaign_estimate.hpp"
 #include "chute_deck.hpp"
 
 #include <sys/file.h>
@@ -211,36 +212,47 @@ struct Running {
   int lock_fd = -1;
 };
 
-// The runs of todo that must run now; the complete ones go to `skipped`.
-// A stage is re-run when the stage below it is (its restart will change).
-std::vector<const RunSpec*> runs_to_do(const std::vector<const RunSpec*>& todo, const Preset& preset,
-                                       const CampaignOptions& o, std::vector<RunOutcome>& skipped) {
-  std::vector<const RunSpec*> pending;
+// What a campaign does with each run of todo, in todo's order. A stage is
+// run again when the stage below it is (its restart will change).
+std::vector<RunPlan> plan_of(const std::vector<const RunSpec*>& todo, const Preset& preset, const std::string& out_dir) {
+  std::vector<RunPlan> plans;
   std::set<std::string> rerun;
   auto has_pending_stage_above = [&](const RunSpec& s) {
     for (const auto& up : preset.runs)
-      if (up.after == s.id && !run_is_complete((fs::path(o.out_dir) / (up.id + ".h5")).string())) return true;
+      if (up.after == s.id && !run_is_complete((fs::path(out_dir) / (up.id + ".h5")).string())) return true;
     return false;
   };
   for (const auto* s : todo) {
-    const auto path = (fs::path(o.out_dir) / (s->id + ".h5")).string();
+    const auto path = (fs::path(out_dir) / (s->id + ".h5")).string();
     const bool complete = run_is_complete(path);
-    std::string why;
-    if (complete && recorded_args(*s, o.out_dir) == "other") why = "result was made with other parameters (the preset changed)";
-    else if (complete && chute_deck_changed(path, *s)) why = "result is from another version of the chute deck";
-    else if (complete && !s->after.empty() && rerun.count(s->after)) why = "the stage it continues is run again";
-    else if (complete && stage_is_stale(path, *s, o.out_dir)) why = "the stage it continues has changed since";
-    else if (complete && s->kind == "chute" && !fs::exists(restart_of(*s, o.out_dir)) && has_pending_stage_above(*s))
-      why = "a stage above it needs its final state (restart), which is missing";
-    if (complete && why.empty()) {
-      skipped.push_back({s->id, analysis::ResultFile::read(path).status(), "", 0, true});
-      continue;
+    RunPlan p{s, false, schema::Status::failed, "", !complete && fs::exists(path)};
+    if (complete && recorded_args(*s, out_dir) == "other") p.why = "result was made with other parameters (the preset changed)";
+    else if (complete && chute_deck_changed(path, *s)) p.why = "result is from another version of the chute deck";
+    else if (complete && !s->after.empty() && rerun.count(s->after)) p.why = "the stage it continues is run again";
+    else if (complete && stage_is_stale(path, *s, out_dir)) p.why = "the stage it continues has changed since";
+    else if (complete && s->kind == "chute" && !fs::exists(restart_of(*s, out_dir)) && has_pending_stage_above(*s))
+      p.why = "a stage above it needs its final state (restart), which is missing";
+    if (complete && p.why.empty()) {
+      p.skip = true;
+      p.status = analysis::ResultFile::read(path).status();
+    } else {
+      rerun.insert(s->id);
     }
-    if (complete && !o.quiet) fmt::print(stderr, "{:>24}: {}: run again\n", s->id, why);
-    rerun.insert(s->id);
-    pending.push_back(s);
+    plans.push_back(p);
   }
-  return pending;
+  return plans;
+}
+
+// The preset's runs, or those `only` names.
+std::vector<const RunSpec*> selected(const Preset& preset, const std::vector<std::string>& only_ids) {
+  const std::set<std::string> only(only_ids.begin(), only_ids.end());
+  for (const auto& id : only)
+    if (std::none_of(preset.runs.begin(), preset.runs.end(), [&](const RunSpec& s) { return s.id == id; }))
+      throw UsageError("--run = '" + id + "' is not a run of preset " + preset.name + " (see --list)");
+  std::vector<const RunSpec*> todo;
+  for (const auto& s : preset.runs)
+    if (only.empty() || only.count(s.id)) todo.push_back(&s);
+  return todo;
 }
 
 // work/<id>.lock, locked (flock) for as long as the run or anything it started
@@ -373,16 +385,28 @@ class LocalRunner {
   std::vector<RunOutcome> run() {
     const StopOnSignal stop_on_signal;
     prepare_folder();
-    const auto todo = selected();
+    const auto todo = selected(preset_, o_.only);
     remove_stale_temporaries(o_.out_dir, todo);
-    pending_ = runs_to_do(todo, preset_, o_, outcomes_);
-    order_longest_first();
+    const auto plans = plan_of(todo, preset_, o_.out_dir);
+    for (const auto& p : plans) {
+      const RunCost c = estimate_run_cost(*p.spec);
+      estimate_[p.spec->id] = {c.single_rank_seconds, c.seconds_on_np};
+      if (p.skip)
+        outcomes_.push_back({p.spec->id, p.status, "", 0, true});
+      else
+        pending_.push_back(p.spec);
+    }
+    order_longest_first(preset_, pending_);
     total_ = todo.size();
-    if (!o_.quiet && !outcomes_.empty())
-      fmt::print(stderr, "campaign {}: {} of {} runs already complete, skipped\n", preset_.name, outcomes_.size(),
-                 total_);
-    for (const auto& r : outcomes_)
-      if (r.status == schema::Status::failed) failed_.insert(r.id);
+    const CampaignEstimate e = estimate_campaign(preset_, pending_, total_, jobs_);
+    cpu_to_run_ = e.cpu_seconds;
+    if (!o_.quiet) {
+      // The first line: what is to run and how long it should take.
+      fmt::print(stderr, "{} '{}' into {}: {}, {} MPI rank{} per chute\n", o_.label, preset_.name, o_.out_dir,
+                 estimate_words(e), o_.np, o_.np == 1 ? "" : "s");
+      for (const auto& p : plans)
+        if (!p.why.empty()) fmt::print(stderr, "{:>24}: {}: run again\n", p.spec->id, p.why);
+    }
     while (!pending_.empty() || !running_.empty()) {
       fail_stages_above_failures();
       start_ready();
@@ -403,38 +427,53 @@ class LocalRunner {
     fs::copy_file(preset_.path, fs::path(o_.out_dir) / "preset.toml", fs::copy_options::overwrite_existing);
   }
 
-  // The preset's runs, or those --run names.
-  std::vector<const RunSpec*> selected() const {
-    const std::set<std::string> only(o_.only.begin(), o_.only.end());
-    for (const auto& id : only)
-      if (std::none_of(preset_.runs.begin(), preset_.runs.end(), [&](const RunSpec& s) { return s.id == id; }))
-        throw UsageError("--run = '" + id + "' is not a run of preset " + preset_.name + " (see --list)");
-    std::vector<const RunSpec*> todo;
-    for (const auto& s : preset_.runs)
-      if (only.empty() || only.count(s.id)) todo.push_back(&s);
-    return todo;
+  // measured / estimated wall time of the runs that ran to a result here (a
+  // failure ends early, a run held elsewhere took no time here); 1 before any.
+  double measured_over_estimated() const {
+    double measured = 0, estimated = 0;
+    for (const auto& r : outcomes_)
+      if (!r.skipped && r.seconds > 0 && r.status != schema::Status::failed && r.status != kRunningElsewhere) {
+        measured += r.seconds;
+        estimated += estimate_.at(r.id).wall_seconds;
+      }
+    return measured > 0 && estimated > 0 ? measured / estimated : 1.0;
   }
 
-  // Longest remaining work first (list scheduling): a chain of stages runs one
-  // stage at a time, so its head is ranked by the estimated cost of the whole
-  // chain above it; single runs by their own cost. Started in this order, the
-  // campaign ends soonest, with no core idle beside one long last run.
-  void order_longest_first() {
-    std::map<std::string, double> chain;  // estimated seconds of a run and every stage that continues it
-    for (auto it = preset_.runs.rbegin(); it != preset_.runs.rend(); ++it) {
-      chain[it->id] += estimate_run_cost(*it).single_rank_seconds;
-      if (!it->after.empty()) chain[it->after] = std::max(chain[it->after], chain[it->id]);
+  // Wall time left: the running runs' rest and the pending runs, each
+  // estimate scaled by measured_over_estimated, in the runner's schedule. A
+  // stage above a failure will not run and costs nothing.
+  double seconds_left() const {
+    const double ratio = measured_over_estimated();
+    const auto now = std::chrono::steady_clock::now();
+    std::vector<PlannedRun> plan;
+    for (const auto& [pid, r] : running_) {
+      const double elapsed = std::chrono::duration<double>(now - r.start).count();
+      plan.push_back({r.spec->id, "", std::max(0.0, estimate_.at(r.spec->id).wall_seconds * ratio - elapsed)});
     }
-    std::stable_sort(pending_.begin(), pending_.end(),
-                     [&](const RunSpec* a, const RunSpec* b) { return chain[a->id] > chain[b->id]; });
+    std::set<std::string> doomed = failed_;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto* s : pending_)
+        if (!s->after.empty() && doomed.count(s->after) && doomed.insert(s->id).second) grew = true;
+    }
+    for (const auto* s : pending_)
+      if (!doomed.count(s->id)) plan.push_back({s->id, s->after, estimate_.at(s->id).wall_seconds * ratio});
+    return simulate_wall_seconds(plan, jobs_);
   }
 
+  // One line per run ended: k of n runs, the estimated CPU time of the runs
+  // ended here of the time to run, the wall time left.
   void finish(RunOutcome out) {
     if (out.status == schema::Status::failed) failed_.insert(out.id);
     outcomes_.push_back(out);
-    if (!o_.quiet)
-      fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s)\n", outcomes_.size(), total_, out.id,
-                 schema::to_string(out.status), out.reason.empty() ? "" : ": " + out.reason, out.seconds);
+    cpu_done_ += estimate_.at(out.id).cpu_seconds;
+    if (o_.quiet) return;
+    const double left = seconds_left();
+    fmt::print(stderr, "[{}/{}] {}: {} ({:.0f} s; {} of {} done, {}){}\n", outcomes_.size(), total_, out.id,
+               schema::to_string(out.status), out.seconds, cpu_words(cpu_done_), cpu_words(cpu_to_run_),
+               pending_.empty() && running_.empty() ? std::string("nothing left")
+                                                    : "about " + duration_words(left) + " left",
+               out.reason.empty() ? "" : ": " + out.reason);
   }
 
   void fail(const RunSpec& s, const std::string& reason) {
@@ -530,9 +569,18 @@ class LocalRunner {
   std::map<pid_t, Running> running_;
   std::set<std::string> failed_;  // this invocation's failures: the stages above them cannot start
   std::size_t total_ = 0;
+  struct Estimate {
+    double cpu_seconds, wall_seconds;  // estimate_run_cost: one core; on the run's ranks
+  };
+  std::map<std::string, Estimate> estimate_;
+  double cpu_to_run_ = 0, cpu_done_ = 0;  // estimated CPU seconds: of the runs to run; of those ended here
 };
 
 }  // namespace
+
+std::vector<RunPlan> plan_campaign(const Preset& preset, const CampaignOptions& o) {
+  return plan_of(selected(preset, o.only), preset, o.out_dir);
+}
 
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& o) {
   return LocalRunner(preset, o).run();

@@ -18,6 +18,8 @@ struct CampaignOptions {
   int jobs = 1;
   std::vector<std::string> only;  // run just these ids (and nothing else)
   bool quiet = false;             // no progress lines on stderr
+  std::string label = "campaign";  // the command, first word of the first progress line
+  int np = 1;                      // MPI ranks per chute (named in the first line)
 };
 
 // The outcome of a run another process holds (its work/<id>.lock): not
@@ -47,6 +49,18 @@ struct RunOutcome {
 // `failed`) unless it is stale: a chute from another version of its deck, or a
 // stage whose lower stage has changed since (its restart's fingerprint).
 std::vector<RunOutcome> run_campaign(const Preset& preset, const CampaignOptions& options);
+
+// What a campaign into options.out_dir does with a run of the preset (or of
+// options.only), read from the folder without changing it.
+struct RunPlan {
+  const RunSpec* spec = nullptr;
+  bool skip = false;  // its result is complete and current: not run again
+  schema::Status status = schema::Status::failed;  // skip: the result's status
+  std::string why;    // a complete result that is run again: why; else empty
+  bool failed_before = false;  // its result file records a failure: run again
+};
+// In the preset's order; throws UsageError for an options.only that names no run.
+std::vector<RunPlan> plan_campaign(const Preset& preset, const CampaignOptions& options);
 
 // True if path holds a readable result file whose status is final (not `failed`).
 bool run_is_complete(const std::string& result_path);

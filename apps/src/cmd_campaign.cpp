@@ -12,6 +12,7 @@
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "campaign.hpp"
+#include "campaign_estimate.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
@@ -69,8 +70,24 @@ int run(const CampaignCliOptions& o, bool validate) {
   const Preset preset = load_preset(o.preset, o.np);
   const std::string out = o.out.empty() ? "results/" + (validate ? std::string("validate") : preset.name) : o.out;
   if (o.list) {
-    for (const auto& s : preset.runs)
-      fmt::print("{:<44} {:<6} ranks={}\n", s.id, s.kind, s.ranks);
+    // One line per run (stdout): id, kind, ranks, estimated CPU time on one
+    // core, what a campaign into `out` would do with it; then (stderr) the
+    // estimate of the whole campaign, as its first line would give it.
+    CampaignOptions co;
+    co.out_dir = out;
+    co.only = o.only;
+    std::vector<const RunSpec*> to_run;
+    const auto plans = plan_campaign(preset, co);
+    for (const auto& p : plans) {
+      const auto& s = *p.spec;
+      const char* state = p.skip ? "complete" : !p.why.empty() ? "stale" : p.failed_before ? "failed" : "pending";
+      fmt::print("{:<44} {:<6} ranks={:<3} {:>13}  {}\n", s.id, s.kind, s.ranks,
+                 cpu_words(estimate_run_cost(s).single_rank_seconds), state);
+      if (!p.skip) to_run.push_back(p.spec);
+    }
+    const int jobs = o.jobs == 0 ? default_jobs() : o.jobs;
+    fmt::print(stderr, "{} '{}' into {}: {}\n", validate ? "validate" : "campaign", preset.name, out,
+               estimate_words(estimate_campaign(preset, to_run, plans.size(), jobs)));
     return 0;
   }
   if (!o.emit.empty()) {
@@ -94,8 +111,8 @@ int run(const CampaignCliOptions& o, bool validate) {
   co.out_dir = out;
   co.jobs = o.jobs == 0 ? default_jobs() : o.jobs;
   co.only = o.only;
-  fmt::print(stderr, "{} '{}': {} runs into {} ({} at a time, {} MPI ranks per chute)\n",
-             validate ? "validate" : "campaign", preset.name, preset.runs.size(), out, co.jobs, o.np);
+  co.label = validate ? "validate" : "campaign";
+  co.np = o.np;
   const auto outcomes = run_campaign(preset, co);
   const int status = summarize(outcomes);
   if (validate || o.report) print_report(out);

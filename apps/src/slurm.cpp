@@ -60,12 +60,6 @@ constexpr double kContinuationTau = 14;  // --kn-start: ramp 4 tau + 10 tau afte
 
 double speedup(int ranks) { return ranks / (1 + kSerialFraction * (ranks - 1)); }
 
-std::string duration_words(double seconds) {
-  if (seconds < 120) return fmt::format("{:.0f} s", seconds);
-  if (seconds < 7200) return fmt::format("{:.1f} min", seconds / 60);
-  return fmt::format("{:.1f} h", seconds / 3600);
-}
-
 // 7.89e6, not 7.89e+06.
 std::string sci(double v) {
   std::string t = fmt::format("{:.3g}", v);
@@ -93,6 +87,12 @@ ChuteLengths chute_lengths(const RunSpec& spec) {
 }
 }  // namespace
 
+std::string duration_words(double seconds) {
+  if (seconds < 120) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200) return fmt::format("{:.1f} min", seconds / 60);
+  return fmt::format("{:.1f} h", seconds / 3600);
+}
+
 RunCost estimate_run_cost(const RunSpec& spec) {
   RunCost c;
   const int np = std::max(1, spec.ranks);
@@ -104,7 +104,7 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     c.work = n * (eq + av);
     c.single_rank_seconds = n * eq / kEdEquilibrationRate + n * av / averaging;
     c.ranks = 1;  // the ED engine is serial
-    c.seconds = c.single_rank_seconds;
+    c.seconds = c.seconds_on_np = c.single_rank_seconds;
     c.basis = fmt::format("{} collisions (N = {:g}, {:g} + {:g} per particle; {:.2g}e6/s equilibrating, "
                           "{:.2g}e6/s averaging): ~{} on 1 rank",
                           sci(c.work), n, eq, av, kEdEquilibrationRate / 1e6, averaging / 1e6, duration_words(c.seconds));
@@ -122,7 +122,7 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     c.work = geom.particles * (t_equil + t_sample + (stage ? 0.0 : 6.0));
     c.single_rank_seconds = c.work * per;
     c.ranks = 1;
-    c.seconds = c.single_rank_seconds;
+    c.seconds = c.seconds_on_np = c.single_rank_seconds;
     c.basis = fmt::format("{:g} spheres x {:g} tau of flow at {:.2g} s per sphere and tau (event-driven, theta = {:g}): "
                           "~{} on 1 rank",
                           geom.particles, t_equil + t_sample, per, theta, duration_words(c.seconds));
@@ -142,6 +142,7 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     while (c.single_rank_seconds / speedup(c.ranks) > kLongRunSeconds && c.ranks < kMaxRankFactor * np)
       c.ranks = std::min(2 * c.ranks, kMaxRankFactor * np);
     c.seconds = c.single_rank_seconds / speedup(c.ranks);
+    c.seconds_on_np = c.single_rank_seconds / speedup(np);
     c.basis = fmt::format("{} steps ({:g} + {:g} + {:g} tau at dt = t_c/{:g}, t_c = {} tau) x {:g} particles "
                           "= {} particle-steps at {:.2g}e6/s per rank{}: ~{} on 1 rank",
                           sci(steps), lead, t_equil, t_sample, dt_fraction, sci(t_c), geom.particles, sci(c.work),

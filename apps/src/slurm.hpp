@@ -23,10 +23,13 @@ struct RunCost {
   double single_rank_seconds = 0;  // estimate on one rank
   int ranks = 1;                   // ranks the job asks for
   double seconds = 0;              // estimate on `ranks`
+  double seconds_on_np = 0;        // estimate on spec.ranks, as a local campaign runs it
   int time_limit_minutes = 10;     // seconds x margin, whole minutes
   std::string basis;               // the estimate in words, for the job script
 };
 RunCost estimate_run_cost(const RunSpec& spec);
+// "12 s", "4.5 min", "3.2 h".
+std::string duration_words(double seconds);
 // Slurm's --time of a limit in minutes: HH:MM:00, or D-HH:MM:00 from a day on.
 std::string slurm_time(int minutes);
 

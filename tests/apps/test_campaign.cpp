@@ -14,6 +14,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "campaign.hpp"
+#include "campaign_estimate.hpp"
 #include "chute_deck.hpp"
 
 namespace fs = std::filesystem;
@@ -192,4 +193,76 @@ TEST(Preset, SeedListGivesOneRunPerSeed) {
     EXPECT_NE(std::string(e.what()).find("ed.seed"), std::string::npos) << e.what();
   }
   fs::remove_all(d);
+}
+
+// The wall-time estimate: list scheduling as the local runner starts runs
+// (campaign_estimate.hpp), against makespans worked out by hand.
+namespace {
+double wall(std::vector<apps::PlannedRun> runs, int jobs) { return apps::simulate_wall_seconds(runs, jobs); }
+}  // namespace
+
+TEST(WallEstimate, IndependentRunsAndALadder) {
+  // Three independent runs of 1 and a two-stage ladder a -> b of 2 + 2, in the
+  // runner's order (the ladder's head first: its chain is 4).
+  const std::vector<apps::PlannedRun> runs = {{"a", "", 2}, {"b", "a", 2}, {"i1", "", 1}, {"i2", "", 1}, {"i3", "", 1}};
+  // One worker: one after another, the sum 2 + 2 + 1 + 1 + 1.
+  EXPECT_DOUBLE_EQ(wall(runs, 1), 7);
+  // Two: a on one worker (0-2), i1, i2 on the other (0-1, 1-2), then b and i3
+  // start at 2: b ends at 4, the ladder's length, the bound max(chain, ceil(7/2)).
+  EXPECT_DOUBLE_EQ(wall(runs, 2), 4);
+  // As many workers as runs: b still waits for a, so the ladder's length.
+  EXPECT_DOUBLE_EQ(wall(runs, 5), 4);
+  // Three workers: still 4 (the ladder), the rest fits beside it.
+  EXPECT_DOUBLE_EQ(wall(runs, 3), 4);
+}
+
+TEST(WallEstimate, OrderMattersAsInTheRunner) {
+  // Shortest first on two workers: i1, i2 (0-1), i3 and a (1-2, 1-3), b (3-5):
+  // the runner's greedy start in this order gives 5, not the 4 of longest first.
+  const std::vector<apps::PlannedRun> runs = {{"i1", "", 1}, {"i2", "", 1}, {"i3", "", 1}, {"a", "", 2}, {"b", "a", 2}};
+  EXPECT_DOUBLE_EQ(wall(runs, 2), 5);
+  // A stage whose lower stage is not in the schedule (complete) starts at once.
+  EXPECT_DOUBLE_EQ(wall({{"b", "a", 2}, {"i1", "", 1}}, 2), 2);
+  EXPECT_DOUBLE_EQ(wall({}, 2), 0);
+}
+
+TEST(WallEstimate, CampaignEstimateRanksLaddersFirstAndSumsCpu) {
+  // A ladder of two quick-geometry chutes and two ED runs: the CPU time is the
+  // sum of the cost model's single-rank estimates; on 2 jobs the wall time is
+  // the ladder's length (it is longer than both ED runs together).
+  apps::Preset p;
+  p.name = "synthetic";
+  p.runs = {ed_run("500", "2000", "2000"), ed_run("500", "2000", "2000"), chute_run({"--preset", "quick"}, 1),
+            chute_run({"--preset", "quick"}, 1, "chute")};
+  p.runs[0].id = "ed1";
+  p.runs[1].id = "ed2";
+  p.runs[3].id = "stage";
+  std::vector<const apps::RunSpec*> all;
+  double cpu = 0;
+  for (const auto& s : p.runs) {
+    all.push_back(&s);
+    cpu += apps::estimate_run_cost(s).single_rank_seconds;
+  }
+  const double ed = apps::estimate_run_cost(p.runs[0]).seconds;
+  const double ladder = apps::estimate_run_cost(p.runs[2]).seconds + apps::estimate_run_cost(p.runs[3]).seconds;
+  ASSERT_GT(ladder, 2 * ed);
+  const auto e2 = apps::estimate_campaign(p, all, 4, 2);
+  EXPECT_NEAR(e2.cpu_seconds, cpu, 1e-9 * cpu);
+  EXPECT_NEAR(e2.wall_seconds, ladder, 1e-9 * ladder);
+  EXPECT_EQ(e2.complete, 0u);
+  // One job: everything in turn.
+  EXPECT_NEAR(apps::estimate_campaign(p, all, 4, 1).wall_seconds, cpu, 1e-9 * cpu);
+  // The first stage complete: the stage starts at once, beside the ED runs.
+  const auto rest = apps::estimate_campaign(p, {&p.runs[0], &p.runs[1], &p.runs[3]}, 4, 2);
+  EXPECT_EQ(rest.complete, 1u);
+  EXPECT_NEAR(rest.wall_seconds, std::max(apps::estimate_run_cost(p.runs[3]).seconds, 2 * ed), 1e-9 * ladder);
+  EXPECT_EQ(apps::estimate_words(e2).rfind("4 runs (0 complete, skipped), about ", 0), 0u) << apps::estimate_words(e2);
+}
+
+TEST(WallEstimate, ReadableUnits) {
+  EXPECT_EQ(apps::cpu_words(45), "45 core-s");
+  EXPECT_EQ(apps::cpu_words(720), "12 core-min");
+  EXPECT_EQ(apps::cpu_words(1.2 * 3600), "1.2 core-h");
+  EXPECT_EQ(apps::cpu_words(38 * 3600), "38 core-h");
+  EXPECT_EQ(apps::duration_words(38.4 * 60), "38.4 min");
 }

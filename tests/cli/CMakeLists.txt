@@ -95,6 +95,9 @@ add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_test(NAME cli.campaign_signal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_signal_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.campaign_kill_and_resume PROPERTIES LABELS ed TIMEOUT 300)
 set_tests_properties(cli.campaign_signal PROPERTIES LABELS ed TIMEOUT 900)
+# --list's cost column and the campaign's estimate and progress lines (two ED runs of ~1 s).
+add_test(NAME cli.campaign_estimate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_estimate_test.sh $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.campaign_estimate PROPERTIES LABELS "unit;ed" TIMEOUT 120)
 # A resumed ED run keeps its checkpoint schedule.
 add_test(NAME cli.ed_resume_keeps_schedule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ed_resume_schedule_test.sh $<TARGET_FILE:bagnold>)
 set_tests_properties(cli.ed_resume_keeps_schedule PROPERTIES LABELS ed TIMEOUT 300)

@@ -58,7 +58,7 @@ expect_refused "holds a chute of geometry 'quick', not --preset narrow" --preset
 expect_refused "holds a chute at k_n = 200000, not --kn-from 1e+06" --preset quick --theta 24 --kn-from 1e6
 
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 2 >"$work/again.log" 2>&1 || fail "re-run failed" "$work/again.log"
-grep -q "2 of 2 runs already complete, skipped" "$work/again.log" || fail "complete ladder not skipped" "$work/again.log"
+grep -q "2 runs (2 complete, skipped)" "$work/again.log" || fail "complete ladder not skipped" "$work/again.log"
 
 # The stage as if it had continued another state of the run below.
 /usr/bin/python3 - "$out/$high.h5" <<'PY'

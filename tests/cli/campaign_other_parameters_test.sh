@@ -43,5 +43,5 @@ grep -q "$id: result was made with other parameters (the preset changed): run ag
   || { echo "result of other parameters skipped"; cat "$work/third.log"; exit 1; }
 [[ "$(seed_of "$out/$id.h5")" == 5 ]] || { echo "result is not of seed 5"; exit 1; }
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/fourth.log" 2>&1
-grep -q "1 of 1 runs already complete, skipped" "$work/fourth.log" || { echo "same parameters not skipped"; cat "$work/fourth.log"; exit 1; }
+grep -q "1 run (1 complete, skipped)" "$work/fourth.log" || { echo "same parameters not skipped"; cat "$work/fourth.log"; exit 1; }
 echo "ok"

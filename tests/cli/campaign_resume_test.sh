@@ -32,7 +32,7 @@ wait "$leader" 2>/dev/null || true
 before=$(stat -c %Y.%s "$out/ed_phi0.300_n256.h5" 2>/dev/null)
 [[ ! -f "$out/ed_phi0.400_n256.h5" ]] || { echo "third run finished before the kill: test is not testing"; exit 1; }
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/second.log" 2>&1
-grep -q "1 of 3 runs already complete, skipped" "$work/second.log" || { echo "no skip"; cat "$work/second.log"; exit 1; }
+grep -q "3 runs (1 complete, skipped)" "$work/second.log" || { echo "no skip"; cat "$work/second.log"; exit 1; }
 grep -q "ed_phi0.350_n256: started from its checkpoint" "$work/second.log" || { echo "interrupted run did not resume"; cat "$work/second.log"; exit 1; }
 after=$(stat -c %Y.%s "$out/ed_phi0.300_n256.h5")
 [[ "$before" == "$after" ]] || { echo "complete run was rewritten"; exit 1; }
@@ -42,5 +42,5 @@ n_complete=$(grep -c ',ed,ed,complete,' "$out/summary.csv")
 ls "$out" | grep -q 'tmp-' && { echo "stale temporary file left"; ls "$out"; exit 1; }
 # A third invocation does nothing.
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/third.log" 2>&1
-grep -q "3 of 3 runs already complete, skipped" "$work/third.log" || { echo "third invocation ran something"; cat "$work/third.log"; exit 1; }
+grep -q "3 runs (3 complete, skipped)" "$work/third.log" || { echo "third invocation ran something"; cat "$work/third.log"; exit 1; }
 echo "campaign resumed without loss"

@@ -62,5 +62,5 @@ grep -q "not started ed_phi0.300_n256: being run by another process" "$work/c.lo
 [[ -f "$out/ed_phi0.350_n256.h5" && ! -f "$out/ed_phi0.300_n256.h5" ]] || { echo "C: wrong runs ran"; ls "$out"; exit 1; }
 pkill -P "$holder" 2>/dev/null || true; wait "$holder" 2>/dev/null || true
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 2 >"$work/c2.log" 2>&1 || { cat "$work/c2.log"; exit 1; }
-grep -q "1 of 2 runs already complete, skipped" "$work/c2.log" || { echo "C: re-run"; cat "$work/c2.log"; exit 1; }
+grep -q "2 runs (1 complete, skipped)" "$work/c2.log" || { echo "C: re-run"; cat "$work/c2.log"; exit 1; }
 echo "campaign stops its runs and never starts one twice"

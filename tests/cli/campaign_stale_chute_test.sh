@@ -21,7 +21,7 @@ id=chute_lammps_theta24_kn2e5
 "$bagnold" chute --theta 24 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 15 --out "$out/$id.h5" \
   --format json >"$work/chute.json" 2>"$work/chute.err" || { cat "$work/chute.err"; exit 1; }
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 >"$work/same.log" 2>&1
-grep -q "1 of 1 runs already complete, skipped" "$work/same.log" || { echo "current-deck result not skipped"; cat "$work/same.log"; exit 1; }
+grep -q "1 run (1 complete, skipped)" "$work/same.log" || { echo "current-deck result not skipped"; cat "$work/same.log"; exit 1; }
 # The same result as if written by another deck version.
 /usr/bin/python3 - "$out/$id.h5" <<'PY'
 import sys, h5py

@@ -85,7 +85,7 @@ case "$engine_dir" in */bagnold-chute-*) rm -rf "$engine_dir" ;; esac
 [[ ! -e "$out/$id.h5" ]] || { echo "B: a killed campaign chute left its result file"; exit 1; }
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --run "$id" --jobs 1 >"$work/b-second.log" 2>&1 ||
   { echo "B: campaign re-run failed"; cat "$work/b-second.log"; exit 1; }
-grep -q "already complete" "$work/b-second.log" && { echo "B: the killed run was taken as complete"; cat "$work/b-second.log"; exit 1; }
+grep -Eq "\([1-9][0-9]* complete, skipped\)" "$work/b-second.log" && { echo "B: the killed run was taken as complete"; cat "$work/b-second.log"; exit 1; }
 grep -q "$id: started" "$work/b-second.log" || { echo "B: the killed run was not started again"; cat "$work/b-second.log"; exit 1; }
 [[ -f "$out/$id.h5" ]] || { echo "B: no result after the re-run"; cat "$work/b-second.log"; exit 1; }
 mkdir -p "$work/b-report" && cp "$out/$id.h5" "$work/b-report/"

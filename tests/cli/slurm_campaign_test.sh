@@ -208,10 +208,10 @@ wait_ended "$merge_b2" 300
 grep -q "$long: started from its checkpoint" "$res/logs/$long.slurm.log" \
   || fail "the cancelled run did not resume from its checkpoint: $(cat "$res/logs/$long.slurm.log")"
 log "B: $(grep -h 'started from its checkpoint' "$res/logs/$long.slurm.log" | sed 's/^ *//')"
-grep -q "1 of 1 runs already complete, skipped" "$res/logs/$short.slurm.log" \
+grep -q "1 run (1 complete, skipped)" "$res/logs/$short.slurm.log" \
   || fail "the complete run was not skipped: $(cat "$res/logs/$short.slurm.log")"
 [[ "$(stat -c %Y.%s "$res/$short.h5")" == "$before" ]] || fail "the complete run's result file was rewritten"
-log "B: $short: $(grep -h 'already complete' "$res/logs/$short.slurm.log"), result file untouched"
+log "B: $short: $(grep -ho '1 run (1 complete, skipped)' "$res/logs/$short.slurm.log"), result file untouched"
 grep -q "^$long.h5,ed,ed,complete," "$res/summary.csv" || fail "the resumed run is not complete: $(cat "$res/summary.csv")"
 grep -q "^$chute.h5,chute,lammps,failed," "$res/summary.csv" || fail "the failed chute left the report"
 log "B: merge job $merge_b2: $(tail -n +2 "$res/summary.csv" | cut -d, -f1,4 | tr '\n' ' ')"
