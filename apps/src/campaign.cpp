@@ -469,11 +469,11 @@ class LocalRunner {
     cpu_done_ += estimate_.at(out.id).cpu_seconds;
     if (o_.quiet) return;
     const double left = seconds_left();
-    fmt::print(stderr, "[{}/{}] {}: {} ({:.0f} s; {} of {} done, {}){}\n", outcomes_.size(), total_, out.id,
-               schema::to_string(out.status), out.seconds, cpu_words(cpu_done_), cpu_words(cpu_to_run_),
+    fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s; {} of {} done, {})\n", outcomes_.size(), total_, out.id,
+               schema::to_string(out.status), out.reason.empty() ? "" : ": " + out.reason, out.seconds,
+               cpu_words(cpu_done_), cpu_words(cpu_to_run_),
                pending_.empty() && running_.empty() ? std::string("nothing left")
-                                                    : "about " + duration_words(left) + " left",
-               out.reason.empty() ? "" : ": " + out.reason);
+                                                    : "about " + duration_words(left) + " left");
   }
 
   void fail(const RunSpec& s, const std::string& reason) {
