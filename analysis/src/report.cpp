@@ -381,6 +381,47 @@ std::string agreement_section(const std::vector<Agreement>& agree) {
   return o.str();
 }
 
+// The engine cross-check: LIGGGHTS against LAMMPS from one state, and why
+// runs on their own bases differ.
+std::string engine_section(const Study& s) {
+  const auto rows = engine_rows(s);
+  const bool own = std::any_of(s.chute.begin(), s.chute.end(), [](const ChuteRun& c) { return c.engine == "liggghts"; });
+  if (rows.empty() && !own && s.from_state.empty()) return "";
+  std::ostringstream o;
+  o << "\n## LIGGGHTS against LAMMPS from one state\n\n"
+       "Both engines read the same state, the final spheres of the LAMMPS chute of the same angle and k_n "
+       "(positions, velocities, spins; the same base), each from the same data file with no contact history "
+       "(`bagnold chute --state-in`, inputs/<engine>/chute_from_state.*), and measure the same interval after it "
+       "with the same styles: the LAMMPS run beside the LIGGGHTS one is that twin, not the chute the state came "
+       "from (which kept its contact history and measured an earlier interval). LIGGGHTS - LAMMPS, with the "
+       "combined block error sqrt(e_1^2 + e_2^2):\n\n";
+  if (rows.empty()) {
+    o << "No LIGGGHTS and LAMMPS chute from the same state.\n";
+  } else {
+    const double z = engine_band(rows);
+    o << "| theta | k_n | geometry | from state | status LIGGGHTS / LAMMPS | quantity | LIGGGHTS | LAMMPS | "
+         "difference | / combined error |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+      const ChuteRun &a = *r.liggghts, &b = *r.lammps;
+      const std::string head = "| " + num(a.theta) + " | " + num(a.kn, 3) + " | " + a.preset + " | " +
+                               num(a.time_sampled, 3) + " tau | " + schema::to_string(a.status) + " / " +
+                               schema::to_string(b.status) + " | ";
+      for (const auto& [name, d, x, y] : {std::tuple{"B_yy", r.byy, a.Byy, b.Byy}, std::tuple{"B_xy", r.bxy, a.Bxy, b.Bxy},
+                                          std::tuple{"Z", r.z, a.Z, b.Z}, std::tuple{"phi", r.phi, a.phi, b.phi}})
+        o << head << name << " | " << pm(x) << " | " << pm(y) << " | " << pm(d, 3) << " | "
+          << (d.error > 0 ? num(d.mean / d.error, 3) : std::string("—")) << " |\n";
+    }
+    o << "\nVerdict band: " << num(z, 3) << " combined errors (95 % family-wise over " << 4 * rows.size()
+      << " differences; 2 errors each would fail a correct pair one time in six).\n";
+  }
+  o << "\nWhy not chutes on their own bases" << (own ? " (the \"own bases\" LIGGGHTS/LAMMPS row above)" : "")
+    << ": each engine builds its own random base and start, and the LIGGGHTS quick-geometry flow has not finished "
+       "its transient after the deck's equilibration (docs/liggghts.md, \"The production decks are not one state\"), "
+       "so such runs differ by more than their errors (quick preset, 24 deg: B -13 ± 7 %, Z -10 ± 1.4 %) without the "
+       "engines differing.\n";
+  return o.str();
+}
+
 // "## title", then the table of items (header with its separator line, one
 // row each), or "None.".
 template <class T, class Row>
@@ -653,10 +694,10 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   const auto prov = current_provenance();
   o << "# bagnold report: " << fs::path(s.dir).filename().string() << "\n\n";
   o << "Rebuilt by `bagnold report` " << prov.code_version << " (" << prov.git_commit << ") on " << prov.created
-    << " from " << (s.ed_runs.size() + s.chute.size()) << " result files. Every number below is read from those files.\n\n";
+    << " from " << (s.ed_runs.size() + s.chute.size() + s.from_state.size()) << " result files. Every number below is read from those files.\n\n";
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
-  o << agreement_section(agree) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << rheology_section(s)
+  o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << rheology_section(s)
     << runs_sections(s, th)
     << unusable_section(s);
   o << "\n## Figures\n\n";
@@ -688,7 +729,7 @@ ReportFiles write_report(const ReportOptions& options) {
     ResultWriter w(files.summary_h5, "summary");
     w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
-    w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size()));
+    w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size() + s.from_state.size()));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)}, std::pair{"profiles", profiles_table(s)},
                                std::pair{"theory", theory_table(th)},
                                std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},

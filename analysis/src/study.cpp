@@ -169,6 +169,7 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   c.bulk_slabs = slabs_of(r, true);
   c.profile = slabs_of(r, false);
   c.from_state = c.engine == "ed" && r.parameters().count("restart_in") > 0;
+  if (r.parameters().count("state_in_fingerprint")) c.state_fingerprint = r.parameter_string("state_in_fingerprint");
   return c;
 }
 
@@ -353,7 +354,7 @@ Study load_study(const std::string& dir) {
     // Two files of one run (same kind and parameters) would count it twice.
     std::string identity = r.kind();
     for (const auto& [key, value] : r.parameters()) {
-      if (key == "np" || key == "deck" || key == "restart_in") continue;  // how it ran, not what
+      if (key == "np" || key == "deck" || key == "restart_in" || key == "state_in") continue;  // how it ran, not what
       identity += "|" + key + "=";
       if (const auto* d = std::get_if<double>(&value)) identity += fmt_g(*d, 15);
       else if (const auto* i = std::get_if<std::int64_t>(&value)) identity += std::to_string(*i);
@@ -368,7 +369,8 @@ Study load_study(const std::string& dir) {
     if (r.kind() == "ed") {
       s.ed_runs.push_back(ed_run_of(r, path.filename().string()));
     } else if (r.kind() == "chute") {
-      s.chute.push_back(chute_run_of(r, path.filename().string()));
+      auto run = chute_run_of(r, path.filename().string());
+      (run.state_fingerprint.empty() ? s.chute : s.from_state).push_back(std::move(run));
     } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
       throw ResultFileError(path.string() + ": an unsheared ED result (kind '" + r.kind() +
                             "', bagnold ed --shear 0) has no Bagnold coefficients for the report to compare; "
@@ -420,17 +422,16 @@ std::vector<Agreement> agreements(const Study& s) {
       out.push_back({"DE/ED", "theta=" + fmt_g(c.theta) + " kn=" + fmt_g(c.kn) + " phi=" + fmt_g(c.phi.mean), name, r});
     }
   }
-  // LIGGGHTS / LAMMPS at equal theta, kn (both started directly)
+  // LIGGGHTS / LAMMPS at equal theta, kn, both started directly, each on
+  // its own random base (the runs from one state: engine_rows)
   for (const auto& lg : s.chute) {
     if (lg.engine != "liggghts" || !lg.believed()) continue;
     for (const auto& lm : s.chute) {
       if (lm.engine != "lammps" || !lm.believed() || lm.continued() || lm.theta != lg.theta || lm.kn != lg.kn)
         continue;
-      for (const auto& [name, member] : components)
-        out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), name,
-                       ratio(lg.B().*member, lm.B().*member)});
-      out.push_back({"LIGGGHTS/LAMMPS", "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn), "Z",
-                     ratio(lg.Z, lm.Z)});
+      const std::string at = "theta=" + fmt_g(lg.theta) + " kn=" + fmt_g(lg.kn) + " (own bases)";
+      for (const auto& [name, member] : components) out.push_back({"LIGGGHTS/LAMMPS", at, name, ratio(lg.B().*member, lm.B().*member)});
+      out.push_back({"LIGGGHTS/LAMMPS", at, "Z", ratio(lg.Z, lm.Z)});
     }
   }
   // Stiffness continuation / direct start at equal theta, kn: the error
@@ -446,6 +447,31 @@ std::vector<Agreement> agreements(const Study& s) {
     }
   }
   return out;
+}
+
+std::vector<EngineRow> engine_rows(const Study& s) {
+  std::vector<EngineRow> rows;
+  auto diff = [](const Estimate& a, const Estimate& b) { return Estimate{a.mean - b.mean, std::hypot(a.error, b.error)}; };
+  for (const auto& lg : s.from_state) {
+    if (lg.engine != "liggghts") continue;
+    for (const auto& lm : s.from_state) {
+      if (lm.engine != "lammps" || lm.state_fingerprint != lg.state_fingerprint || lm.preset != lg.preset ||
+          lm.theta != lg.theta || lm.kn != lg.kn || !(std::fabs(lm.time_sampled - lg.time_sampled) < 1e-6))
+        continue;
+      EngineRow r{&lg, &lm, diff(lg.Byy, lm.Byy), diff(lg.Bxy, lm.Bxy), diff(lg.Z, lm.Z), diff(lg.phi, lm.phi), 0, ""};
+      for (const auto& [name, d] : {std::pair{"B_yy", r.byy}, std::pair{"B_xy", r.bxy}, std::pair{"Z", r.z},
+                                    std::pair{"phi", r.phi}}) {
+        const double sigma = d.error > 0 ? std::fabs(d.mean) / d.error : kNaN;
+        if (!(sigma <= r.worst_sigma)) r.worst_sigma = sigma, r.worst = name;  // NaN wins: not measured
+      }
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+double engine_band(const std::vector<EngineRow>& rows) {
+  return familywise_z(4 * static_cast<int>(std::max<std::size_t>(1, rows.size())));
 }
 
 namespace {
@@ -833,6 +859,30 @@ Claim claim_ed_fails(const Study& s) {
   return c;
 }
 
+// The engine cross-check from one state: every pair within the family-wise band.
+Claim claim_engines_agree(const Study& s) {
+  const auto rows = engine_rows(s);
+  const double z = engine_band(rows);
+  Claim c{"LIGGGHTS and LAMMPS agree from one state: LIGGGHTS - LAMMPS of B_yy, B_xy, Z and phi within " +
+              fmt_g(z, 3) + " combined errors (95 % family-wise over the 4 quantities of every pair)",
+          Verdict::not_measured, "needs a LIGGGHTS and a LAMMPS chute from the same state ([liggghts] start = \"lammps\")"};
+  if (rows.empty()) return c;
+  bool all = true;
+  std::string ev;
+  for (const auto& r : rows) {
+    // Not "steady" required: from one state both engines go through the same
+    // flow, transient or not; a run without the numbers (failed) fails here.
+    all = all && r.worst_sigma <= z;
+    ev += r.liggghts->preset + " theta=" + fmt_g(r.liggghts->theta) + " kn=" + fmt_g(r.liggghts->kn) + ", " +
+          fmt_g(r.liggghts->time_sampled, 3) + " tau from the state (" + schema::to_string(r.liggghts->status) + " / " +
+          schema::to_string(r.lammps->status) + "): largest |difference| " + r.worst + " " +
+          fmt_g(r.worst_sigma, 3) + " combined errors; ";
+  }
+  c.verdict = all ? Verdict::held : Verdict::not_held;
+  c.evidence = ev;
+  return c;
+}
+
 // Momentum balance of every steady chute.
 Claim claim_tan_theta(const Study& s) {
   std::vector<const ChuteRun*> runs;
@@ -868,6 +918,6 @@ std::vector<Claim> verdicts(const Study& s) {
           claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
           claim_gc_estimates(sheared),   claim_normal_stresses(s),
           claim_random_and_size(sheared), claim_ed_fails(s),
-          claim_tan_theta(s)};
+          claim_engines_agree(s),        claim_tan_theta(s)};
 }
 }  // namespace bagnold::analysis

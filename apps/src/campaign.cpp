@@ -59,7 +59,9 @@ bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
   const std::string engine = chute_engine_of(spec);
   if (engine == "ed") return false;  // no deck: the engine is this build's
   const bool stage = !spec.after.empty();
-  const std::string now = deck_fingerprint(stage ? default_continue_deck() : default_chute_deck(engine));
+  const std::string now = deck_fingerprint(spec.from_state ? default_from_state_deck(engine)
+                                           : stage         ? default_continue_deck()
+                                                           : default_chute_deck(engine));
   try {
     const auto r = analysis::ResultFile::read(result_path);
     if (!r.parameters().count("deck_fingerprint")) return true;  // written before fingerprints: unknown deck
@@ -75,15 +77,19 @@ std::string restart_of(const RunSpec& spec, const std::string& out_dir) {
 
 namespace {
 
-// A complete stage whose lower stage's restart is not the one it started from.
+// How a message names the run whose final state s starts from.
+std::string source_of(const RunSpec& s) { return s.from_state ? "the run it starts from, " : "the stage it continues, "; }
+
+// A complete stage (or run from a state) whose lower stage's restart is not the one it started from.
 bool stage_is_stale(const std::string& result_path, const RunSpec& spec, const std::string& out_dir) {
   if (spec.after.empty()) return false;
   const std::string below = (fs::path(out_dir) / "work" / (spec.after + ".restart")).string();
   if (!fs::exists(below)) return false;  // nothing to compare with; the lower stage is not re-run for it
+  const char* key = spec.from_state ? "state_in_fingerprint" : "restart_in_fingerprint";
   try {
     const auto r = analysis::ResultFile::read(result_path);
-    if (!r.parameters().count("restart_in_fingerprint")) return true;
-    return r.parameter_string("restart_in_fingerprint") != deck_fingerprint(below);
+    if (!r.parameters().count(key)) return true;
+    return r.parameter_string(key) != deck_fingerprint(below);
   } catch (const analysis::ResultFileError&) {
     return true;
   }
@@ -146,6 +152,8 @@ std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir
     cmd.insert(cmd.end(), {"--checkpoint", ckpt, "--checkpoint-every", kChuteCheckpointTau});
     if (!s.after.empty()) cmd.insert(cmd.end(), {"--restart-in", (fs::path(out_dir) / "work" / (s.after + ".restart")).string()});
   }
+  if (s.kind == "chute" && s.from_state)  // the spheres of the run it starts from, in either engine
+    cmd.insert(cmd.end(), {"--state-in", (fs::path(out_dir) / "work" / (s.after + ".restart")).string()});
   if (s.kind == "chute" && s.args.size() > 0 && std::find(s.args.begin(), s.args.end(), "--engine") == s.args.end()) {
     // Every LAMMPS chute keeps its final state: a ladder stage continues it.
     cmd.insert(cmd.end(), {"--restart-out", restart_of(s, out_dir)});
@@ -446,7 +454,7 @@ class LocalRunner {
   void fail_stages_above_failures() {
     for (auto it = pending_.begin(); it != pending_.end();) {
       if (!(*it)->after.empty() && failed_.count((*it)->after)) {
-        fail(**it, "the stage it continues, " + (*it)->after + ", failed");
+        fail(**it, source_of(**it) + (*it)->after + ", failed");
         it = pending_.erase(it);
       } else {
         ++it;
@@ -464,7 +472,7 @@ class LocalRunner {
   // Starts s, or records why it cannot start (the result is kept either way).
   void start(const RunSpec& s) {
     if (!s.after.empty() && !fs::exists(fs::path(o_.out_dir) / "work" / (s.after + ".restart")))
-      return fail(s, "the stage it continues, " + s.after + ", left no restart in " +
+      return fail(s, source_of(s) + s.after + ", left no restart in " +
                          (fs::path(o_.out_dir) / "work").string() + " (run it first)");
     const int lock_fd = lock_run(s, o_.out_dir);
     if (lock_fd < 0)

@@ -18,6 +18,10 @@ std::string default_continue_deck() { return inputs_dir() + "/lammps/chute_conti
 
 std::string default_state_deck() { return inputs_dir() + "/lammps/chute_state.lmp"; }
 
+std::string default_from_state_deck(const std::string& engine) {
+  return inputs_dir() + (engine == "liggghts" ? "/liggghts/chute_from_state.liggghts" : "/lammps/chute_from_state.lmp");
+}
+
 std::string deck_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "";

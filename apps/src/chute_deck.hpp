@@ -14,6 +14,9 @@ std::string default_chute_deck(const std::string& engine);
 std::string default_continue_deck();
 // inputs/lammps/chute_state.lmp: a restart's spheres as text dumps (the ED chute's DE start).
 std::string default_state_deck();
+// inputs/<engine>/chute_from_state.{lmp,liggghts}: a chute continued from a
+// state data file by either engine (the engine cross-check, --state-in).
+std::string default_from_state_deck(const std::string& engine);
 
 // FNV-1a 64 of the file's bytes as 16 hex digits; "" if it cannot be read.
 std::string deck_fingerprint(const std::string& path);

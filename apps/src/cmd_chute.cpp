@@ -20,6 +20,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <fmt/core.h>
@@ -72,6 +73,10 @@ struct ChuteOptions {
   std::string restart_in;
   double kn_from = 0;
   std::string restart_out;  // keep the final state here (for the next stage)
+  // The engine cross-check: start from the spheres of this chute restart
+  // (--restart-out of a run at the same chute), read as a data file without
+  // contact history by either DE engine (inputs/<engine>/chute_from_state.*).
+  std::string state_in;
   bool calibrated = false;
   bool t_equil_given = false, t_sample_given = false;
   long seed = 52391;
@@ -157,6 +162,41 @@ void check_restart_matches(const ChuteOptions& o) {
   if (!(std::fabs(kn / o.kn_from - 1) < 1e-9))
     throw UsageError(fmt::format("--restart-in {} holds a chute at k_n = {:g}, not --kn-from {:g}", o.restart_in, kn,
                                  o.kn_from));
+}
+
+// The bagnold-lmp that reads a DE restart: --lmp unless that is another engine's.
+std::string state_reader(const ChuteOptions& o) {
+  return o.lmp.empty() || o.engine == "liggghts" ? default_lmp() : o.lmp;
+}
+
+// --state-in must hold this very chute (geometry, angle, stiffness,
+// restitution): the cross-check compares two engines from one state, so a
+// restart without the sidecar that names its chute is refused, not vouched for.
+void check_state_matches(const ChuteOptions& o) {
+  if (!fs::is_regular_file(o.state_in))
+    throw UsageError(fmt::format("--state-in {}: no such restart file", o.state_in));
+  std::ifstream in(sidecar_of(o.state_in));
+  if (!in)
+    throw UsageError(fmt::format("--state-in {}: no sidecar {} naming the chute it holds (expected a restart kept by "
+                                 "bagnold chute --restart-out, e.g. a campaign's work/<id>.restart)",
+                                 o.state_in, sidecar_of(o.state_in)));
+  nlohmann::json side;
+  try {
+    side = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(fmt::format("--state-in {}: its sidecar {} is not valid JSON", o.state_in, sidecar_of(o.state_in)));
+  }
+  const std::string preset = side.value("preset", std::string());
+  if (preset != o.preset)
+    throw UsageError(fmt::format("--state-in {} holds a chute of geometry '{}', not --preset {}", o.state_in, preset,
+                                 o.preset));
+  for (const auto& [key, flag, want] : {std::tuple{"theta", "--theta", o.theta}, std::tuple{"kn", "--kn", o.kn},
+                                        std::tuple{"en", "--en", o.en}, std::tuple{"et", "--et", o.et}}) {
+    const double have = side.value(key, std::nan(""));
+    if (!(std::fabs(have - want) <= 1e-9 * std::fabs(want)))
+      throw UsageError(fmt::format("--state-in {} holds a chute at {} = {:g}, not {} {:g}", o.state_in, key, have, flag,
+                                   want));
+  }
 }
 
 // Copies from to to through a temporary beside it, so `to` is either absent,
@@ -310,6 +350,7 @@ struct ChutePlan {
   OutputFormat format = OutputFormat::table;
   Preset preset{};
   bool stage = false, liggghts = false;
+  bool from_state = false;  // --state-in
   double t_equil = 0, t_sample = 0;
   ChuteEngine engine;
 };
@@ -334,6 +375,13 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
     check_restart_matches(o);
   } else if (o.kn_from > 0) {
     throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
+  }
+  if (plan.from_state) {
+    if (plan.stage || o.kn_start > 0)
+      throw UsageError("--state-in starts from a state at --kn; not with --restart-in or --kn-start");
+    check_state_matches(o);
+    // The restart is read by bagnold-lmp whichever engine then runs.
+    check_executable("the LAMMPS engine that reads --state-in (not built? set BAGNOLD_LMP)", state_reader(o));
   }
 }
 
@@ -374,6 +422,7 @@ EdChuteConfig ed_chute_config(const ChuteOptions& o, const ChutePlan& plan) {
 ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
   plan.engine = ChuteEngine{"ed", "", "", ""};
   if (o.kn_start > 0) throw UsageError("--kn-start: an ED chute has no stiffness to ramp (--kn sets its TC duration)");
+  if (plan.from_state) throw UsageError("--state-in: an ED chute starts from a DE state with --restart-in and --kn-from");
   if (!o.deck.empty()) throw UsageError("--deck: an ED chute runs no deck");
   if (o.np != 1) throw UsageError(fmt::format("--np {}: the ED chute is serial (valid: 1)", o.np));
   if (plan.stage) {
@@ -413,7 +462,12 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.preset = preset_named(o.preset);
   validate_numbers(o, plan.preset);
   plan.stage = !o.restart_in.empty();
-  plan.t_equil = o.t_equil_given ? o.t_equil : plan.stage ? plan.preset.t_stage_equil : plan.preset.t_equil;
+  plan.from_state = !o.state_in.empty();
+  // A run from a state measures at once unless told otherwise: the state is the source run's steady end.
+  plan.t_equil = o.t_equil_given   ? o.t_equil
+                 : plan.stage      ? plan.preset.t_stage_equil
+                 : plan.from_state ? 0.0
+                                   : plan.preset.t_equil;
   plan.t_sample = o.t_sample_given ? o.t_sample : plan.preset.t_sample;
   if (o.engine != "lammps" && o.engine != "liggghts" && o.engine != "ed")
     throw UsageError(fmt::format("--engine {}: expected lammps, liggghts or ed", o.engine));
@@ -426,6 +480,7 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.engine = plan.liggghts ? liggghts_engine(o.lmp, o.deck)
                               : ChuteEngine{"lammps", o.lmp.empty() ? default_lmp() : o.lmp,
                                             o.deck.empty() ? default_deck(plan.stage) : o.deck, "log.lammps"};
+  if (plan.from_state && o.deck.empty()) plan.engine.deck = default_from_state_deck(plan.engine.name);
   if (!fs::exists(plan.engine.deck)) throw UsageError(fmt::format("--deck {}: no such file", plan.engine.deck));
   check_continuation(o, plan);
   // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
@@ -484,7 +539,7 @@ DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std:
                    {"out", dir + "/chute.json"},
                    {"restart_out", dir + "/chute.restart"}};
   if (o.kn_start > 0) vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
-  if (plan.stage) {
+  if (plan.stage || plan.from_state) {
     // chute_continue.lmp reads the geometry from the restart; these are all it takes.
     vars.erase(std::remove_if(vars.begin(), vars.end(),
                               [](const auto& kv) {
@@ -492,8 +547,12 @@ DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std:
                                        kv.first == "seed";
                               }),
                vars.end());
-    vars.emplace_back("restart_in", fs::absolute(o.restart_in).string());
-    vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
+    if (plan.from_state) {
+      vars.emplace_back("state_in", dir + "/state.data");
+    } else {
+      vars.emplace_back("restart_in", fs::absolute(o.restart_in).string());
+      vars.emplace_back("kn_from", fmt::format("{:.10g}", o.kn_from));
+    }
   }
   if (plan.liggghts) vars = liggghts_chute_vars(vars);  // same names; seed -> the deck's prime seeds
   return vars;
@@ -513,7 +572,8 @@ Exit run_engine(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir)
   Exit ended;
   {
     // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
-    const double planned = plan.stage ? 2.0 + plan.t_equil + plan.t_sample
+    const double planned = plan.from_state ? plan.t_equil + plan.t_sample
+                           : plan.stage    ? 2.0 + plan.t_equil + plan.t_sample
                                       : 5.2 + plan.t_equil + plan.t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
     ChuteProgress progress(dir.path() + "/" + plan.engine.log_file, planned,
                            fmt::format("chute {} theta={:g} kn={:g}", plan.engine.name, o.theta, o.kn));
@@ -551,6 +611,10 @@ void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, co
     w.parameter("kn_from", o.kn_from);
     w.parameter("restart_in", fs::absolute(o.restart_in).string());
     w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
+  }
+  if (plan.from_state) {
+    w.parameter("state_in", fs::absolute(o.state_in).string());
+    w.parameter("state_in_fingerprint", deck_fingerprint(o.state_in));
   }
   w.parameter("seed", static_cast<std::int64_t>(o.seed));
   w.parameter("engine", plan.engine.name);
@@ -680,6 +744,7 @@ void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
 }
 
 void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan);
+void write_state_data(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir);
 
 void run_chute(const ChuteOptions& o) {
   const ChutePlan plan = plan_chute(o);
@@ -688,6 +753,7 @@ void run_chute(const ChuteOptions& o) {
   const std::string json_path = dir.path() + "/chute.json";
   fs::remove(json_path);
   const auto start = std::chrono::steady_clock::now();
+  if (plan.from_state) write_state_data(o, plan, dir);
   const Exit ended = run_engine(o, plan, dir);
   if (!ended.ok() || !fs::exists(json_path)) fail_run(o, plan, dir, ended);
 
@@ -714,7 +780,7 @@ void run_chute(const ChuteOptions& o) {
 
 // One text dump of chute_state.lmp: the box along x and z, and one sphere a row.
 struct DumpSpheres {
-  double Lx = 0, Lz = 0;
+  double Lx = 0, Lz = 0, ylo = 0, yhi = 0;
   std::vector<ed::ChuteSphere> spheres;
 };
 
@@ -746,6 +812,8 @@ DumpSpheres read_dump(const std::string& path, bool frozen) {
     throw std::runtime_error(fmt::format("{}: not a dump of chute_state.lmp (columns '{}')", path, line));
   d.Lx = bounds[0][1] - bounds[0][0];
   d.Lz = bounds[2][1] - bounds[2][0];
+  d.ylo = bounds[1][0];
+  d.yhi = bounds[1][1];
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::vector<double> v;
@@ -768,13 +836,14 @@ DumpSpheres read_dump(const std::string& path, bool frozen) {
   return d;
 }
 
-// The spheres of a DE chute restart (its base frozen), overlaps removed.
-std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& plan, ed::OverlapRemoval& removed) {
-  const RunDir dir(o);
+// The base and the flowing spheres of the DE chute restart `restart`, read
+// by bagnold-lmp (chute_state.lmp) in dir, checked against the preset's box.
+std::pair<DumpSpheres, DumpSpheres> read_de_state(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir,
+                                                  const std::string& restart, const char* flag) {
   Launch launch;
   launch.cwd = dir.path();
-  launch.argv = {o.lmp.empty() ? default_lmp() : o.lmp, "-in", fs::absolute(default_state_deck()).string(), "-log",
-                 "log.lammps", "-echo", "none", "-var", "restart_in", fs::absolute(o.restart_in).string(),
+  launch.argv = {state_reader(o), "-in", fs::absolute(default_state_deck()).string(), "-log",
+                 "log.lammps", "-echo", "none", "-var", "restart_in", fs::absolute(restart).string(),
                  "-var", "base", dir.path() + "/base.dump", "-var", "flow", dir.path() + "/flow.dump"};
   launch.stdout_file = launch.stderr_file = dir.path() + "/screen.txt";
   launch.die_with_parent = true;
@@ -784,18 +853,50 @@ std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& pl
     throw Interrupted(ended.stopped_by);
   }
   if (!ended.ok())
-    throw std::runtime_error(fmt::format("reading --restart-in {} with {} failed ({}); see {}/screen.txt",
-                                         o.restart_in, launch.argv[0], ended.describe(), dir.path()));
+    throw std::runtime_error(fmt::format("reading {} {} with {} failed ({}); see {}/screen.txt", flag, restart,
+                                         launch.argv[0], ended.describe(), dir.path()));
   DumpSpheres base = read_dump(dir.path() + "/base.dump", true);
   DumpSpheres flow = read_dump(dir.path() + "/flow.dump", false);
-  dir.remove_if_temporary();
   if (std::fabs(flow.Lx - plan.preset.Lx) > 1e-9 || std::fabs(flow.Lz - plan.preset.Lz) > 1e-9)
-    throw UsageError(fmt::format("--restart-in {}: a box of {:g} x {:g} d, not --preset {}'s {:g} x {:g} d",
-                                 o.restart_in, flow.Lx, flow.Lz, o.preset, plan.preset.Lx, plan.preset.Lz));
+    throw UsageError(fmt::format("{} {}: a box of {:g} x {:g} d, not --preset {}'s {:g} x {:g} d", flag, restart,
+                                 flow.Lx, flow.Lz, o.preset, plan.preset.Lx, plan.preset.Lz));
+  return {std::move(base), std::move(flow)};
+}
+
+// The spheres of a DE chute restart (its base frozen), overlaps removed.
+std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& plan, ed::OverlapRemoval& removed) {
+  const RunDir dir(o);
+  auto [base, flow] = read_de_state(o, plan, dir, o.restart_in, "--restart-in");
+  dir.remove_if_temporary();
   std::vector<ed::ChuteSphere> spheres = base.spheres;
   spheres.insert(spheres.end(), flow.spheres.begin(), flow.spheres.end());
   removed = ed::remove_overlaps(spheres, plan.preset.Lx, plan.preset.Lz);
   return spheres;
+}
+
+// --state-in as the data file both DE engines read (dir/state.data): the
+// base spheres type 2, frozen by the decks, the flowing spheres type 1 with
+// their velocities and spins; d = 1, m = 1. No contact history: a data file
+// has none, so both engines start their shear springs at zero.
+void write_state_data(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir) {
+  const auto [base, flow] = read_de_state(o, plan, dir, o.state_in, "--state-in");
+  constexpr double kDensity = 6.0 / kPi;  // m = 1 for d = 1
+  const std::size_t n = base.spheres.size() + flow.spheres.size();
+  std::string text = fmt::format("bagnold chute --state-in {} (base type 2, flow type 1)\n\n{} atoms\n2 atom types\n\n"
+                                 "0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms\n\n",
+                                 fs::absolute(o.state_in).string(), n, flow.Lx, flow.ylo, flow.yhi, flow.Lz);
+  std::size_t id = 0;
+  for (const auto* d : {&base, &flow})
+    for (const auto& s : d->spheres)
+      text += fmt::format("{} {} 1 {:.17g} {:.17g} {:.17g} {:.17g}\n", ++id, d == &base ? 2 : 1, kDensity, s.r[0],
+                          s.r[1], s.r[2]);
+  text += "\nVelocities\n\n";
+  id = 0;
+  for (const auto* d : {&base, &flow})
+    for (const auto& s : d->spheres)
+      text += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", ++id, s.v[0], s.v[1], s.v[2], s.w[0],
+                          s.w[1], s.w[2]);
+  analysis::write_file_atomically(dir.path() + "/state.data", text);
 }
 
 void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
@@ -947,6 +1048,10 @@ void register_chute(CLI::App& app, bool check_only) {
                   "ladder stage: continue this restart (of chute.lmp or an earlier stage) at --kn instead of "
                   "building a chute (inputs/lammps/chute_continue.lmp)");
   cmd->add_option("--kn-from", o->kn_from, "k_n of --restart-in (the stage ramps from it to --kn)");
+  cmd->add_option("--state-in", o->state_in,
+                  "start from the spheres of this restart of the same chute (--restart-out), without contact history, "
+                  "in either DE engine: the engine cross-check (inputs/<engine>/chute_from_state.*; --t-equil 0 "
+                  "by default)");
   cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
   cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")

@@ -115,6 +115,13 @@ std::string kn_tag(double kn) {
   return fmt::format("{:g}e{}", std::round(m * 1000) / 1000, e);
 }
 
+// The value of flag in a run's arguments ("" when absent).
+std::string arg_of(const std::vector<std::string>& args, const std::string& flag) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == flag) return args[i + 1];
+  return "";
+}
+
 std::string chute_id(const std::string& engine, double theta, double kn) {
   return fmt::format("chute_{}_theta{:g}_kn{}", engine, theta, kn_tag(kn));
 }
@@ -336,12 +343,26 @@ void add_continuations(const PresetReader& r, const toml::table& t, const ChuteT
   });
 }
 
+// [liggghts] start = "lammps": the LIGGGHTS chute starts from the state the
+// LAMMPS chute it names does not build.
+bool starts_from_lammps(const PresetReader& r, const toml::table& root) {
+  const auto* t = root["liggghts"].as_table();
+  return t && r.word(*t, "liggghts", "start", {"own", "lammps"}, "own") == "lammps";
+}
+
 // [chute] or [liggghts]: the grid theta x kn, its points and continuations.
 void add_chute_runs(const PresetReader& r, const toml::table& root, const char* section, const std::string& engine,
                     int np, std::vector<RunSpec>& runs) {
   const auto* t = root[section].as_table();
   if (!t) return;
-  r.only_keys(*t, section, {"geometry", "theta", "kn", "en", "et", "point", "continuation", "ladder"});
+  const bool liggghts = engine == "liggghts";
+  std::set<std::string> keys{"geometry", "theta", "kn", "en", "et", "point", "continuation", "ladder"};
+  if (liggghts) keys.insert({"start", "t_equil", "t_sample"});
+  r.only_keys(*t, section, keys);
+  if (liggghts && starts_from_lammps(r, root)) return;  // add_engine_pairs, once every LAMMPS run is known
+  for (const char* key : {"t_equil", "t_sample"})
+    if (liggghts && t->get(key))
+      r.fail(std::string(section) + "." + key, "sets the runs from one state: only with start = \"lammps\"");
   ChuteTable table;
   table.section = section;
   table.engine = engine;
@@ -416,6 +437,50 @@ void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::
     }
 }
 
+// [liggghts] start = "lammps": the engine cross-check from one state. Per
+// (theta, kn) of the grid, the LIGGGHTS chute and a LAMMPS twin both start
+// from the final state of the preset's LAMMPS chute at (theta, kn) (a grid
+// run or a ladder's first stage), read by each engine from the same data
+// file, and measure the same interval after it (t_equil, default 0, then
+// t_sample, default the geometry's); ids <engine>_..._from_state.
+void add_engine_pairs(const PresetReader& r, const toml::table& root, int np, std::vector<RunSpec>& runs) {
+  if (!starts_from_lammps(r, root)) return;
+  const auto& t = *root["liggghts"].as_table();
+  const std::string geometry = r.word(t, "liggghts", "geometry", {"quick", "narrow", "paper"}, "quick");
+  const double en = r.number(t, "liggghts", "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(t, "liggghts", "et", -kAny, kAny, "a number", 0.9);
+  const auto thetas = r.numbers(t, "liggghts", "theta", -kAny, kAny, "a number");
+  const auto kns = r.numbers(t, "liggghts", "kn", -kAny, kAny, "a number");
+  const auto t_equil = r.numbers(t, "liggghts", "t_equil", -kAny, kAny, "a number", false, {0});
+  const auto t_sample = r.numbers(t, "liggghts", "t_sample", -kAny, kAny, "a number", false);
+  if (t_equil.size() > 1 || t_sample.size() > 1) r.fail("liggghts", "t_equil and t_sample are single numbers");
+  if (t.get("point")) r.fail("liggghts.point", "is for LIGGGHTS chutes from their own start, not with start = \"lammps\"");
+  for (double kn : kns)
+    for (double theta : thetas) {
+      const std::string source = chute_id("lammps", theta, kn);
+      const auto it = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& o) { return o.id == source; });
+      if (it == runs.end())
+        r.fail("liggghts.start", fmt::format("= \"lammps\": the preset has no LAMMPS chute at theta = {:g} and k_n = {:g} "
+                                             "to start from (add it to [chute])",
+                                             theta, kn));
+      if (arg_of(it->args, "--preset") != geometry)
+        r.fail("liggghts.geometry", fmt::format("= \"{}\": the LAMMPS chute {} it starts from is of geometry '{}'",
+                                                geometry, source, arg_of(it->args, "--preset")));
+      for (const std::string engine : {"liggghts", "lammps"}) {
+        RunSpec s;
+        s.kind = "chute";
+        s.ranks = np;
+        s.id = chute_id(engine, theta, kn) + "_from_state";
+        s.after = source;
+        s.from_state = true;
+        s.args = {"chute", "--engine", engine, "--theta", g(theta), "--kn", g(kn), "--en", g(en), "--et", g(et),
+                  "--preset", geometry, "--np", std::to_string(np), "--t-equil", g(t_equil[0])};
+        if (!t_sample.empty()) s.args.insert(s.args.end(), {"--t-sample", g(t_sample[0])});
+        runs.push_back(std::move(s));
+      }
+    }
+}
+
 void add_ed_chute_runs(const PresetReader& r, const toml::table& root, std::vector<RunSpec>& runs) {
   const toml::node* node = root.get("edchute");
   if (!node) return;
@@ -453,6 +518,7 @@ Preset load_preset(const std::string& name_or_path, int np) {
   add_chute_runs(r, root, "chute", "lammps", np, p.runs);
   add_chute_runs(r, root, "liggghts", "liggghts", np, p.runs);
   if (const auto* t = root["chute"].as_table()) add_ladders(r, *t, np, p.runs);
+  add_engine_pairs(r, root, np, p.runs);
   add_ed_chute_runs(r, root, p.runs);
   check_runs(r, path, p.runs);
   return p;

@@ -16,6 +16,10 @@ struct RunSpec {
   // A stage of a stiffness ladder starts from the final state (restart) of
   // the run `after`; empty for a run that starts from nothing.
   std::string after;
+  // Starts from the spheres of `after`'s final state without continuing it
+  // (bagnold chute --state-in: a data file, no contact history), rather
+  // than as a stage (--restart-in).
+  bool from_state = false;
 };
 
 struct Preset {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include "temp_dir_test.hpp"
 #include "bagnold/analysis/report.hpp"
@@ -634,4 +635,82 @@ TEST_F(StudyTest, LikeForLikeComparesTheEdChuteOfTheSameAngle) {
   write_chute(dir, "ed", 24, 2e10, 0.560, 100, 0.004, 0.0, 0.85, 1.0);  // the second, no longer believed
   write_chute(dir, "lammps", 24, 2e5, 0.560, 200, 1.3, 0.2);  // +25 %: B_xy beyond 20 %
   EXPECT_EQ(find(a::verdicts(a::load_study(dir.string()))).verdict, a::Verdict::not_held);
+}
+
+namespace {
+
+// A DE chute started from the state file with the given fingerprint
+// (--state-in): B_yy, B_xy, Z and phi with the errors 1, 0.5, 0.01, 0.001.
+void write_state_run(const fs::path& dir, const char* engine, const std::string& state, double byy, double bxy,
+                     double z, double phi, double t_sample = 60) {
+  a::ResultWriter w((dir / (std::string("chute_") + engine + "_" + state + "_from_state.h5")).string(), "chute");
+  w.set_status(bagnold::schema::Status::steady);
+  w.parameter("engine", std::string(engine));
+  w.parameter("theta", 24.0);
+  w.parameter("kn", 2e5);
+  w.parameter("preset", std::string("quick"));
+  w.parameter("state_in", "/somewhere/" + state + ".restart");
+  w.parameter("state_in_fingerprint", state);
+  for (const auto& [k, v, e] : {std::tuple{"Byy", byy, 1.0}, std::tuple{"Bxx", byy, 1.0}, std::tuple{"Bzz", byy, 1.0},
+                                std::tuple{"Bxy", bxy, 0.5}, std::tuple{"Z", z, 0.01}, std::tuple{"phi", phi, 0.001}}) {
+    w.summary(k, v);
+    w.summary(std::string(k) + "_err", e);
+  }
+  w.summary("tan_theta_check", 1.0);
+  w.summary("tan_theta_check_err", 0.01);
+  w.summary("time_sampled", t_sample);
+  w.commit();
+}
+
+const a::Claim& engine_claim(const std::vector<a::Claim>& claims) {
+  const auto it = std::find_if(claims.begin(), claims.end(), [](const a::Claim& c) {
+    return c.statement.find("LIGGGHTS and LAMMPS agree from one state") != std::string::npos;
+  });
+  if (it == claims.end()) throw std::runtime_error("no engine claim");
+  return *it;
+}
+
+}  // namespace
+
+// The engine cross-check pairs a LIGGGHTS and a LAMMPS run of the same state
+// file only, and holds when every difference of B_yy, B_xy, Z and phi lies
+// within the 95 % family-wise band over those 4 differences (2.50 combined
+// errors): Z differing by 0.03 (2.1 combined errors, sqrt 2 x 0.01) holds,
+// by 0.04 (2.8) does not. The state runs stay out of every other comparison.
+TEST_F(StudyTest, EnginesFromOneStateAreJudgedOnTheirCombinedErrors) {
+  const double z = a::familywise_z(4);
+  EXPECT_NEAR(z, 2.498, 1e-3);
+  for (double dz : {0.03, 0.04}) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_chute(dir, "lammps", 24, 2e5, 0.55, 30, 0.5, 0.2);  // the source run, on its own
+    write_state_run(dir, "liggghts", "aaaa", 30, 13.4, 0.5 + dz, 0.550);
+    write_state_run(dir, "lammps", "aaaa", 31, 13.8, 0.5, 0.551);
+    // Another state's LAMMPS run is no partner, however far off.
+    write_state_run(dir, "lammps", "bbbb", 60, 30, 1.5, 0.6);
+    const auto s = a::load_study(dir.string());
+    ASSERT_EQ(s.chute.size(), 1u);
+    ASSERT_EQ(s.from_state.size(), 3u);
+    const auto rows = a::engine_rows(s);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].lammps->state_fingerprint, "aaaa");
+    EXPECT_NEAR(rows[0].byy.mean, -1.0, 1e-12);
+    EXPECT_NEAR(rows[0].byy.error, std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(rows[0].z.mean, dz, 1e-12);
+    EXPECT_EQ(rows[0].worst, "Z");
+    EXPECT_NEAR(rows[0].worst_sigma, dz / (0.01 * std::sqrt(2.0)), 1e-9);
+    const auto& c = engine_claim(a::verdicts(s));
+    EXPECT_EQ(c.verdict, dz < 0.035 ? a::Verdict::held : a::Verdict::not_held) << c.evidence;
+    EXPECT_NE(c.statement.find("2.5 combined errors"), std::string::npos) << c.statement;
+    // No LIGGGHTS/LAMMPS own-base row, no DE/ED or tan-theta use of the state runs.
+    for (const auto& g : a::agreements(s)) EXPECT_EQ(g.comparison.find("LIGGGHTS"), std::string::npos) << g.at;
+  }
+  // Different sampled intervals are not one measurement of one state.
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_state_run(dir, "liggghts", "aaaa", 30, 13.4, 0.5, 0.550, 60);
+  write_state_run(dir, "lammps", "aaaa", 30, 13.4, 0.5, 0.550, 30);
+  const auto s = a::load_study(dir.string());
+  EXPECT_TRUE(a::engine_rows(s).empty());
+  EXPECT_EQ(engine_claim(a::verdicts(s)).verdict, a::Verdict::not_measured);
 }

@@ -193,3 +193,54 @@ TEST(Preset, SeedListGivesOneRunPerSeed) {
   }
   fs::remove_all(d);
 }
+
+// [liggghts] start = "lammps": per (theta, kn) a LIGGGHTS run and a LAMMPS
+// twin, each waiting for (after) and starting from (--state-in, added by the
+// campaign) the LAMMPS chute of the same angle and k_n; a preset without that
+// chute, or with own-start keys mixed in, is refused naming the key.
+TEST(Preset, LiggghtsFromLammpsStateDependsOnItsSource) {
+  const auto d = temp_dir();
+  auto load = [&](const std::string& lig) {
+    std::ofstream(d / "p.toml") << "name = \"pair\"\n[chute]\ngeometry = \"quick\"\ntheta = [23, 24]\nkn = [2e5]\n"
+                                << "[liggghts]\ngeometry = \"quick\"\n" << lig << "\n";
+    return apps::load_preset((d / "p.toml").string(), 1);
+  };
+  const auto p = load("theta = [24]\nkn = [2e5]\nstart = \"lammps\"\nt_sample = 30");
+  ASSERT_EQ(p.runs.size(), 4u);
+  for (const char* engine : {"liggghts", "lammps"}) {
+    const std::string id = std::string("chute_") + engine + "_theta24_kn2e5_from_state";
+    const auto it = std::find_if(p.runs.begin(), p.runs.end(), [&](const apps::RunSpec& s) { return s.id == id; });
+    ASSERT_NE(it, p.runs.end()) << id;
+    EXPECT_EQ(it->after, "chute_lammps_theta24_kn2e5");
+    EXPECT_TRUE(it->from_state);
+    const auto& a = it->args;
+    const auto e = std::find(a.begin(), a.end(), "--engine");
+    ASSERT_NE(e, a.end());
+    EXPECT_EQ(*(e + 1), engine);
+    EXPECT_NE(std::find(a.begin(), a.end(), "--t-sample"), a.end());
+    EXPECT_EQ(std::find(a.begin(), a.end(), "--restart-in"), a.end());
+    // Its deck is the from-state deck of its engine.
+    const auto h5 = d / (id + ".h5");
+    write_chute(h5, apps::deck_fingerprint(apps::default_from_state_deck(engine)).c_str());
+    EXPECT_FALSE(apps::chute_deck_changed(h5.string(), *it));
+    write_chute(h5, apps::deck_fingerprint(apps::default_chute_deck(engine)).c_str());
+    EXPECT_TRUE(apps::chute_deck_changed(h5.string(), *it));
+  }
+  auto refused = [&](const std::string& lig, const std::string& needle) {
+    try {
+      load(lig);
+      ADD_FAILURE() << "accepted: " << lig;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("theta = [25]\nkn = [2e5]\nstart = \"lammps\"", "no LAMMPS chute at theta = 25 and k_n = 200000");
+  refused("theta = [24]\nkn = [2e5]\nt_sample = 30", "liggghts.t_sample");
+  refused("theta = [24]\nkn = [2e5]\nstart = \"other\"", "liggghts.start must be one of lammps|own");
+  // Own start keeps its run and id.
+  const auto own = load("theta = [24]\nkn = [2e5]");
+  ASSERT_EQ(own.runs.size(), 3u);
+  EXPECT_EQ(own.runs[2].id, "chute_liggghts_theta24_kn2e5");
+  EXPECT_TRUE(own.runs[2].after.empty());
+  fs::remove_all(d);
+}

@@ -115,6 +115,15 @@ bagnold_cli_test(chute_kn_from_alone 2 "--kn-from is the k_n of --restart-in: gi
                  chute --kn 2e6 --kn-from 2e5)
 bagnold_cli_test(chute_restart_in_liggghts 2 "--restart-in: ladder stages exist only for the LAMMPS decks"
                  chute --engine liggghts --kn 2e6 --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e5)
+# bagnold chute --state-in (the engine cross-check): a missing or foreign state is refused before any run.
+bagnold_cli_test(chute_state_in_missing 2 "--state-in /nonexistent/x.restart: no such restart file"
+                 chute --engine liggghts --state-in /nonexistent/x.restart --preset quick)
+bagnold_cli_test(chute_state_in_foreign 2 "--state-in .*CMakeLists.txt: no sidecar .*CMakeLists.txt.json naming the chute it holds"
+                 chute --engine liggghts --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_state_in_ed 2 "--state-in: an ED chute starts from a DE state with --restart-in"
+                 chute --engine ed --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_state_in_stage 2 "--state-in starts from a state at --kn; not with --restart-in or --kn-start"
+                 chute --kn 2e6 --kn-start 2e5 --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_bad_preset_names_narrow 2 "--preset wide: expected quick, narrow or paper"
                  chute --preset wide)
 bagnold_cli_test(preset_ladder_descending 2 "chute.ladder\\[0\\].kn\\[2\\] must be stiffer than the one before"
@@ -233,6 +242,12 @@ if(TARGET bagnold-lmp)
   # A stiffness ladder: stages start after the stage below, re-run when it changes.
   add_test(NAME cli.campaign_ladder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_ladder_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.campaign_ladder PROPERTIES LABELS lammps TIMEOUT 400)
+endif()
+# The engine cross-check in a campaign: the LIGGGHTS run and its LAMMPS twin
+# start only from their source's kept state, both from the same one (~2 min).
+if(TARGET bagnold-lmp AND TARGET bagnold-liggghts)
+  add_test(NAME cli.campaign_engines_from_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_engines_state_test.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.campaign_engines_from_state PROPERTIES LABELS "lammps;liggghts;slow" TIMEOUT 900)
 endif()
 # The bad-input corpus: every subcommand, presets, result files (docs/errors.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/corpus.cmake)

@@ -52,3 +52,25 @@ assert example in open(f"{src}/docs/python.md").read(), \
     "docs/python.md does not quote docs/examples/read_results.py verbatim"
 print(out)
 PY
+# docs/examples/read_rheology.py on the same summary: its ED points are
+# I = sqrt(rho_p / B_yy) (rho_p = 6/pi) and mu = B_xy/B_yy of what bagnold
+# printed; two points give a phi(I) fit but no mu(I) fit (3 parameters).
+/usr/bin/python3 "$src/docs/examples/read_rheology.py" "$work/results/summary.h5" >"$work/rheology.txt"
+/usr/bin/python3 - "$work" "$src" <<'PY'
+import json, math, sys
+work, src = sys.argv[1:]
+out = open(f"{work}/rheology.txt").read()
+lines = out.splitlines()
+assert "ED N = 256: 2 points" in lines, out
+assert "  mu(I) fit: none" in lines, out
+assert any(l.startswith("  phi(I) fit: phi_c = ") for l in lines), out
+for phi in ("0.530", "0.550"):
+    r = json.load(open(f"{work}/ed_{phi}.json"))
+    I, mu = math.sqrt(6 / math.pi / r["Byy"]), r["Bxy"] / r["Byy"]
+    assert any(l.startswith(f"  {I:.4f} +- ") and f"  {mu:.4f}  " in l
+               for l in lines), f"no point I = {I:.4f}, mu = {mu:.4f} in:\n{out}"
+example = open(f"{src}/docs/examples/read_rheology.py").read()
+assert example in open(f"{src}/docs/python.md").read(), \
+    "docs/python.md does not quote docs/examples/read_rheology.py verbatim"
+print(out)
+PY

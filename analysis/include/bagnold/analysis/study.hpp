@@ -45,6 +45,9 @@ struct ChuteRun : schema::ChuteSummary {
   // An event-driven chute (engine "ed") started from a DE chute's final
   // state (--restart-in) rather than from its own packing.
   bool from_state = false;
+  // A DE chute started from another chute's final state (--state-in), and
+  // that state file's fingerprint: runs with the same one began from one state.
+  std::string state_fingerprint;
   Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
   // Built and equilibrated at a softer kn_start than its kn (== kn: started directly).
   bool continued() const { return kn_start > 0 && kn_start < kn; }
@@ -60,6 +63,10 @@ struct Study {
   std::vector<EdRun> ed;        // one per state, seeds combined (seeds.hpp)
   std::vector<EdRun> ed_runs;   // every ED file as read, with its own block errors
   std::vector<ChuteRun> chute;
+  // DE chutes started from another chute's state (--state-in, either engine):
+  // the engine cross-check's runs, kept out of every other comparison (the
+  // LAMMPS one measures the same flow as the chute it starts from).
+  std::vector<ChuteRun> from_state;
   std::vector<std::string> skipped;  // files that are not run results, with why
 };
 
@@ -147,6 +154,23 @@ struct LocalRheologyRow {
   Estimate t_shear;    // ED's T/gammadot^2 at the chute's phi
 };
 std::vector<LocalRheologyRow> local_rheology(const Study& s);
+
+// The engine cross-check from one state: a LIGGGHTS and a LAMMPS chute that
+// started from the same state file (same fingerprint, geometry, theta, k_n)
+// and measured the same interval after it. LIGGGHTS - LAMMPS of B_yy, B_xy,
+// Z and the bulk phi, with the combined error sqrt(e_1^2 + e_2^2) of the two
+// runs' block errors, and the largest |difference| / combined error.
+struct EngineRow {
+  const ChuteRun* liggghts = nullptr;
+  const ChuteRun* lammps = nullptr;
+  Estimate byy, bxy, z, phi;
+  double worst_sigma = 0;
+  std::string worst;  // the quantity of worst_sigma
+};
+std::vector<EngineRow> engine_rows(const Study& s);
+// How many combined errors a difference of the cross-check may reach: the
+// 95 % family-wise band over the 4 quantities of each pair (familywise_z).
+double engine_band(const std::vector<EngineRow>& rows);
 
 enum class Verdict { held, not_held, not_measured };
 struct Claim {
