@@ -378,7 +378,7 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
   }
   if (plan.from_state) {
     if (plan.stage || o.kn_start > 0)
-      throw UsageError("--state-in starts from a state at --kn; not with --restart-in or --kn-start");
+      throw UsageError("--state-in starts from a state at --kn, not with --restart-in or --kn-start");
     check_state_matches(o);
     // The restart is read by bagnold-lmp whichever engine then runs.
     check_executable("the LAMMPS engine that reads --state-in (not built? set BAGNOLD_LMP)", state_reader(o));

@@ -122,7 +122,7 @@ bagnold_cli_test(chute_state_in_foreign 2 "--state-in .*CMakeLists.txt: no sidec
                  chute --engine liggghts --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_state_in_ed 2 "--state-in: an ED chute starts from a DE state with --restart-in"
                  chute --engine ed --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
-bagnold_cli_test(chute_state_in_stage 2 "--state-in starts from a state at --kn; not with --restart-in or --kn-start"
+bagnold_cli_test(chute_state_in_stage 2 "--state-in starts from a state at --kn, not with --restart-in or --kn-start"
                  chute --kn 2e6 --kn-start 2e5 --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_bad_preset_names_narrow 2 "--preset wide: expected quick, narrow or paper"
                  chute --preset wide)
