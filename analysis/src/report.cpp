@@ -395,6 +395,13 @@ std::string engine_section(const Study& s) {
        "with the same styles: the LAMMPS run beside the LIGGGHTS one is that twin, not the chute the state came "
        "from (which kept its contact history and measured an earlier interval). LIGGGHTS - LAMMPS, with the "
        "combined block error sqrt(e_1^2 + e_2^2):\n\n";
+  // Runs from a state that found no partner (failed, another state or interval) are named, not dropped.
+  std::string alone;
+  for (const auto& c : s.from_state)
+    if (std::none_of(rows.begin(), rows.end(), [&](const EngineRow& r) { return r.liggghts == &c || r.lammps == &c; }))
+      alone += (alone.empty() ? "" : ", ") + c.file + " (" + schema::to_string(c.status) +
+               (c.reason.empty() ? "" : ": " + c.reason) + ")";
+  if (!alone.empty()) o << "Runs from a state without a partner of the other engine (same state, chute and interval): " << alone << ".\n\n";
   if (rows.empty()) {
     o << "No LIGGGHTS and LAMMPS chute from the same state.\n";
   } else {
@@ -413,6 +420,22 @@ std::string engine_section(const Study& s) {
     }
     o << "\nVerdict band: " << num(z, 3) << " combined errors (95 % family-wise over " << 4 * rows.size()
       << " differences; 2 errors each would fail a correct pair one time in six).\n";
+    // For scale, one engine against itself: the LAMMPS twin against the chute
+    // whose final state both started from (the interval before theirs).
+    for (const auto& r : rows)
+      for (const auto& src : s.chute) {
+        const ChuteRun& b = *r.lammps;
+        if (src.engine != "lammps" || src.continued() || src.preset != b.preset || src.theta != b.theta || src.kn != b.kn)
+          continue;
+        auto sig = [](const Estimate& x, const Estimate& y) {
+          const double e = std::hypot(x.error, y.error);
+          return e > 0 ? num((x.mean - y.mean) / e, 3) : std::string("—");
+        };
+        o << "\nFor scale, LAMMPS against itself: the twin " << b.file << " minus " << src.file
+          << " (the interval before, whose end is the state) in combined errors: B_yy " << sig(b.Byy, src.Byy)
+          << ", B_xy " << sig(b.Bxy, src.Bxy) << ", Z " << sig(b.Z, src.Z) << ", phi " << sig(b.phi, src.phi)
+          << ".\n";
+      }
   }
   o << "\nWhy not chutes on their own bases" << (own ? " (the \"own bases\" LIGGGHTS/LAMMPS row above)" : "")
     << ": each engine builds its own random base and start, and the LIGGGHTS quick-geometry flow has not finished "

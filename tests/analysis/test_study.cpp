@@ -713,4 +713,16 @@ TEST_F(StudyTest, EnginesFromOneStateAreJudgedOnTheirCombinedErrors) {
   const auto s = a::load_study(dir.string());
   EXPECT_TRUE(a::engine_rows(s).empty());
   EXPECT_EQ(engine_claim(a::verdicts(s)).verdict, a::Verdict::not_measured);
+  // The report names both unpaired runs rather than drop them.
+  a::ReportOptions o;
+  o.dir = dir.string();
+  o.figures = false;
+  const auto files = a::write_report(o);
+  std::ifstream in(files.report_md);
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## LIGGGHTS against LAMMPS from one state"), std::string::npos);
+  EXPECT_NE(md.find("without a partner of the other engine (same state, chute and interval): "
+                    "chute_lammps_aaaa_from_state.h5 (steady), chute_liggghts_aaaa_from_state.h5 (steady)"),
+            std::string::npos)
+      << md;
 }
