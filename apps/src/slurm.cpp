@@ -202,7 +202,7 @@ int emit_slurm(const Preset& preset, const std::string& dir, const std::string& 
                     fs::perm_options::add);
     const std::string var = "j_" + std::to_string(count);
     job_var[s.id] = var;
-    // A ladder stage waits for the stage below it and is cancelled if that one fails.
+    // A ladder stage or a run from a state waits for the run it starts from, and is cancelled if that one fails.
     const std::string dep = s.after.empty() || !job_var.count(s.after)
                                 ? ""
                                 : "--dependency=afterok:$" + job_var[s.after] + " --kill-on-invalid-dep=yes ";
