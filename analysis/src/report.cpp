@@ -146,17 +146,30 @@ Table stiffness_table(const std::vector<StiffnessRow>& rows) {
   return t;
 }
 
-// Every chute's slab profile (figure fig_profiles_de_ed): one row a slab;
-// `chute` is the row of the chute table.
+// Every chute's slab profile (figures fig_profiles_de_ed, fig_profile_<id>):
+// one row a slab; `chute` is the row of the chute table; T the temperature
+// per component, Pyy and Pxy compression- and shear-positive (Slab); the
+// chute's free surface and bulk on every row of it.
 Table profiles_table(const Study& s) {
-  Table t{{"chute", "engine", "theta", "kn", "from_state", "geometry", "believed", "y", "phi", "ux"}, {}};
+  Table t{{"chute", "engine", "theta", "kn", "from_state", "geometry", "believed", "y", "phi", "ux", "gammadot", "T",
+           "Pyy", "Pxy", "surface", "bulk_lo", "bulk_hi"},
+          {}};
   for (std::size_t k = 0; k < s.chute.size(); ++k) {
     const ChuteRun& c = s.chute[k];
     for (const auto& sl : c.profile)
       t.rows.push_back({double(k), engine_code(c.engine), c.theta, c.kn, c.from_state ? 1.0 : 0.0,
-                        geometry_code(c.preset), c.believed() ? 1.0 : 0.0, sl.y, sl.phi, sl.ux});
+                        geometry_code(c.preset), c.believed() ? 1.0 : 0.0, sl.y, sl.phi, sl.ux, sl.gammadot, sl.T,
+                        sl.Pyy, sl.Pxy, c.surface, c.bulk_lo, c.bulk_hi});
   }
   return t;
+}
+
+// The chute result files by name, one a line, in the order of the chute
+// table's rows: figures.py finds each run's dump (<stem>.dump) beside it.
+std::string chute_files(const Study& s) {
+  std::string out;
+  for (const auto& c : s.chute) out += c.file + "\n";
+  return out;
 }
 
 double route_code(Route r) { return r == Route::de ? 0 : r == Route::ed ? 1 : 2; }
@@ -661,7 +674,27 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     << unusable_section(s);
   o << "\n## Figures\n\n";
   if (!files.figure_warning.empty()) o << "Figures not drawn: " << files.figure_warning << "\n";
-  for (const auto& f : files.figures) o << "![" << fs::path(f).stem().string() << "](" << fs::path(f).filename().string() << ")\n\n";
+  // Each steady chute's profiles beside its snapshot, one row a chute; the study's figures before them.
+  const auto per_chute = [](const std::string& f) {
+    const std::string name = fs::path(f).filename().string();
+    return name.rfind("fig_profile_", 0) == 0 || name.rfind("fig_snapshot_", 0) == 0;
+  };
+  for (const auto& f : files.figures)
+    if (!per_chute(f)) o << "![" << fs::path(f).stem().string() << "](" << fs::path(f).filename().string() << ")\n\n";
+  bool header = false;
+  for (const auto& f : files.figures) {
+    const std::string name = fs::path(f).filename().string();
+    if (name.rfind("fig_profile_", 0) != 0) continue;
+    const std::string id = fs::path(name).stem().string().substr(12);
+    if (!header)
+      o << "### Profiles and snapshots of the steady chutes\n\n| profiles | side view (from the dump) |\n|---|---|\n";
+    header = true;
+    const std::string snap = "fig_snapshot_" + id + ".png";
+    const bool drawn = std::any_of(files.figures.begin(), files.figures.end(),
+                                   [&](const std::string& g) { return fs::path(g).filename().string() == snap; });
+    o << "| ![" << id << "](" << name << ") | " << (drawn ? "![" + id + " snapshot](" + snap + ")" : "no dump") << " |\n";
+  }
+  if (header) o << "\n";
   if (!s.skipped.empty()) {
     o << "\n## Files not used\n\n";
     for (const auto& f : s.skipped) o << "- " << f << "\n";
@@ -689,6 +722,7 @@ ReportFiles write_report(const ReportOptions& options) {
     w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
     w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size()));
+    w.parameter("chute_files", chute_files(s));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)}, std::pair{"profiles", profiles_table(s)},
                                std::pair{"theory", theory_table(th)},
                                std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},

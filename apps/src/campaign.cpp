@@ -96,6 +96,11 @@ constexpr const char* kCheckpointEvery = "2000";
 // ED chutes: every 10 tau of flow (~5-10 s of a narrow chute).
 constexpr const char* kChuteCheckpointTau = "10";
 
+// Every LAMMPS and ED chute writes a text dump <id>.dump beside its result,
+// a frame every 20 tau of flow and the final state (the report's snapshot):
+// 8 frames of ~110 kB for a quick chute of 140 tau, < 0.1 s of its run.
+constexpr const char* kChuteDumpTau = "20";
+
 std::string checkpoint_of(const RunSpec& s, const std::string& out_dir) {
   return (fs::path(out_dir) / "work" / (s.id + ".ckpt")).string();
 }
@@ -151,6 +156,7 @@ std::vector<std::string> command_of(const RunSpec& s, const std::string& out_dir
     cmd.insert(cmd.end(), {"--restart-out", restart_of(s, out_dir)});
     if (!s.after.empty()) cmd.insert(cmd.end(), {"--restart-in", (fs::path(out_dir) / "work" / (s.after + ".restart")).string()});
   }
+  if (s.kind == "chute" && chute_engine_of(s) != "liggghts") cmd.insert(cmd.end(), {"--dump", kChuteDumpTau});
   cmd.insert(cmd.end(), {"--out", (fs::path(out_dir) / (s.id + ".h5")).string(), "--format", "json"});
   return cmd;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/core.h>
 
@@ -116,6 +117,25 @@ void EdChute::attach() {
 
 double EdChute::time() const { return engine_->time() - t0_; }
 
+void write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step) {
+  const ed::ChuteConfig& c = engine.config();
+  const std::size_t n = engine.size();
+  double top = c.box.y;
+  for (std::size_t i = 0; i < n; ++i) top = std::max(top, engine.position(i).y + 0.5);
+  int ok = std::fprintf(out, "ITEM: TIME\n%.16g\nITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\n", time, step, n);
+  ok = ok >= 0 ? std::fprintf(out, "ITEM: BOX BOUNDS pp fm pp\n%-1.16e %-1.16e\n%-1.16e %-1.16e\n%-1.16e %-1.16e\n", 0.0,
+                              c.box.x, c.floor_y, top, 0.0, c.box.z)
+               : ok;
+  ok = ok >= 0 ? std::fprintf(out, "ITEM: ATOMS id type x y z vx vy vz radius\n") : ok;
+  auto wrap = [](double x, double l) { return x - l * std::floor(x / l); };
+  for (std::size_t i = 0; i < n && ok >= 0; ++i) {
+    const ed::Vec3 r = engine.position(i), v = engine.velocity(i);
+    ok = std::fprintf(out, "%zu %d %g %g %g %g %g %g %g \n", i + 1, engine.frozen(i) ? 2 : 1, wrap(r.x, c.box.x), r.y,
+                      wrap(r.z, c.box.z), v.x, v.y, v.z, 0.5);
+  }
+  if (ok < 0) throw std::runtime_error("writing a dump frame failed (disk full?)");
+}
+
 bool EdChute::advance(double dt) {
   if (finished_) return false;
   const double measure_start = t0_ + config_.t_equil;
@@ -158,7 +178,9 @@ bool EdChute::advance(double dt) {
   }
   while (static_cast<long long>(measure_->samples()) < samples) {
     const double next = measure_start + static_cast<double>(measure_->samples() + 1) * config_.sample_every;
-    if (next > target) return true;
+    // Stopping between samples leaves the trajectory as it is (the engine is lazy): a caller's time
+    // (a checkpoint, a dump frame) is reached exactly.
+    if (next > target) return target <= engine_->time() || run_to(target);
     if (!run_to(next)) return false;
     measure_->sample();
   }

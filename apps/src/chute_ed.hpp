@@ -3,6 +3,7 @@
 // chute_engine.hpp) run through the DE chute's stages (equilibration, then
 // measurement by ChuteMeasurement), checkpointed between chunks.
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -36,6 +37,15 @@ void check_ed_chute(const EdChuteConfig& c);
 // The deepest overlap a collision may find (d) before the run is failed: the
 // engine's own tolerance is 1e-9, round-off near a collapse reaches ~1e-12.
 inline constexpr double kMaxOverlap = 1e-6;
+
+// One frame of a LAMMPS text dump as `dump custom ... id type x y z vx vy vz
+// radius` with `dump_modify sort id time yes` writes it (inputs/lammps/
+// chute.lmp): ITEM: TIME (tau), TIMESTEP `step`, the box (x and z periodic,
+// y from the floor up, shrink-wrapped: pp fm pp), one sphere a row, id =
+// engine index + 1, type 1 flowing and 2 frozen (the base), positions and
+// velocities at the engine's time, x and z wrapped into the box. Throws
+// std::runtime_error when the file cannot be written.
+void write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step);
 
 class EdChute {
  public:

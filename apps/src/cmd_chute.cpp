@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,9 @@ struct ChuteOptions {
   std::string restart_out;  // keep the final state here (for the next stage)
   bool calibrated = false;
   bool t_equil_given = false, t_sample_given = false;
+  // --dump: a LAMMPS text dump beside --out, a frame every dump_every tau of flow.
+  double dump_every = 0;
+  bool dump_given = false;
   long seed = 52391;
   bool keep = false;
 };
@@ -302,6 +306,24 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
         fmt::format("--kn-start {:g}: expected 1e2 <= k_n <= 1e10 (mg/d), softer than --kn", o.kn_start));
   check(o.kn_from == 0 || (o.kn_from >= 1e2 && o.kn_from <= 1e10),
         fmt::format("--kn-from {:g}: expected 1e2 <= k_n <= 1e10 (mg/d), the k_n of --restart-in", o.kn_from));
+  if (o.dump_given)
+    check(std::isfinite(o.dump_every) && o.dump_every > 0 && o.dump_every <= 1e5,
+          fmt::format("--dump {:g}: expected 0 < EVERY <= 1e5 (tau of flow between frames)", o.dump_every));
+}
+
+// --dump: <out>.dump, beside the result file (its extension replaced).
+std::string dump_path(const ChuteOptions& o) { return fs::path(o.out).replace_extension(".dump").string(); }
+
+// --dump needs --out (the dump goes beside it) and a run whose frames are
+// evenly spaced in tau: a --kn-start ramp changes dt after the interval is
+// counted in steps.
+void check_dump(const ChuteOptions& o) {
+  if (!o.dump_given) return;
+  if (o.engine == "liggghts") throw UsageError("--dump: written by --engine lammps and ed only, not by liggghts");
+  if (o.out.empty()) throw UsageError("--dump: give --out as well (the dump is written beside it, as <out>.dump)");
+  if (o.kn_start > 0)
+    throw UsageError("--dump and --kn-start: the ramp changes the time step, so frames would not be EVERY tau apart");
+  check_writable_file("--dump (beside --out)", dump_path(o));
 }
 
 // What a run needs once its options are checked: the geometry, the stage
@@ -400,6 +422,7 @@ ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
     throw UsageError(fmt::format("--resume {}: no such checkpoint file", o.resume));
   check_ed_chute(ed_chute_config(o, plan));
   if (!o.out.empty()) check_writable_file("--out", o.out);
+  check_dump(o);
   if (!o.checkpoint.empty()) check_writable_file("--checkpoint", o.checkpoint);
   if (!o.restart_out.empty()) throw UsageError("--restart-out: an ED chute keeps its state with --checkpoint");
   return plan;
@@ -431,6 +454,7 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
   if (!o.out.empty()) check_writable_file("--out", o.out);
   if (!o.restart_out.empty()) check_writable_file("--restart-out", o.restart_out);
+  check_dump(o);
   if (!o.workdir.empty()) check_writable_dir("--workdir", o.workdir);
   // Last, after the user's own input: the engine must exist before a run folder is made.
   if (o.lmp.empty())
@@ -484,6 +508,10 @@ DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std:
                    {"out", dir + "/chute.json"},
                    {"restart_out", dir + "/chute.restart"}};
   if (o.kn_start > 0) vars.emplace_back("kn_start", fmt::format("{:.10g}", o.kn_start));
+  if (o.dump_given) {
+    vars.emplace_back("dump_every", fmt::format("{:.10g}", o.dump_every));
+    vars.emplace_back("dump_file", dir + "/chute.dump");
+  }
   if (plan.stage) {
     // chute_continue.lmp reads the geometry from the restart; these are all it takes.
     vars.erase(std::remove_if(vars.begin(), vars.end(),
@@ -556,12 +584,20 @@ void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, co
   w.parameter("engine", plan.engine.name);
 }
 
+// The dump beside the result (by name: the folder may move) and its interval.
+void write_dump_parameters(analysis::ResultWriter& w, const ChuteOptions& o) {
+  if (!o.dump_given) return;
+  w.parameter("dump", fs::path(dump_path(o)).filename().string());
+  w.parameter("dump_every", o.dump_every);
+}
+
 void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {
   write_chute_parameters(w, o, plan, o.kn, kn_start_of(o), o.np);
   w.parameter("dt_fraction", o.dt_fraction);
   w.parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
   w.parameter("deck", fs::absolute(plan.engine.deck).string());
   w.parameter("deck_fingerprint", deck_fingerprint(plan.engine.deck));
+  write_dump_parameters(w, o);
 }
 
 // A run that failed or wrote no summary: its result file says so (status
@@ -581,6 +617,8 @@ void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const Ch
     w.set_status(schema::Status::failed, reason);
     w.commit();
   }
+  // An older run's dump beside this failed result would pass for this run's.
+  if (o.dump_given) fs::remove(dump_path(o));
   throw std::runtime_error(reason);
 }
 
@@ -697,6 +735,11 @@ void run_chute(const ChuteOptions& o) {
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!dir.temporary()) summary.workdir = dir.path();
   if (!o.restart_out.empty()) keep_restart(o, dir);
+  if (o.dump_given) {
+    const std::string dump = dir.path() + "/chute.dump";
+    if (!fs::exists(dump)) throw std::runtime_error(fmt::format("the run wrote no dump ({})", dump));
+    copy_atomically(dump, dump_path(o));
+  }
   if (!o.out.empty()) {
     analysis::ResultWriter w(o.out, "chute");
     write_parameters(w, o, plan);
@@ -804,6 +847,7 @@ void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const
   for (const auto& [key, value] : {std::pair{"tc", c.tc}, std::pair{"sample_every", c.sample_every},
                                    std::pair{"max_collision_rate", c.max_collision_rate}})
     w.parameter(key, value);
+  write_dump_parameters(w, o);
 }
 
 // A progress line on a terminal, at most once a second.
@@ -830,6 +874,52 @@ class EdProgress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// --dump of an ED chute: frames at t = k EVERY (TIMESTEP k) appended to
+// <dump>.part, the final state (TIMESTEP one more than the last k) when it
+// is not one of them, and the file renamed to <dump> at the end of the run,
+// so a killed run leaves only the .part. A resumed run starts the .part
+// afresh at its checkpoint's time.
+class EdDump {
+ public:
+  EdDump(const ChuteOptions& o, double t) : every_(o.dump_every) {
+    if (!o.dump_given) return;
+    path_ = dump_path(o);
+    file_ = std::fopen((path_ + ".part").c_str(), "w");
+    if (file_ == nullptr) throw std::runtime_error(fmt::format("--dump: cannot write {}.part", path_));
+    k_ = static_cast<long long>(std::ceil(t / every_ - 1e-9));
+  }
+  ~EdDump() {
+    if (file_ != nullptr) std::fclose(file_);
+  }
+  EdDump(const EdDump&) = delete;
+  EdDump& operator=(const EdDump&) = delete;
+  double next() const { return file_ != nullptr ? static_cast<double>(k_) * every_ : ed::kNever; }
+  void frame_if_due(const EdChute& chute) {
+    if (file_ == nullptr || chute.time() < next() - 1e-9) return;
+    write(chute, k_++);
+  }
+  void finish(const EdChute& chute) {
+    if (file_ == nullptr) return;
+    frame_if_due(chute);
+    if (chute.time() > last_ + 1e-9) write(chute, k_);
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (!closed) throw std::runtime_error(fmt::format("--dump: writing {}.part failed", path_));
+    fs::rename(path_ + ".part", path_);
+  }
+
+ private:
+  void write(const EdChute& chute, long long step) {
+    write_dump_frame(file_, chute.engine(), chute.time(), step);
+    last_ = chute.time();
+  }
+  double every_;
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  long long k_ = 0;
+  double last_ = -1;
+};
+
 void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
   const EdChuteConfig config = ed_chute_config(o, plan);
   const auto start = std::chrono::steady_clock::now();
@@ -853,19 +943,24 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
     throw UsageError(e.what());
   }
   const std::string checkpoint = !o.checkpoint.empty() ? o.checkpoint : o.resume;
+  EdDump dump(o, chute->time());
   {
     EdProgress progress(fmt::format("chute ed theta={:g} t_c={:g}", o.theta, config.tc));
     double next_checkpoint = o.checkpoint_every > 0
                                  ? (std::floor(chute->time() / o.checkpoint_every) + 1) * o.checkpoint_every
                                  : ed::kNever;
-    while (chute->advance(std::min(1.0, std::max(1e-9, next_checkpoint - chute->time())))) {
+    dump.frame_if_due(*chute);
+    while (chute->advance(
+        std::min({1.0, std::max(1e-9, next_checkpoint - chute->time()), std::max(1e-9, dump.next() - chute->time())}))) {
       progress.show(*chute);
+      dump.frame_if_due(*chute);
       if (chute->time() >= next_checkpoint - 1e-12) {
         chute->save_checkpoint(checkpoint);
         next_checkpoint += o.checkpoint_every;
       }
     }
   }
+  dump.finish(*chute);
   const ed::ChuteEngine& engine = chute->engine();
   const std::string text = chute->json();
   schema::ChuteSummary summary;
@@ -948,6 +1043,11 @@ void register_chute(CLI::App& app, bool check_only) {
                   "building a chute (inputs/lammps/chute_continue.lmp)");
   cmd->add_option("--kn-from", o->kn_from, "k_n of --restart-in (the stage ramps from it to --kn)");
   cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
+  cmd->add_option("--dump", o->dump_every,
+                  "EVERY: write a LAMMPS text dump (id type x y z vx vy vz radius; base spheres type 2) beside --out "
+                  "as <out>.dump: a frame at the start of the flow, every EVERY tau of flow, and the final state "
+                  "(0 < EVERY <= 1e5 tau; LAMMPS counts it in steps of its dt; --engine lammps and ed)")
+      ->each([o](const std::string&) { o->dump_given = true; });
   cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")
       ->capture_default_str();

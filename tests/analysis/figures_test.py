@@ -16,7 +16,15 @@ column left out) and on an empty one, and checks in every figure:
     fitted curve only where the fit has numbers;
   - the profile figure has one column per angle with an event-driven chute,
     and in each panel the stiffest steady DE chute's profile and every ED
-    chute's of that angle; the Z vs k_n figure draws each ED chute's nu_c t_c.
+    chute's of that angle; the Z vs k_n figure draws each ED chute's nu_c t_c;
+  - every steady chute (and no other) gets fig_profile_<id>, and the one
+    with a dump fig_snapshot_<id>; on chute 0, whose profile is an exact Bagnold profile
+    with sigma_yy equal to the weight above and whose dump is a simple cubic
+    lattice of spacing 0.98 d (6 overlapping neighbours inside, 5 at the
+    surface): the fit curve is the profile's u_0 + A [H^3/2 - (H - h)^3/2],
+    the weight curve is rho_p g cos(theta) [0.57 (42 - y) + 0.01 * 4] (the
+    closed-form integral of the synthetic phi), Z(y) is 6 below the top
+    layer and 5 in it, and the snapshot draws every sphere of the dump.
 Usage: figures_test.py FIGURES_PY
 """
 import importlib.util
@@ -38,6 +46,36 @@ KNS = [2e5, 2e6, 2e7, 2e8]
 # Stiff-end rows flagged not steady (as the fig2 study's creeping 21 deg stages).
 UNSTEADY = {(21.0, 2e6), (21.0, 2e8), (22.0, 2e6)}
 ED_CHUTE_ANGLES = [23.0, 24.0]
+
+
+BAGNOLD_U0, BAGNOLD_A = 0.4, 0.02
+LATTICE = (6, 8, 5, 0.98)  # nx, ny (one base layer + 7 flowing), nz, spacing (d)
+
+
+def weight_above(y, theta):
+    """rho_p g cos(theta) times the synthetic phi (0.57 up to y = 42, 0.01 to
+    46) integrated from y to the top, in closed form."""
+    rho = 6 / np.pi
+    cos = np.cos(np.radians(theta))
+    return rho * cos * (0.57 * (42 - y) + 0.01 * 4) if y < 42 else rho * cos * 0.01 * (46 - y)
+
+
+def write_lattice_dump(path):
+    """Two frames of a simple cubic lattice in LAMMPS dump custom format: the
+    bottom layer type 2 (the base), u_x = the layer's height."""
+    nx, ny, nz, a = LATTICE
+    with open(path, "w") as out:
+        for frame in range(2):
+            out.write(f"ITEM: TIME\n{frame * 20.0}\nITEM: TIMESTEP\n{frame}\nITEM: NUMBER OF ATOMS\n{nx * ny * nz}\n")
+            out.write(f"ITEM: BOX BOUNDS pp fm pp\n0 {nx * a}\n0 {ny * a + 3}\n0 {nz * a}\n")
+            out.write("ITEM: ATOMS id type x y z vx vy vz radius\n")
+            k = 0
+            for j in range(ny):
+                for i in range(nx):
+                    for m in range(nz):
+                        k += 1
+                        y = 2.5 + j * a
+                        out.write(f"{k} {2 if j == 0 else 1} {i * a} {y} {m * a} {y if j else 0} 0 0 0.5 \n")
 
 
 def write_table(group, name, rows):
@@ -96,9 +134,14 @@ def synthetic_summary(path, empty=False):
                                   tan_theta_check=0.97, tan_theta_check_err=0.003, geometry=1))
         for j, row in enumerate(chute):
             for y in np.arange(2.5, 46.0, 1.0):
+                # An exact Bagnold profile (base 2, surface 42) and sigma_yy = the weight above.
+                ux = BAGNOLD_U0 + BAGNOLD_A * (40 ** 1.5 - max(42 - y, 0) ** 1.5)
+                pyy = weight_above(y, row["theta"])
                 profiles.append(dict(chute=j, engine=row["engine"], theta=row["theta"], kn=row["kn"], from_state=0,
-                                     geometry=1, believed=1, y=y, phi=0.57 if y < 42 else 0.01,
-                                     ux=row["gammadot"] * (y - 2)))
+                                     geometry=1, believed=1, y=y, phi=0.57 if y < 42 else 0.01, ux=ux,
+                                     gammadot=row["gammadot"], T=0.1, Pyy=pyy,
+                                     Pxy=np.tan(np.radians(row["theta"])) * pyy, surface=42.0, bulk_lo=12.0,
+                                     bulk_hi=32.0))
         # mu(I), phi(I): DE per angle and k_n, ED at two sizes, theory; fits
         # for DE 2e5 and ED 500, none (NaN) for DE 2e8 (not enough points).
         for theta in ANGLES:
@@ -134,6 +177,11 @@ def synthetic_summary(path, empty=False):
         for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory),
                            ("rheology", rheo), ("rheology_fits", fits), ("profiles", profiles)):
             write_table(g, name, rows)
+        p = f.create_group("parameters")
+        p.attrs["chute_files"] = "".join(f"c{j}.h5\n" for j in range(len(chute)))
+        p.attrs["source_dir"] = os.path.dirname(path)
+    if not empty:
+        write_lattice_dump(os.path.join(os.path.dirname(path), "c0.dump"))
 
 
 def _pos(label, axis):
@@ -148,7 +196,13 @@ WITHOUT_ERRORS = {"ED, from the collision rate"}
 
 def check_figure(name, fig, has_data, problems):
     fig.canvas.draw()
-    axes = [ax for ax in fig.axes if ax.get_visible()]
+    # A colour bar is a key, not a data axes: it needs a label with a unit only.
+    bars = [ax for ax in fig.axes if hasattr(ax, "_colorbar")]
+    for ax in bars:
+        label = ax.get_ylabel() or ax.get_xlabel()
+        if not ("(" in label and ")" in label):
+            problems.append(f"{name}: colour bar label '{label}' names no unit")
+    axes = [ax for ax in fig.axes if ax.get_visible() and ax not in bars]
     legends = list(fig.legends) + [ax.get_legend() for ax in axes if ax.get_legend()]
     if has_data and not legends:
         problems.append(f"{name}: no legend")
@@ -269,6 +323,50 @@ def check_profiles(name, fig, has_data, problems):
             problems.append(f"{name}: panel '{ax.get_title()}' does not mark the unsteady ED chute")
 
 
+def per_chute_name(name):
+    return name.startswith("fig_profile_") or name.startswith("fig_snapshot_")
+
+
+def check_chute0(name, fig, problems):
+    """The profile and snapshot of chute 0 (21 deg; see the module docstring)."""
+    from matplotlib.collections import EllipseCollection
+    if name == "fig_profile_c0.png":
+        ax_u, ax_z, ax_s = fig.axes[1], fig.axes[3], fig.axes[4]
+        fit = [ln for ln in ax_u.lines if ln.get_label().startswith("Bagnold fit")]
+        if len(fit) != 1:
+            problems.append(f"{name}: {len(fit)} Bagnold fit curves")
+        else:
+            u, y = fit[0].get_xdata(), fit[0].get_ydata()
+            truth = BAGNOLD_U0 + BAGNOLD_A * (40 ** 1.5 - np.clip(42 - y, 0, None) ** 1.5)
+            if not np.allclose(u, truth, rtol=1e-6, atol=1e-9):
+                problems.append(f"{name}: fit curve off the exact profile by {np.max(np.abs(u - truth)):.3g}")
+        weight = [ln for ln in ax_s.lines if ln.get_label().startswith("weight")]
+        if len(weight) != 1:
+            problems.append(f"{name}: {len(weight)} weight curves")
+        else:
+            w, y = weight[0].get_xdata(), weight[0].get_ydata()
+            truth = np.array([weight_above(v, 21.0) for v in y])
+            if not np.allclose(w, truth, rtol=1e-9):
+                problems.append(f"{name}: weight above off the closed form by {np.max(np.abs(w - truth)):.3g}")
+        zl = [ln for ln in ax_z.lines if ln.get_label() == "last dump frame"]
+        nx, ny, nz, a = LATTICE
+        if len(zl) != 1:
+            problems.append(f"{name}: no Z(y) from the dump")
+        else:
+            z, y = zl[0].get_xdata(), zl[0].get_ydata()
+            layers = 2.5 + a * np.arange(1, ny)
+            got = [float(z[np.argmin(np.abs(y - v))]) for v in layers]
+            want = [6.0] * (ny - 2) + [5.0]
+            if not np.allclose(got, want):
+                problems.append(f"{name}: Z per lattice layer {got}, expected {want}")
+    if name == "fig_snapshot_c0.png":
+        colls = [c for c in fig.axes[0].collections if isinstance(c, EllipseCollection)]
+        nx, ny, nz, _ = LATTICE
+        n = sorted(len(c.get_offsets()) for c in colls)
+        if n != sorted([nx * nz, nx * (ny - 1) * nz]):
+            problems.append(f"{name}: circles per collection {n}, expected {nx * nz} base and {nx * (ny - 1) * nz} flowing")
+
+
 def run(summary, outdir, has_data):
     problems = []
     drawn = []
@@ -278,13 +376,23 @@ def run(summary, outdir, has_data):
         check_unsteady(name, fig, has_data, problems)
         check_rheology(name, fig, has_data, problems)
         check_profiles(name, fig, has_data, problems)
+        check_chute0(name, fig, problems)
         drawn.append(name)
         plt.close(fig)
 
     figures.save = capture
     rc = figures.main(["figures.py", summary, outdir])
     assert rc == 0, rc
-    assert len(drawn) == 8, drawn
+    study = [d for d in drawn if not per_chute_name(d)]
+    assert len(study) == 8, study
+    # Steady: every DE and LIGGGHTS row (status 0) and the ED rows at 2e8, not those at 2e10 (status 2).
+    n_de = len(ANGLES) * (len(KNS) + 1)
+    steady = list(range(n_de)) + [n_de + 2 * k for k in range(len(ED_CHUTE_ANGLES))] if has_data else []
+    # A snapshot only where there is a dump: chute 0's.
+    want = sorted([f"fig_profile_c{j}.png" for j in steady] + (["fig_snapshot_c0.png"] if has_data else []))
+    got = sorted(d for d in drawn if per_chute_name(d))
+    if got != want:
+        problems.append(f"per-chute figures {got}, expected {want}")
     return drawn, problems
 
 
