@@ -17,7 +17,7 @@ Writes the analogues of the study's figures and prints 'wrote PATH' per file:
   fig_mu_phi_of_I.png       mu(I) and phi(I): DE per k_n and angle, ED, theory at ED's g_c, with
                             the fitted mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) and phi(I) = phi_c - b I
                             drawn over each route's fitted range (I = sqrt(rho_p/B_yy), rho_p = 6/pi)
-  fig_profile_<id>.png      per steady chute (<id>: its result file's name): phi(y); u_x(y) with
+  fig_profile_<id>.png      per steady chute with a profile (<id>: its result file's name): phi(y); u_x(y) with
                             the Bagnold fit u_0 + A [H^3/2 - (H - h)^3/2] over the bulk; T(y); Z(y)
                             of the dump's last frame (DE: overlapping pairs); sigma_yy(y) against
                             the weight above, rho_p g cos(theta) times phi integrated from y to
@@ -560,7 +560,8 @@ def fig_profile(chute, profiles, j, cid, frame, outdir):
     """The six profiles of one steady chute, y vertical, the bulk shaded."""
     sel = profiles["chute"] == j if profiles else np.array([], dtype=bool)
     from matplotlib.ticker import MaxNLocator
-    fig, axes = plt.subplots(1, 6, figsize=(17, 4.6))
+    fig, axes = plt.subplots(1, 6, figsize=(19, 4.8))
+    fig.subplots_adjust(wspace=0.42)
     theta = float(chute["theta"][j])
     engine = {0: "LAMMPS", 1: "LIGGGHTS", 2: "ED"}.get(int(chute["engine"][j]), "?")
     kn = chute["kn"][j]
@@ -674,7 +675,10 @@ def fig_snapshot(chute, j, cid, frame, outdir):
 
 
 def fig_per_chute(chute, profiles, ids, source_dir, outdir):
+    have = set(int(c) for c in profiles["chute"]) if profiles else set()
     for j in steady_rows(chute):
+        if j not in have:
+            continue  # a result without a profile (written before profiles were kept)
         cid = ids[j]
         dump = os.path.join(source_dir or outdir, cid + ".dump")
         frame = last_frame(dump)

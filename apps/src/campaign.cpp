@@ -98,7 +98,8 @@ constexpr const char* kChuteCheckpointTau = "10";
 
 // Every LAMMPS and ED chute writes a text dump <id>.dump beside its result,
 // a frame every 20 tau of flow and the final state (the report's snapshot):
-// 8 frames of ~110 kB for a quick chute of 140 tau, < 0.1 s of its run.
+// 8 frames of ~73 kB (1208 spheres) for a quick chute of 140 tau, ~0.6 MB; no
+// measurable time (a 12 tau chute: 26.7 s with 2 frames, 27.1 s without).
 constexpr const char* kChuteDumpTau = "20";
 
 std::string checkpoint_of(const RunSpec& s, const std::string& out_dir) {

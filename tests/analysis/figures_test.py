@@ -17,8 +17,8 @@ column left out) and on an empty one, and checks in every figure:
   - the profile figure has one column per angle with an event-driven chute,
     and in each panel the stiffest steady DE chute's profile and every ED
     chute's of that angle; the Z vs k_n figure draws each ED chute's nu_c t_c;
-  - every steady chute (and no other) gets fig_profile_<id>, and the one
-    with a dump fig_snapshot_<id>; on chute 0, whose profile is an exact Bagnold profile
+  - every steady chute with a profile (and no other) gets fig_profile_<id>,
+    and the one with a dump fig_snapshot_<id>; on chute 0, whose profile is an exact Bagnold profile
     with sigma_yy equal to the weight above and whose dump is a simple cubic
     lattice of spacing 0.98 d (6 overlapping neighbours inside, 5 at the
     surface): the fit curve is the profile's u_0 + A [H^3/2 - (H - h)^3/2],
@@ -50,6 +50,13 @@ ED_CHUTE_ANGLES = [23.0, 24.0]
 
 BAGNOLD_U0, BAGNOLD_A = 0.4, 0.02
 LATTICE = (6, 8, 5, 0.98)  # nx, ny (one base layer + 7 flowing), nz, spacing (d)
+
+
+def profiled(j, row):
+    """The chutes with a profile: chute 0, the DE chutes at 2e8 of the ED
+    angles (fig_profiles_de_ed) and the ED chutes; the others have none (a
+    result written before profiles were kept), so no profile figure."""
+    return j == 0 or row["engine"] == 2 or (row["engine"] == 0 and row["kn"] == 2e8 and row["theta"] in ED_CHUTE_ANGLES)
 
 
 def weight_above(y, theta):
@@ -133,6 +140,8 @@ def synthetic_summary(path, empty=False):
                                   Z=0.03 * (2e8 / kn) ** 0.5, Z_err=0.001, force_ratio=np.nan, force_ratio_err=np.nan,
                                   tan_theta_check=0.97, tan_theta_check_err=0.003, geometry=1))
         for j, row in enumerate(chute):
+            if not profiled(j, row):
+                continue
             for y in np.arange(2.5, 46.0, 1.0):
                 # An exact Bagnold profile (base 2, surface 42) and sigma_yy = the weight above.
                 ux = BAGNOLD_U0 + BAGNOLD_A * (40 ** 1.5 - max(42 - y, 0) ** 1.5)
@@ -385,9 +394,11 @@ def run(summary, outdir, has_data):
     assert rc == 0, rc
     study = [d for d in drawn if not per_chute_name(d)]
     assert len(study) == 8, study
-    # Steady: every DE and LIGGGHTS row (status 0) and the ED rows at 2e8, not those at 2e10 (status 2).
+    # Steady: every DE and LIGGGHTS row (status 0) and the ED rows at 2e8, not those at 2e10 (status 2);
+    # drawn: the steady ones with a profile (chute 0, DE 2e8 at 23 and 24 deg, ED 2e8 at 23 and 24 deg).
     n_de = len(ANGLES) * (len(KNS) + 1)
-    steady = list(range(n_de)) + [n_de + 2 * k for k in range(len(ED_CHUTE_ANGLES))] if has_data else []
+    de_2e8 = [ANGLES.index(t) * len(KNS) + KNS.index(2e8) for t in ED_CHUTE_ANGLES]
+    steady = [0] + de_2e8 + [n_de + 2 * k for k in range(len(ED_CHUTE_ANGLES))] if has_data else []
     # A snapshot only where there is a dump: chute 0's.
     want = sorted([f"fig_profile_c{j}.png" for j in steady] + (["fig_snapshot_c0.png"] if has_data else []))
     got = sorted(d for d in drawn if per_chute_name(d))

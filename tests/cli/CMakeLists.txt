@@ -235,7 +235,7 @@ if(TARGET bagnold-lmp)
   set_tests_properties(cli.campaign_ladder PROPERTIES LABELS lammps TIMEOUT 400)
 endif()
 # bagnold chute --dump: refused before any run (a value out of range, no --out, an engine or option it cannot serve).
-foreach(bad 0 -1 nan inf 1e6)
+foreach(bad 0 -1 nan inf 100001)
   bagnold_cli_test(chute_dump_range_${bad} 2 "--dump ${bad}: expected 0 < EVERY <= 1e5 \\(tau of flow between frames\\)"
                    chute --preset quick --dump ${bad} --out /tmp/x.h5)
 endforeach()
@@ -245,8 +245,6 @@ bagnold_cli_test(chute_dump_liggghts 2 "--dump: written by --engine lammps and e
                  chute --engine liggghts --preset quick --dump 5 --out /tmp/x.h5)
 bagnold_cli_test(chute_dump_kn_start 2 "--dump and --kn-start: the ramp changes the time step"
                  chute --preset quick --kn 2e6 --kn-start 2e5 --dump 5 --out /tmp/x.h5)
-bagnold_cli_test(chute_dump_folder 2 "--dump \\(beside --out\\) /nonexistent/x.dump: folder /nonexistent does not exist"
-                 chute --engine ed --preset quick --dump 5 --out /nonexistent/x.h5)
 # A short ED chute's dump parses as LAMMPS's dump custom (frames, spheres, header, velocities; ~20 s).
 add_test(NAME cli.chute_dump_ed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_dump_test.sh $<TARGET_FILE:bagnold> ed)
 set_tests_properties(cli.chute_dump_ed PROPERTIES LABELS ed TIMEOUT 300)

@@ -4,7 +4,8 @@
 # short chute of the quick geometry (0.5 + 12 tau, frames every 4 tau):
 #   - header items in LAMMPS's order (ITEM: TIME, TIMESTEP, NUMBER OF ATOMS,
 #     BOX BOUNDS pp fm pp, ATOMS id type x y z vx vy vz radius), ids 1..N
-#     sorted, radius 0.5, every sphere inside the box in x and z;
+#     sorted, radius 0.5, every sphere inside the box in x and z (LAMMPS:
+#     within its neighbour skin, 0.2 d: it wraps at a neighbour-list rebuild);
 #   - frames at the start of the flow, every 4 tau and the final state:
 #     5 frames 4 tau apart (LAMMPS: to within its dt; ED: exactly 0, 4, 8,
 #     12, 12.5);
@@ -68,7 +69,9 @@ for f in frames:
         problems.append(f"t = {f['time']}: a radius other than 0.5")
     for axis, col in ((0, 2), (2, 4)):
         lo, hi = f["box"][axis]
-        if not (np.all(r[:, col] >= lo - 1e-6) and np.all(r[:, col] <= hi + 1e-6)):
+        # LAMMPS wraps a sphere back into the box only when it rebuilds its neighbour lists (skin 0.2 d).
+        tol = 1e-6 if engine == "ed" else 0.2
+        if not (np.all(r[:, col] >= lo - tol) and np.all(r[:, col] <= hi + tol)):
             problems.append(f"t = {f['time']}: a sphere outside the periodic box along axis {axis}")
     flowing = int(np.sum(r[:, 1] == 1))
     if flowing != 1089:
