@@ -34,7 +34,7 @@ function(bagnold_add_gtest name)
 endfunction()
 
 bagnold_add_gtest(schema_tests
-  SOURCES schema/test_schema.cpp
+  SOURCES schema/test_schema.cpp schema/test_atomic_file.cpp
   LIBS bagnold::schema
   LABELS unit)
 

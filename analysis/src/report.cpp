@@ -17,6 +17,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
+#include "bagnold/schema/atomic_file.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
@@ -25,21 +26,7 @@ namespace bagnold::analysis {
 namespace fs = std::filesystem;
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ResultFileError(path + ": cannot create temporary file '" + tmp + "'");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw ResultFileError(path + ": write failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw ResultFileError(path + ": cannot rename '" + tmp + "' onto it");
-  }
+  schema::write_file_atomically(path, content);
 }
 
 namespace {

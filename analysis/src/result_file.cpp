@@ -1,6 +1,5 @@
 #include "bagnold/analysis/result_file.hpp"
 
-#include <fcntl.h>
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -9,6 +8,10 @@
 #include <cstdio>
 #include <ctime>
 #include <set>
+#include <string_view>
+#include <vector>
+
+#include "bagnold/schema/atomic_file.hpp"
 
 #ifndef BAGNOLD_VERSION
 #define BAGNOLD_VERSION "unknown"
@@ -190,17 +193,17 @@ void ResultWriter::matrix(const std::string& name, std::size_t rows, std::size_t
 void ResultWriter::commit() {
   if (committed_) throw ResultFileError(path_ + ": committed twice");
   quiet_hdf5();
-  const std::string tmp = path_ + ".tmp-" + std::to_string(getpid());
-  struct RemoveOnFailure {
-    const std::string& file;
-    bool armed = true;
-    ~RemoveOnFailure() {
-      if (armed) std::remove(file.c_str());
-    }
-  } guard{tmp};
+  // The file is built in memory (HDF5's core driver, no backing store) and
+  // written by the one checked atomic writer: a full disk or a read-only
+  // folder is named with its cause, and the old file stays whole.
+  std::vector<char> image;
   {
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.valid()) throw ResultFileError(path_ + ": cannot create temporary file '" + tmp + "'");
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 1 << 16, 0) < 0)
+      throw ResultFileError(path_ + ": cannot set up the in-memory HDF5 file");
+    const std::string image_name = schema::temporary_of(path_);  // never touches the disk
+    Handle file(H5Fcreate(image_name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+    if (!file.valid()) throw ResultFileError(path_ + ": cannot create the in-memory HDF5 file");
     const auto prov = current_provenance();
     write_attr(file.get(), "format", std::string(kResultFormat), path_);
     write_attr(file.get(), "format_version", std::int64_t{kResultFormatVersion}, path_);
@@ -227,14 +230,13 @@ void ResultWriter::commit() {
       if (!s.columns.empty()) write_attr(ds.get(), "columns", s.columns, path_);
     }
     check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path_, "flushing");
+    const ssize_t size = H5Fget_file_image(file.get(), nullptr, 0);
+    if (size <= 0) throw ResultFileError(path_ + ": cannot take the in-memory HDF5 file's image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file.get(), image.data(), image.size()) != size)
+      throw ResultFileError(path_ + ": cannot take the in-memory HDF5 file's image");
   }
-  if (int fd = ::open(tmp.c_str(), O_RDONLY); fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  if (std::rename(tmp.c_str(), path_.c_str()) != 0)
-    throw ResultFileError(path_ + ": cannot rename temporary file '" + tmp + "' onto it");
-  guard.armed = false;
+  schema::write_file_atomically(path_, std::string_view(image.data(), image.size()));
   committed_ = true;
 }
 

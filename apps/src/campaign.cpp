@@ -26,6 +26,7 @@
 
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/schema/atomic_file.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -179,7 +180,13 @@ void record_failure(const RunSpec& s, const std::string& out_dir, const std::str
       else
         w.parameter(s.args[i].substr(2), v);
     }
-  w.commit();
+  try {
+    w.commit();
+  } catch (const schema::WriteError& e) {
+    // The folder is full or read-only: no later run could write either, so
+    // the campaign stops here, naming the run, why it failed and the file.
+    throw schema::WriteError("run " + s.id + " failed (" + reason + ") and its failure cannot be recorded: " + e.what());
+  }
 }
 
 // Removes the temporary result files <id>.h5.tmp-<pid> a killed run of this
@@ -321,8 +328,11 @@ RunOutcome collect_run(const Running& r, int wstatus, const std::string& out_dir
     have_file = true;
   } catch (const analysis::ResultFileError&) {
   }
-  if (!have_file || out.status == schema::Status::failed) {
-    // A checkpoint that could not be resumed must not block every later attempt.
+  const bool write_fault = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 1 && !have_file;
+  if ((!have_file || out.status == schema::Status::failed) && !write_fault) {
+    // A checkpoint that could not be resumed (refused: exit 2) must not block
+    // every later attempt. A run that stopped on an error of its own (exit 1:
+    // e.g. a full disk or a read-only folder) keeps it, for the resume.
     const std::string ckpt = checkpoint_of(*r.spec, out_dir);
     if (r.spec->kind == "ed" && fs::exists(ckpt)) fs::rename(ckpt, ckpt + ".failed");
   }
@@ -400,7 +410,10 @@ class LocalRunner {
     for (const auto& sub : {fs::path(), fs::path("logs"), fs::path("work")})
       fs::create_directories(fs::path(o_.out_dir) / sub);
     // Keep the preset beside its results: a report names what produced it.
-    fs::copy_file(preset_.path, fs::path(o_.out_dir) / "preset.toml", fs::copy_options::overwrite_existing);
+    // Written whole or not at all, and not again when it is the same.
+    const auto kept = (fs::path(o_.out_dir) / "preset.toml").string();
+    const std::string text = read_whole_file(preset_.path);
+    if (!fs::exists(kept) || read_whole_file(kept) != text) analysis::write_file_atomically(kept, text);
   }
 
   // The preset's runs, or those --run names.

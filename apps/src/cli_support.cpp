@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -116,6 +117,14 @@ void check_writable_file(const std::string& flag, const std::string& path) {
   if (parent.empty()) parent = ".";
   if (!fs::is_directory(parent, ec)) throw UsageError(flag + " " + path + ": folder " + parent.string() + " does not exist");
   if (const auto why = probe(parent); !why.empty()) throw UsageError(flag + " " + path + ": " + why);
+}
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) throw std::runtime_error("cannot read " + path);
+  return text.str();
 }
 
 void check_writable_dir(const std::string& flag, const std::string& path) {

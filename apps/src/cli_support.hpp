@@ -36,6 +36,9 @@ void check_writable_file(const std::string& flag, const std::string& path);
 // The same for an output folder (created if missing).
 void check_writable_dir(const std::string& flag, const std::string& path);
 
+// A file's bytes; throws std::runtime_error naming it when it cannot be read.
+std::string read_whole_file(const std::string& path);
+
 // Makes every option of cmd that takes a value refuse an empty one (CLI11
 // would parse '' as 0 for a number, and an empty path would fall back to a
 // default): call after the options are added.

@@ -28,6 +28,7 @@
 #include "bagnold/analysis/report.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/summary_file.hpp"
+#include "bagnold/schema/atomic_file.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "chute_deck.hpp"
 #include "chute_ed.hpp"
@@ -159,12 +160,10 @@ void check_restart_matches(const ChuteOptions& o) {
                                  o.kn_from));
 }
 
-// Copies from to to through a temporary beside it, so `to` is either absent,
-// the old file or the whole new one.
+// Copies from to to through the checked atomic writer, so `to` is either
+// absent, the old file or the whole new one, never a part on a full disk.
 void copy_atomically(const std::string& from, const std::string& to) {
-  const std::string tmp = to + ".tmp";
-  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing);
-  fs::rename(tmp, to);
+  schema::write_file_atomically(to, read_whole_file(from));
 }
 
 // Progress on a terminal: the decks print `step time ...` thermo lines of the

@@ -1,7 +1,7 @@
 // bagnold: kinetic theory vs dense granular flow. Each subcommand registers
 // itself (commands.hpp); this file only owns the top-level app and the
 // mapping of errors to exit codes: 0 ok, 2 bad input, 128 + N when stopped
-// by signal N, 1 anything else.
+// by signal N, 1 anything else (a failed run, a file that could not be written).
 #include <unistd.h>
 
 #include <csignal>
@@ -36,6 +36,9 @@ extern "C" void stop_with_group(int sig) {
 int main(int argc, char** argv) {
   std::signal(SIGTERM, stop_with_group);
   std::signal(SIGHUP, stop_with_group);
+  // A file-size limit (ulimit -f) is a write that fails with "File too large",
+  // named like a full disk, never a kill by SIGXFSZ with a core and no message.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"bagnold: does kinetic theory hold for dense granular flow?\n"
                "Three routes to the Bagnold coefficients B_ij = sigma_ij/gammadot^2:\n"
                "theory (this library), event-driven hard spheres, LAMMPS chute flows."};

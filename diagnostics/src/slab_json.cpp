@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bagnold/schema/atomic_file.hpp"
+
 namespace bagnold::diagnostics {
 
 namespace {
@@ -145,16 +147,14 @@ bool can_write_file_atomically(const std::string& path) {
   return true;
 }
 
-bool write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* fp = std::fopen(tmp.c_str(), "w");
-  if (fp == nullptr) return false;
-  const bool ok = std::fputs(text.c_str(), fp) >= 0;
-  if (std::fclose(fp) != 0 || !ok) {
-    std::remove(tmp.c_str());
+bool write_file_atomically(const std::string& path, const std::string& text, std::string& error) {
+  try {
+    schema::write_file_atomically(path, text);
+    return true;
+  } catch (const schema::WriteError& e) {
+    error = e.what();
     return false;
   }
-  return std::rename(tmp.c_str(), path.c_str()) == 0;
 }
 
 }  // namespace bagnold::diagnostics

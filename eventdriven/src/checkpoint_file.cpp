@@ -8,6 +8,7 @@
 
 #include "bagnold/ed/binary_io.hpp"
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/atomic_file.hpp"
 
 namespace bagnold::ed {
 namespace {
@@ -33,22 +34,7 @@ void write_checkpoint_file(const std::string& path, const CheckpointKind& kind, 
   BinaryWriter tail;
   tail.put(fnv1a(payload));
   bytes += tail.bytes();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CheckpointError("cannot write checkpoint '" + tmp + "'");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw CheckpointError("writing checkpoint '" + tmp + "' failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw CheckpointError("cannot rename checkpoint onto '" + path + "'");
-  }
+  schema::write_file_atomically(path, bytes);
 }
 
 std::string read_checkpoint_file(const std::string& path, const CheckpointKind& kind, std::uint32_t& version) {

@@ -108,7 +108,8 @@ void FixBagnoldSlab::post_run()
   // Every rank holds the same summed samples, so all agree on an empty bulk.
   const std::string text = BagnoldAdapter::parse_or_fail(lmp, [&] { return recorder.json(update->dt); });
   int written = 1;
-  if (comm->me == 0) written = bd::write_file_atomically(file, text) ? 1 : 0;
+  std::string why;  // known on rank 0, which writes
+  if (comm->me == 0) written = bd::write_file_atomically(file, text, why) ? 1 : 0;
   MPI_Bcast(&written, 1, MPI_INT, 0, world);
-  if (!written) BagnoldAdapter::fail(lmp, style_name + ": cannot write file = " + file);
+  if (!written) BagnoldAdapter::fail(lmp, style_name + ": cannot write file = " + file + (why.empty() ? "" : " (" + why + ")"));
 }

@@ -242,6 +242,32 @@ if(TARGET bagnold-lmp)
   add_test(NAME cli.chute_kill_and_rerun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_kill_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.chute_kill_and_rerun PROPERTIES LABELS lammps TIMEOUT 300)
 endif()
+# Faults of the machine while bagnold writes (docs/errors.md, "Faults of the
+# machine"): a file-size limit, a full disk (a small tmpfs in a mount
+# namespace of the test's own: skipped, 77, without CAP_SYS_ADMIN) and a
+# campaign folder made read-only mid-run (as the user nobody: skipped without
+# root). Each write fails naming the file and the cause, old files intact.
+add_test(NAME cli.write_fault_file_size COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_fault_test.sh file-size $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.write_fault_file_size PROPERTIES LABELS ed TIMEOUT 300)
+set(fault_lammps "")
+set(fault_labels ed)
+if(TARGET bagnold-lmp)  # the disk-full case of a chute's --restart-out
+  set(fault_lammps lammps)
+  set(fault_labels "ed;lammps")
+endif()
+add_test(NAME cli.write_fault_disk_full
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_fault_test.sh disk-full $<TARGET_FILE:bagnold> ${fault_lammps})
+set_tests_properties(cli.write_fault_disk_full PROPERTIES LABELS "${fault_labels}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME cli.write_fault_read_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_fault_test.sh read-only $<TARGET_FILE:bagnold>)
+set_tests_properties(cli.write_fault_read_only PROPERTIES LABELS ed TIMEOUT 300 SKIP_RETURN_CODE 77)
+# A small campaign (three ED runs, a two-stage LAMMPS ladder, the report)
+# SIGKILLed at 20 seeded random moments (BAGNOLD_KILL_SEED, BAGNOLD_KILLS) and
+# resumed after each: the same summary.csv as an uninterrupted run, no run
+# done twice, no stale lock or temporary (a few minutes: slow).
+if(TARGET bagnold-lmp)
+  add_test(NAME cli.campaign_random_kills COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_random_kill_test.sh $<TARGET_FILE:bagnold>)
+  set_tests_properties(cli.campaign_random_kills PROPERTIES LABELS "lammps;slow" TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()
 # docs/examples/read_results.py, the example of docs/python.md, on two short ED
 # runs and their summary: it prints what bagnold printed (~3 s; runs the ED engine).
 add_test(NAME cli.python_example

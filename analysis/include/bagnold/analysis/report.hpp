@@ -35,7 +35,8 @@ struct ReportFiles {
 
 ReportFiles write_report(const ReportOptions& options);
 
-// Writes content to path via a temporary file in the same folder and rename().
+// Writes content to path via a temporary file in the same folder and rename();
+// throws schema::WriteError naming the file and the cause (schema/atomic_file.hpp).
 void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace bagnold::analysis

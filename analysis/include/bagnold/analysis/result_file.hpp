@@ -14,9 +14,10 @@
 //   /series/<name>   1-D or 2-D double datasets (time series, profiles),
 //                    optional string attribute "columns" (comma-separated)
 //
-// Writes are atomic: everything goes to "<path>.tmp-<pid>" and commit() renames
-// it onto <path>. A writer destroyed without commit() removes its temporary, so
-// an interrupted run never leaves a file that looks complete.
+// Writes are atomic: commit() builds the file in memory and writes it through
+// schema::write_file_atomically ("<path>.tmp-<pid>", renamed onto <path>), so
+// an interrupted run never leaves a file that looks complete, and a full disk
+// or read-only folder throws schema::WriteError and leaves the old file whole.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -72,7 +73,8 @@ class ResultWriter {
               const std::string& columns = "");
   void matrix(const std::string& name, std::size_t rows, std::size_t cols,
               const std::vector<double>& row_major, const std::string& columns = "");
-  // Writes everything to the temporary file and renames it onto the path.
+  // Writes everything to the temporary file and renames it onto the path;
+  // throws schema::WriteError (naming the file and the cause) when it cannot.
   void commit();
   const std::string& path() const { return path_; }
 

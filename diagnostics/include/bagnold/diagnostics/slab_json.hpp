@@ -35,8 +35,9 @@ struct SlabContactSeries {
 // given: set it (e.g. from the free surface) before calling.
 std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, const SlabContactSeries& contacts);
 
-// Writes text to path atomically (path.tmp, then rename); false on failure.
-bool write_file_atomically(const std::string& path, const std::string& text);
+// Writes text to path atomically (schema::write_file_atomically); false on
+// failure, with error naming the file and the cause.
+bool write_file_atomically(const std::string& path, const std::string& text, std::string& error);
 // Whether write_file_atomically(path, ...) can create its temporary file
 // (checked at set-up, so that a run does not end with its result unwritten).
 bool can_write_file_atomically(const std::string& path);

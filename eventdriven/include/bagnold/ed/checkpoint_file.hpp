@@ -1,9 +1,10 @@
 #pragma once
 // The file around a checkpoint payload: 8 magic bytes, format version,
 // endianness marker, payload length, payload, FNV-1a 64 checksum of the
-// payload. Written atomically (<path>.tmp, then rename); read with every
-// check a foreign, truncated or corrupt file fails (CheckpointError naming
-// the file).
+// payload. Written atomically (schema::write_file_atomically: a full disk
+// throws schema::WriteError and leaves the previous checkpoint whole); read
+// with every check a foreign, truncated or corrupt file fails (CheckpointError
+// naming the file).
 #include <cstdint>
 #include <string>
 

@@ -119,7 +119,7 @@ class Run {
   bool finished() const;
   double progress() const;  // 0..1
   RunSummary summary() const;
-  // Atomic: writes <path>.tmp then renames.
+  // Atomic (schema::write_file_atomically); throws schema::WriteError.
   void save_checkpoint(const std::string& path) const;
 
   const Engine& engine() const { return *engine_; }
