@@ -31,6 +31,12 @@ extern "C" void stop_with_group(int sig) {
   ::raise(sig);
 }
 
+// The last word on stderr: never throws (fmt::print would, when stderr is a
+// log on a full disk, and a throw here ends in abort() and a core).
+void say(const char* what, const char* message) {
+  std::fprintf(stderr, "bagnold: %s %s\n", what, message);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,7 +83,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const bagnold::apps::Interrupted& e) {
-    fmt::print(stderr, "bagnold: stopped by {}\n", strsignal(e.signal));
+    say("stopped by", strsignal(e.signal));
     return 128 + e.signal;
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command that ran and reports failure (e.g. a failed run)
@@ -85,19 +91,19 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const bagnold::theory::InvalidInput& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const bagnold::apps::UsageError& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const bagnold::analysis::ResultFileError& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());  // bad input from any room
+    say("error:", e.what());  // bad input from any room
     return 2;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "bagnold: failed: {}\n", e.what());
+    say("failed:", e.what());
     return 1;
   }
   return 0;

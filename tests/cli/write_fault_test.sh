@@ -8,7 +8,9 @@
 #              "File too large";
 #   disk-full  the same three on a small tmpfs filled to the brim, and a
 #              chute's --restart-out (LAMMPS, when bagnold-lmp is built):
-#              "No space left on device". Needs a mount namespace of its own
+#              "No space left on device"; a campaign whose disk fills while
+#              an ED run goes stops naming the run, keeps its checkpoint and,
+#              with room again, resumes from it. Needs a mount namespace of its own
 #              (unshare -m, CAP_SYS_ADMIN): skipped (77) without;
 #   read-only  a campaign whose folder is made read-only while a run is
 #              going (the campaign run as the unprivileged user nobody, the
@@ -111,8 +113,28 @@ disk-full)
   if [[ -n "$lammps" ]]; then
     expect_fault "No space left on device" "$dir/c.restart" "$dir" "$bagnold" "${chute[@]}" --out "$work/elsewhere-chute.h5"
   fi
-  # Room again: the same writes succeed.
+  # A campaign whose disk fills while an ED run goes: it stops naming the run
+  # and the cause, the run keeps its checkpoint (never set aside as .failed:
+  # the run did not refuse it), and with room again resumes from it.
+  rm -f "$dir/fill"
+  { name_toml full-test; printf '[ed]\nphi = [0.30]\nn = [256]\nequilibrate = 200\naverage = 12000\nseed = 3\n'; } > "$work/q.toml"
+  "$bagnold" campaign --preset "$work/q.toml" --out "$dir/full" --jobs 1 >"$work/full.log" 2>&1 &
+  campaign_pid=$!
+  wait_for "$dir/full/work/ed_phi0.300_n256.ckpt" "$campaign_pid" || fail "the run wrote no checkpoint" "$work/full.log"
+  fill 0
+  rc=0; wait "$campaign_pid" || rc=$?
+  campaign_pid=""
+  [[ $rc -eq 1 ]] || fail "campaign on a full disk: exit $rc, expected 1" "$work/full.log"
+  grep -q "run ed_phi0.300_n256 failed (.*No space left on device" "$work/full.log" || fail "run and cause not named" "$work/full.log"
+  [[ -f "$dir/full/work/ed_phi0.300_n256.ckpt" && -z "$(find "$dir/full" -name '*.failed' -o -name '*.tmp*')" ]] \
+    || fail "checkpoint set aside or temporary left: $(ls "$dir/full/work")" "$work/full.log"
+  echo "ok: $(grep -m1 'cannot be recorded' "$work/full.log" | cut -c1-200)..."
   rm "$dir/fill"
+  "$bagnold" campaign --preset "$work/q.toml" --out "$dir/full" --jobs 1 >"$work/full2.log" 2>&1 \
+    || fail "resume with room again failed" "$work/full2.log"
+  grep -q "ed_phi0.300_n256: started from its checkpoint" "$work/full2.log" || fail "did not resume its checkpoint" "$work/full2.log"
+  echo "ok: resumed from its checkpoint once there was room"
+  # Room again: the same writes succeed.
   "$bagnold" campaign --preset "$work/p.toml" --out "$dir/camp" --report >"$work/again.log" 2>&1 \
     || fail "campaign on a disk with room again failed" "$work/again.log"
   ;;
@@ -137,6 +159,8 @@ read-only)
   [[ $rc -eq 1 ]] || fail "campaign in a read-only folder: exit $rc, expected 1" "$work/first.log"
   grep -q "Permission denied" "$work/first.log" || fail "no cause named" "$work/first.log"
   grep -qF "$out/" "$work/first.log" || fail "no file named" "$work/first.log"
+  grep -q "run ed_phi0.350_n256 failed (.*) and its failure cannot be recorded" "$work/first.log" \
+    || fail "the failed run is not named" "$work/first.log"
   echo "ok: $(grep -m1 'Permission denied' "$work/first.log")"
   after="$(files_of "$out" | grep -v ' ./logs/')"
   [[ "$before" == "$after" ]] || { diff <(echo "$before") <(echo "$after"); fail "files changed in the read-only folder"; }
