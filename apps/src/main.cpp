@@ -1,7 +1,7 @@
 // bagnold: kinetic theory vs dense granular flow. Each subcommand registers
 // itself (commands.hpp); this file only owns the top-level app and the
 // mapping of errors to exit codes: 0 ok, 2 bad input, 128 + N when stopped
-// by signal N, 1 anything else.
+// by signal N, 1 anything else (a failed run, a file that could not be written).
 #include <unistd.h>
 
 #include <csignal>
@@ -31,11 +31,20 @@ extern "C" void stop_with_group(int sig) {
   ::raise(sig);
 }
 
+// The last word on stderr: never throws (fmt::print would, when stderr is a
+// log on a full disk, and a throw here ends in abort() and a core).
+void say(const char* what, const char* message) {
+  std::fprintf(stderr, "bagnold: %s %s\n", what, message);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::signal(SIGTERM, stop_with_group);
   std::signal(SIGHUP, stop_with_group);
+  // A file-size limit (ulimit -f) is a write that fails with "File too large",
+  // named like a full disk, never a kill by SIGXFSZ with a core and no message.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"bagnold: does kinetic theory hold for dense granular flow?\n"
                "Three routes to the Bagnold coefficients B_ij = sigma_ij/gammadot^2:\n"
                "theory (this library), event-driven hard spheres, LAMMPS chute flows."};
@@ -74,7 +83,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const bagnold::apps::Interrupted& e) {
-    fmt::print(stderr, "bagnold: stopped by {}\n", strsignal(e.signal));
+    say("stopped by", strsignal(e.signal));
     return 128 + e.signal;
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command that ran and reports failure (e.g. a failed run)
@@ -82,19 +91,19 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const bagnold::theory::InvalidInput& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const bagnold::apps::UsageError& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const bagnold::analysis::ResultFileError& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());
+    say("error:", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "bagnold: error: {}\n", e.what());  // bad input from any room
+    say("error:", e.what());  // bad input from any room
     return 2;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "bagnold: failed: {}\n", e.what());
+    say("failed:", e.what());
     return 1;
   }
   return 0;
