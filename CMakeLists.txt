@@ -17,6 +17,7 @@ option(BAGNOLD_BUILD_LAMMPS "Build the LAMMPS styles: bagnold-lmp (and bagnold_p
 option(BAGNOLD_BUILD_LIGGGHTS "Build the LIGGGHTS adapter bagnold-liggghts" ON)
 
 include(BagnoldWarnings)
+include(BagnoldSanitize)
 include(BagnoldLibrary)
 include(GNUInstallDirs)
 
@@ -43,6 +44,9 @@ add_subdirectory(apps)
 if(BAGNOLD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(BAGNOLD_FUZZ)
+  # The fuzzers alone (no GoogleTest suite): tests/fuzz.
+  add_subdirectory(tests/fuzz)
 endif()
 if(BAGNOLD_BUILD_BENCH)
   add_subdirectory(bench)

@@ -7,6 +7,41 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under BAGNOLD_SANITIZE every test runs with the sanitizers' options: stop at
+# the first report, leak detection on, the leaks of OpenMPI and LAMMPS that are
+# not ours suppressed (tests/sanitize/lsan.supp, one reason a line). The
+# programs a test starts (bagnold, bagnold-lmp, bagnold-liggghts) inherit them.
+# The sanitized code runs ~2-3x slower: timeouts scale by BAGNOLD_TIMEOUT_SCALE.
+set(BAGNOLD_TEST_ENV "")
+set(BAGNOLD_TIMEOUT_SCALE 1)
+if(BAGNOLD_SANITIZE)
+  set(BAGNOLD_TEST_ENV
+    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitize/lsan.supp:print_suppressions=0")
+  set(BAGNOLD_TIMEOUT_SCALE 4)
+endif()
+
+# bagnold_sanitize_tests(): the tests of the calling directory registered with
+# add_test (scripts, gtest filters, the fuzz corpus replay) get the
+# sanitizers' environment and scaled timeouts; the discovered gtest cases
+# carry theirs (bagnold_add_gtest). Called at the end of each tests/ CMakeLists
+# (CMake 3.25 sets test properties of the current directory only).
+function(bagnold_sanitize_tests)
+  if(NOT BAGNOLD_SANITIZE)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    get_test_property(${t} TIMEOUT timeout)
+    if(timeout)
+      math(EXPR timeout "${timeout} * ${BAGNOLD_TIMEOUT_SCALE}")
+      set_tests_properties(${t} PROPERTIES TIMEOUT ${timeout})
+    endif()
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${BAGNOLD_TEST_ENV})
+  endforeach()
+endfunction()
+
 # bagnold_add_gtest(NAME SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
 # One executable; every TEST() becomes its own ctest entry carrying LABELS.
 function(bagnold_add_gtest name)
@@ -20,6 +55,11 @@ function(bagnold_add_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  if(BAGNOLD_TEST_ENV)
+    # gtest_discover_tests splits a list-valued ENVIRONMENT into separate
+    # properties; run through `cmake -E env` instead (discovery included).
+    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR ${CMAKE_COMMAND} -E env ${BAGNOLD_TEST_ENV})
+  endif()
   list(LENGTH T_LABELS n_labels)
   if(n_labels GREATER 1)
     # gtest_discover_tests splits a list-valued property into separate
@@ -28,6 +68,8 @@ function(bagnold_add_gtest name)
     gtest_add_tests(TARGET ${name} SOURCES ${T_SOURCES} TEST_LIST discovered)
     set_tests_properties(${discovered} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
   else()
+    # (the gtest_add_tests cases above are scaled by bagnold_sanitize_tests)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${BAGNOLD_TIMEOUT_SCALE}")
     gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                          DISCOVERY_TIMEOUT 60)
   endif()
@@ -64,6 +106,9 @@ bagnold_add_gtest(ed_chute_tests
 
 # Command-line tests: run the built `bagnold` and check its output and exit codes.
 add_subdirectory(cli)
+
+# Fuzz harnesses of the readers of outside bytes; here their corpus replay (label fuzz).
+add_subdirectory(fuzz)
 
 bagnold_add_gtest(analysis_tests
   SOURCES analysis/test_result_file.cpp analysis/test_study.cpp analysis/test_seeds.cpp analysis/test_rheology.cpp
@@ -129,5 +174,11 @@ if(TARGET bagnold-liggghts)
 endif()
 
 # The installed rooms found by a project outside the tree (find_package(bagnold)).
-add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+# The consumer is built with this build's compiler and sanitizer flags (its
+# static bagnold libraries need the same runtime).
+list(JOIN BAGNOLD_SANITIZE_FLAGS " " _consumer_flags)
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                                           ${CMAKE_CXX_COMPILER} "${_consumer_flags}")
 set_tests_properties(install.find_package PROPERTIES LABELS unit TIMEOUT 300)
+
+bagnold_sanitize_tests()

@@ -238,6 +238,12 @@ void ResultWriter::commit() {
   committed_ = true;
 }
 
+namespace {
+// The largest series a reader takes: 2^27 doubles (1 GiB). A run's longest
+// series (the ED time series, the chute's profiles) are ~1e4-1e5 values.
+constexpr hsize_t kMaxSeriesValues = hsize_t{1} << 27;
+}  // namespace
+
 ResultFile ResultFile::read(const std::string& path) {
   quiet_hdf5();
   if (access(path.c_str(), R_OK) != 0) throw ResultFileError(path + ": cannot read (missing or no permission)");
@@ -295,6 +301,12 @@ ResultFile ResultFile::read(const std::string& path) {
     const int rank = H5Sget_simple_extent_ndims(space.get());
     if (rank < 1 || rank > 2) throw ResultFileError(path + ": series '" + name + "' has rank " + std::to_string(rank));
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    // A dataset declares its extent in a few bytes (chunked and never written,
+    // it takes no space): the extent is checked before memory is taken for it.
+    if (dims[0] > kMaxSeriesValues || dims[1] > kMaxSeriesValues || dims[0] * dims[1] > kMaxSeriesValues)
+      throw ResultFileError(path + ": series '" + name + "' declares " + std::to_string(dims[0]) + " x " +
+                            std::to_string(dims[1]) + " values, more than a result file holds (at most " +
+                            std::to_string(kMaxSeriesValues) + ")");
     Series s;
     s.rows = dims[0];
     s.cols = rank == 2 ? dims[1] : 1;

@@ -188,6 +188,8 @@ void EdChute::save_checkpoint(const std::string& path) const {
   ed::write_checkpoint_file(path, kChuteCheckpoint, w.bytes());
 }
 
+const ed::CheckpointKind& EdChute::checkpoint_kind() { return kChuteCheckpoint; }
+
 std::unique_ptr<EdChute> EdChute::resume(const std::string& path, const EdChuteConfig& expected) {
   std::uint32_t version = 0;
   const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/ed/chute_engine.hpp"
 #include "bagnold/ed/chute_start.hpp"
 #include "bagnold/schema/status.hpp"
@@ -46,6 +47,8 @@ class EdChute {
   EdChute(const EdChuteConfig& c, const std::vector<ed::ChuteSphere>& spheres);
   // Throws ed::CheckpointError naming the file.
   static std::unique_ptr<EdChute> resume(const std::string& path, const EdChuteConfig& expected);
+  // The file format of save_checkpoint, for tools that build checkpoint files (tests/fuzz).
+  static const ed::CheckpointKind& checkpoint_kind();
   void save_checkpoint(const std::string& path) const;
 
   // Advances by up to dt tau of simulated time (stopping at the end of a

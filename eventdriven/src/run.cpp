@@ -491,6 +491,8 @@ void Run::save_checkpoint(const std::string& path) const {
   write_checkpoint_file(path, kCheckpointKind, payload.bytes());
 }
 
+const CheckpointKind& Run::checkpoint_kind() { return kCheckpointKind; }
+
 std::unique_ptr<Run> Run::resume(const std::string& path) {
   std::uint32_t version = 0;
   const std::string payload = read_checkpoint_file(path, kCheckpointKind, version);

@@ -132,3 +132,33 @@ TEST_F(ResultFileTest, OtherHdf5FilesAndVersionsAreRefused) {
   H5Fclose(f);
   expect_error_mentions(future, "version 2");
 }
+
+// A series whose dataset declares more values than any run writes (chunked and
+// never written, the file is a few kB) is refused before its memory is taken:
+// the reader sized its buffer from the declared extent (found by fuzzing,
+// tests/fuzz/corpus/result_file).
+TEST_F(ResultFileTest, HugeDeclaredSeriesIsRefused) {
+  for (const hsize_t rows : {hsize_t{1} << 40, hsize_t{1} << 62}) {
+    const auto path = file("huge.h5");
+    {
+      a::ResultWriter w(path, "ed");
+      w.set_status(bagnold::schema::Status::complete);
+      w.commit();
+    }
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t g = H5Gopen2(f, "series", H5P_DEFAULT);
+    const hsize_t dims[2] = {rows, 4}, maxdims[2] = {H5S_UNLIMITED, 4}, chunk[2] = {16, 4};
+    hid_t space = H5Screate_simple(2, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 2, chunk);
+    hid_t ds = H5Dcreate2(g, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    ASSERT_GE(ds, 0);
+    H5Dclose(ds);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    H5Gclose(g);
+    H5Fclose(f);
+    ASSERT_LT(fs::file_size(path), 100000u);
+    expect_error_mentions(path, "series 'huge' declares " + std::to_string(rows) + " x 4 values");
+  }
+}

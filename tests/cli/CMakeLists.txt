@@ -247,3 +247,5 @@ endif()
 add_test(NAME cli.python_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_example_test.sh $<TARGET_FILE:bagnold> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.python_example PROPERTIES LABELS ed TIMEOUT 120)
+
+bagnold_sanitize_tests()

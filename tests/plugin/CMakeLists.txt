@@ -66,3 +66,5 @@ foreach(case ChuteBelowReposeStops ChuteAboveSteadyRangeAccelerates StiffChuteIs
   add_test(NAME DeExtremes.${case} COMMAND lammps_extremes_tests --gtest_filter=DeExtremes.${case})
   set_tests_properties(DeExtremes.${case} PROPERTIES LABELS "lammps;slow" TIMEOUT 3600)
 endforeach()
+
+bagnold_sanitize_tests()

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
 #include "bagnold/ed/measurements.hpp"
@@ -112,6 +113,9 @@ class Run {
   // Reads a checkpoint; throws CheckpointError naming the file on anything
   // missing, truncated, corrupt or foreign.
   static std::unique_ptr<Run> resume(const std::string& path);
+  // The file format of save_checkpoint (magic, versions read), for tools that
+  // build checkpoint files (tests/fuzz).
+  static const CheckpointKind& checkpoint_kind();
 
   // Processes up to `chunk` collisions; returns true when the run is finished
   // (complete or collapsed).
