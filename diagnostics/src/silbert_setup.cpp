@@ -19,6 +19,11 @@ std::string format(const char* fmt, Args... args) {
 }
 }  // namespace
 
+namespace {
+constexpr double kMinSetupDt = 1e-12;
+constexpr double kMaxStepsPerContact = 1e5;
+}  // namespace
+
 SilbertSetup silbert_setup(const SilbertArgs& a, double current_dt) {
   const std::string who = "bagnold/silbert";
   theory::SpringDashpot exact{};
@@ -29,6 +34,16 @@ SilbertSetup silbert_setup(const SilbertArgs& a, double current_dt) {
   }
   SilbertSetup s;
   s.dt = a.set_timestep ? theory::recommended_timestep(exact.t_c, a.dt_fraction) : current_dt;
+  // The set-up collides two spheres (d = 1, speed 1) with velocity Verlet at
+  // dt for the report's e_n and e_t, at most 1e6 steps a collision: below
+  // 1e-12 a step moves a sphere by less than round-off and the spheres never
+  // meet (each collision ran out its steps: minutes), above 1e5 steps a
+  // contact the collision does not end within them.
+  if (!(s.dt >= kMinSetupDt && exact.t_c / s.dt <= kMaxStepsPerContact))
+    throw ArgumentError(who, format("dt = %.6g with t_c = %.6g (kn = %g): the contact needs 1e-12 <= dt and "
+                                    "t_c/dt <= 1e5%s",
+                                    s.dt, exact.t_c, a.kn,
+                                    a.set_timestep ? "" : " (timestep no: the engine's time step is used)"));
   s.contact = DampedContact{exact.kn, exact.kt, exact.gamma_n, exact.gamma_t, a.limit_damping};
   if (a.calibrated) {
     try {

@@ -211,7 +211,10 @@ CoolingSummary CoolingRun::summary() const {
   for (std::size_t r = 0; r + 3 < series_.size(); r += 4)
     if (series_[r] == s.time) s.Trot_end = series_[r + 3];
   const double number_density = n / e.volume();
-  const auto [A, B] = energy_exchange(config_.en, config_.et);
+  // Plain names, not a structured binding: C++17 lambdas cannot capture those
+  // (clang refuses, gcc allows).
+  const EnergyExchange exchange = energy_exchange(config_.en, config_.et);
+  const double A = exchange.A, B = exchange.B;
   // Per segment k: the measured Haff rate, its Enskog prediction per unit g_c
   // and the collision-rate g_c; weights: duration (rates), int sqrt(T) dt (g_c).
   struct Rates {

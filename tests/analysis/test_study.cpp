@@ -627,9 +627,11 @@ TEST_F(StudyTest, LikeForLikeComparesTheEdChuteOfTheSameAngle) {
   // (0.95 +- 0.03 against the first's 1.00): the first stays the reference;
   // when the first reads 0.93 instead, the second (0.95) takes its place.
   write_chute(dir, "ed", 24, 2e10, 0.560, 100, 0.004, 0.0, 0.95, 1.0);
-  for (const auto& r : a::like_for_like(a::load_study(dir.string()))) EXPECT_DOUBLE_EQ(r.ed->Byy.mean, 160);
+  const auto second = a::load_study(dir.string());
+  for (const auto& r : a::like_for_like(second)) EXPECT_DOUBLE_EQ(r.ed->Byy.mean, 160);
   write_chute(dir, "ed", 24, 2e10, 0.567, 160, 0.004, 0.0, 0.93);
-  for (const auto& r : a::like_for_like(a::load_study(dir.string()))) EXPECT_DOUBLE_EQ(r.ed->Byy.mean, 100);
+  const auto first_farther = a::load_study(dir.string());
+  for (const auto& r : a::like_for_like(first_farther)) EXPECT_DOUBLE_EQ(r.ed->Byy.mean, 100);
   write_chute(dir, "ed", 24, 2e10, 0.567, 160, 0.004, 0.0, 1.0);  // back as it was
   write_chute(dir, "ed", 24, 2e10, 0.560, 100, 0.004, 0.0, 0.85, 1.0);  // the second, no longer believed
   write_chute(dir, "lammps", 24, 2e5, 0.560, 200, 1.3, 0.2);  // +25 %: B_xy beyond 20 %

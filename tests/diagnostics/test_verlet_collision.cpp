@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "bagnold/diagnostics/silbert_setup.hpp"
 #include "bagnold/diagnostics/verlet_collision.hpp"
@@ -95,4 +97,27 @@ TEST(SilbertSetup, ArgumentsDefaultsAndTheContactBothEnginesGet) {
   EXPECT_EQ(message({"kn", "2e5", "en", "0.9", "kt_ratio", "1/0"}), "bagnold/silbert: kt_ratio 1/0 divides by zero");
   EXPECT_EQ(message({"kn", "2e5", "en", "0.9", "calibrated", "yes", "mass", "2"}),
             "bagnold/silbert: calibrated yes assumes mass 1 (reduced units); got mass 2");
+}
+
+// A contact the set-up's Verlet collision cannot resolve is refused, naming dt
+// and t_c. Found by fuzzing the style arguments (tests/fuzz/corpus/style_args):
+// kn = 2e51 gives dt = t_c/50 ~ 4e-28, a step that moves a sphere by less than
+// round-off, so the spheres never met and every set-up collision ran out its
+// 1e6 steps (with calibrated yes, minutes inside `pair_style bagnold/silbert`).
+TEST(SilbertSetup, UnresolvableContactIsRefused) {
+  auto refused = [](const std::vector<std::string>& args, double engine_dt) {
+    try {
+      bd::silbert_setup(bd::parse_silbert_args(args), engine_dt);
+      return std::string("accepted");
+    } catch (const bd::ArgumentError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_NE(refused({"kn", "2e51", "en", "0.9"}, 1e-4).find("the contact needs 1e-12 <= dt"), std::string::npos);
+  // timestep no: the engine's dt 1e-4 against t_c ~ 3e3 (kn = 1e-6): 3e7 steps a contact.
+  const auto slow = refused({"kn", "1e-6", "en", "0.9", "timestep", "no"}, 1e-4);
+  EXPECT_NE(slow.find("t_c/dt <= 1e5 (timestep no"), std::string::npos) << slow;
+  // The studies' stiffest contact and a soft one at the engine's dt still set up.
+  EXPECT_EQ(refused({"kn", "2e10", "en", "0.9"}, 1e-4), "accepted");
+  EXPECT_EQ(refused({"kn", "2e5", "en", "0.9", "timestep", "no"}, 1e-4), "accepted");
 }

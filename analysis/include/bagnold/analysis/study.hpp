@@ -134,6 +134,8 @@ struct LikeRow {
   Estimate byy, bxy, gammadot, dphi;
 };
 std::vector<LikeRow> like_for_like(const Study& s);
+// The rows point into the study: a temporary study would leave them dangling.
+std::vector<LikeRow> like_for_like(const Study&& s) = delete;
 
 // Local rheology on hard spheres alone: an ED chute's bulk against the
 // homogeneous-shear ED states at the chute's own bulk phi (interpolated as
