@@ -6,6 +6,7 @@ set(BAGNOLD_SANITIZE "" CACHE STRING
     "Sanitizers for the whole build, e.g. address,undefined (valid: address, undefined, leak)")
 set(BAGNOLD_SANITIZERS_VALID address undefined leak)
 set(BAGNOLD_SANITIZE_FLAGS "")
+set(BAGNOLD_ASAN OFF)
 if(BAGNOLD_SANITIZE)
   string(REPLACE "," ";" _bagnold_sanitizers "${BAGNOLD_SANITIZE}")
   foreach(_s IN LISTS _bagnold_sanitizers)
@@ -18,6 +19,9 @@ if(BAGNOLD_SANITIZE)
   if("address" IN_LIST _bagnold_sanitizers AND "leak" IN_LIST _bagnold_sanitizers)
     # AddressSanitizer already carries LeakSanitizer; naming both links two runtimes.
     list(REMOVE_ITEM _bagnold_sanitizers leak)
+  endif()
+  if("address" IN_LIST _bagnold_sanitizers)
+    set(BAGNOLD_ASAN ON)
   endif()
   list(JOIN _bagnold_sanitizers "," _bagnold_sanitize_joined)
   set(BAGNOLD_SANITIZE_FLAGS -fsanitize=${_bagnold_sanitize_joined} -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -39,3 +43,11 @@ if(BAGNOLD_FUZZ)
   # Coverage instrumentation everywhere, so the fuzzer sees our libraries' branches.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+
+# bagnold_engine_sanitize(target): an executable that runs OpenMPI and an
+# engine library gets the AddressSanitizer defaults of plugin/sanitize_options.cpp.
+function(bagnold_engine_sanitize target)
+  if(BAGNOLD_ASAN)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/sanitize_options.cpp)
+  endif()
+endfunction()

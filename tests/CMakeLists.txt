@@ -18,7 +18,10 @@ if(BAGNOLD_SANITIZE)
   set(BAGNOLD_TEST_ENV
     "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
     "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitize/lsan.supp:print_suppressions=0")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitize/lsan.supp:print_suppressions=0"
+    # OpenMPI unloads its components at MPI_Finalize; kept loaded, their frames
+    # in a leak's stack are named (lsan.supp matches by library).
+    "OMPI_MCA_mca_base_component_disable_dlclose=1")
   set(BAGNOLD_TIMEOUT_SCALE 4)
 endif()
 

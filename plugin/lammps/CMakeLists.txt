@@ -56,6 +56,7 @@ target_compile_options(bagnold_lammps_styles PRIVATE -Wall -Wextra -Wno-unused-p
 set_target_properties(bagnold_lammps_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(bagnold-lmp main.cpp)
+bagnold_engine_sanitize(bagnold-lmp)
 target_link_libraries(bagnold-lmp PRIVATE bagnold_lammps_styles LAMMPS::lammps MPI::MPI_CXX)
 target_compile_options(bagnold-lmp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS bagnold-lmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

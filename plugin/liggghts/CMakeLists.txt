@@ -28,6 +28,7 @@ add_executable(bagnold-liggghts
   liggghts_adapter.cpp
   bagnold_silbert.cpp
   ${BAGNOLD_STYLE_SOURCES})
+bagnold_engine_sanitize(bagnold-liggghts)
 target_include_directories(bagnold-liggghts BEFORE PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${BAGNOLD_STYLES_DIR}" "${BAGNOLD_LIGGGHTS_INCLUDE_DIR}")
 target_link_libraries(bagnold-liggghts PRIVATE bagnold::diagnostics bagnold::theory
