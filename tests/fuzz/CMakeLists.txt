@@ -1,8 +1,13 @@
-# Fuzz harnesses of the readers of outside bytes (docs/errors.md "Fuzzing"):
+# Fuzz harnesses of the readers of outside bytes (docs/errors.md "Sanitizers and fuzzing"):
 # one LLVMFuzzerTestOneInput per reader. With BAGNOLD_FUZZ=ON (clang) each is
 # a libFuzzer program fuzz_<name>; otherwise each is linked with
 # replay_main.cpp and the test fuzz.<name> (label fuzz, in the default suite)
 # replays the committed corpus corpus/<name>/ through it.
+
+if(NOT BAGNOLD_FUZZ)
+  add_library(bagnold_fuzz_replay STATIC replay_main.cpp)
+  bagnold_warnings(bagnold_fuzz_replay)
+endif()
 
 # bagnold_fuzz_harness(NAME LIBS ...)
 function(bagnold_fuzz_harness name)
@@ -11,7 +16,8 @@ function(bagnold_fuzz_harness name)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(fuzz_${name} fuzz_${name}.cpp replay_main.cpp)
+    add_executable(fuzz_${name} fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE bagnold_fuzz_replay)
     add_test(NAME fuzz.${name} COMMAND fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 120)
   endif()
