@@ -239,9 +239,10 @@ void ResultWriter::commit() {
 }
 
 namespace {
-// The largest series a reader takes: 2^27 doubles (1 GiB). A run's longest
-// series (the ED time series, the chute's profiles) are ~1e4-1e5 values.
-constexpr hsize_t kMaxSeriesValues = hsize_t{1} << 27;
+// The largest series a reader takes: 2^24 doubles (128 MiB). A run's longest
+// series (the ED time series, the chute's profiles) are ~1e4-1e5 values; at
+// 2^27 a few-kB file still took the reader 20 s and 1 GiB (found by fuzzing).
+constexpr hsize_t kMaxSeriesValues = hsize_t{1} << 24;
 }  // namespace
 
 ResultFile ResultFile::read(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "bagnold/diagnostics/silbert_setup.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -39,6 +40,13 @@ SilbertSetup silbert_setup(const SilbertArgs& a, double current_dt) {
   // 1e-12 a step moves a sphere by less than round-off and the spheres never
   // meet (each collision ran out its steps: minutes), above 1e5 steps a
   // contact the collision does not end within them.
+  // ... and a contact so soft that spheres meeting at sqrt(g d) overlap by
+  // half a diameter or more pass through each other: their contact never ends.
+  const double peak_overlap = std::sqrt(0.5 / exact.kn);  // undamped, m_eff = 1/2, speed 1
+  if (!(peak_overlap < 0.5))
+    throw ArgumentError(who, format("kn = %g: spheres meeting at sqrt(g d) would overlap by %.3g d (the set-up's "
+                                    "collision needs kn > 2, an overlap below d/2)",
+                                    a.kn, peak_overlap));
   if (!(s.dt >= kMinSetupDt && exact.t_c / s.dt <= kMaxStepsPerContact))
     throw ArgumentError(who, format("dt = %.6g with t_c = %.6g (kn = %g): the contact needs 1e-12 <= dt and "
                                     "t_c/dt <= 1e5%s",

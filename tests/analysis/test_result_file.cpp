@@ -135,10 +135,11 @@ TEST_F(ResultFileTest, OtherHdf5FilesAndVersionsAreRefused) {
 
 // A series whose dataset declares more values than any run writes (chunked and
 // never written, the file is a few kB) is refused before its memory is taken:
-// the reader sized its buffer from the declared extent (found by fuzzing,
-// tests/fuzz/corpus/result_file).
+// the reader sized its buffer from the declared extent (found writing the
+// fuzz seeds, tests/fuzz/corpus/result_file; 2^23 x 4, under the first cap of
+// 2^27 values, by the fuzzer: 20 s and 1 GiB for a few-kB file).
 TEST_F(ResultFileTest, HugeDeclaredSeriesIsRefused) {
-  for (const hsize_t rows : {hsize_t{1} << 40, hsize_t{1} << 62}) {
+  for (const hsize_t rows : {hsize_t{1} << 23, hsize_t{1} << 40, hsize_t{1} << 62}) {
     const auto path = file("huge.h5");
     {
       a::ResultWriter w(path, "ed");

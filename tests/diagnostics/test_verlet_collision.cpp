@@ -114,9 +114,14 @@ TEST(SilbertSetup, UnresolvableContactIsRefused) {
     }
   };
   EXPECT_NE(refused({"kn", "2e51", "en", "0.9"}, 1e-4).find("the contact needs 1e-12 <= dt"), std::string::npos);
-  // timestep no: the engine's dt 1e-4 against t_c ~ 3e3 (kn = 1e-6): 3e7 steps a contact.
-  const auto slow = refused({"kn", "1e-6", "en", "0.9", "timestep", "no"}, 1e-4);
+  // timestep no: the engine's dt 1e-7 against t_c ~ 0.1 (kn = 500): 1e6 steps a contact.
+  const auto slow = refused({"kn", "500", "en", "0.9", "timestep", "no"}, 1e-7);
   EXPECT_NE(slow.find("t_c/dt <= 1e5 (timestep no"), std::string::npos) << slow;
+  // Found by the same fuzzer: kn = 2e-5 (en 0.4) overlaps by 158 d at the
+  // set-up's speed; the spheres passed through each other and each collision
+  // ran its 1e6 steps.
+  const auto soft = refused({"kn", "2e-5", "en", ".4"}, 1e-4);
+  EXPECT_NE(soft.find("kn = 2e-05: spheres meeting at sqrt(g d) would overlap by 158 d"), std::string::npos) << soft;
   // The studies' stiffest contact and a soft one at the engine's dt still set up.
   EXPECT_EQ(refused({"kn", "2e10", "en", "0.9"}, 1e-4), "accepted");
   EXPECT_EQ(refused({"kn", "2e5", "en", "0.9", "timestep", "no"}, 1e-4), "accepted");
