@@ -440,8 +440,8 @@ std::string engine_section(const Study& s) {
   o << "\nWhy not chutes on their own bases" << (own ? " (the \"own bases\" LIGGGHTS/LAMMPS row above)" : "")
     << ": each engine builds its own random base and start, and the LIGGGHTS quick-geometry flow has not finished "
        "its transient after the deck's equilibration (docs/liggghts.md, \"The production decks are not one state\"), "
-       "so such runs differ by more than their errors (quick preset, 24 deg: B -13 ± 7 %, Z -10 ± 1.4 %) without the "
-       "engines differing.\n";
+       "so such runs differ by more than their errors without the engines differing (the measured differences are "
+       "there).\n";
   return o.str();
 }
 

@@ -169,7 +169,7 @@ read-only)
   chmod u+w "$out" "$out/work" "$out/logs"
   as_nobody "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 1 --report >"$work/second.log" 2>&1 \
     || fail "resume once writable failed" "$work/second.log"
-  grep -q "1 of 2 runs already complete, skipped" "$work/second.log" || fail "no skip" "$work/second.log"
+  grep -q "2 runs (1 complete, skipped)" "$work/second.log" || fail "no skip" "$work/second.log"
   grep -q "ed_phi0.350_n256: started from its checkpoint" "$work/second.log" || fail "did not resume the checkpoint" "$work/second.log"
   "$bagnold" report "$work/ref" --no-figures >/dev/null
   "$bagnold" report "$out" --no-figures >/dev/null
