@@ -478,6 +478,14 @@ std::unique_ptr<ChuteEngine> ChuteEngine::load(BinaryReader& in) {
   e->gravity_.a = {e->config_.g * std::sin(th), -e->config_.g * std::cos(th), 0.0};
   const auto n = in.get<std::uint64_t>();
   if (n == 0 || n > (std::uint64_t(1) << 31)) throw CheckpointError("implausible sphere count " + std::to_string(n));
+  // Checked against the bytes there before anything is allocated: a corrupt
+  // count must be refused, not turned into gigabytes of spheres.
+  constexpr std::size_t kSphereBytes = 3 * sizeof(Vec3) + 3 * sizeof(double) + 2 * sizeof(std::uint32_t) +
+                                       sizeof(std::uint8_t) + sizeof(std::array<std::int32_t, 3>) + sizeof(Pending) +
+                                       sizeof(std::array<std::int64_t, 2>);
+  if (n > in.remaining() / kSphereBytes)
+    throw CheckpointError("sphere count " + std::to_string(n) + " needs more than the " +
+                          std::to_string(in.remaining()) + " bytes left: checkpoint payload is truncated");
   e->hot_.resize(n);
   e->w_.resize(n);
   e->last_.resize(n);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -233,6 +234,33 @@ TEST(ChuteEngine, ResumedEngineIsBitwiseTheUninterruptedOne) {
       ASSERT_EQ(va[k], vb[k]) << "sphere " << i;
       ASSERT_EQ(a.spin(i)[k], b->spin(i)[k]) << "sphere " << i;
     }
+  }
+}
+
+// A checkpoint whose sphere count is corrupt is refused from the bytes that
+// follow it, before the spheres are allocated (found by fuzzing
+// ed_chute_checkpoint: a count of ~1e7 spheres in a 52 kB file took 2 GB).
+TEST(ChuteEngine, CorruptSphereCountIsRefusedBeforeAllocating) {
+  ChuteStartConfig sc;
+  sc.geometry = {6, 4, 8};
+  sc.seed = 9;
+  const ChuteStart start = chute_start(sc);
+  ChuteConfig c;
+  c.restitution = {0.9, 0.9};
+  c.tc = 1e-3;
+  c.box = {6, start.height, 4};
+  ChuteEngine a(c, start.spheres);
+  BinaryWriter w;
+  a.save(w);
+  std::string bytes = w.bytes();
+  const std::uint64_t huge = std::uint64_t(1) << 30;
+  std::memcpy(bytes.data() + sizeof(ChuteConfig), &huge, sizeof huge);
+  BinaryReader r(bytes);
+  try {
+    ChuteEngine::load(r);
+    FAIL() << "a count of 2^30 spheres in " << bytes.size() << " bytes was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("sphere count 1073741824 needs more than the"), std::string::npos) << e.what();
   }
 }
 

@@ -66,6 +66,7 @@ class BinaryReader {
     return s;
   }
   bool at_end() const { return pos_ == bytes_.size(); }
+  std::size_t remaining() const { return bytes_.size() - pos_; }
 
  private:
   void need(std::uint64_t k) const {
