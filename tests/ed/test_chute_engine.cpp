@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -21,6 +22,20 @@ constexpr double kPi = 3.14159265358979323846;
 
 // The first t in [0, t_max] where f(t) = |d + u t + a t^2/2|^2 - 1 falls
 // through 0, by a fine scan and bisection (the reference: slow, obvious).
+// A 6 x 4 x 8 chute of the deck's own start with a TC duration of 1e-3: the
+// checkpoint tests' engine.
+std::unique_ptr<ChuteEngine> small_tc_chute() {
+  ChuteStartConfig sc;
+  sc.geometry = {6, 4, 8};
+  sc.seed = 9;
+  const ChuteStart start = chute_start(sc);
+  ChuteConfig c;
+  c.restitution = {0.9, 0.9};
+  c.tc = 1e-3;
+  c.box = {6, start.height, 4};
+  return std::make_unique<ChuteEngine>(c, start.spheres);
+}
+
 double brute_force_contact(const Vec3& d, const Vec3& u, const Vec3& a, double t_max, int steps) {
   auto f = [&](double t) { return norm2(d + u * t + (0.5 * t * t) * a) - 1.0; };
   double prev = f(0.0);
@@ -210,15 +225,8 @@ TEST(ChuteEngine, InelasticChuteKeepsItsInvariants) {
 }
 
 TEST(ChuteEngine, ResumedEngineIsBitwiseTheUninterruptedOne) {
-  ChuteStartConfig sc;
-  sc.geometry = {6, 4, 8};
-  sc.seed = 9;
-  const ChuteStart start = chute_start(sc);
-  ChuteConfig c;
-  c.restitution = {0.9, 0.9};
-  c.tc = 1e-3;
-  c.box = {6, start.height, 4};
-  ChuteEngine a(c, start.spheres);
+  auto owned = small_tc_chute();
+  ChuteEngine& a = *owned;
   ASSERT_TRUE(a.run(50000));
   BinaryWriter w;
   a.save(w);
@@ -241,15 +249,8 @@ TEST(ChuteEngine, ResumedEngineIsBitwiseTheUninterruptedOne) {
 // follow it, before the spheres are allocated (found by fuzzing
 // ed_chute_checkpoint: a count of ~1e7 spheres in a 52 kB file took 2 GB).
 TEST(ChuteEngine, CorruptSphereCountIsRefusedBeforeAllocating) {
-  ChuteStartConfig sc;
-  sc.geometry = {6, 4, 8};
-  sc.seed = 9;
-  const ChuteStart start = chute_start(sc);
-  ChuteConfig c;
-  c.restitution = {0.9, 0.9};
-  c.tc = 1e-3;
-  c.box = {6, start.height, 4};
-  ChuteEngine a(c, start.spheres);
+  auto owned = small_tc_chute();
+  ChuteEngine& a = *owned;
   BinaryWriter w;
   a.save(w);
   std::string bytes = w.bytes();
