@@ -117,7 +117,7 @@ void EdChute::attach() {
 
 double EdChute::time() const { return engine_->time() - t0_; }
 
-void write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step) {
+bool write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step) {
   const ed::ChuteConfig& c = engine.config();
   const std::size_t n = engine.size();
   double top = c.box.y;
@@ -133,7 +133,7 @@ void write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time
     ok = std::fprintf(out, "%zu %d %g %g %g %g %g %g %g \n", i + 1, engine.frozen(i) ? 2 : 1, wrap(r.x, c.box.x), r.y,
                       wrap(r.z, c.box.z), v.x, v.y, v.z, 0.5);
   }
-  if (ok < 0) throw std::runtime_error("writing a dump frame failed (disk full?)");
+  return ok >= 0;
 }
 
 bool EdChute::advance(double dt) {

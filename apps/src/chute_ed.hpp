@@ -44,9 +44,9 @@ inline constexpr double kMaxOverlap = 1e-6;
 // chute.lmp): ITEM: TIME (tau), TIMESTEP `step`, the box (x and z periodic,
 // y from the floor up, shrink-wrapped: pp fm pp), one sphere a row, id =
 // engine index + 1, type 1 flowing and 2 frozen (the base), positions and
-// velocities at the engine's time, x and z wrapped into the box. Throws
-// std::runtime_error when the file cannot be written.
-void write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step);
+// velocities at the engine's time, x and z wrapped into the box. False
+// when a write failed (errno says why; the stream is not flushed here).
+bool write_dump_frame(std::FILE* out, const ed::ChuteEngine& engine, double time, long long step);
 
 class EdChute {
  public:

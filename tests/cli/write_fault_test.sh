@@ -4,8 +4,10 @@
 # files that were there keep their bytes, and no temporary is left:
 #   file-size  RLIMIT_FSIZE (ulimit -f, no privilege needed; SIGXFSZ left at
 #              its default, which would kill a process that does not ignore it)
-#              at an ED result, an ED checkpoint and a campaign's summary:
-#              "File too large";
+#              at an ED result, an ED checkpoint, a campaign's summary and
+#              an ED chute's --dump (streamed frame by frame: the run stops
+#              at the first frame that does not fit, the previous dump kept,
+#              no .part left): "File too large";
 #   disk-full  the same three on a small tmpfs filled to the brim, and a
 #              chute's --restart-out (LAMMPS, when bagnold-lmp is built):
 #              "No space left on device"; a campaign whose disk fills while
@@ -89,6 +91,13 @@ file-size)
   # ulimit counts whole KiB: the summary.csv of two runs (~0.5 KiB) fits, summary.h5 does not.
   expect_fault "File too large" "$dir/camp/summary.h5" "$dir" limit 1 "$bagnold" campaign --preset "$work/p.toml" \
     --out "$dir/camp" --report
+  chute_ed=(chute --engine ed --theta 24 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12 --dump 4)
+  "$bagnold" "${chute_ed[@]}" --out "$dir/chute.h5" >"$work/chute.log" 2>&1 || fail "ED chute failed" "$work/chute.log"
+  [[ -s "$dir/chute.dump" ]] || fail "the ED chute wrote no dump" "$work/chute.log"
+  # A frame of the quick chute is ~70 kB: the first one does not fit in 8 KiB.
+  expect_fault "File too large" "$dir/chute.dump" "$dir" limit 8 "$bagnold" "${chute_ed[@]}" --out "$dir/chute.h5"
+  grep -qF "cannot write the frame at t = 0 tau" "$work/fault.err" || fail "the message does not name the frame" "$work/fault.err"
+  [[ -z "$(find "$dir" -name '*.part')" ]] || fail "a .part was left: $(find "$dir" -name '*.part')"
   ;;
 disk-full)
   dir="$work/small"
