@@ -183,5 +183,9 @@ list(JOIN BAGNOLD_SANITIZE_FLAGS " " _consumer_flags)
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
                                            ${CMAKE_CXX_COMPILER} "${_consumer_flags}")
 set_tests_properties(install.find_package PROPERTIES LABELS unit TIMEOUT 300)
+# The build options' and build-lammps.sh's refusals of a bad value.
+add_test(NAME install.build_option_refusals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/build_option_refusals_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(install.build_option_refusals PROPERTIES LABELS unit TIMEOUT 120)
 
 bagnold_sanitize_tests()
