@@ -1,6 +1,7 @@
 #include "bagnold/ed/engine.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -43,6 +44,16 @@ void check_config(const EngineConfig& c, std::size_t n) {
                          " d is too small for the cell lists (valid: >= " + schema::format_number(minimum) +
                          " d); use more particles");
   }
+  // The cell grid holds two planes of 64-byte records per cell from the
+  // start: a box of more cells than this would need > 16 GiB before the
+  // first event (and its sides would not fit the grid's int counts).
+  constexpr double kMaxCells = double(std::uint64_t(1) << 27);
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) cells *= std::floor(c.box[k]);
+  if (cells > kMaxCells)
+    throw InvalidInput("box " + schema::format_number(c.box[0]) + " x " + schema::format_number(c.box[1]) + " x " +
+                       schema::format_number(c.box[2]) + " d needs " + schema::format_number(cells) +
+                       " cells of side >= d (valid: at most 2^27 = 134217728; fewer particles or a denser packing)");
 }
 
 std::string ValidationReport::describe() const {

@@ -145,9 +145,13 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
     e->c_[i].rapid = rapid[i];
     e->c_[i].cc = cell_coords[i];
   }
-  e->grid_.build(c.box, n);
-  if (head.size() != static_cast<std::size_t>(e->grid_.n(0)) * e->grid_.n(1) * e->grid_.n(2))
+  // The grid is allocated for the box only once the stored heads (read from
+  // bytes that are there) say it has that many cells.
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) cells *= std::floor(c.box[k]);
+  if (static_cast<double>(head.size()) != cells)
     throw CheckpointError("checkpoint cell grid does not match its box");
+  e->grid_.build(c.box, n);
   for (std::size_t i = 0; i < n; ++i) {
     if (ev_kind[i] > 2 || ev_partner[i] >= n || ev_face[i] < 0 || ev_face[i] > 5)
       throw CheckpointError("checkpoint holds an invalid event");

@@ -664,7 +664,8 @@ void write_state_run(const fs::path& dir, const char* engine, const std::string&
   w.commit();
 }
 
-const a::Claim& engine_claim(const std::vector<a::Claim>& claims) {
+// A copy, so that engine_claim(a::verdicts(s)) outlives its temporary vector.
+a::Claim engine_claim(const std::vector<a::Claim>& claims) {
   const auto it = std::find_if(claims.begin(), claims.end(), [](const a::Claim& c) {
     return c.statement.find("LIGGGHTS and LAMMPS agree from one state") != std::string::npos;
   });

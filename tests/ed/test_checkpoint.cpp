@@ -140,8 +140,8 @@ std::string with_version_and_checksum(std::string file, std::uint32_t version, s
 // (docs/ed.md, checkpoint format version 1), with one kind of damage that
 // only a hand-made file can carry (the file checksum is the Run's, not the
 // engine's): all spheres in one cell with cell lists that are otherwise
-// consistent, or a NaN event time.
-enum class Damage { none, all_in_one_cell, nan_event_time };
+// consistent, a NaN event time, or a box of 1e11 d along x (6.4e12 cells).
+enum class Damage { none, all_in_one_cell, nan_event_time, huge_box };
 
 std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
   ed::BinaryReader in(bytes);
@@ -150,7 +150,9 @@ std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
   auto copy = [&](auto tag) { out.put(in.get<decltype(tag)>()); };
   auto copy_vector = [&](auto tag) { out.put_vector(in.get_vector<decltype(tag)>(kMax)); };
   for (int k = 0; k < 4; ++k) copy(double{});  // shear, e_n, e_t, tc
-  copy(ed::Vec3{});                             // box
+  auto box = in.get<ed::Vec3>();
+  if (damage == Damage::huge_box) box.x = 1e11;
+  out.put(box);
   copy(std::uint8_t{});                         // queue
   copy(double{});                               // collapse interval
   copy(std::uint32_t{});                        // collapse count
@@ -267,4 +269,27 @@ TEST(Checkpoint, NanEventTimeIsRefused) {
   const std::string what = load_error(rewrite_checkpoint(engine_checkpoint(), Damage::nan_event_time));
   EXPECT_NE(what.find("fails validation"), std::string::npos) << what;
   EXPECT_NE(what.find("at no time"), std::string::npos) << what;
+}
+
+// A box whose cell grid would need 6.4e12 cells (~800 TB of cell records) is
+// refused by its parameters' check before the grid is allocated; a box the
+// grid allows is refused when the stored grid has another number of cells,
+// before allocating it too (the fuzzed input of corpus/ed_checkpoint/
+// finding-oom-cell-grid declared a box of ~1.8e7 cells: 2.3 GB).
+TEST(Checkpoint, HugeBoxIsRefusedBeforeAllocatingItsGrid) {
+  const std::string what = load_error(rewrite_checkpoint(engine_checkpoint(), Damage::huge_box));
+  EXPECT_NE(what.find("checkpoint holds invalid parameters: box 1e+11 x"), std::string::npos) << what;
+  EXPECT_NE(what.find("cells of side >= d (valid: at most 2^27 = 134217728"), std::string::npos) << what;
+}
+
+TEST(Checkpoint, EngineRefusesABoxOfTooManyCells) {
+  ed::EngineConfig c;
+  c.box = {1e5, 1e5, 4};
+  const std::vector<ed::ParticleState> two(2);
+  try {
+    ed::Engine engine(c, two);
+    FAIL() << "a box of 4e10 cells was accepted";
+  } catch (const ed::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("box 100000 x 100000 x 4 d needs 4e+10 cells"), std::string::npos) << e.what();
+  }
 }

@@ -3,6 +3,12 @@
 // corpus (tests/fuzz/corpus/<harness>) is re-checked by the default gcc build
 // without a fuzzer. A crash or sanitizer report ends the process; a missing
 // or empty corpus is a failure too (a replay of nothing checks nothing).
+// The fuzz runs' memory limit (-rss_limit_mb=2048) holds here too: without
+// AddressSanitizer (which reserves terabytes of shadow) the address space is
+// capped at 2 GiB above what the process maps at start, so an input that
+// allocates more ends in std::bad_alloc, which no harness accepts.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -14,8 +20,38 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
+namespace {
+
+#if !defined(__SANITIZE_ADDRESS__)
+// VmSize of /proc/self/status, in bytes (0 if unreadable).
+std::uint64_t mapped_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmSize:") {
+      std::uint64_t kib = 0;
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(1 << 16, '\n');
+  }
+  return 0;
+}
+#endif
+
+void limit_memory() {
+#if !defined(__SANITIZE_ADDRESS__)
+  constexpr std::uint64_t kFuzzLimit = std::uint64_t(2048) << 20;
+  const rlimit r{mapped_bytes() + kFuzzLimit, RLIM_INFINITY};
+  if (::setrlimit(RLIMIT_AS, &r) != 0) std::perror("replay: setrlimit(RLIMIT_AS)");
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
+  limit_memory();
   std::vector<fs::path> files;
   for (int k = 1; k < argc; ++k) {
     const fs::path p(argv[k]);
