@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/frozen_base.hpp"
@@ -30,6 +31,13 @@ void check_chute_config(const ChuteConfig& c) {
     if (!(c.box[k] >= 3.0 && c.box[k] <= 1e6))
       throw InvalidInput(std::string("chute box ") + axis[k] + " = " + format_number(c.box[k]) +
                          " d is outside the valid range 3 <= " + axis[k] + " <= 1e6 d");
+  // Every cell is a list allocated with the grid: a cap as the sheared
+  // engine's, far above any chute (the paper's has ~1e4 cells).
+  const double cells = std::floor(c.box.x) * std::floor(c.box.y) * std::floor(c.box.z);
+  if (cells > double(std::uint64_t(1) << 27))
+    throw InvalidInput("chute box " + format_number(c.box.x) + " x " + format_number(c.box.y) + " x " +
+                       format_number(c.box.z) + " d needs " + format_number(cells) +
+                       " cells of side >= d (valid: at most 2^27 = 134217728)");
   if (!std::isfinite(c.floor_y)) throw InvalidInput("floor y = " + format_number(c.floor_y) + " is not finite");
 }
 

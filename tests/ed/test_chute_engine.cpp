@@ -278,5 +278,20 @@ TEST(ChuteEngine, RefusesBadParameters) {
   EXPECT_THROW(ChuteEngine(c, s), InvalidInput);  // nothing flows
 }
 
+// Each side within its range, but 1e12 cells (24 TB of cell lists): refused
+// before the grid is allocated.
+TEST(ChuteEngine, RefusesABoxOfTooManyCells) {
+  ChuteConfig c;
+  c.box = {1e6, 1e6, 3};
+  const std::vector<ChuteSphere> s = {{{1, 1, 1}, {}, {}, false}};
+  try {
+    ChuteEngine engine(c, s);
+    FAIL() << "a chute box of 3e12 cells was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("chute box 1e+06 x 1e+06 x 3 d needs 3e+12 cells"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace bagnold::ed
