@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Configure build-asan/ with AddressSanitizer + UndefinedBehaviorSanitizer
-# (BAGNOLD_SANITIZE=address,undefined, gcc), build it and run the default suite
+# (BAGNOLD_SANITIZE=address,undefined, gcc; no bench/ programs: speed is not
+# measured sanitized), build it and run the default suite
 # under them (tests/CMakeLists.txt sets ASAN/UBSAN/LSAN_OPTIONS for every test).
 #   scripts/test-sanitized.sh                 every test not labelled slow
-#   scripts/test-sanitized.sh -L fuzz         extra arguments go to ctest
+#   scripts/test-sanitized.sh -L 'unit|ed|fuzz'   extra arguments go to ctest
+#   BAGNOLD_TEST_ALL=1 scripts/test-sanitized.sh  include slow tests
 # Environment: BAGNOLD_ASAN_BUILD_DIR (default <repo>/build-asan),
 # BAGNOLD_JOBS (default 2), BAGNOLD_LAMMPS_SOURCE_DIR (default .cache/lammps-src/src).
 set -euo pipefail
@@ -18,10 +20,9 @@ if command -v ccache >/dev/null; then
 fi
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ "${launcher[@]}" \
-  -DBAGNOLD_SANITIZE=address,undefined -DBAGNOLD_LAMMPS_SOURCE_DIR="$lammps_src"
+  -DBAGNOLD_SANITIZE=address,undefined -DBAGNOLD_BUILD_BENCH=OFF -DBAGNOLD_LAMMPS_SOURCE_DIR="$lammps_src"
 cmake --build "$build_dir" -j "$jobs"
 cd "$build_dir"
-if [[ $# -eq 0 ]]; then
-  set -- -LE slow
-fi
-ctest --output-on-failure --parallel "$jobs" "$@"
+exclude=(-LE slow)
+[[ "${BAGNOLD_TEST_ALL:-0}" == 1 ]] && exclude=()
+ctest --output-on-failure --parallel "$jobs" "${exclude[@]}" "$@"

@@ -41,6 +41,11 @@ if(TARGET bagnold_plugin)
     BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
     BAGNOLD_INPUTS="${PROJECT_SOURCE_DIR}/inputs" BAGNOLD_PLUGIN_SO="$<TARGET_FILE:bagnold_plugin>"
     BAGNOLD_BUILD_LAMMPS_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/build-lammps.sh")
+  if(BAGNOLD_ASAN)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    target_compile_definitions(lammps_plugin_tests PRIVATE BAGNOLD_ASAN_RUNTIME="${_asan_runtime}")
+  endif()
   bagnold_warnings(lammps_plugin_tests)
   add_dependencies(lammps_plugin_tests bagnold-lmp bagnold_plugin)
   foreach(case PluginChute/SummaryEqualsBagnoldLmpBitForBit PluginStatic/ReloadedPluginGivesTheBuiltInResults

@@ -49,6 +49,22 @@ std::string plugin_lmp() {
   return std::filesystem::is_regular_file(out) ? out : std::string();
 }
 
+// The command that runs lmp. In an AddressSanitizer build the plugin carries
+// ASan, which must be the first library of the (uninstrumented) lmp process,
+// and lmp has no frame pointers: its malloc stacks are unwound the slow way,
+// so that tests/sanitize/lsan.supp can name the library a leak is in.
+std::vector<std::string> lmp_program(const std::string& lmp) {
+#ifdef BAGNOLD_ASAN_RUNTIME
+  const char* options = std::getenv("ASAN_OPTIONS");
+  return {"env", std::string("LD_PRELOAD=") + BAGNOLD_ASAN_RUNTIME,
+          std::string("ASAN_OPTIONS=") + (options != nullptr ? std::string(options) + ":" : "") +
+              "fast_unwind_on_malloc=0",
+          lmp};
+#else
+  return {lmp};
+#endif
+}
+
 bool required() {
   const char* env = std::getenv("BAGNOLD_REQUIRE_PLUGIN_LMP");
   return env != nullptr && std::string(env) == "1";
@@ -91,7 +107,7 @@ TEST_P(PluginChute, SummaryEqualsBagnoldLmpBitForBit) {
   auto vars = quick_chute_vars();
   const auto builtin = run_lmp(kChute, vars, ranks);
   vars.emplace_back("plugin", BAGNOLD_PLUGIN_SO);
-  const auto plugin = run_program({lmp}, kChute, vars, ranks);
+  const auto plugin = run_program(lmp_program(lmp), kChute, vars, ranks);
   ASSERT_EQ(builtin.exit_code, 0) << builtin.output;
   ASSERT_EQ(plugin.exit_code, 0) << plugin.output;
   EXPECT_NE(plugin.output.find("Loading plugin: fix bagnold/slab: Bagnold-stress slab profiles by bagnold project"),
@@ -116,7 +132,7 @@ TEST_P(PluginChute, SummaryEqualsBagnoldLmpBitForBit) {
   plugin_vars.emplace_back("restart_in", plugin.dir + "/chute.restart");
   plugin_vars.emplace_back("plugin", BAGNOLD_PLUGIN_SO);
   const auto builtin_stage = run_lmp(kChuteContinue, builtin_vars, ranks);
-  const auto plugin_stage = run_program({lmp}, kChuteContinue, plugin_vars, ranks);
+  const auto plugin_stage = run_program(lmp_program(lmp), kChuteContinue, plugin_vars, ranks);
   ASSERT_EQ(builtin_stage.exit_code, 0) << builtin_stage.output;
   ASSERT_EQ(plugin_stage.exit_code, 0) << plugin_stage.output;
   const auto sa = read_text(builtin_stage.dir + "/stage.json");
@@ -141,7 +157,7 @@ TEST_P(PluginStatic, ReloadedPluginGivesTheBuiltInResults) {
   const auto builtin = run_lmp(kStatic, vars, ranks);
   vars.emplace_back("plugin", BAGNOLD_PLUGIN_SO);
   vars.emplace_back("deck", kStatic);
-  const auto plugin = run_program({lmp}, kWithPlugin, vars, ranks);
+  const auto plugin = run_program(lmp_program(lmp), kWithPlugin, vars, ranks);
   ASSERT_EQ(builtin.exit_code, 0) << builtin.output;
   ASSERT_EQ(plugin.exit_code, 0) << plugin.output;
   // plugin list names the five styles; after the unloads it names none.
@@ -184,12 +200,12 @@ TEST(PluginLmp, ShearHistoryAcrossRestart) {
   REQUIRE_PLUGIN_LMP(lmp);
   const std::string deck = std::string(BAGNOLD_DECKS) + "/restart.lmp";
   for (int ranks : {1, 2}) {
-    const auto written = run_program({lmp}, kWithPlugin,
+    const auto written = run_program(lmp_program(lmp), kWithPlugin,
                                      {{"plugin", BAGNOLD_PLUGIN_SO}, {"deck", deck}, {"phase", "write"},
                                       {"extra_pair", "1"}},
                                      ranks);
     ASSERT_EQ(written.exit_code, 0) << written.output;
-    const auto read = run_program({lmp}, kWithPlugin,
+    const auto read = run_program(lmp_program(lmp), kWithPlugin,
                                   {{"plugin", BAGNOLD_PLUGIN_SO},
                                    {"deck", deck},
                                    {"phase", "read"},
@@ -212,7 +228,7 @@ TEST(PluginLmp, ShearHistoryAcrossRestart) {
 // That LAMMPS alone knows no bagnold/ style: what the tests above ran came from the .so.
 TEST(PluginLmp, WithoutThePluginTheStylesAreUnknown) {
   REQUIRE_PLUGIN_LMP(lmp);
-  const auto run = run_program({lmp}, kStatic, {});
+  const auto run = run_program(lmp_program(lmp), kStatic, {});
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("Unknown command: bagnold/silbert"), std::string::npos) << run.output;
 }
@@ -221,7 +237,7 @@ TEST(PluginLmp, WithoutThePluginTheStylesAreUnknown) {
 // deck then stops at the first bagnold/ style, not in a crash.
 TEST(PluginLmp, ABadPluginPathIsReported) {
   REQUIRE_PLUGIN_LMP(lmp);
-  const auto run = run_program({lmp}, kWithPlugin, {{"plugin", kStatic}, {"deck", kStatic}});
+  const auto run = run_program(lmp_program(lmp), kWithPlugin, {{"plugin", kStatic}, {"deck", kStatic}});
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("Open of file " + kStatic + " failed"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("Unknown command: bagnold/silbert"), std::string::npos) << run.output;
