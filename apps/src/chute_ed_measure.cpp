@@ -143,6 +143,12 @@ void ChuteMeasurement::load(ed::BinaryReader& r) {
   first_sample_ = r.get<long long>();
   last_sample_ = r.get<long long>();
   count_ = r.get<long long>();
+  // As sample() leaves them: none sampled (-1, -1), or 1 <= first <= last <= count.
+  const bool none = first_sample_ == -1 && last_sample_ == -1;
+  if (count_ < 0 || (!none && !(1 <= first_sample_ && first_sample_ <= last_sample_ && last_sample_ <= count_)))
+    throw ed::CheckpointError("chute measurement: sample numbers first " + std::to_string(first_sample_) + ", last " +
+                              std::to_string(last_sample_) + " of " + std::to_string(count_) +
+                              " are inconsistent (valid: both -1, or 1 <= first <= last <= count)");
 }
 
 }  // namespace bagnold::apps

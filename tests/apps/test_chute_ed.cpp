@@ -11,12 +11,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "bagnold/diagnostics/slab.hpp"
+#include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/schema/estimate.hpp"
 #include "chute_ed.hpp"
 
@@ -150,6 +153,38 @@ TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
   EdChuteConfig other = c;
   other.theta = 23;
   EXPECT_THROW(EdChute::resume(path, other), ed::CheckpointError);
+  std::remove(path.c_str());
+}
+
+// The sample numbers of a checkpoint's measurement are checked as they are
+// read: a first sample after the last made json() compute last - first in
+// long long and overflow (found by fuzz_ed_chute_checkpoint under UBSan;
+// corpus/ed_chute_checkpoint/finding-ubsan-sample-numbers).
+TEST(EdChute, InconsistentSampleNumbersAreRefused) {
+  EdChuteConfig c = quick(24);
+  c.geometry = {6, 4, 10};
+  c.exclude = 3;
+  c.t_equil = 4;
+  c.t_sample = 12;
+  const std::string path = (std::filesystem::temp_directory_path() / "bagnold_test_edchute_samples.ckpt").string();
+  EdChute a(c);
+  a.advance(6.0);
+  a.save_checkpoint(path);
+  std::uint32_t version = 0;
+  std::string payload = ed::read_checkpoint_file(path, EdChute::checkpoint_kind(), version);
+  // The payload ends with the measurement's first, last and count.
+  const long long first = 4000000000000000000LL, last = -4000000000000000000LL;
+  std::memcpy(payload.data() + payload.size() - 24, &first, 8);
+  std::memcpy(payload.data() + payload.size() - 16, &last, 8);
+  ed::write_checkpoint_file(path, EdChute::checkpoint_kind(), payload);
+  try {
+    EdChute::resume(path, c);
+    FAIL() << "a first sample after the last was accepted";
+  } catch (const ed::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample numbers first 4000000000000000000, last -4000000000000000000 of"),
+              std::string::npos)
+        << e.what();
+  }
   std::remove(path.c_str());
 }
 
