@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "bagnold/ed/error.hpp"
 #include "bagnold/ed/frozen_base.hpp"
@@ -477,6 +479,13 @@ void ChuteEngine::save(BinaryWriter& w) const {
 std::unique_ptr<ChuteEngine> ChuteEngine::load(BinaryReader& in) {
   std::unique_ptr<ChuteEngine> e(new ChuteEngine());
   e->config_ = in.get<ChuteConfig>();
+  // The parameters are stored as the struct's bytes; a bool holding any byte
+  // but 0 or 1 is undefined behaviour as soon as it is read.
+  unsigned char floor_byte = 0;
+  std::memcpy(&floor_byte, reinterpret_cast<const unsigned char*>(&e->config_) + offsetof(ChuteConfig, floor), 1);
+  if (floor_byte > 1)
+    throw CheckpointError("chute parameters: the floor flag is byte " + std::to_string(floor_byte) +
+                          " (valid: 0 or 1)");
   try {
     check_chute_config(e->config_);
   } catch (const InvalidInput& x) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -262,6 +263,25 @@ TEST(ChuteEngine, CorruptSphereCountIsRefusedBeforeAllocating) {
     FAIL() << "a count of 2^30 spheres in " << bytes.size() << " bytes was accepted";
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("sphere count 1073741824 needs more than the"), std::string::npos) << e.what();
+  }
+}
+
+// The parameters are stored as ChuteConfig's bytes: a floor flag that is
+// neither 0 nor 1 is refused (reading it as a bool would be undefined; found
+// by fuzz_ed_chute_checkpoint under UBSan, corpus/ed_chute_checkpoint/
+// finding-ubsan-floor-flag).
+TEST(ChuteEngine, CorruptFloorFlagIsRefused) {
+  auto owned = small_tc_chute();
+  BinaryWriter w;
+  owned->save(w);
+  std::string bytes = w.bytes();
+  bytes[offsetof(ChuteConfig, floor)] = 17;
+  BinaryReader r(bytes);
+  try {
+    ChuteEngine::load(r);
+    FAIL() << "a floor flag of 17 was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("the floor flag is byte 17 (valid: 0 or 1)"), std::string::npos) << e.what();
   }
 }
 
