@@ -11,6 +11,7 @@
 
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
 
@@ -200,6 +201,16 @@ std::unique_ptr<Engine> Engine::load(BinaryReader& in) {
   }
   e->now_ = in.get<double>();
   e->phase_count_ = in.get<std::int64_t>();
+  if (!(e->now_ >= 0.0 && std::isfinite(e->now_)))
+    throw CheckpointError("checkpoint time " + schema::format_number(e->now_) + " is not a time >= 0");
+  // The Lees-Edwards phase advances once per cell width of boundary shift:
+  // its count is what the time implies (+-1 for an event due at the saved
+  // instant), and 0 without shear.
+  const double phases = c.shear > 0.0 ? std::floor(e->now_ * c.shear * c.box.y / e->grid_.width(0)) : 0.0;
+  if (!(std::fabs(static_cast<double>(e->phase_count_) - phases) <= 1.0) || e->phase_count_ < 0)
+    throw CheckpointError("checkpoint Lees-Edwards phase count " + std::to_string(e->phase_count_) +
+                          " does not match its time " + schema::format_number(e->now_) + " (expected " +
+                          schema::format_number(phases) + ")");
   e->collisions_ = in.get<std::uint64_t>();
   e->events_ = in.get<std::uint64_t>();
   e->stale_ = in.get<std::uint64_t>();

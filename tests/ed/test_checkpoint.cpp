@@ -140,8 +140,9 @@ std::string with_version_and_checksum(std::string file, std::uint32_t version, s
 // (docs/ed.md, checkpoint format version 1), with one kind of damage that
 // only a hand-made file can carry (the file checksum is the Run's, not the
 // engine's): all spheres in one cell with cell lists that are otherwise
-// consistent, a NaN event time, or a box of 1e11 d along x (6.4e12 cells).
-enum class Damage { none, all_in_one_cell, nan_event_time, huge_box };
+// consistent, a NaN event time, a box of 1e11 d along x (6.4e12 cells), or
+// a Lees-Edwards phase count of 2^63 - 1.
+enum class Damage { none, all_in_one_cell, nan_event_time, huge_box, huge_phase_count };
 
 std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
   ed::BinaryReader in(bytes);
@@ -184,7 +185,9 @@ std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
   for (const auto* v : {&cell_of, &next, &prev, &head}) out.put_vector(*v);
   copy_vector(std::array<std::int32_t, 3>{});  // cell coordinates (inside the grid either way)
   copy(double{});                               // now
-  copy(std::int64_t{});                         // phase count
+  auto phase_count = in.get<std::int64_t>();
+  if (damage == Damage::huge_phase_count) phase_count = INT64_MAX;
+  out.put(phase_count);
   for (int k = 0; k < 5; ++k) copy(std::uint64_t{});  // collisions, events, stale, crossings, overlaps
   for (int k = 0; k < 2; ++k) copy(double{});  // max overlap, boundary momentum
   copy(std::uint8_t{});                         // collapsed
@@ -193,13 +196,15 @@ std::string rewrite_checkpoint(const std::string& bytes, Damage damage) {
   return out.bytes();
 }
 
-// A small dilute engine's checkpoint (300 spheres, phi = 0.3).
-std::string engine_checkpoint() {
+// A small dilute engine's checkpoint (300 spheres, phi = 0.3), unsheared or
+// at the given shear rate.
+std::string engine_checkpoint(double shear = 0.0) {
   const std::size_t n = 300;
   ed::Random rng(5);
   const auto packing = ed::packing_for(n, 0.3, {1, 1, 1}, rng);
   ed::EngineConfig c;
   c.box = packing.box;
+  c.shear = shear;
   ed::Engine engine(c, ed::thermal_state(packing.positions, packing.box, 1.0, 0.0, rng));
   engine.run(2000);
   ed::BinaryWriter saved;
@@ -291,5 +296,18 @@ TEST(Checkpoint, EngineRefusesABoxOfTooManyCells) {
     FAIL() << "a box of 4e10 cells was accepted";
   } catch (const ed::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("box 100000 x 100000 x 4 d needs 4e+10 cells"), std::string::npos) << e.what();
+  }
+}
+
+// The Lees-Edwards phase count must be what the checkpoint's time implies: a
+// count of 2^63 - 1 made the next phase event's time overflow (found by
+// fuzz_ed_checkpoint under UBSan; corpus/ed_checkpoint/finding-ubsan-phase-count).
+TEST(Checkpoint, PhaseCountThatDoesNotMatchTheTimeIsRefused) {
+  for (const double shear : {0.0, 1.0}) {
+    const std::string saved = engine_checkpoint(shear);
+    EXPECT_EQ(load_error(saved), "no error") << "shear " << shear;
+    const std::string what = load_error(rewrite_checkpoint(saved, Damage::huge_phase_count));
+    EXPECT_NE(what.find("Lees-Edwards phase count 9223372036854775807 does not match its time"), std::string::npos)
+        << "shear " << shear << ": " << what;
   }
 }
