@@ -400,9 +400,9 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
     const double phis[] = {0.53, 0.548, 0.55, 0.552};
     const double g2 = 0.3 * 0.3;
     for (int k = 0; k < 4; ++k) {
-      const double byy = 1.1 * ed_byy(phis[k]) * g2, bzz = 1.1 * ed_bzz(phis[k]) * g2;
-      const double bxy = 1.1 * ed_bxy(phis[k]) * g2;
-      rows.insert(rows.end(), {11.5 + k, phis[k], 0.3, 0.0, byy, 0.0, byy, 0.0, bzz, 0.0, -bxy});
+      const double pyy = 1.1 * ed_byy(phis[k]) * g2, pzz = 1.1 * ed_bzz(phis[k]) * g2;
+      const double pxy = 1.1 * ed_bxy(phis[k]) * g2;
+      rows.insert(rows.end(), {11.5 + k, phis[k], 0.3, 0.0, pyy, 0.0, pyy, 0.0, pzz, 0.0, -pxy});
     }
     w.matrix("profile", 4, 11, rows, "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy");
     w.commit();
@@ -449,13 +449,13 @@ TEST_F(StudyTest, StiffnessRowsFromEdRateAndSlabs) {
       w.summary(k, 1.0);
       w.summary(std::string(k) + "_err", 0.05);
     }
-    std::vector<double> rows;
+    std::vector<double> profile;
     const double phis[] = {0.53, 0.548, 0.55, 0.552};
     for (int k = 0; k < 4; ++k) {
       const double byy = 1.1 * ed_byy(phis[k]) * 0.09, bzz = 1.1 * ed_bzz(phis[k]) * 0.09, bxy = 1.1 * ed_bxy(phis[k]) * 0.09;
-      rows.insert(rows.end(), {11.5 + k, phis[k], 0.3, 0.0, byy, 0.0, byy, 0.0, bzz, 0.0, -bxy});
+      profile.insert(profile.end(), {11.5 + k, phis[k], 0.3, 0.0, byy, 0.0, byy, 0.0, bzz, 0.0, -bxy});
     }
-    w.matrix("profile", 4, 11, rows, "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy");
+    w.matrix("profile", 4, 11, profile, "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy");
     w.commit();
   }
   const auto outside = a::load_study(dir.string());
