@@ -133,12 +133,18 @@ TEST(EdChuteForceBalance, StressesCarryTheWeightSlabBySlab) {
               ey.mean, ey.error, ex.mean, ex.error, accel_ratio_err);
 }
 
-TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
+// A small chute at 24 deg whose measurement starts at t = 4 (6 x 4 d, 10 d high).
+EdChuteConfig small_chute() {
   EdChuteConfig c = quick(24);
   c.geometry = {6, 4, 10};
   c.exclude = 3;
   c.t_equil = 4;
   c.t_sample = 12;
+  return c;
+}
+
+TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
+  const EdChuteConfig c = small_chute();
   const std::string path = (std::filesystem::temp_directory_path() / "bagnold_test_edchute.ckpt").string();
   EdChute a(c);
   a.advance(6.0);  // into the measurement
@@ -161,11 +167,7 @@ TEST(EdChute, ResumedRunIsBitwiseTheUninterruptedOne) {
 // long long and overflow (found by fuzz_ed_chute_checkpoint under UBSan;
 // corpus/ed_chute_checkpoint/finding-ubsan-sample-numbers).
 TEST(EdChute, InconsistentSampleNumbersAreRefused) {
-  EdChuteConfig c = quick(24);
-  c.geometry = {6, 4, 10};
-  c.exclude = 3;
-  c.t_equil = 4;
-  c.t_sample = 12;
+  const EdChuteConfig c = small_chute();
   const std::string path = (std::filesystem::temp_directory_path() / "bagnold_test_edchute_samples.ckpt").string();
   EdChute a(c);
   a.advance(6.0);
