@@ -41,6 +41,7 @@
 #include "cli_support.hpp"
 #include "campaign.hpp"
 #include "commands.hpp"
+#include "de_launch.hpp"
 #include "locations.hpp"
 #include "process.hpp"
 #include "summary_json.hpp"
@@ -118,30 +119,6 @@ Preset preset_named(const std::string& name) {
   throw UsageError(fmt::format("--preset {}: expected quick, narrow or paper", name));
 }
 
-// The MPI launcher of a run on np > 1 ranks, as the words of a command prefix:
-// $BAGNOLD_MPIRUN split on whitespace with {np} replaced by the rank count
-// (e.g. "srun --mpi=pmix -n {np}" inside a Slurm allocation, docs/cluster.md);
-// unset: mpirun -np {np} --oversubscribe (with --allow-run-as-root as root).
-// A value without {np} is refused: it would run on some other rank count.
-std::vector<std::string> mpi_launcher(int np) {
-  std::string prefix = geteuid() == 0 ? "mpirun -np {np} --allow-run-as-root --oversubscribe"
-                                      : "mpirun -np {np} --oversubscribe";
-  if (const char* env = std::getenv("BAGNOLD_MPIRUN")) {
-    prefix = env;
-    if (prefix.find("{np}") == std::string::npos)
-      throw UsageError(fmt::format(
-          "BAGNOLD_MPIRUN = '{}': expected an MPI launcher with {{np}} where the rank count goes, e.g. "
-          "'srun --mpi=pmix -n {{np}}' (unset it for the default 'mpirun -np {{np}} --oversubscribe')",
-          prefix));
-  }
-  std::vector<std::string> words;
-  std::istringstream in(prefix);
-  for (std::string w; in >> w;) {
-    for (std::size_t at; (at = w.find("{np}")) != std::string::npos;) w.replace(at, 4, std::to_string(np));
-    words.push_back(w);
-  }
-  return words;
-}
 
 std::string default_deck(bool stage) { return stage ? default_continue_deck() : default_chute_deck("lammps"); }
 
@@ -214,76 +191,7 @@ void copy_atomically(const std::string& from, const std::string& to) {
   schema::write_file_atomically(to, read_whole_file(from));
 }
 
-// Progress on a terminal: the decks print `step time ...` thermo lines of the
-// flow stages with `thermo_modify flush yes`; the simulated time of the last
-// one against the run's planned length (set-up ~5 tau + equilibration [+ ramp]
-// + measurement) is shown on one rewritten stderr line until the run ends.
-class ChuteProgress {
- public:
-  ChuteProgress(std::string log, double planned_tau, std::string label)
-      : log_(std::move(log)), planned_(planned_tau), label_(std::move(label)) {
-    if (isatty(STDERR_FILENO)) thread_ = std::thread([this] { loop(); });
-  }
-  ~ChuteProgress() {
-    done_ = true;
-    if (thread_.joinable()) {
-      thread_.join();
-      fmt::print(stderr, "\r\033[K");
-    }
-  }
-  ChuteProgress(const ChuteProgress&) = delete;
-  ChuteProgress& operator=(const ChuteProgress&) = delete;
 
- private:
-  void loop() {
-    const auto start = std::chrono::steady_clock::now();
-    std::streamoff offset = 0;
-    double tau = -1;
-    bool flow = false;  // inside a `Step Time ...` thermo block
-    while (!done_) {
-      std::ifstream in(log_);
-      if (in) {
-        in.seekg(offset);
-        std::string line;
-        while (std::getline(in, line)) {
-          if (in.eof()) break;  // a partial line: read it again next time
-          offset = in.tellg();
-          std::istringstream words(line);
-          std::string a, b;
-          words >> a >> b;
-          if (a == "Step") {
-            flow = b == "Time";
-          } else if (flow && !a.empty() && std::isdigit(static_cast<unsigned char>(a[0]))) {
-            try {
-              tau = std::stod(b);
-            } catch (...) {
-            }
-          }
-        }
-      }
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (tau >= 0)
-        fmt::print(stderr, "\r\033[K{}: t = {:.1f} of ~{:.0f} tau ({:.0f}%), {:.0f} s", label_, tau, planned_,
-                   std::min(100.0, 100.0 * tau / planned_), wall);
-      else
-        fmt::print(stderr, "\r\033[K{}: building the packing, {:.0f} s", label_, wall);
-      for (int k = 0; k < 10 && !done_; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-  }
-  std::string log_;
-  double planned_;
-  std::string label_;
-  std::atomic<bool> done_{false};
-  std::thread thread_;
-};
-
-double number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
-
-// A bulk estimate of fix bagnold/slab's JSON ({"mean": .., "err": ..}); NaN when absent or null.
-schema::Estimate estimate_of(const nlohmann::json& doc, const char* key) {
-  if (!doc.contains(key) || !doc[key].is_object()) return {std::nan(""), std::nan("")};
-  return {number(doc[key].value("mean", nlohmann::json())), number(doc[key].value("err", nlohmann::json()))};
-}
 
 // The fix's status; "too-short" is how bagnold-lmp builds before the one
 // status schema spelled no-steady-state.
@@ -299,20 +207,6 @@ schema::Status fix_status_of(const nlohmann::json& doc, std::string& reason) {
   return *status;
 }
 
-// The engine must exist before a run folder is made: a missing one would
-// only show as "exited with 127" after the set-up.
-void check_executable(const std::string& what, const std::string& exe) {
-  if (exe.find('/') != std::string::npos) {
-    if (!(fs::is_regular_file(exe) && ::access(exe.c_str(), X_OK) == 0))
-      throw UsageError(fmt::format("{} {}: no such executable file", what, exe));
-    return;
-  }
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string d; std::getline(dirs, d, ':');)
-    if (!d.empty() && ::access((fs::path(d) / exe).c_str(), X_OK) == 0) return;
-  throw UsageError(fmt::format("{} {}: not found on PATH", what, exe));
-}
 
 // Every number of the command line against its range, before anything runs
 // (the same ranges as the presets' [chute] tables where both have the key).
@@ -537,31 +431,6 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   return plan;
 }
 
-// The folder a run works in: --workdir (kept), or a temporary one that goes
-// once the run is over unless --keep.
-class RunDir {
- public:
-  explicit RunDir(const ChuteOptions& o) : temporary_(!o.keep && o.workdir.empty()) {
-    if (o.workdir.empty()) {
-      std::string tmpl = (fs::temp_directory_path() / "bagnold-chute-XXXXXX").string();
-      if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory");
-      path_ = tmpl;
-    } else {
-      fs::create_directories(o.workdir);
-      path_ = fs::absolute(o.workdir).string();  // the engine runs inside it: every path it is given must be absolute
-    }
-  }
-  const std::string& path() const { return path_; }
-  bool temporary() const { return temporary_; }
-  void remove_if_temporary() const {
-    std::error_code ec;
-    if (temporary_) fs::remove_all(path_, ec);
-  }
-
- private:
-  std::string path_;
-  bool temporary_;
-};
 
 // The deck's -var values (inputs/README.md lists them).
 DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std::string& dir) {
@@ -621,8 +490,8 @@ Exit run_engine(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir)
     const double planned = plan.from_state ? plan.t_equil + plan.t_sample
                            : plan.stage    ? 2.0 + plan.t_equil + plan.t_sample
                                       : 5.2 + plan.t_equil + plan.t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
-    ChuteProgress progress(dir.path() + "/" + plan.engine.log_file, planned,
-                           fmt::format("chute {} theta={:g} kn={:g}", plan.engine.name, o.theta, o.kn));
+    EngineProgress progress(dir.path() + "/" + plan.engine.log_file, planned,
+                            fmt::format("chute {} theta={:g} kn={:g}", plan.engine.name, o.theta, o.kn), "tau");
     ended = run(launch);
   }
   if (ended.stopped_by) {
@@ -805,7 +674,7 @@ void write_state_data(const ChuteOptions& o, const ChutePlan& plan, const RunDir
 void run_chute(const ChuteOptions& o) {
   const ChutePlan plan = plan_chute(o);
   if (plan.engine.name == "ed") return run_ed_chute(o, plan);
-  const RunDir dir(o);
+  const RunDir dir(o.workdir, o.keep, "bagnold-chute");
   const std::string json_path = dir.path() + "/chute.json";
   fs::remove(json_path);
   const auto start = std::chrono::steady_clock::now();
@@ -926,7 +795,7 @@ std::pair<DumpSpheres, DumpSpheres> read_de_state(const ChuteOptions& o, const C
 
 // The spheres of a DE chute restart (its base frozen), overlaps removed.
 std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& plan, ed::OverlapRemoval& removed) {
-  const RunDir dir(o);
+  const RunDir dir(o.workdir, o.keep, "bagnold-chute");
   auto [base, flow] = read_de_state(o, plan, dir, o.restart_in, "--restart-in");
   dir.remove_if_temporary();
   std::vector<ed::ChuteSphere> spheres = base.spheres;

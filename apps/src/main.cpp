@@ -10,6 +10,7 @@
 #include <exception>
 #include <string>
 #include <stdexcept>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   bagnold::apps::register_contact(app);
   bagnold::apps::register_chute(app);
   bagnold::apps::register_ed(app);
+  bagnold::apps::register_shear(app);
   bagnold::apps::register_report(app);
   bagnold::apps::register_campaign(app);
   bagnold::apps::register_validate(app);
@@ -80,6 +82,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // `bagnold shear --engine ed ...` runs `bagnold ed ...`, options and output alike.
+  std::vector<std::string> args(argv, argv + argc);
+  args = bagnold::apps::shear_engine_ed_arguments(args);
+  std::vector<char*> routed;
+  for (auto& a : args) routed.push_back(a.data());
+  argc = static_cast<int>(routed.size());
+  argv = routed.data();
   try {
     app.parse(argc, argv);
   } catch (const bagnold::apps::Interrupted& e) {

@@ -41,6 +41,7 @@ add_library(bagnold_lammps_styles OBJECT
   register_styles.cpp
   lammps_adapter.cpp
   bagnold_silbert.cpp
+  ${BAGNOLD_STYLES_DIR}/fix_bagnold_shear.cpp
   ${BAGNOLD_STYLE_SOURCES})
 # LAMMPS' own headers (with their bundled fmt v7) come first, so Debian's fmt 9 is never seen.
 target_include_directories(bagnold_lammps_styles BEFORE PUBLIC

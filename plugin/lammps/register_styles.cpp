@@ -3,6 +3,7 @@
 #include "bagnold_silbert.h"
 #include "compute_bagnold_coord.h"
 #include "compute_bagnold_forceratio.h"
+#include "fix_bagnold_shear.h"
 #include "fix_bagnold_slab.h"
 #include "input.h"
 #include "lammps.h"
@@ -42,6 +43,8 @@ const std::vector<BagnoldStyle> &LAMMPS_NS::bagnold_styles()
        &create_compute<ComputeBagnoldForceRatio>, nullptr},
       {BagnoldStyle::fix, "bagnold/slab", "fix bagnold/slab: Bagnold-stress slab profiles", nullptr, nullptr,
        &create_fix<FixBagnoldSlab>},
+      {BagnoldStyle::fix, "bagnold/shear", "fix bagnold/shear: stress of homogeneous Lees-Edwards shear", nullptr,
+       nullptr, &create_fix<FixBagnoldShear>},
   };
   return styles;
 }

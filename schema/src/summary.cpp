@@ -95,4 +95,48 @@ const std::vector<Field<ChuteSummary>>& chute_fields() {
   return fields;
 }
 
+const std::vector<Field<ShearSummary>>& shear_fields() {
+  using S = ShearSummary;
+  static const std::vector<Field<S>> fields = {
+      {"engine", "", &S::engine},
+      {"status", "", &S::status, Place::root},
+      {"status_reason", "", &S::reason, Place::root},
+      {"phi", "1", &S::phi},
+      {"n", "1", &S::n},
+      {"en", "1", &S::en},
+      {"et", "1", &S::et},
+      {"kn", "m gammadot^2/d", &S::kn},
+      {"tc_gd", "1", &S::tc_gd},
+      {"kn_chute", "mg/d", &S::kn_chute},
+      {"chute_gammadot", "(g/d)^1/2", &S::chute_gammadot},
+      {"dt_fraction", "1", &S::dt_fraction},
+      {"seed", "1", &S::seed},
+      {"np", "1", &S::np},
+      {"strain_equil", "1", &S::strain_equil},
+      {"strain_sampled", "1", &S::strain_sampled},
+      {"transient_strain", "1", &S::transient_strain},
+      {"blocks", "1", &S::blocks},
+      {"T", "gammadot^2 d^2", &S::T},
+      {"Bxx", "m/d", &S::Bxx},
+      {"Byy", "m/d", &S::Byy},
+      {"Bzz", "m/d", &S::Bzz},
+      {"Bxy", "m/d", &S::Bxy},
+      {"mu", "1", &S::mu},
+      {"I", "1", &S::I},
+      {"gammadot_measured", "gammadot", &S::gammadot_measured},
+      {"drift", "gammadot d", &S::drift},
+      {"Z", "1", &S::Z},
+      {"collision_rate", "gammadot", &S::collision_rate},
+      {"gc_collision", "1", &S::gc_collision},
+      {"lifetime_over_tc", "1", &S::lifetime_over_tc},
+      {"lifetime_fraction_over_2tc", "1", &S::lifetime_fraction_over_2tc},
+      {"binary", "", &S::binary},
+      {"particle_steps_per_s", "1/s", &S::particle_steps_per_s},
+      {"wall_seconds", "s", &S::wall_seconds},
+      {"workdir", "", &S::workdir},
+      {"out", "", &S::out, Place::json_only},
+  };
+  return fields;
+}
+
 }  // namespace bagnold::schema

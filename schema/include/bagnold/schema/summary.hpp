@@ -70,6 +70,28 @@ struct ChuteSummary {
 };
 const std::vector<Field<ChuteSummary>>& chute_fields();
 
+// A DE homogeneous-shear run (bagnold shear --engine lammps, shared/SPEC.md
+// "DE homogeneous shear"): soft spheres at a fixed phi in a Lees-Edwards box,
+// in units m = d = gammadot = 1; measured as a sheared ED run is, over the
+// blocks after the transient the run found. Its stiffness is t_c gammadot;
+// kn_chute is the chute stiffness (mg/d) of the same t_c gammadot at the
+// chute shear rate chute_gammadot (in (g/d)^1/2).
+struct ShearSummary {
+  Status status = Status::failed;
+  std::string reason;
+  std::string engine;
+  double phi = 0, en = 0, et = 0, kn = 0, tc_gd = 0, kn_chute = 0, chute_gammadot = 0, dt_fraction = 0;
+  std::int64_t n = 0, seed = 0, np = 0;
+  double strain_equil = 0, strain_sampled = 0, transient_strain = 0;
+  std::int64_t blocks = 0;
+  Estimate T, Bxx, Byy, Bzz, Bxy, mu, I, gammadot_measured, drift, Z, collision_rate, gc_collision;
+  double lifetime_over_tc = 0, lifetime_fraction_over_2tc = 0;
+  bool binary = false;
+  double particle_steps_per_s = 0, wall_seconds = 0;
+  std::string workdir, out;
+};
+const std::vector<Field<ShearSummary>>& shear_fields();
+
 // The names of every key a table writes (an Estimate gives two), in table order.
 template <class S>
 std::vector<std::string> key_names(const std::vector<Field<S>>& fields) {
