@@ -135,7 +135,7 @@ target_compile_definitions(apps_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOUR
 # Diagnostics (diagnostics/): engine-independent, hand-built particles and contacts.
 bagnold_add_gtest(diagnostics_tests
   SOURCES diagnostics/test_contacts.cpp diagnostics/test_statistics.cpp diagnostics/test_slab.cpp
-          diagnostics/test_verlet_collision.cpp
+          diagnostics/test_verlet_collision.cpp diagnostics/test_shear.cpp
   LIBS bagnold::diagnostics bagnold::theory nlohmann_json::nlohmann_json
   LABELS unit)
 

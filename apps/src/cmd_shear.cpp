@@ -227,9 +227,10 @@ schema::ShearSummary shear_summary(const nlohmann::json& doc, const ShearOptions
     s.status = schema::Status::complete;
   } else {
     s.status = schema::Status::no_steady_state;
-    s.reason = fmt::format("P_yy or P_xy still trends (beyond 2 standard errors) over every tail of >= 8 blocks "
-                           "from the first half of {} blocks of strain {:g}: run longer (--strain)",
-                           doc.value("blocks", 0), number(doc.value("block_strain", nlohmann::json())));
+    s.reason = fmt::format("P_yy or P_xy still trends (beyond 3 standard errors) in the {} blocks of strain {:g} "
+                           "kept after the transient's {}: run longer (--strain)",
+                           s.blocks, number(doc.value("block_strain", nlohmann::json())),
+                           doc["transient"].value("blocks", 0));
   }
   for (auto [key, member] : {std::pair{"T", &schema::ShearSummary::T}, std::pair{"Bxx", &schema::ShearSummary::Bxx},
                              std::pair{"Byy", &schema::ShearSummary::Byy}, std::pair{"Bzz", &schema::ShearSummary::Bzz},
@@ -286,7 +287,7 @@ void write_result(const ShearOptions& o, const ShearPlan& plan, const schema::Sh
   for (auto it = bs.begin(); it != bs.end(); ++it) {
     std::vector<double> v;
     for (const auto& x : it.value()) v.push_back(number(x));
-    w.series("blocks/" + it.key(), v);
+    w.series("block_" + it.key(), v);
   }
   if (doc->contains("lifetimes") && (*doc)["lifetimes"].contains("histogram")) {
     std::vector<double> h;

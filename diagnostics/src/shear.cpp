@@ -89,7 +89,6 @@ ShearSample reduce_shear(const ShearSums& s, double volume) {
   for (int a = 0; a < 3; ++a) vbar[a] = v[ShearSums::mv + a] / M;
   // u_x = a + b y, mass-weighted least squares.
   const double b = syy > 0 ? (v[ShearSums::mvy + 0] - v[ShearSums::mv + 0] * ybar) / syy : 0.0;
-  const double a = vbar[0] - b * ybar;
   out.slope = b;
   out.drift = vbar[0];  // the profile at the centre of mass: the nominal profile has none
   // Central second moments, then the x rows about the fit: with c_x = v_x - a - b y
@@ -177,26 +176,42 @@ ShearFixArgs parse_shear_fix_args(const std::string& style, const std::vector<st
   return a;
 }
 
+namespace {
+
+// MSER (White, Simulation 69, 323, 1997): the cut k of the first half that
+// minimises the squared standard error of the tail's mean, sum (x - mean)^2 / (n - k)^2.
+std::size_t mser_cut(const std::vector<double>& x, std::size_t last_start) {
+  std::size_t best = 0;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k <= last_start; ++k) {
+    const auto t = tail(x, k);
+    double mean = 0;
+    for (double v : t) mean += v;
+    mean /= static_cast<double>(t.size());
+    double ss = 0;
+    for (double v : t) ss += (v - mean) * (v - mean);
+    const double value = ss / (static_cast<double>(t.size()) * static_cast<double>(t.size()));
+    if (value < best_value) {
+      best_value = value;
+      best = k;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 TransientCut find_transient(const std::vector<double>& pyy_blocks, const std::vector<double>& pxy_blocks) {
   const std::size_t n = std::min(pyy_blocks.size(), pxy_blocks.size());
   TransientCut cut;
-  if (n < kMinSteadyBlocks) {
-    cut.first_block = 0;
-    return cut;
-  }
+  if (n < kMinSteadyBlocks) return cut;
   const std::size_t last_start = std::min(n / 2, n - kMinSteadyBlocks);
-  auto flat = [](const std::vector<double>& v) {
-    const Trend t = trend(v);
-    return std::isfinite(t.error) && std::fabs(t.slope) <= 2.0 * t.error;
+  cut.first_block = std::max(mser_cut(pyy_blocks, last_start), mser_cut(pxy_blocks, last_start));
+  auto flat = [&](const std::vector<double>& v) {
+    const Trend t = trend(tail(v, cut.first_block));
+    return std::isfinite(t.error) && std::fabs(t.slope) <= 3.0 * t.error;
   };
-  for (std::size_t k = 0; k <= last_start; ++k) {
-    if (flat(tail(pyy_blocks, k)) && flat(tail(pxy_blocks, k))) {
-      cut.first_block = k;
-      cut.steady = true;
-      return cut;
-    }
-  }
-  cut.first_block = last_start;
+  cut.steady = flat(pyy_blocks) && flat(pxy_blocks);
   return cut;
 }
 
@@ -285,7 +300,7 @@ std::string ShearRecorder::json(double dt, double tc) const {
   j["transient"] = {{"blocks", cut.first_block},
                     {"strain", number(static_cast<double>(cut.first_block) * block_strain)},
                     {"steady", cut.steady},
-                    {"rule", "first block from which neither P_yy nor P_xy has a trend beyond 2 standard errors"}};
+                    {"rule", "MSER cut of P_yy and P_xy (the later), then no trend beyond 3 standard errors in either"}};
   j["blocks_kept"] = kept;
   j["Bxx"] = est(p_[kXX], 1.0 / g2);
   j["Byy"] = est(p_[kYY], 1.0 / g2);

@@ -90,6 +90,7 @@ bagnold_cli_test(theory_sensitivity 0 "0\\.5600 +1-e_n +-0\\.5000 +-0\\.4490 +-0
 bagnold_cli_test(theory_nearly_elastic_note 0 "diverge at e_n = 1"
                  theory --phi 0.55 --en 0.999 --et 0.999)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ed_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/shear_cli.cmake)
 # A killed campaign resumed loses nothing (runs the ED engine: label ed).
 add_test(NAME cli.campaign_kill_and_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume_test.sh $<TARGET_FILE:bagnold>)
 add_test(NAME cli.campaign_signal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_signal_test.sh $<TARGET_FILE:bagnold>)

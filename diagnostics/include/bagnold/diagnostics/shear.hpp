@@ -89,10 +89,15 @@ struct ShearFixArgs {
 };
 ShearFixArgs parse_shear_fix_args(const std::string& style, const std::vector<std::string>& args);
 
-// The transient: the first block from which neither P_yy nor P_xy has a
-// trend beyond 2 of its standard errors (diagnostics::trend, AR(1)-inflated),
-// searched over the first half of the blocks; a run without such a block is
-// not steady. At least kMinSteadyBlocks blocks remain.
+// The transient: the blocks cut by MSER (White, Simulation 69, 323, 1997:
+// the cut in the first half that minimises the squared standard error of the
+// remaining mean), the later of the cuts of P_yy and P_xy; the run is steady
+// when neither has a trend beyond 3 of its standard errors in the blocks
+// kept (diagnostics::trend, AR(1)-inflated). A trend test alone cannot find
+// the cut: a relaxation at the start looks to it like correlated noise, whose
+// inflated error hides the slope. 3 standard errors, not 2: two quantities
+// tested at 2 would call ~10 % of stationary runs unsteady. At least
+// kMinSteadyBlocks blocks remain.
 struct TransientCut {
   std::size_t first_block = 0;
   bool steady = false;
