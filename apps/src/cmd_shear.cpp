@@ -54,7 +54,7 @@ struct ShearOptions {
   double gammadot = 1.0;
   double chute_gammadot = kChuteGammadot;
   double dt_fraction = 20;
-  double strain = 20, strain_equil = 2, block_strain = 0.5;
+  double strain = 20, strain_equil = 5, block_strain = 0.5;
   long seed = 48271;
   int np = 1;
   std::string out, format = "table", lmp, plugin, deck, workdir;
@@ -418,7 +418,9 @@ void register_shear(CLI::App& app, bool check_only) {
       ->capture_default_str();
   cmd->add_option("--dt-fraction", o->dt_fraction, "dt = t_c / this, 5..1e4")->capture_default_str();
   cmd->add_option("--strain", o->strain, "measurement, strain units (>= 16 blocks)")->capture_default_str();
-  cmd->add_option("--strain-equil", o->strain_equil, "at the final k_n before the measurement, strain units")
+  cmd->add_option("--strain-equil", o->strain_equil,
+                  "at the final k_n before the measurement, strain units (a dilute flow heats over ~3/(nu (1-e_n^2)): "
+                  "phi 0.2 needs ~20)")
       ->capture_default_str();
   cmd->add_option("--block-strain", o->block_strain, "block length for the errors and the transient test, strain")
       ->capture_default_str();

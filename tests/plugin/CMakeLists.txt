@@ -28,6 +28,19 @@ add_test(NAME ChuteCommand.BadArgumentsAreUsageErrors
          COMMAND lammps_chute_tests --gtest_filter=ChuteCommand.BadArgumentsAreUsageErrors)
 set_tests_properties(ChuteCommand.BadArgumentsAreUsageErrors PROPERTIES LABELS "lammps" TIMEOUT 120)
 
+# Homogeneous shear of soft spheres (inputs/lammps/shear.lmp, fix bagnold/shear)
+# through bagnold-lmp and `bagnold shear` (~3 min: 1/2 ranks, drift, dilute DE
+# against ED, refusals).
+bagnold_add_gtest(lammps_shear_tests
+  SOURCES lmp_runner.cpp test_shear.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS lammps
+  TIMEOUT 900)
+target_compile_definitions(lammps_shear_tests PRIVATE
+  BAGNOLD_LMP="$<TARGET_FILE:bagnold-lmp>" BAGNOLD_CLI="$<TARGET_FILE:bagnold>"
+  BAGNOLD_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks" BAGNOLD_INPUTS="${PROJECT_SOURCE_DIR}/inputs")
+add_dependencies(lammps_shear_tests bagnold-lmp bagnold)
+
 # The loadable plugin in a real LAMMPS: `lmp` built from Debian's source of the
 # installed version with PLUGIN (scripts/build-lammps.sh), against bagnold-lmp
 # (test_plugin.cpp). The tests find that lmp themselves ($BAGNOLD_PLUGIN_LMP or
