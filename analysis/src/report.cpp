@@ -17,6 +17,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
+#include "bagnold/analysis/shear_ruler.hpp"
 #include "bagnold/schema/atomic_file.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
@@ -203,12 +204,13 @@ Table theory_table(const std::vector<TheoryRow>& rows) {
   return t;
 }
 
-// summary.csv: one row per run, ED and chute runs in one table; a column a
-// route does not measure is empty in its rows.
+// summary.csv: one row per run, ED, chute and DE shear runs in one table; a
+// column a route does not measure is empty in its rows.
 struct CsvColumn {
   std::string name;
   std::function<std::string(const EdRun&)> ed;
   std::function<std::string(const ChuteRun&)> chute;
+  std::function<std::string(const ShearRun&)> shear = [](const ShearRun&) { return std::string(); };
 };
 
 std::string none_ed(const EdRun&) { return ""; }
@@ -282,6 +284,43 @@ std::vector<CsvColumn> make_csv_columns() {
        }},
   };
   columns.insert(columns.end(), rest.begin(), rest.end());
+  // The stiffness of a DE shear row as the flow feels it (its kn is in m gammadot^2/d).
+  columns.push_back({"tc_gd", none_ed, none_chute});
+  // A DE shear run's cells, by column: what it measures as ED does.
+  using S = const ShearRun&;
+  const std::map<std::string, std::function<std::string(S)>> shear = {
+      {"file", [](S r) { return r.file; }},
+      {"kind", [](S) { return std::string("shear"); }},
+      {"engine", [](S r) { return r.engine; }},
+      {"status", [](S r) { return std::string(schema::to_string(r.status)); }},
+      {"phi", [](S r) { return num(r.phi); }},
+      {"n", [](S r) { return std::to_string(r.n); }},
+      {"en", [](S r) { return num(r.en); }},
+      {"et", [](S r) { return num(r.et); }},
+      {"kn", [](S r) { return num(r.kn); }},
+      {"gammadot", [](S r) { return num(r.gammadot_measured.mean); }},
+      {"T", [](S r) { return num(r.T.mean); }},
+      {"Bxx", [](S r) { return num(r.Bxx.mean); }},
+      {"Bxx_err", [](S r) { return num(r.Bxx.error); }},
+      {"Byy", [](S r) { return num(r.Byy.mean); }},
+      {"Byy_err", [](S r) { return num(r.Byy.error); }},
+      {"Bzz", [](S r) { return num(r.Bzz.mean); }},
+      {"Bzz_err", [](S r) { return num(r.Bzz.error); }},
+      {"Bxy", [](S r) { return num(r.Bxy.mean); }},
+      {"Bxy_err", [](S r) { return num(r.Bxy.error); }},
+      {"gc_collision", [](S r) { return num(r.gc_collision.mean); }},
+      {"Z", [](S r) { return num(r.Z.mean); }},
+      {"Z_err", [](S r) { return num(r.Z.error); }},
+      {"I", [](S r) { return num(r.I.mean); }},
+      {"I_err", [](S r) { return num(r.I.error); }},
+      {"mu", [](S r) { return num(r.mu.mean); }},
+      {"mu_err", [](S r) { return num(r.mu.error); }},
+      {"stress_ratio", [](S r) { return num(r.mu.mean); }},
+      {"stress_ratio_err", [](S r) { return num(r.mu.error); }},
+      {"tc_gd", [](S r) { return num(r.tc_gd); }},
+  };
+  for (auto& c : columns)
+    if (const auto it = shear.find(c.name); it != shear.end()) c.shear = it->second;
   return columns;
 }
 
@@ -296,6 +335,7 @@ std::string csv_summary(const Study& s) {
   };
   for (const auto& e : s.ed) row([&](const CsvColumn& c) { return c.ed(e); });
   for (const auto& c : s.chute) row([&](const CsvColumn& col) { return col.chute(c); });
+  for (const auto& r : s.shear) row([&](const CsvColumn& col) { return col.shear(r); });
   return out;
 }
 
@@ -658,6 +698,53 @@ std::string rheology_section(const Study& s) {
   return o.str();
 }
 
+// The homogeneous-shear ruler (shear_ruler.hpp): every DE shear point beside
+// its ED state, then the hard limit of each phi.
+std::string shear_section(const Study& s) {
+  if (s.shear.empty()) return "";
+  std::ostringstream o;
+  const auto rows = shear_comparisons(s);
+  o << "\n## Homogeneous shear: soft against hard spheres at equal phi\n\n"
+       "Soft spheres (`bagnold shear --engine lammps`: the Silbert contact in a Lees-Edwards box, N spheres at a "
+       "fixed phi) against hard spheres (`bagnold ed`) at the same phi, N and restitution, as t_c gammadot falls. No "
+       "base, gravity or mu(I) between them: the only amplifier is ED's B(phi), and each B_yy ratio is stated as the "
+       "phi offset it equals (ln ratio / (d ln B_yy / d phi)). k_n chute: the chute stiffness (mg/d) of the same "
+       "t_c gammadot at the stated chute gammadot.\n\n"
+       "| file | phi | N | t_c gammadot | k_n chute (at gammadot) | status | B_yy DE | B_yy ED | DE/ED B_yy | DE/ED "
+       "B_xy | DE/ED mu | DE/ED T | Z | contacts | phi offset of B_yy |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& d : s.shear) {
+    const ShearComparison* c = nullptr;
+    for (const auto& r : rows)
+      if (r.de == &d) c = &r;
+    o << "| " << d.file << " | " << num(d.phi, 4) << " | " << d.n << " | " << num(d.tc_gd, 3) << " | "
+      << num(d.kn_chute, 3) << " (" << num(d.chute_gammadot, 3) << ") | " << schema::to_string(d.status) << " | "
+      << pm(d.Byy, 4) << " | ";
+    if (c == nullptr) {
+      o << "no ED at this phi | — | — | — | — | " << pm(d.Z, 3) << " | " << (d.binary ? "binary" : "enduring")
+        << " | — |\n";
+      continue;
+    }
+    o << pm(c->ed->Byy, 4) << " | " << percent(c->byy) << " | " << percent(c->bxy) << " | " << percent(c->mu) << " | "
+      << percent(c->T) << " | " << pm(d.Z, 3) << " | " << (d.binary ? "binary" : "enduring") << " | "
+      << pm(c->phi_offset, 2) << " |\n";
+  }
+  const auto limits = shear_limits(rows);
+  o << "\nThe hard limit: each ratio fitted linearly in t_c gammadot over the points with t_c gammadot <= "
+    << num(kMaxFitTcGd, 2)
+    << " (weighted by their errors), and its intercept at t_c gammadot = 0; chi^2/dof of the B_yy fit; the phi "
+       "offset the B_yy intercept equals.\n\n"
+       "| phi | points | B_yy | B_xy | mu | T | chi^2/dof | d ln B_yy / d phi (ED) | phi offset |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& l : limits) {
+    auto cell = [](const LinearFit& f) { return f.ok ? pm(f.intercept, 4) : std::string("—"); };
+    o << "| " << num(l.phi, 4) << " | " << l.byy.points << " | " << cell(l.byy) << " | " << cell(l.bxy) << " | "
+      << cell(l.mu) << " | " << cell(l.T) << " | " << (l.byy.ok ? num(l.byy.chi2_dof, 3) : std::string("—")) << " | "
+      << num(l.dlnB_dphi, 3) << " | " << pm(l.phi_offset, 2) << " |\n";
+  }
+  return o.str();
+}
+
 // Like for like: every ED chute, then DE over the ED chute of its angle as
 // k_n grows.
 std::string like_for_like_section(const Study& s) {
@@ -717,10 +804,11 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   const auto prov = current_provenance();
   o << "# bagnold report: " << fs::path(s.dir).filename().string() << "\n\n";
   o << "Rebuilt by `bagnold report` " << prov.code_version << " (" << prov.git_commit << ") on " << prov.created
-    << " from " << (s.ed_runs.size() + s.chute.size() + s.from_state.size()) << " result files. Every number below is read from those files.\n\n";
+    << " from " << (s.ed_runs.size() + s.chute.size() + s.from_state.size() + s.shear.size()) << " result files. Every number below is read from those files.\n\n";
   o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
-  o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << rheology_section(s)
+  o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << shear_section(s)
+    << rheology_section(s)
     << runs_sections(s, th)
     << unusable_section(s);
   o << "\n## Figures\n\n";
@@ -772,7 +860,7 @@ ReportFiles write_report(const ReportOptions& options) {
     ResultWriter w(files.summary_h5, "summary");
     w.set_status(Status::complete);
     w.parameter("source_dir", fs::absolute(dir).string());
-    w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size() + s.from_state.size()));
+    w.parameter("runs", std::int64_t(s.ed_runs.size() + s.chute.size() + s.from_state.size() + s.shear.size()));
     w.parameter("chute_files", chute_files(s));
     for (auto [name, table] : {std::pair{"ed", ed_table(s)}, std::pair{"chute", chute_table(s)}, std::pair{"profiles", profiles_table(s)},
                                std::pair{"theory", theory_table(th)},

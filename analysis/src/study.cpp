@@ -13,6 +13,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
+#include "bagnold/analysis/shear_ruler.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/contact.hpp"
@@ -360,7 +361,7 @@ Study load_study(const std::string& dir) {
       else if (const auto* i = std::get_if<std::int64_t>(&value)) identity += std::to_string(*i);
       else identity += std::get<std::string>(value);
     }
-    if (r.kind() == "ed" || r.kind() == "chute") {
+    if (r.kind() == "ed" || r.kind() == "chute" || r.kind() == "shear") {
       const auto [it, fresh] = identities.emplace(identity, path.filename().string());
       if (!fresh)
         throw ResultFileError(path.string() + ": the same run (kind and parameters) as " + it->second +
@@ -371,13 +372,18 @@ Study load_study(const std::string& dir) {
     } else if (r.kind() == "chute") {
       auto run = chute_run_of(r, path.filename().string());
       (run.state_fingerprint.empty() ? s.chute : s.from_state).push_back(std::move(run));
+    } else if (r.kind() == "shear") {
+      ShearRun run;
+      static_cast<schema::ShearSummary&>(run) = read_summary(r, schema::shear_fields());
+      run.file = path.filename().string();
+      s.shear.push_back(std::move(run));
     } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
       throw ResultFileError(path.string() + ": an unsheared ED result (kind '" + r.kind() +
                             "', bagnold ed --shear 0) has no Bagnold coefficients for the report to compare; "
                             "move it out of the folder");
     } else {
       throw ResultFileError(path.string() + ": a result file of kind '" + r.kind() +
-                            "', not a run (kinds ed, chute); move it out of the folder");
+                            "', not a run (kinds ed, chute, shear); move it out of the folder");
     }
   }
   s.ed = combine_seeds(s.ed_runs);
@@ -918,6 +924,7 @@ std::vector<Claim> verdicts(const Study& s) {
           claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
           claim_gc_estimates(sheared),   claim_normal_stresses(s),
           claim_random_and_size(sheared), claim_ed_fails(s),
-          claim_engines_agree(s),        claim_tan_theta(s)};
+          claim_engines_agree(s),        claim_shear_limit(s),
+          claim_tan_theta(s)};
 }
 }  // namespace bagnold::analysis

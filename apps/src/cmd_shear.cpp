@@ -26,6 +26,7 @@
 #include "bagnold/theory/contact.hpp"
 #include "campaign.hpp"
 #include "cli_support.hpp"
+#include "chute_deck.hpp"
 #include "commands.hpp"
 #include "de_launch.hpp"
 #include "locations.hpp"
@@ -276,6 +277,7 @@ void write_result(const ShearOptions& o, const ShearPlan& plan, const schema::Sh
   w.parameter("seed", static_cast<std::int64_t>(o.seed));
   w.parameter("np", static_cast<std::int64_t>(o.np));
   w.parameter("deck", fs::absolute(plan.deck).string());
+  w.parameter("deck_fingerprint", deck_fingerprint(plan.deck));
   if (s == nullptr) {
     w.set_status(schema::Status::failed, failure);
     w.commit();

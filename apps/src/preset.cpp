@@ -216,12 +216,12 @@ toml::table parse_toml(const std::string& path) {
 
 // The top level: its keys, their types, and the preset's name and description.
 Preset preset_header(const PresetReader& r, const toml::table& root, const std::string& path) {
-  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts", "edchute"});
+  r.only_keys(root, "", {"name", "description", "ed", "chute", "liggghts", "edchute", "shear"});
   for (const char* key : {"name", "description"})
     if (root.get(key) && !root.get(key)->is_string()) r.fail(key, "must be a string, in quotes");
   if (root.get("edchute") && !root.get("edchute")->is_table() && !root.get("edchute")->is_array())
     r.fail("edchute", "must be a table [edchute] or an array of tables [[edchute]]");
-  for (const char* key : {"ed", "chute", "liggghts"})
+  for (const char* key : {"ed", "chute", "liggghts", "shear"})
     if (root.get(key) && !root.get(key)->is_table())
       r.fail(key, std::string("must be a table ([") + key + "] and its keys below it)");
   Preset p;
@@ -273,6 +273,30 @@ void add_ed_runs(const PresetReader& r, const toml::table& ed, std::vector<RunSp
   for (double n : ns)
     for (double phi : phis)
       for (double seed : seeds) ed_run(phi, n, seed, tc, seeds.size() > 1);
+}
+
+// [shear]: the homogeneous-shear stiffness ladder of soft spheres, phi x
+// t_c gammadot (bagnold shear --engine lammps), each beside the [ed] state of
+// its phi (the report's shear ruler pairs them).
+void add_shear_runs(const PresetReader& r, const toml::table& t, std::vector<RunSpec>& runs) {
+  r.only_keys(t, "shear", {"phi", "tc_gd", "n", "en", "et", "strain", "dt_fraction", "seed"});
+  const auto phis = r.numbers(t, "shear", "phi", -kAny, kAny, "a number");
+  const auto tcs = r.numbers(t, "shear", "tc_gd", -kAny, kAny, "a number");
+  const double n = r.number(t, "shear", "n", -kAny, kAny, "a number", 500);
+  const double en = r.number(t, "shear", "en", -kAny, kAny, "a number", 0.9);
+  const double et = r.number(t, "shear", "et", -kAny, kAny, "a number", 0.9);
+  const double strain = r.number(t, "shear", "strain", -kAny, kAny, "a number", 40);
+  const double dt_fraction = r.number(t, "shear", "dt_fraction", -kAny, kAny, "a number", 20);
+  const double seed = r.number(t, "shear", "seed", -kAny, kAny, "a number", 48271);
+  for (double phi : phis)
+    for (double tc : tcs) {
+      RunSpec s;
+      s.kind = "shear";
+      s.id = fmt::format("shear_phi{:.3f}_tcgd{}", phi, g(tc));
+      s.args = {"shear", "--engine", "lammps", "--phi", g(phi), "--n", g(n), "--en", g(en), "--et", g(et),
+                "--tc-gd", g(tc), "--strain", g(strain), "--dt-fraction", g(dt_fraction), "--seed", g(seed)};
+      runs.push_back(std::move(s));
+    }
 }
 
 // What every chute of one table ([chute] or [liggghts]) shares.
@@ -515,6 +539,7 @@ Preset load_preset(const std::string& name_or_path, int np) {
   const PresetReader r(path);
   Preset p = preset_header(r, root, path);
   if (const auto* ed = root["ed"].as_table()) add_ed_runs(r, *ed, p.runs);
+  if (const auto* sh = root["shear"].as_table()) add_shear_runs(r, *sh, p.runs);
   add_chute_runs(r, root, "chute", "lammps", np, p.runs);
   add_chute_runs(r, root, "liggghts", "liggghts", np, p.runs);
   if (const auto* t = root["chute"].as_table()) add_ladders(r, *t, np, p.runs);

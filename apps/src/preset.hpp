@@ -10,7 +10,7 @@ namespace bagnold::apps {
 
 struct RunSpec {
   std::string id;                 // result file stem, unique in the campaign
-  std::string kind;               // "ed" or "chute"
+  std::string kind;               // "ed", "chute" or "shear"
   std::vector<std::string> args;  // subcommand and its flags, without --out/--format
   int ranks = 1;                  // MPI ranks the run uses
   // A stage of a stiffness ladder starts from the final state (restart) of

@@ -11,6 +11,7 @@ void check_run_arguments(const std::vector<std::string>& args) {
   CLI::App app{"check"};
   register_ed(app, true);
   register_chute(app, true);
+  register_shear(app, true);
   app.require_subcommand(1);
   // CLI11 parses argv in reverse order from a vector.
   std::vector<std::string> reversed(args.rbegin(), args.rend());

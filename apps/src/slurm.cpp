@@ -108,6 +108,23 @@ RunCost estimate_run_cost(const RunSpec& spec) {
     c.basis = fmt::format("{} collisions (N = {:g}, {:g} + {:g} per particle; {:.2g}e6/s equilibrating, "
                           "{:.2g}e6/s averaging): ~{} on 1 rank",
                           sci(c.work), n, eq, av, kEdEquilibrationRate / 1e6, averaging / 1e6, duration_words(c.seconds));
+  } else if (spec.kind == "shear") {
+    // DE homogeneous shear: the deck's start (10 strain, mostly at the soft
+    // stiffness: ~3 strain at the final dt), the equilibration and the
+    // measurement at dt = t_c / dt_fraction, at the particle-steps per second
+    // measured for N = 500 (docs/performance.md, "DE shear"): 1.8e7 at
+    // t_c gammadot = 2e-4 (Z = 0.06), 3.3e6 at 5e-3 (Z = 1.5).
+    const double n = arg_number(spec.args, "--n", 500);
+    const double tc = arg_number(spec.args, "--tc-gd", 2e-3);
+    const double strain = arg_number(spec.args, "--strain", 20) + arg_number(spec.args, "--strain-equil", 5) + 3.0;
+    const double steps = strain * arg_number(spec.args, "--dt-fraction", 20) / tc;
+    const double rate = tc <= 5e-4 ? 1.5e7 : 4e6;
+    c.work = steps * n;
+    c.single_rank_seconds = c.work / rate;
+    c.ranks = 1;
+    c.seconds = c.seconds_on_np = c.single_rank_seconds;
+    c.basis = fmt::format("{} particle-steps (N = {:g}, t_c gammadot = {:g}, {:g} strain) at {:.2g}/s: ~{} on 1 rank",
+                          sci(c.work), n, tc, strain, rate, duration_words(c.seconds));
   } else if (arg_word(spec.args, "--engine", "lammps") == "ed") {
     // The event-driven chute, serial: measured on the narrow geometry
     // (docs/ed.md, "The chute"), ~2.8e-4 CPU s per flowing sphere and tau of

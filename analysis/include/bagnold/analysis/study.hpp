@@ -58,6 +58,13 @@ struct ChuteRun : schema::ChuteSummary {
   std::string rejection() const;
 };
 
+// One DE homogeneous-shear run of a study (bagnold shear --engine lammps):
+// its result file's summary.
+struct ShearRun : schema::ShearSummary {
+  std::string file;
+  Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
+};
+
 struct Study {
   std::string dir;
   std::vector<EdRun> ed;        // one per state, seeds combined (seeds.hpp)
@@ -67,6 +74,7 @@ struct Study {
   // the engine cross-check's runs, kept out of every other comparison (the
   // LAMMPS one measures the same flow as the chute it starts from).
   std::vector<ChuteRun> from_state;
+  std::vector<ShearRun> shear;  // DE homogeneous shear (the ED shear runs are `ed`)
   std::vector<std::string> skipped;  // files that are not run results, with why
 };
 
