@@ -44,6 +44,9 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fig_shear  # noqa: E402
+
 # One symbol and one colour per incline angle, the same in every figure: a
 # reader who learns that a diamond is 24 deg in one figure can trust it in the
 # next. Stiffness, where it is not on an axis, is a colour of its own scale.
@@ -785,6 +788,7 @@ def main(argv):
         ed, chute, th, stiff = table(f, "ed"), table(f, "chute"), table(f, "theory"), table(f, "stiffness")
         rheo, fits = table(f, "rheology"), table(f, "rheology_fits")
         profiles = table(f, "profiles")
+        shear, shear_limits = table(f, "shear"), table(f, "shear_limits")
         ids, source_dir = chute_ids(f, len(chute["theta"]) if chute else 0)
     fig_bagnold(ed, chute, th, outdir)
     fig_gc(ed, outdir)
@@ -795,6 +799,7 @@ def main(argv):
     fig_mu_phi_of_I(rheo, fits, outdir)
     fig_profiles_de_ed(chute, profiles, outdir)
     fig_per_chute(chute, profiles, ids, source_dir, outdir)
+    fig_shear.fig_shear_de_over_ed(shear, shear_limits, outdir, sys.modules[__name__])
     return 0
 
 

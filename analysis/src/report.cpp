@@ -195,6 +195,40 @@ Table rheology_fit_table(const std::vector<RheologyFit>& fits) {
   return t;
 }
 
+// The DE shear points with their DE/ED ratios (NaN without an ED state at
+// their phi), and the hard limit of each phi (shear_ruler.hpp).
+Table shear_table(const Study& s) {
+  Table t{{"phi", "n", "tc_gd", "kn_chute", "status", "T", "T_err", "Byy", "Byy_err", "Bxy", "Bxy_err", "mu", "mu_err",
+           "Z", "Z_err", "binary", "r_Byy", "r_Byy_err", "r_Bxy", "r_Bxy_err", "r_mu", "r_mu_err", "r_T", "r_T_err",
+           "phi_offset", "phi_offset_err"}, {}};
+  const auto rows = shear_comparisons(s);
+  for (const auto& d : s.shear) {
+    const ShearComparison* c = nullptr;
+    for (const auto& r : rows)
+      if (r.de == &d) c = &r;
+    const Estimate none{NAN, NAN};
+    const Estimate rb = c ? c->byy : none, rx = c ? c->bxy : none, rm = c ? c->mu : none, rt = c ? c->T : none,
+                   po = c ? c->phi_offset : none;
+    t.rows.push_back({d.phi, double(d.n), d.tc_gd, d.kn_chute, status_code(d.status), d.T.mean, d.T.error, d.Byy.mean,
+                      d.Byy.error, d.Bxy.mean, d.Bxy.error, d.mu.mean, d.mu.error, d.Z.mean, d.Z.error,
+                      d.binary ? 1.0 : 0.0, rb.mean, rb.error, rx.mean, rx.error, rm.mean, rm.error, rt.mean, rt.error,
+                      po.mean, po.error});
+  }
+  return t;
+}
+
+Table shear_limit_table(const Study& s) {
+  Table t{{"phi", "points", "Byy0", "Byy0_err", "Byy_slope", "Bxy0", "Bxy0_err", "Bxy_slope", "mu0", "mu0_err",
+           "mu_slope", "T0", "T0_err", "T_slope"}, {}};
+  for (const auto& l : shear_limits(shear_comparisons(s))) {
+    std::vector<double> row = {l.phi, double(l.byy.points)};
+    for (const LinearFit* f : {&l.byy, &l.bxy, &l.mu, &l.T})
+      row.insert(row.end(), {f->intercept.mean, f->intercept.error, f->slope.mean});
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
 Table theory_table(const std::vector<TheoryRow>& rows) {
   Table t{{"phi", "gc", "source", "T", "Bxx", "Byy", "Bzz", "Bxy"}, {}};
   for (const auto& r : rows) {
@@ -866,7 +900,8 @@ ReportFiles write_report(const ReportOptions& options) {
                                std::pair{"theory", theory_table(th)},
                                std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},
                                std::pair{"rheology", rheology_table(points)},
-                               std::pair{"rheology_fits", rheology_fit_table(rheology_fits(points))}})
+                               std::pair{"rheology_fits", rheology_fit_table(rheology_fits(points))},
+                               std::pair{"shear", shear_table(s)}, std::pair{"shear_limits", shear_limit_table(s)}})
       w.matrix(name, table.rows.size(), table.columns.size(), table.flat(), table.column_list());
     for (std::size_t i = 0; i < claims.size(); ++i)
       w.summary("verdict_" + std::to_string(i), claims[i].statement + ": " + to_string(claims[i].verdict));
