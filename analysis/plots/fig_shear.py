@@ -10,7 +10,7 @@ QUANTITIES = [("r_Byy", "Byy", r"$B_{yy}$"), ("r_Bxy", "Bxy", r"$B_{xy}$"), ("r_
 def fig_shear_de_over_ed(shear, limits, outdir, h):
     """DE/ED of B_yy, B_xy, mu and T against t_c gammadot, one colour per phi,
     with each phi's linear fit to the hard limit and its intercept at the
-    left edge. h: the figures module (save, sci, not_measured, log_axis)."""
+    left edge. h: figures.py's helpers (plt, save, not_measured, log_axis)."""
     fig, axes = h.plt.subplots(1, 4, figsize=(17, 4.4), constrained_layout=True)
     phis = sorted(set(shear["phi"])) if shear else []
     cmap = h.plt.get_cmap("viridis")
@@ -41,8 +41,8 @@ def fig_shear_de_over_ed(shear, limits, outdir, h):
         if not ax.has_data():
             h.not_measured(ax, "no DE shear run beside an ED state")
         h.log_axis(ax, "x")
-        ax.set_xlabel(r"$t_c \dot\gamma$")
-        ax.set_ylabel(f"DE/ED of {label}")
+        ax.set_xlabel(r"stiffness $t_c \dot\gamma$ (dimensionless)")
+        ax.set_ylabel(f"DE/ED ratio of {label} (dimensionless)")
         ax.grid(alpha=0.3, which="both")
     if phis:
         axes[0].legend(fontsize=8, title="filled: binary contacts", title_fontsize=8)

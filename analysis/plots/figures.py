@@ -17,6 +17,8 @@ Writes the analogues of the study's figures and prints 'wrote PATH' per file:
   fig_mu_phi_of_I.png       mu(I) and phi(I): DE per k_n and angle, ED, theory at ED's g_c, with
                             the fitted mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) and phi(I) = phi_c - b I
                             drawn over each route's fitted range (I = sqrt(rho_p/B_yy), rho_p = 6/pi)
+  fig_shear_de_over_ed.png  homogeneous shear: DE/ED of B_yy, B_xy, mu, T vs t_c gammadot per phi, with
+                            the fits to the k_n -> inf limit (analysis/plots/fig_shear.py)
   fig_profile_<id>.png      per steady chute with a profile (<id>: its result file's name): phi(y); u_x(y) with
                             the Bagnold fit u_0 + A [H^3/2 - (H - h)^3/2] over the bulk; T(y); Z(y)
                             of the dump's last frame (DE: overlapping pairs); sigma_yy(y) against
@@ -32,6 +34,7 @@ an angle has one symbol and colour in every figure (tests/analysis/figures_test.
 """
 import os
 import sys
+import types
 import warnings
 
 import matplotlib
@@ -799,7 +802,8 @@ def main(argv):
     fig_mu_phi_of_I(rheo, fits, outdir)
     fig_profiles_de_ed(chute, profiles, outdir)
     fig_per_chute(chute, profiles, ids, source_dir, outdir)
-    fig_shear.fig_shear_de_over_ed(shear, shear_limits, outdir, sys.modules[__name__])
+    helpers = types.SimpleNamespace(plt=plt, save=save, not_measured=not_measured, log_axis=log_axis)
+    fig_shear.fig_shear_de_over_ed(shear, shear_limits, outdir, helpers)
     return 0
 
 

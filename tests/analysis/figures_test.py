@@ -94,6 +94,7 @@ def write_table(group, name, rows):
 
 def synthetic_summary(path, empty=False):
     ed, chute, stiff, theory, rheo, fits, profiles = [], [], [], [], [], [], []
+    shear, shear_limits = [], []
     if not empty:
         for phi in (0.52, 0.54, 0.56, 0.58):
             b = 20 * np.exp(40 * (phi - 0.52))
@@ -176,6 +177,18 @@ def synthetic_summary(path, empty=False):
                              mu_s=v(0.37), mu_s_err=v(0.01), mu_2=v(0.6), mu_2_err=v(0.05), I_0=v(0.2),
                              I_0_err=v(0.05), mu_I_lo=v(0.02), mu_I_hi=v(0.3), phi_points=5, phi_c=v(0.6),
                              phi_c_err=v(0.001), b=v(0.3), b_err=v(0.01), phi_I_lo=v(0.02), phi_I_hi=v(0.3)))
+        # Homogeneous shear: two phi x four stiffnesses, the softest with enduring contacts, and their limits.
+        for phi in (0.55, 0.57):
+            for tc in (2e-3, 6.3e-4, 2e-4, 6.3e-5):
+                r = 1 + 60 * tc
+                shear.append(dict(phi=phi, n=500, tc_gd=tc, kn_chute=1e7, status=0, T=0.6, T_err=0.01, Byy=50 * r,
+                                  Byy_err=1, Bxy=22 * r, Bxy_err=0.5, mu=0.45, mu_err=0.003, Z=300 * tc, Z_err=0.01,
+                                  binary=0.0 if tc > 1e-3 else 1.0, r_Byy=r, r_Byy_err=0.02, r_Bxy=r, r_Bxy_err=0.02,
+                                  r_mu=1.0, r_mu_err=0.01, r_T=1 - 50 * tc, r_T_err=0.01, phi_offset=0.0,
+                                  phi_offset_err=0.001))
+            shear_limits.append(dict(phi=phi, points=3, Byy0=1.0, Byy0_err=0.01, Byy_slope=60, Bxy0=1.0,
+                                     Bxy0_err=0.01, Bxy_slope=60, mu0=1.0, mu0_err=0.01, mu_slope=0.0, T0=1.0,
+                                     T0_err=0.01, T_slope=-50))
         # A summary from before an error column existed: the figure draws no bar there.
         for r in ed:
             del r["gc_collision_err"]
@@ -184,7 +197,8 @@ def synthetic_summary(path, empty=False):
         f.attrs["kind"] = "summary"
         g = f.create_group("series")
         for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory),
-                           ("rheology", rheo), ("rheology_fits", fits), ("profiles", profiles)):
+                           ("rheology", rheo), ("rheology_fits", fits), ("profiles", profiles),
+                           ("shear", shear), ("shear_limits", shear_limits)):
             write_table(g, name, rows)
         p = f.create_group("parameters")
         p.attrs["chute_files"] = "".join(f"c{j}.h5\n" for j in range(len(chute)))
@@ -393,7 +407,7 @@ def run(summary, outdir, has_data):
     rc = figures.main(["figures.py", summary, outdir])
     assert rc == 0, rc
     study = [d for d in drawn if not per_chute_name(d)]
-    assert len(study) == 8, study
+    assert len(study) == 9, study
     # Steady: every DE and LIGGGHTS row (status 0) and the ED rows at 2e8, not those at 2e10 (status 2);
     # drawn: the steady ones with a profile (chute 0, DE 2e8 at 23 and 24 deg, ED 2e8 at 23 and 24 deg).
     n_de = len(ANGLES) * (len(KNS) + 1)

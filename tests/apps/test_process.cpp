@@ -196,7 +196,7 @@ TEST_F(Process, PythonFiguresDrawTheReportsFigures) {
   o.draw_figures = bagnold::apps::python_figures();
   const auto files = bagnold::analysis::write_report(o);
   EXPECT_EQ(files.figure_warning, "");
-  EXPECT_EQ(files.figures.size(), 8u);  // figures.py draws eight (its docstring lists them)
+  EXPECT_EQ(files.figures.size(), 9u);  // figures.py draws nine (its docstring lists them)
   for (const auto& f : files.figures) EXPECT_GT(fs::file_size(f), 1000u) << f;
   // A script that is not there is a warning, not a crash, and the tables stand.
   o.draw_figures = bagnold::apps::python_figures("/usr/bin/python3", (dir / "absent.py").string());
