@@ -6,6 +6,10 @@ add_library(bagnold_apps STATIC
   src/cmd_theory.cpp
   src/cmd_contact.cpp
   src/cmd_chute.cpp
+  src/chute_de.cpp
+  src/chute_state.cpp
+  src/chute_dump.cpp
+  src/chute_ed_run.cpp
   src/chute_liggghts.cpp
   src/chute_ed.cpp
   src/chute_ed_measure.cpp
