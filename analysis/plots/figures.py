@@ -770,7 +770,7 @@ def fig_mu_phi_of_I(rheo, fits, outdir):
         fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.01), ncol=min(len(handles), 5),
                    fontsize=8, title=title, title_fontsize=8)
     fig.suptitle(r"$\mu(I)$ and $\phi(I)$: $I$ from $\sigma_{yy}$, $\rho_p = 6/\pi$ m/d$^3$; "
-                 r"chutes $\mu = \tan\theta$, ED and theory $\mu = B_{xy}/B_{yy}$")
+                 r"every route $\mu = B_{xy}/B_{yy}$ measured (chutes: their bulk)")
     save(fig, outdir, "fig_mu_phi_of_I.png")
 
 

@@ -298,16 +298,24 @@ std::vector<CsvColumn> make_csv_columns() {
       // How an ED row's errors include the seed scatter (seeds.hpp).
       {"seeds", [](const EdRun& e) { return std::to_string(e.seeds); }, none_chute},
       {"error_factor", [](const EdRun& e) { return num(e.scatter_factor); }, none_chute},
-      // The field's convention (rheology.hpp): I = sqrt(rho_p / B_yy), rho_p = 6/pi; mu = tan(theta) for a
-      // believed chute (empty for the others), B_xy/B_yy for ED; stress_ratio the measured B_xy/B_yy.
+      // The field's convention (rheology.hpp): I = sqrt(rho_p / B_yy), rho_p = 6/pi; mu the measured
+      // B_xy/B_yy of every route (a chute's: its bulk stress ratio; empty for a chute not believed).
       {"I", [](const EdRun& e) { return num(inertial_number(e.Byy).mean); },
        [](const ChuteRun& c) { return num(inertial_number(c.Byy).mean); }},
       {"I_err", [](const EdRun& e) { return num(inertial_number(e.Byy).error); },
        [](const ChuteRun& c) { return num(inertial_number(c.Byy).error); }},
       {"mu", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
-       [](const ChuteRun& c) { return c.believed() ? num(std::tan(c.theta * M_PI / 180.0)) : std::string(); }},
+       [](const ChuteRun& c) {
+         return c.believed() ? num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.mean
+                                                                      : friction_coefficient(c.Bxy, c.Byy).mean)
+                             : std::string();
+       }},
       {"mu_err", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).error); },
-       [](const ChuteRun& c) { return c.believed() ? num(0.0) : std::string(); }},
+       [](const ChuteRun& c) {
+         return c.believed() ? num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.error
+                                                                      : friction_coefficient(c.Bxy, c.Byy).error)
+                             : std::string();
+       }},
       {"stress_ratio", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
        [](const ChuteRun& c) {
          return num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.mean : friction_coefficient(c.Bxy, c.Byy).mean);
@@ -632,8 +640,8 @@ std::string rheology_section(const Study& s) {
   const auto points = rheology_points(s);
   o << "\n## Inertial number: mu(I) and phi(I)\n\n"
        "The field's convention: I = gammadot d / sqrt(P / rho_p) with P = sigma_yy = B_yy gammadot^2 and rho_p = 6/pi "
-       "m/d^3 (m = d = 1), so I = sqrt(rho_p / B_yy) for every route. A steady chute has mu = tan(theta) at its bulk "
-       "I (its measured B_xy/B_yy beside it); a sheared ED state mu = B_xy/B_yy; theory mu = B_xy/B_yy of Kumaran's "
+       "m/d^3 (m = d = 1), so I = sqrt(rho_p / B_yy) for every route. A chute's mu is its measured bulk B_xy/B_yy at its "
+       "bulk I (tan theta beside it: a steady chute has mu = tan theta); a sheared ED state mu = B_xy/B_yy; theory mu = B_xy/B_yy of Kumaran's "
        "coefficients with the ED state's collision-rate g_c (errors from g_c's error). Errors by the delta method: "
        "dI/I = dB_yy/(2 B_yy); B_xy/B_yy with the two errors independent (for ED an upper bound: both stresses come "
        "from the same collisions). Believed chutes only (steady, B_xy/B_yy = tan theta).\n\n";
@@ -711,7 +719,7 @@ std::string rheology_section(const Study& s) {
        "mu DE/ED is their B_xy ratio at equal normal stress, and phi DE - ED is the phi shift between them; the "
        "tolerance is the shift that moves ED's B_yy by 40 % (ln 1.4 over ED's d ln B_yy / d phi there).\n\n";
   if (rows.empty()) return o.str() + "No steady chute.\n";
-  o << "| theta | k_n | engine, geometry | I | mu_DE = tan theta | B_xy/B_yy | mu_ED(I) | mu DE/ED | phi_DE | "
+  o << "| theta | k_n | engine, geometry | I | mu_DE (measured) | tan theta | mu_ED(I) | mu DE/ED | phi_DE | "
        "phi_ED(I) | phi DE - ED | tolerance |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto sorted = rows;
   std::stable_sort(sorted.begin(), sorted.end(), [](const EqualIRow& a, const EqualIRow& b) {
@@ -720,8 +728,8 @@ std::string rheology_section(const Study& s) {
   for (const auto& r : sorted) {
     const ChuteRun& c = *r.run;
     o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.engine
-      << ", " << c.preset << " | " << pm(r.I, 4) << " | " << num(r.mu_de.mean, 4) << " | " << pm(r.stress_ratio, 4)
-      << " | ";
+      << ", " << c.preset << " | " << pm(r.I, 4) << " | " << pm(r.mu_de, 4) << " | "
+      << num(std::tan(c.theta * M_PI / 180.0), 4) << " | ";
     if (!r.inside) {
       o << "outside ED range | — | " << pm(r.phi_de, 4) << " | outside ED range | — | — |\n";
       continue;

@@ -294,8 +294,10 @@ std::vector<RheologyPoint> rheology_points(const Study& s) {
     p.kn = c.kn;
     p.phi = c.phi;
     p.I = inertial_number(c.Byy);
-    p.mu = {std::tan(c.theta * kPi / 180.0), 0.0};
+    // mu is the measured stress ratio (SPEC: never set to tan theta, whose difference from it is how far
+    // the flow is from steady; the report prints tan theta beside it as the check).
     p.stress_ratio = std::isfinite(c.stress_ratio.mean) ? c.stress_ratio : friction_coefficient(c.Bxy, c.Byy);
+    p.mu = p.stress_ratio;
     p.chute = &c;
     if (std::isfinite(p.I.mean)) out.push_back(p);
   }

@@ -298,8 +298,9 @@ TEST_F(RheologyStudyTest, EqualIComparisonAndVerdict) {
     if (p.route == a::Route::theory) ++theory;
     if (p.route == a::Route::de) {
       ++de;
-      EXPECT_DOUBLE_EQ(p.mu.mean, std::tan(p.theta * kPi / 180));
-      EXPECT_EQ(p.mu.error, 0.0);
+      // A chute's mu is its measured stress ratio, 1 % above tan theta here, with its error (SPEC: never tan theta).
+      EXPECT_NEAR(p.mu.mean, 1.01 * std::tan(p.theta * kPi / 180), 1e-12);
+      EXPECT_EQ(p.mu.error, 0.004);
       EXPECT_NEAR(p.stress_ratio.mean, 1.01 * std::tan(p.theta * kPi / 180), 1e-12);
     }
   }
@@ -315,7 +316,7 @@ TEST_F(RheologyStudyTest, EqualIComparisonAndVerdict) {
       EXPECT_NEAR(r.I.mean, I_mid, 1e-12);
       EXPECT_NEAR(r.mu_ed.mean, 0.5 * (0.45 + 0.43), 1e-12);
       EXPECT_NEAR(r.phi_ed.mean, 0.56, 1e-12);
-      EXPECT_NEAR(r.mu_ratio.mean, std::tan(25 * kPi / 180) / 0.44, 1e-12);
+      EXPECT_NEAR(r.mu_ratio.mean, 1.01 * std::tan(25 * kPi / 180) / 0.44, 1e-12);
       EXPECT_NEAR(r.phi_diff.mean, -0.004, 1e-12);
       EXPECT_NEAR(r.phi_tolerance, std::log(1.4) / (std::log(125.0 / 50.0) / 0.02), 1e-12);
     } else {
