@@ -115,7 +115,7 @@ add_subdirectory(fuzz)
 
 bagnold_add_gtest(analysis_tests
   SOURCES analysis/test_result_file.cpp analysis/test_study.cpp analysis/test_seeds.cpp analysis/test_rheology.cpp
-          analysis/test_shear_ruler.cpp
+          analysis/test_shear_ruler.cpp analysis/test_steady.cpp
   LIBS bagnold::analysis hdf5::hdf5
   LABELS unit)
 # The report's figures on a synthetic summary.h5: every axis labelled with units

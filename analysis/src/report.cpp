@@ -72,7 +72,8 @@ double status_code(Status s) {
     case Status::steady: return 0;
     case Status::no_flow: return 1;
     case Status::accelerating:
-    case Status::no_steady_state: return 2;
+    case Status::no_steady_state:
+    case Status::transient: return 2;
     case Status::collapsed: return 3;
     case Status::failed:
     case Status::running: return 4;

@@ -14,6 +14,7 @@
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
 #include "bagnold/analysis/shear_ruler.hpp"
+#include "bagnold/analysis/steady.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/theory/contact.hpp"
@@ -169,6 +170,21 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   c.et = r.parameters().count("et") ? param(r, "et") : 0.9;
   c.bulk_slabs = slabs_of(r, true);
   c.profile = slabs_of(r, false);
+  // Every file judged by SPEC's steady test, whatever its status was written with.
+  SteadyInput in{c.tan_theta_check, c.ux, c.ux_trend, 0.0, {}};
+  if (r.series().count("block_gammadot")) in.gammadot_blocks = r.series().at("block_gammadot").data;
+  in.blocks = static_cast<double>(in.gammadot_blocks.size());
+  // Without the series: the blocks from the stored |change| = |slope| blocks / |u_x|.
+  if (in.blocks == 0 && std::isfinite(c.ux_change) && std::fabs(c.ux_trend.mean) > 0)
+    in.blocks = c.ux_change * std::fabs(c.ux.mean) / std::fabs(c.ux_trend.mean);
+  const SteadyTest steady = steady_test(in);
+  c.force_balance_tolerance = steady.force_balance_tolerance;
+  c.ux_window_change = steady.ux_change;
+  c.gammadot_change = steady.gammadot_change;
+  if (c.status == schema::Status::steady && !steady.steady) {
+    c.status = schema::Status::transient;
+    c.reason = steady.why;
+  }
   c.from_state = c.engine == "ed" && r.parameters().count("restart_in") > 0;
   if (r.parameters().count("state_in_fingerprint")) c.state_fingerprint = r.parameter_string("state_in_fingerprint");
   return c;
@@ -246,7 +262,9 @@ std::vector<LikeRow> like_for_like(const Study& s) {
     if (d.engine != "lammps" || !d.believed()) continue;
     const ChuteRun* best = nullptr;
     for (const auto& e : s.chute) {
-      if (e.engine != "ed" || e.preset != d.preset || std::fabs(e.theta - d.theta) > 1e-6 || !schema::usable(e.status))
+      // A transient ED chute may stand as the reference marked not believed (it enters no verdict).
+      if (e.engine != "ed" || e.preset != d.preset || std::fabs(e.theta - d.theta) > 1e-6 ||
+          !(schema::usable(e.status) || e.status == schema::Status::transient))
         continue;
       const bool same_rank = best && reference_rank(e) == reference_rank(*best);
       if (!best || reference_rank(e) < reference_rank(*best) ||
@@ -309,12 +327,9 @@ double familywise_z(int k, double alpha) {
 bool ChuteRun::believed() const { return rejection().empty(); }
 
 std::string ChuteRun::rejection() const {
-  if (!schema::usable(status)) return std::string("status ") + schema::to_string(status);
-  const double m = tan_theta_check.mean, e = tan_theta_check.error;
-  if (!std::isfinite(m)) return "no B_xy/B_yy";
-  const double dev = std::fabs(m - 1.0);
-  if (dev > 0.05 && !(std::isfinite(e) && dev <= 3 * e))
-    return "(B_xy/B_yy)/tan(theta) = " + fmt_g(m, 3) + " +- " + fmt_g(e, 2) + ": not a steady bulk";
+  if (!schema::usable(status))
+    return std::string("status ") + schema::to_string(status) + (reason.empty() ? "" : ": " + reason);
+  // A steady status has passed SPEC's steady test (load_study judges every file by it).
   return "";
 }
 
@@ -893,8 +908,11 @@ Claim claim_engines_agree(const Study& s) {
 Claim claim_tan_theta(const Study& s) {
   std::vector<const ChuteRun*> runs;
   for (const auto& run : s.chute)
-    if (run.engine == "lammps" && usable(run.status)) runs.push_back(&run);
-  Claim c{"B_xy/B_yy = tan(theta) in every steady chute (within the errors: 95 % family-wise)", Verdict::not_measured,
+    if (run.engine == "lammps" && (usable(run.status) || run.status == schema::Status::transient))
+      runs.push_back(&run);
+  Claim c{"B_xy/B_yy = tan(theta) in every chute its fix calls steady (within the errors: 95 % family-wise; a miss "
+          "beyond max(3 sigma, 1 %) makes the chute transient)",
+          Verdict::not_measured,
           "no steady chute"};
   if (!runs.empty()) {
     const double z = familywise_z(static_cast<int>(runs.size()));

@@ -2,6 +2,8 @@
 // result file of a DE run (chute_run.hpp).
 #include "chute_run.hpp"
 
+#include "bagnold/analysis/steady.hpp"
+
 namespace bagnold::apps::chute {
 
 // 20 blocks per measurement: block means of a few tau are correlated by the
@@ -211,6 +213,19 @@ schema::ChuteSummary chute_summary(const nlohmann::json& doc, const ChuteOptions
     const auto& t = doc["ux_trend_per_block"];
     c.ux_trend = {number(t.value("slope", nlohmann::json())), number(t.value("err", nlohmann::json()))};
     c.ux_change = std::fabs(c.ux_trend.mean) * number(doc.value("blocks", nlohmann::json())) / std::fabs(c.ux.mean);
+  }
+  // SPEC's steady test over the fix's own: a flow the fix calls steady whose
+  // force balance or trends miss is transient, with what misses as its reason.
+  analysis::SteadyInput in{c.tan_theta_check, c.ux, c.ux_trend, number(doc.value("blocks", nlohmann::json())), {}};
+  if (doc.contains("block_series") && doc["block_series"].contains("gammadot"))
+    for (const auto& g : doc["block_series"]["gammadot"]) in.gammadot_blocks.push_back(number(g));
+  const analysis::SteadyTest steady = analysis::steady_test(in);
+  c.force_balance_tolerance = steady.force_balance_tolerance;
+  c.ux_window_change = steady.ux_change;
+  c.gammadot_change = steady.gammadot_change;
+  if (c.status == schema::Status::steady && !steady.steady) {
+    c.status = schema::Status::transient;
+    c.reason = steady.why;
   }
   c.surface = number(doc.value("surface", nlohmann::json()));
   c.bulk_lo = number(doc["bulk"][0]);

@@ -6,14 +6,15 @@
 namespace bagnold::schema {
 
 namespace {
-constexpr std::array<std::pair<Status, const char*>, 8> kSpellings{{{Status::complete, "complete"},
+constexpr std::array<std::pair<Status, const char*>, 9> kSpellings{{{Status::complete, "complete"},
                                                                     {Status::steady, "steady"},
                                                                     {Status::no_flow, "no-flow"},
                                                                     {Status::accelerating, "accelerating"},
                                                                     {Status::no_steady_state, "no-steady-state"},
                                                                     {Status::collapsed, "collapsed"},
                                                                     {Status::failed, "failed"},
-                                                                    {Status::running, "running"}}};
+                                                                    {Status::running, "running"},
+                                                                    {Status::transient, "transient"}}};
 }  // namespace
 
 const char* to_string(Status s) {
@@ -29,7 +30,7 @@ std::optional<Status> parse_status(std::string_view text) {
 }
 
 const char* status_spellings() {
-  return "complete, steady, no-flow, accelerating, no-steady-state, collapsed, failed";
+  return "complete, steady, no-flow, accelerating, no-steady-state, transient, collapsed, failed";
 }
 
 bool usable(Status s) { return s == Status::complete || s == Status::steady; }

@@ -228,7 +228,8 @@ TEST_F(StudyTest, SteadyChuteFailingTheTanThetaCheckIsNotCompared) {
   for (const auto& c : s.chute) {
     EXPECT_EQ(c.believed(), c.kn < 1e6) << c.file;
     if (!c.believed()) {
-      EXPECT_NE(c.rejection().find("not a steady bulk"), std::string::npos) << c.rejection();
+      // SPEC's steady test: the force balance misses max(3 sigma, 1 %), so the chute is transient.
+      EXPECT_NE(c.rejection().find("status transient: force balance"), std::string::npos) << c.rejection();
     }
   }
   // The tan(theta) verdict still sees (and fails on) the rejected run.

@@ -52,8 +52,9 @@ struct ChuteRun : schema::ChuteSummary {
   // Built and equilibrated at a softer kn_start than its kn (== kn: started directly).
   bool continued() const { return kn_start > 0 && kn_start < kn; }
   // SPEC: no B_ij is believed before B_xy/B_yy = tan(theta) holds. believed()
-  // is false when the status is not steady, or when (B_xy/B_yy)/tan(theta)
-  // misses 1 by more than 3 standard errors and 5 %; rejection says why.
+  // is false when the status is not steady; load_study has made a chute that
+  // fails SPEC's steady test (analysis/steady.hpp: force balance within
+  // max(3 sigma, 1 %), no trend beyond 2 %) transient; rejection says why.
   bool believed() const;
   std::string rejection() const;
 };

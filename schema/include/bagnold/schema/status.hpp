@@ -1,7 +1,9 @@
 #pragma once
 // How a run ended, one spelling for every route, its result file and the
 // report (docs/formats.md). Sheared ED: complete, collapsed, no-steady-state;
-// chute: steady, no-flow, accelerating, no-steady-state (too short to tell);
+// chute: steady, no-flow, accelerating, no-steady-state (too short to tell),
+// transient (steady by the fix's own test but not by SPEC's: its force
+// balance or its trends miss, analysis/steady.hpp);
 // any run: failed (with a reason); running: a summary taken before the end
 // (never a result file's).
 #include <optional>
@@ -9,7 +11,7 @@
 
 namespace bagnold::schema {
 
-enum class Status { complete, steady, no_flow, accelerating, no_steady_state, collapsed, failed, running };
+enum class Status { complete, steady, no_flow, accelerating, no_steady_state, collapsed, failed, running, transient };
 
 const char* to_string(Status s);
 // The status a result file spells `text`; nullopt for anything else.

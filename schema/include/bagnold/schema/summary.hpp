@@ -64,6 +64,11 @@ struct ChuteSummary {
   Estimate phi, ux, gammadot, Bxx, Byy, Bzz, Bxy, Z, force_ratio, force_ratio_multi, collision_rate;
   Estimate stress_ratio, tan_theta_check, ux_trend;
   double ux_change = 0, surface = 0, bulk_lo = 0, bulk_hi = 0;
+  // SPEC's steady test (analysis/steady.hpp): the force balance's tolerance
+  // max(3 sigma, 1 %), and the signed relative changes of the bulk u_x and
+  // gammadot over the window (each with its error).
+  double force_balance_tolerance = 0;
+  Estimate ux_window_change, gammadot_change;
   std::int64_t samples = 0;
   double time_sampled = 0, wall_seconds = 0;
   std::string workdir, out;
