@@ -1,10 +1,14 @@
-// The LAMMPS half of BagnoldAdapter (shared/bagnold_adapter.h): errors and
-// messages, the granular pair check, and the contacts of the granular pair's
-// own half neighbor list.
+// The LAMMPS half of BagnoldAdapter (styles/bagnold_adapter.h): errors and
+// messages, the granular pair check, the contacts of the granular pair's own
+// half neighbor list, and reverse communication. It is compiled against each
+// LAMMPS tree the styles are built for; the calls whose names differ between
+// those versions are chosen here by BAGNOLD_LAMMPS_DATE (the tree's version,
+// YYYYMMDD, set by plugin/lammps/CMakeLists.txt).
 #include <cmath>
 
 #include "atom.h"
 #include "bagnold_adapter.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "lammps.h"
@@ -12,8 +16,23 @@
 #include "pair.h"
 #include "utils.h"
 
+#ifndef BAGNOLD_LAMMPS_DATE
+#error "BAGNOLD_LAMMPS_DATE (the LAMMPS version compiled against, YYYYMMDD) is set by plugin/lammps/CMakeLists.txt"
+#endif
+
 using namespace LAMMPS_NS;
 namespace bd = bagnold::diagnostics;
+
+void BagnoldAdapter::reverse_comm(LAMMPS *lmp, Compute *compute)
+{
+  // LAMMPS 24 Mar 2022 renamed Comm::reverse_comm_compute(Compute *) to the
+  // overload reverse_comm(Compute *) (lammps/lammps pull request 3148).
+#if BAGNOLD_LAMMPS_DATE >= 20220324
+  lmp->comm->reverse_comm(compute);
+#else
+  lmp->comm->reverse_comm_compute(compute);
+#endif
+}
 
 void BagnoldAdapter::fail(LAMMPS *lmp, const std::string &message)
 {

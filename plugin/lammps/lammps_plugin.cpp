@@ -1,35 +1,20 @@
-// bagnold_plugin.so: the bagnold/ styles for a LAMMPS built with the PLUGIN
-// package (`plugin load /path/bagnold_plugin.so`, docs/styles/README.md).
-// LAMMPS calls lammpsplugin_init() with itself, the dlopen() handle and its
-// registration callback (PLUGIN/plugin.cpp: plugin_load, plugin_register);
-// each style is handed over as a lammpsplugin_t, as in LAMMPS'
-// examples/plugins. The styles are the ones bagnold-lmp compiles in.
-#include <cstdio>
-
+// bagnold_plugin_styles.so: the bagnold/ styles for a LAMMPS built with the
+// PLUGIN package. `plugin load /path/bagnold_plugin.so` (docs/styles/README.md)
+// opens plugin_loader.cpp's library, which checks the LAMMPS version and then
+// calls bagnold_plugin_register() here with LAMMPS itself, its own dlopen()
+// handle and LAMMPS' registration callback (PLUGIN/plugin.cpp: plugin_load,
+// plugin_register). Each style is handed over as a lammpsplugin_t, as in
+// LAMMPS' examples/plugins. The styles are the ones bagnold-lmp compiles in.
 #include "lammpsplugin.h"
-#include "library.h"
 #include "register_styles.h"
-#include "utils.h"
 #include "version.h"
 
 using namespace LAMMPS_NS;
 
-extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+extern "C" __attribute__((visibility("default"))) void bagnold_plugin_register(void *lmp, void *handle,
+                                                                               void *regfunc)
 {
   auto register_style = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
-  // The styles use LAMMPS internals (the granular pair's members, the history
-  // fix, neighbor requests) whose layout changes between versions, so a LAMMPS
-  // of another version gets no styles rather than a crash. lammps_version() is
-  // the C library interface: stable across versions, unlike the LAMMPS class.
-  const int host = lammps_version(lmp);
-  const int built = utils::date2num(LAMMPS_VERSION);
-  if (host != built) {
-    std::fprintf(stderr,
-                 "bagnold_plugin.so: compiled against LAMMPS %s (%d) but loaded into LAMMPS %d; no bagnold/ style is "
-                 "registered. Rebuild bagnold against the source of this LAMMPS (docs/styles/README.md)\n",
-                 LAMMPS_VERSION, built, host);
-    return;
-  }
   // From here on LAMMPS' plugin registry owns the style maps' entries.
   bagnold_styles_loaded_as_plugin();
   for (const auto &s : bagnold_styles()) {

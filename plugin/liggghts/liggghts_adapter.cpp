@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "atom.h"
+#include "comm.h"
 #include "compute_pair_gran_local.h"
 #include "domain.h"
 #include "error.h"
@@ -148,4 +149,9 @@ void BagnoldAdapter::gather_contacts(LAMMPS *lmp, std::vector<bd::Contact> &out)
 void BagnoldAdapter::release(LAMMPS *lmp)
 {
   collectors().erase(lmp);
+}
+
+void BagnoldAdapter::reverse_comm(LAMMPS *lmp, Compute *compute)
+{
+  lmp->comm->reverse_comm_compute(compute);
 }

@@ -17,6 +17,7 @@
 #include "bagnold/diagnostics/style_args.hpp"
 
 namespace LAMMPS_NS {
+class Compute;
 class LAMMPS;
 
 namespace BagnoldAdapter {
@@ -42,6 +43,9 @@ void require_granular(LAMMPS *lmp, const std::string &who);
 // pairs require comm_modify vel yes). tally_j is false for a ghost j when
 // newton_pair is off (its owner lists the same pair).
 void gather_contacts(LAMMPS *lmp, std::vector<bagnold::diagnostics::Contact> &out);
+// Reverse communication of `compute` (its pack/unpack_reverse_comm): ghost
+// values summed into their owners. The call's name depends on the version.
+void reverse_comm(LAMMPS *lmp, Compute *compute);
 
 // ---- engine-generic: bagnold_adapter.cpp ----
 

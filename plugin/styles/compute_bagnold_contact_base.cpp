@@ -63,7 +63,7 @@ void ComputeBagnoldContactBase::tally_contacts(double young_window)
   const int nall = atom->nlocal + atom->nghost;
   tallies.assign(static_cast<std::size_t>(nall), bd::ContactTally{});
   bd::tally_contacts(step_contacts, tallies, young_window);
-  if (force->newton_pair) comm->reverse_comm_compute(this);
+  if (force->newton_pair) BagnoldAdapter::reverse_comm(lmp, this);
   shared_tallies = tallies;
   shared_key = key;
   shared_window = young_window;

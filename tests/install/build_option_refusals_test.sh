@@ -5,7 +5,9 @@
 #                                      beside the uninstrumented OpenMPI);
 #   -DBAGNOLD_SANITIZE=address,bogus   one bad name in a list;
 #   -DBAGNOLD_FUZZ=ON with gcc         libFuzzer needs clang;
-#   scripts/build-lammps.sh --bogus    exit 2, its valid arguments named.
+#   -DBAGNOLD_PLUGIN_LAMMPS=<not a LAMMPS tree>   the path and what a tree has;
+#   scripts/build-lammps.sh --bogus    exit 2, its valid arguments named;
+#   scripts/build-lammps.sh --lammps 20230802   exit 2, the known versions named.
 # Usage: build_option_refusals_test.sh SOURCE_DIR CXX_COMPILER
 set -euo pipefail
 src="$1"
@@ -34,11 +36,22 @@ configure_refused list "BAGNOLD_SANITIZE='address,bogus': 'bogus' is not a sanit
 if [[ "$("$cxx" --version | head -1)" != *clang* ]]; then
   configure_refused fuzz-gcc "BAGNOLD_FUZZ=ON needs clang (libFuzzer)" -DBAGNOLD_FUZZ=ON
 fi
+mkdir -p "$work/not-lammps"
+configure_refused plugin-tree \
+  "BAGNOLD_PLUGIN_LAMMPS: $work/not-lammps is neither a LAMMPS CMake build tree (CMakeCache.txt) nor a LAMMPS source tree (src/version.h)" \
+  -DBAGNOLD_BUILD_LAMMPS=ON -DBAGNOLD_PLUGIN_LAMMPS="$work/not-lammps"
 
 rc=0
 bash "$src/scripts/build-lammps.sh" --bogus >"$work/lammps.out" 2>"$work/lammps.err" || rc=$?
 [[ $rc -eq 2 ]] || fail "build-lammps.sh --bogus: exit $rc (expected 2)" "$work/lammps.err"
-grep -qF "build-lammps.sh: unknown argument '--bogus' (valid: --print, --help)" "$work/lammps.err" \
+grep -qF "build-lammps.sh: unknown argument '--bogus' (valid: --lammps 20220106|20250204, --print, --list, --help)" "$work/lammps.err" \
   || fail "build-lammps.sh --bogus: the message does not name it" "$work/lammps.err"
 [[ ! -s "$work/lammps.out" ]] || fail "build-lammps.sh --bogus printed to stdout" "$work/lammps.out"
 echo "ok: build-lammps.sh --bogus refused"
+rc=0
+bash "$src/scripts/build-lammps.sh" --lammps 20230802 --print >"$work/lammps.out" 2>"$work/lammps.err" || rc=$?
+[[ $rc -eq 2 ]] || fail "build-lammps.sh --lammps 20230802: exit $rc (expected 2)" "$work/lammps.err"
+grep -qF "build-lammps.sh: --lammps '20230802' is not a known version (valid: --lammps 20220106|20250204," "$work/lammps.err" \
+  || fail "build-lammps.sh --lammps 20230802: the message does not name it" "$work/lammps.err"
+[[ ! -s "$work/lammps.out" ]] || fail "build-lammps.sh --lammps 20230802 printed to stdout" "$work/lammps.out"
+echo "ok: build-lammps.sh --lammps 20230802 refused"
