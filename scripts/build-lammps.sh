@@ -12,11 +12,12 @@
 #
 # Each build is cached outside the clone, so fresh clones on one machine share it:
 #   ${BAGNOLD_LAMMPS_BUILD_ROOT:-${XDG_CACHE_HOME:-$HOME/.cache}/bagnold}/lammps-<Debian version>
-# The first build takes 11 min (20220106) and 15 min (20250204) on one core of the
-# 2-core machine (docs/styles/README.md), nothing afterwards. Bookworm's gcc and
-# CMake build both. The compiler flags are Debian's (dpkg-buildflags, less -g),
-# so LAMMPS' own arithmetic is compiled as in the installed liblammps and a run
-# with the plugin in the 20220106 build matches bagnold-lmp bit for bit.
+# The first build takes 3-4 min with one job (BAGNOLD_LAMMPS_BUILD_JOBS=1;
+# default: all cores) on the 2-core machine (docs/styles/README.md), nothing
+# afterwards. Bookworm's gcc and CMake build both. The compiler flags are
+# Debian's (dpkg-buildflags, less -g), so LAMMPS' own arithmetic is compiled
+# as in the installed liblammps and a run with the plugin in the 20220106
+# build matches bagnold-lmp bit for bit.
 # Trixie's source index is read through a private apt configuration in the
 # cache (its own sources list, lists and package cache); the machine's own apt
 # sources and lists are left as they are.
@@ -37,7 +38,7 @@ while (($#)); do
       (($# >= 2)) || usage_error "--lammps needs a version"
       want="$2"; shift ;;
     --lammps=*) want="${1#--lammps=}" ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     *) usage_error "unknown argument '$1'" ;;
   esac
   shift
@@ -116,7 +117,7 @@ if [[ ! -f "$srcdir/cmake/CMakeLists.txt" ]]; then
   fi
   work="$(mktemp -d "$cache/dl.XXXXXX")"
   trap 'rm -rf "$work"' EXIT
-  echo "build-lammps.sh: fetching and unpacking Debian's lammps $src_version source (80 MB; 130 MB for 20250204)" >&2
+  echo "build-lammps.sh: fetching and unpacking Debian's lammps $src_version source (80-130 MB)" >&2
   # apt-get source unpacks with Debian's patches applied, as Debian built it.
   if ! ( cd "$work" && apt-get "${apt_options[@]}" source -q "lammps=$src_version" >/dev/null 2>"$work/apt.log" ); then
     # The archive answers 404 for trixie's lammps .dsc (measured December
@@ -171,7 +172,7 @@ cmake -S "$srcdir/cmake" -B "$builddir" -G Ninja \
   -DPKG_GRANULAR=ON -DPKG_PLUGIN=ON -DBUILD_DOC=OFF -DBUILD_TOOLS=OFF >"$cache/configure.log" 2>&1 || {
   tail -n 30 "$cache/configure.log" >&2; echo "build-lammps.sh: cmake configure failed ($cache/configure.log)" >&2; exit 1; }
 jobs="${BAGNOLD_LAMMPS_BUILD_JOBS:-$(nproc)}"
-echo "build-lammps.sh: compiling with $jobs jobs (11-15 min on one core; log $cache/build.log)" >&2
+echo "build-lammps.sh: compiling with $jobs jobs (3-4 min with one; log $cache/build.log)" >&2
 cmake --build "$builddir" --parallel "$jobs" >"$cache/build.log" 2>&1 || {
   tail -n 30 "$cache/build.log" >&2; echo "build-lammps.sh: build failed ($cache/build.log)" >&2; exit 1; }
 cmake --install "$builddir" >"$cache/install.log" 2>&1 || {

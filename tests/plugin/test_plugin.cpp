@@ -198,12 +198,13 @@ std::string expect_within_combined_errors(const std::vector<std::pair<Bulk, Bulk
 
 // Numbers of the line starting with `tag` equal to round-off: both runs
 // evaluate the same contact force expressions on the same configuration, but
-// LAMMPS 2025 may visit the pairs of its neighbour lists in another order, so
-// the sums of a few contact terms can differ by a few units in the last place
-// of the largest term. Tolerance: 64 ulp of the line's largest magnitude
-// (each value is a sum of at most 9 particles' contact terms, each a product
-// of a few factors; 64 bounds their rounding with room), printed with 15
-// digits: above that, a difference is physics, not round-off.
+// another LAMMPS version may visit the pairs of its neighbour lists in
+// another order, so a sum of contact terms can differ in its last bits. The
+// tolerance, in units of the line's largest magnitude: 64 ulp for that
+// arithmetic (a value sums the terms of at most the deck's 5 contacts, each a
+// product of a few factors: a few ulp each, 64 with room), plus 1e-14 for
+// the print (15 significant digits round each value by up to 5e-15 of
+// itself). Above that a difference is physics, not round-off.
 void expect_equal_to_round_off(const std::string& tag, const std::string& got, const std::string& want) {
   const auto a = numbers_after(got, tag);
   const auto b = numbers_after(want, tag);
