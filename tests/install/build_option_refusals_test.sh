@@ -6,6 +6,7 @@
 #   -DBAGNOLD_SANITIZE=address,bogus   one bad name in a list;
 #   -DBAGNOLD_FUZZ=ON with gcc         libFuzzer needs clang;
 #   -DBAGNOLD_PLUGIN_LAMMPS=<not a LAMMPS tree>   the path and what a tree has;
+#   -DBAGNOLD_PLUGIN_LAMMPS=<a LAMMPS build without PLUGIN>   the setting and its value;
 #   scripts/build-lammps.sh --bogus    exit 2, its valid arguments named;
 #   scripts/build-lammps.sh --lammps 20230802   exit 2, the known versions named.
 # Usage: build_option_refusals_test.sh SOURCE_DIR CXX_COMPILER
@@ -40,6 +41,12 @@ mkdir -p "$work/not-lammps"
 configure_refused plugin-tree \
   "BAGNOLD_PLUGIN_LAMMPS: $work/not-lammps is neither a LAMMPS CMake build tree (CMakeCache.txt) nor a LAMMPS source tree (src/version.h)" \
   -DBAGNOLD_BUILD_LAMMPS=ON -DBAGNOLD_PLUGIN_LAMMPS="$work/not-lammps"
+mkdir -p "$work/lammps-without-plugin"
+printf '%s\n' "lammps_SOURCE_DIR:STATIC=$work/lammps/cmake" BUILD_SHARED_LIBS:BOOL=ON BUILD_MPI:BOOL=ON \
+  PKG_GRANULAR:BOOL=ON PKG_PLUGIN:BOOL=OFF > "$work/lammps-without-plugin/CMakeCache.txt"
+configure_refused plugin-off \
+  "BAGNOLD_PLUGIN_LAMMPS: the LAMMPS build $work/lammps-without-plugin has PKG_PLUGIN='OFF'; the plugin needs PKG_PLUGIN=on" \
+  -DBAGNOLD_BUILD_LAMMPS=ON -DBAGNOLD_PLUGIN_LAMMPS="$work/lammps-without-plugin"
 
 rc=0
 bash "$src/scripts/build-lammps.sh" --bogus >"$work/lammps.out" 2>"$work/lammps.err" || rc=$?
