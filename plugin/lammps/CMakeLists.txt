@@ -127,7 +127,9 @@ endif()
 set(BAGNOLD_PLUGIN_LAMMPS "auto" CACHE STRING
     "LAMMPS source or build trees to build bagnold_plugin.so against besides Debian's (list; auto: scripts/build-lammps.sh's builds)")
 set(_trees "${BAGNOLD_PLUGIN_LAMMPS}")
-if(_trees STREQUAL "auto")
+if(NOT BAGNOLD_BUILD_LAMMPS_PLUGIN)
+  set(_trees "")
+elseif(_trees STREQUAL "auto")
   set(_trees "")
   execute_process(COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/build-lammps.sh" --list
                   OUTPUT_VARIABLE _builds OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
