@@ -392,8 +392,8 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
   }
   o << "| theta | k_n | geometry | phi (spread over the bulk) | Z | t_c | nu_c chute | nu_c ED | Z ~ nu_c t_c (chute) | "
        "Z ~ nu_c t_c (ED) | k_n* (t_c nu_c = 1, ED) | k_n* (chute) | DE/ED B_yy (slabs) | DE/ED B_xy (slabs) | "
-       "DE/ED B_yy (bulk phi) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "DE/ED B_yy (bulk phi) | phi offset of B_yy (slabs) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
     o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.preset
@@ -402,7 +402,7 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
       << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
       << num(r.kn_crossover_chute, 3) << " | "
       << percent(r.de_over_ed_slabs.yy) << " (" << r.slabs_used << "/" << r.slabs_bulk << " slabs) | "
-      << percent(r.de_over_ed_slabs.xy) << " | " << percent(r.de_over_ed.yy) << " |\n";
+      << percent(r.de_over_ed_slabs.xy) << " | " << percent(r.de_over_ed.yy) << " | " << pm(r.phi_offset, 2) << " |\n";
   }
   // Per angle: the stiffness from which on Z matches the binary estimate.
   std::map<double, std::vector<const StiffnessRow*>> by_angle;
@@ -433,7 +433,9 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
        "over the bulk slabs inside the ED sweep (used/all in brackets; at least half needed) of B_slab / B_ED(phi_slab), "
        "so the variation of phi across the bulk enters slab by slab; "
        "(bulk phi) compares with ED at the bulk mean phi. Both errors carry the DE and ED block errors and the chute's "
-       "phi error through the slope of the ED curve (B rises ~2.4x per 0.01 of phi).\n";
+       "phi error through the slope of the ED curve (B rises ~2.4x per 0.01 of phi). Conditioning: the last column "
+       "is the phi offset ln(ratio) / (d ln B_yy / d phi of ED) that gives the slab-by-slab B_yy ratio; a phi "
+       "error of 0.002 moves B by ~20 %.\n";
   return o.str();
 }
 
@@ -833,11 +835,18 @@ std::string like_for_like_section(const Study& s) {
        "duration, the closest to plain hard spheres; a reference that is not believed is marked, and its rows enter no "
        "verdict):\n\n";
   if (rows.empty()) return o.str() + "No steady DE chute beside a steady ED chute.\n";
-  o << "| theta | k_n | ED reference | DE/ED B_yy | DE/ED B_xy | DE/ED gammadot | phi DE - ED |\n|---|---|---|---|---|---|---|\n";
+  o << "| theta | k_n | ED reference | DE/ED B_yy | DE/ED B_xy | DE/ED gammadot | phi DE - ED | I (DE) | mu'(I) (ED) "
+       "| mu offset it equals |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     o << "| " << num(r.de->theta) << " | " << num(r.de->kn, 3) << (r.de->continued() ? " (ladder)" : "") << " | "
       << r.ed->file << (r.ed_believed ? "" : " (not believed)") << " | " << percent(r.byy) << " | " << percent(r.bxy)
-      << " | " << percent(r.gammadot) << " | " << pm(r.dphi, 2) << " |\n";
+      << " | " << percent(r.gammadot) << " | " << pm(r.dphi, 2) << " | " << num(r.I, 3) << " | " << num(r.dmu_dI, 3)
+      << " | " << pm(r.mu_offset, 2) << " |\n";
+  o << "\nConditioning: at a fixed angle tan theta = mu(I) and B_yy = rho_p / I^2, so d ln B_yy / d mu = -2 / (I "
+       "mu'(I)): with ED's mu'(I) ~ 0.3 near I = 0.1-0.2 a 1 % offset of mu moves B_yy by ~25 %. The last column is "
+       "the mu offset (-mu'(I) I ln(DE/ED B_yy) / 2) that gives each B_yy ratio: the ratio is a consequence of a mu "
+       "difference that small, not a ruler of its own; the equal-I and homogeneous-shear sections read mu and B "
+       "directly.\n";
   return o.str();
 }
 

@@ -237,6 +237,12 @@ std::vector<StiffnessRow> stiffness_rows(const Study& s, bool with_unbelieved) {
     for (const auto& slab : c.bulk_slabs) lo = std::min(lo, slab.phi), hi = std::max(hi, slab.phi);
     r.phi_spread = c.bulk_slabs.empty() ? kNaN : hi - lo;
     r.slabs_bulk = static_cast<int>(c.bulk_slabs.size());
+    // Conditioning: the phi offset whose change of ED's B_yy equals the slab-by-slab ratio.
+    r.dlnB_dphi = interpolate(s, c.phi.mean, [](const EdRun& e) { return e.Byy; }).log_slope;
+    const Estimate q = r.de_over_ed_slabs.yy;
+    r.phi_offset = q.mean > 0 && std::isfinite(r.dlnB_dphi) && r.dlnB_dphi != 0
+                       ? Estimate{std::log(q.mean) / r.dlnB_dphi, q.error / q.mean / std::fabs(r.dlnB_dphi)}
+                       : Estimate{kNaN, kNaN};
     rows.push_back(r);
   }
   return rows;
@@ -254,6 +260,25 @@ double unsteadiness(const ChuteRun& e) {
   const auto& t = e.tan_theta_check;
   return std::isfinite(t.mean) && t.error > 0 ? std::fabs(t.mean - 1.0) / t.error : INFINITY;
 }
+}  // namespace
+
+namespace {
+
+// d mu / d I of ED at I: the slope between the two ED states (of the ED
+// curve) whose I bracket it; NaN outside them.
+double ed_mu_slope(const Study& s, double I) {
+  std::vector<std::pair<double, double>> pts;
+  for (const auto* e : ed_curve(s)) {
+    const double i = inertial_number(e->Byy).mean, m = friction_coefficient(e->Bxy, e->Byy).mean;
+    if (std::isfinite(i) && std::isfinite(m)) pts.push_back({i, m});
+  }
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+    if (I >= pts[k].first && I <= pts[k + 1].first && pts[k + 1].first > pts[k].first)
+      return (pts[k + 1].second - pts[k].second) / (pts[k + 1].first - pts[k].first);
+  return kNaN;
+}
+
 }  // namespace
 
 std::vector<LikeRow> like_for_like(const Study& s) {
@@ -281,6 +306,15 @@ std::vector<LikeRow> like_for_like(const Study& s) {
     r.bxy = ratio(d.Bxy, best->Bxy);
     r.gammadot = ratio(d.gammadot, best->gammadot);
     r.dphi = {d.phi.mean - best->phi.mean, std::hypot(d.phi.error, best->phi.error)};
+    // Conditioning: at a fixed angle tan theta = mu(I) and B_yy = rho_p / I^2, so a B_yy ratio r is an
+    // I offset -I ln(r) / 2 and a mu offset mu'(I) times that, mu'(I) from the ED states bracketing the
+    // DE chute's I (SPEC: d ln B_yy / d mu = -2 / (I mu'(I))).
+    r.I = inertial_number(d.Byy).mean;
+    r.dmu_dI = ed_mu_slope(s, r.I);
+    r.mu_offset = r.byy.mean > 0 && std::isfinite(r.dmu_dI)
+                      ? Estimate{-r.dmu_dI * r.I * std::log(r.byy.mean) / 2,
+                                 std::fabs(r.dmu_dI) * r.I * r.byy.error / r.byy.mean / 2}
+                      : Estimate{kNaN, kNaN};
     rows.push_back(r);
   }
   return rows;

@@ -121,6 +121,11 @@ struct StiffnessRow {
   double phi_spread = 0;  // max - min of phi over the bulk slabs
   int slabs_bulk = 0, slabs_used = 0;  // bulk slabs, and those inside the ED sweep (slab by slab needs half)
   bool believed = true;                // run->believed(): steady, with B_xy/B_yy = tan(theta)
+  // Conditioning of the matched-phi ruler: ED's d ln B_yy / d phi at the
+  // chute's bulk phi, and the phi offset ln(DE/ED B_yy slabs) / slope the
+  // ratio equals (a phi error of that size would give it).
+  double dlnB_dphi = 0;
+  Estimate phi_offset;
 };
 // One row per believed LAMMPS chute, the input of every verdict. With
 // `with_unbelieved`, also the LAMMPS chutes that are not steady (creeping,
@@ -148,6 +153,10 @@ struct LikeRow {
   const ChuteRun* ed = nullptr;
   bool ed_believed = false;
   Estimate byy, bxy, gammadot, dphi;
+  // Conditioning (SPEC: d ln B_yy / d mu = -2 / (I mu'(I))): the DE chute's
+  // I, ED's mu'(I) there, and the mu offset the B_yy ratio equals.
+  double I = 0, dmu_dI = 0;
+  Estimate mu_offset;
 };
 std::vector<LikeRow> like_for_like(const Study& s);
 // The rows point into the study: a temporary study would leave them dangling.
