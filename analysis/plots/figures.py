@@ -174,7 +174,10 @@ def marker_proxy(marker, label, colour="0.3", filled=False, ls="none"):
     return Line2D([], [], ls=ls, marker=marker, color=colour, mfc=colour if filled else "none", ms=7, label=label)
 
 
-def fig_bagnold(ed, chute, th, outdir):
+SHEAR_MARKER = "D"  # DE in homogeneous shear (bagnold shear --engine lammps)
+
+
+def fig_bagnold(ed, chute, th, outdir, shear=None):
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.3), sharex=True)
     fig.subplots_adjust(wspace=0.28)
     comps = [("Byy", "$B_{xx}=B_{yy}$"), ("Bzz", "$B_{zz}$"), ("Bxy", "$B_{xy}$")]
@@ -199,6 +202,14 @@ def fig_bagnold(ed, chute, th, outdir):
                 angles.add(theta)
                 stiffnesses.add(kn)
                 any_data = True
+        if shear and key in shear:
+            # DE in homogeneous shear, coloured as the chute k_n of the same t_c gammadot.
+            ok = shear["status"] == 0
+            for j in np.flatnonzero(ok):
+                colour = kn_colour(shear["kn_chute"][j])
+                errorbar(ax, shear["phi"][j:j + 1], shear[key][j:j + 1], errors(shear, key)[j:j + 1],
+                         fmt=SHEAR_MARKER, color=colour, mfc="none", ms=6, capsize=3)
+                any_data = True
         if th:
             for src, style, name in [(0, "-", "theory, ED $g_c$ (collisions)"),
                                      (2, "--", "theory, Torquato $g_c$")]:
@@ -218,6 +229,9 @@ def fig_bagnold(ed, chute, th, outdir):
         not_measured(axes[0], "no ED or DE run")
     if ed:
         handles.insert(0, marker_proxy(ED_MARKER, "ED (sheared hard spheres)", "k", filled=True))
+    if shear and np.any(shear["status"] == 0):
+        handles.append(marker_proxy(SHEAR_MARKER, "DE, homogeneous shear (colour: chute $k_n$ of its $t_c\\dot\\gamma$)",
+                                    "k", filled=False))
     title = None
     if stiffnesses:
         handles += [Patch(color=kn_colour(kn), label=f"DE, $k_n$ = {sci(kn)} mg/d") for kn in sorted(stiffnesses)]
@@ -705,7 +719,7 @@ def fit_style(row):
     return ("k", "--") if route == ROUTE_ED else ("0.5", ":")
 
 
-def fig_mu_phi_of_I(rheo, fits, outdir):
+def fig_mu_phi_of_I(rheo, fits, outdir, shear=None):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.6))
     fig.subplots_adjust(wspace=0.28)
     panels = [("mu", r"friction coefficient $\mu$ (dimensionless)"), ("phi", PHI_LABEL)]
@@ -733,6 +747,14 @@ def fig_mu_phi_of_I(rheo, fits, outdir):
                 have_theory = True
                 errorbar(ax, rheo["I"][sel], rheo[key][sel], errors(rheo, key)[sel], xerr=errors(rheo, "I")[sel],
                          fmt="x", color="0.5", ms=7, capsize=2)
+        if shear and len(shear["phi"]):
+            # DE in homogeneous shear: I = sqrt(rho_p / B_yy), mu = B_xy/B_yy, its own phi.
+            for j in np.flatnonzero(shear["status"] == 0):
+                I = np.sqrt(RHO_P / shear["Byy"][j])
+                I_err = 0.5 * I * shear["Byy_err"][j] / shear["Byy"][j]
+                y, e = ((shear["mu"][j], shear["mu_err"][j]) if key == "mu" else (shear["phi"][j], 0.0))
+                errorbar(ax, [I], [y], [e], xerr=[I_err], fmt=SHEAR_MARKER, color=kn_colour(shear["kn_chute"][j]),
+                         mfc="none", ms=6, capsize=3)
         if fits and len(fits["route"]):
             for k in range(len(fits["route"])):
                 row = {c: fits[c][k] for c in fits}
@@ -758,6 +780,8 @@ def fig_mu_phi_of_I(rheo, fits, outdir):
         ax.set_ylabel(label)
         ax.grid(alpha=0.3, which="both")
     handles += [marker_proxy(ED_MARKER, f"ED, N = {n}", "k", filled=n == 500) for n in sorted(sizes)]
+    if shear and np.any(shear["status"] == 0):
+        handles.append(marker_proxy(SHEAR_MARKER, "DE, homogeneous shear", "k", filled=False))
     if have_theory:
         handles.append(marker_proxy("x", "theory (Kumaran), ED $g_c$", "0.5"))
     title = None
@@ -793,13 +817,13 @@ def main(argv):
         profiles = table(f, "profiles")
         shear, shear_limits = table(f, "shear"), table(f, "shear_limits")
         ids, source_dir = chute_ids(f, len(chute["theta"]) if chute else 0)
-    fig_bagnold(ed, chute, th, outdir)
+    fig_bagnold(ed, chute, th, outdir, shear)
     fig_gc(ed, outdir)
     fig_coordination(stiff, outdir, chute)
     fig_bagnold_vs_kn(stiff, outdir)
     fig_de_over_ed(stiff, outdir)
     fig_force_ratio(chute, outdir)
-    fig_mu_phi_of_I(rheo, fits, outdir)
+    fig_mu_phi_of_I(rheo, fits, outdir, shear)
     fig_profiles_de_ed(chute, profiles, outdir)
     fig_per_chute(chute, profiles, ids, source_dir, outdir)
     helpers = types.SimpleNamespace(plt=plt, save=save, not_measured=not_measured, log_axis=log_axis)

@@ -199,7 +199,7 @@ Table rheology_fit_table(const std::vector<RheologyFit>& fits) {
 // The DE shear points with their DE/ED ratios (NaN without an ED state at
 // their phi), and the hard limit of each phi (shear_ruler.hpp).
 Table shear_table(const Study& s) {
-  Table t{{"phi", "n", "tc_gd", "kn_chute", "status", "T", "T_err", "Byy", "Byy_err", "Bxy", "Bxy_err", "mu", "mu_err",
+  Table t{{"phi", "n", "tc_gd", "kn_chute", "status", "T", "T_err", "Byy", "Byy_err", "Bzz", "Bzz_err", "Bxy", "Bxy_err", "mu", "mu_err",
            "Z", "Z_err", "binary", "r_Byy", "r_Byy_err", "r_Bxy", "r_Bxy_err", "r_mu", "r_mu_err", "r_T", "r_T_err",
            "phi_offset", "phi_offset_err"}, {}};
   const auto rows = shear_comparisons(s);
@@ -211,7 +211,7 @@ Table shear_table(const Study& s) {
     const Estimate rb = c ? c->byy : none, rx = c ? c->bxy : none, rm = c ? c->mu : none, rt = c ? c->T : none,
                    po = c ? c->phi_offset : none;
     t.rows.push_back({d.phi, double(d.n), d.tc_gd, d.kn_chute, status_code(d.status), d.T.mean, d.T.error, d.Byy.mean,
-                      d.Byy.error, d.Bxy.mean, d.Bxy.error, d.mu.mean, d.mu.error, d.Z.mean, d.Z.error,
+                      d.Byy.error, d.Bzz.mean, d.Bzz.error, d.Bxy.mean, d.Bxy.error, d.mu.mean, d.mu.error, d.Z.mean, d.Z.error,
                       d.binary ? 1.0 : 0.0, rb.mean, rb.error, rx.mean, rx.error, rm.mean, rm.error, rt.mean, rt.error,
                       po.mean, po.error});
   }

@@ -182,7 +182,7 @@ def synthetic_summary(path, empty=False):
             for tc in (2e-3, 6.3e-4, 2e-4, 6.3e-5):
                 r = 1 + 60 * tc
                 shear.append(dict(phi=phi, n=500, tc_gd=tc, kn_chute=1e7, status=0, T=0.6, T_err=0.01, Byy=50 * r,
-                                  Byy_err=1, Bxy=22 * r, Bxy_err=0.5, mu=0.45, mu_err=0.003, Z=300 * tc, Z_err=0.01,
+                                  Byy_err=1, Bzz=42 * r, Bzz_err=1, Bxy=22 * r, Bxy_err=0.5, mu=0.45, mu_err=0.003, Z=300 * tc, Z_err=0.01,
                                   binary=0.0 if tc > 1e-3 else 1.0, r_Byy=r, r_Byy_err=0.02, r_Bxy=r, r_Bxy_err=0.02,
                                   r_mu=1.0, r_mu_err=0.01, r_T=1 - 50 * tc, r_T_err=0.01, phi_offset=0.0,
                                   phi_offset_err=0.001))
@@ -314,14 +314,15 @@ def check_unsteady(name, fig, has_data, problems):
 
 
 def check_rheology(name, fig, has_data, problems):
-    """Every rheology point drawn in each panel (20 DE + 6 ED + 6 theory), and
-    one fitted curve per fit with numbers (two of the three)."""
+    """Every rheology point drawn in each panel (20 DE + 6 ED + 6 theory + 8 DE
+    in homogeneous shear), and one fitted curve per fit with numbers (two of the
+    three)."""
     if name != "fig_mu_phi_of_I.png" or not has_data:
         return
     for k, ax in enumerate(fig.axes):
         points = sum(len(c.lines[0].get_xdata()) for c in ax.containers if isinstance(c, ErrorbarContainer))
-        if points != 32:
-            problems.append(f"{name}, axes {k}: {points} points, expected 32")
+        if points != 40:
+            problems.append(f"{name}, axes {k}: {points} points, expected 40")
         curves = [ln for ln in ax.lines if ln.get_marker() in (None, "None", "none", "", " ") and len(ln.get_xdata()) == 100]
         if len(curves) != 2:
             problems.append(f"{name}, axes {k}: {len(curves)} fitted curves, expected 2")
