@@ -857,8 +857,11 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
   o << "# bagnold report: " << fs::path(s.dir).filename().string() << "\n\n";
   o << "Rebuilt by `bagnold report` " << prov.code_version << " (" << prov.git_commit << ") on " << prov.created
     << " from " << (s.ed_runs.size() + s.chute.size() + s.from_state.size() + s.shear.size()) << " result files. Every number below is read from those files.\n\n";
-  o << "## Verdicts of the published study\n\n| claim | verdict | evidence |\n|---|---|---|\n";
-  for (const auto& c : claims) o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << c.evidence << " |\n";
+  o << "## Verdicts of the published study\n\n| claim | verdict | deciding number |\n|---|---|---|\n";
+  for (const auto& c : claims)
+    o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << deciding_clause(c) << " |\n";
+  o << "\n### The evidence of each verdict\n\n| claim | evidence |\n|---|---|\n";
+  for (const auto& c : claims) o << "| " << c.statement << " | " << c.evidence << " |\n";
   o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << shear_section(s)
     << rheology_section(s)
     << runs_sections(s, th)

@@ -462,7 +462,7 @@ std::vector<EqualIRow> equal_i_rows(const Study& s) {
 }
 
 Claim claim_equal_i(const Study& s) {
-  Claim c{"DE and ED agree at equal inertial number I at k_n = 2e5 and 2e8, free of phi matching (mu_DE = tan theta "
+  Claim c{"DE and ED agree at equal inertial number I at k_n = 2e5 and 2e8, free of phi matching (mu_DE, its measured B_xy/B_yy, "
           "within 20 % of ED's mu(I_DE), the shear tolerance; phi_DE - phi_ED(I_DE) within the phi shift that moves "
           "ED's B_yy by 40 %, the normal one; ED interpolated linearly in I between its states, never extrapolated)",
           Verdict::not_measured, "needs steady LAMMPS chutes at 2e5 and 2e8 inside ED's I range"};

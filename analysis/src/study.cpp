@@ -367,6 +367,12 @@ std::string ChuteRun::rejection() const {
   return "";
 }
 
+std::string deciding_clause(const Claim& c) {
+  std::string clause = c.evidence.substr(0, c.evidence.find("; "));
+  if (clause.size() > 160) clause = clause.substr(0, 157) + "...";
+  return clause;
+}
+
 const char* to_string(Verdict v) {
   switch (v) {
     case Verdict::held: return "held";

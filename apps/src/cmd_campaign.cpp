@@ -59,7 +59,7 @@ void print_report(const std::string& dir) {
   const auto study = analysis::load_study(dir);
   fmt::print("verdicts of the published study (details in {}):\n", files.report_md);
   for (const auto& c : analysis::verdicts(study))
-    fmt::print("  [{}] {}\n", analysis::to_string(c.verdict), c.statement);
+    fmt::print("  [{}] {}: {}\n", analysis::to_string(c.verdict), c.statement, analysis::deciding_clause(c));
   if (!files.figure_warning.empty()) fmt::print(stderr, "bagnold: warning: {}\n", files.figure_warning);
   fmt::print("report: {}\n", files.report_md);
 }

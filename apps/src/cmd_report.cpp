@@ -37,7 +37,7 @@ void run_report(const ReportCliOptions& o) {
   fmt::print("report: {} ED runs, {} chute runs ({} ED states)\n", study.ed_runs.size(), study.chute.size(),
              study.ed.size());
   for (const auto& c : analysis::verdicts(study))
-    fmt::print("  [{}] {}\n", analysis::to_string(c.verdict), c.statement);
+    fmt::print("  [{}] {}: {}\n", analysis::to_string(c.verdict), c.statement, analysis::deciding_clause(c));
   fmt::print("wrote {}\nwrote {}\nwrote {}\n", files.summary_csv, files.summary_h5, files.report_md);
   for (const auto& f : files.figures) fmt::print("wrote {}\n", f);
   if (!files.figure_warning.empty() && opts.figures)

@@ -198,6 +198,10 @@ struct Claim {
   Verdict verdict;
   std::string evidence;
 };
+// The one clause that decides a claim, for the console and the report's
+// first table: the first clause of its evidence (up to "; "), at most 160
+// characters; the whole evidence stays in the report's evidence table.
+std::string deciding_clause(const Claim& c);
 std::vector<Claim> verdicts(const Study& s);
 // A claim "x = 1 within the errors" tested on k runs at once is held when
 // every |x_i - 1| <= z sigma_i with z the two-sided normal quantile at the
