@@ -79,7 +79,7 @@ function(bagnold_add_gtest name)
 endfunction()
 
 bagnold_add_gtest(schema_tests
-  SOURCES schema/test_schema.cpp schema/test_atomic_file.cpp
+  SOURCES schema/test_schema.cpp schema/test_atomic_file.cpp schema/test_blocking.cpp
   LIBS bagnold::schema
   LABELS unit)
 
