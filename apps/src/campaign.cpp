@@ -61,13 +61,20 @@ bool chute_deck_changed(const std::string& result_path, const RunSpec& spec) {
   const std::string engine = chute_engine_of(spec);
   if (engine == "ed") return false;  // no deck: the engine is this build's
   const bool stage = !spec.after.empty();
-  const std::string now = deck_fingerprint(spec.from_state ? default_from_state_deck(engine)
-                                           : stage         ? default_continue_deck()
-                                                           : default_chute_deck(engine));
+  return result_deck_changed(result_path, spec.from_state ? default_from_state_deck(engine)
+                                          : stage         ? default_continue_deck()
+                                                          : default_chute_deck(engine));
+}
+
+bool result_deck_changed(const std::string& result_path, const std::string& deck) {
   try {
     const auto r = analysis::ResultFile::read(result_path);
+    // The physics fingerprint where the result has one; a result written
+    // before it is current while its deck's bytes are.
+    if (r.parameters().count("deck_physics_fingerprint"))
+      return r.parameter_string("deck_physics_fingerprint") != deck_physics_fingerprint(deck);
     if (!r.parameters().count("deck_fingerprint")) return true;  // written before fingerprints: unknown deck
-    return r.parameter_string("deck_fingerprint") != now;
+    return r.parameter_string("deck_fingerprint") != deck_fingerprint(deck);
   } catch (const analysis::ResultFileError&) {
     return true;
   }

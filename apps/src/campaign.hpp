@@ -64,9 +64,14 @@ std::vector<RunPlan> plan_campaign(const Preset& preset, const CampaignOptions& 
 
 // True if path holds a readable result file whose status is final (not `failed`).
 bool run_is_complete(const std::string& result_path);
-// A chute result written with another version of its deck (fingerprint in
-// the result file differs from the deck's now, or is missing): to be re-run.
+// A chute result written with another version of its deck, as far as the
+// deck's physics goes (result_deck_changed): to be re-run.
 bool chute_deck_changed(const std::string& result_path, const RunSpec& spec);
+// The same for a result and the deck it was run with: its recorded
+// deck_physics_fingerprint differs from the deck's now (chute_deck.hpp: an
+// edit that changes no number does not count), or, in a result written
+// before that fingerprint, its deck_fingerprint (bytes) differs or is missing.
+bool result_deck_changed(const std::string& result_path, const std::string& deck);
 // out_dir/work/<id>.restart: the final state of a chute run of a campaign.
 std::string restart_of(const RunSpec& spec, const std::string& out_dir);
 

@@ -19,6 +19,30 @@ std::string default_state_deck();
 std::string default_from_state_deck(const std::string& engine);
 
 // FNV-1a 64 of the file's bytes as 16 hex digits; "" if it cannot be read.
+// The fingerprint of restarts and states, and of a deck's bytes (what results
+// written before the physics fingerprint recorded, still compared for them).
 std::string deck_fingerprint(const std::string& path);
+
+// The deck as far as it can change numbers, one normalised command a line:
+// `&` continuations joined, comments (a # outside quotes) and blank lines
+// dropped, runs of blanks outside quotes made one space, and the commands that
+// only write output left out:
+// - print, log, echo, dump, undump, dump_modify, write_dump, thermo,
+//   thermo_style, thermo_modify — but a thermo_modify with lost, lost/bond,
+//   temp or press stays (an ignored lost atom changes the flow, the others
+//   choose computes), and none is left out if such a line (or a variable it
+//   reads) names a compute of a style not known to be stateless (c_ID of
+//   other than reduce, reduce/region, ke, temp, pe, pressure, count/type,
+//   property/atom: invoking a counting compute more often changes what it
+//   counts);
+// - a variable read only by lines left out (found to a fixed point), unless
+//   its definition names such a compute.
+// Everything else stays, `if` and `jump` lines whole.
+std::string deck_physics_text(const std::string& deck_text);
+
+// "physics1:" and FNV-1a 64 of deck_physics_text as 16 hex digits; "" if the
+// file cannot be read. A deck edit that leaves the numbers of every run
+// unchanged (a comment, a blank line, a thermo or dump line) leaves it alone.
+std::string deck_physics_fingerprint(const std::string& path);
 
 }  // namespace bagnold::apps

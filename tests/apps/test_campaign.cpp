@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bagnold/analysis/result_file.hpp"
@@ -72,6 +74,94 @@ TEST(Campaign, ChuteResultFromAnotherDeckIsStale) {
   EXPECT_FALSE(apps::chute_deck_changed((d / "lig.h5").string(), liggghts));
   EXPECT_TRUE(apps::chute_deck_changed((d / "lig.h5").string(), lammps));  // LIGGGHTS deck is not the LAMMPS one
   EXPECT_FALSE(apps::chute_deck_changed((d / "other.h5").string(), ed));  // ED runs have no deck
+  fs::remove_all(d);
+}
+
+namespace {
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+// text with its first `from` replaced by `to` (which must be there).
+std::string edit(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+}  // namespace
+
+// The shipped chute deck, edited where no number can change: a comment, blank
+// lines, blanks, the thermo interval and columns, a dump-only variable.
+// Edited where numbers change: a fix's number, a variable the flow reads,
+// lost atoms no longer ignored.
+TEST(DeckPhysicsFingerprint, IgnoresOutputAndCommentsNotPhysics) {
+  const std::string deck = read_text(apps::default_chute_deck("lammps"));
+  ASSERT_FALSE(deck.empty());
+  const std::string physics = apps::deck_physics_text(deck);
+  std::string quiet = "# a new comment\n\n" + deck + "\n   \n";
+  quiet = edit(quiet, "fix       calm all viscous 2.0", "fix calm  all\tviscous 2.0   # calm");
+  quiet = edit(quiet, "variable  thermo_tau  index 5", "variable  thermo_tau  index 7");
+  quiet = edit(quiet, "thermo_style custom step time atoms ke c_vflow c_ytopc\n", "thermo_style custom step time ke\n");
+  quiet = edit(quiet, "thermo    1000", "thermo    250");
+  quiet = edit(quiet, "thermo_modify flush yes", "thermo_modify flush no norm yes");
+  EXPECT_EQ(apps::deck_physics_text(quiet), physics);
+  EXPECT_EQ(physics.find("thermo_tau"), std::string::npos);
+  EXPECT_EQ(physics.find('#'), std::string::npos);
+  EXPECT_NE(physics.find("fix calm all viscous 2.0\n"), std::string::npos);
+  for (const auto& [from, to] : {std::pair{"fix       calm all viscous 2.0", "fix       calm all viscous 2.5"},
+                                 std::pair{"variable  block_tau   index 4", "variable  block_tau   index 3"},
+                                 std::pair{"thermo_modify lost ignore", "thermo_modify lost error"},
+                                 std::pair{"neighbor      0.2 bin", "neighbor      0.3 bin"}})
+    EXPECT_NE(apps::deck_physics_text(edit(deck, from, to)), physics) << to;
+}
+
+// Output lines stay in when they invoke a compute that counts between
+// invocations (a thermo line more often changes what it counts), and a loop
+// variable that only print reads still sets how often the loop runs.
+TEST(DeckPhysicsFingerprint, KeepsWhatCanStillChangeNumbers) {
+  const std::string counting = "compute c all bagnold/coord\nthermo_style custom step c_c\nthermo 100\nrun 1000\n";
+  EXPECT_NE(apps::deck_physics_text(counting), apps::deck_physics_text(edit(counting, "thermo 100", "thermo 10")));
+  const std::string stateless = "compute c all reduce ave vx\nthermo_style custom step c_c\nthermo 100\nrun 1000\n";
+  EXPECT_EQ(apps::deck_physics_text(stateless), apps::deck_physics_text(edit(stateless, "thermo 100", "thermo 10")));
+  const std::string loop = "variable i loop 3\nlabel l\nprint \"stage ${i}\"\nrun 10\nnext i\njump SELF l\n";
+  EXPECT_NE(apps::deck_physics_text(loop), apps::deck_physics_text(edit(loop, "loop 3", "loop 4")));
+  EXPECT_EQ(apps::deck_physics_text(loop), apps::deck_physics_text(edit(loop, "stage", "at stage")));
+  // A # inside quotes is not a comment; & joins lines.
+  EXPECT_EQ(apps::deck_physics_text("if \"${a} > 0\" then \"run 5 # x\"  # y\nfix 1 all &\n  nve\n"),
+            "if \"${a} > 0\" then \"run 5 # x\"\nfix 1 all nve\n");
+  EXPECT_EQ(apps::deck_physics_fingerprint("/nonexistent/deck"), "");
+}
+
+// A campaign's judgement of a result against the deck now: by the physics
+// fingerprint where the result records one, by the bytes where it predates it
+// (a result of a byte-identical deck stays current; one of other bytes is
+// stale, since what it was run with is unknown).
+TEST(Campaign, ResultIsStaleOnlyWhenTheDecksPhysicsChanged) {
+  const auto d = temp_dir();
+  const std::string deck = read_text(apps::default_chute_deck("lammps"));
+  write_text(d / "deck.lmp", deck);
+  write_text(d / "quiet.lmp", edit("# edited\n" + deck, "thermo    1000", "thermo    10"));
+  write_text(d / "physics.lmp", edit(deck, "fix       calm all viscous 2.0", "fix       calm all viscous 2.5"));
+  auto result = [&](const char* name, bool physics, bool bytes) {
+    a::ResultWriter w((d / name).string(), "chute");
+    w.set_status(bagnold::schema::Status::steady);
+    if (bytes) w.parameter("deck_fingerprint", apps::deck_fingerprint((d / "deck.lmp").string()));
+    if (physics) w.parameter("deck_physics_fingerprint", apps::deck_physics_fingerprint((d / "deck.lmp").string()));
+    w.commit();
+    return (d / name).string();
+  };
+  const auto both = result("both.h5", true, true), old = result("old.h5", false, true);
+  const auto quiet = (d / "quiet.lmp").string(), physics = (d / "physics.lmp").string(), same = (d / "deck.lmp").string();
+  EXPECT_NE(apps::deck_fingerprint(quiet), apps::deck_fingerprint(same));
+  EXPECT_FALSE(apps::result_deck_changed(both, same));
+  EXPECT_FALSE(apps::result_deck_changed(both, quiet));  // nothing to re-run
+  EXPECT_TRUE(apps::result_deck_changed(both, physics));
+  EXPECT_FALSE(apps::result_deck_changed(old, same));  // an older result of these very bytes stays current
+  EXPECT_TRUE(apps::result_deck_changed(old, quiet));
+  EXPECT_TRUE(apps::result_deck_changed(old, physics));
+  EXPECT_TRUE(apps::result_deck_changed(result("none.h5", false, false), same));
   fs::remove_all(d);
 }
 
