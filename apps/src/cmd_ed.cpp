@@ -599,6 +599,48 @@ void run_cooling(const EdOptions& o, OutputFormat format) {
     print_cooling(s);
 }
 
+// What a checkpoint costs against the run between two: a checkpoint of N =
+// 256 or 2048 spheres (42 and 295 kB) takes 6-10 ms of wall time, mostly its
+// fsync, whatever N (bagnold ed --n 256 --equilibrate 200 --average 200:
+// 0.17 s without checkpoints, 3.8 s at K = 1, 33 s at 0.1, 418 s at 0.01; N
+// = 2048: +0.6 s for 60 of them, +3.6 s for 600), while a collision takes
+// ~1 us (102,400 at N = 256 in 0.10 s of CPU). Checkpoints every K
+// collisions per particle thus cost about kCheckpointSeconds / (K N
+// kCollisionSeconds) times the run: above kCheckpointRefuseFactor the run is
+// refused, above 1 it is warned of.
+constexpr double kCheckpointSeconds = 8e-3;
+constexpr double kCollisionSeconds = 1e-6;
+constexpr double kCheckpointRefuseFactor = 100.0;
+
+double checkpoint_cost_factor(double every, double n) {
+  // An interval below one collision is one collision (the run advances no less).
+  return kCheckpointSeconds / (std::max(every * n, 1.0) * kCollisionSeconds);
+}
+
+// The smallest interval (collisions per particle) at which checkpoints cost
+// `factor` times the run between them.
+double checkpoint_every_at(double factor, double n) { return kCheckpointSeconds / (factor * n * kCollisionSeconds); }
+
+void check_checkpoint_cost(double every, std::int64_t n) {
+  if (!(every > 0)) return;
+  const double nn = static_cast<double>(n), factor = checkpoint_cost_factor(every, nn);
+  const double lowest = checkpoint_every_at(kCheckpointRefuseFactor, nn), cheap = checkpoint_every_at(1.0, nn);
+  if (factor > kCheckpointRefuseFactor)
+    throw UsageError(fmt::format(
+        "--checkpoint-every = {} collisions per particle: at N = {} a checkpoint (~{:g} ms, mostly its fsync) every {} "
+        "collision{} would cost ~{:.0f} times the run between them (~{:g} us a collision); valid: 0 (never) or K >= {} "
+        "(checkpoints at most {:g} times the run; K >= {} keeps them below its cost)",
+        schema::format_number(every), n, kCheckpointSeconds * 1e3, schema::format_number(every * nn),
+        every * nn < 1.0 ? " (so every one)" : "s",
+        factor, kCollisionSeconds * 1e6, schema::format_number(lowest), kCheckpointRefuseFactor,
+        schema::format_number(cheap)));
+  if (factor > 1.0)
+    fmt::print(stderr,
+               "warning: --checkpoint-every = {}: at N = {} checkpoints (~{:g} ms each) cost ~{:.2g} times the run "
+               "between them; K >= {} collisions per particle keeps them below its cost\n",
+               schema::format_number(every), n, kCheckpointSeconds * 1e3, factor, schema::format_number(cheap));
+}
+
 void run_ed(const EdOptions& o) {
   const auto format = parse_format("--format", o.format, {OutputFormat::table, OutputFormat::json});
   for (const auto& [flag, value] : {std::pair{"--out", &o.out}, std::pair{"--checkpoint", &o.checkpoint},
@@ -637,6 +679,7 @@ void run_ed(const EdOptions& o) {
   // Every output is checked before the run: a run must not be lost at its end.
   if (!o.out.empty()) check_writable_file("--out", o.out);
   if (checkpoint_every > 0) check_writable_file("--checkpoint", checkpoint_path);
+  check_checkpoint_cost(checkpoint_every, static_cast<std::int64_t>(cfg.n));
   const auto n = static_cast<double>(cfg.n);
   const std::uint64_t ckpt_chunk = checkpoint_every > 0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(checkpoint_every * n)) : 0;
   const Progress progress;

@@ -19,6 +19,16 @@ bagnold_cli_test(ed_unsheared_tc 2 "--tc = 0\\.1: the TC duration is in units of
                  ed --shear 0 --en 1 --et -1 --tc 0.1)
 bagnold_cli_test(ed_cooling_no_checkpoint 2 "--checkpoint-every = 5: a cooling run .* is not checkpointed"
                  ed --shear 0 --en 0.9 --checkpoint-every 5)
+# A checkpoint (~8 ms) against ~1 us a collision: refused where checkpoints
+# would cost over 100 times the run between them (K < 80/N collisions per
+# particle), warned of where they cost more than it (K < 8000/N).
+bagnold_cli_test(ed_checkpoint_every_too_often 2
+                 "--checkpoint-every = 0\\.001 collisions per particle: at N = 256 .* every 0\\.256 collision \\(so every one\\) would cost ~8000 times the run .*valid: 0 \\(never\\) or K >= 0\\.3125"
+                 ed --n 256 --checkpoint-every 0.001 --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/ed_too_often.ckpt)
+bagnold_cli_test(ed_checkpoint_every_costly 0
+                 "warning: --checkpoint-every = 2: at N = 256 checkpoints \\(~8 ms each\\) cost ~16 times the run between them. K >= 31\\.25"
+                 ed --n 256 --equilibrate 4 --average 8 --blocks 4 --checkpoint-every 2
+                 --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/ed_costly.ckpt)
 bagnold_cli_test(ed_cooling_too_long 2 "--average = 1000 is outside 0 < cooling <= 200 collisions per particle"
                  ed --shear 0 --en 0.9 --average 1000)
 bagnold_cli_test(ed_cooling_json 0 "\"mode\": \"cooling\""
