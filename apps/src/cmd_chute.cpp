@@ -34,6 +34,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/schema/atomic_file.hpp"
+#include "bagnold/schema/blocking.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "chute_deck.hpp"
 #include "chute_ed.hpp"
@@ -548,6 +549,7 @@ void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const Ch
   w.parameter("calibrated", std::string(o.calibrated ? "yes" : "no"));
   w.parameter("deck", fs::absolute(plan.engine.deck).string());
   w.parameter("deck_fingerprint", deck_fingerprint(plan.engine.deck));
+  w.parameter("deck_physics_fingerprint", deck_physics_fingerprint(plan.engine.deck));
   write_dump_parameters(w, o);
 }
 
@@ -571,6 +573,32 @@ void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const Ch
   // An older run's dump beside this failed result would pass for this run's.
   if (o.dump_given) fs::remove(dump_path(o));
   throw std::runtime_error(reason);
+}
+
+// The blocking check of the bulk errors from the block means the fix wrote
+// (block_series): the reported errors are left as they are, the check is
+// recorded beside them. A quantity without its series or estimate is not
+// judged (NaN plateau, not understated).
+void check_block_errors(const nlohmann::json& doc, schema::ChuteSummary& c) {
+  using S = schema::ChuteSummary;
+  const bool any = doc.contains("block_series") && doc["block_series"].is_object();
+  const nlohmann::json series = any ? doc["block_series"] : nlohmann::json::object();
+  for (const auto& [key, estimate, plateau, understated] :
+       {std::tuple{"phi", &S::phi, &S::phi_err_plateau, &S::phi_err_understated},
+        std::tuple{"Bxx", &S::Bxx, &S::Bxx_err_plateau, &S::Bxx_err_understated},
+        std::tuple{"Byy", &S::Byy, &S::Byy_err_plateau, &S::Byy_err_understated},
+        std::tuple{"Bzz", &S::Bzz, &S::Bzz_err_plateau, &S::Bzz_err_understated},
+        std::tuple{"Bxy", &S::Bxy, &S::Bxy_err_plateau, &S::Bxy_err_understated},
+        std::tuple{"Z", &S::Z, &S::Z_err_plateau, &S::Z_err_understated},
+        std::tuple{"stress_ratio", &S::stress_ratio, &S::stress_ratio_err_plateau, &S::stress_ratio_err_understated}}) {
+    c.*plateau = {std::nan(""), std::nan("")};
+    if (!series.contains(key) || !std::isfinite((c.*estimate).mean)) continue;
+    std::vector<double> v;
+    for (const auto& x : series[key]) v.push_back(number(x));
+    const schema::ErrorCheck check = schema::check_error(v, (c.*estimate).error);
+    c.*plateau = check.plateau;
+    c.*understated = check.understated;
+  }
 }
 
 // The run's summary from the fix's JSON: B only where the layer flows,
@@ -601,6 +629,7 @@ schema::ChuteSummary chute_summary(const nlohmann::json& doc, const ChuteOptions
     c.*member = estimate_of(doc, key);
   if (c.status == schema::Status::no_flow)  // gammadot -> 0: no B
     for (auto* b : {&c.Bxx, &c.Byy, &c.Bzz, &c.Bxy}) *b = {std::nan(""), std::nan("")};
+  check_block_errors(doc, c);
   const double tan_theta = std::tan(o.theta * kPi / 180.0);
   c.tan_theta_check = {c.stress_ratio.mean / tan_theta, c.stress_ratio.error / tan_theta};
   c.ux_trend = {std::nan(""), std::nan("")};

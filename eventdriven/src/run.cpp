@@ -13,6 +13,7 @@
 
 #include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/ed/error.hpp"
+#include "bagnold/schema/blocking.hpp"
 #include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
@@ -292,6 +293,20 @@ RunSummary Run::summary() const {
   s.Bxx_over_Byy = collect([&](const Block& b) { return b.pyy != 0.0 ? b.pxx / b.pyy : kNaN; });
   s.pressure = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0; });
   s.Z = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0 / (n_density * b.T); });
+  // The blocking check of the block errors of B and Z, recorded beside them.
+  auto check = [&](auto f, const Estimate& reported, Estimate& plateau, bool& understated) {
+    std::vector<double> v;
+    for (const auto& b : blocks_) v.push_back(f(b));
+    const schema::ErrorCheck c = schema::check_error(v, reported.error);
+    plateau = c.plateau;
+    understated = c.understated;
+  };
+  check([&](const Block& b) { return b.pxx / g2; }, s.Bxx, s.Bxx_err_plateau, s.Bxx_err_understated);
+  check([&](const Block& b) { return b.pyy / g2; }, s.Byy, s.Byy_err_plateau, s.Byy_err_understated);
+  check([&](const Block& b) { return b.pzz / g2; }, s.Bzz, s.Bzz_err_plateau, s.Bzz_err_understated);
+  check([&](const Block& b) { return -b.pxy / g2; }, s.Bxy, s.Bxy_err_plateau, s.Bxy_err_understated);
+  check([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0 / (n_density * b.T); }, s.Z, s.Z_err_plateau,
+        s.Z_err_understated);
   s.collision_rate = collect([&](const Block& b) { return b.nu; });
   s.gc_collision = collect([&](const Block& b) { return b.nu / (4.0 * n_density * std::sqrt(M_PI * b.T)); });
   const auto fit = contact_value(rdf_.g(), rdf_.counts());

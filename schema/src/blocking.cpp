@@ -70,4 +70,14 @@ bool error_understated(double reported_error, const Blocking& blocking) {
   return false;
 }
 
+ErrorCheck check_error(const std::vector<double>& series, double reported_error) {
+  ErrorCheck c{{kNaN, kNaN}, false};
+  for (double x : series)
+    if (!std::isfinite(x)) return c;
+  const Blocking b = blocking_analysis(series);
+  c.plateau = b.plateau_error;
+  c.understated = error_understated(reported_error, b);
+  return c;
+}
+
 }  // namespace bagnold::schema

@@ -49,6 +49,16 @@ const std::vector<Field<EdSummary>>& ed_fields() {
       {"dissipation", "m/d gammadot", &S::dissipation},
       {"strain", "1", &S::strain},
       {"collisions_per_strain", "1", &S::collisions_per_strain},
+      {"Bxx_err_plateau", "m/d", &S::Bxx_err_plateau},
+      {"Byy_err_plateau", "m/d", &S::Byy_err_plateau},
+      {"Bzz_err_plateau", "m/d", &S::Bzz_err_plateau},
+      {"Bxy_err_plateau", "m/d", &S::Bxy_err_plateau},
+      {"Z_err_plateau", "1", &S::Z_err_plateau},
+      {"Bxx_err_understated", "", &S::Bxx_err_understated},
+      {"Byy_err_understated", "", &S::Byy_err_understated},
+      {"Bzz_err_understated", "", &S::Bzz_err_understated},
+      {"Bxy_err_understated", "", &S::Bxy_err_understated},
+      {"Z_err_understated", "", &S::Z_err_understated},
   };
   return fields;
 }
@@ -91,6 +101,21 @@ const std::vector<Field<ChuteSummary>>& chute_fields() {
       {"wall_seconds", "s", &S::wall_seconds},
       {"workdir", "", &S::workdir},
       {"out", "", &S::out, Place::json_only},
+      // The blocking check of the bulk errors (schema/blocking.hpp).
+      {"phi_err_plateau", "1", &S::phi_err_plateau},
+      {"Bxx_err_plateau", "m/d", &S::Bxx_err_plateau},
+      {"Byy_err_plateau", "m/d", &S::Byy_err_plateau},
+      {"Bzz_err_plateau", "m/d", &S::Bzz_err_plateau},
+      {"Bxy_err_plateau", "m/d", &S::Bxy_err_plateau},
+      {"Z_err_plateau", "1", &S::Z_err_plateau},
+      {"stress_ratio_err_plateau", "1", &S::stress_ratio_err_plateau},
+      {"phi_err_understated", "", &S::phi_err_understated},
+      {"Bxx_err_understated", "", &S::Bxx_err_understated},
+      {"Byy_err_understated", "", &S::Byy_err_understated},
+      {"Bzz_err_understated", "", &S::Bzz_err_understated},
+      {"Bxy_err_understated", "", &S::Bxy_err_understated},
+      {"Z_err_understated", "", &S::Z_err_understated},
+      {"stress_ratio_err_understated", "", &S::stress_ratio_err_understated},
   };
   return fields;
 }

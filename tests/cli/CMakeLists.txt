@@ -138,6 +138,10 @@ bagnold_cli_test(preset_ladder_one_rung 2 "chute.ladder\\[0\\].kn needs at least
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_one_rung.toml --list)
 bagnold_cli_test(preset_ladder_conflict 2 "stage 'chute_lammps_theta24_kn2e5' is also a run of another table with other settings"
                  campaign --preset ${CMAKE_CURRENT_SOURCE_DIR}/presets/preset_ladder_conflict.toml --list)
+# The blocking check of a chute's bulk errors, recorded beside them (a short
+# accelerating ED chute: too few blocks for a plateau, nothing understated).
+bagnold_cli_test(chute_ed_blocking_check 0 "\"stress_ratio_err_understated\": false"
+                 chute --engine ed --theta 24 --preset quick --t-equil 2 --t-sample 12 --format json)
 # bagnold chute --engine ed: its own options, refused before any packing is built.
 bagnold_cli_test(chute_ed_tc_range 2 "--tc 5: expected 0 <= t_c <= 1 tau"
                  chute --engine ed --tc 5 --preset quick)

@@ -29,6 +29,11 @@ bagnold_cli_test(ed_checkpoint_every_costly 0
                  "warning: --checkpoint-every = 2: at N = 256 checkpoints \\(~8 ms each\\) cost ~16 times the run between them. K >= 31\\.25"
                  ed --n 256 --equilibrate 4 --average 8 --blocks 4 --checkpoint-every 2
                  --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/ed_costly.ckpt)
+# The blocking check beside the block errors: 128 blocks of 40 collisions per
+# particle reach a plateau of Z's error (1.22 +- 0.22 against the reported
+# 1.20); the reported errors are left as they were.
+bagnold_cli_test(ed_blocking_check 0 "\"Z_err_plateau\": 1\\.2[0-9]*,"
+                 ed --n 256 --equilibrate 500 --average 20000 --blocks 128 --format json)
 bagnold_cli_test(ed_cooling_too_long 2 "--average = 1000 is outside 0 < cooling <= 200 collisions per particle"
                  ed --shear 0 --en 0.9 --average 1000)
 bagnold_cli_test(ed_cooling_json 0 "\"mode\": \"cooling\""

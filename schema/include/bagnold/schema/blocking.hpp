@@ -60,4 +60,14 @@ Blocking blocking_analysis(const std::vector<double>& series);
 // a plateau is reached; NaN reported: false (nothing to judge).
 bool error_understated(double reported_error, const Blocking& blocking);
 
+// The check a summary records beside a reported error of a series' mean:
+// the plateau's error with its uncertainty (NaN without a plateau) and
+// whether the levels show the reported error understated. A series with a
+// NaN value (a quantity not measured in some block) is not judged.
+struct ErrorCheck {
+  Estimate plateau;
+  bool understated = false;
+};
+ErrorCheck check_error(const std::vector<double>& series, double reported_error);
+
 }  // namespace bagnold::schema

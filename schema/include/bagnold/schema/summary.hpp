@@ -7,6 +7,7 @@
 //
 // Not measured is NaN (JSON null); an Estimate is the pair <name>, <name>_err.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -15,6 +16,9 @@
 #include "bagnold/schema/status.hpp"
 
 namespace bagnold::schema {
+
+// An estimate not measured (a check not made).
+inline constexpr Estimate kUnmeasured{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 
 // Where a field is written: everywhere; only in the command's JSON (where the
 // result went); or as the result file's root attribute (status, its reason).
@@ -50,6 +54,14 @@ struct EdSummary {
   bool ordered = false;
   std::int64_t overlaps = 0;
   double max_overlap = 0, tc_fraction = 0, dissipation = 0, strain = 0, collisions_per_strain = 0;
+  // The blocking check of the block errors (blocking.hpp): <key>_err_plateau
+  // is the plateau of the error as blocks double, with its uncertainty
+  // (NaN: no plateau in these blocks), <key>_err_understated that a blocking
+  // level exceeds the reported error beyond 2 of its uncertainties.
+  Estimate Bxx_err_plateau = kUnmeasured, Byy_err_plateau = kUnmeasured, Bzz_err_plateau = kUnmeasured,
+           Bxy_err_plateau = kUnmeasured, Z_err_plateau = kUnmeasured;
+  bool Bxx_err_understated = false, Byy_err_understated = false, Bzz_err_understated = false,
+       Bxy_err_understated = false, Z_err_understated = false;
 };
 const std::vector<Field<EdSummary>>& ed_fields();
 
@@ -67,6 +79,13 @@ struct ChuteSummary {
   std::int64_t samples = 0;
   double time_sampled = 0, wall_seconds = 0;
   std::string workdir, out;
+  // The blocking check of the block errors, as EdSummary's (stress_ratio is mu).
+  Estimate phi_err_plateau = kUnmeasured, Bxx_err_plateau = kUnmeasured, Byy_err_plateau = kUnmeasured,
+           Bzz_err_plateau = kUnmeasured, Bxy_err_plateau = kUnmeasured, Z_err_plateau = kUnmeasured,
+           stress_ratio_err_plateau = kUnmeasured;
+  bool phi_err_understated = false, Bxx_err_understated = false, Byy_err_understated = false,
+       Bzz_err_understated = false, Bxy_err_understated = false, Z_err_understated = false,
+       stress_ratio_err_understated = false;
 };
 const std::vector<Field<ChuteSummary>>& chute_fields();
 
