@@ -100,9 +100,55 @@ std::set<std::string> variables_read(const std::string& command) {
   return names;
 }
 
-bool output_only_command(const std::vector<std::string>& w) {
+// The arguments of a command as LAMMPS splits them: blanks separate, a
+// single- or double-quoted argument is one (its quotes removed). False for
+// what this does not read as LAMMPS does (triple quotes, an open quote).
+bool quoted_words(const std::string& command, std::vector<std::string>& out) {
+  if (command.find("\"\"\"") != std::string::npos) return false;
+  out.clear();
+  std::size_t i = 0;
+  while (i < command.size()) {
+    if (command[i] == ' ') {
+      ++i;
+      continue;
+    }
+    if (command[i] == '"' || command[i] == '\'') {
+      const std::size_t end = command.find(command[i], i + 1);
+      if (end == std::string::npos) return false;
+      out.push_back(command.substr(i + 1, end - i - 1));
+      i = end + 1;
+    } else {
+      const std::size_t end = std::min(command.find(' ', i), command.size());
+      out.push_back(command.substr(i, end - i));
+      i = end;
+    }
+  }
+  return true;
+}
+
+bool output_only_command(const std::string& command);
+
+// if "cond" then "c1" "c2" ... [elif "cond" "c" ...] [else "c" ...] whose
+// every command writes output only (evaluating a condition changes nothing).
+bool output_only_if(const std::string& command) {
+  std::vector<std::string> w;
+  if (!quoted_words(command, w) || w.size() < 4 || w[0] != "if" || w[2] != "then") return false;
+  for (std::size_t i = 3; i < w.size(); ++i) {
+    if (w[i] == "elif") {
+      ++i;  // its condition
+      continue;
+    }
+    if (w[i] == "else") continue;
+    if (!output_only_command(normalise(w[i]))) return false;
+  }
+  return true;
+}
+
+bool output_only_command(const std::string& command) {
   static const std::set<std::string> output = {"print", "log", "echo", "dump", "undump", "dump_modify",
                                                "write_dump", "thermo", "thermo_style", "thermo_modify"};
+  const auto w = words(command);
+  if (!w.empty() && w[0] == "if") return output_only_if(command);
   if (w.empty() || !output.count(w[0])) return false;
   if (w[0] == "thermo_modify")
     for (const auto& x : w)
@@ -155,7 +201,7 @@ std::string deck_physics_text(const std::string& deck_text) {
   std::vector<bool> out(commands.size(), false);
   bool output_safe = true;
   for (std::size_t i = 0; i < commands.size(); ++i)
-    if (output_only_command(words(commands[i]))) {
+    if (output_only_command(commands[i])) {
       out[i] = true;
       if (names_a_counting_compute(commands[i])) output_safe = false;
     }

@@ -34,10 +34,12 @@ std::string deck_fingerprint(const std::string& path);
 //   reads) names a compute of a style not known to be stateless (c_ID of
 //   other than reduce, reduce/region, ke, temp, pe, pressure, count/type,
 //   property/atom: invoking a counting compute more often changes what it
-//   counts);
-// - a variable read only by lines left out (found to a fixed point), unless
-//   its definition names such a compute.
-// Everything else stays, `if` and `jump` lines whole.
+//   counts). A thermo step is also when LAMMPS recounts lost atoms (under
+//   thermo_modify lost ignore): a chute that loses atoms has left its flow.
+// - a variable read only by lines left out (found to a fixed point; if its
+//   definition names such a compute, no output line is left out).
+// - an `if` whose every command (then, elif, else) is one of these.
+// Everything else stays whole (an `if` with any other command, `jump`, `next`).
 std::string deck_physics_text(const std::string& deck_text);
 
 // "physics1:" and FNV-1a 64 of deck_physics_text as 16 hex digits; "" if the

@@ -106,8 +106,11 @@ TEST(DeckPhysicsFingerprint, IgnoresOutputAndCommentsNotPhysics) {
   quiet = edit(quiet, "thermo_style custom step time atoms ke c_vflow c_ytopc\n", "thermo_style custom step time ke\n");
   quiet = edit(quiet, "thermo    1000", "thermo    250");
   quiet = edit(quiet, "thermo_modify flush yes", "thermo_modify flush no norm yes");
+  quiet = edit(quiet, "id type x y z vx vy vz radius\" \"dump_modify", "id x y z\" \"dump_modify");
+  quiet = edit(quiet, "variable  dump_every  index 0 ", "variable  dump_every  index 20 ");
   EXPECT_EQ(apps::deck_physics_text(quiet), physics);
   EXPECT_EQ(physics.find("thermo_tau"), std::string::npos);
+  EXPECT_EQ(physics.find("dump"), std::string::npos);  // the dump lines, all inside ifs, and their variables
   EXPECT_EQ(physics.find('#'), std::string::npos);
   EXPECT_NE(physics.find("fix calm all viscous 2.0\n"), std::string::npos);
   for (const auto& [from, to] : {std::pair{"fix       calm all viscous 2.0", "fix       calm all viscous 2.5"},
@@ -128,6 +131,12 @@ TEST(DeckPhysicsFingerprint, KeepsWhatCanStillChangeNumbers) {
   const std::string loop = "variable i loop 3\nlabel l\nprint \"stage ${i}\"\nrun 10\nnext i\njump SELF l\n";
   EXPECT_NE(apps::deck_physics_text(loop), apps::deck_physics_text(edit(loop, "loop 3", "loop 4")));
   EXPECT_EQ(apps::deck_physics_text(loop), apps::deck_physics_text(edit(loop, "stage", "at stage")));
+  // An if with any command that is not output stays whole.
+  const std::string mixed = "variable a index 1\nif \"${a} > 0\" then \"print hi\" \"fix 1 all viscous 2.0\"\nrun 10\n";
+  EXPECT_NE(apps::deck_physics_text(mixed), apps::deck_physics_text(edit(mixed, "viscous 2.0", "viscous 2.5")));
+  EXPECT_NE(apps::deck_physics_text(mixed), apps::deck_physics_text(edit(mixed, "index 1", "index 0")));
+  const std::string printing = "variable a index 1\nif \"${a} > 0\" then \"print hi\" else \"print lo\"\nrun 10\n";
+  EXPECT_EQ(apps::deck_physics_text(printing), "run 10\n");
   // A # inside quotes is not a comment; & joins lines.
   EXPECT_EQ(apps::deck_physics_text("if \"${a} > 0\" then \"run 5 # x\"  # y\nfix 1 all &\n  nve\n"),
             "if \"${a} > 0\" then \"run 5 # x\"\nfix 1 all nve\n");
