@@ -695,6 +695,16 @@ void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
     fmt::print("{:<16} {}\n", label, pm(e));
   fmt::print("bulk             {:g} < y < {:g}; {} samples over {:.4g} tau; {:.1f} s wall\n", c.bulk_lo, c.bulk_hi,
              c.samples, std::isfinite(c.time_sampled) ? c.time_sampled : 0.0, c.wall_seconds);
+  std::string understated;
+  for (const auto& [name, flag] :
+       {std::pair{"phi", c.phi_err_understated}, std::pair{"Bxx", c.Bxx_err_understated},
+        std::pair{"Byy", c.Byy_err_understated}, std::pair{"Bzz", c.Bzz_err_understated},
+        std::pair{"Bxy", c.Bxy_err_understated}, std::pair{"Z", c.Z_err_understated},
+        std::pair{"stress_ratio", c.stress_ratio_err_understated}})
+    if (flag) understated += (understated.empty() ? "" : ", ") + std::string(name);
+  if (!understated.empty())
+    fmt::print("blocking         error understated: {} (a blocking level exceeds it by > 2 of its uncertainties)\n",
+               understated);
 }
 
 void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan);

@@ -525,6 +525,14 @@ void print_table(const ed::RunSummary& s, double gc_torquato) {
   fmt::print("order           Q6 = {:.4f}, q6 = {:.4f}{}\n", s.Q6, s.q6, s.ordered ? "  ORDERED: averages are not of a disordered state" : "");
   fmt::print("overlaps        {} (max {:.3g})\n", s.overlaps, s.max_overlap);
   if (c.tc > 0) fmt::print("TC elastic      {:.4f} of collisions\n", s.tc_fraction);
+  std::string understated;
+  for (const auto& [name, flag] : {std::pair{"B_xx", s.Bxx_err_understated}, std::pair{"B_yy", s.Byy_err_understated},
+                                   std::pair{"B_zz", s.Bzz_err_understated}, std::pair{"B_xy", s.Bxy_err_understated},
+                                   std::pair{"Z", s.Z_err_understated}})
+    if (flag) understated += (understated.empty() ? "" : ", ") + std::string(name);
+  if (!understated.empty())
+    fmt::print("blocking        error understated: {} (a blocking level exceeds it by > 2 of its uncertainties)\n",
+               understated);
 }
 
 std::string schedule_of(const std::string& checkpoint) { return checkpoint + ".json"; }
