@@ -19,7 +19,8 @@ BlockingLevel level_of(const std::vector<double>& v, std::size_t block_length) {
   double c0 = 0.0;
   for (double x : v) c0 += (x - mean) * (x - mean);
   c0 /= static_cast<double>(n);
-  // Flyvbjerg & Petersen eq. (28) and the error of it, eq. (29).
+  // Flyvbjerg & Petersen: the error of the mean is sqrt(c0 / (n - 1)), and
+  // its own standard error that over sqrt(2 (n - 1)) (Gaussian blocks).
   const double dof = static_cast<double>(n - 1);
   const double error = std::sqrt(c0 / dof);
   return {block_length, n, error, error / std::sqrt(2.0 * dof)};
@@ -51,8 +52,10 @@ Blocking blocking_analysis(const std::vector<double>& series) {
     if (b.levels[k + 1].blocks < kBlockingMinBlocks) break;  // nothing longer can be confirmed either
     bool rise = false, dip = false;
     for (std::size_t j = k + 1; j < b.levels.size(); ++j) rise = rise || rises_above(b.levels[j], at.error);
-    // A level whose error fell below a shorter level's (in expectation the
-    // error never falls as blocks lengthen) meets criterion 1 by chance.
+    // A level whose error fell below a shorter level's meets criterion 1 by
+    // chance: for positively correlated values the error does not fall as
+    // blocks lengthen. (Anticorrelated values, whose error does fall, get no
+    // plateau: their naive error is already an upper bound.)
     for (std::size_t j = 0; j < k; ++j) dip = dip || b.levels[j].error > at.error + kRiseSigmas * at.uncertainty;
     if (rise || dip) continue;
     b.plateau = true;

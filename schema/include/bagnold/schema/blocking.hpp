@@ -48,8 +48,9 @@ constexpr std::size_t kBlockingMinBlocks = 4;
 //     kBlockingMinBlocks blocks exceeds level k's error by more than 2 of
 //     that level's uncertainties;
 //  4. is not a dip: no shorter level's error exceeds level k's by more than
-//     2 of level k's uncertainties (the error does not fall as blocks
-//     lengthen, so a level far below a shorter one meets 1 by chance).
+//     2 of level k's uncertainties (for positively correlated values the
+//     error does not fall as blocks lengthen, so a level far below a shorter
+//     one meets 1 by chance; anticorrelated values get no plateau).
 // Fewer than 2 values: no level.
 Blocking blocking_analysis(const std::vector<double>& series);
 
