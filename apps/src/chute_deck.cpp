@@ -100,6 +100,23 @@ std::set<std::string> variables_read(const std::string& command) {
   return names;
 }
 
+// The names after every `variable` in a command (its own definition, or one
+// inside an if's quoted command).
+std::set<std::string> variables_defined(const std::string& command) {
+  std::set<std::string> names;
+  const std::string word = "variable";
+  for (std::size_t at = command.find(word); at != std::string::npos; at = command.find(word, at + 1)) {
+    if (at > 0 && name_char(command[at - 1])) continue;
+    std::size_t i = at + word.size();
+    if (i >= command.size() || (command[i] != ' ' && command[i] != '\t')) continue;
+    while (i < command.size() && (command[i] == ' ' || command[i] == '\t')) ++i;
+    std::size_t end = i;
+    while (end < command.size() && name_char(command[end])) ++end;
+    if (end > i) names.insert(command.substr(i, end - i));
+  }
+  return names;
+}
+
 // The arguments of a command as LAMMPS splits them: blanks separate, a
 // single- or double-quoted argument is one (its quotes removed). False for
 // what this does not read as LAMMPS does (triple quotes, an open quote).
@@ -198,35 +215,54 @@ std::string deck_physics_text(const std::string& deck_text) {
     return false;
   };
 
-  std::vector<bool> out(commands.size(), false);
-  bool output_safe = true;
-  for (std::size_t i = 0; i < commands.size(); ++i)
-    if (output_only_command(commands[i])) {
-      out[i] = true;
-      if (names_a_counting_compute(commands[i])) output_safe = false;
+  // Variables whose evaluation invokes a counting compute, directly or
+  // through another such variable (to a fixed point); a definition inside an
+  // if's quoted command counts with its whole line.
+  std::set<std::string> counting_variables;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& command : commands) {
+      bool counts = names_a_counting_compute(command);
+      for (const auto& v : variables_read(command)) counts = counts || counting_variables.count(v) > 0;
+      if (!counts) continue;
+      for (const auto& name : variables_defined(command))
+        if (counting_variables.insert(name).second) changed = true;
     }
+  }
+  auto invokes_a_counter = [&](const std::string& command) {
+    if (names_a_counting_compute(command)) return true;
+    for (const auto& v : variables_read(command))
+      if (counting_variables.count(v)) return true;
+    return false;
+  };
+
+  std::vector<bool> out(commands.size(), false);
+  for (std::size_t i = 0; i < commands.size(); ++i) out[i] = output_only_command(commands[i]);
   // A variable read only by lines left out is left out too, to a fixed point.
   for (bool changed = true; changed;) {
     changed = false;
     for (const auto& [name, lines] : definitions) {
       if (out[lines.front()]) continue;
-      bool read_by_kept = false, counting = false;
+      bool read_by_kept = false;
       for (std::size_t i = 0; i < commands.size() && !read_by_kept; ++i) {
         const bool defines = std::find(lines.begin(), lines.end(), i) != lines.end();
         if (!out[i] && !defines && variables_read(commands[i]).count(name)) read_by_kept = true;
       }
-      for (std::size_t i : lines) counting = counting || names_a_counting_compute(commands[i]);
       if (read_by_kept) continue;
       bool read_at_all = false;  // a variable nothing reads may be one bagnold chute sets: it stays
       for (std::size_t i = 0; i < commands.size() && !read_at_all; ++i)
         if (std::find(lines.begin(), lines.end(), i) == lines.end() && variables_read(commands[i]).count(name))
           read_at_all = true;
       if (!read_at_all) continue;
-      if (counting) output_safe = false;
       for (std::size_t i : lines) out[i] = true;
       changed = true;
     }
   }
+  // How often output is written decides how often it invokes what it names:
+  // if any of it invokes a counting compute, no output line is left out.
+  bool output_safe = true;
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    if (out[i] && invokes_a_counter(commands[i])) output_safe = false;
   std::string text;
   for (std::size_t i = 0; i < commands.size(); ++i)
     if (!out[i] || !output_safe) text += commands[i] + "\n";

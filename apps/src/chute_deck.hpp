@@ -30,14 +30,14 @@ std::string deck_fingerprint(const std::string& path);
 // - print, log, echo, dump, undump, dump_modify, write_dump, thermo,
 //   thermo_style, thermo_modify — but a thermo_modify with lost, lost/bond,
 //   temp or press stays (an ignored lost atom changes the flow, the others
-//   choose computes), and none is left out if such a line (or a variable it
-//   reads) names a compute of a style not known to be stateless (c_ID of
+//   choose computes), and none is left out if such a line names, itself or
+//   through the variables it reads, a compute of a style not known to be
+//   stateless (c_ID of
 //   other than reduce, reduce/region, ke, temp, pe, pressure, count/type,
 //   property/atom: invoking a counting compute more often changes what it
 //   counts). A thermo step is also when LAMMPS recounts lost atoms (under
 //   thermo_modify lost ignore): a chute that loses atoms has left its flow.
-// - a variable read only by lines left out (found to a fixed point; if its
-//   definition names such a compute, no output line is left out).
+// - a variable read only by lines left out (found to a fixed point).
 // - an `if` whose every command (then, elif, else) is one of these.
 // Everything else stays whole (an `if` with any other command, `jump`, `next`).
 std::string deck_physics_text(const std::string& deck_text);

@@ -126,6 +126,10 @@ TEST(DeckPhysicsFingerprint, IgnoresOutputAndCommentsNotPhysics) {
 TEST(DeckPhysicsFingerprint, KeepsWhatCanStillChangeNumbers) {
   const std::string counting = "compute c all bagnold/coord\nthermo_style custom step c_c\nthermo 100\nrun 1000\n";
   EXPECT_NE(apps::deck_physics_text(counting), apps::deck_physics_text(edit(counting, "thermo 100", "thermo 10")));
+  // ...also through a variable that a fix reads too (it stays, and the thermo line invoking it counts).
+  const std::string through = "compute c all bagnold/coord\nvariable z equal c_c[1]\nfix f all print 10 \"${z}\"\n"
+                              "thermo_style custom step v_z\nthermo 100\nrun 1000\n";
+  EXPECT_NE(apps::deck_physics_text(through), apps::deck_physics_text(edit(through, "thermo 100", "thermo 10")));
   const std::string stateless = "compute c all reduce ave vx\nthermo_style custom step c_c\nthermo 100\nrun 1000\n";
   EXPECT_EQ(apps::deck_physics_text(stateless), apps::deck_physics_text(edit(stateless, "thermo 100", "thermo 10")));
   const std::string loop = "variable i loop 3\nlabel l\nprint \"stage ${i}\"\nrun 10\nnext i\njump SELF l\n";
