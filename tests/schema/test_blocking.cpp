@@ -163,12 +163,16 @@ TEST(Blocking, CatchesAnUnderstatedErrorOfCorrelatedBlocks) {
   EXPECT_LT(false_alarms, 0.02 * 2000);
 }
 
-// Too few blocks to find a plateau (a chute's 13 block means): none is
-// claimed, for independent or correlated values alike (2000 series each).
+// Too few blocks to find a plateau (a chute's 13 block means, an ED run's
+// 20): none is claimed, for independent or correlated values alike (2000
+// series each). At 20 values only a chance dip of blocks of 2 below the
+// values meets the optimal-length criterion (a plateau in ~4 % of
+// independent series without the dip rule, at ~0.56 of the true error).
 TEST(Blocking, ShortSeriesClaimNoPlateau) {
   std::mt19937_64 rng(13);
   int claimed = 0;
   for (int s = 0; s < 2000; ++s)
-    for (double rho : {0.0, 0.5, 0.95}) claimed += schema::blocking_analysis(ar1(rng, rho, 13)).plateau;
+    for (std::size_t n : {13, 20})
+      for (double rho : {0.0, 0.5, 0.95}) claimed += schema::blocking_analysis(ar1(rng, rho, n)).plateau;
   EXPECT_EQ(claimed, 0);
 }

@@ -51,7 +51,11 @@ constexpr std::size_t kBlockingMinBlocks = 4;
 //     2 of level k's uncertainties (for positively correlated values the
 //     error does not fall as blocks lengthen, so a level far below a shorter
 //     one meets 1 by chance; anticorrelated values get no plateau).
-// Fewer than 2 values: no level.
+// Fewer than 2 values: no level. A series spanning only a few tens of
+// correlation times can still show a plateau too early (AR(1), rho = 0.95,
+// 1024 values, ~26 correlation times: a plateau in 48 % of series, at 0.72
+// of the true error); error_understated still flags such a series' short-
+// block error (94 % there).
 Blocking blocking_analysis(const std::vector<double>& series);
 
 // Whether a reported error of the series' mean is understated by the
