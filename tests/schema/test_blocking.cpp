@@ -163,6 +163,26 @@ TEST(Blocking, CatchesAnUnderstatedErrorOfCorrelatedBlocks) {
   EXPECT_LT(false_alarms, 0.02 * 2000);
 }
 
+// A mean that shifts by 0.3 sigma halfway through 4096 independent values:
+// the error still rises at blocks long enough to see the shift, so the
+// plateau is claimed only where the rise has stopped (level 6 or 7 in all
+// of 200 series; without the no-later-rise rule it stops at level 5 in 185
+// of them, where the optimal-length criterion is first met).
+TEST(Blocking, PlateauWaitsForTheRiseToStop) {
+  std::mt19937_64 rng(2048);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int early = 0, plateaus = 0;
+  for (int s = 0; s < 200; ++s) {
+    std::vector<double> v(4096);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = g(rng) + (i < v.size() / 2 ? 0.15 : -0.15);
+    const auto b = schema::blocking_analysis(v);
+    plateaus += b.plateau;
+    early += b.plateau && b.plateau_level < 6;
+  }
+  EXPECT_EQ(plateaus, 200);
+  EXPECT_EQ(early, 0);
+}
+
 // Too few blocks to find a plateau (a chute's 13 block means, an ED run's
 // 20): none is claimed, for independent or correlated values alike (2000
 // series each). At 20 values only a chance dip of blocks of 2 below the
