@@ -145,6 +145,9 @@ void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const Ch
 // failed, with the engine's last ERROR line), and the command fails.
 [[noreturn]] void fail_run(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir, const Exit& ended);
 
+// The blocking check of the bulk errors (schema::check_error of each
+// block_series), recorded beside the reported errors.
+void check_block_errors(const nlohmann::json& doc, schema::ChuteSummary& c);
 // The run's summary from the fix's JSON: B only where the layer flows,
 // (B_xy/B_yy)/tan(theta), and the steady-state test's inputs (the trend of
 // the block-mean bulk u_x per block and the change it fits over the run,
