@@ -233,7 +233,7 @@ bagnold_cli_test(theory_sensitivity_csv 2 "--sensitivity has no csv form"
                  theory --sensitivity --format csv)
 bagnold_cli_test(contact_kn_huge 2 "--kn: k_n = 1e\\+308 is outside the valid range 0 < k_n <= 1e15"
                  contact --kn 1e308)
-bagnold_cli_test(unknown_subcommand 2 "unknown subcommand 'frobnicate' .valid: theory, contact, chute, ed, report, campaign, validate."
+bagnold_cli_test(unknown_subcommand 2 "unknown subcommand 'frobnicate' .valid: theory, contact, chute, ed, shear, report, campaign, validate."
                  frobnicate)
 # Unreadable inputs are named, never raw C++ errors (exit 2).
 bagnold_cli_test(ed_resume_directory 2 "checkpoint '/tmp' is not a file"

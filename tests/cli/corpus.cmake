@@ -487,7 +487,7 @@ theta = [24]
 kn = [2e5, 2e6]
 steps = 3
 ]=])
-bagnold_preset_case(top_unknown_key "runs is not a known key \\(valid: chute, description, ed, edchute, liggghts, name\\)" [=[
+bagnold_preset_case(top_unknown_key "runs is not a known key \\(valid: chute, description, ed, edchute, liggghts, name, shear\\)" [=[
 name = "t"
 runs = 3
 [ed]
