@@ -152,9 +152,11 @@ Claim claim_shear_limit(const Study& s) {
     const bool ok_b = std::fabs(l.byy.intercept.mean - 1) <= z * l.byy.intercept.error;
     const bool ok_mu = std::fabs(l.mu.intercept.mean - 1) <= z * l.mu.intercept.error;
     all = all && ok_b && ok_mu;
-    ev += "phi=" + schema::format_number(l.phi, 4) + ": B_yy " + text(l.byy.intercept) + " (a phi offset of " +
-          text(l.phi_offset) + "), mu " + text(l.mu.intercept) + " over " + std::to_string(l.byy.points) +
-          " stiffnesses; ";
+    const std::string offset = std::isfinite(l.phi_offset.mean)
+                                   ? "a phi offset of " + text(l.phi_offset)
+                                   : std::string("no ED slope of B(phi) here: one ED state");
+    ev += "phi=" + schema::format_number(l.phi, 4) + ": B_yy " + text(l.byy.intercept) + " (" + offset + "), mu " +
+          text(l.mu.intercept) + " over " + std::to_string(l.byy.points) + " stiffnesses; ";
   }
   c.verdict = all ? Verdict::held : Verdict::not_held;
   c.evidence = ev + "band " + schema::format_number(z, 3) + " sigma (family-wise over " + std::to_string(fits) + ")";
