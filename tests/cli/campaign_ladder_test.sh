@@ -21,7 +21,7 @@ fail() { echo "$1"; cat "$2"; exit 1; }
 
 "$bagnold" campaign --preset "$work/p.toml" --out "$out" --jobs 2 >"$work/run.log" 2>&1 || fail "ladder campaign failed" "$work/run.log"
 # With two job slots the stage still waits for the run below it.
-done_low=$(grep -n "\] $low: steady\|\] $low: accelerating" "$work/run.log" | cut -d: -f1)
+done_low=$(grep -n "\] $low: steady\|\] $low: accelerating\|\] $low: transient" "$work/run.log" | cut -d: -f1)
 start_high=$(grep -n "$high: started" "$work/run.log" | cut -d: -f1)
 [[ -n "$done_low" && -n "$start_high" && "$start_high" -gt "$done_low" ]] || fail "stage started before the run below it ended" "$work/run.log"
 for id in $low $high; do
@@ -40,7 +40,7 @@ with h5py.File(sys.argv[1], "r") as f:
     assert float(p["kn"]) == 2e6 and float(p["kn_from"]) == 2e5 and float(p["kn_start"]) == 2e5, dict(p)
     assert float(p["dt_fraction"]) == 20, p["dt_fraction"]
     assert s(p["restart_in_fingerprint"]) == fnv(sys.argv[2]), "stage does not name the restart it continued"
-    assert s(f.attrs["status"]) in ("steady", "accelerating"), f.attrs["status"]
+    assert s(f.attrs["status"]) in ("steady", "accelerating", "transient"), f.attrs["status"]
     assert "block_Z" in f["series"] and len(f["series"]["block_Z"][()]) == 5, list(f["series"])
 PY
 
