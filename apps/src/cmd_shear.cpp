@@ -23,6 +23,7 @@
 
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/summary_file.hpp"
+#include "bagnold/analysis/statistics.hpp"
 #include "bagnold/theory/contact.hpp"
 #include "campaign.hpp"
 #include "cli_support.hpp"
@@ -240,6 +241,21 @@ schema::ShearSummary shear_summary(const nlohmann::json& doc, const ShearOptions
                              std::pair{"drift", &schema::ShearSummary::drift}, std::pair{"Z", &schema::ShearSummary::Z},
                              std::pair{"birth_rate", &schema::ShearSummary::collision_rate}})
     s.*member = estimate_of(doc, key);
+  // Errors that hold: the stress of 500 spheres stays correlated over more
+  // than a 0.5-strain block (analysis::hold_error; the summary names what it raised).
+  auto hold = [&](const char* name, schema::Estimate& e, const std::vector<double>& blocks) {
+    if (analysis::hold_error(e, blocks)) s.errors_raised += (s.errors_raised.empty() ? "" : ",") + std::string(name);
+  };
+  for (auto [key, member] : {std::pair{"Bxx", &schema::ShearSummary::Bxx}, std::pair{"Byy", &schema::ShearSummary::Byy},
+                             std::pair{"Bzz", &schema::ShearSummary::Bzz}, std::pair{"Bxy", &schema::ShearSummary::Bxy},
+                             std::pair{"T", &schema::ShearSummary::T}})
+    hold(key, s.*member, kept_blocks(doc, key));
+  {
+    const auto bxy = kept_blocks(doc, "Bxy"), byy = kept_blocks(doc, "Byy");
+    std::vector<double> mu;
+    for (std::size_t i = 0; i < std::min(bxy.size(), byy.size()); ++i) mu.push_back(bxy[i] / byy[i]);
+    hold("mu", s.mu, mu);
+  }
   // Per gammadot: the deck's time unit is 1 / --gammadot.
   s.gammadot_measured = {s.gammadot_measured.mean / o.gammadot, s.gammadot_measured.error / o.gammadot};
   s.collision_rate = {s.collision_rate.mean / o.gammadot, s.collision_rate.error / o.gammadot};
@@ -322,6 +338,8 @@ void print_table(const schema::ShearSummary& s) {
   fmt::print("contacts        mean lifetime {:.3g} t_c, {:.3g} longer than 2 t_c ({})\n", s.lifetime_over_tc,
              s.lifetime_fraction_over_2tc, s.binary ? "binary" : "not binary: no g_c");
   fmt::print("g_c collisions  {}\n", pm(s.gc_collision));
+  if (!s.errors_raised.empty())
+    fmt::print("errors          raised to their blocking analysis: {} (blocks correlated)\n", s.errors_raised);
   fmt::print("speed           {:.3g} particle-steps/s, {:.0f} s\n", s.particle_steps_per_s, s.wall_seconds);
 }
 

@@ -159,6 +159,7 @@ const std::vector<Field<ShearSummary>>& shear_fields() {
       {"lifetime_over_tc", "1", &S::lifetime_over_tc},
       {"lifetime_fraction_over_2tc", "1", &S::lifetime_fraction_over_2tc},
       {"binary", "", &S::binary},
+      {"errors_raised", "", &S::errors_raised},
       {"particle_steps_per_s", "1/s", &S::particle_steps_per_s},
       {"wall_seconds", "s", &S::wall_seconds},
       {"workdir", "", &S::workdir},

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/steady.hpp"
 
 namespace a = bagnold::analysis;
@@ -50,4 +51,46 @@ TEST(SteadyTest, TrendsBeyondTwoPercentAndTheirErrors) {
   EXPECT_FALSE(t.steady);
   EXPECT_NEAR(t.gammadot_change.mean, 0.05, 0.003);
   EXPECT_NE(t.why.find("bulk gammadot changes by"), std::string::npos) << t.why;
+}
+
+// analysis::hold_error (Flyvbjerg & Petersen): correlated block means (AR(1),
+// rho = 0.8, 512 blocks; true error of the mean sigma sqrt((1+rho)/(1-rho)/n)
+// = 3x the naive one) get their error raised from the naive one to within a
+// factor 1.5 of the truth (the blocking levels' own uncertainty at 4-8 blocks
+// is 25-35 %); the error is never lowered.
+TEST(HoldError, CorrelatedBlocksRaiseTheErrorIndependentOnesLittle) {
+  std::vector<double> ar(512), iid(512);
+  unsigned long long state = 12345;
+  auto gauss = [&state] {  // Box-Muller on a 64-bit LCG: reproducible without <random>'s implementation freedom
+    auto u = [&state] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return (static_cast<double>(state >> 11) + 0.5) / 9007199254740992.0;
+    };
+    return std::sqrt(-2 * std::log(u())) * std::cos(6.283185307179586 * u());
+  };
+  double x = 0;
+  for (std::size_t i = 0; i < 512; ++i) {
+    x = 0.8 * x + std::sqrt(1 - 0.64) * gauss();
+    ar[i] = x;
+    iid[i] = gauss();
+  }
+  auto naive = [](const std::vector<double>& v) {
+    double m = 0, ss = 0;
+    for (double y : v) m += y;
+    m /= static_cast<double>(v.size());
+    for (double y : v) ss += (y - m) * (y - m);
+    return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  };
+  const double truth = std::sqrt((1 + 0.8) / (1 - 0.8) / 512.0);
+  a::Estimate e{0.0, naive(ar)};
+  EXPECT_TRUE(a::hold_error(e, ar));
+  EXPECT_GT(e.error, 1.5 * naive(ar));
+  EXPECT_GT(e.error, truth / 1.5);
+  EXPECT_LT(e.error, truth * 1.5);
+  a::Estimate big{0.0, 10.0};
+  EXPECT_FALSE(a::hold_error(big, ar));
+  EXPECT_EQ(big.error, 10.0);
+  a::Estimate f{0.0, naive(iid)};
+  a::hold_error(f, iid);
+  EXPECT_LT(f.error, 1.6 * naive(iid));
 }

@@ -112,6 +112,8 @@ struct ShearSummary {
   double lifetime_over_tc = 0, lifetime_fraction_over_2tc = 0;
   bool binary = false;
   double particle_steps_per_s = 0, wall_seconds = 0;
+  // The estimates whose block error the blocking analysis raised (comma-separated; "" none).
+  std::string errors_raised;
   std::string workdir, out;
 };
 const std::vector<Field<ShearSummary>>& shear_fields();
