@@ -84,4 +84,15 @@ SteadyTest steady_test(const SteadyInput& in) {
   return t;
 }
 
+void judge_steady(schema::ChuteSummary& c, const SteadyInput& in) {
+  const SteadyTest steady = steady_test(in);
+  c.force_balance_tolerance = steady.force_balance_tolerance;
+  c.ux_window_change = steady.ux_change;
+  c.gammadot_change = steady.gammadot_change;
+  if (c.status == schema::Status::steady && !steady.steady) {
+    c.status = schema::Status::transient;
+    c.reason = steady.why;
+  }
+}
+
 }  // namespace bagnold::analysis

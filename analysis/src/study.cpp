@@ -177,14 +177,7 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   // Without the series: the blocks from the stored |change| = |slope| blocks / |u_x|.
   if (in.blocks == 0 && std::isfinite(c.ux_change) && std::fabs(c.ux_trend.mean) > 0)
     in.blocks = c.ux_change * std::fabs(c.ux.mean) / std::fabs(c.ux_trend.mean);
-  const SteadyTest steady = steady_test(in);
-  c.force_balance_tolerance = steady.force_balance_tolerance;
-  c.ux_window_change = steady.ux_change;
-  c.gammadot_change = steady.gammadot_change;
-  if (c.status == schema::Status::steady && !steady.steady) {
-    c.status = schema::Status::transient;
-    c.reason = steady.why;
-  }
+  judge_steady(c, in);
   c.from_state = c.engine == "ed" && r.parameters().count("restart_in") > 0;
   if (r.parameters().count("state_in_fingerprint")) c.state_fingerprint = r.parameter_string("state_in_fingerprint");
   return c;

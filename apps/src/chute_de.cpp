@@ -248,14 +248,7 @@ schema::ChuteSummary chute_summary(const nlohmann::json& doc, const ChuteOptions
   analysis::SteadyInput in{c.tan_theta_check, c.ux, c.ux_trend, number(doc.value("blocks", nlohmann::json())), {}};
   if (doc.contains("block_series") && doc["block_series"].contains("gammadot"))
     for (const auto& g : doc["block_series"]["gammadot"]) in.gammadot_blocks.push_back(number(g));
-  const analysis::SteadyTest steady = analysis::steady_test(in);
-  c.force_balance_tolerance = steady.force_balance_tolerance;
-  c.ux_window_change = steady.ux_change;
-  c.gammadot_change = steady.gammadot_change;
-  if (c.status == schema::Status::steady && !steady.steady) {
-    c.status = schema::Status::transient;
-    c.reason = steady.why;
-  }
+  analysis::judge_steady(c, in);
   c.surface = number(doc.value("surface", nlohmann::json()));
   c.bulk_lo = number(doc["bulk"][0]);
   c.bulk_hi = number(doc["bulk"][1]);

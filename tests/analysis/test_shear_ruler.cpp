@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/shear_ruler.hpp"
 #include "bagnold/analysis/study.hpp"
@@ -58,7 +60,10 @@ void write_de(const fs::path& dir, double phi, double tc_gd, double byy, double 
 
 class ShearRuler : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / "bagnold-shear-ruler-test";
+  // One folder per test and process: ctest runs the cases in parallel.
+  fs::path dir = fs::temp_directory_path() /
+                 ("bagnold-shear-ruler-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                  "-" + std::to_string(::getpid()));
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -77,7 +78,8 @@ TEST(ShearDeck, ProfileDriftLeavesTemperatureAndStress) {
 }
 
 TEST(ShearCommand, DiluteSoftSpheresMatchHardSpheres) {
-  const std::string dir = std::filesystem::temp_directory_path() / "bagnold-shear-dilute-test";
+  const std::string dir =
+      std::filesystem::temp_directory_path() / ("bagnold-shear-dilute-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto run = [&](const std::string& args, const std::string& name) {
     const std::string cmd = std::string("'") + BAGNOLD_CLI + "' shear " + args + " --format json > '" + dir + "/" +

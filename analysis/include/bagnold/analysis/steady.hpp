@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bagnold/schema/estimate.hpp"
+#include "bagnold/schema/summary.hpp"
 
 namespace bagnold::analysis {
 
@@ -35,5 +36,10 @@ constexpr double kForceBalanceFloor = 0.01;
 constexpr double kTrendLimit = 0.02;
 
 SteadyTest steady_test(const SteadyInput& in);
+
+// The test applied to a chute's summary: its distance from steady recorded
+// (force_balance_tolerance, ux_window_change, gammadot_change), and a status
+// steady that fails the test made transient, with what misses as the reason.
+void judge_steady(schema::ChuteSummary& c, const SteadyInput& in);
 
 }  // namespace bagnold::analysis
