@@ -305,23 +305,23 @@ std::vector<CsvColumn> make_csv_columns() {
        [](const ChuteRun& c) { return num(inertial_number(c.Byy).mean); }},
       {"I_err", [](const EdRun& e) { return num(inertial_number(e.Byy).error); },
        [](const ChuteRun& c) { return num(inertial_number(c.Byy).error); }},
-      {"mu", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
+      {"mu", [](const EdRun& e) { return num(ed_mu(e).mean); },
        [](const ChuteRun& c) {
          return c.believed() ? num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.mean
                                                                       : friction_coefficient(c.Bxy, c.Byy).mean)
                              : std::string();
        }},
-      {"mu_err", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).error); },
+      {"mu_err", [](const EdRun& e) { return num(ed_mu(e).error); },
        [](const ChuteRun& c) {
          return c.believed() ? num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.error
                                                                       : friction_coefficient(c.Bxy, c.Byy).error)
                              : std::string();
        }},
-      {"stress_ratio", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).mean); },
+      {"stress_ratio", [](const EdRun& e) { return num(ed_mu(e).mean); },
        [](const ChuteRun& c) {
          return num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.mean : friction_coefficient(c.Bxy, c.Byy).mean);
        }},
-      {"stress_ratio_err", [](const EdRun& e) { return num(friction_coefficient(e.Bxy, e.Byy).error); },
+      {"stress_ratio_err", [](const EdRun& e) { return num(ed_mu(e).error); },
        [](const ChuteRun& c) {
          return num(std::isfinite(c.stress_ratio.mean) ? c.stress_ratio.error : friction_coefficient(c.Bxy, c.Byy).error);
        }},

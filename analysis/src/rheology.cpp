@@ -308,7 +308,7 @@ std::vector<RheologyPoint> rheology_points(const Study& s) {
     p.n = e.n;
     p.phi = {e.phi, 0.0};
     p.I = inertial_number(e.Byy);
-    p.mu = friction_coefficient(e.Bxy, e.Byy);
+    p.mu = ed_mu(e);
     p.stress_ratio = p.mu;
     p.ed = &e;
     if (std::isfinite(p.I.mean)) out.push_back(p);
@@ -403,7 +403,7 @@ EdCurves ed_curves(const Study& s) {
   double lo = INFINITY, hi = -INFINITY;
   for (const EdRun* e : ed_curve(s)) {
     const Estimate I = inertial_number(e->Byy);
-    const Estimate mu = friction_coefficient(e->Bxy, e->Byy);
+    const Estimate mu = ed_mu(*e);
     if (!std::isfinite(I.mean) || !std::isfinite(mu.mean)) continue;
     c.mu.push_back({I, mu});
     c.phi.push_back({I, {e->phi, 0.0}});

@@ -65,7 +65,7 @@ std::vector<ShearComparison> shear_comparisons(const Study& s) {
     c.ed = e;
     c.byy = ratio(d.Byy, e->Byy);
     c.bxy = ratio(d.Bxy, e->Bxy);
-    c.mu = ratio(d.mu, ratio(e->Bxy, e->Byy));
+    c.mu = ratio(d.mu, ed_mu(*e));
     c.T = ratio(d.T, e->T);
     c.dlnB_dphi = ed_log_slope(s, d.phi);
     c.phi_offset = phi_offset_of(c.byy, c.dlnB_dphi);

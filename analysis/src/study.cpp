@@ -262,7 +262,7 @@ namespace {
 double ed_mu_slope(const Study& s, double I) {
   std::vector<std::pair<double, double>> pts;
   for (const auto* e : ed_curve(s)) {
-    const double i = inertial_number(e->Byy).mean, m = friction_coefficient(e->Bxy, e->Byy).mean;
+    const double i = inertial_number(e->Byy).mean, m = ed_mu(*e).mean;
     if (std::isfinite(i) && std::isfinite(m)) pts.push_back({i, m});
   }
   std::sort(pts.begin(), pts.end());
@@ -358,6 +358,10 @@ std::string ChuteRun::rejection() const {
     return std::string("status ") + schema::to_string(status) + (reason.empty() ? "" : ": " + reason);
   // A steady status has passed SPEC's steady test (load_study judges every file by it).
   return "";
+}
+
+Estimate ed_mu(const EdRun& e) {
+  return std::isfinite(e.mu.mean) ? e.mu : friction_coefficient(e.Bxy, e.Byy);
 }
 
 std::string deciding_clause(const Claim& c) {

@@ -291,6 +291,7 @@ RunSummary Run::summary() const {
   s.Bzz = collect([&](const Block& b) { return b.pzz / g2; });
   s.Bxy = collect([&](const Block& b) { return -b.pxy / g2; });
   s.Bxx_over_Byy = collect([&](const Block& b) { return b.pyy != 0.0 ? b.pxx / b.pyy : kNaN; });
+  s.mu = collect([&](const Block& b) { return b.pyy != 0.0 ? -b.pxy / b.pyy : kNaN; });
   s.pressure = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0; });
   s.Z = collect([&](const Block& b) { return (b.pxx + b.pyy + b.pzz) / 3.0 / (n_density * b.T); });
   // The blocking check of the block errors of B and Z, recorded beside them.
@@ -376,7 +377,7 @@ RunSummary Run::summary() const {
   // The record as written and reported: no estimate without a completed
   // block, no error without two, none of the g(r) quantities without g(r).
   const bool any = !blocks_.empty(), spread = blocks_.size() > 1;
-  for (Estimate* e : {&s.T, &s.Trot, &s.Bxx, &s.Byy, &s.Bzz, &s.Bxy, &s.Bxx_over_Byy, &s.Z, &s.collision_rate,
+  for (Estimate* e : {&s.T, &s.Trot, &s.Bxx, &s.Byy, &s.Bzz, &s.Bxy, &s.Bxx_over_Byy, &s.mu, &s.Z, &s.collision_rate,
                       &s.gc_collision, &s.gc_rdf, &s.gc_rdf_fine, &s.gc_rdf_quadratic, &s.gc_flux,
                       &s.contact_speed_ratio, &s.contact_approaching}) {
     if (!any) e->mean = kNaN;

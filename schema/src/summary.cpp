@@ -27,6 +27,7 @@ const std::vector<Field<EdSummary>>& ed_fields() {
       {"Bzz", "m/d", &S::Bzz},
       {"Bxy", "m/d", &S::Bxy},
       {"Bxx_over_Byy", "1", &S::Bxx_over_Byy},
+      {"mu", "1", &S::mu},
       {"Z", "1", &S::Z},
       {"collision_rate", "gammadot", &S::collision_rate},
       {"gc_collision", "1", &S::gc_collision},

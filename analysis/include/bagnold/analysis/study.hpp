@@ -25,6 +25,9 @@ struct EdRun : schema::EdSummary {
   Bagnold B() const { return {Bxx, Byy, Bzz, Bxy}; }
   bool tc_model() const { return tc > 0; }  // TC-model duration (0: plain hard spheres)
 };
+// ED's mu: the block-by-block B_xy/B_yy where its file has it, else the
+// ratio of B_xy and B_yy with their errors taken apart (an upper bound).
+Estimate ed_mu(const EdRun& e);
 
 // One bulk slab of a chute's time-averaged profile: its stresses
 // (compression-positive normal stresses, shear stress of the sign of B_xy)

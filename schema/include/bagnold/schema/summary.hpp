@@ -46,6 +46,9 @@ struct EdSummary {
   std::int64_t collisions = 0;
   double collisions_per_s = 0, cpu_collisions_per_s = 0, time = 0;
   Estimate T, Trot, Bxx, Byy, Bzz, Bxy, Bxx_over_Byy, Z, collision_rate;
+  // mu = B_xy/B_yy block by block: both stresses come from the same
+  // collisions, so its error is far below the one B_xy and B_yy give apart.
+  Estimate mu;
   Estimate gc_collision, gc_rdf, gc_rdf_fine, gc_rdf_quadratic, gc_flux;
   Estimate contact_speed_ratio, contact_approaching;
   double gc_torquato = 0;
