@@ -53,7 +53,7 @@ assert example in open(f"{src}/docs/python.md").read(), \
 print(out)
 PY
 # docs/examples/read_rheology.py on the same summary: its ED points are
-# I = sqrt(rho_p / B_yy) (rho_p = 6/pi) and mu = B_xy/B_yy of what bagnold
+# I = sqrt(rho_p / B_yy) (rho_p = 6/pi) and mu (B_xy/B_yy block by block) of what bagnold
 # printed; two points give a phi(I) fit but no mu(I) fit (3 parameters).
 /usr/bin/python3 "$src/docs/examples/read_rheology.py" "$work/results/summary.h5" >"$work/rheology.txt"
 /usr/bin/python3 - "$work" "$src" <<'PY'
@@ -66,7 +66,7 @@ assert "  mu(I) fit: none" in lines, out
 assert any(l.startswith("  phi(I) fit: phi_c = ") for l in lines), out
 for phi in ("0.530", "0.550"):
     r = json.load(open(f"{work}/ed_{phi}.json"))
-    I, mu = math.sqrt(6 / math.pi / r["Byy"]), r["Bxy"] / r["Byy"]
+    I, mu = math.sqrt(6 / math.pi / r["Byy"]), r["mu"]
     assert any(l.startswith(f"  {I:.4f} +- ") and f"  {mu:.4f}  " in l
                for l in lines), f"no point I = {I:.4f}, mu = {mu:.4f} in:\n{out}"
 example = open(f"{src}/docs/examples/read_rheology.py").read()
