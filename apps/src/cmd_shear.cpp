@@ -310,7 +310,8 @@ void write_result(const ShearOptions& o, const ShearPlan& plan, const schema::Sh
   if (doc->contains("lifetimes") && (*doc)["lifetimes"].contains("histogram")) {
     std::vector<double> h;
     for (const auto& x : (*doc)["lifetimes"]["histogram"]) h.push_back(number(x));
-    w.series("lifetime_histogram", h, "contacts per 0.1 t_c bin, 0 .. 5 t_c, last bin: longer");
+    // Contacts per 0.1 t_c bin of lifetime, 0 to 5 t_c, the last bin the rest.
+    w.series("lifetime_histogram", h, "contacts");
   }
   w.commit();
 }
