@@ -54,6 +54,23 @@ Estimate phi_offset_of(const Estimate& r, double slope) {
 
 }  // namespace
 
+std::string hold_shear_errors(schema::ShearSummary& s,
+                              const std::function<std::vector<double>(const std::string&)>& blocks) {
+  std::string raised;
+  auto hold = [&](const char* name, Estimate& e, const std::vector<double>& v) {
+    if (hold_error(e, v)) raised += (raised.empty() ? "" : ",") + std::string(name);
+  };
+  for (auto [key, member] : {std::pair{"Bxx", &schema::ShearSummary::Bxx}, std::pair{"Byy", &schema::ShearSummary::Byy},
+                             std::pair{"Bzz", &schema::ShearSummary::Bzz}, std::pair{"Bxy", &schema::ShearSummary::Bxy},
+                             std::pair{"T", &schema::ShearSummary::T}})
+    hold(key, s.*member, blocks(key));
+  const auto bxy = blocks("Bxy"), byy = blocks("Byy");
+  std::vector<double> mu;
+  for (std::size_t i = 0; i < std::min(bxy.size(), byy.size()); ++i) mu.push_back(bxy[i] / byy[i]);
+  hold("mu", s.mu, mu);
+  return raised;
+}
+
 std::vector<ShearComparison> shear_comparisons(const Study& s) {
   std::vector<ShearComparison> out;
   for (const auto& d : s.shear) {

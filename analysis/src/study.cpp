@@ -437,18 +437,7 @@ Study load_study(const std::string& dir) {
         const std::size_t n = std::min<std::size_t>(all.size(), static_cast<std::size_t>(std::max<std::int64_t>(run.blocks, 0)));
         return std::vector<double>(all.end() - static_cast<long>(n), all.end());
       };
-      if (run.errors_raised.empty()) {
-        std::string raised;
-        for (auto [key, member] : {std::pair{"Bxx", &ShearRun::Bxx}, std::pair{"Byy", &ShearRun::Byy},
-                                   std::pair{"Bzz", &ShearRun::Bzz}, std::pair{"Bxy", &ShearRun::Bxy},
-                                   std::pair{"T", &ShearRun::T}})
-          if (hold_error(run.*member, kept(key))) raised += (raised.empty() ? "" : ",") + std::string(key);
-        const auto bxy = kept("Bxy"), byy = kept("Byy");
-        std::vector<double> mu;
-        for (std::size_t i = 0; i < std::min(bxy.size(), byy.size()); ++i) mu.push_back(bxy[i] / byy[i]);
-        if (hold_error(run.mu, mu)) raised += (raised.empty() ? "" : ",") + std::string("mu");
-        run.errors_raised = raised;
-      }
+      if (run.errors_raised.empty()) run.errors_raised = hold_shear_errors(run, kept);
       s.shear.push_back(std::move(run));
     } else if (r.kind() == "ed-equilibrium" || r.kind() == "ed-cooling") {
       throw ResultFileError(path.string() + ": an unsheared ED result (kind '" + r.kind() +

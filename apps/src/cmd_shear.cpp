@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/result_file.hpp"
+#include "bagnold/analysis/shear_ruler.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 #include "bagnold/analysis/statistics.hpp"
 #include "bagnold/theory/contact.hpp"
@@ -243,19 +244,7 @@ schema::ShearSummary shear_summary(const nlohmann::json& doc, const ShearOptions
     s.*member = estimate_of(doc, key);
   // Errors that hold: the stress of 500 spheres stays correlated over more
   // than a 0.5-strain block (analysis::hold_error; the summary names what it raised).
-  auto hold = [&](const char* name, schema::Estimate& e, const std::vector<double>& blocks) {
-    if (analysis::hold_error(e, blocks)) s.errors_raised += (s.errors_raised.empty() ? "" : ",") + std::string(name);
-  };
-  for (auto [key, member] : {std::pair{"Bxx", &schema::ShearSummary::Bxx}, std::pair{"Byy", &schema::ShearSummary::Byy},
-                             std::pair{"Bzz", &schema::ShearSummary::Bzz}, std::pair{"Bxy", &schema::ShearSummary::Bxy},
-                             std::pair{"T", &schema::ShearSummary::T}})
-    hold(key, s.*member, kept_blocks(doc, key));
-  {
-    const auto bxy = kept_blocks(doc, "Bxy"), byy = kept_blocks(doc, "Byy");
-    std::vector<double> mu;
-    for (std::size_t i = 0; i < std::min(bxy.size(), byy.size()); ++i) mu.push_back(bxy[i] / byy[i]);
-    hold("mu", s.mu, mu);
-  }
+  s.errors_raised = analysis::hold_shear_errors(s, [&](const std::string& key) { return kept_blocks(doc, key.c_str()); });
   // Per gammadot: the deck's time unit is 1 / --gammadot.
   s.gammadot_measured = {s.gammadot_measured.mean / o.gammadot, s.gammadot_measured.error / o.gammadot};
   s.collision_rate = {s.collision_rate.mean / o.gammadot, s.collision_rate.error / o.gammadot};

@@ -6,12 +6,20 @@
 // gravity, no mu(I) in between: B at equal phi is read directly, and its only
 // amplifier is the steepness of B(phi), stated as the phi offset each ratio
 // equals.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "bagnold/analysis/study.hpp"
 
 namespace bagnold::analysis {
+
+// Errors that hold for a DE shear summary: B_xx, B_yy, B_zz, B_xy, T and mu
+// (from the B_xy/B_yy blocks) raised by hold_error over their blocks after
+// the transient, which `blocks(key)` gives; returns the names it raised,
+// comma-separated ("" none).
+std::string hold_shear_errors(schema::ShearSummary& s,
+                              const std::function<std::vector<double>(const std::string&)>& blocks);
 
 // One DE shear point against the ED state of its phi.
 struct ShearComparison {
