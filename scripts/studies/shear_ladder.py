@@ -25,25 +25,40 @@ HERE = pathlib.Path(__file__).resolve().parents[2]
 
 PHI = [0.55, 0.57, 0.52, 0.56, 0.585, 0.59]
 TC_GD = [2e-3, 6.3e-4, 2e-4, 6.3e-5, 2e-5]
+# The ladder runs in this order so that a study stopped early has the most phi at the stiffnesses it
+# needs: first every phi down to 6.3e-5 (the 2e8 mg/d chute's equivalent), then the time-step check,
+# then 2e-5 (3x the cost of 6.3e-5).
+FIRST_PASS = 4
 STRAIN = 40
 N = 500
+# ED is cheap (a phi in ~2 min): 2e5 collisions per sphere keep its error well under DE's.
+ED_AVERAGE = 200000
 # ED at phi > 0.58 collapses without the TC model: the fig2 preset's t_c = 1e-5 / gammadot.
 ED_TC = {0.585: 1e-5, 0.59: 1e-5}
-# The time-step check at the stiffest point (dt = t_c/50 against the route's t_c/20).
-DT_CHECK = [(0.55, 2e-5, 50)]
+# The time-step check: dt = t_c/50 against the route's t_c/20. The integration error depends on dt/t_c,
+# not on t_c gammadot, so it is measured where a run costs 30 min rather than 90.
+DT_CHECK = [(0.55, 6.3e-5, 50)]
+
+
+def de_point(phi, tc):
+    return (f"de_phi{phi:.3f}_tcgd{tc:.2g}", ["shear", "--engine", "lammps", "--phi", f"{phi:g}", "--n", str(N),
+                                          "--tc-gd", f"{tc:g}", "--strain", str(STRAIN)])
 
 
 def points():
     for phi in PHI:
-        yield (f"ed_phi{phi:.3f}", ["shear", "--engine", "ed", "--phi", f"{phi:g}", "--n", str(N)]
+        yield (f"ed_phi{phi:.3f}", ["shear", "--engine", "ed", "--phi", f"{phi:g}", "--n", str(N),
+                                    "--average", str(ED_AVERAGE)]
                + (["--tc", f"{ED_TC[phi]:g}"] if phi in ED_TC else []))
-        for tc in TC_GD:
-            yield (f"de_phi{phi:.3f}_tcgd{tc:.2g}", ["shear", "--engine", "lammps", "--phi", f"{phi:g}", "--n", str(N),
-                                                  "--tc-gd", f"{tc:g}", "--strain", str(STRAIN)])
+        for tc in TC_GD[:FIRST_PASS]:
+            yield de_point(phi, tc)
     for phi, tc, frac in DT_CHECK:
         yield (f"de_phi{phi:.3f}_tcgd{tc:.2g}_dt{frac}", ["shear", "--engine", "lammps", "--phi", f"{phi:g}", "--n",
                                                        str(N), "--tc-gd", f"{tc:g}", "--strain", str(STRAIN),
                                                        "--dt-fraction", str(frac)])
+    for phi in PHI:
+        for tc in TC_GD[FIRST_PASS:]:
+            yield de_point(phi, tc)
 
 
 def stage_bin(bindir):
