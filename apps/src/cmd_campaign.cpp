@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/rulers.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "campaign.hpp"
 #include "campaign_estimate.hpp"

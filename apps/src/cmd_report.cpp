@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/rulers.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"

@@ -20,6 +20,7 @@
 
 #include "temp_dir_test.hpp"
 #include "bagnold/analysis/report.hpp"
+#include "bagnold/analysis/rulers.hpp"
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"

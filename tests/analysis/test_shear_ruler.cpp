@@ -15,6 +15,7 @@
 #include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/shear_ruler.hpp"
 #include "bagnold/analysis/study.hpp"
+#include "bagnold/analysis/rulers.hpp"
 #include "bagnold/analysis/summary_file.hpp"
 
 namespace a = bagnold::analysis;

@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/analysis/study.hpp"
+#include "bagnold/analysis/rulers.hpp"
 #include "lmp_runner.hpp"
 
 using bagnold::test::LmpRun;

@@ -98,6 +98,7 @@ struct RheologyFit {
   std::int64_t n = 0;
   std::string label;  // e.g. "DE lammps narrow k_n = 2e+05", "ED N = 500"
   Fit mu, phi;
+  double I_lo = 0, I_hi = 0;  // the I range of its points
 };
 std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points);
 
@@ -109,28 +110,9 @@ struct StopAngle {
   double lowest_flowing = 0;   // deg; NaN when none
   std::string lowest_flowing_status;
   double highest_no_flow = 0;  // deg; NaN when no no-flow run on disk
+  double tan_flowing = 0, tan_no_flow = 0;  // their tangents
+  double mu_s_above_flowing = 0;           // (mu_s - tan_flowing) / mu_s's error; NaN without both
 };
 StopAngle stop_angle(const Study& s, const RheologyFit& fit);
-
-// DE against ED at the chute's own I: ED's mu and phi interpolated linearly
-// in I between the two ED states (the curve of ed_curve()) that bracket
-// I_DE, "outside ED range" (inside = false) beyond them.
-struct EqualIRow {
-  const ChuteRun* run = nullptr;
-  Estimate I, mu_de, stress_ratio, phi_de;
-  bool inside = false;
-  Estimate mu_ed, phi_ed;
-  Estimate mu_ratio;   // mu_DE / mu_ED(I_DE)
-  Estimate phi_diff;   // phi_DE - phi_ED(I_DE)
-  // The phi shift that moves ED's B_yy by a factor 1.4 (the 40 % normal
-  // tolerance, through ED's d ln B_yy / d phi between the same two states).
-  double phi_tolerance = 0;
-};
-std::vector<EqualIRow> equal_i_rows(const Study& s);
-// ED's I range (usable ED curve): NaN, NaN without two states.
-std::pair<double, double> ed_I_range(const Study& s);
-
-// The verdict of DE against ED at equal I at k_n = 2e5 and 2e8 (in verdicts()).
-Claim claim_equal_i(const Study& s);
 
 }  // namespace bagnold::analysis

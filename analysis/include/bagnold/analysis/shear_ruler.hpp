@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bagnold/analysis/study.hpp"
+#include "bagnold/analysis/verdict.hpp"
 
 namespace bagnold::analysis {
 
