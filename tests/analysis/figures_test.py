@@ -404,7 +404,7 @@ def run(summary, outdir, has_data):
         drawn.append(name)
         plt.close(fig)
 
-    figures.save = capture
+    figures.fig_common.on_save = capture
     rc = figures.main(["figures.py", summary, outdir])
     assert rc == 0, rc
     study = [d for d in drawn if not per_chute_name(d)]
