@@ -15,6 +15,7 @@ add_library(bagnold_apps STATIC
   src/chute_ed_measure.cpp
   src/chute_deck.cpp
   src/cmd_ed.cpp
+  src/ed_output.cpp
   src/cmd_shear.cpp
   src/de_launch.cpp
   src/cmd_report.cpp
