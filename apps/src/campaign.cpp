@@ -424,7 +424,7 @@ class LocalRunner {
     const auto plans = plan_of(todo, preset_, o_.out_dir);
     for (const auto& p : plans) {
       const RunCost c = estimate_run_cost(*p.spec);
-      estimate_[p.spec->id] = {c.single_rank_seconds, c.seconds_on_np};
+      estimate_[p.spec->id] = c;
       if (p.skip)
         outcomes_.push_back({p.spec->id, p.status, "", 0, true});
       else
@@ -471,7 +471,7 @@ class LocalRunner {
     for (const auto& r : outcomes_)
       if (!r.skipped && r.seconds > 0 && r.status != schema::Status::failed && r.status != kRunningElsewhere) {
         measured += r.seconds;
-        estimated += estimate_.at(r.id).wall_seconds;
+        estimated += estimate_.at(r.id).seconds_on_np;
       }
     return measured > 0 && estimated > 0 ? measured / estimated : 1.0;
   }
@@ -485,7 +485,7 @@ class LocalRunner {
     std::vector<PlannedRun> plan;
     for (const auto& [pid, r] : running_) {
       const double elapsed = std::chrono::duration<double>(now - r.start).count();
-      plan.push_back({r.spec->id, "", std::max(0.0, estimate_.at(r.spec->id).wall_seconds * ratio - elapsed)});
+      plan.push_back({r.spec->id, "", std::max(0.0, estimate_.at(r.spec->id).seconds_on_np * ratio - elapsed)});
     }
     std::set<std::string> doomed = failed_;
     for (bool grew = true; grew;) {
@@ -494,7 +494,7 @@ class LocalRunner {
         if (!s->after.empty() && doomed.count(s->after) && doomed.insert(s->id).second) grew = true;
     }
     for (const auto* s : pending_)
-      if (!doomed.count(s->id)) plan.push_back({s->id, s->after, estimate_.at(s->id).wall_seconds * ratio});
+      if (!doomed.count(s->id)) plan.push_back({s->id, s->after, estimate_.at(s->id).seconds_on_np * ratio});
     return simulate_wall_seconds(plan, jobs_);
   }
 
@@ -503,7 +503,7 @@ class LocalRunner {
   void finish(RunOutcome out) {
     if (out.status == schema::Status::failed) failed_.insert(out.id);
     outcomes_.push_back(out);
-    cpu_done_ += estimate_.at(out.id).cpu_seconds;
+    cpu_done_ += estimate_.at(out.id).single_rank_seconds;
     if (o_.quiet) return;
     const double left = seconds_left();
     fmt::print(stderr, "[{}/{}] {}: {}{} ({:.0f} s; {} of {} done, {})\n", outcomes_.size(), total_, out.id,
@@ -606,10 +606,7 @@ class LocalRunner {
   std::map<pid_t, Running> running_;
   std::set<std::string> failed_;  // this invocation's failures: the stages above them cannot start
   std::size_t total_ = 0;
-  struct Estimate {
-    double cpu_seconds, wall_seconds;  // estimate_run_cost: one core; on the run's ranks
-  };
-  std::map<std::string, Estimate> estimate_;
+  std::map<std::string, RunCost> estimate_;  // estimate_run_cost of each run
   double cpu_to_run_ = 0, cpu_done_ = 0;  // estimated CPU seconds: of the runs to run; of those ended here
 };
 

@@ -208,8 +208,8 @@ TransientCut find_transient(const std::vector<double>& pyy_blocks, const std::ve
   const std::size_t last_start = std::min(n / 2, n - kMinSteadyBlocks);
   cut.first_block = std::max(mser_cut(pyy_blocks, last_start), mser_cut(pxy_blocks, last_start));
   auto flat = [&](const std::vector<double>& v) {
-    const Trend t = trend(tail(v, cut.first_block));
-    return std::isfinite(t.error) && std::fabs(t.slope) <= 3.0 * t.error;
+    const Estimate t = trend(tail(v, cut.first_block));
+    return std::isfinite(t.error) && std::fabs(t.mean) <= 3.0 * t.error;
   };
   cut.steady = flat(pyy_blocks) && flat(pxy_blocks);
   return cut;

@@ -288,8 +288,8 @@ SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
   } else if (blocks.size() < c.min_blocks) {
     out.status = Status::no_steady_state;
   } else {
-    const double change = std::fabs(out.ux_trend.slope) * static_cast<double>(blocks.size());
-    const bool significant = std::fabs(out.ux_trend.slope) > c.trend_sigmas * out.ux_trend.error;
+    const double change = std::fabs(out.ux_trend.mean) * static_cast<double>(blocks.size());
+    const bool significant = std::fabs(out.ux_trend.mean) > c.trend_sigmas * out.ux_trend.error;
     out.status = significant && change > c.trend_relative * std::fabs(out.mean.ux) ? Status::accelerating
                                                                                   : Status::steady;
   }

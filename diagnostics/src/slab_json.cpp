@@ -117,7 +117,7 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   j["Bzz"] = estimate_json(s.bzz, nblocks);
   j["Bxy"] = estimate_json(s.bxy, nblocks);
   j["stress_ratio"] = estimate_json(s.stress_ratio, nblocks);
-  j["ux_trend_per_block"] = {{"slope", number(s.ux_trend.slope)}, {"err", number(s.ux_trend.error)}};
+  j["ux_trend_per_block"] = {{"slope", number(s.ux_trend.mean)}, {"err", number(s.ux_trend.error)}};
   j["P"] = column(std::vector<double>(std::begin(s.mean.p), std::end(s.mean.p)), [](double x) { return x; });
   if (contacts.z != nullptr) {
     j["Z"] = estimate_json(*contacts.z);

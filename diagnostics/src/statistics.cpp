@@ -9,7 +9,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-Trend trend(const std::vector<double>& values) {
+Estimate trend(const std::vector<double>& values) {
   const std::size_t n = values.size();
   if (n < 3) return {kNaN, kNaN};
   const double nn = static_cast<double>(n);

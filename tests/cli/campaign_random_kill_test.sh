@@ -62,7 +62,7 @@ start=$(date +%s.%N)
 report_seconds=$(/usr/bin/python3 -c "import time; print(f'{time.time() - $start:.2f}')")
 declare -A ref_seconds
 for id in "${ids[@]}"; do
-  ref_seconds[$id]=$(sed -n "s/^\[[0-9]*\/[0-9]*\] $id: .*(\([0-9.]*\) s)\$/\1/p" "$work/ref.log")
+  ref_seconds[$id]=$(sed -n "s/^\[[0-9]*\/[0-9]*\] $id: .*(\([0-9.]*\) s[;)].*$/\1/p" "$work/ref.log")
   [[ -n "${ref_seconds[$id]}" ]] || fail "no time of $id in the uninterrupted run" "$work/ref.log"
 done
 echo "seed $seed, $kills kills; uninterrupted campaign: ${reference_seconds} s (the report alone: ${report_seconds} s)"

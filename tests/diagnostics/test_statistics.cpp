@@ -31,9 +31,9 @@ TEST(BlockSeries, ErrorOfWhiteNoiseMatchesSigmaOverRootN) {
 }
 
 TEST(Trend, RecoversSlopeAndFlagsNone) {
-  EXPECT_NEAR(bd::trend({1.0, 3.0, 5.0, 7.0}).slope, 2.0, 1e-14);
+  EXPECT_NEAR(bd::trend({1.0, 3.0, 5.0, 7.0}).mean, 2.0, 1e-14);
   EXPECT_NEAR(bd::trend({1.0, 3.0, 5.0, 7.0}).error, 0.0, 1e-14);
-  EXPECT_TRUE(std::isnan(bd::trend({1.0, 2.0}).slope));
+  EXPECT_TRUE(std::isnan(bd::trend({1.0, 2.0}).mean));
 }
 
 // A steady (trend-free) but correlated series (AR(1), rho = 0.77: 20 blocks of
@@ -56,16 +56,16 @@ TEST(Trend, CorrelatedSteadySeriesIsFlaggedLessOften) {
       y = x;
     }
     const auto t = bd::trend(v);
-    flagged += std::fabs(t.slope) > 3 * t.error;
+    flagged += std::fabs(t.mean) > 3 * t.error;
     double tbar = (n - 1) / 2.0, ybar = 0, stt = 0, ssr = 0;
     for (double y : v) ybar += y;
     ybar /= n;
     for (int k = 0; k < n; ++k) stt += (k - tbar) * (k - tbar);
     for (int k = 0; k < n; ++k) {
-      const double r = v[k] - ybar - t.slope * (k - tbar);
+      const double r = v[k] - ybar - t.mean * (k - tbar);
       ssr += r * r;
     }
-    flagged_naive += std::fabs(t.slope) > 3 * std::sqrt(ssr / (n - 2) / stt);
+    flagged_naive += std::fabs(t.mean) > 3 * std::sqrt(ssr / (n - 2) / stt);
   }
   EXPECT_LT(flagged, 0.15 * series);
   EXPECT_GT(flagged_naive, 0.20 * series);

@@ -146,7 +146,7 @@ class SlabAverager {
     Status status;
     BulkValues mean;           // of the mean profile
     Estimate phi, ux, gammadot, bxx, byy, bzz, bxy, stress_ratio;  // over blocks
-    Trend ux_trend;            // per block
+    Estimate ux_trend;         // per block
   };
   Summary summary(const StatusCriteria& c = {}) const;
 

@@ -12,15 +12,11 @@ namespace bagnold::diagnostics {
 
 using schema::Estimate;
 
-// Least-squares slope of values against their index, and its standard error
-// (NaN with fewer than 3 values), inflated like the block estimate's
-// (schema::ar1_error_factor of the residuals): chute block means of 3 tau are
-// correlated by the flow's slow breathing.
-struct Trend {
-  double slope;
-  double error;
-};
-Trend trend(const std::vector<double>& values);
+// Least-squares slope of values against their index (the estimate's mean) and
+// its standard error (NaN with fewer than 3 values), inflated like the block
+// estimate's (schema::ar1_error_factor of the residuals): chute block means of
+// 3 tau are correlated by the flow's slow breathing.
+Estimate trend(const std::vector<double>& values);
 
 class BlockSeries {
  public:
