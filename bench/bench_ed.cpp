@@ -16,8 +16,9 @@
 // --rounds R: time every N of a case once per round, R rounds interleaved
 // (N = 500, 2048, ..., 500, 2048, ...), then print per N the minimum and
 // median cost and its ratio to the first N: per round (same minute of the
-// shared machine) and of the minima. This is the flatness figure of issue 3
-// taken in one run, as the noisy machine requires (docs/performance.md).
+// shared machine) and of the minima: the flatness figure (cost per collision
+// at each N over that at the first), taken in one run because the machine is
+// shared and noisy (docs/performance.md).
 // --state-dir: keep each case's initial state (packing + velocities) in
 // DIR/bench_ed_<case>_<N>.bin and reuse it (the N = 131072 packing takes
 // ~1 min; A/B runs of two binaries then start from the same state).

@@ -1,7 +1,13 @@
-# eventdriven: the ED engine for rough inelastic hard spheres (shared/DESIGN.md).
+# eventdriven: the ED engines for rough inelastic hard spheres (docs/ed.md has the rooms).
 # Depends on schema only (never on theory: engine and theory meet in apps/analysis).
-bagnold_library(ed SOURCES src/chute_engine.cpp src/chute_start.cpp src/checkpoint_file.cpp src/gravity.cpp src/cooling.cpp src/engine.cpp src/engine_checkpoint.cpp src/event_queue.cpp src/initial_state.cpp
-                           src/measurements.cpp src/run.cpp)
+bagnold_library(ed SOURCES
+  src/core/event_queue.cpp src/core/checkpoint_file.cpp src/core/validation.cpp
+  src/dynamics/gravity.cpp src/interactions/collision_rule.cpp
+  src/sheared/engine.cpp src/sheared/engine_checkpoint.cpp src/sheared/engine_validate.cpp
+  src/chute/chute_engine.cpp src/chute/chute_checkpoint.cpp
+  src/measurements/measurements.cpp
+  src/setup/initial_state.cpp src/setup/chute_start.cpp
+  src/runs/run.cpp src/runs/cooling.cpp)
 target_link_libraries(bagnold_ed PUBLIC bagnold::schema)
 # Eigen (header-only) for the fits of g(r) and their covariance; never in a
 # public header, so an installed bagnold::ed does not need it.

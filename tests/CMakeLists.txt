@@ -94,7 +94,7 @@ bagnold_add_gtest(theory_tests
 bagnold_add_gtest(ed_tests
   SOURCES ed/test_collision_rule.cpp ed/test_event_queue.cpp ed/test_cell_grid.cpp ed/test_engine.cpp
           ed/test_equilibrium.cpp ed/test_cooling.cpp ed/test_shear.cpp ed/test_checkpoint.cpp
-          ed/test_measurements.cpp ed/test_extremes.cpp ed/test_cooling_run.cpp
+          ed/test_measurements.cpp ed/test_extremes.cpp ed/test_cooling_run.cpp ed/test_checkpoint_compat.cpp
   LIBS bagnold::ed
   LABELS ed
   TIMEOUT 300)

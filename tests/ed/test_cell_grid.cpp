@@ -7,7 +7,7 @@
 #include <deque>
 #include <vector>
 
-#include "bagnold/ed/cell_grid.hpp"
+#include "bagnold/ed/core/cell_grid.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
 namespace ed = bagnold::ed;

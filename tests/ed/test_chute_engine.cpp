@@ -14,7 +14,7 @@
 
 #include "bagnold/ed/chute_engine.hpp"
 #include "bagnold/ed/chute_start.hpp"
-#include "bagnold/ed/gravity.hpp"
+#include "bagnold/ed/dynamics/gravity.hpp"
 
 namespace bagnold::ed {
 namespace {

@@ -5,7 +5,7 @@
 // kinetic energy is conserved for e_n = 1, e_t = +-1.
 #include <gtest/gtest.h>
 
-#include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/interactions/collision_rule.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
 namespace ed = bagnold::ed;

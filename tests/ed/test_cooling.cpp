@@ -16,7 +16,7 @@
 
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 
 namespace ed = bagnold::ed;
 using ed::Vec3;

@@ -14,7 +14,7 @@
 
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 #include "bagnold/ed/run.hpp"
 
 namespace ed = bagnold::ed;

@@ -2,7 +2,7 @@
 // (shared/STYLE.md): same top slot after every update, ties included.
 #include <gtest/gtest.h>
 
-#include "bagnold/ed/event_queue.hpp"
+#include "bagnold/ed/core/event_queue.hpp"
 #include "bagnold/ed/initial_state.hpp"
 
 namespace ed = bagnold::ed;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "bagnold/ed/initial_state.hpp"
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 
 namespace ed = bagnold::ed;
 using ed::Vec3;

@@ -10,11 +10,14 @@
 // reflecting floor at y = floor (the DE deck's wall/reflect while it builds
 // its base) keeps a sphere that falls through the base in the box.
 //
-// The same design as the sheared engine (engine.hpp), kept apart so its hot
-// path stays as it is: lazy spheres, one pending event per sphere (a stale
-// one is known by its partner's collision count), a tournament tree over the
-// event times, cells of side >= d. Frozen spheres live in the cells beside
-// the flowing ones and have no events.
+// The Model of core::EventEngine (core/event_engine.hpp: the event loop and
+// the state accessors, shared with the sheared box of engine.hpp) for the
+// chute's boundary (boundary/chute_walls.hpp, boundary/frozen_base.hpp) with
+// parabolic flights (dynamics/gravity.hpp): lazy spheres, one pending event
+// per sphere (a stale one is known by its partner's collision count), a
+// tournament tree over the event times, cells of side >= d. Frozen spheres
+// live in the cells beside the flowing ones and have no events; the floor
+// is the engine's wall event.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,12 +26,14 @@
 #include <vector>
 
 #include "bagnold/ed/binary_io.hpp"
-#include "bagnold/ed/collision_rule.hpp"
-#include "bagnold/ed/engine.hpp"
-#include "bagnold/ed/event_queue.hpp"
-#include "bagnold/ed/gravity.hpp"
-#include "bagnold/ed/observer.hpp"
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/boundary/chute_walls.hpp"
+#include "bagnold/ed/core/event_engine.hpp"
+#include "bagnold/ed/core/event_queue.hpp"
+#include "bagnold/ed/core/validation.hpp"
+#include "bagnold/ed/core/vec3.hpp"
+#include "bagnold/ed/dynamics/gravity.hpp"
+#include "bagnold/ed/interactions/collision_rule.hpp"
+#include "bagnold/ed/measurements/observer.hpp"
 
 namespace bagnold::ed {
 
@@ -52,45 +57,25 @@ struct ChuteSphere {
   bool frozen = false;
 };
 
-enum class ChuteEventKind : std::uint8_t { none, collision, cell_crossing, floor };
-
-class ChuteEngine {
+class ChuteEngine final : public core::EventEngine<ChuteEngine> {
  public:
   ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSphere>& spheres);
   ChuteEngine(const ChuteEngine&) = delete;
   ChuteEngine& operator=(const ChuteEngine&) = delete;
 
-  void add_observer(CollisionObserver* o) { observers_.push_back(o); }
-  // Events until collisions() reaches max_collisions, the next event lies
-  // beyond t_stop (then time() = t_stop), or the run collapsed. Returns false
-  // on collapse.
-  bool run(std::uint64_t max_collisions, double t_stop = kNever);
-
-  std::size_t size() const { return hot_.size(); }
+  // The loop (run) and the state (size, time, position: x and z in [0, L),
+  // velocity, spin, separation: the minimum image in x and z, the event
+  // counts, collapse) are core::EventEngine's.
   std::size_t flowing() const { return flowing_; }
   bool frozen(std::size_t i) const { return hot_[i].frozen != 0; }
-  double time() const { return now_; }
-  Vec3 position(std::size_t i) const;  // at time(), x and z in [0, L)
-  Vec3 velocity(std::size_t i) const;
-  Vec3 spin(std::size_t i) const { return w_[i]; }
   const ChuteConfig& config() const { return config_; }
   const Gravity& gravity() const { return gravity_; }
-  // r_i - r_j at time(), minimum image in x and z.
-  Vec3 separation(std::size_t i, std::size_t j) const;
   // Kinetic (translational + rotational) plus potential energy of the flowing spheres.
   double energy() const;
 
-  std::uint64_t collisions() const { return collisions_; }
   std::uint64_t base_collisions() const { return base_collisions_; }
   std::uint64_t floor_events() const { return floor_events_; }
-  std::uint64_t events() const { return events_; }
-  std::uint64_t stale_events() const { return stale_; }
-  std::uint64_t cell_crossings() const { return crossings_; }
   std::uint64_t tc_collisions() const { return tc_collisions_; }
-  std::uint64_t overlaps_at_contact() const { return overlaps_; }
-  double max_overlap_at_contact() const { return max_overlap_; }
-  bool collapsed() const { return collapsed_; }
-  const std::string& collapse_reason() const { return collapse_reason_; }
 
   // Finite state, spheres in their cells, cell lists consistent, no event in
   // the past, no overlap beyond overlap_tol and, if check_predictions, no pair
@@ -102,13 +87,24 @@ class ChuteEngine {
   static std::unique_ptr<ChuteEngine> load(BinaryReader& r);
 
  private:
-  struct Pending {
-    std::uint32_t partner = 0;
-    std::uint32_t partner_count = 0;
-    ChuteEventKind kind = ChuteEventKind::none;
-    std::int8_t face = 0;  // cell crossing: 2*axis + (upper ? 1 : 0)
-  };
+  friend class core::EventEngine<ChuteEngine>;
+  // What the loop asks of its Model (core/event_engine.hpp).
+  using Config = ChuteConfig;
+  using Pending = PendingEvent;
+  static constexpr const char* kSphere = "sphere";
+  static constexpr const char* kNoEventReason = "no further event";
+  static constexpr bool kGlobalEvents = false;
+  static constexpr bool kWallEvents = true;  // the floor
+  std::size_t sphere_count() const { return hot_.size(); }
+  std::size_t next_slot() const { return queue_.top_inline(); }
+  double slot_time(std::size_t slot) const { return queue_.time_inline(slot); }
+  const PendingEvent& pending(std::size_t i) const { return ev_[i]; }
+  Vec3 spin_of(std::size_t i) const { return w_[i]; }
+  void minimum_image_now(Vec3& dr) const { walls_.minimum_image(dr); }
+  void process_wall(std::size_t i) { process_floor(i); }
+
   ChuteEngine() = default;
+  void set_geometry();  // gravity_ and walls_ from config_
   void build_grid();
   int cell_index(int cx, int cy, int cz) const { return (cy * n_[2] + cz) * n_[0] + cx; }
   int coordinate(int axis, double x) const;
@@ -131,12 +127,14 @@ class ChuteEngine {
     r = gravity_.position(h.r, h.v, dt);
     v = gravity_.velocity(h.v, dt);
   }
-  void minimum_image(Vec3& dr) const;
-  Restitution restitution_for(std::size_t i, std::size_t j, bool& tc) const;
-  void after_collision(std::size_t k);
+  // The time of j's previous collision as the TC model sees it (a frozen
+  // sphere has none).
+  double last_collision(std::size_t j) const { return hot_[j].frozen ? -kNever : last_[j]; }
+  void after_collision(std::size_t k) { count_collision(k, last_[k], rapid_[k], hot_[k].count); }
 
   ChuteConfig config_;
   Gravity gravity_;
+  ChuteWalls walls_;
   std::size_t flowing_ = 0;
   // What a prediction reads of every candidate, in one cache line: the lazy
   // state (r, v at the sphere's own time t), its collision count (the stale
@@ -164,14 +162,7 @@ class ChuteEngine {
   std::vector<std::vector<std::uint32_t>> cells_;
   std::vector<std::uint32_t> place_;
   TournamentTreeQueue queue_;
-  std::vector<CollisionObserver*> observers_;
-
-  double now_ = 0.0;
-  std::uint64_t collisions_ = 0, base_collisions_ = 0, floor_events_ = 0, events_ = 0, stale_ = 0, crossings_ = 0;
-  std::uint64_t tc_collisions_ = 0, overlaps_ = 0;
-  double max_overlap_ = 0.0;
-  bool collapsed_ = false;
-  std::string collapse_reason_;
+  std::uint64_t base_collisions_ = 0, floor_events_ = 0, tc_collisions_ = 0;
 };
 
 }  // namespace bagnold::ed

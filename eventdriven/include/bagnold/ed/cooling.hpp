@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bagnold/ed/engine.hpp"
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 #include "bagnold/ed/run.hpp"
 
 namespace bagnold::ed {

@@ -1,6 +1,9 @@
 #pragma once
 // The event-driven engine for identical rough inelastic hard spheres in a
-// periodic box, optionally sheared with Lees–Edwards boundaries in y.
+// periodic box, optionally sheared with Lees–Edwards boundaries in y: the
+// Model of core::EventEngine (core/event_engine.hpp: the event loop and the
+// state accessors) for the Lees–Edwards boundary (boundary/lees_edwards.hpp)
+// with straight flights (dynamics/straight_flight.hpp).
 //
 // Units: d = 1, m = 1, I = 1/10. Axes: x flow, y gradient, z vorticity. The
 // streaming velocity is u_x(y) = gammadot (y - L_y/2); the image of the box
@@ -29,12 +32,15 @@
 #include <vector>
 
 #include "bagnold/ed/binary_io.hpp"
-#include "bagnold/ed/cell_grid.hpp"
-#include "bagnold/ed/collision_rule.hpp"
-#include "bagnold/ed/event_queue.hpp"
-#include "bagnold/ed/lees_edwards.hpp"
-#include "bagnold/ed/observer.hpp"
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/boundary/lees_edwards.hpp"
+#include "bagnold/ed/core/cell_grid.hpp"
+#include "bagnold/ed/core/event_engine.hpp"
+#include "bagnold/ed/core/event_queue.hpp"
+#include "bagnold/ed/core/validation.hpp"
+#include "bagnold/ed/core/vec3.hpp"
+#include "bagnold/ed/dynamics/straight_flight.hpp"
+#include "bagnold/ed/interactions/collision_rule.hpp"
+#include "bagnold/ed/measurements/observer.hpp"
 
 namespace bagnold::ed {
 
@@ -52,45 +58,22 @@ struct EngineConfig {
 
 // Checks the parameters; throws InvalidInput naming the bad value and range.
 void check_config(const EngineConfig& c, std::size_t n);
-// Checks 0 < e_n <= 1 and -1 <= e_t <= 1 (the same way).
-void check_restitution(double en, double et);
 
 struct ParticleState {
   Vec3 r, v, w;
 };
 
-struct ValidationReport {
-  std::vector<std::string> problems;
-  std::size_t overlaps = 0;
-  double max_overlap = 0.0;  // max (d - r_ij) over overlapping pairs
-  bool ok() const { return problems.empty(); }
-  std::string describe() const;
-};
-
-enum class EventKind : std::uint8_t { none, collision, cell_crossing };
-
-class Engine {
+class Engine final : public core::EventEngine<Engine> {
  public:
+  using Flight = StraightFlight;
   Engine(const EngineConfig& config, const std::vector<ParticleState>& particles);
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
-  // Observers are not owned and must outlive the run.
-  void add_observer(CollisionObserver* o) { observers_.push_back(o); }
-
-  // Processes events until `collisions()` reaches max_collisions, the next
-  // event lies beyond t_stop, or the run collapsed. Returns false on collapse.
-  bool run(std::uint64_t max_collisions, double t_stop = kNever);
-
-  // Current state, computed without modifying the lazy store.
-  std::size_t size() const { return grid_.spheres(); }
-  double time() const { return now_; }
-  Vec3 position(std::size_t i) const;  // at time(), inside (or on the edge of) its cell
-  Vec3 velocity(std::size_t i) const { return grid_.of(i).v; }
-  Vec3 spin(std::size_t i) const { return c_[i].w; }
+  // The loop (run) and the state (size, time, position: inside or on the
+  // edge of its cell, velocity, spin, separation: the Lees–Edwards minimum
+  // image, the event counts, collapse) are core::EventEngine's.
   Vec3 peculiar_velocity(std::size_t i) const;  // v - u(y)
-  // r_i - r_j at time(), with the Lees–Edwards minimum image.
-  Vec3 separation(std::size_t i, std::size_t j) const;
   // For many pairs at once (g(r)): all positions at time(), and the
   // Lees–Edwards minimum image of pos_i - pos_j given lees_edwards_offset();
   // minimum_image(positions()[i] - positions()[j], lees_edwards_offset())
@@ -103,17 +86,9 @@ class Engine {
   double volume() const { return config_.box.x * config_.box.y * config_.box.z; }
   double lees_edwards_offset() const;
 
-  std::uint64_t collisions() const { return collisions_; }
-  std::uint64_t events() const { return events_; }
-  std::uint64_t stale_events() const { return stale_; }
-  std::uint64_t cell_crossings() const { return crossings_; }
   // Total x momentum given to the particles by Lees–Edwards crossings (the
   // wall's momentum flux); collisions conserve momentum exactly.
   double boundary_momentum_x() const { return boundary_px_; }
-  std::uint64_t overlaps_at_contact() const { return overlaps_; }
-  double max_overlap_at_contact() const { return max_overlap_; }
-  bool collapsed() const { return collapsed_; }
-  const std::string& collapse_reason() const { return collapse_reason_; }
 
   // Invariants: finite state, particles in their cells, cell lists consistent,
   // queue consistent with the stored events, no overlaps (r_ij < d - tol) and,
@@ -138,6 +113,28 @@ class Engine {
   std::size_t cell_capacity() const { return grid_.capacity(); }
 
  private:
+  friend class core::EventEngine<Engine>;
+  // What the loop asks of its Model (core/event_engine.hpp).
+  using Config = EngineConfig;
+  static constexpr const char* kSphere = "particle";
+  static constexpr const char* kNoEventReason = "no further event (all particles at rest?)";
+  static constexpr bool kGlobalEvents = true;  // the Lees–Edwards cell phase, slot size()
+  static constexpr bool kWallEvents = false;
+  std::size_t sphere_count() const { return grid_.spheres(); }
+  std::size_t next_slot() const { return tree_ ? tree_->top_inline() : queue_->top(); }
+  double slot_time(std::size_t slot) const { return tree_ ? tree_->time_inline(slot) : queue_->time(slot); }
+  const PendingEvent& pending(std::size_t i) const { return c_[i].ev; }
+  void state_at(std::size_t i, double t, Vec3& r, Vec3& v) const {
+    const SphereRecord& q = grid_.of(i);
+    r = Flight::position(q.r, q.v, t - q.t);
+    v = Flight::velocity(q.v, t - q.t);
+  }
+  Vec3 spin_of(std::size_t i) const { return c_[i].w; }
+  void minimum_image_now(Vec3& dr) const {
+    le_.minimum_image(dr, nullptr, [&] { return std::fmod(config_.shear * config_.box.y * now_, config_.box.x); });
+  }
+  void process_global_event(std::size_t) { process_phase_change(); }
+
   // The hot record of a sphere, stored in its cell (cell_grid.hpp).
   using Particle = SphereRecord;
   // The checkpoint layout of a particle (format version 1; independent of Particle).
@@ -145,13 +142,7 @@ class Engine {
     Vec3 r, v;
     double t;
   };
-  // A sphere's pending event; its time is the queue's (one copy).
-  struct Pending {
-    std::uint32_t partner = 0;
-    std::uint32_t partner_count = 0;
-    EventKind kind = EventKind::none;
-    std::int8_t face = 0;  // cell crossing: 2*axis + (positive ? 1 : 0)
-  };
+  using Pending = PendingEvent;
 
   Engine() = default;
   void build_cells();
@@ -163,7 +154,7 @@ class Engine {
   }
   void advance(std::size_t i) {
     Particle& q = grid_.of(i);
-    q.r += q.v * (now_ - q.t);
+    q.r = Flight::position(q.r, q.v, now_ - q.t);
     q.t = now_;
   }
   double pair_time(std::size_t i, std::size_t j) const;  // i at now_
@@ -231,15 +222,10 @@ class Engine {
   std::vector<std::uint32_t> cand_, surv_j_;
   std::vector<std::uint8_t> cand_cell_;
   std::vector<double> surv_bb_, surv_c_, surv_v2_;
-  std::vector<CollisionObserver*> observers_;
 
-  double now_ = 0.0;
   std::int64_t phase_count_ = 0;  // cell widths the LE offset has moved
-  std::uint64_t collisions_ = 0, events_ = 0, stale_ = 0, crossings_ = 0, overlaps_ = 0;
-  double max_overlap_ = 0.0, boundary_px_ = 0.0;
-  bool collapsed_ = false;
+  double boundary_px_ = 0.0;
   bool wide_ = false;  // set_wide_vectors
-  std::string collapse_reason_;
   // The boundaries of config_'s box; last, so the hot members keep their
   // places in the object (docs/performance.md, "Restructuring: predict in steps").
   LeesEdwards le_;

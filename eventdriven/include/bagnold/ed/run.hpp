@@ -11,7 +11,7 @@
 #include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/ed/engine.hpp"
 #include "bagnold/ed/initial_state.hpp"
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 #include "bagnold/schema/estimate.hpp"
 #include "bagnold/schema/status.hpp"
 #include "bagnold/schema/summary.hpp"

@@ -7,7 +7,8 @@
 #include <cstring>
 
 #include "bagnold/ed/error.hpp"
-#include "bagnold/ed/frozen_base.hpp"
+#include "bagnold/ed/boundary/frozen_base.hpp"
+#include "bagnold/ed/interactions/tc_model.hpp"
 #include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
@@ -54,8 +55,7 @@ ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSpher
   check_chute_config(config_);
   const std::size_t n = spheres.size();
   if (n > (std::size_t(1) << 31)) throw InvalidInput("chute: " + std::to_string(n) + " spheres is above 2^31");
-  const double th = config_.theta * kPi / 180.0;
-  gravity_.a = {config_.g * std::sin(th), -config_.g * std::cos(th), 0.0};
+  set_geometry();
   hot_.assign(n, Hot{});
   w_.resize(n);
   last_.assign(n, -kNever);
@@ -84,6 +84,12 @@ ChuteEngine::ChuteEngine(const ChuteConfig& config, const std::vector<ChuteSpher
   queue_.reset(n);
   for (std::size_t i = 0; i < n; ++i)
     if (!hot_[i].frozen) predict(i);
+}
+
+void ChuteEngine::set_geometry() {
+  const double th = config_.theta * kPi / 180.0;
+  gravity_.a = {config_.g * std::sin(th), -config_.g * std::cos(th), 0.0};
+  walls_ = {config_.box, config_.floor, config_.floor_y};
 }
 
 void ChuteEngine::build_grid() {
@@ -124,28 +130,6 @@ void ChuteEngine::advance(std::size_t i) {
   hot_[i].t = now_;
 }
 
-Vec3 ChuteEngine::position(std::size_t i) const {
-  Vec3 r, v;
-  state_at(i, now_, r, v);
-  return r;
-}
-
-Vec3 ChuteEngine::velocity(std::size_t i) const {
-  Vec3 r, v;
-  state_at(i, now_, r, v);
-  return v;
-}
-
-void ChuteEngine::minimum_image(Vec3& dr) const {
-  for (int k : {0, 2}) dr[k] -= config_.box[k] * std::round(dr[k] / config_.box[k]);
-}
-
-Vec3 ChuteEngine::separation(std::size_t i, std::size_t j) const {
-  Vec3 dr = position(i) - position(j);
-  minimum_image(dr);
-  return dr;
-}
-
 double ChuteEngine::energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
@@ -171,16 +155,13 @@ void ChuteEngine::predict(std::size_t i) {
     const double dt = exit_time(ri[k], vi[k], a[k], lo, hi, has_lo, has_hi, upper);
     if (dt < best) {
       best = dt;
-      ev.kind = ChuteEventKind::cell_crossing;
+      ev.kind = EventKind::cell_crossing;
       ev.face = static_cast<std::int8_t>(2 * k + (upper ? 1 : 0));
     }
   }
-  if (config_.floor) {
-    const double dt = first_rise(-0.5 * a.y, -vi.y, config_.floor_y - ri.y);
-    if (dt < best) {
-      best = dt;
-      ev.kind = ChuteEventKind::floor;
-    }
+  if (const double dt = walls_.floor_time(ri.y, vi.y, a.y); dt < best) {
+    best = dt;
+    ev.kind = EventKind::wall;
   }
   for (int dy = -1; dy <= 1; ++dy) {
     const int ry = cc_[i][1] + dy;
@@ -219,7 +200,7 @@ void ChuteEngine::predict(std::size_t i) {
           }
           if (dt < best) {
             best = dt;
-            ev.kind = ChuteEventKind::collision;
+            ev.kind = EventKind::collision;
             ev.partner = j;
             ev.partner_count = hot_[j].count;
           }
@@ -229,24 +210,6 @@ void ChuteEngine::predict(std::size_t i) {
   }
   ev_[i] = ev;
   queue_.update_inline(i, now_ + best);
-}
-
-Restitution ChuteEngine::restitution_for(std::size_t i, std::size_t j, bool& tc) const {
-  tc = config_.tc > 0.0 &&
-       (now_ - last_[i] < config_.tc || (j < size() && !hot_[j].frozen && now_ - last_[j] < config_.tc));
-  return tc ? Restitution{1.0, -1.0} : config_.restitution;
-}
-
-void ChuteEngine::after_collision(std::size_t k) {
-  rapid_[k] = (now_ - last_[k] < config_.collapse_interval) ? rapid_[k] + 1 : 0;
-  last_[k] = now_;
-  ++hot_[k].count;
-  if (rapid_[k] >= config_.collapse_count && !collapsed_) {
-    collapsed_ = true;
-    collapse_reason_ = "inelastic collapse: sphere " + std::to_string(k) + " had " + std::to_string(rapid_[k]) +
-                       " consecutive collisions less than " + format_number(config_.collapse_interval) +
-                       " apart at t = " + format_number(now_);
-  }
 }
 
 void ChuteEngine::process_collision(std::size_t i) {
@@ -261,16 +224,14 @@ void ChuteEngine::process_collision(std::size_t i) {
   advance(i);
   if (!base) advance(j);
   Vec3 dr = hot_[i].r - hot_[j].r;
-  minimum_image(dr);
+  walls_.minimum_image(dr);
   const double r = norm(dr);
   const Vec3 n = dr * (1.0 / r);
-  if (r < 1.0 - 1e-9) {
-    ++overlaps_;
-    max_overlap_ = std::max(max_overlap_, 1.0 - r);
-  }
-  bool tc = false;
-  const Restitution e = restitution_for(i, j, tc);
+  note_contact(r);
+  const TcModel tc_model{config_.tc};
+  const bool tc = tc_model.elastic(now_, last_[i], last_collision(j));
   if (tc) ++tc_collisions_;
+  const Restitution e = tc_model.restitution(config_.restitution, tc);
   Vec3 J;
   double energy_loss;
   if (base) {
@@ -284,22 +245,12 @@ void ChuteEngine::process_collision(std::size_t i) {
     ++base_collisions_;
   } else {
     const Vec3 dv = hot_[i].v - hot_[j].v;
-    J = collision_impulse(n, e, dv, w_[i], w_[j]);
-    const Vec3 dw = spin_change(n, J);
-    energy_loss = 0.25 * (norm2(dv) - norm2(dv + 2.0 * J)) +
-                  0.5 * kMomentOfInertia * (norm2(w_[i]) + norm2(w_[j]) - norm2(w_[i] + dw) - norm2(w_[j] + dw));
-    hot_[i].v += J;
-    hot_[j].v -= J;
-    w_[i] += dw;
-    w_[j] += dw;
+    energy_loss = collide_pair(n, e, dv, hot_[i].v, w_[i], hot_[j].v, w_[j], J);
     after_collision(i);
     after_collision(j);
   }
   ++collisions_;
-  if (!observers_.empty()) {
-    const CollisionRecord rec{now_, i, j, dr, n, J, energy_loss, tc};
-    for (auto* o : observers_) o->on_collision(rec);
-  }
+  if (observed()) notify({now_, i, j, dr, n, J, energy_loss, tc});
   predict(i);
   if (!base) predict(j);
 }
@@ -330,50 +281,19 @@ void ChuteEngine::process_crossing(std::size_t i) {
 
 void ChuteEngine::process_floor(std::size_t i) {
   advance(i);
-  bool tc = false;
-  const Restitution e = restitution_for(i, size(), tc);
-  // The floor reflects the centre (wall/reflect): smooth, normal restitution only.
-  if (hot_[i].v.y < 0.0) hot_[i].v.y = -e.en * hot_[i].v.y;
+  const TcModel tc_model{config_.tc};
+  const Restitution e = tc_model.restitution(config_.restitution, tc_model.elastic(now_, last_[i], -kNever));
+  ChuteWalls::reflect(hot_[i].v, e.en);
   last_[i] = now_;
   ++hot_[i].count;  // its partners' predictions are stale
   ++floor_events_;
   predict(i);
 }
 
-bool ChuteEngine::run(std::uint64_t max_collisions, double t_stop) {
-  while (!collapsed_ && collisions_ < max_collisions) {
-    const std::size_t slot = queue_.top_inline();
-    const double t = queue_.time_inline(slot);
-    if (t > t_stop) {
-      if (std::isfinite(t_stop)) now_ = t_stop;
-      break;
-    }
-    if (!std::isfinite(t)) {
-      collapsed_ = true;
-      collapse_reason_ = "no further event at t = " + format_number(now_);
-      break;
-    }
-    now_ = t;
-    ++events_;
-    switch (ev_[slot].kind) {
-      case ChuteEventKind::collision: process_collision(slot); break;
-      case ChuteEventKind::cell_crossing: process_crossing(slot); break;
-      case ChuteEventKind::floor: process_floor(slot); break;
-      case ChuteEventKind::none:
-        advance(slot);
-        predict(slot);
-        break;
-    }
-  }
-  return !collapsed_;
-}
-
 ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_predictions) const {
   ValidationReport rep;
   const std::size_t n = size();
-  auto problem = [&](const std::string& s) {
-    if (rep.problems.size() < 20) rep.problems.push_back(s);
-  };
+  auto problem = [&](const std::string& s) { rep.problem(s); };
   std::vector<int> seen(n, 0);
   for (std::size_t c = 0; c < cells_.size(); ++c)
     for (std::size_t k = 0; k < cells_[c].size(); ++k) {
@@ -413,12 +333,8 @@ ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_pred
       state_at(i, now_, ri, vi);
       state_at(j, now_, rj, vj);
       Vec3 dr = ri - rj;
-      minimum_image(dr);
-      const double r = norm(dr);
-      if (r < 1.0 - overlap_tol) {
-        ++rep.overlaps;
-        rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
-      }
+      walls_.minimum_image(dr);
+      rep.pair_distance(norm(dr), overlap_tol);
       if (!check_predictions) continue;
       double t;
       if (hot_[i].frozen || hot_[j].frozen) {
@@ -431,139 +347,10 @@ ValidationReport ChuteEngine::validate_state(double overlap_tol, bool check_pred
                   " before the flowing one's pending event (" + format_number(queue_.time(f)) + ")");
         continue;
       }
-      const Vec3 dv = vi - vj;
-      const double b = dot(dr, dv);
-      if (b >= 0.0) continue;
-      const double c = norm2(dr) - 1.0, disc = b * b - norm2(dv) * c;
-      if (disc <= 0.0) continue;
-      t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
-      const double earliest = std::min(queue_.time(i), queue_.time(j));
-      if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
-        problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + format_number(t) +
-                " before either pending event (" + format_number(earliest) + ")");
+      rep.pair_meets_no_earlier(i, j, dr, vi - vj, now_, std::min(queue_.time(i), queue_.time(j)));
     }
-  if (rep.overlaps)
-    problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + format_number(rep.max_overlap));
+  rep.close_overlaps();
   return rep;
-}
-
-// Checkpoint payload (the file's header and checksum are the caller's):
-// everything the event sequence depends on, so that a resumed run is
-// bitwise the uninterrupted one.
-void ChuteEngine::save(BinaryWriter& w) const {
-  w.put(config_);
-  w.put<std::uint64_t>(size());
-  for (std::size_t i = 0; i < size(); ++i) {
-    w.put(hot_[i].r);
-    w.put(hot_[i].v);
-    w.put(w_[i]);
-    w.put(hot_[i].t);
-    w.put(last_[i]);
-    w.put(hot_[i].count);
-    w.put(rapid_[i]);
-    w.put(hot_[i].frozen);
-    w.put(cc_[i]);
-    w.put(ev_[i]);
-    w.put(image_[i]);
-    w.put(queue_.time(i));
-  }
-  for (const auto& members : cells_) w.put_vector(members);
-  w.put(now_);
-  for (auto c : {collisions_, base_collisions_, floor_events_, events_, stale_, crossings_, tc_collisions_, overlaps_})
-    w.put(c);
-  w.put(max_overlap_);
-  w.put<std::uint8_t>(collapsed_ ? 1 : 0);
-  w.put_string(collapse_reason_);
-}
-
-std::unique_ptr<ChuteEngine> ChuteEngine::load(BinaryReader& in) {
-  std::unique_ptr<ChuteEngine> e(new ChuteEngine());
-  e->config_ = in.get<ChuteConfig>();
-  // The parameters are stored as the struct's bytes; a bool holding any byte
-  // but 0 or 1 is undefined behaviour as soon as it is read.
-  unsigned char floor_byte = 0;
-  std::memcpy(&floor_byte, reinterpret_cast<const unsigned char*>(&e->config_) + offsetof(ChuteConfig, floor), 1);
-  if (floor_byte > 1)
-    throw CheckpointError("chute parameters: the floor flag is byte " + std::to_string(floor_byte) +
-                          " (valid: 0 or 1)");
-  try {
-    check_chute_config(e->config_);
-  } catch (const InvalidInput& x) {
-    throw CheckpointError(std::string("chute parameters: ") + x.what());
-  }
-  const double th = e->config_.theta * kPi / 180.0;
-  e->gravity_.a = {e->config_.g * std::sin(th), -e->config_.g * std::cos(th), 0.0};
-  const auto n = in.get<std::uint64_t>();
-  if (n == 0 || n > (std::uint64_t(1) << 31)) throw CheckpointError("implausible sphere count " + std::to_string(n));
-  // Checked against the bytes there before anything is allocated: a corrupt
-  // count must be refused, not turned into gigabytes of spheres.
-  constexpr std::size_t kSphereBytes = 3 * sizeof(Vec3) + 3 * sizeof(double) + 2 * sizeof(std::uint32_t) +
-                                       sizeof(std::uint8_t) + sizeof(std::array<std::int32_t, 3>) + sizeof(Pending) +
-                                       sizeof(std::array<std::int64_t, 2>);
-  if (n > in.remaining() / kSphereBytes)
-    throw CheckpointError("sphere count " + std::to_string(n) + " needs more than the " +
-                          std::to_string(in.remaining()) + " bytes left: checkpoint payload is truncated");
-  e->hot_.resize(n);
-  e->w_.resize(n);
-  e->last_.resize(n);
-  e->rapid_.resize(n);
-  e->cc_.resize(n);
-  e->ev_.resize(n);
-  e->image_.resize(n);
-  std::vector<double> times(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    e->hot_[i].r = in.get<Vec3>();
-    e->hot_[i].v = in.get<Vec3>();
-    e->w_[i] = in.get<Vec3>();
-    e->hot_[i].t = in.get<double>();
-    e->last_[i] = in.get<double>();
-    e->hot_[i].count = in.get<std::uint32_t>();
-    e->rapid_[i] = in.get<std::uint32_t>();
-    e->hot_[i].frozen = in.get<std::uint8_t>();
-    e->cc_[i] = in.get<std::array<std::int32_t, 3>>();
-    e->ev_[i] = in.get<Pending>();
-    e->image_[i] = in.get<std::array<std::int64_t, 2>>();
-    times[i] = in.get<double>();
-    if (!e->hot_[i].frozen) ++e->flowing_;
-    if (e->ev_[i].kind == ChuteEventKind::collision && e->ev_[i].partner >= n)
-      throw CheckpointError("sphere " + std::to_string(i) + " has a pending collision with no sphere");
-  }
-  for (int k = 0; k < 3; ++k) {
-    e->n_[k] = std::max(1, static_cast<int>(std::floor(e->config_.box[k])));
-    e->width_[k] = e->config_.box[k] / e->n_[k];
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k)
-      if (e->cc_[i][k] < 0 || e->cc_[i][k] >= e->n_[k])
-        throw CheckpointError("sphere " + std::to_string(i) + " has a cell outside the grid");
-  e->cells_.resize(static_cast<std::size_t>(e->n_[0]) * e->n_[1] * e->n_[2]);
-  e->place_.assign(n, 0);
-  std::vector<int> seen(n, 0);
-  for (std::size_t c = 0; c < e->cells_.size(); ++c) {
-    e->cells_[c] = in.get_vector<std::uint32_t>(n);
-    for (std::size_t k = 0; k < e->cells_[c].size(); ++k) {
-      const std::uint32_t j = e->cells_[c][k];
-      if (j >= n || seen[j]++ ||
-          static_cast<std::size_t>(e->cell_index(e->cc_[j][0], e->cc_[j][1], e->cc_[j][2])) != c)
-        throw CheckpointError("inconsistent cell lists");
-      e->place_[j] = static_cast<std::uint32_t>(k);
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    if (seen[i] != 1) throw CheckpointError("sphere " + std::to_string(i) + " is in no cell");
-  e->now_ = in.get<double>();
-  for (auto* c : {&e->collisions_, &e->base_collisions_, &e->floor_events_, &e->events_, &e->stale_, &e->crossings_,
-                  &e->tc_collisions_, &e->overlaps_})
-    *c = in.get<std::uint64_t>();
-  e->max_overlap_ = in.get<double>();
-  e->collapsed_ = in.get<std::uint8_t>() != 0;
-  e->collapse_reason_ = in.get_string();
-  if (e->flowing_ == 0) throw CheckpointError("no flowing sphere");
-  e->queue_.reset(n);
-  for (std::size_t i = 0; i < n; ++i) e->queue_.update_inline(i, times[i]);
-  const auto rep = e->validate_state(1e-6, false);
-  if (!rep.ok()) throw CheckpointError("state is inconsistent: " + rep.describe());
-  return e;
 }
 
 }  // namespace bagnold::ed

@@ -8,61 +8,11 @@
 #include <stdexcept>
 
 #include "bagnold/ed/error.hpp"
-#include "bagnold/ed/select.hpp"
+#include "bagnold/ed/interactions/tc_model.hpp"
+#include "bagnold/ed/core/select.hpp"
 #include "bagnold/schema/format.hpp"
 
 namespace bagnold::ed {
-namespace {
-
-int wrap_index(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
-
-}  // namespace
-
-void check_restitution(double en, double et) {
-  if (!(en > 0.0 && en <= 1.0))
-    throw InvalidInput("e_n = " + schema::format_number(en) + " is outside the valid range 0 < e_n <= 1");
-  if (!(et >= -1.0 && et <= 1.0))
-    throw InvalidInput("e_t = " + schema::format_number(et) + " is outside the valid range -1 <= e_t <= 1");
-}
-
-void check_config(const EngineConfig& c, std::size_t n) {
-  check_restitution(c.restitution.en, c.restitution.et);
-  if (!(c.shear >= 0.0 && std::isfinite(c.shear)))
-    throw InvalidInput("shear rate = " + schema::format_number(c.shear) + " is outside the valid range >= 0");
-  if (!(c.tc >= 0.0 && std::isfinite(c.tc)))
-    throw InvalidInput("TC duration = " + schema::format_number(c.tc) + " is outside the valid range >= 0");
-  if (n < 2) throw InvalidInput("n = " + std::to_string(n) + " particles: need at least 2");
-  if (n > (std::size_t(1) << 31)) throw InvalidInput("n = " + std::to_string(n) + " is above 2^31");
-  // Cells of side >= d; the neighbour search needs >= 4 cells per side so no
-  // pair is seen through two images, and >= 6 in x under shear (four shifted
-  // cells across the sheared boundary).
-  const char* axis[3] = {"L_x", "L_y", "L_z"};
-  for (int k = 0; k < 3; ++k) {
-    const double minimum = (k == 0 && c.shear > 0.0) ? 6.0 : 4.0;
-    if (!(c.box[k] >= minimum) || !std::isfinite(c.box[k]))
-      throw InvalidInput(std::string("box side ") + axis[k] + " = " + schema::format_number(c.box[k]) +
-                         " d is too small for the cell lists (valid: >= " + schema::format_number(minimum) +
-                         " d); use more particles");
-  }
-  // The cell grid holds two planes of 64-byte records per cell from the
-  // start: a box of more cells than this would need > 16 GiB before the
-  // first event (and its sides would not fit the grid's int counts).
-  constexpr double kMaxCells = double(std::uint64_t(1) << 27);
-  double cells = 1.0;
-  for (int k = 0; k < 3; ++k) cells *= std::floor(c.box[k]);
-  if (cells > kMaxCells)
-    throw InvalidInput("box " + schema::format_number(c.box[0]) + " x " + schema::format_number(c.box[1]) + " x " +
-                       schema::format_number(c.box[2]) + " d needs " + schema::format_number(cells) +
-                       " cells of side >= d (valid: at most 2^27 = 134217728; fewer particles or a denser packing)");
-}
-
-std::string ValidationReport::describe() const {
-  std::string s;
-  for (const auto& p : problems) s += p + "; ";
-  if (s.empty()) s = "ok";
-  return s;
-}
-
 Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& particles)
     : config_(config), le_{config.box, config.shear} {
   check_config(config_, particles.size());
@@ -93,11 +43,6 @@ Engine::Engine(const EngineConfig& config, const std::vector<ParticleState>& par
 
 double Engine::lees_edwards_offset() const { return le_.offset(now_); }
 
-Vec3 Engine::position(std::size_t i) const {
-  const Particle& q = grid_.of(i);
-  return q.r + q.v * (now_ - q.t);
-}
-
 Vec3 Engine::peculiar_velocity(std::size_t i) const {
   Vec3 c = grid_.of(i).v;
   c.x -= config_.shear * (position(i).y - 0.5 * config_.box.y);
@@ -124,12 +69,6 @@ Vec3 Engine::minimum_image(Vec3 dr, double offset) const {
   return dr;
 }
 
-Vec3 Engine::separation(std::size_t i, std::size_t j) const {
-  Vec3 dr, dv;
-  relative(i, j, now_, dr, dv);
-  return dr;
-}
-
 double Engine::pair_time(std::size_t i, std::size_t j) const {
   Vec3 dr, dv;
   relative(i, j, now_, dr, dv);
@@ -141,40 +80,6 @@ double Engine::pair_time(std::size_t i, std::size_t j) const {
   const double disc = b * b - v2 * c;
   if (disc <= 0.0) return kNever;
   return c / (-b + std::sqrt(disc));  // the stable root of v2 t^2 + 2 b t + c = 0
-}
-
-// The spheres of the 27 (30) cells around i, for validate_state's pair
-// invariant. Written apart from visit_neighbour_cells on purpose (plain
-// modulo wrapping, no tables): the check must not share a bug with the
-// neighbour search it checks.
-template <class F>
-void Engine::for_each_neighbor(std::size_t i, F&& f) const {
-  const int cx = c_[i].cc[0], cy = c_[i].cc[1], cz = c_[i].cc[2];
-  const bool sheared = config_.shear != 0.0;
-  const int phase = sheared ? static_cast<int>(phase_count_ % grid_.n(0)) : 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    int ny = cy + dy;
-    int first_x = cx - 1, nx_count = 3;
-    if (ny < 0) {
-      ny += grid_.n(1);
-      if (sheared) first_x = cx + phase - 1, nx_count = 4;  // lower image, shifted by -delta
-    } else if (ny >= grid_.n(1)) {
-      ny -= grid_.n(1);
-      if (sheared) first_x = cx - phase - 2, nx_count = 4;  // upper image, shifted by +delta
-    }
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int nz = wrap_index(cz + dz, grid_.n(2));
-      for (int a = 0; a < nx_count; ++a) {
-        int nx = (first_x + a) % grid_.n(0);
-        if (nx < 0) nx += grid_.n(0);
-        const int cell = grid_.index(nx, ny, nz);
-        for (int k = 0; k < grid_.count(cell); ++k) {
-          const std::size_t j = grid_.member(cell, k).id;
-          if (j != i) f(j);
-        }
-      }
-    }
-  }
 }
 
 double Engine::offset_for_cells() const {
@@ -608,45 +513,15 @@ void Engine::process_collision(std::size_t i) {
   relative(i, j, now_, dr, dv);
   const double r = norm(dr);
   const Vec3 n = dr * (1.0 / r);
-  if (r < 1.0 - 1e-9) {
-    ++overlaps_;
-    max_overlap_ = std::max(max_overlap_, 1.0 - r);
-  }
-  Restitution e = config_.restitution;
-  bool tc = false;
-  if (config_.tc > 0.0 &&
-      (now_ - c_[i].last < config_.tc || now_ - c_[j].last < config_.tc)) {
-    e = Restitution{1.0, -1.0};
-    tc = true;
-  }
-  Vec3& wi = c_[i].w;
-  Vec3& wj = c_[j].w;
-  const Vec3 J = collision_impulse(n, e, dv, wi, wj);
-  const Vec3 dw = spin_change(n, J);
-  const Vec3 dv_after = dv + 2.0 * J;
-  const double energy_loss =
-      0.25 * (norm2(dv) - norm2(dv_after)) +
-      0.5 * kMomentOfInertia * (norm2(wi) + norm2(wj) - norm2(wi + dw) - norm2(wj + dw));
-  grid_.of(i).v += J;
-  grid_.of(j).v -= J;
-  wi += dw;
-  wj += dw;
-  for (std::size_t k : {i, j}) {
-    c_[k].rapid = (now_ - c_[k].last < config_.collapse_interval) ? c_[k].rapid + 1 : 0;
-    c_[k].last = now_;
-    ++grid_.of(k).count;
-    if (c_[k].rapid >= config_.collapse_count && !collapsed_) {
-      collapsed_ = true;
-      collapse_reason_ = "inelastic collapse: particle " + std::to_string(k) + " had " +
-                         std::to_string(c_[k].rapid) + " consecutive collisions less than " +
-                         schema::format_number(config_.collapse_interval) + " apart at t = " + schema::format_number(now_);
-    }
-  }
+  note_contact(r);
+  const TcModel tc_model{config_.tc};
+  const bool tc = tc_model.elastic(now_, c_[i].last, c_[j].last);
+  Vec3 J;
+  const double energy_loss = collide_pair(n, tc_model.restitution(config_.restitution, tc), dv, grid_.of(i).v,
+                                          c_[i].w, grid_.of(j).v, c_[j].w, J);
+  for (std::size_t k : {i, j}) count_collision(k, c_[k].last, c_[k].rapid, grid_.of(k).count);
   ++collisions_;
-  if (!observers_.empty()) {
-    const CollisionRecord rec{now_, i, j, dr, n, J, energy_loss, tc};
-    for (auto* o : observers_) o->on_collision(rec);
-  }
+  if (observed()) notify({now_, i, j, dr, n, J, energy_loss, tc});
   // Both spheres' cells requested before the first is screened (neither
   // prediction reads what the other writes).
   Prediction pi, pj;
@@ -654,125 +529,6 @@ void Engine::process_collision(std::size_t i) {
   start_prediction(j, pj);
   finish_prediction(i, pi);
   finish_prediction(j, pj);
-}
-
-bool Engine::run(std::uint64_t max_collisions, double t_stop) {
-  const std::size_t phase_slot = size();
-  while (!collapsed_ && collisions_ < max_collisions) {
-    const std::size_t slot = tree_ ? tree_->top_inline() : queue_->top();
-    const double t = tree_ ? tree_->time_inline(slot) : queue_->time(slot);
-    if (t > t_stop) {
-      if (std::isfinite(t_stop)) now_ = t_stop;
-      break;
-    }
-    if (!std::isfinite(t)) {
-      collapsed_ = true;
-      collapse_reason_ = "no further event (all particles at rest?) at t = " + schema::format_number(now_);
-      break;
-    }
-    now_ = t;
-    ++events_;
-    if (slot == phase_slot) {
-      process_phase_change();
-      continue;
-    }
-    switch (c_[slot].ev.kind) {
-      case EventKind::collision: process_collision(slot); break;
-      case EventKind::cell_crossing: process_crossing(slot); break;
-      case EventKind::none:
-        advance(slot);
-        predict(slot);
-        break;
-    }
-  }
-  return !collapsed_;
-}
-
-ValidationReport Engine::validate_state(double overlap_tol, bool check_predictions) const {
-  ValidationReport rep;
-  const std::size_t n = size();
-  auto problem = [&](const std::string& s) {
-    if (rep.problems.size() < 20) rep.problems.push_back(s);
-  };
-  // Cells: every sphere's record exactly once, in its own slot.
-  std::vector<int> seen(n, 0);
-  for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    const int cell = static_cast<int>(c);
-    if (static_cast<std::size_t>(grid_.count(cell)) > grid_.capacity()) {
-      problem("cell " + std::to_string(c) + " has an invalid count");
-      continue;
-    }
-    for (int k = 0; k < grid_.count(cell); ++k) {
-      const std::size_t j = grid_.member(cell, k).id;
-      if (j >= n) {
-        problem("cell " + std::to_string(c) + " holds an invalid particle");
-        continue;
-      }
-      if (seen[j]++) problem("particle " + std::to_string(j) + " held twice");
-      if (grid_.slot(j) != static_cast<std::size_t>(k) * grid_.cells() + c || grid_.cell_of(j) != cell)
-        problem("particle " + std::to_string(j) + " is not where the grid says it is");
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (seen[i] != 1 || grid_.slot(i) == CellGrid::kNone) {  // no record to check
-      problem("particle " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " cells");
-      continue;
-    }
-    const Vec3 r = position(i);
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(r[k]) || !std::isfinite(velocity(i)[k]) || !std::isfinite(c_[i].w[k]))
-        problem("particle " + std::to_string(i) + " has a non-finite state");
-      const double lo = c_[i].cc[k] * grid_.width(k), hi = lo + grid_.width(k), slack = 1e-9 * config_.box[k];
-      if (r[k] < lo - slack || r[k] > hi + slack)
-        problem("particle " + std::to_string(i) + " is outside its cell along axis " + std::to_string(k) +
-                " (" + schema::format_number(r[k]) + " not in [" + schema::format_number(lo) + ", " + schema::format_number(hi) + "])");
-    }
-    if (grid_.index(c_[i].cc[0], c_[i].cc[1], c_[i].cc[2]) != grid_.cell_of(i))
-      problem("particle " + std::to_string(i) + " cell index inconsistent");
-    if (!(queue_->time(i) >= now_))  // NaN included (a checkpoint's times are the queue's)
-      problem("particle " + std::to_string(i) + " has an event in the past or at no time (t = " +
-              schema::format_number(queue_->time(i)) + ")");
-    if (grid_.of(i).t > now_) problem("particle " + std::to_string(i) + " lives in the future");
-  }
-  if (!check_predictions) {  // overlaps only, through the cell lists: O(N)
-    for (std::size_t i = 0; i < n; ++i)
-      for_each_neighbor(i, [&](std::size_t j) {
-        if (j < i) return;
-        const double r = norm(separation(i, j));
-        if (r < 1.0 - overlap_tol) {
-          ++rep.overlaps;
-          rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
-        }
-      });
-    if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + schema::format_number(rep.max_overlap));
-    return rep;
-  }
-  // Overlaps and the prediction invariant over all pairs, independent of the
-  // cell lists (O(N^2): for tests).
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      Vec3 dr, dv;
-      relative(i, j, now_, dr, dv);
-      const double r2 = norm2(dr);
-      const double r = std::sqrt(r2);
-      if (r < 1.0 - overlap_tol) {
-        ++rep.overlaps;
-        rep.max_overlap = std::max(rep.max_overlap, 1.0 - r);
-      }
-      {
-        const double b = dot(dr, dv);
-        if (b >= 0.0) continue;
-        const double c = r2 - 1.0, v2 = norm2(dv), disc = b * b - v2 * c;
-        if (disc <= 0.0) continue;
-        const double t = now_ + std::max(0.0, c / (-b + std::sqrt(disc)));
-        const double earliest = std::min(queue_->time(i), queue_->time(j));
-        if (t < earliest - 1e-9 * (1.0 + std::abs(t)))
-          problem("pair " + std::to_string(i) + "," + std::to_string(j) + " collides at t = " + schema::format_number(t) +
-                  " before either pending event (" + schema::format_number(earliest) + ")");
-      }
-    }
-  if (rep.overlaps) problem(std::to_string(rep.overlaps) + " overlapping pairs, max overlap " + schema::format_number(rep.max_overlap));
-  return rep;
 }
 
 }  // namespace bagnold::ed

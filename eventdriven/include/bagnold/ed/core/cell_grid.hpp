@@ -8,7 +8,7 @@
 // have, which fixes the order in which a prediction meets them, and so the
 // event sequence, exact ties included). z is the fastest cell index.
 //
-// Why the records live in their cells (docs/performance.md, sixth round): a
+// Why the records live in their cells (docs/performance.md): a
 // prediction reads the records of the ~28 spheres in the 27 cells around
 // it. Stored by cell, their addresses follow from the cell indices alone,
 // so all of them can be requested at once; stored by sphere, the grid would
@@ -27,8 +27,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bagnold/ed/huge_pages.hpp"
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/core/huge_pages.hpp"
+#include "bagnold/ed/core/vec3.hpp"
 
 namespace bagnold::ed {
 

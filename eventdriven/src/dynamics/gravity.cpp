@@ -1,4 +1,4 @@
-#include "bagnold/ed/gravity.hpp"
+#include "bagnold/ed/dynamics/gravity.hpp"
 
 #include <algorithm>
 #include <array>

@@ -12,8 +12,8 @@
 // says), the quartic by bracketing on intervals where it is monotonic.
 #include <cmath>
 
-#include "bagnold/ed/event_queue.hpp"
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/core/event_queue.hpp"
+#include "bagnold/ed/core/vec3.hpp"
 
 namespace bagnold::ed {
 

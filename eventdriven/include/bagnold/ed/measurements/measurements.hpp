@@ -9,7 +9,7 @@
 
 #include "bagnold/ed/binary_io.hpp"
 #include "bagnold/ed/engine.hpp"
-#include "bagnold/ed/observer.hpp"
+#include "bagnold/ed/measurements/observer.hpp"
 
 namespace bagnold::ed {
 

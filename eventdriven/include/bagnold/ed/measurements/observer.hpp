@@ -3,7 +3,7 @@
 // measurement never touches the engine (shared/STYLE.md).
 #include <cstddef>
 
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/core/vec3.hpp"
 
 namespace bagnold::ed {
 

@@ -7,7 +7,7 @@
 // it) takes its shift from here.
 #include <cmath>
 
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/core/vec3.hpp"
 
 namespace bagnold::ed {
 

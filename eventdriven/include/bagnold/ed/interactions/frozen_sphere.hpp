@@ -1,17 +1,13 @@
 #pragma once
-// The frozen base of the chute: spheres of infinite mass that never move or
-// spin (as fix freeze keeps the DE deck's base), met by flowing spheres on
-// parabolas (gravity.hpp). This unit owns the collision rule against them,
-// the collision rule of collision_rule.hpp with m_j -> infinity and w_j = 0:
+// A flowing sphere meeting a frozen one (infinite mass, never moving or
+// spinning, as fix freeze keeps the DE deck's base): the collision rule of
+// collision_rule.hpp with m_j -> infinity and w_j = 0:
 //   g = v_i - (d/2) w_i x n,
 //   J = -(1 + e_n) (g.n) n - (1 + e_t) q/(1 + q) g_t,   q = 4 I/(m d^2) = 2/5,
 // so that (g.n)' = -e_n (g.n) and g_t' = -e_t g_t as in a pair collision;
 // the spin change of i is that of collision_rule.hpp (torque of J at -n/2).
-#include <cstddef>
-#include <vector>
-
-#include "bagnold/ed/collision_rule.hpp"
-#include "bagnold/ed/vec3.hpp"
+#include "bagnold/ed/core/vec3.hpp"
+#include "bagnold/ed/interactions/collision_rule.hpp"
 
 namespace bagnold::ed {
 
@@ -26,9 +22,5 @@ inline Vec3 frozen_impulse(const Vec3& n, const Restitution& e, const Vec3& v, c
   const Vec3 gt = g - gn * n;
   return (-(1.0 + e.en) * gn) * n - ((1.0 + e.et) * tangential_factor) * gt;
 }
-
-// The base as the DE deck cuts it (inputs/lammps/chute.lmp, stage A): the
-// spheres of a settled packing whose centres lie below y = cut.
-std::vector<Vec3> cut_base(const std::vector<Vec3>& settled, double cut);
 
 }  // namespace bagnold::ed

@@ -6,7 +6,7 @@
 // its own TLB entry: at N = 131072 the arrays span ~25 MB, three times what
 // the second-level TLB maps, and in a virtual machine a TLB miss walks two
 // page tables. Debian's default THP mode is "madvise", so the arrays have to
-// ask (docs/performance.md, seventh round). Small arrays (below 1 MiB) are
+// ask (docs/performance.md). Small arrays (below 1 MiB) are
 // allocated as usual: rounding them up to a huge page would waste more than
 // it saves.
 #include <cstddef>

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "bagnold/ed/error.hpp"
-#include "bagnold/ed/frozen_base.hpp"
+#include "bagnold/ed/boundary/frozen_base.hpp"
 #include "bagnold/ed/initial_state.hpp"
 #include "bagnold/schema/format.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <time.h>
 
-#include "bagnold/ed/collision_rule.hpp"
+#include "bagnold/ed/interactions/collision_rule.hpp"
 #include "bagnold/ed/error.hpp"
 #include "bagnold/schema/format.hpp"
 #include "bagnold/ed/initial_state.hpp"

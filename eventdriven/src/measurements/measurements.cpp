@@ -1,4 +1,4 @@
-#include "bagnold/ed/measurements.hpp"
+#include "bagnold/ed/measurements/measurements.hpp"
 
 #include <Eigen/Dense>
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "bagnold/ed/huge_pages.hpp"
-#include "bagnold/ed/select.hpp"
+#include "bagnold/ed/core/huge_pages.hpp"
+#include "bagnold/ed/core/select.hpp"
 
 namespace bagnold::ed {
 

@@ -1,6 +1,6 @@
-#include "bagnold/ed/event_queue.hpp"
+#include "bagnold/ed/core/event_queue.hpp"
 
-#include "bagnold/ed/cache_line.hpp"
+#include "bagnold/ed/core/cache_line.hpp"
 #include "bagnold/ed/error.hpp"
 
 namespace bagnold::ed {
