@@ -110,17 +110,22 @@ class EventEngine {
   }
   // Sphere k collided now: its collision count and time, and the collapse
   // test (collapse_count consecutive collisions closer than collapse_interval).
-  void count_collision(std::size_t k, double& last, std::uint32_t& rapid, std::uint32_t& count) {
+  [[gnu::always_inline]] void count_collision(std::size_t k, double& last, std::uint32_t& rapid,
+                                              std::uint32_t& count) {
     const auto& c = model().config();
     rapid = (now_ - last < c.collapse_interval) ? rapid + 1 : 0;
     last = now_;
     ++count;
-    if (rapid >= c.collapse_count && !collapsed_) {
-      collapsed_ = true;
-      collapse_reason_ = std::string("inelastic collapse: ") + Model::kSphere + " " + std::to_string(k) + " had " +
-                         std::to_string(rapid) + " consecutive collisions less than " +
-                         schema::format_number(c.collapse_interval) + " apart at t = " + schema::format_number(now_);
-    }
+    if (rapid >= c.collapse_count && !collapsed_) [[unlikely]]
+      collapse(k, rapid);
+  }
+  // Out of the hot path: the run ends with the reason.
+  [[gnu::cold, gnu::noinline]] void collapse(std::size_t k, std::uint32_t rapid) {
+    collapsed_ = true;
+    collapse_reason_ = std::string("inelastic collapse: ") + Model::kSphere + " " + std::to_string(k) + " had " +
+                       std::to_string(rapid) + " consecutive collisions less than " +
+                       schema::format_number(model().config().collapse_interval) +
+                       " apart at t = " + schema::format_number(now_);
   }
   bool observed() const { return !observers_.empty(); }
   void notify(const CollisionRecord& rec) const {
