@@ -8,11 +8,13 @@ ed) at the same phi, N and restitution.
 
 Each point lands as OUT/<id>.h5 with the command's JSON in OUT/logs/<id>.json;
 a point whose JSON exists is not run again (a killed study resumes at the
-point it was in). The engine and inputs are copied once into --bin (default
+point it was in). Two studies may run side by side, one core each: a point
+being run holds OUT/work/<id>.lock (flock), and the other study passes it by. The engine and inputs are copied once into --bin (default
 /work/study-bin-shear) so that rebuilding the project never changes a
 running study.
 """
 import argparse
+import fcntl
 import json
 import os
 import pathlib
@@ -77,6 +79,7 @@ def main():
     ap.add_argument("--out", default=str(HERE / "studies/shear"))
     ap.add_argument("--bin", default="/work/study-bin-shear")
     ap.add_argument("--status", action="store_true")
+    ap.add_argument("--skip", action="append", default=[], help="a point id to pass by (one a study without locks runs)")
     args = ap.parse_args()
     out = pathlib.Path(args.out)
     logs = out / "logs"
@@ -89,8 +92,18 @@ def main():
                 print(pid, d.get("status"), "B_yy", d.get("Byy"), "+-", d.get("Byy_err"), "mu", d.get("mu"))
         return
     bindir = stage_bin(pathlib.Path(args.bin))
+    (out / "work").mkdir(exist_ok=True)
     for pid, cmd in points():
+        if (logs / f"{pid}.json").exists() or pid in args.skip:
+            continue
+        lock = open(out / "work" / f"{pid}.lock", "w")
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            lock.close()
+            continue  # another study is running it
         if (logs / f"{pid}.json").exists():
+            lock.close()
             continue
         if (out / "STOP").exists():
             print("OUT/STOP found: stopping", flush=True)
@@ -104,6 +117,7 @@ def main():
         (logs / f"{pid}.log").write_text(p.stderr)
         if p.returncode != 0:
             print(f"{pid}: exit {p.returncode}: {p.stderr.strip().splitlines()[-1:]}", flush=True)
+            lock.close()
             continue
         d = json.loads(p.stdout)
         d.setdefault("wall_seconds", time.time() - t0)
@@ -112,6 +126,7 @@ def main():
         os.replace(tmp, logs / f"{pid}.json")
         print(f"{pid}: {d.get('status')} B_yy {d.get('Byy')} +- {d.get('Byy_err')} mu {d.get('mu')} "
               f"({time.time() - t0:.0f} s)", flush=True)
+        lock.close()
 
 
 if __name__ == "__main__":
