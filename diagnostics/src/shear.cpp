@@ -10,6 +10,7 @@
 
 #include "bagnold/diagnostics/contacts.hpp"
 #include "bagnold/diagnostics/style_args.hpp"
+#include "json_number.hpp"
 
 namespace bagnold::diagnostics {
 
@@ -23,12 +24,7 @@ constexpr int kB[6] = {0, 1, 2, 1, 2, 2};
 
 using Json = nlohmann::ordered_json;
 
-Json number(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return std::strtod(buf, nullptr);
-}
+Json number(double v) { return detail::json_number(v); }
 
 Json numbers(const std::vector<double>& v) {
   Json a = Json::array();

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bagnold/schema/atomic_file.hpp"
+#include "json_number.hpp"
 
 namespace bagnold::diagnostics {
 
@@ -15,15 +16,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// A number as the file carries it: 10 significant digits (so the summaries
-// `bagnold chute` builds from it are those of every earlier file), null when
-// not finite.
-Json number(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return std::strtod(buf, nullptr);
-}
+Json number(double v) { return detail::json_number(v); }
 
 Json estimate_json(const Estimate& e, std::size_t blocks) {
   return {{"mean", number(e.mean)}, {"err", number(e.error)}, {"blocks", blocks}};

@@ -18,12 +18,13 @@ import fcntl
 import json
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 import time
 
 HERE = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(HERE / "scripts/studies"))
+from study_bin import stage_bin  # noqa: E402
 
 PHI = [0.55, 0.57, 0.52, 0.56, 0.585, 0.59]
 TC_GD = [2e-3, 6.3e-4, 2e-4, 6.3e-5, 2e-5]
@@ -61,17 +62,6 @@ def points():
     for phi in PHI:
         for tc in TC_GD[FIRST_PASS:]:
             yield de_point(phi, tc)
-
-
-def stage_bin(bindir):
-    bindir.mkdir(parents=True, exist_ok=True)
-    for src in ["build/apps/bagnold", "build/plugin/lammps/bagnold-lmp"]:
-        dst = bindir / pathlib.Path(src).name
-        if not dst.exists():
-            shutil.copy2(HERE / src, dst)
-    if not (bindir / "inputs").exists():
-        shutil.copytree(HERE / "inputs", bindir / "inputs")
-    return bindir
 
 
 def main():

@@ -23,12 +23,13 @@ import json
 import math
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 import time
 
 HERE = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(HERE / "scripts/studies"))
+from study_bin import stage_bin  # noqa: E402
 
 WINDOW_TAU = 30.0      # measurement per window (10 blocks of 3 tau)
 BLOCK_TAU = 3.0        # the narrow preset's block
@@ -59,18 +60,6 @@ def steady_verdict(d):
     reason = (f"force balance {tc:.4f} +- {tce:.4f} (tolerance {fb_tol:.4f}), "
               f"u_x trend {100 * rel:+.2f} +- {100 * rel_err:.2f} % over {t:.0f} tau")
     return fb_ok and tr_ok, reason
-
-
-def stage_bin(bindir):
-    bindir.mkdir(parents=True, exist_ok=True)
-    for src in ["build/apps/bagnold", "build/plugin/lammps/bagnold-lmp"]:
-        dst = bindir / pathlib.Path(src).name
-        if not dst.exists():
-            shutil.copy2(HERE / src, dst)
-    inputs = bindir / "inputs"
-    if not inputs.exists():
-        shutil.copytree(HERE / "inputs", inputs)
-    return bindir
 
 
 def run_window(args, bindir, chain, k):
