@@ -396,9 +396,9 @@ std::string shear_section(const Study& s) {
       << pm(c->phi_offset, 2) << " |\n";
   }
   const auto limits = shear_limits(rows);
-  o << "\nThe hard limit: each ratio fitted linearly in t_c gammadot over the points with t_c gammadot <= "
+  o << "\nThe hard limit: each ratio fitted linearly in t_c gammadot over the points whose contacts are binary and t_c gammadot <= "
     << num(kMaxFitTcGd, 2)
-    << " (weighted by their errors), and its intercept at t_c gammadot = 0; chi^2/dof of the B_yy fit; the phi "
+    << " (weighted by their errors; enduring contacts are no sum of collisions), and its intercept at t_c gammadot = 0; chi^2/dof of the B_yy fit; the phi "
        "offset the B_yy intercept equals.\n\n"
        "| phi | points | B_yy | B_xy | mu | T | chi^2/dof | d ln B_yy / d phi (ED) | phi offset |\n"
        "|---|---|---|---|---|---|---|---|---|\n";

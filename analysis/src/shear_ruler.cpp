@@ -134,7 +134,8 @@ std::vector<ShearLimit> shear_limits(const std::vector<ShearComparison>& rows) {
     l.phi = phi;
     auto pts = [&](Estimate ShearComparison::*m) {
       std::vector<std::pair<double, Estimate>> p;
-      for (const auto* r : list) p.push_back({r->de->tc_gd, r->*m});
+      for (const auto* r : list)
+        if (r->de->binary) p.push_back({r->de->tc_gd, r->*m});
       return fit_to_hard_limit(p);
     };
     l.byy = pts(&ShearComparison::byy);
@@ -152,7 +153,7 @@ Claim claim_shear_limit(const Study& s) {
   Claim c{"soft spheres approach hard spheres as k_n -> infinity: homogeneous shear at equal phi, the k_n -> inf "
           "intercepts of DE/ED of B_yy and mu are 1 within their errors",
           Verdict::not_measured,
-          "needs DE shear runs (bagnold shear --engine lammps) at >= 3 stiffnesses with t_c gammadot <= 1e-3 beside "
+          "needs DE shear runs (bagnold shear --engine lammps) at >= 3 stiffnesses with binary contacts and t_c gammadot <= 1e-3 beside "
           "an ED run at the same phi"};
   const auto limits = shear_limits(shear_comparisons(s));
   int fits = 0;

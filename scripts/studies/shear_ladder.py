@@ -29,8 +29,8 @@ from study_bin import stage_bin  # noqa: E402
 PHI = [0.55, 0.57, 0.52, 0.56, 0.585, 0.59]
 TC_GD = [2e-3, 6.3e-4, 2e-4, 6.3e-5, 2e-5]
 # The ladder runs in this order so that a study stopped early has the most phi at the stiffnesses it
-# needs: first every phi down to 6.3e-5 (the 2e8 mg/d chute's equivalent), then the time-step check,
-# then 2e-5 (3x the cost of 6.3e-5).
+# needs: the first four phi down to 6.3e-5 (the 2e8 mg/d chute's equivalent), the time-step check, the
+# two densest phi, then 2e-5 (3x the cost of 6.3e-5).
 FIRST_PASS = 4
 STRAIN = 40
 N = 500
@@ -49,16 +49,19 @@ def de_point(phi, tc):
 
 
 def points():
-    for phi in PHI:
-        yield (f"ed_phi{phi:.3f}", ["shear", "--engine", "ed", "--phi", f"{phi:g}", "--n", str(N),
-                                    "--average", str(ED_AVERAGE)]
-               + (["--tc", f"{ED_TC[phi]:g}"] if phi in ED_TC else []))
-        for tc in TC_GD[:FIRST_PASS]:
-            yield de_point(phi, tc)
+    def first_pass(phis):
+        for phi in phis:
+            yield (f"ed_phi{phi:.3f}", ["shear", "--engine", "ed", "--phi", f"{phi:g}", "--n", str(N),
+                                        "--average", str(ED_AVERAGE)]
+                   + (["--tc", f"{ED_TC[phi]:g}"] if phi in ED_TC else []))
+            for tc in TC_GD[:FIRST_PASS]:
+                yield de_point(phi, tc)
+    yield from first_pass(PHI[:4])
     for phi, tc, frac in DT_CHECK:
         yield (f"de_phi{phi:.3f}_tcgd{tc:.2g}_dt{frac}", ["shear", "--engine", "lammps", "--phi", f"{phi:g}", "--n",
                                                        str(N), "--tc-gd", f"{tc:g}", "--strain", str(STRAIN),
                                                        "--dt-fraction", str(frac)])
+    yield from first_pass(PHI[4:])
     for phi in PHI:
         for tc in TC_GD[FIRST_PASS:]:
             yield de_point(phi, tc)

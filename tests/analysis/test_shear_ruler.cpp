@@ -38,7 +38,7 @@ void write_ed(const fs::path& dir, double phi, double byy) {
   w.commit();
 }
 
-void write_de(const fs::path& dir, double phi, double tc_gd, double byy, double mu) {
+void write_de(const fs::path& dir, double phi, double tc_gd, double byy, double mu, bool binary = true) {
   bagnold::schema::ShearSummary s;
   s.status = bagnold::schema::Status::complete;
   s.engine = "lammps";
@@ -52,6 +52,7 @@ void write_de(const fs::path& dir, double phi, double tc_gd, double byy, double 
   s.Bxy = {mu * byy, 0.01 * mu * byy};
   s.mu = {mu, 0.005 * mu};
   s.T = {0.6, 0.006};
+  s.binary = binary;
   a::ResultWriter w((dir / ("de_" + std::to_string(tc_gd) + ".h5")).string(), "shear");
   w.parameter("phi", phi);
   w.parameter("tc_gd", tc_gd);
@@ -102,6 +103,20 @@ TEST_F(ShearRuler, FitReturnsTheHardLimitAndItsPhiOffset) {
   const auto claim = a::claim_shear_limit(s);
   EXPECT_EQ(claim.verdict, a::Verdict::held) << claim.evidence;
   EXPECT_NE(claim.evidence.find("phi=0.55: B_yy 1"), std::string::npos) << claim.evidence;
+}
+
+// An enduring point (contacts longer than binary) inside the fit's t_c
+// gammadot range is left out: on the line through the binary points the
+// intercept is 1; with the enduring point 30 % high it would be ~1.1.
+TEST_F(ShearRuler, EnduringPointsStayOutOfTheFit) {
+  for (double tc : {3e-4, 1e-4, 3e-5}) write_de(dir, 0.55, tc, 50.0 * (1 + 80 * tc), 0.45);
+  write_de(dir, 0.55, 1e-3, 50.0 * 1.3, 0.45, false);
+  const auto s = a::load_study(dir.string());
+  const auto limits = a::shear_limits(a::shear_comparisons(s));
+  ASSERT_EQ(limits.size(), 1u);
+  ASSERT_TRUE(limits.front().byy.ok);
+  EXPECT_EQ(limits.front().byy.points, 3);
+  EXPECT_NEAR(limits.front().byy.intercept.mean, 1.0, 1e-9);
 }
 
 TEST_F(ShearRuler, ALimitTenPercentOffIsNotHeld) {

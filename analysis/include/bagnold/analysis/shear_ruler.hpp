@@ -37,7 +37,7 @@ std::vector<ShearComparison> shear_comparisons(const Study& s);
 
 // The hard limit of one phi: each DE/ED ratio fitted linearly in t_c gammadot
 // (the leading soft-sphere correction is of order nu t_c), weighted by the
-// ratios' errors, over the binary-contact points (t_c gammadot <= kMaxFitTcGd);
+// ratios' errors, over the points with t_c gammadot <= kMaxFitTcGd;
 // the intercept at t_c gammadot = 0 with its error and the fit's chi^2 per
 // degree of freedom. ok = at least 3 points.
 constexpr double kMaxFitTcGd = 1e-3;
@@ -49,6 +49,10 @@ struct LinearFit {
 };
 LinearFit fit_to_hard_limit(const std::vector<std::pair<double, Estimate>>& points);
 
+// Each phi's fit takes only the points whose contacts are binary (the run's
+// lifetimes: mean <= 1.2 t_c): where contacts endure, the stress is no longer
+// a sum of collisions and the linear correction in t_c gammadot does not hold
+// (dense phi stay enduring down to 6.3e-5).
 struct ShearLimit {
   double phi = 0;
   LinearFit byy, bxy, mu, T;
