@@ -41,6 +41,8 @@ ED_TC = {0.585: 1e-5, 0.59: 1e-5}
 # The time-step check: dt = t_c/50 against the route's t_c/20. The integration error depends on dt/t_c,
 # not on t_c gammadot, so it is measured where a run costs 30 min rather than 90.
 DT_CHECK = [(0.55, 6.3e-5, 50)]
+# More seeds where the ruler wants B_yy to +-1.5 %: phi 0.55 at the 2e8 mg/d equivalent (one run gives +-2 %).
+SEEDS = [(0.55, 6.3e-5, 2), (0.55, 6.3e-5, 3)]
 
 
 def de_point(phi, tc):
@@ -61,6 +63,9 @@ def points():
         yield (f"de_phi{phi:.3f}_tcgd{tc:.2g}_dt{frac}", ["shear", "--engine", "lammps", "--phi", f"{phi:g}", "--n",
                                                        str(N), "--tc-gd", f"{tc:g}", "--strain", str(STRAIN),
                                                        "--dt-fraction", str(frac)])
+    for phi, tc, seed in SEEDS:
+        pid, cmd = de_point(phi, tc)
+        yield (f"{pid}_seed{seed}", cmd + ["--seed", str(seed)])
     yield from first_pass(PHI[4:])
     for phi in PHI:
         for tc in TC_GD[FIRST_PASS:]:
