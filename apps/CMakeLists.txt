@@ -10,6 +10,7 @@ add_library(bagnold_apps STATIC
   src/chute_state.cpp
   src/chute_dump.cpp
   src/chute_ed_run.cpp
+  src/chute_until_steady.cpp
   src/chute_liggghts.cpp
   src/chute_ed.cpp
   src/chute_ed_measure.cpp

@@ -87,6 +87,15 @@ DeckVars deck_variables(const ChuteOptions& o, const ChutePlan& plan, const std:
 
 // Runs the engine in dir with a progress line on a terminal; a stop by a
 // signal is passed on as Interrupted (no result: a re-run redoes it).
+double planned_flow_tau(const ChuteOptions& o, const ChutePlan& plan) {
+  if (plan.engine.name == "ed") return plan.t_equil + plan.t_sample;
+  // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10, a stage its
+  // ramp_tau 2 (deck defaults).
+  return plan.from_state ? plan.t_equil + plan.t_sample
+         : plan.stage    ? 2.0 + plan.t_equil + plan.t_sample
+                         : 5.2 + plan.t_equil + plan.t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
+}
+
 Exit run_engine(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir) {
   Launch launch;
   launch.cwd = dir.path();
@@ -98,11 +107,7 @@ Exit run_engine(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir)
   launch.die_with_parent = true;  // in bagnold's process group: a signal to the group reaches both
   Exit ended;
   {
-    // Set-up ~5 tau (inputs/README.md); continuation adds ramp_tau 4 + t_after_ramp 10 (deck defaults).
-    const double planned = plan.from_state ? plan.t_equil + plan.t_sample
-                           : plan.stage    ? 2.0 + plan.t_equil + plan.t_sample
-                                      : 5.2 + plan.t_equil + plan.t_sample + (o.kn_start > 0 ? 14.0 : 0.0);
-    EngineProgress progress(dir.path() + "/" + plan.engine.log_file, planned,
+    EngineProgress progress(dir.path() + "/" + plan.engine.log_file, planned_flow_tau(o, plan),
                             fmt::format("chute {} theta={:g} kn={:g}", plan.engine.name, o.theta, o.kn), "tau");
     ended = run(launch);
   }
@@ -145,6 +150,12 @@ void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, co
   }
   w.parameter("seed", static_cast<std::int64_t>(o.seed));
   w.parameter("engine", plan.engine.name);
+  if (o.window.index >= 0) {
+    // A window of --until-steady: which one, and the flow (tau) before it within the budget.
+    w.parameter("until_steady_tau", o.window.budget);
+    w.parameter("window", static_cast<std::int64_t>(o.window.index));
+    w.parameter("flow_before_tau", o.window.flow_before);
+  }
 }
 
 void write_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan) {

@@ -212,6 +212,40 @@ void EdChute::save_checkpoint(const std::string& path) const {
 
 const ed::CheckpointKind& EdChute::checkpoint_kind() { return kChuteCheckpoint; }
 
+std::unique_ptr<EdChute> EdChute::continue_from(const std::string& path, const EdChuteConfig& next) {
+  check_ed_chute(next);
+  std::uint32_t version = 0;
+  const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);
+  ed::BinaryReader r(payload);
+  std::unique_ptr<EdChute> run(new EdChute());
+  try {
+    EdChuteConfig saved = get_config(r);
+    saved.t_equil = next.t_equil;
+    saved.t_sample = next.t_sample;
+    ed::BinaryWriter a, b;
+    put_config(a, saved);
+    put_config(b, next);
+    if (a.bytes() != b.bytes())
+      throw ed::CheckpointError("it holds a chute of other parameters (theta, e_n, e_t, t_c, geometry or seed)");
+    r.get<double>();         // the saved run's flow start
+    r.get<std::uint8_t>();   // and its stage
+    r.get<double>();         // rate window start
+    r.get<std::uint64_t>();  // rate window collisions
+    run->start_collisions_ = r.get<std::uint64_t>();
+    run->engine_ = ed::ChuteEngine::load(r);
+    // The saved measurement is read past, not kept: this run measures afresh
+    // (its slabs and blocks are next's, checked equal above).
+    run->config_ = next;
+    ChuteMeasurement(run->measure_config(), *run->engine_).load(r);
+    if (!r.at_end()) throw ed::CheckpointError("trailing data");
+  } catch (const ed::CheckpointError& e) {
+    throw ed::CheckpointError("checkpoint '" + path + "': " + e.what());
+  }
+  run->t0_ = run->engine_->time();
+  run->attach();
+  return run;
+}
+
 std::unique_ptr<EdChute> EdChute::resume(const std::string& path, const EdChuteConfig& expected) {
   std::uint32_t version = 0;
   const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);

@@ -57,6 +57,11 @@ class EdChute {
   EdChute(const EdChuteConfig& c, const std::vector<ed::ChuteSphere>& spheres);
   // Throws ed::CheckpointError naming the file.
   static std::unique_ptr<EdChute> resume(const std::string& path, const EdChuteConfig& expected);
+  // A new run from the spheres of a checkpoint (a window of --until-steady):
+  // the engine as it was saved, the measurement started afresh after
+  // next.t_equil. The checkpoint must hold this chute: every parameter of
+  // next but its lengths. Throws ed::CheckpointError naming the file.
+  static std::unique_ptr<EdChute> continue_from(const std::string& path, const EdChuteConfig& next);
   // The file format of save_checkpoint, for tools that build checkpoint files (tests/fuzz).
   static const ed::CheckpointKind& checkpoint_kind();
   void save_checkpoint(const std::string& path) const;

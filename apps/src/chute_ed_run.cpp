@@ -112,12 +112,14 @@ void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const
   write_dump_parameters(w, o);
 }
 
-void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
+schema::ChuteSummary run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
   const EdChuteConfig config = ed_chute_config(o, plan);
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<EdChute> chute;
   try {
-    if (!o.resume.empty()) {
+    if (!o.window.ed_continue.empty()) {
+      chute = EdChute::continue_from(o.window.ed_continue, config);
+    } else if (!o.resume.empty()) {
       chute = EdChute::resume(o.resume, config);
     } else if (plan.stage) {
       ed::OverlapRemoval removed;
@@ -153,6 +155,9 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
     }
   }
   dump.finish(*chute);
+  // A window's state for the next one, kept before its result lands (a landed window has its state).
+  if (!o.window.ed_final_checkpoint.empty() && chute->failure() == schema::Status::running)
+    chute->save_checkpoint(o.window.ed_final_checkpoint);
   const ed::ChuteEngine& engine = chute->engine();
   const std::string text = chute->json();
   schema::ChuteSummary summary;
@@ -191,9 +196,9 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
     w.commit();
     summary.out = o.out;
   }
-  if (plan.format == OutputFormat::json) {
+  if (!o.window.quiet && plan.format == OutputFormat::json) {
     fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
-  } else {
+  } else if (!o.window.quiet) {
     print_chute(summary, o);
     fmt::print("ed               {} collisions ({} with the base, {} elastic by TC), {} events, t_c = {:g} tau, "
                "max overlap {:.3g}\n",
@@ -202,6 +207,7 @@ void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan) {
   }
   if (chute->failure() != schema::Status::running)
     throw std::runtime_error(fmt::format("ED chute {}: {}", schema::to_string(summary.status), summary.reason));
+  return summary;
 }
 
 }  // namespace bagnold::apps::chute

@@ -84,6 +84,18 @@ struct ChuteOptions {
   bool dump_given = false;
   long seed = 52391;
   bool keep = false;
+  // --until-steady: the flow-time budget (tau) within which the run is
+  // extended window by window until SPEC's steady test holds; 0: one run.
+  double until_steady = 0;
+  // Set by the --until-steady loop for the run of one window (never by the
+  // command line): which window it is, the flow before it, where an ED
+  // window continues from and keeps its final state, and no printing.
+  struct Window {
+    int index = -1;  // < 0: not a window
+    double budget = 0, flow_before = 0;
+    std::string ed_continue, ed_final_checkpoint;
+    bool quiet = false;
+  } window;
 };
 
 struct Preset {
@@ -217,7 +229,23 @@ ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan);
 
 void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const ChutePlan& plan);
 
-void run_ed_chute(const ChuteOptions& o, const ChutePlan& plan);
+// Runs, writes --out and prints (unless a quiet window); returns the summary.
+// A failed run throws after its result file is written.
+schema::ChuteSummary run_ed_chute(const ChuteOptions& o, const ChutePlan& plan);
+
+// ---- --until-steady (chute_until_steady.cpp) ----
+// The options --until-steady allows, checked with the rest before anything runs.
+void check_until_steady(const ChuteOptions& o, const ChutePlan& plan);
+
+// The run extended window by window (each the preset's or --t-sample's
+// measurement, continued from the last one's state) until SPEC's steady
+// test holds or the next window would pass the budget. Every window lands
+// in <out>.windows/ (w<k>.h5 and its state); a re-run skips landed windows.
+// --out is the deciding window's result file, with the window it is.
+void run_until_steady(const ChuteOptions& o, const ChutePlan& plan);
+
+// The flow time (tau) one run of this plan covers: set-up or ramp, equilibration, measurement.
+double planned_flow_tau(const ChuteOptions& o, const ChutePlan& plan);
 
 // ---- the command (cmd_chute.cpp) ----
 // Every number of the command line against its range, before anything runs
@@ -234,6 +262,10 @@ ChutePlan plan_chute(const ChuteOptions& o);
 
 void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o);
 
-void run_chute(const ChuteOptions& o);
+// One run as planned (or, with --until-steady, the windows); returns the summary it printed.
+schema::ChuteSummary run_chute(const ChuteOptions& o);
+
+// One run of a checked plan: --out written, printed unless a quiet window.
+schema::ChuteSummary run_chute_once(const ChuteOptions& o, const ChutePlan& plan);
 
 }  // namespace bagnold::apps::chute

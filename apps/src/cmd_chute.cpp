@@ -48,6 +48,8 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
   if (o.dump_given)
     check(std::isfinite(o.dump_every) && o.dump_every > 0 && o.dump_every <= 1e5,
           fmt::format("--dump {:g}: expected 0 < EVERY <= 1e5 (tau of flow between frames)", o.dump_every));
+  check(o.until_steady == 0 || (std::isfinite(o.until_steady) && o.until_steady > 0 && o.until_steady <= 1e6),
+        fmt::format("--until-steady {:g}: expected 0 (one run) or a flow-time budget 0 < tau <= 1e6", o.until_steady));
 }
 
 // The options a stiffness continuation or a ladder stage needs, checked
@@ -164,8 +166,17 @@ void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
                understated);
 }
 
-void run_chute(const ChuteOptions& o) {
+schema::ChuteSummary run_chute(const ChuteOptions& o) {
   const ChutePlan plan = plan_chute(o);
+  if (o.until_steady > 0) {
+    check_until_steady(o, plan);
+    run_until_steady(o, plan);
+    return {};
+  }
+  return run_chute_once(o, plan);
+}
+
+schema::ChuteSummary run_chute_once(const ChuteOptions& o, const ChutePlan& plan) {
   if (plan.engine.name == "ed") return run_ed_chute(o, plan);
   const RunDir dir(o.workdir, o.keep, "bagnold-chute");
   const std::string json_path = dir.path() + "/chute.json";
@@ -195,10 +206,12 @@ void run_chute(const ChuteOptions& o) {
     summary.out = o.out;
   }
   dir.remove_if_temporary();
+  if (o.window.quiet) return summary;
   if (plan.format == OutputFormat::json)
     fmt::print("{}\n", summary_json(summary, schema::chute_fields()).dump(2));
   else
     print_chute(summary, o);
+  return summary;
 }
 
 }  // namespace bagnold::apps::chute
@@ -245,6 +258,11 @@ void register_chute(CLI::App& app, bool check_only) {
                   "as <out>.dump: a frame at the start of the flow, every EVERY tau of flow, and the final state "
                   "(0 < EVERY <= 1e5 tau; LAMMPS counts it in steps of its dt; --engine lammps and ed)")
       ->each([o](const std::string&) { o->dump_given = true; });
+  cmd->add_option("--until-steady", o->until_steady,
+                  "TAU: extend the run window by window (each --t-sample long, continued from the last window's "
+                  "state) until it is steady by SPEC's test, within TAU of flow in all; the windows land in "
+                  "<out>.windows/ and a re-run resumes after the last landed one (needs --out; 0: one run)")
+      ->capture_default_str();
   cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")
       ->capture_default_str();
@@ -260,7 +278,10 @@ void register_chute(CLI::App& app, bool check_only) {
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");
   refuse_empty_values(*cmd);
   cmd->callback([o, check_only] {
-    if (!check_only) return run_chute(*o);
+    if (!check_only) {
+      run_chute(*o);
+      return;
+    }
     validate_numbers(*o, preset_named(o->preset));
   });
 }

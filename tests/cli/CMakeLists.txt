@@ -327,3 +327,24 @@ add_test(NAME cli.python_example
 set_tests_properties(cli.python_example PROPERTIES LABELS ed TIMEOUT 120)
 
 bagnold_sanitize_tests()
+# --until-steady: windows land with their state, a re-run skips them, a kill
+# between windows resumes bitwise, another run's folder is refused; with
+# bagnold-lmp also a DE chute's windows continuing its restart (~1-2 min).
+set(until_steady_lmp 0)
+set(until_steady_labels ed)
+if(TARGET bagnold-lmp)
+  set(until_steady_lmp 1)
+  set(until_steady_labels "ed;lammps")
+endif()
+add_test(NAME cli.chute_until_steady
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_until_steady_test.sh $<TARGET_FILE:bagnold> ${until_steady_lmp})
+set_tests_properties(cli.chute_until_steady PROPERTIES LABELS "${until_steady_labels}" TIMEOUT 600)
+bagnold_cli_test(chute_until_steady_needs_out 2 "--until-steady needs --out"
+                 chute --engine ed --theta 24 --preset quick --until-steady 200)
+bagnold_cli_test(chute_until_steady_range 2 "--until-steady -3: expected 0 \\(one run\\) or a flow-time budget 0 < tau <= 1e6"
+                 chute --engine ed --theta 24 --preset quick --until-steady -3)
+bagnold_cli_test(chute_until_steady_short 2 "--until-steady 50: expected a budget of at least the first window's flow, 140 tau"
+                 chute --engine ed --theta 24 --preset quick --until-steady 50 --out ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
+bagnold_cli_test(chute_until_steady_resume 2 "--until-steady keeps an ED chute's state at the end of every window"
+                 chute --engine ed --theta 24 --preset quick --until-steady 500 --out ${CMAKE_CURRENT_BINARY_DIR}/never.h5
+                 --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/never.ckpt)

@@ -1,0 +1,207 @@
+// bagnold chute --until-steady TAU: a chute run extended window by window
+// until SPEC's steady test (analysis/steady.hpp) holds. Chute flows relax
+// over hundreds of tau at H = 40 (shared/SPEC.md, "Steady chutes"), longer
+// than a planned run can guess, so the run measures, judges and continues:
+// window 0 is the run as the options plan it; window k > 0 continues window
+// k - 1's final state with no equilibration and measures the same length
+// again (DE: a stage of inputs/lammps/chute_continue.lmp at the same k_n;
+// ED: the engine's checkpoint, measured afresh). It stops at the first
+// steady window, at a window that cannot flow on (failed, no flow,
+// collapsed), or before a window that would pass the budget: then the run is
+// transient and --out says so.
+//
+// Every window lands in <out>.windows/ as w<k>.h5 beside its state (DE
+// w<k>.restart with its sidecar, ED w<k>.ckpt), the state first: a re-run
+// with the same options skips the landed windows and starts after the last
+// one, so a killed run loses at most the window it was in.
+#include "chute_run.hpp"
+
+namespace bagnold::apps::chute {
+
+namespace {
+
+fs::path windows_dir(const ChuteOptions& o) { return fs::path(o.out).replace_extension(".windows"); }
+
+fs::path window_file(const fs::path& dir, int k, const char* ext) { return dir / fmt::format("w{}{}", k, ext); }
+
+bool is_ed(const ChutePlan& plan) { return plan.engine.name == "ed"; }
+
+// What defines the flow a folder of windows holds: a re-run with other
+// values must not continue it.
+nlohmann::json run_identity(const ChuteOptions& o) {
+  return {{"engine", o.engine},     {"theta", o.theta},         {"kn", o.kn},
+          {"en", o.en},             {"et", o.et},               {"preset", o.preset},
+          {"seed", o.seed},         {"tc", o.tc},               {"dt_fraction", o.dt_fraction},
+          {"calibrated", o.calibrated}, {"u_surface", o.u_surface}, {"kn_start", o.kn_start},
+          {"restart_in", o.restart_in.empty() ? "" : fs::absolute(o.restart_in).string()},
+          {"kn_from", o.kn_from},   {"state_in", o.state_in.empty() ? "" : fs::absolute(o.state_in).string()},
+          {"t_equil", o.t_equil_given ? o.t_equil : -1.0}, {"t_sample", o.t_sample_given ? o.t_sample : -1.0},
+          {"deck", o.deck.empty() ? "" : fs::absolute(o.deck).string()}};
+}
+
+void claim_folder(const ChuteOptions& o, const fs::path& dir) {
+  const fs::path id = dir / "run.json";
+  const nlohmann::json want = run_identity(o);
+  if (fs::exists(id)) {
+    nlohmann::json have;
+    try {
+      std::ifstream in(id);
+      have = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      throw UsageError(fmt::format("--until-steady: {} is not a windows record (not JSON); remove {} to start afresh",
+                                   id.string(), dir.string()));
+    }
+    if (have != want) {
+      std::string differ;
+      for (auto it = want.begin(); it != want.end(); ++it)
+        if (!have.contains(it.key()) || have[it.key()] != it.value())
+          differ += fmt::format("{}{} {} (was {})", differ.empty() ? "" : ", ", it.key(), it.value().dump(),
+                                have.contains(it.key()) ? have[it.key()].dump() : "absent");
+      throw UsageError(fmt::format("--until-steady: {} holds the windows of another run ({}); give another --out or "
+                                   "remove the folder",
+                                   dir.string(), differ));
+    }
+    return;
+  }
+  fs::create_directories(dir);
+  analysis::write_file_atomically(id.string(), want.dump(1) + "\n");
+}
+
+// The options of window k: window 0 the run as given, later ones the
+// previous window's state continued without equilibration.
+ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const fs::path& dir, int k,
+                            double flow_before) {
+  ChuteOptions w = o;
+  w.until_steady = 0;
+  w.out = window_file(dir, k, ".h5").string();
+  w.restart_out.clear();
+  w.window.index = k;
+  w.window.budget = o.until_steady;
+  w.window.flow_before = flow_before;
+  w.window.quiet = true;
+  if (is_ed(plan)) {
+    w.window.ed_final_checkpoint = window_file(dir, k, ".ckpt").string();
+    if (k > 0) w.window.ed_continue = window_file(dir, k - 1, ".ckpt").string();
+  } else {
+    w.restart_out = window_file(dir, k, ".restart").string();
+    if (k > 0) {
+      w.restart_in = window_file(dir, k - 1, ".restart").string();
+      w.kn_from = o.kn;
+      w.kn_start = 0;
+      w.state_in.clear();
+      if (o.restart_in.empty()) w.deck.clear();  // a stage's own deck continues; a built chute's, chute_continue.lmp
+    }
+  }
+  if (k > 0) {
+    w.t_equil = 0;
+    w.t_equil_given = true;
+    w.t_sample = plan.t_sample;
+    w.t_sample_given = true;
+  }
+  return w;
+}
+
+bool landed(const ChutePlan& plan, const fs::path& dir, int k) {
+  return fs::exists(window_file(dir, k, ".h5")) &&
+         fs::exists(window_file(dir, k, is_ed(plan) ? ".ckpt" : ".restart"));
+}
+
+// A window whose flow cannot go on to a steady state.
+bool ends_the_run(schema::Status s) {
+  return s == schema::Status::steady || s == schema::Status::failed || s == schema::Status::no_flow ||
+         s == schema::Status::collapsed;
+}
+
+std::string verdict_line(const schema::ChuteSummary& s) {
+  std::string line = schema::to_string(s.status);
+  if (!s.reason.empty()) line += ": " + s.reason;
+  return line;
+}
+
+}  // namespace
+
+void check_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
+  if (o.out.empty())
+    throw UsageError("--until-steady needs --out: its windows land beside it in <out>.windows/, and a re-run resumes "
+                     "from them");
+  if (plan.liggghts)
+    throw UsageError("--until-steady: a LIGGGHTS chute cannot continue a restart here (valid engines: lammps, ed)");
+  if (o.dump_given) throw UsageError("--until-steady and --dump: a windowed run writes no dump (dump one window's "
+                                     "state with a run from its restart)");
+  if (is_ed(plan) && (!o.resume.empty() || !o.checkpoint.empty() || o.checkpoint_every != 0))
+    throw UsageError("--until-steady keeps an ED chute's state at the end of every window (<out>.windows/w<k>.ckpt): "
+                     "give no --checkpoint, --checkpoint-every or --resume");
+  if (!is_ed(plan) && !o.deck.empty() && o.restart_in.empty())
+    throw UsageError(fmt::format("--until-steady with --deck {}: the windows after the first continue its restart "
+                                 "with inputs/lammps/chute_continue.lmp, not this deck (give --deck only with "
+                                 "--restart-in, as the continue deck)",
+                                 o.deck));
+  const double first = planned_flow_tau(o, plan);
+  if (o.until_steady < first)
+    throw UsageError(fmt::format("--until-steady {:g}: expected a budget of at least the first window's flow, "
+                                 "{:g} tau (set-up, --t-equil and --t-sample)",
+                                 o.until_steady, first));
+}
+
+void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
+  const fs::path dir = windows_dir(o);
+  claim_folder(o, dir);
+  const auto start = std::chrono::steady_clock::now();
+  double flow = 0;
+  int k = 0;
+  schema::ChuteSummary s;
+  for (;; ++k) {
+    const ChuteOptions w = window_options(o, plan, dir, k, flow);
+    const ChutePlan wp = plan_chute(w);
+    const double span = planned_flow_tau(w, wp);
+    const std::string h5 = w.out;
+    if (landed(plan, dir, k)) {
+      s = analysis::read_summary(analysis::ResultFile::read(h5), schema::chute_fields());
+      fmt::print(stderr, "chute: window {} (flow {:.0f}-{:.0f} of {:g} tau) landed before: {}\n", k, flow, flow + span,
+                 o.until_steady, verdict_line(s));
+    } else {
+      fmt::print(stderr, "chute: window {} (flow {:.0f}-{:.0f} of {:g} tau) ...\n", k, flow, flow + span,
+                 o.until_steady);
+      try {
+        s = run_chute_once(w, wp);
+      } catch (const std::runtime_error&) {
+        // A failed window's result file says why; --out is that file.
+        if (fs::exists(h5)) copy_atomically(h5, o.out);
+        throw;
+      }
+      fmt::print(stderr, "chute: window {}: {}\n", k, verdict_line(s));
+    }
+    flow += span;
+    if (ends_the_run(s.status)) break;
+    const ChuteOptions next = window_options(o, plan, dir, k + 1, flow);
+    if (flow + planned_flow_tau(next, plan_chute(next)) > o.until_steady + 1e-9) break;
+  }
+  const bool steady = s.status == schema::Status::steady;
+  const std::string deciding = window_file(dir, k, ".h5").string();
+  copy_atomically(deciding, o.out);
+  if (!o.restart_out.empty() && !is_ed(plan)) {
+    copy_atomically(window_file(dir, k, ".restart").string(), o.restart_out);
+    copy_atomically(sidecar_of(window_file(dir, k, ".restart").string()), sidecar_of(o.restart_out));
+  }
+  s.out = o.out;
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string how =
+      steady ? fmt::format("steady in window {} of {}, after {:.0f} tau of flow (budget {:g})", k, k + 1, flow,
+                           o.until_steady)
+      : ends_the_run(s.status)
+          ? fmt::format("{} in window {}, after {:.0f} tau of flow", schema::to_string(s.status), k, flow)
+          : fmt::format("not steady within the budget: {} windows, {:.0f} of {:g} tau of flow; the last one {}", k + 1,
+                        flow, o.until_steady, verdict_line(s));
+  if (plan.format == OutputFormat::json) {
+    nlohmann::json doc = summary_json(s, schema::chute_fields());
+    doc["until_steady"] = {{"budget_tau", o.until_steady}, {"window", k},        {"windows", k + 1},
+                           {"flow_tau", flow},             {"steady", steady},   {"windows_dir", dir.string()},
+                           {"verdict", how}};
+    fmt::print("{}\n", doc.dump(2));
+  } else {
+    print_chute(s, o);
+    fmt::print("until-steady     {}; windows in {}\n", how, dir.string());
+  }
+}
+
+}  // namespace bagnold::apps::chute

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# bagnold chute --until-steady: the run extended window by window, each
+# window landing in <out>.windows/ with its state, and a re-run resuming.
+#   A. ED chute (quick geometry, 12 tau windows): the run stops at its first
+#      steady window or before a window that would pass the budget; --out is
+#      the deciding window's file byte for byte; every earlier window is
+#      transient (or accelerating); each window after the first continues
+#      the one before (its flow_before_tau is the sum of those before).
+#   B. The same command again runs nothing ("landed before" for each window)
+#      and prints the same summary.
+#   C. Killed while a later window runs: the windows that landed stay, the
+#      re-run starts after them, and every window's summary equals the
+#      uninterrupted run's (a window continues the state file, killed or not).
+#   D. The same --out with another angle is refused: the folder holds
+#      another run's windows.
+#   E. DE (LAMMPS, quick, 12 tau windows, 30 deg: accelerating): window 1
+#      continues window 0's restart at the same k_n (a stage of
+#      chute_continue.lmp) without equilibration, and the budget stops a third.
+set -euo pipefail
+bagnold="$1"
+lmp_available="${2:-0}"
+work="$(mktemp -d)"
+cleanup() {
+  [[ -n "${pid:-}" ]] && kill -9 "$pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+py=/usr/bin/python3
+# ED quick chute from a fast start: a few windows of 12 tau (4 blocks of 3).
+ed=(chute --engine ed --theta 24 --kn 2e10 --preset quick --u-surface 6 --t-equil 2 --t-sample 12 --format json)
+
+summary() {  # the JSON summary without its timing keys
+  "$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k,None) for k in ("wall_seconds","out","until_steady")]; print(json.dumps(d,sort_keys=True))' "$1"
+}
+window_summary() {  # a window file's /summary and status, without timing
+  "$py" - "$1" <<'EOF'
+import h5py, json, sys
+with h5py.File(sys.argv[1], "r") as f:
+    s = {k: (v.decode() if isinstance(v, bytes) else (str(v) if hasattr(v, "dtype") and v.dtype.kind in "SO" else float(v)))
+         for k, v in f["summary"].attrs.items() if k != "wall_seconds"}
+    s["status"] = f.attrs["status"].decode() if isinstance(f.attrs["status"], bytes) else str(f.attrs["status"])
+print(json.dumps(s, sort_keys=True))
+EOF
+}
+param() {  # a result file's parameter
+  "$py" -c 'import h5py,sys; v=h5py.File(sys.argv[1],"r")["parameters"].attrs[sys.argv[2]]; print(v.decode() if isinstance(v,bytes) else v)' "$1" "$2"
+}
+
+# ----- A -----
+"$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/a.json" 2>"$work/a.err"
+read -r windows last steady flow budget < <("$py" -c '
+import json,sys; u=json.load(open(sys.argv[1]))["until_steady"]
+print(u["windows"], u["window"], int(u["steady"]), u["flow_tau"], u["budget_tau"])' "$work/a.json")
+[[ $last -eq $((windows - 1)) ]] || { echo "A: the deciding window $last is not the last of $windows"; exit 1; }
+cmp "$work/a.h5" "$work/a.windows/w$last.h5" || { echo "A: --out is not the deciding window's file"; exit 1; }
+status="$("$py" -c 'import json,sys; print(json.load(open(sys.argv[1]))["status"])' "$work/a.json")"
+if [[ $steady -eq 1 ]]; then
+  [[ $status == steady ]] || { echo "A: until_steady.steady but status $status"; exit 1; }
+else
+  [[ $status != steady ]] || { echo "A: status steady but until_steady.steady false"; exit 1; }
+  # not steady: the next 12 tau window would pass the budget
+  "$py" -c 'import sys; f,b=map(float,sys.argv[1:]); sys.exit(0 if f+12>b else 1)' "$flow" "$budget" ||
+    { echo "A: stopped at $flow of $budget tau though another window fits"; exit 1; }
+fi
+sum=0
+for k in $(seq 0 $last); do
+  f="$work/a.windows/w$k.h5"
+  [[ -f "$f" && -f "$work/a.windows/w$k.ckpt" ]] || { echo "A: window $k has no file or state"; exit 1; }
+  [[ "$(param "$f" window)" == "$k" ]] || { echo "A: w$k.h5 records window $(param "$f" window)"; exit 1; }
+  before="$(param "$f" flow_before_tau)"
+  "$py" -c 'import sys; sys.exit(0 if abs(float(sys.argv[1])-float(sys.argv[2]))<1e-9 else 1)' "$before" "$sum" ||
+    { echo "A: window $k starts at $before tau, the windows before it sum to $sum"; exit 1; }
+  sum="$("$py" -c 'import sys; print(float(sys.argv[1]) + (14 if int(sys.argv[2])==0 else 12))' "$sum" "$k")"
+  if [[ $k -lt $last ]]; then
+    s="$(window_summary "$f" | "$py" -c 'import json,sys; print(json.load(sys.stdin)["status"])')"
+    [[ $s == transient || $s == accelerating || $s == no-steady-state ]] ||
+      { echo "A: window $k ($s) did not end the run but is not transient"; exit 1; }
+  fi
+done
+[[ $windows -ge 2 ]] || echo "A: note: steady in the first window; C and the continuation are tested by E only"
+grep -q "window 0 " "$work/a.err" || { echo "A: no progress line per window"; cat "$work/a.err"; exit 1; }
+
+# ----- B -----
+"$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/b.json" 2>"$work/b.err"
+[[ "$(grep -c 'landed before' "$work/b.err")" -eq $windows ]] || { echo "B: the re-run ran a window again"; cat "$work/b.err"; exit 1; }
+[[ "$(summary "$work/a.json")" == "$(summary "$work/b.json")" ]] || { echo "B: the re-run's summary differs"; exit 1; }
+
+# ----- C -----
+if [[ $windows -ge 2 ]]; then
+  "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/c.h5" >/dev/null 2>"$work/c.err" &
+  pid=$!
+  for _ in $(seq 1 1200); do [[ -f "$work/c.windows/w0.h5" ]] && break; sleep 0.1; done
+  [[ -f "$work/c.windows/w0.h5" ]] || { echo "C: window 0 never landed"; exit 1; }
+  kill -9 "$pid"; wait "$pid" 2>/dev/null || true; pid=""
+  [[ ! -f "$work/c.h5" ]] || { echo "C: a killed run left --out"; exit 1; }
+  "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/c.h5" >"$work/c.json" 2>"$work/c2.err"
+  grep -q "window 0 .*landed before" "$work/c2.err" || { echo "C: the re-run ran window 0 again"; cat "$work/c2.err"; exit 1; }
+  for k in $(seq 0 $last); do
+    [[ "$(window_summary "$work/a.windows/w$k.h5")" == "$(window_summary "$work/c.windows/w$k.h5")" ]] ||
+      { echo "C: window $k differs after the kill and resume"; exit 1; }
+  done
+fi
+
+# ----- D -----
+set +e
+msg="$("$bagnold" chute --engine ed --theta 23 --kn 2e10 --preset quick --u-surface 6 --t-equil 2 --t-sample 12 \
+        --until-steady 60 --out "$work/a.h5" 2>&1)"
+rc=$?
+set -e
+[[ $rc -eq 2 && "$msg" == *"holds the windows of another run (theta 23"* ]] ||
+  { echo "D: another run's folder not refused (exit $rc): $msg"; exit 1; }
+
+# ----- E -----
+# 30 deg accelerates (well beyond the flowing range): never steady, so the
+# budget of 33.7 tau holds window 0 (5.2 + 0.5 + 12) and window 1 (2 + 12), not a third.
+if [[ "$lmp_available" == 1 ]]; then
+  de=(chute --theta 30 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12 --dt-fraction 20 --format json)
+  "$bagnold" "${de[@]}" --until-steady 33.7 --out "$work/e.h5" >"$work/e.json" 2>"$work/e.err" ||
+    { cat "$work/e.err"; exit 1; }
+  read -r n st < <("$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["until_steady"]["windows"], d["status"])' "$work/e.json")
+  [[ $n -eq 2 && $st != steady ]] || { echo "E: a 30 deg chute gave $n windows, status $st (expected 2, not steady)"; exit 1; }
+  [[ "$(param "$work/e.windows/w1.h5" restart_in)" == "$work/e.windows/w0.restart" ]] ||
+    { echo "E: window 1 does not continue window 0's restart"; exit 1; }
+  [[ "$(param "$work/e.windows/w1.h5" kn_from)" == "200000.0" ]] || { echo "E: window 1 ramps from another k_n"; exit 1; }
+  [[ "$(param "$work/e.windows/w1.h5" t_equil)" == "0.0" ]] || { echo "E: window 1 equilibrates again"; exit 1; }
+  cmp "$work/e.h5" "$work/e.windows/w1.h5" || { echo "E: --out is not window 1's file"; exit 1; }
+fi
+echo "until-steady: ED $windows windows (steady=$steady, flow $flow of $budget tau), resumed and refused as it should"
