@@ -207,7 +207,7 @@ std::vector<Claim> verdicts(const Study& s) {
   const auto sheared = sheared_runs(s);
   return {claim_z_above_21(s),           claim_z_at_21(s),
           claim_crossover(rows),         claim_b_vs_kn(s),
-          claim_de_ed_theory(s, rows),   claim_like_for_like(s), claim_equal_i(s),
+          claim_de_ed_theory(s, rows),   claim_like_for_like(s), claim_equal_i(s), claim_equal_i_limit(s),
           claim_force_ratio(s),
           claim_theory_vs_ed(s),         claim_gc_vs_equilibrium(sheared),
           claim_gc_estimates(sheared),   claim_normal_stresses(s),

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "bagnold/schema/format.hpp"
+#include "bagnold/theory/contact.hpp"
 
 namespace bagnold::analysis {
 
@@ -129,6 +130,51 @@ Claim claim_equal_i(const Study& s) {
   } else {
     c.evidence = ev + (soft ? "no 2e8 chute" : hard ? "no 2e5 chute" : "no 2e5 or 2e8 chute") + " inside ED's I range";
   }
+  return c;
+}
+
+EqualILimit equal_i_limit(const std::vector<EqualIRow>& rows) {
+  EqualILimit l;
+  std::vector<std::pair<double, Estimate>> mu, phi;
+  for (const auto& r : rows) {
+    const ChuteRun& c = *r.run;
+    if (!r.inside || c.engine != "lammps" || !(c.kn > 0)) continue;
+    const double x = theory::contact_duration(c.kn, theory::normal_damping(c.kn, c.en)) * c.gammadot.mean;
+    if (!(x <= kEqualIMaxTcGd)) {
+      ++l.beyond;
+      continue;
+    }
+    l.used.push_back(&r);
+    l.tc_gd.push_back(x);
+    mu.push_back({x, r.mu_ratio});
+    phi.push_back({x, r.phi_diff});
+  }
+  l.mu_ratio = fit_line(mu, kEqualIMaxTcGd);
+  l.phi_diff = fit_line(phi, kEqualIMaxTcGd);
+  return l;
+}
+
+Claim claim_equal_i_limit(const Study& s) {
+  Claim c{"soft-sphere chutes approach hard spheres as k_n -> infinity at equal I: the intercepts at t_c gammadot -> 0 "
+          "of mu DE/ED (measured B_xy/B_yy against ED's mu(I)) and of phi DE - ED are 1 and 0 within their errors",
+          Verdict::not_measured,
+          "needs >= 3 steady LAMMPS chutes inside ED's I range with t_c gammadot <= 1e-3 (k_n >~ 2e6 mg/d)"};
+  const auto rows = equal_i_rows(s);
+  const EqualILimit l = equal_i_limit(rows);
+  auto text = [](const Estimate& e) { return fmt_g(e.mean, 4) + " +- " + fmt_g(e.error, 2); };
+  if (!(l.mu_ratio.ok && l.phi_diff.ok)) {
+    c.evidence += "; has " + std::to_string(l.used.size()) + (l.beyond ? " (and " + std::to_string(l.beyond) +
+                                                                              " softer, beyond the fit's range)"
+                                                                        : std::string());
+    return c;
+  }
+  const double z = familywise_z(2);
+  const bool ok_mu = std::fabs(l.mu_ratio.intercept.mean - 1) <= z * l.mu_ratio.intercept.error;
+  const bool ok_phi = std::fabs(l.phi_diff.intercept.mean) <= z * l.phi_diff.intercept.error;
+  c.verdict = ok_mu && ok_phi ? Verdict::held : Verdict::not_held;
+  c.evidence = "mu DE/ED " + text(l.mu_ratio.intercept) + ", phi DE - ED " + text(l.phi_diff.intercept) + " at k_n -> inf over " +
+               std::to_string(l.mu_ratio.points) + " chutes (chi^2/dof " + fmt_g(l.mu_ratio.chi2_dof, 2) + " and " +
+               fmt_g(l.phi_diff.chi2_dof, 2) + "); band " + fmt_g(z, 3) + " sigma (family-wise over 2)";
   return c;
 }
 

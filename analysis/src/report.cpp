@@ -361,6 +361,23 @@ std::string rheology_section(const Study& s) {
     o << pm(r.mu_ed, 4) << " | " << percent(r.mu_ratio) << " | " << pm(r.phi_de, 4) << " | " << pm(r.phi_ed, 4)
       << " | " << pm(r.phi_diff, 2) << " | " << num(r.phi_tolerance, 2) << " |\n";
   }
+  const EqualILimit lim = equal_i_limit(rows);
+  o << "\nThe k_n -> infinity limit: mu DE/ED and phi DE - ED of the LAMMPS chutes above, each against its own t_c "
+       "gammadot (the contact time of its k_n times its bulk gammadot), pooled over the angles and fitted by a "
+       "weighted line over t_c gammadot <= "
+    << num(kEqualIMaxTcGd, 2) << " (as the homogeneous-shear ruler's: softer chutes have enduring contacts). ";
+  if (!(lim.mu_ratio.ok && lim.phi_diff.ok)) {
+    o << "Not measured: " << lim.used.size() << " chutes in range (a line needs 3)"
+      << (lim.beyond ? ", " + std::to_string(lim.beyond) + " softer beyond it" : std::string()) << ".\n";
+    return o.str();
+  }
+  o << "Conditioning: none beyond the fit, mu and phi are read directly; the phi intercept is the offset a "
+       "matched-phi ruler would have to resolve.\n\n"
+       "| quantity | intercept (k_n -> inf) | slope per unit t_c gammadot | chi^2/dof | chutes |\n|---|---|---|---|---|\n"
+    << "| mu DE/ED | " << pm(lim.mu_ratio.intercept, 3) << " | " << pm(lim.mu_ratio.slope, 2) << " | "
+    << num(lim.mu_ratio.chi2_dof, 2) << " | " << lim.mu_ratio.points << " |\n"
+    << "| phi DE - ED | " << pm(lim.phi_diff.intercept, 2) << " | " << pm(lim.phi_diff.slope, 2) << " | "
+    << num(lim.phi_diff.chi2_dof, 2) << " | " << lim.phi_diff.points << " |\n";
   return o.str();
 }
 

@@ -95,34 +95,7 @@ std::vector<ShearComparison> shear_comparisons(const Study& s) {
 }
 
 LinearFit fit_to_hard_limit(const std::vector<std::pair<double, Estimate>>& points) {
-  LinearFit f;
-  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  std::vector<std::pair<double, Estimate>> used;
-  for (const auto& [x, y] : points) {
-    if (!(x <= kMaxFitTcGd) || !std::isfinite(y.mean) || !(y.error > 0)) continue;
-    used.push_back({x, y});
-    const double w = 1.0 / (y.error * y.error);
-    sw += w;
-    sx += w * x;
-    sy += w * y.mean;
-    sxx += w * x * x;
-    sxy += w * x * y.mean;
-  }
-  f.points = static_cast<int>(used.size());
-  const double det = sw * sxx - sx * sx;
-  if (f.points < 3 || !(det > 0)) {
-    f.intercept = f.slope = {kNaN, kNaN};
-    return f;
-  }
-  const double b = (sw * sxy - sx * sy) / det;
-  const double a = (sxx * sy - sx * sxy) / det;
-  double chi2 = 0;
-  for (const auto& [x, y] : used) chi2 += std::pow((y.mean - a - b * x) / y.error, 2);
-  f.chi2_dof = chi2 / (f.points - 2);
-  f.intercept = {a, std::sqrt(sxx / det)};
-  f.slope = {b, std::sqrt(sw / det)};
-  f.ok = true;
-  return f;
+  return fit_line(points, kMaxFitTcGd);
 }
 
 std::vector<ShearLimit> shear_limits(const std::vector<ShearComparison>& rows) {

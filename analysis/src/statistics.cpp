@@ -39,4 +39,36 @@ bool hold_error(Estimate& e, const std::vector<double>& block_means) {
   return true;
 }
 
+LinearFit fit_line(const std::vector<std::pair<double, Estimate>>& points, double max_x) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  LinearFit f;
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<std::pair<double, Estimate>> used;
+  for (const auto& [x, y] : points) {
+    if (!(x <= max_x) || !std::isfinite(y.mean) || !(y.error > 0)) continue;
+    used.push_back({x, y});
+    const double w = 1.0 / (y.error * y.error);
+    sw += w;
+    sx += w * x;
+    sy += w * y.mean;
+    sxx += w * x * x;
+    sxy += w * x * y.mean;
+  }
+  f.points = static_cast<int>(used.size());
+  const double det = sw * sxx - sx * sx;
+  if (f.points < 3 || !(det > 0)) {
+    f.intercept = f.slope = {kNaN, kNaN};
+    return f;
+  }
+  const double b = (sw * sxy - sx * sy) / det;
+  const double a = (sxx * sy - sx * sxy) / det;
+  double chi2 = 0;
+  for (const auto& [x, y] : used) chi2 += std::pow((y.mean - a - b * x) / y.error, 2);
+  f.chi2_dof = chi2 / (f.points - 2);
+  f.intercept = {a, std::sqrt(sxx / det)};
+  f.slope = {b, std::sqrt(sw / det)};
+  f.ok = true;
+  return f;
+}
+
 }  // namespace bagnold::analysis

@@ -25,6 +25,7 @@
 #include "bagnold/analysis/rheology.hpp"
 #include "bagnold/analysis/seeds.hpp"
 #include "bagnold/analysis/study.hpp"
+#include "bagnold/theory/contact.hpp"
 
 namespace a = bagnold::analysis;
 namespace fs = std::filesystem;
@@ -382,4 +383,54 @@ TEST_F(RheologyStudyTest, ReportSaysNotEnoughPointsAndOutsideEdRange) {
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",seeds,error_factor,I,I_err,mu,mu_err,stress_ratio,stress_ratio_err"), std::string::npos)
       << header;
+}
+
+// The equal-I ruler's k_n -> infinity limit (equal_i_limit): a weighted line
+// in each chute's own t_c gammadot. Closed form: for equal errors sigma at
+// x_i, the intercept's error is sigma sqrt(sum x^2 / (n sum x^2 - (sum x)^2)).
+TEST(EqualILimit, InterceptOfALineInTcGammadotWithItsClosedFormError) {
+  namespace th = bagnold::theory;
+  std::vector<a::ChuteRun> runs(6);
+  const double kns[] = {2e6, 2e7, 2e8, 6.3e7, 2e5, 2e8};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].engine = "lammps";
+    runs[i].kn = kns[i];
+    runs[i].en = 0.9;
+    runs[i].gammadot = {0.5, 0.01};
+  }
+  runs[5].engine = "ed";  // an ED chute is no DE point of the limit
+  const double sigma = 0.01, a0 = 1.02, slope = 30.0, phi0 = -0.004, phi_slope = 2.0;
+  std::vector<a::EqualIRow> rows;
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    a::EqualIRow r;
+    r.run = &runs[i];
+    r.inside = true;
+    const double x = th::contact_duration(kns[i], th::normal_damping(kns[i], 0.9)) * 0.5;
+    r.mu_ratio = {a0 + slope * x, sigma};
+    r.phi_diff = {phi0 + phi_slope * x, 0.001};
+    rows.push_back(r);
+    if (runs[i].engine == "lammps" && x <= a::kEqualIMaxTcGd) xs.push_back(x);
+  }
+  a::EqualIRow outside;
+  outside.run = &runs[0];
+  outside.inside = false;  // beyond ED's I range: never fitted
+  outside.mu_ratio = {5.0, 0.01};
+  rows.push_back(outside);
+  const a::EqualILimit l = a::equal_i_limit(rows);
+  ASSERT_EQ(xs.size(), 4u);  // 2e6, 2e7, 2e8, 6.3e7; 2e5 (t_c gammadot ~3.6e-3) is beyond the range
+  EXPECT_EQ(l.beyond, 1);
+  ASSERT_TRUE(l.mu_ratio.ok && l.phi_diff.ok);
+  EXPECT_EQ(l.mu_ratio.points, 4);
+  double sx = 0, sxx = 0;
+  for (double x : xs) sx += x, sxx += x * x;
+  const double n = static_cast<double>(xs.size());
+  EXPECT_NEAR(l.mu_ratio.intercept.mean, a0, 1e-9);
+  EXPECT_NEAR(l.mu_ratio.slope.mean, slope, 1e-6);
+  EXPECT_NEAR(l.mu_ratio.intercept.error, sigma * std::sqrt(sxx / (n * sxx - sx * sx)), 1e-12);
+  EXPECT_NEAR(l.phi_diff.intercept.mean, phi0, 1e-12);
+  EXPECT_NEAR(l.mu_ratio.chi2_dof, 0.0, 1e-12);  // exact points
+  // Two chutes in range make no line: not measured, never a two-point guess.
+  rows.erase(rows.begin() + 1, rows.begin() + 3);
+  EXPECT_FALSE(a::equal_i_limit(rows).mu_ratio.ok);
 }

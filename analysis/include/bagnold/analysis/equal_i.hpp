@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bagnold/analysis/rheology.hpp"
+#include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "bagnold/analysis/verdict.hpp"
 
@@ -32,5 +33,26 @@ std::pair<double, double> ed_I_range(const Study& s);
 
 // The verdict of DE against ED at equal I at k_n = 2e5 and 2e8 (in verdicts()).
 Claim claim_equal_i(const Study& s);
+
+// The k_n -> infinity limit of this ruler: mu DE/ED and phi DE - ED of the
+// LAMMPS chutes inside ED's I range against each chute's own t_c gammadot
+// (the contact time of its k_n and e_n times its bulk gammadot), pooled over
+// the angles (at equal I the angle is no variable of the local rheology),
+// fitted by a weighted line (fit_line) over t_c gammadot <= kEqualIMaxTcGd:
+// the intercepts at t_c gammadot = 0, with their errors.
+constexpr double kEqualIMaxTcGd = 1e-3;
+struct EqualILimit {
+  LinearFit mu_ratio, phi_diff;
+  std::vector<const EqualIRow*> used;  // the rows fitted, in equal_i_rows' order
+  std::vector<double> tc_gd;           // their t_c gammadot
+  int beyond = 0;                      // rows inside ED's range but stiffness-softer than the fit's range
+};
+EqualILimit equal_i_limit(const std::vector<EqualIRow>& rows);
+
+// "DE approaches ED as k_n -> infinity at equal I": held when both
+// intercepts (mu DE/ED at 1, phi DE - ED at 0) are within the family-wise
+// band of 2; the evidence names them with their fits' chi^2 per degree of
+// freedom (no amplifier: at equal I mu and phi are read directly).
+Claim claim_equal_i_limit(const Study& s);
 
 }  // namespace bagnold::analysis

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "bagnold/analysis/verdict.hpp"
 
@@ -41,12 +42,6 @@ std::vector<ShearComparison> shear_comparisons(const Study& s);
 // the intercept at t_c gammadot = 0 with its error and the fit's chi^2 per
 // degree of freedom. ok = at least 3 points.
 constexpr double kMaxFitTcGd = 1e-3;
-struct LinearFit {
-  bool ok = false;
-  Estimate intercept, slope;
-  double chi2_dof = 0;
-  int points = 0;
-};
 LinearFit fit_to_hard_limit(const std::vector<std::pair<double, Estimate>>& points);
 
 // Each phi's fit takes only the points whose contacts are binary (the run's

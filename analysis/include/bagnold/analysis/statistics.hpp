@@ -1,6 +1,7 @@
 #pragma once
 // Error propagation for ratios and products of estimates (the estimates
 // themselves come from the routes through schema::block_estimate).
+#include <utility>
 #include <vector>
 
 #include "bagnold/schema/estimate.hpp"
@@ -18,5 +19,17 @@ Estimate product(const Estimate& a, const Estimate& b);
 // blocks reach no plateau, to the largest blocking level of >= 4 blocks;
 // true when that raised it. Never lowered.
 bool hold_error(Estimate& e, const std::vector<double>& block_means);
+
+// A straight line y = intercept + slope x through points with errors in y,
+// weighted by 1/error^2, over the points with x <= max_x; the intercept and
+// slope with their errors and chi^2 per degree of freedom. ok = at least 3
+// points (a line through 2 has no test of its own).
+struct LinearFit {
+  bool ok = false;
+  Estimate intercept, slope;
+  double chi2_dof = 0;
+  int points = 0;
+};
+LinearFit fit_line(const std::vector<std::pair<double, Estimate>>& points, double max_x);
 
 }  // namespace bagnold::analysis
