@@ -107,7 +107,8 @@ void write_ed_parameters(analysis::ResultWriter& w, const ChuteOptions& o, const
   const EdChuteConfig c = ed_chute_config(o, plan);
   write_chute_parameters(w, o, plan, ed_kn(o), plan.stage ? o.kn_from : ed_kn(o), 1);
   for (const auto& [key, value] : {std::pair{"tc", c.tc}, std::pair{"sample_every", c.sample_every},
-                                   std::pair{"max_collision_rate", c.max_collision_rate}})
+                                   std::pair{"max_collision_rate", c.max_collision_rate},
+                                   std::pair{"u_surface", c.u_surface}})
     w.parameter(key, value);
   write_dump_parameters(w, o);
 }

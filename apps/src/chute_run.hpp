@@ -45,6 +45,23 @@ namespace bagnold::apps::chute {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+// --engine ed with neither --kn nor --tc: the TC duration of this stiffness.
+// The hard-sphere chute is TC-converged there: at 24 deg (narrow, from above)
+// the TC of 2e10 and of 2e12 give the same flow within errors, and without TC
+// it collapses (docs/accuracy.md, "ED chute: the reference").
+inline constexpr double kEdReferenceKn = 2e12;
+// --engine ed without --u-surface: a start from above, at this multiple of the
+// deck's surface-velocity estimate. From the estimate itself (from below) the
+// 24 deg narrow chute still speeds up after 200 tau; from twice it, it is
+// steady by SPEC's test within its first window (docs/accuracy.md, "ED chute").
+inline constexpr double kEdStartAbove = 2.0;
+// --engine ed without --t-equil in a chute of the paper's depth (H = 40):
+// the equilibration (tau). From above, 120 tau leave the 24 deg chute's
+// gammadot rising by 5.7 +- 2.0 % over the next 60 tau; after 240 tau it is
+// steady (docs/accuracy.md, "ED chute: the reference"). Hard spheres are
+// cheap: ~0.2 s per tau of the narrow chute.
+inline constexpr double kEdDeepEquilTau = 240.0;
+
 struct ChuteOptions {
   double theta = 24.0;
   double kn = 2e5;
@@ -79,6 +96,7 @@ struct ChuteOptions {
   std::string state_in;
   bool calibrated = false;
   bool t_equil_given = false, t_sample_given = false;
+  bool kn_given = false, u_surface_given = false;  // the ED chute's defaults differ (apply_engine_defaults)
   // --dump: a LAMMPS text dump beside --out, a frame every dump_every tau of flow.
   double dump_every = 0;
   bool dump_given = false;
@@ -87,12 +105,14 @@ struct ChuteOptions {
   // --until-steady: the flow-time budget (tau) within which the run is
   // extended window by window until SPEC's steady test holds; 0: one run.
   double until_steady = 0;
+  int steady_windows = 1;  // --steady-windows: this many steady windows in a row end the run
   // Set by the --until-steady loop for the run of one window (never by the
   // command line): which window it is, the flow before it, where an ED
   // window continues from and keeps its final state, and no printing.
   struct Window {
     int index = -1;  // < 0: not a window
     double budget = 0, flow_before = 0;
+    std::string start;  // how window 0 started (from below or above: the report's two starts)
     std::string ed_continue, ed_final_checkpoint;
     bool quiet = false;
   } window;
@@ -248,6 +268,12 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan);
 double planned_flow_tau(const ChuteOptions& o, const ChutePlan& plan);
 
 // ---- the command (cmd_chute.cpp) ----
+// The defaults that depend on the engine: an ED chute given neither --kn
+// nor --tc runs at the TC of kEdReferenceKn, without --u-surface starts
+// from above (kEdStartAbove times the deck's estimate), and at H = 40
+// without --t-equil equilibrates kEdDeepEquilTau.
+void apply_engine_defaults(ChuteOptions& o);
+
 // Every number of the command line against its range, before anything runs
 // (the same ranges as the presets' [chute] tables where both have the key).
 void validate_numbers(const ChuteOptions& o, const Preset& p);

@@ -26,6 +26,10 @@ fs::path window_file(const fs::path& dir, int k, const char* ext) { return dir /
 
 bool is_ed(const ChutePlan& plan) { return plan.engine.name == "ed"; }
 
+fs::path continue_deck_beside(const std::string& deck) {
+  return fs::path(deck).parent_path() / fs::path(default_continue_deck()).filename();
+}
+
 // What defines the flow a folder of windows holds: a re-run with other
 // values must not continue it.
 nlohmann::json run_identity(const ChuteOptions& o) {
@@ -67,17 +71,30 @@ void claim_folder(const ChuteOptions& o, const fs::path& dir) {
   analysis::write_file_atomically(id.string(), want.dump(1) + "\n");
 }
 
+// How the run's window 0 starts, in words a report can group by: a state
+// (a restart or --state-in, by file name) or a built chute's surface velocity.
+std::string start_of(const ChuteOptions& o) {
+  if (!o.restart_in.empty())
+    return fmt::format("restart {} (k_n {:g})", fs::path(o.restart_in).filename().string(), o.kn_from);
+  if (!o.state_in.empty()) return "state " + fs::path(o.state_in).filename().string();
+  std::string s = o.u_surface < 0 ? std::string("u_surface: the deck's estimate") : fmt::format("u_surface {:g}", o.u_surface);
+  if (o.kn_start > 0) s += fmt::format(", built at k_n {:g}", o.kn_start);
+  return s;
+}
+
 // The options of window k: window 0 the run as given, later ones the
 // previous window's state continued without equilibration.
 ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const fs::path& dir, int k,
                             double flow_before) {
   ChuteOptions w = o;
   w.until_steady = 0;
+  w.steady_windows = 1;
   w.out = window_file(dir, k, ".h5").string();
   w.restart_out.clear();
   w.window.index = k;
   w.window.budget = o.until_steady;
   w.window.flow_before = flow_before;
+  w.window.start = start_of(o);
   w.window.quiet = true;
   if (is_ed(plan)) {
     w.window.ed_final_checkpoint = window_file(dir, k, ".ckpt").string();
@@ -89,7 +106,8 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
       w.kn_from = o.kn;
       w.kn_start = 0;
       w.state_in.clear();
-      if (o.restart_in.empty()) w.deck.clear();  // a stage's own deck continues; a built chute's, chute_continue.lmp
+      // A stage's own deck continues; a built chute continues with chute_continue.lmp beside its deck.
+      if (o.restart_in.empty()) w.deck = o.deck.empty() ? std::string() : continue_deck_beside(o.deck).string();
     }
   }
   if (k > 0) {
@@ -131,11 +149,11 @@ void check_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   if (is_ed(plan) && (!o.resume.empty() || !o.checkpoint.empty() || o.checkpoint_every != 0))
     throw UsageError("--until-steady keeps an ED chute's state at the end of every window (<out>.windows/w<k>.ckpt): "
                      "give no --checkpoint, --checkpoint-every or --resume");
-  if (!is_ed(plan) && !o.deck.empty() && o.restart_in.empty())
+  if (!is_ed(plan) && !o.deck.empty() && o.restart_in.empty() && !fs::is_regular_file(continue_deck_beside(o.deck)))
     throw UsageError(fmt::format("--until-steady with --deck {}: the windows after the first continue its restart "
-                                 "with inputs/lammps/chute_continue.lmp, not this deck (give --deck only with "
-                                 "--restart-in, as the continue deck)",
-                                 o.deck));
+                                 "with {} beside it, which does not exist (copy inputs/lammps/chute_continue.lmp "
+                                 "there)",
+                                 o.deck, continue_deck_beside(o.deck).string()));
   const double first = planned_flow_tau(o, plan);
   if (o.until_steady < first)
     throw UsageError(fmt::format("--until-steady {:g}: expected a budget of at least the first window's flow, "
@@ -148,7 +166,7 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   claim_folder(o, dir);
   const auto start = std::chrono::steady_clock::now();
   double flow = 0;
-  int k = 0;
+  int k = 0, in_a_row = 0;
   schema::ChuteSummary s;
   for (;; ++k) {
     const ChuteOptions w = window_options(o, plan, dir, k, flow);
@@ -172,11 +190,12 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
       fmt::print(stderr, "chute: window {}: {}\n", k, verdict_line(s));
     }
     flow += span;
-    if (ends_the_run(s.status)) break;
+    in_a_row = s.status == schema::Status::steady ? in_a_row + 1 : 0;
+    if (s.status == schema::Status::steady ? in_a_row >= o.steady_windows : ends_the_run(s.status)) break;
     const ChuteOptions next = window_options(o, plan, dir, k + 1, flow);
     if (flow + planned_flow_tau(next, plan_chute(next)) > o.until_steady + 1e-9) break;
   }
-  const bool steady = s.status == schema::Status::steady;
+  const bool steady = s.status == schema::Status::steady && in_a_row >= o.steady_windows;
   const std::string deciding = window_file(dir, k, ".h5").string();
   copy_atomically(deciding, o.out);
   if (!o.restart_out.empty() && !is_ed(plan)) {
@@ -186,8 +205,13 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   s.out = o.out;
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string how =
-      steady ? fmt::format("steady in window {} of {}, after {:.0f} tau of flow (budget {:g})", k, k + 1, flow,
-                           o.until_steady)
+      steady ? fmt::format("steady in window {} of {}{}, after {:.0f} tau of flow (budget {:g})", k, k + 1,
+                           o.steady_windows > 1 ? fmt::format(" ({} in a row)", o.steady_windows) : std::string(),
+                           flow, o.until_steady)
+      : s.status == schema::Status::steady
+          ? fmt::format("steady in the last {} of {} windows, not the {} in a row asked for, within the budget ({:.0f} "
+                        "of {:g} tau of flow)",
+                        in_a_row, k + 1, o.steady_windows, flow, o.until_steady)
       : ends_the_run(s.status)
           ? fmt::format("{} in window {}, after {:.0f} tau of flow", schema::to_string(s.status), k, flow)
           : fmt::format("not steady within the budget: {} windows, {:.0f} of {:g} tau of flow; the last one {}", k + 1,
@@ -195,6 +219,7 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   if (plan.format == OutputFormat::json) {
     nlohmann::json doc = summary_json(s, schema::chute_fields());
     doc["until_steady"] = {{"budget_tau", o.until_steady}, {"window", k},        {"windows", k + 1},
+                           {"steady_in_a_row", in_a_row},
                            {"flow_tau", flow},             {"steady", steady},   {"windows_dir", dir.string()},
                            {"verdict", how}};
     fmt::print("{}\n", doc.dump(2));

@@ -48,6 +48,9 @@ void validate_numbers(const ChuteOptions& o, const Preset& p) {
   if (o.dump_given)
     check(std::isfinite(o.dump_every) && o.dump_every > 0 && o.dump_every <= 1e5,
           fmt::format("--dump {:g}: expected 0 < EVERY <= 1e5 (tau of flow between frames)", o.dump_every));
+  check(o.steady_windows >= 1 && o.steady_windows <= 1000,
+        fmt::format("--steady-windows {}: expected 1 <= N <= 1000 (steady windows in a row)", o.steady_windows));
+  check(o.steady_windows == 1 || o.until_steady > 0, "--steady-windows is an option of --until-steady");
   check(o.until_steady == 0 || (std::isfinite(o.until_steady) && o.until_steady > 0 && o.until_steady <= 1e6),
         fmt::format("--until-steady {:g}: expected 0 (one run) or a flow-time budget 0 < tau <= 1e6", o.until_steady));
 }
@@ -166,6 +169,18 @@ void print_chute(const schema::ChuteSummary& c, const ChuteOptions& o) {
                understated);
 }
 
+void apply_engine_defaults(ChuteOptions& o) {
+  if (o.engine != "ed") return;
+  if (!o.kn_given && o.tc == -1) o.kn = kEdReferenceKn;
+  if (!o.restart_in.empty()) return;  // a DE state: no start of its own
+  const Preset p = preset_named(o.preset);
+  if (!o.u_surface_given) o.u_surface = kEdStartAbove * ed::bagnold_surface_velocity(o.theta, p.H);
+  if (!o.t_equil_given && p.H >= 40) {
+    o.t_equil = kEdDeepEquilTau;
+    o.t_equil_given = true;
+  }
+}
+
 schema::ChuteSummary run_chute(const ChuteOptions& o) {
   const ChutePlan plan = plan_chute(o);
   if (o.until_steady > 0) {
@@ -224,7 +239,10 @@ void register_chute(CLI::App& app, bool check_only) {
   auto o = std::make_shared<ChuteOptions>();
   auto* cmd = app.add_subcommand("chute", "Run a DE chute flow in bagnold-lmp and summarise its bulk (B_ij, Z, force ratio)");
   cmd->add_option("--theta", o->theta, "incline angle in degrees (steady flow for ~21-25)")->capture_default_str();
-  cmd->add_option("--kn", o->kn, "normal stiffness k_n in mg/d (> 0)")->capture_default_str();
+  cmd->add_option("--kn", o->kn, "normal stiffness k_n in mg/d (> 0; --engine ed: the TC duration is its contact time, "
+                                 "default 2e12, where the hard-sphere chute is TC-converged)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->kn_given = true; });
   cmd->add_option("--en", o->en, "normal restitution, 0 < e_n <= 1")->capture_default_str();
   cmd->add_option("--et", o->et, "tangential restitution, -1 <= e_t <= 1")->capture_default_str();
   cmd->add_option("--np", o->np, "MPI ranks, launched by $BAGNOLD_MPIRUN ({np} -> N; default: mpirun -np N --oversubscribe); 1 runs without a launcher")->capture_default_str();
@@ -232,14 +250,18 @@ void register_chute(CLI::App& app, bool check_only) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "result file (HDF5, written atomically)");
   cmd->add_option("--format", o->format, "table|json")->capture_default_str();
-  cmd->add_option("--t-equil", o->t_equil, "equilibration in tau, 0..1e5 (default: the preset's; a stage's: 20)")
+  cmd->add_option("--t-equil", o->t_equil,
+                  "equilibration in tau, 0..1e5 (default: the preset's; a stage's: 20; an ED chute's at H = 40: 240)")
       ->each([o](const std::string&) { o->t_equil_given = true; });
   cmd->add_option("--t-sample", o->t_sample, "measurement in tau, >= 4 blocks (12 tau) (default: the preset's)")
       ->each([o](const std::string&) { o->t_sample_given = true; });
   cmd->add_option("--dt-fraction", o->dt_fraction, "dt = t_c / this")->capture_default_str();
   cmd->add_flag("--calibrated", o->calibrated, "damping calibrated for the velocity-Verlet dt (bagnold/silbert)");
-  cmd->add_option("--u-surface", o->u_surface, "initial Bagnold-profile surface velocity (-1: deck's estimate)")
-      ->capture_default_str();
+  cmd->add_option("--u-surface", o->u_surface,
+                  "initial Bagnold-profile surface velocity (-1: the deck's estimate 0.035 * 1.6^(theta - 24) H^1.5; "
+                  "--engine ed's default: twice it, a start from above)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->u_surface_given = true; });
   cmd->add_option("--seed", o->seed, "random seed of the packing")->capture_default_str();
   cmd->add_option("--kn-start", o->kn_start,
                   "stiffness continuation inside the run: equilibrate at this k_n, then ramp to --kn "
@@ -263,6 +285,10 @@ void register_chute(CLI::App& app, bool check_only) {
                   "state) until it is steady by SPEC's test, within TAU of flow in all; the windows land in "
                   "<out>.windows/ and a re-run resumes after the last landed one (needs --out; 0: one run)")
       ->capture_default_str();
+  cmd->add_option("--steady-windows", o->steady_windows,
+                  "N: with --until-steady, end the run after N steady windows in a row, 1..1000 (one window's force "
+                  "balance has an error of ~1.5 % at 30 tau: more windows show the flow stays steady)")
+      ->capture_default_str();
   cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")
       ->capture_default_str();
@@ -278,6 +304,7 @@ void register_chute(CLI::App& app, bool check_only) {
   cmd->add_flag("--keep", o->keep, "keep the temporary run directory (log, restart, chute.json)");
   refuse_empty_values(*cmd);
   cmd->callback([o, check_only] {
+    apply_engine_defaults(*o);
     if (!check_only) {
       run_chute(*o);
       return;

@@ -443,6 +443,10 @@ void add_ed_chute_table(const PresetReader& r, const toml::table& t, const std::
       if (!us.empty()) {
         s.id += fmt::format("_us{:g}", us[a]);
         s.args.insert(s.args.end(), {"--u-surface", g(us[a])});
+      } else if (from.empty()) {
+        // Without u_surface a preset's ED chute starts from the deck's estimate, as the DE chute does
+        // (from below; bagnold chute --engine ed alone starts from above).
+        s.args.insert(s.args.end(), {"--u-surface", "-1"});
       }
       if (!from.empty()) {
         // The DE run at (theta, from_kn): a grid run or a ladder stage (its id then ends in _from<below>).

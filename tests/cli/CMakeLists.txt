@@ -348,3 +348,11 @@ bagnold_cli_test(chute_until_steady_short 2 "--until-steady 50: expected a budge
 bagnold_cli_test(chute_until_steady_resume 2 "--until-steady keeps an ED chute's state at the end of every window"
                  chute --engine ed --theta 24 --preset quick --until-steady 500 --out ${CMAKE_CURRENT_BINARY_DIR}/never.h5
                  --checkpoint ${CMAKE_CURRENT_BINARY_DIR}/never.ckpt)
+# bagnold chute --engine ed with its defaults only (the TC of 2e12, a start
+# from above) is steady by SPEC's test at 24 deg in the narrow geometry
+# (shared/SPEC.md "Steady chutes"; docs/accuracy.md "ED chute: the
+# reference"; ~50 s on one core).
+add_test(NAME cli.chute_ed_defaults_steady
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh 0 "\"status\": \"steady\""
+                 $<TARGET_FILE:bagnold> chute --engine ed --theta 24 --preset narrow --format json)
+set_tests_properties(cli.chute_ed_defaults_steady PROPERTIES LABELS ed TIMEOUT 900)

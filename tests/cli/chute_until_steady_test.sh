@@ -7,7 +7,8 @@
 #      transient (or accelerating); each window after the first continues
 #      the one before (its flow_before_tau is the sum of those before).
 #   B. The same command again runs nothing ("landed before" for each window)
-#      and prints the same summary.
+#      and prints the same summary; with --steady-windows 2 it keeps the
+#      landed windows and runs on after the first steady one.
 #   C. Killed while a later window runs: the windows that landed stay, the
 #      re-run starts after them, and every window's summary equals the
 #      uninterrupted run's (a window continues the state file, killed or not).
@@ -84,6 +85,17 @@ grep -q "window 0 " "$work/a.err" || { echo "A: no progress line per window"; ca
 "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/b.json" 2>"$work/b.err"
 [[ "$(grep -c 'landed before' "$work/b.err")" -eq $windows ]] || { echo "B: the re-run ran a window again"; cat "$work/b.err"; exit 1; }
 [[ "$(summary "$work/a.json")" == "$(summary "$work/b.json")" ]] || { echo "B: the re-run's summary differs"; exit 1; }
+
+# ----- B2: asking for 2 steady windows in a row continues the same folder -----
+if [[ $steady -eq 1 ]]; then
+  cp -r "$work/a.windows" "$work/b2.windows"
+  "$bagnold" "${ed[@]}" --until-steady 60 --steady-windows 2 --out "$work/b2.h5" >"$work/b2.json" 2>"$work/b2.err"
+  [[ "$(grep -c 'landed before' "$work/b2.err")" -eq $windows ]] || { echo "B2: the landed windows were not kept"; cat "$work/b2.err"; exit 1; }
+  read -r n2 row2 st2 < <("$py" -c '
+import json,sys; d=json.load(open(sys.argv[1])); u=d["until_steady"]; print(u["windows"], u["steady_in_a_row"], int(u["steady"]))' "$work/b2.json")
+  [[ $n2 -gt $windows ]] || { echo "B2: no window after the first steady one"; exit 1; }
+  if [[ $st2 -eq 1 ]]; then [[ $row2 -ge 2 ]] || { echo "B2: steady with $row2 in a row"; exit 1; }; fi
+fi
 
 # ----- C -----
 if [[ $windows -ge 2 ]]; then

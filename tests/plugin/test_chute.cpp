@@ -23,12 +23,15 @@ TEST(ChuteCommand, QuickPresetIsSteadyAndBalancesMomentum) {
   const std::string h5 = dir + "/quick.h5";
   std::filesystem::remove(h5);
   const std::string cmd = std::string("'") + BAGNOLD_CLI +
-                          "' chute --theta 24 --kn 2e5 --preset quick --np 2 --format json --out '" + h5 +
+                          "' chute --theta 24 --kn 2e5 --preset quick --np 2 --until-steady 400 --format json --out '" + h5 +
                           "' > '" + dir + "/out.json' 2> '" + dir + "/err.txt'";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << bagnold::test::read_text(dir + "/err.txt");
   const auto j = nlohmann::json::parse(bagnold::test::read_text(dir + "/out.json"));
+  // The quick chute's planned 140 tau are not always enough for SPEC's steady test (a 14 +- 3.4 % u_x
+  // change was measured): --until-steady extends it until they are.
   EXPECT_EQ(j["status"], "steady") << j.dump(2);
+  EXPECT_TRUE(j["until_steady"]["steady"].get<bool>()) << j["until_steady"].dump();
   for (const char* key : {"theta", "kn", "phi", "gammadot", "Bxx", "Byy", "Bzz", "Bxy", "Bxx_err", "Byy_err",
                           "Bzz_err", "Bxy_err", "Z", "force_ratio", "tan_theta_check"}) {
     ASSERT_TRUE(j.contains(key)) << key;
