@@ -11,6 +11,7 @@
 #include "bagnold/analysis/like_for_like.hpp"
 #include "bagnold/analysis/matched_phi.hpp"
 #include "bagnold/analysis/shear_ruler.hpp"
+#include "bagnold/analysis/starts.hpp"
 #include "bagnold/theory/pair_distribution.hpp"
 
 #include "ruler_support.hpp"
@@ -213,7 +214,7 @@ std::vector<Claim> verdicts(const Study& s) {
           claim_gc_estimates(sheared),   claim_normal_stresses(s),
           claim_random_and_size(sheared), claim_ed_fails(s),
           claim_engines_agree(s),        claim_shear_limit(s),
-          claim_tan_theta(s)};
+          claim_two_starts(s),           claim_tan_theta(s)};
 }
 
 }  // namespace bagnold::analysis

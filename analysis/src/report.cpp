@@ -428,6 +428,42 @@ std::string shear_section(const Study& s) {
   return o.str();
 }
 
+// Two starts (starts.hpp): every chute run until steady, grouped by its
+// flow, each start's last window, and whether the starts meet.
+std::string starts_section(const Study& s) {
+  const auto groups = start_groups(s);
+  if (groups.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Two starts: one flow or two branches\n\n"
+       "Chutes run until steady (`bagnold chute --until-steady`) from different starts, one row per start: its "
+       "latest (or deciding) window. Two steady starts meet when their B_yy, phi and mu agree within "
+    << num(groups.front().z, 3)
+    << " combined errors (95 % family-wise over the groups' quantities); a group that does not meet has two "
+       "branches, or a start still settling (see its windows in `<run>.windows/`). Conditioning: at a fixed angle "
+       "B_yy = rho_p / I^2 amplifies a small mu difference (section \"Like for like\"): the mu row is the direct "
+       "one.\n\n"
+       "| engine | theta | k_n | start | window | flow (tau) | status | u_x | phi | B_yy | mu | Z |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : groups)
+    for (const auto* r : g.runs)
+      o << "| " << g.engine << " | " << num(g.theta) << " | " << num(g.kn, 3) << " | " << r->start << " | "
+        << r->window << " | " << num(r->flow_tau, 4) << " | "
+        << (r->believed() ? std::string("steady") : schema::to_string(r->status)) << " | " << pm(r->ux, 4) << " | "
+        << pm(r->phi, 4) << " | " << pm(r->Byy, 4) << " | " << pm(r->stress_ratio, 4) << " | " << pm(r->Z, 3)
+        << " |\n";
+  o << "\n| engine | theta | k_n | fast - slow: B_yy | phi | mu | verdict |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& g : groups) {
+    o << "| " << g.engine << " | " << num(g.theta) << " | " << num(g.kn, 3) << " | ";
+    if (!g.compared) {
+      o << "— | — | — | not both steady yet |\n";
+      continue;
+    }
+    o << percent({g.byy.mean + 1, g.byy.error}) << " | " << pm(g.phi, 2) << " | " << pm(g.mu, 2) << " | "
+      << (g.meet ? "meet" : "two branches") << " |\n";
+  }
+  return o.str();
+}
+
 // Like for like: every ED chute, then DE over the ED chute of its angle as
 // k_n grows.
 std::string like_for_like_section(const Study& s) {
@@ -499,7 +535,7 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
     o << "| " << c.statement << " | **" << to_string(c.verdict) << "** | " << deciding_clause(c) << " |\n";
   o << "\n### The evidence of each verdict\n\n| claim | evidence |\n|---|---|\n";
   for (const auto& c : claims) o << "| " << c.statement << " | " << c.evidence << " |\n";
-  o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << shear_section(s)
+  o << agreement_section(agree) << engine_section(s) << stiff_end_section(stiffness_rows(s)) << like_for_like_section(s) << starts_section(s) << shear_section(s)
     << rheology_section(s)
     << runs_sections(s, th)
     << unusable_section(s);

@@ -119,6 +119,11 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   judge_steady(c, in);
   c.from_state = c.engine == "ed" && r.parameters().count("restart_in") > 0;
   if (r.parameters().count("state_in_fingerprint")) c.state_fingerprint = r.parameter_string("state_in_fingerprint");
+  if (r.parameters().count("until_steady_start")) {
+    c.start = r.parameter_string("until_steady_start");
+    c.window = static_cast<int>(param(r, "window"));
+    c.flow_tau = r.parameters().count("flow_after_tau") ? param(r, "flow_after_tau") : param(r, "flow_before_tau");
+  }
   return c;
 }
 

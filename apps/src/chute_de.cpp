@@ -155,6 +155,7 @@ void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, co
     w.parameter("until_steady_tau", o.window.budget);
     w.parameter("window", static_cast<std::int64_t>(o.window.index));
     w.parameter("flow_before_tau", o.window.flow_before);
+    w.parameter("flow_after_tau", o.window.flow_after);
     w.parameter("until_steady_start", o.window.start);
   }
 }

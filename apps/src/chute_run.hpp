@@ -111,7 +111,7 @@ struct ChuteOptions {
   // window continues from and keeps its final state, and no printing.
   struct Window {
     int index = -1;  // < 0: not a window
-    double budget = 0, flow_before = 0;
+    double budget = 0, flow_before = 0, flow_after = 0;
     std::string start;  // how window 0 started (from below or above: the report's two starts)
     std::string ed_continue, ed_final_checkpoint;
     bool quiet = false;

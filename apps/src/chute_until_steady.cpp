@@ -15,6 +15,8 @@
 // with the same options skips the landed windows and starts after the last
 // one, so a killed run loses at most the window it was in.
 #include "chute_run.hpp"
+#include "bagnold/analysis/statistics.hpp"
+#include "bagnold/analysis/steady.hpp"
 
 namespace bagnold::apps::chute {
 
@@ -119,15 +121,43 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
   return w;
 }
 
+// Landed: its result and its state, or its result and a later window's
+// result (its state was continued; a study may prune states but the last).
 bool landed(const ChutePlan& plan, const fs::path& dir, int k) {
   return fs::exists(window_file(dir, k, ".h5")) &&
-         fs::exists(window_file(dir, k, is_ed(plan) ? ".ckpt" : ".restart"));
+         (fs::exists(window_file(dir, k, is_ed(plan) ? ".ckpt" : ".restart")) ||
+          fs::exists(window_file(dir, k + 1, ".h5")));
 }
 
 // A window whose flow cannot go on to a steady state.
 bool ends_the_run(schema::Status s) {
   return s == schema::Status::steady || s == schema::Status::failed || s == schema::Status::no_flow ||
          s == schema::Status::collapsed;
+}
+
+// The drift of the bulk u_x across the last windows: a weighted line through
+// their means against the window index, its slope times the windows,
+// relative to their mean (SPEC's trend test, applied to window means: each
+// window can pass its own 2 % while the chain drifts 2 % a window).
+struct Drift {
+  bool known = false, beyond = false;
+  schema::Estimate change;  // relative change of u_x across the windows
+};
+Drift drift_of(const std::vector<schema::ChuteSummary>& last) {
+  Drift d;
+  std::vector<std::pair<double, schema::Estimate>> pts;
+  double mean = 0;
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    pts.push_back({static_cast<double>(i), last[i].ux});
+    mean += last[i].ux.mean / static_cast<double>(last.size());
+  }
+  const analysis::LinearFit f = analysis::fit_line(pts, INFINITY);
+  if (!f.ok || !(std::fabs(mean) > 0)) return d;
+  const double n = static_cast<double>(last.size());
+  d.known = true;
+  d.change = {f.slope.mean * n / mean, f.slope.error * n / std::fabs(mean)};
+  d.beyond = std::fabs(d.change.mean) > analysis::kTrendLimit && std::fabs(d.change.mean) > 2 * d.change.error;
+  return d;
 }
 
 std::string verdict_line(const schema::ChuteSummary& s) {
@@ -168,10 +198,13 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   double flow = 0;
   int k = 0, in_a_row = 0;
   schema::ChuteSummary s;
+  std::vector<schema::ChuteSummary> run_of_steady;  // the steady windows in a row, for their drift
+  Drift drift;
   for (;; ++k) {
-    const ChuteOptions w = window_options(o, plan, dir, k, flow);
+    ChuteOptions w = window_options(o, plan, dir, k, flow);
     const ChutePlan wp = plan_chute(w);
     const double span = planned_flow_tau(w, wp);
+    w.window.flow_after = flow + span;
     const std::string h5 = w.out;
     if (landed(plan, dir, k)) {
       s = analysis::read_summary(analysis::ResultFile::read(h5), schema::chute_fields());
@@ -191,11 +224,20 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
     }
     flow += span;
     in_a_row = s.status == schema::Status::steady ? in_a_row + 1 : 0;
-    if (s.status == schema::Status::steady ? in_a_row >= o.steady_windows : ends_the_run(s.status)) break;
+    if (in_a_row == 0) run_of_steady.clear();
+    else run_of_steady.push_back(s);
+    if (static_cast<int>(run_of_steady.size()) > o.steady_windows) run_of_steady.erase(run_of_steady.begin());
+    // N >= 3 steady windows must also not drift together (two windows make no line).
+    drift = in_a_row >= o.steady_windows && o.steady_windows >= 3 ? drift_of(run_of_steady) : Drift{};
+    if (drift.beyond)
+      fmt::print(stderr, "chute: windows {}-{} are steady one by one but u_x drifts {:+.2f} +- {:.2f} % across them\n",
+                 k - o.steady_windows + 1, k, 100 * drift.change.mean, 100 * drift.change.error);
+    if (s.status == schema::Status::steady ? in_a_row >= o.steady_windows && !drift.beyond : ends_the_run(s.status))
+      break;
     const ChuteOptions next = window_options(o, plan, dir, k + 1, flow);
     if (flow + planned_flow_tau(next, plan_chute(next)) > o.until_steady + 1e-9) break;
   }
-  const bool steady = s.status == schema::Status::steady && in_a_row >= o.steady_windows;
+  const bool steady = s.status == schema::Status::steady && in_a_row >= o.steady_windows && !drift.beyond;
   const std::string deciding = window_file(dir, k, ".h5").string();
   copy_atomically(deciding, o.out);
   if (!o.restart_out.empty() && !is_ed(plan)) {
@@ -208,6 +250,11 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
       steady ? fmt::format("steady in window {} of {}{}, after {:.0f} tau of flow (budget {:g})", k, k + 1,
                            o.steady_windows > 1 ? fmt::format(" ({} in a row)", o.steady_windows) : std::string(),
                            flow, o.until_steady)
+      : s.status == schema::Status::steady && drift.beyond
+          ? fmt::format("not steady within the budget: the last {} windows pass one by one, but u_x drifts {:+.2f} "
+                        "+- {:.2f} % across them ({} windows, {:.0f} of {:g} tau of flow)",
+                        o.steady_windows, 100 * drift.change.mean, 100 * drift.change.error, k + 1, flow,
+                        o.until_steady)
       : s.status == schema::Status::steady
           ? fmt::format("steady in the last {} of {} windows, not the {} in a row asked for, within the budget ({:.0f} "
                         "of {:g} tau of flow)",
@@ -220,6 +267,10 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
     nlohmann::json doc = summary_json(s, schema::chute_fields());
     doc["until_steady"] = {{"budget_tau", o.until_steady}, {"window", k},        {"windows", k + 1},
                            {"steady_in_a_row", in_a_row},
+                           {"drift", drift.known ? nlohmann::json{{"ux_change", drift.change.mean},
+                                                                  {"ux_change_err", drift.change.error},
+                                                                  {"beyond", drift.beyond}}
+                                                 : nlohmann::json()},
                            {"flow_tau", flow},             {"steady", steady},   {"windows_dir", dir.string()},
                            {"verdict", how}};
     fmt::print("{}\n", doc.dump(2));

@@ -286,8 +286,9 @@ void register_chute(CLI::App& app, bool check_only) {
                   "<out>.windows/ and a re-run resumes after the last landed one (needs --out; 0: one run)")
       ->capture_default_str();
   cmd->add_option("--steady-windows", o->steady_windows,
-                  "N: with --until-steady, end the run after N steady windows in a row, 1..1000 (one window's force "
-                  "balance has an error of ~1.5 % at 30 tau: more windows show the flow stays steady)")
+                  "N: with --until-steady, end the run after N steady windows in a row, 1..1000, whose bulk u_x "
+                  "does not drift across them beyond 2 % (N >= 3: a line through the window means; each window can "
+                  "pass its own 2 % while the flow drifts 2 % a window)")
       ->capture_default_str();
   cmd->add_option("--tc", o->tc, "--engine ed: TC duration in tau (0: none; default: the DE contact time of --kn)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "--engine ed: write --checkpoint every this many tau (0: never)")

@@ -1,26 +1,27 @@
 #!/usr/bin/python3
-"""Chute flows run until steady, each from two starts (below and above), as
-chains of measurement windows that resume where they stopped.
+"""Chute flows run until steady, each from two starts (below and above):
+`bagnold chute --until-steady` chains of measurement windows, run round
+robin one window per chain at a time, resuming where they stopped.
 
-    scripts/studies/steady_chutes.py [--out studies/steady] [--bin DIR] [--only NAME]
+    scripts/studies/steady_chutes.py [--out studies/steady] [--bin DIR] [--only NAME] [--status]
 
-A chain is one flow: window 0 starts it (a stiffness-ladder restart from
-below, or a fast Bagnold-profile start from above), window k > 0 continues
-window k-1's restart at the same stiffness.  Each window lands as
-OUT/<chain>_w<k>.h5 with the chute's JSON summary in OUT/logs/; a window whose
-summary exists is never run again, so a killed study re-runs at most the
-window it was in.  Every chain runs to its flow-time budget: one window's
-force balance has an error of ~1.5 % (30 tau), too large for SPEC.md's
-max(3 sigma, 1 %) to tell a flow that is 2 % off from a steady one, so the
-verdict (--status, and the report) is taken on the windows after the trend
-has gone, combined.  A file OUT/STOP stops the study before its next window.
+A chain is one flow and one `--until-steady` run: its windows land in
+OUT/<chain>.windows/ (w<k>.h5 and its state), and OUT/<chain>.h5 is the
+deciding (or latest) window, the file `bagnold report OUT` reads. The study
+asks for steady windows in a row over STEADY_TAU whose bulk u_x does not drift
+across them (one window's force balance has an error of ~1.5 % at 30 tau, and
+a flow slowing 2 % a window passes each window's own test), within a
+flow-time budget per chain. Each call raises the chain's budget by one window,
+so every chain advances in turn; a killed study re-runs at most the window it
+was in. The states of all but a chain's last window are pruned (the command
+takes a window with a later window's result as landed). A file OUT/STOP
+stops the study before its next window.
 
 The engine and decks are copied once into --bin (default /work/study-bin, not
 under the clone) so that rebuilding the project never changes a running study.
 """
 import argparse
 import json
-import math
 import os
 import pathlib
 import subprocess
@@ -31,82 +32,86 @@ HERE = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(HERE / "scripts/studies"))
 from study_bin import stage_bin  # noqa: E402
 
-WINDOW_TAU = 30.0      # measurement per window (10 blocks of 3 tau)
-BLOCK_TAU = 3.0        # the narrow preset's block
-BUDGET_TAU = 330.0     # flow time per chain, windows included
+# Steady windows in a row that end a chain: ~150 tau without drift (a creep of
+# 1 % a window, as the 24 deg DE chain from below shows, is 5 % over 5 windows).
+STEADY_TAU = 150.0
+FIG2_WORK = "studies/fig2/work"
 
-# name, theta, k_n, dt fraction, start: ("restart", path at kn_from, kn_from) or ("us", surface velocity)
+# name, engine arguments (beside --theta), window tau, budget tau, the flow of window 0 and of each later one
+# (bagnold chute's planned flow: a DE stage 2 + t_equil + t_sample; a built DE chute 5.2 + t_equil + t_sample
+# + 14 with --kn-start; ED t_equil + t_sample).
 CHAINS = [
-    ("de_theta24_kn2e8_below", 24, 2e8, 20, ("restart", "studies/fig2/work/chute_lammps_theta24_kn2e8_from2e7.restart", 2e8)),
-    ("de_theta24_kn2e8_above", 24, 2e8, 20, ("us", 18.0)),
-    ("de_theta25_kn2e8_below", 25, 2e8, 20, ("restart", "studies/fig2/work/chute_lammps_theta25_kn2e8_from2e7.restart", 2e8)),
-    ("de_theta25_kn2e8_above", 25, 2e8, 20, ("us", 27.0)),
+    ("de_theta24_kn2e8_below", 24, "de-stage", f"{FIG2_WORK}/chute_lammps_theta24_kn2e8_from2e7.restart", 30, 600),
+    ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 600),
+    ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 600),
+    ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 600),
+    # The hard-sphere chute (TC of 2e12, docs/accuracy.md "ED chute: the reference"): from the deck's
+    # estimate (below) and from above, 120 tau of equilibration, 60 tau windows.
+    ("ed_theta24_tc2e12_below", 24, "ed", -1.0, 60, 1500),
+    ("ed_theta24_tc2e12_above", 24, "ed", 18.0, 60, 1500),
+    ("ed_theta25_tc2e12_below", 25, "ed", -1.0, 60, 1500),
+    ("ed_theta25_tc2e12_above", 25, "ed", 27.0, 60, 1500),
 ]
 
 
-def steady_verdict(d):
-    """(steady?, reason) of one window's summary, by SPEC.md's criterion."""
-    if d.get("status") in (None, "failed", "no-flow"):
-        return False, f"status {d.get('status')}"
-    tc, tce = d["tan_theta_check"], d["tan_theta_check_err"]
-    fb_tol = max(3 * tce, 0.01)
-    fb_ok = abs(tc - 1) <= fb_tol
-    t = d.get("time_sampled", WINDOW_TAU)
-    blocks = t / BLOCK_TAU  # the summary's ux_trend is a slope per block
-    rel = d["ux_trend"] * blocks / d["ux"]
-    rel_err = d["ux_trend_err"] * blocks / d["ux"]
-    # the trend passes when its slope is within 2 % over the window, allowing its own 2 sigma
-    tr_ok = abs(rel) - 2 * rel_err <= 0.02
-    reason = (f"force balance {tc:.4f} +- {tce:.4f} (tolerance {fb_tol:.4f}), "
-              f"u_x trend {100 * rel:+.2f} +- {100 * rel_err:.2f} % over {t:.0f} tau")
-    return fb_ok and tr_ok, reason
+def command(bindir, out, chain, budget):
+    name, theta, kind, start, window, _ = chain
+    cmd = [str(bindir / "bagnold"), "chute", "--theta", str(theta), "--preset", "narrow", "--t-sample", f"{window:g}",
+           "--format", "json", "--out", str(out / f"{name}.h5"), "--until-steady", f"{budget:.6g}",
+           "--steady-windows", str(steady_windows(chain))]
+    if kind == "ed":
+        return cmd + ["--engine", "ed", "--kn", "2e12", "--u-surface", f"{start:g}", "--t-equil", "120"]
+    cmd += ["--kn", "2e8", "--dt-fraction", "20", "--lmp", str(bindir / "bagnold-lmp")]
+    if kind == "de-stage":
+        return cmd + ["--restart-in", str(HERE / start), "--kn-from", "2e8", "--t-equil", "0",
+                      "--deck", str(bindir / "inputs/lammps/chute_continue.lmp")]
+    # built at 2e5 (cheap), 5 tau of flow there, ramped to 2e8 (4 tau) and 10 tau at 2e8 before the window
+    return cmd + ["--kn-start", "2e5", "--u-surface", f"{start:g}", "--t-equil", "5",
+                  "--deck", str(bindir / "inputs/lammps/chute.lmp")]
 
 
-def run_window(args, bindir, chain, k):
-    name, theta, kn, dtf, start = chain
-    out = pathlib.Path(args.out)
-    work = out / "work"
-    logs = out / "logs"
-    work.mkdir(parents=True, exist_ok=True)
-    logs.mkdir(parents=True, exist_ok=True)
-    wid = f"{name}_w{k}"
-    cmd = [str(bindir / "bagnold"), "chute", "--theta", str(theta), "--kn", f"{kn:g}", "--preset", "narrow",
-           "--dt-fraction", str(dtf), "--t-sample", f"{WINDOW_TAU:g}", "--format", "json",
-           "--lmp", str(bindir / "bagnold-lmp"), "--out", str(out / f"{wid}.h5"),
-           "--restart-out", str(work / f"{wid}.restart")]
-    if k > 0:
-        cmd += ["--restart-in", str(work / f"{name}_w{k - 1}.restart"), "--kn-from", f"{kn:g}", "--t-equil", "0",
-                "--deck", str(bindir / "inputs/lammps/chute_continue.lmp")]
-    elif start[0] == "restart":
-        cmd += ["--restart-in", str(HERE / start[1]), "--kn-from", f"{start[2]:g}", "--t-equil", "0",
-                "--deck", str(bindir / "inputs/lammps/chute_continue.lmp")]
-    else:
-        # built at 2e5 (cheap), 5 tau of flow there, ramped to kn (4 tau) and 10 tau at kn before the window
-        cmd += ["--kn-start", "2e5", "--u-surface", f"{start[1]:g}", "--t-equil", "5",
-                "--deck", str(bindir / "inputs/lammps/chute.lmp")]
-    t0 = time.time()
-    print(f"{time.strftime('%H:%M:%S')} {wid}: {' '.join(cmd[1:])}", flush=True)
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    (logs / f"{wid}.log").write_text(p.stderr)
-    if p.returncode != 0:
-        print(f"{wid}: exit {p.returncode}: {p.stderr.strip().splitlines()[-1:]}", flush=True)
-        return None
-    d = json.loads(p.stdout)
-    d["wall_seconds"] = d.get("wall_seconds", time.time() - t0)
-    tmp = logs / f".{wid}.json.tmp"
-    tmp.write_text(json.dumps(d, indent=1, sort_keys=True))
-    os.replace(tmp, logs / f"{wid}.json")
-    return d
+def steady_windows(chain):
+    return max(3, round(STEADY_TAU / chain[4]))
 
 
-def chain_state(out, name):
-    """Windows done, flow time so far, last summary."""
-    k, flow, last = 0, 0.0, None
-    while (p := pathlib.Path(out, "logs", f"{name}_w{k}.json")).exists():
-        last = json.loads(p.read_text())
-        flow += last.get("time_sampled", WINDOW_TAU) + 2.0  # the 2 tau k_n ramp (or set-up) before each window
+def spans(chain):
+    """The flow of window 0 and of each later window."""
+    _, _, kind, _, window, _ = chain
+    first = {"de-stage": 2 + 0 + window, "de-built": 5.2 + 5 + window + 14, "ed": 120 + window}[kind]
+    later = 2 + window if kind.startswith("de") else window
+    return first, later
+
+
+def landed_windows(out, name):
+    k = 0
+    while (pathlib.Path(out) / f"{name}.windows" / f"w{k}.h5").exists():
         k += 1
-    return k, flow, last
+    return k
+
+
+def state_ext(chain):
+    return ".ckpt" if chain[2] == "ed" else ".restart"
+
+
+def prune_states(out, chain):
+    """Every window's state but the last landed one's (its result says what it was)."""
+    d = pathlib.Path(out) / f"{chain[0]}.windows"
+    n = landed_windows(out, chain[0])
+    for k in range(n - 1):
+        for f in (d / f"w{k}{state_ext(chain)}", d / f"w{k}{state_ext(chain)}.json"):
+            if f.exists():
+                f.unlink()
+
+
+def status_line(out, chain):
+    p = pathlib.Path(out) / "logs" / f"{chain[0]}.json"
+    if not p.exists():
+        return f"{chain[0]}: not started"
+    d = json.loads(p.read_text())
+    u = d["until_steady"]
+    return (f"{chain[0]}: {d['status']} after {u['windows']} windows ({u['flow_tau']:.0f} of {chain[5]} tau): "
+            f"u_x {d['ux']:.3f} +- {d['ux_err']:.3f}, B_yy {d['Byy']:.1f} +- {d['Byy_err']:.1f}, phi {d['phi']:.4f}, "
+            f"mu {d['stress_ratio']:.4f} +- {d['stress_ratio_err']:.4f}; {u['verdict']}")
 
 
 def main():
@@ -114,39 +119,54 @@ def main():
     ap.add_argument("--out", default=str(HERE / "studies/steady"))
     ap.add_argument("--bin", default="/work/study-bin")
     ap.add_argument("--only", action="append", help="run only these chains (repeatable)")
-    ap.add_argument("--status", action="store_true", help="print each chain's windows and verdicts, run nothing")
+    ap.add_argument("--status", action="store_true", help="print each chain's state, run nothing")
     args = ap.parse_args()
+    out = pathlib.Path(args.out)
     chains = [c for c in CHAINS if not args.only or c[0] in args.only]
     if args.only and len(chains) != len(args.only):
         sys.exit(f"--only: unknown chain (valid: {', '.join(c[0] for c in CHAINS)})")
     if args.status:
         for c in chains:
-            k = 0
-            while (p := pathlib.Path(args.out, "logs", f"{c[0]}_w{k}.json")).exists():
-                d = json.loads(p.read_text())
-                ok, why = steady_verdict(d)
-                print(f"{c[0]}_w{k}: {'STEADY' if ok else 'transient'}  B_yy {d['Byy']:.1f} +- {d['Byy_err']:.1f}  "
-                      f"phi {d['phi']:.4f}  gammadot {d['gammadot']:.4f}  u_x {d['ux']:.3f}  {why}")
-                k += 1
+            print(status_line(out, c))
         return
     bindir = stage_bin(pathlib.Path(args.bin))
+    (out / "logs").mkdir(parents=True, exist_ok=True)
+    done = set()
     while True:
         progressed = False
-        for c in chains:  # round robin: one window of each unfinished chain in turn
-            k, flow, last = chain_state(args.out, c[0])
-            if flow >= BUDGET_TAU:
+        for c in chains:
+            if c[0] in done:
                 continue
-            if pathlib.Path(args.out, "STOP").exists():
+            if (out / "STOP").exists():
                 print("OUT/STOP found: stopping before the next window", flush=True)
                 return
-            d = run_window(args, bindir, c, k)
-            if d is None:
-                print(f"{c[0]}: window {k} failed; the chain stops here (rerun to retry)", flush=True)
-                chains = [x for x in chains if x is not c]
-                break
-            ok, why = steady_verdict(d)
-            print(f"{c[0]}_w{k}: {'steady' if ok else 'transient'}: {why} ({d['wall_seconds']:.0f} s)", flush=True)
+            first, later = spans(c)
+            n = landed_windows(out, c[0])
+            flow = 0.0 if n == 0 else first + (n - 1) * later
+            nxt = first if n == 0 else later
+            if flow + nxt > c[5] + 1e-9:
+                done.add(c[0])
+                continue
+            cmd = command(bindir, out, c, flow + nxt + 0.5)
+            t0 = time.time()
+            print(f"{time.strftime('%H:%M:%S')} {c[0]} window {n}: {' '.join(cmd[1:])}", flush=True)
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            with open(out / "logs" / f"{c[0]}.log", "a") as log:
+                log.write(p.stderr)
+            if p.returncode != 0:
+                print(f"{c[0]}: exit {p.returncode}: {p.stderr.strip().splitlines()[-1:]}; the chain stops here "
+                      f"(rerun to retry)", flush=True)
+                done.add(c[0])
+                continue
+            d = json.loads(p.stdout)
+            tmp = out / "logs" / f".{c[0]}.json.tmp"
+            tmp.write_text(json.dumps(d, indent=1, sort_keys=True))
+            os.replace(tmp, out / "logs" / f"{c[0]}.json")
+            prune_states(out, c)
+            print(f"{status_line(out, c)} ({time.time() - t0:.0f} s)", flush=True)
             progressed = True
+            if d["until_steady"]["steady"]:
+                done.add(c[0])
         if not progressed:
             break
     print("all chains steady or at their budget", flush=True)

@@ -434,3 +434,42 @@ TEST(EqualILimit, InterceptOfALineInTcGammadotWithItsClosedFormError) {
   rows.erase(rows.begin() + 1, rows.begin() + 3);
   EXPECT_FALSE(a::equal_i_limit(rows).mu_ratio.ok);
 }
+
+// Two starts (starts.hpp, shared/SPEC.md "Steady chutes"): runs of one flow
+// from two starts meet when B_yy, phi and mu agree within the family-wise
+// band (z(3) = 2.39 for one group: 3 quantities); 3 combined errors apart they
+// are two branches; a start still transient is listed, not compared.
+TEST(TwoStarts, MeetWithinTheBandOrShowTwoBranches) {
+  auto run = [](const std::string& start, double ux, double byy, double phi, double mu, Status st) {
+    a::ChuteRun r;
+    r.engine = "lammps", r.preset = "narrow", r.theta = 24, r.kn = 2e8, r.en = r.et = 0.9;
+    r.start = start, r.window = 5, r.flow_tau = 190, r.status = st;
+    r.ux = {ux, 0.05}, r.Byy = {byy, 1.0}, r.phi = {phi, 0.0005}, r.stress_ratio = {mu, 0.002};
+    return r;
+  };
+  a::Study s;
+  s.chute.push_back(run("u_surface 18", 12.1, 57.0, 0.5514, 0.4452, Status::steady));
+  s.chute.push_back(run("restart r (k_n 2e8)", 12.0, 58.0, 0.5519, 0.4450, Status::steady));
+  // B_yy 1.4 combined errors apart (1.0 and 1.0 each), phi 0.7: they meet.
+  auto g = a::start_groups(s);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_TRUE(g[0].compared);
+  EXPECT_NEAR(g[0].z, 2.394, 1e-3);
+  EXPECT_TRUE(g[0].meet);
+  EXPECT_EQ(a::claim_two_starts(s).verdict, a::Verdict::held);
+  // The slow start at B_yy 108 (the 24 deg DE chains of studies/steady): two branches.
+  s.chute[1] = run("restart r (k_n 2e8)", 8.7, 108.0, 0.5625, 0.4450, Status::steady);
+  g = a::start_groups(s);
+  EXPECT_FALSE(g[0].meet);
+  EXPECT_EQ(g[0].runs.front()->ux.mean, 8.7);  // slowest first
+  EXPECT_NEAR(g[0].byy.mean, 57.0 / 108.0 - 1, 1e-12);
+  EXPECT_EQ(a::claim_two_starts(s).verdict, a::Verdict::not_held);
+  // One start transient: listed, not compared, not measured.
+  s.chute[1].status = Status::transient;
+  g = a::start_groups(s);
+  EXPECT_FALSE(g[0].compared);
+  EXPECT_EQ(a::claim_two_starts(s).verdict, a::Verdict::not_measured);
+  // A run without a start (not --until-steady) is in no group.
+  s.chute[1].start.clear();
+  EXPECT_TRUE(a::start_groups(s).empty());
+}

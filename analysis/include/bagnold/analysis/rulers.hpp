@@ -7,6 +7,7 @@
 #include "bagnold/analysis/like_for_like.hpp"
 #include "bagnold/analysis/matched_phi.hpp"
 #include "bagnold/analysis/shear_ruler.hpp"
+#include "bagnold/analysis/starts.hpp"
 #include "bagnold/analysis/stiff_end.hpp"
 #include "bagnold/analysis/study.hpp"
 #include "bagnold/analysis/verdict.hpp"

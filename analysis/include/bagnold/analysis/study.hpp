@@ -50,6 +50,11 @@ struct ChuteRun : schema::ChuteSummary {
   // An event-driven chute (engine "ed") started from a DE chute's final
   // state (--restart-in) rather than from its own packing.
   bool from_state = false;
+  // A window of `bagnold chute --until-steady` (its --out): how the run
+  // started (empty: not such a run), its index, and the flow at its end (tau).
+  std::string start;
+  int window = -1;
+  double flow_tau = 0;
   // A DE chute started from another chute's final state (--state-in), and
   // that state file's fingerprint: runs with the same one began from one state.
   std::string state_fingerprint;
