@@ -437,8 +437,8 @@ std::string starts_section(const Study& s) {
   o << "\n## Two starts: one flow or two branches\n\n"
        "Chutes run until steady (`bagnold chute --until-steady`) from different starts, one row per start: its "
        "latest (or deciding) window. Two steady starts meet when their B_yy, phi and mu agree within "
-    << num(groups.front().z, 3)
-    << " combined errors (95 % family-wise over the groups' quantities); a group that does not meet has two "
+    << (groups.front().z > 0 ? num(groups.front().z, 3) + " combined errors" : std::string("the band"))
+    << " (95 % family-wise over the compared groups' quantities); a group that does not meet has two "
        "branches, or a start still settling (see its windows in `<run>.windows/`). Conditioning: at a fixed angle "
        "B_yy = rho_p / I^2 amplifies a small mu difference (section \"Like for like\"): the mu row is the direct "
        "one.\n\n"

@@ -93,6 +93,8 @@ EdRun ed_run_of(const ResultFile& r, const std::string& file) {
   return e;
 }
 
+}  // namespace
+
 // A chute's summary; engine, geometry, restitutions and the starting
 // stiffness from its parameters (files of older versions lack them in the
 // summary).
@@ -126,8 +128,6 @@ ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   }
   return c;
 }
-
-}  // namespace
 
 std::vector<const EdRun*> ed_curve(const Study& s) {
   std::vector<const EdRun*> runs;

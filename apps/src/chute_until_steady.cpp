@@ -123,6 +123,19 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
 
 // Landed: its result and its state, or its result and a later window's
 // result (its state was continued; a study may prune states but the last).
+// The flow window k covers, without the checks of a plan (a landed window's
+// predecessor may have no state left): window 0 is the run as planned, a
+// later one continues a state (DE: a stage at the same k_n) without
+// equilibration and measures as long.
+double window_span(const ChuteOptions& w, const ChutePlan& plan, int k) {
+  if (k == 0) return planned_flow_tau(w, plan);
+  ChutePlan later = plan;
+  later.stage = !is_ed(plan);
+  later.from_state = false;
+  later.t_equil = 0;
+  return planned_flow_tau(w, later);
+}
+
 bool landed(const ChutePlan& plan, const fs::path& dir, int k) {
   return fs::exists(window_file(dir, k, ".h5")) &&
          (fs::exists(window_file(dir, k, is_ed(plan) ? ".ckpt" : ".restart")) ||
@@ -202,19 +215,19 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   Drift drift;
   for (;; ++k) {
     ChuteOptions w = window_options(o, plan, dir, k, flow);
-    const ChutePlan wp = plan_chute(w);
-    const double span = planned_flow_tau(w, wp);
+    const double span = window_span(w, plan, k);
     w.window.flow_after = flow + span;
     const std::string h5 = w.out;
     if (landed(plan, dir, k)) {
-      s = analysis::read_summary(analysis::ResultFile::read(h5), schema::chute_fields());
+      // Judged as the report judges it: a window written before SPEC's steady test is judged by it now.
+      s = analysis::chute_run_of(analysis::ResultFile::read(h5), h5);
       fmt::print(stderr, "chute: window {} (flow {:.0f}-{:.0f} of {:g} tau) landed before: {}\n", k, flow, flow + span,
                  o.until_steady, verdict_line(s));
     } else {
       fmt::print(stderr, "chute: window {} (flow {:.0f}-{:.0f} of {:g} tau) ...\n", k, flow, flow + span,
                  o.until_steady);
       try {
-        s = run_chute_once(w, wp);
+        s = run_chute_once(w, plan_chute(w));
       } catch (const std::runtime_error&) {
         // A failed window's result file says why; --out is that file.
         if (fs::exists(h5)) copy_atomically(h5, o.out);
@@ -234,8 +247,7 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
                  k - o.steady_windows + 1, k, 100 * drift.change.mean, 100 * drift.change.error);
     if (s.status == schema::Status::steady ? in_a_row >= o.steady_windows && !drift.beyond : ends_the_run(s.status))
       break;
-    const ChuteOptions next = window_options(o, plan, dir, k + 1, flow);
-    if (flow + planned_flow_tau(next, plan_chute(next)) > o.until_steady + 1e-9) break;
+    if (flow + window_span(window_options(o, plan, dir, k + 1, flow), plan, k + 1) > o.until_steady + 1e-9) break;
   }
   const bool steady = s.status == schema::Status::steady && in_a_row >= o.steady_windows && !drift.beyond;
   const std::string deciding = window_file(dir, k, ".h5").string();

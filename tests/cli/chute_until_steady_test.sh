@@ -82,6 +82,8 @@ done
 grep -q "window 0 " "$work/a.err" || { echo "A: no progress line per window"; cat "$work/a.err"; exit 1; }
 
 # ----- B -----
+# A study prunes the states of all but the last window: a window with a later result is still landed.
+[[ $windows -ge 2 ]] && rm "$work/a.windows/w0.ckpt"
 "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/b.json" 2>"$work/b.err"
 [[ "$(grep -c 'landed before' "$work/b.err")" -eq $windows ]] || { echo "B: the re-run ran a window again"; cat "$work/b.err"; exit 1; }
 [[ "$(summary "$work/a.json")" == "$(summary "$work/b.json")" ]] || { echo "B: the re-run's summary differs"; exit 1; }

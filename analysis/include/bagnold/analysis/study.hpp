@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bagnold/analysis/result_file.hpp"
 #include "bagnold/analysis/statistics.hpp"
 #include "bagnold/schema/summary.hpp"
 
@@ -68,6 +69,10 @@ struct ChuteRun : schema::ChuteSummary {
   bool believed() const;
   std::string rejection() const;
 };
+
+// One chute result file as the study reads it: judged by SPEC's steady test
+// whatever status it was written with (analysis/steady.hpp).
+ChuteRun chute_run_of(const ResultFile& r, const std::string& file);
 
 // One DE homogeneous-shear run of a study (bagnold shear --engine lammps):
 // its result file's summary.
