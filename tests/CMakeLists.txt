@@ -128,7 +128,7 @@ set_tests_properties(analysis.figures_readable PROPERTIES LABELS unit TIMEOUT 60
 
 # apps/: campaign bookkeeping without simulations.
 bagnold_add_gtest(apps_tests
-  SOURCES apps/test_campaign.cpp apps/test_process.cpp apps/test_chute_ed.cpp
+  SOURCES apps/test_campaign.cpp apps/test_process.cpp apps/test_chute_ed.cpp apps/test_until_steady.cpp
   LIBS bagnold::apps hdf5::hdf5
   LABELS unit)
 target_compile_definitions(apps_tests PRIVATE BAGNOLD_INPUTS_DIR="${PROJECT_SOURCE_DIR}/inputs")

@@ -264,6 +264,17 @@ void check_until_steady(const ChuteOptions& o, const ChutePlan& plan);
 // --out is the deciding window's result file, with the window it is.
 void run_until_steady(const ChuteOptions& o, const ChutePlan& plan);
 
+// The drift of the bulk u_x across the last windows: a weighted line through
+// their means against the window index, its slope times the windows,
+// relative to their mean; beyond when more than 2 % and 2 of its errors (SPEC's
+// trend test on window means: each window can pass its own 2 % while the
+// flow drifts 2 % a window). Not known below 3 windows.
+struct WindowDrift {
+  bool known = false, beyond = false;
+  schema::Estimate change;  // relative change of u_x across the windows
+};
+WindowDrift window_drift(const std::vector<schema::ChuteSummary>& last);
+
 // The flow time (tau) one run of this plan covers: set-up or ramp, equilibration, measurement.
 double planned_flow_tau(const ChuteOptions& o, const ChutePlan& plan);
 

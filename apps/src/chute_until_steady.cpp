@@ -148,16 +148,16 @@ bool ends_the_run(schema::Status s) {
          s == schema::Status::collapsed;
 }
 
-// The drift of the bulk u_x across the last windows: a weighted line through
-// their means against the window index, its slope times the windows,
-// relative to their mean (SPEC's trend test, applied to window means: each
-// window can pass its own 2 % while the chain drifts 2 % a window).
-struct Drift {
-  bool known = false, beyond = false;
-  schema::Estimate change;  // relative change of u_x across the windows
-};
-Drift drift_of(const std::vector<schema::ChuteSummary>& last) {
-  Drift d;
+std::string verdict_line(const schema::ChuteSummary& s) {
+  std::string line = schema::to_string(s.status);
+  if (!s.reason.empty()) line += ": " + s.reason;
+  return line;
+}
+
+}  // namespace
+
+WindowDrift window_drift(const std::vector<schema::ChuteSummary>& last) {
+  WindowDrift d;
   std::vector<std::pair<double, schema::Estimate>> pts;
   double mean = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
@@ -172,14 +172,6 @@ Drift drift_of(const std::vector<schema::ChuteSummary>& last) {
   d.beyond = std::fabs(d.change.mean) > analysis::kTrendLimit && std::fabs(d.change.mean) > 2 * d.change.error;
   return d;
 }
-
-std::string verdict_line(const schema::ChuteSummary& s) {
-  std::string line = schema::to_string(s.status);
-  if (!s.reason.empty()) line += ": " + s.reason;
-  return line;
-}
-
-}  // namespace
 
 void check_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   if (o.out.empty())
@@ -212,7 +204,7 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
   int k = 0, in_a_row = 0;
   schema::ChuteSummary s;
   std::vector<schema::ChuteSummary> run_of_steady;  // the steady windows in a row, for their drift
-  Drift drift;
+  WindowDrift drift;
   for (;; ++k) {
     ChuteOptions w = window_options(o, plan, dir, k, flow);
     const double span = window_span(w, plan, k);
@@ -241,7 +233,7 @@ void run_until_steady(const ChuteOptions& o, const ChutePlan& plan) {
     else run_of_steady.push_back(s);
     if (static_cast<int>(run_of_steady.size()) > o.steady_windows) run_of_steady.erase(run_of_steady.begin());
     // N >= 3 steady windows must also not drift together (two windows make no line).
-    drift = in_a_row >= o.steady_windows && o.steady_windows >= 3 ? drift_of(run_of_steady) : Drift{};
+    drift = in_a_row >= o.steady_windows && o.steady_windows >= 3 ? window_drift(run_of_steady) : WindowDrift{};
     if (drift.beyond)
       fmt::print(stderr, "chute: windows {}-{} are steady one by one but u_x drifts {:+.2f} +- {:.2f} % across them\n",
                  k - o.steady_windows + 1, k, 100 * drift.change.mean, 100 * drift.change.error);
