@@ -328,17 +328,16 @@ set_tests_properties(cli.python_example PROPERTIES LABELS ed TIMEOUT 120)
 
 bagnold_sanitize_tests()
 # --until-steady: windows land with their state, a re-run skips them, a kill
-# between windows resumes bitwise, another run's folder is refused; with
-# bagnold-lmp also a DE chute's windows continuing its restart (~1-2 min).
-set(until_steady_lmp 0)
-set(until_steady_labels ed)
+# between windows resumes bitwise, another run's folder is refused (ED, ~20
+# s); with bagnold-lmp also a DE chute's windows continuing its restart (a
+# test of its own, label lammps: the sanitized suite runs no LAMMPS).
+add_test(NAME cli.chute_until_steady COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_until_steady_test.sh $<TARGET_FILE:bagnold> ed)
+set_tests_properties(cli.chute_until_steady PROPERTIES LABELS ed TIMEOUT 600)
 if(TARGET bagnold-lmp)
-  set(until_steady_lmp 1)
-  set(until_steady_labels "ed;lammps")
+  add_test(NAME cli.chute_until_steady_lammps
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_until_steady_test.sh $<TARGET_FILE:bagnold> lammps)
+  set_tests_properties(cli.chute_until_steady_lammps PROPERTIES LABELS lammps TIMEOUT 600)
 endif()
-add_test(NAME cli.chute_until_steady
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_until_steady_test.sh $<TARGET_FILE:bagnold> ${until_steady_lmp})
-set_tests_properties(cli.chute_until_steady PROPERTIES LABELS "${until_steady_labels}" TIMEOUT 600)
 bagnold_cli_test(chute_until_steady_needs_out 2 "--until-steady needs --out"
                  chute --engine ed --theta 24 --preset quick --until-steady 200)
 bagnold_cli_test(chute_until_steady_range 2 "--until-steady -3: expected 0 \\(one run\\) or a flow-time budget 0 < tau <= 1e6"

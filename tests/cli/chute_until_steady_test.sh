@@ -19,7 +19,7 @@
 #      chute_continue.lmp) without equilibration, and the budget stops a third.
 set -euo pipefail
 bagnold="$1"
-lmp_available="${2:-0}"
+part="${2:-ed}"  # ed: A-D (the ED chute); lammps: E (a LAMMPS chute, not under the sanitizers)
 work="$(mktemp -d)"
 cleanup() {
   [[ -n "${pid:-}" ]] && kill -9 "$pid" 2>/dev/null || true
@@ -47,6 +47,7 @@ param() {  # a result file's parameter
   "$py" -c 'import h5py,sys; v=h5py.File(sys.argv[1],"r")["parameters"].attrs[sys.argv[2]]; print(v.decode() if isinstance(v,bytes) else v)' "$1" "$2"
 }
 
+if [[ "$part" == ed ]]; then
 # ----- A -----
 "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/a.json" 2>"$work/a.err"
 read -r windows last steady flow budget < <("$py" -c '
@@ -124,10 +125,12 @@ set -e
 [[ $rc -eq 2 && "$msg" == *"holds the windows of another run (theta 23"* ]] ||
   { echo "D: another run's folder not refused (exit $rc): $msg"; exit 1; }
 
+fi
+
 # ----- E -----
 # 30 deg accelerates (well beyond the flowing range): never steady, so the
 # budget of 33.7 tau holds window 0 (5.2 + 0.5 + 12) and window 1 (2 + 12), not a third.
-if [[ "$lmp_available" == 1 ]]; then
+if [[ "$part" == lammps ]]; then
   de=(chute --theta 30 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12 --dt-fraction 20 --format json)
   "$bagnold" "${de[@]}" --until-steady 33.7 --out "$work/e.h5" >"$work/e.json" 2>"$work/e.err" ||
     { cat "$work/e.err"; exit 1; }
@@ -139,4 +142,8 @@ if [[ "$lmp_available" == 1 ]]; then
   [[ "$(param "$work/e.windows/w1.h5" t_equil)" == "0.0" ]] || { echo "E: window 1 equilibrates again"; exit 1; }
   cmp "$work/e.h5" "$work/e.windows/w1.h5" || { echo "E: --out is not window 1's file"; exit 1; }
 fi
-echo "until-steady: ED $windows windows (steady=$steady, flow $flow of $budget tau), resumed and refused as it should"
+if [[ "$part" == ed ]]; then
+  echo "until-steady: ED $windows windows (steady=$steady, flow $flow of $budget tau), resumed and refused as it should"
+else
+  echo "until-steady: a LAMMPS chute's windows continue its restart"
+fi
