@@ -91,6 +91,63 @@ std::vector<EqualIRow> equal_i_rows(const Study& s) {
   return rows;
 }
 
+namespace {
+// Weighted mean of values with errors; the error scaled by sqrt(chi^2/dof)
+// where that exceeds 1 (the scatter of correlated or mis-estimated points).
+Estimate weighted_mean(const std::vector<Estimate>& v) {
+  double w = 0, wx = 0;
+  for (const auto& e : v)
+    if (e.error > 0) w += 1 / (e.error * e.error), wx += e.mean / (e.error * e.error);
+  if (!(w > 0)) return {kNaN, kNaN};
+  const double mean = wx / w;
+  double chi2 = 0;
+  for (const auto& e : v)
+    if (e.error > 0) chi2 += std::pow((e.mean - mean) / e.error, 2);
+  const double scale = v.size() > 1 ? std::max(1.0, std::sqrt(chi2 / static_cast<double>(v.size() - 1))) : 1.0;
+  return {mean, scale / std::sqrt(w)};
+}
+}  // namespace
+
+std::vector<SlabEqualIRow> slab_equal_i_rows(const Study& s) {
+  const EdCurves ed = ed_curves(s);
+  const auto bulk = equal_i_rows(s);
+  const auto local = local_points(s);
+  std::vector<SlabEqualIRow> rows;
+  for (const auto& c : s.chute) {
+    SlabEqualIRow r;
+    r.run = &c;
+    r.I_lo = r.phi_lo = INFINITY;
+    r.I_hi = r.phi_hi = -INFINITY;
+    const double t = std::tan(c.theta * M_PI / 180.0);
+    std::vector<Estimate> mus, ratios, diffs;
+    for (const auto& p : local) {
+      if (p.chute != &c) continue;
+      ++r.slabs;
+      r.I_lo = std::min(r.I_lo, p.I.mean), r.I_hi = std::max(r.I_hi, p.I.mean);
+      r.phi_lo = std::min(r.phi_lo, p.phi.mean), r.phi_hi = std::max(r.phi_hi, p.phi.mean);
+      mus.push_back(p.mu);
+      if (p.mu.error > 0) r.balance_chi2 += std::pow((p.mu.mean - t) / p.mu.error, 2);
+      const Estimate mu_ed = interpolate_in_x(ed.mu, p.I), phi_ed = interpolate_in_x(ed.phi, p.I);
+      if (!std::isfinite(mu_ed.mean) || !std::isfinite(phi_ed.mean)) continue;
+      ++r.inside;
+      ratios.push_back(ratio(p.mu, mu_ed));
+      diffs.push_back({p.phi.mean - phi_ed.mean, std::hypot(err0(p.phi.error), err0(phi_ed.error))});
+    }
+    if (r.slabs == 0) continue;
+    r.mu = weighted_mean(mus);
+    r.mu.error = std::max(r.mu.error, err0(c.stress_ratio.error));
+    r.mu_ratio = weighted_mean(ratios);
+    r.phi_diff = weighted_mean(diffs);
+    for (const auto& b : bulk) {
+      if (b.run != &c || !b.inside) continue;
+      r.mu_ratio.error = std::max(r.mu_ratio.error, err0(b.mu_ratio.error));
+      r.phi_diff.error = std::max(r.phi_diff.error, err0(b.phi_diff.error));
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 Claim claim_equal_i(const Study& s) {
   Claim c{"DE and ED agree at equal inertial number I at k_n = 2e5 and 2e8, free of phi matching (mu_DE, its measured B_xy/B_yy, "
           "within 20 % of ED's mu(I_DE), the shear tolerance; phi_DE - phi_ED(I_DE) within the phi shift that moves "

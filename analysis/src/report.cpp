@@ -288,13 +288,14 @@ std::string rheology_section(const Study& s) {
       << (p.route == Route::de ? num(p.mu.mean, 4) + " (tan theta)" : pm(p.mu, 4)) << " | "
       << (p.route == Route::de ? pm(p.stress_ratio, 4) : std::string("= mu")) << " |\n";
   }
-  const auto fits = rheology_fits(points);
+  const auto fits = rheology_fits(fit_points(s));
   o << "\n### Fits\n\n"
        "mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) (Jop, Forterre & Pouliquen, Nature 441, 727, 2006; at least 3 "
        "points) and phi(I) = phi_c - b I (GDR MiDi, Eur. Phys. J. E 14, 341, 2004; da Cruz et al., PRE 72, 021309, "
        "2005; at least 2 points), by route: DE per engine, geometry and k_n, ED and theory per N. Weighted least "
-       "squares with the errors of both coordinates (effective variance sigma_y^2 + f'(I)^2 sigma_I^2, iterated; "
-       "a chute's mu = tan theta is exact, so its weight comes from its I error alone); parameter errors from the "
+       "squares with the errors of both coordinates (effective variance sigma_y^2 + f'(I)^2 sigma_I^2, iterated); "
+       "a chute whose profile carries its slabs' errors enters slab by slab (the local rheology, below: the "
+       "points column counts its slabs), any other chute by its bulk point; parameter errors from the "
        "covariance, times sqrt(chi^2/dof) where chi^2/dof > 1.\n\n"
        "| route | I range | points | mu_s | mu_2 | I_0 | chi^2/dof (mu) | phi_c | b | chi^2/dof (phi) | notes |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -303,6 +304,9 @@ std::string rheology_section(const Study& s) {
     std::string notes = fit_note("mu(I)", f.mu);
     const std::string pn = fit_note("phi(I)", f.phi);
     if (!pn.empty()) notes += (notes.empty() ? "" : "; ") + pn;
+    if (f.local_chutes > 0)
+      notes += (notes.empty() ? "" : "; ") + std::to_string(f.local_chutes) + " chute" + (f.local_chutes > 1 ? "s" : "") +
+               " slab by slab";
     o << "| " << f.label << " | " << num(lo, 3) << "-" << num(hi, 3) << " | " << f.mu.points << " | "
       << first_cell(f.mu) << " | " << fit_cell(f.mu, 1) << " | "
       << fit_cell(f.mu, 2) << " | " << chi2_cell(f.mu) << " | " << first_cell(f.phi)
@@ -360,6 +364,31 @@ std::string rheology_section(const Study& s) {
     }
     o << pm(r.mu_ed, 4) << " | " << percent(r.mu_ratio) << " | " << pm(r.phi_de, 4) << " | " << pm(r.phi_ed, 4)
       << " | " << pm(r.phi_diff, 2) << " | " << num(r.phi_tolerance, 2) << " |\n";
+  }
+  const auto slab_rows = slab_equal_i_rows(s);
+  o << "\n### Local rheology slab by slab\n\n";
+  if (slab_rows.empty()) {
+    o << "No steady chute's profile carries its slabs' block errors (result files written before the profile had "
+         "them read by their bulk only).\n";
+  } else {
+    o << "Each bulk slab of a chute whose profile carries its slabs' block errors: its measured stress ratio "
+         "-P_xy/P_yy, I = sqrt(rho_p / B_yy) and phi. The momentum balance holds slab by slab in a steady chute "
+         "uniform in x (-P_xy/P_yy = tan theta at every height): chi^2 of the slabs' stress ratios against tan "
+         "theta, per slab. DE/ED at each slab's own I (ED interpolated in I as above) where inside ED's range, "
+         "as weighted means over those slabs; neighbouring slabs share velocities through gammadot's central "
+         "difference, so each mean's error is scaled by sqrt(chi^2/dof) where that exceeds 1 and is never below "
+         "the bulk row's. These chutes enter the mu(I) and phi(I) fits slab by slab.\n\n"
+         "| theta | k_n | engine, geometry | slabs | I range | phi range | mu (slabs) | tan theta | balance chi^2/slab | "
+         "slabs in ED range | mu DE/ED | phi DE - ED |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : slab_rows) {
+      const ChuteRun& c = *r.run;
+      o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.engine
+        << ", " << c.preset << " | " << r.slabs << " | " << num(r.I_lo, 3) << "-" << num(r.I_hi, 3) << " | "
+        << num(r.phi_lo, 4) << "-" << num(r.phi_hi, 4) << " | " << pm(r.mu, 4) << " | "
+        << num(std::tan(c.theta * M_PI / 180.0), 4) << " | " << num(r.balance_chi2 / r.slabs, 3) << " | "
+        << r.inside << " | " << (r.inside ? percent(r.mu_ratio) : std::string("—")) << " | "
+        << (r.inside ? pm(r.phi_diff, 2) : std::string("—")) << " |\n";
+    }
   }
   const EqualILimit lim = equal_i_limit(rows);
   o << "\nThe k_n -> infinity limit: mu DE/ED and phi DE - ED of the LAMMPS chutes above, each against its own t_c "

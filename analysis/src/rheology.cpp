@@ -342,6 +342,42 @@ std::vector<RheologyPoint> rheology_points(const Study& s) {
   return out;
 }
 
+std::vector<RheologyPoint> local_points(const Study& s) {
+  std::vector<RheologyPoint> out;
+  for (const auto& c : s.chute) {
+    if (!c.believed()) continue;
+    for (const auto& sl : c.bulk_slabs) {
+      if (!sl.local()) continue;
+      RheologyPoint p;
+      p.route = Route::de;
+      p.engine = c.engine;
+      p.geometry = c.preset;
+      p.theta = c.theta;
+      p.kn = c.kn;
+      p.phi = {sl.phi, sl.phi_err};
+      p.I = inertial_number({sl.Byy, sl.Byy_err});
+      p.mu = {sl.mu, sl.mu_err};
+      p.stress_ratio = p.mu;
+      p.chute = &c;
+      p.slab_y = sl.y;
+      if (std::isfinite(p.I.mean)) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+std::vector<RheologyPoint> fit_points(const Study& s) {
+  const auto local = local_points(s);
+  std::vector<RheologyPoint> out;
+  for (const auto& p : rheology_points(s)) {
+    const bool has_local =
+        p.chute != nullptr && std::any_of(local.begin(), local.end(), [&](const RheologyPoint& l) { return l.chute == p.chute; });
+    if (!has_local) out.push_back(p);
+  }
+  out.insert(out.end(), local.begin(), local.end());
+  return out;
+}
+
 std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points) {
   using Key = std::tuple<int, std::string, std::string, double, std::int64_t>;
   std::map<Key, std::vector<const RheologyPoint*>> groups;
@@ -367,13 +403,16 @@ std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points)
                                      : "theory (ED g_c) N = " + std::to_string(f.n);
     std::vector<DataPoint> mu, phi;
     f.I_lo = INFINITY, f.I_hi = -INFINITY;
+    std::vector<const ChuteRun*> local;
     for (const auto* p : list) {
+      if (std::isfinite(p->slab_y) && std::find(local.begin(), local.end(), p->chute) == local.end()) local.push_back(p->chute);
       f.I_lo = std::min(f.I_lo, p->I.mean), f.I_hi = std::max(f.I_hi, p->I.mean);
       mu.push_back({p->I, p->mu});
       phi.push_back({p->I, p->phi});
     }
     f.mu = fit_mu_of_I(mu);
     f.phi = fit_phi_of_I(phi);
+    f.local_chutes = static_cast<int>(local.size());
     out.push_back(f);
   }
   return out;

@@ -53,6 +53,7 @@ std::vector<Slab> slabs_of(const ResultFile& r, bool bulk_only) {
   const int y = col("y"), phi = col("phi"), gd = col("gammadot"), ux = col("ux");
   const int kxx = col("Pkin_xx"), cxx = col("Pcon_xx"), kyy = col("Pkin_yy"), cyy = col("Pcon_yy");
   const int kzz = col("Pkin_zz"), czz = col("Pcon_zz"), kxy = col("Pkin_xy"), cxy = col("Pcon_xy");
+  const int mu = col("mu"), mu_err = col("mu_err"), phi_err = col("phi_err"), byy = col("Byy"), byy_err = col("Byy_err");
   const double lo = num(r, "bulk_lo"), hi = num(r, "bulk_hi");
   for (const int c : {y, phi, gd, kxx, cxx, kyy, cyy, kzz, czz, kxy, cxy})
     if (c < 0) return out;
@@ -72,6 +73,13 @@ std::vector<Slab> slabs_of(const ResultFile& r, bool bulk_only) {
     sl.Pyy = row[kyy] + row[cyy];
     sl.Pzz = row[kzz] + row[czz];
     sl.Pxy = -(row[kxy] + row[cxy]);
+    if (mu >= 0 && mu_err >= 0 && phi_err >= 0 && byy_err >= 0) {
+      sl.mu = row[mu];
+      sl.mu_err = row[mu_err];
+      sl.phi_err = row[phi_err];
+      sl.Byy = byy >= 0 ? row[byy] : (sl.gammadot != 0 ? sl.Pyy / (sl.gammadot * sl.gammadot) : kNaN);
+      sl.Byy_err = row[byy_err];
+    }
     out.push_back(sl);
   }
   return out;
@@ -98,6 +106,10 @@ EdRun ed_run_of(const ResultFile& r, const std::string& file) {
 // A chute's summary; engine, geometry, restitutions and the starting
 // stiffness from its parameters (files of older versions lack them in the
 // summary).
+bool Slab::local() const {
+  return std::isfinite(mu) && std::isfinite(mu_err) && std::isfinite(phi_err) && Byy > 0 && std::isfinite(Byy_err);
+}
+
 ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   ChuteRun c;
   static_cast<schema::ChuteSummary&>(c) = read_summary(r, schema::chute_fields());

@@ -249,6 +249,27 @@ std::vector<BulkValues> SlabAverager::block_bulk() const {
   return out;
 }
 
+std::vector<SlabAverager::SlabErrors> SlabAverager::slab_errors() const {
+  std::vector<std::vector<SlabProfile>> blocks;
+  for (const auto& b : block_fields_) blocks.push_back(make_profile(grid_, unflatten_all(b, grid_.slabs, 1.0)));
+  std::vector<SlabErrors> out(grid_.slabs);
+  for (std::size_t s = 0; s < grid_.slabs; ++s) {
+    auto error = [&](auto get) {
+      std::vector<double> v;
+      for (const auto& prof : blocks) v.push_back(get(prof[s]));
+      for (double x : v)
+        if (!std::isfinite(x)) return kNaN;
+      return schema::block_estimate(v).error;
+    };
+    out[s].phi = error([](const SlabProfile& p) { return p.fields.phi; });
+    out[s].gammadot = error([](const SlabProfile& p) { return p.gammadot; });
+    out[s].byy = error([](const SlabProfile& p) { return p.byy; });
+    out[s].bxy = error([](const SlabProfile& p) { return p.bxy; });
+    out[s].stress_ratio = error([](const SlabProfile& p) { return p.p[1] != 0 ? -p.p[3] / p.p[1] : kNaN; });
+  }
+  return out;
+}
+
 SlabAverager::Summary SlabAverager::summary(const StatusCriteria& c) const {
   Summary out{};
   out.mean = bulk_values(profile(), bulk_);

@@ -58,7 +58,7 @@ Json block_series(const SlabAverager& averager, const SlabContactSeries& contact
   return j;
 }
 
-Json profile(const std::vector<SlabProfile>& prof) {
+Json profile(const std::vector<SlabProfile>& prof, const std::vector<SlabAverager::SlabErrors>& err) {
   Json j = Json::object();
   j["y"] = column(prof, [](const SlabProfile& p) { return p.y; });
   j["phi"] = column(prof, [](const SlabProfile& p) { return p.fields.phi; });
@@ -71,6 +71,14 @@ Json profile(const std::vector<SlabProfile>& prof) {
   }
   j["Byy"] = column(prof, [](const SlabProfile& p) { return p.byy; });
   j["Bxy"] = column(prof, [](const SlabProfile& p) { return p.bxy; });
+  // The local rheology slab by slab: each slab's stress ratio, and the block
+  // errors of the columns it is read from.
+  j["mu"] = column(prof, [](const SlabProfile& p) { return p.p[1] != 0 ? -p.p[3] / p.p[1] : std::nan(""); });
+  j["phi_err"] = column(err, [](const SlabAverager::SlabErrors& e) { return e.phi; });
+  j["gammadot_err"] = column(err, [](const SlabAverager::SlabErrors& e) { return e.gammadot; });
+  j["Byy_err"] = column(err, [](const SlabAverager::SlabErrors& e) { return e.byy; });
+  j["Bxy_err"] = column(err, [](const SlabAverager::SlabErrors& e) { return e.bxy; });
+  j["mu_err"] = column(err, [](const SlabAverager::SlabErrors& e) { return e.stress_ratio; });
   return j;
 }
 
@@ -127,7 +135,7 @@ std::string slab_json(const SlabAverager& averager, const SlabRunInfo& run, cons
   // Bulk values of every completed block in time order: how a run relaxes
   // (e.g. a ladder stage after its k_n ramp) is read from these.
   j["block_series"] = block_series(averager, contacts);
-  j["profile"] = profile(prof);
+  j["profile"] = profile(prof, averager.slab_errors());
   return j.dump(2) + "\n";
 }
 

@@ -473,3 +473,97 @@ TEST(TwoStarts, MeetWithinTheBandOrShowTwoBranches) {
   s.chute[1].start.clear();
   EXPECT_TRUE(a::start_groups(s).empty());
 }
+
+// The local rheology slab by slab: a chute whose profile carries its slabs'
+// block errors enters the fits one slab at a time and is compared with ED at
+// each slab's own I. Built so that every bulk slab has mu_DE = 1.05
+// mu_ED(I_k) and phi_DE = phi_ED(I_k) - 0.003 (ED linear in I between its
+// two states): the slab-by-slab ratio is 1.05 and the phi offset -0.003
+// exactly, with chi^2 0, so their errors are the weighted means' plain ones
+// 1/sqrt(sum 1/err_k^2) (or the bulk row's where larger). A slab outside the
+// bulk is not read; a chute without the slabs' errors keeps its bulk point.
+TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
+  write_ed(dir, 0.55, 50.0, 22.5, 0.01);
+  write_ed(dir, 0.57, 125.0, 53.75, 0.01);
+  const double I55 = std::sqrt(a::kParticleDensity / 50.0), I57 = std::sqrt(a::kParticleDensity / 125.0);
+  auto mu_ed = [&](double I) { return 0.43 + (I - I57) / (I55 - I57) * 0.02; };
+  auto phi_ed = [&](double I) { return 0.57 - (I - I57) / (I55 - I57) * 0.02; };
+  const double theta = 24, t = std::tan(theta * kPi / 180);
+  write_chute(dir, 22, 2e5, 0.577, 1250, 90);  // no profile: its bulk point only
+  const fs::path file = dir / "chute_local.h5";
+  {
+    a::ResultWriter w(file.string(), "chute");
+    w.set_status(Status::steady);
+    w.parameter("engine", std::string("lammps"));
+    w.parameter("preset", std::string("narrow"));
+    w.parameter("theta", theta);
+    w.parameter("kn", 2e8);
+    const double byy_bulk = a::kParticleDensity / std::pow(0.5 * (I55 + I57), 2);
+    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
+             {"phi", 0.56}, {"phi_err", 0.001}, {"gammadot", 0.3}, {"Byy", byy_bulk}, {"Byy_err", 0.03 * byy_bulk},
+             {"Bxx", byy_bulk}, {"Bxx_err", 0.03 * byy_bulk}, {"Bzz", byy_bulk}, {"Bzz_err", 0.03 * byy_bulk},
+             {"Bxy", t * byy_bulk}, {"Bxy_err", 0.03 * t * byy_bulk}, {"stress_ratio", t}, {"stress_ratio_err", 0.001},
+             {"tan_theta_check", 1.0}, {"tan_theta_check_err", 0.002}, {"bulk_lo", 2.0}, {"bulk_hi", 8.0}})
+      w.summary(k, v);
+    // Slabs at y = 1.5 (outside the bulk) and 2.5 ... 7.5, gammadot 0.3.
+    const std::string cols = "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy,Byy,mu,mu_err,phi_err,Byy_err";
+    std::vector<double> rows;
+    for (int k = 0; k < 7; ++k) {
+      const double y = 1.5 + k, I = I57 + (I55 - I57) * (0.1 + 0.12 * k), byy = a::kParticleDensity / (I * I);
+      const double pyy = byy * 0.09, mu = 1.05 * mu_ed(I);
+      for (double v : {y, phi_ed(I) - 0.003, 0.3, 0.0, pyy, 0.0, pyy, 0.0, pyy, 0.0, -mu * pyy, byy, mu,
+                       0.004 + 0.001 * k, 0.002, 0.02 * byy})
+        rows.push_back(v);
+    }
+    w.matrix("profile", 7, 16, rows, cols);
+    w.commit();
+  }
+  const auto s = a::load_study(dir.string());
+  const auto local = a::local_points(s);
+  ASSERT_EQ(local.size(), 6u);  // y = 2.5 ... 7.5
+  double w_sum = 0, chi2 = 0;
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    const auto& p = local[k];
+    const double I = I57 + (I55 - I57) * (0.1 + 0.12 * (k + 1));
+    EXPECT_EQ(p.slab_y, 2.5 + k);
+    EXPECT_NEAR(p.I.mean, I, 1e-12);
+    EXPECT_NEAR(p.I.error, 0.5 * 0.02 * I, 1e-12);  // dI/I = dB_yy / (2 B_yy)
+    EXPECT_NEAR(p.mu.mean, 1.05 * mu_ed(I), 1e-12);
+    EXPECT_EQ(p.phi.error, 0.002);
+    const double err = 0.004 + 0.001 * (k + 1);
+    EXPECT_EQ(p.mu.error, err);
+    chi2 += std::pow((p.mu.mean - t) / err, 2);
+    // The ratio's error: mu's and ED's (interpolated) relative errors in quadrature.
+    const Estimate r = a::ratio(p.mu, a::interpolate_in_x({{{I55, I55 * 0.005 * a::scatter_factor(500)}, a::ed_mu(s.ed[0])},
+                                                           {{I57, I57 * 0.005 * a::scatter_factor(500)}, a::ed_mu(s.ed[1])}},
+                                                          p.I));
+    EXPECT_NEAR(r.mean, 1.05, 1e-9);
+    w_sum += 1 / (r.error * r.error);
+  }
+  // The fits read this chute slab by slab and the other by its bulk point.
+  int de = 0, slabs = 0;
+  for (const auto& p : a::fit_points(s))
+    if (p.route == a::Route::de) ++de, slabs += std::isfinite(p.slab_y);
+  EXPECT_EQ(de, 7);
+  EXPECT_EQ(slabs, 6);
+  for (const auto& f : a::rheology_fits(a::fit_points(s)))
+    if (f.route == a::Route::de && f.kn == 2e8) EXPECT_EQ(f.local_chutes, 1);
+
+  const auto rows = a::slab_equal_i_rows(s);
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& r = rows[0];
+  EXPECT_EQ(r.slabs, 6);
+  EXPECT_EQ(r.inside, 6);
+  EXPECT_NEAR(r.balance_chi2, chi2, 1e-9 * chi2);
+  EXPECT_NEAR(r.mu_ratio.mean, 1.05, 1e-9);
+  double bulk_err = 0;
+  for (const auto& b : a::equal_i_rows(s))
+    if (b.run == r.run) bulk_err = b.mu_ratio.error;
+  EXPECT_NEAR(r.mu_ratio.error, std::max(1 / std::sqrt(w_sum), bulk_err), 1e-9);
+  EXPECT_NEAR(r.phi_diff.mean, -0.003, 1e-9);
+  // The report prints the section with the chute's row.
+  const auto files = a::write_report({dir.string(), false});
+  const std::string md = read(files.report_md);
+  EXPECT_NE(md.find("### Local rheology slab by slab"), std::string::npos);
+  EXPECT_NE(md.find("1 chute slab by slab"), std::string::npos);
+}

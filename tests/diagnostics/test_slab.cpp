@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "bagnold/diagnostics/contacts.hpp"
 #include "bagnold/diagnostics/slab.hpp"
@@ -184,7 +185,7 @@ TEST(Profile, BulkRangeFromFreeSurfaceOrGiven) {
 
 namespace {
 // One globally summed sample of a uniformly sheared slab pack with bulk velocity offset u0.
-bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate) {
+bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate, double force_scale = 1.0) {
   std::vector<bd::Particle> ps;
   for (std::size_t s = 0; s < g.slabs; ++s)
     for (int k = 0; k < 4; ++k)
@@ -195,7 +196,7 @@ bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate) {
     c.i = static_cast<int>(k + 4);
     c.j = static_cast<int>(k);
     c.branch = {0.2, 1.0, 0.0};
-    c.force = {-1.0, 2.0, 0.0};
+    c.force = {-1.0 * force_scale, 2.0 * force_scale, 0.0};
     cs.push_back(c);
   }
   return bd::sample_slabs(g, ps, ps.size(), cs);
@@ -221,6 +222,42 @@ TEST(SlabAverager, StatusSteadyAcceleratingNoFlow) {
   bd::SlabAverager short_run(g, {2.0, 8.0}, 100);
   short_run.add(sheared_sample(g, 1.0, 0.5));
   EXPECT_EQ(short_run.summary().status, bd::Status::no_steady_state);
+}
+
+// Each slab's block errors against a closed form: every sample's contact
+// forces are scaled by an independent Gaussian factor f (mean 1, sd s), so
+// each slab's P_con_yy is c f and its B_yy = (P_kin_yy + c f) / gammadot^2;
+// the error of the slab's mean B_yy over N samples is c s / (sqrt(N)
+// gammadot^2). The estimate of an error from n blocks scatters by
+// 1/sqrt(2(n-1)) relative; the tolerance is 4 of those. phi is constant:
+// its error is 0. The stress ratio -P_xy/P_yy of a scaled force is constant
+// in f only up to the kinetic part: its error is finite and positive.
+TEST(SlabAverager, SlabErrorsMatchTheClosedFormOfIndependentSamples) {
+  const auto g = grid(10, 0.0, 10.0, 4.0);
+  const double rate = 0.5, sd = 0.2;
+  const std::size_t block = 5, samples = 2000;
+  bd::SlabAverager avg(g, {2.0, 8.0}, block);
+  std::mt19937_64 rng(12345);
+  std::normal_distribution<double> f(1.0, sd);
+  for (std::size_t k = 0; k < samples; ++k) avg.add(sheared_sample(g, 1.0, rate, f(rng)));
+  const auto one = bd::to_fields(g, sheared_sample(g, 1.0, rate, 1.0));
+  const auto zero = bd::to_fields(g, sheared_sample(g, 1.0, rate, 0.0));
+  const auto err = avg.slab_errors();
+  ASSERT_EQ(err.size(), g.slabs);
+  const double blocks = static_cast<double>(samples / block);
+  const double tol = 4.0 / std::sqrt(2.0 * (blocks - 1.0));
+  for (std::size_t s = 2; s + 2 < g.slabs; ++s) {  // interior slabs: full contact sets, two-sided gammadot
+    const double c = one[s].p_con[1] - zero[s].p_con[1];
+    ASSERT_GT(c, 0.0);
+    const double expected = c * sd / std::sqrt(static_cast<double>(samples)) / (rate * rate);
+    EXPECT_NEAR(err[s].byy / expected, 1.0, tol) << "slab " << s;
+    EXPECT_NEAR(err[s].phi, 0.0, 1e-12) << "slab " << s;
+    EXPECT_NEAR(err[s].gammadot, 0.0, 1e-9) << "slab " << s;
+    EXPECT_GT(err[s].stress_ratio, 0.0) << "slab " << s;
+  }
+  bd::SlabAverager one_block(g, {2.0, 8.0}, 100);
+  for (int k = 0; k < 100; ++k) one_block.add(sheared_sample(g, 1.0, rate));
+  EXPECT_TRUE(std::isnan(one_block.slab_errors()[4].byy));  // one block: no error
 }
 
 TEST(StyleArgs, SlabFixArgumentsDefaultsAndMessages) {

@@ -31,6 +31,28 @@ std::vector<EqualIRow> equal_i_rows(const Study& s);
 // ED's I range (usable ED curve): NaN, NaN without two states.
 std::pair<double, double> ed_I_range(const Study& s);
 
+// The local rheology slab by slab, per chute whose profile carries its
+// slabs' errors (local_points):
+// - the momentum balance slab by slab: a steady chute uniform in x has
+//   -P_xy/P_yy = tan theta at every height, so each bulk slab's stress ratio
+//   is compared with tan theta: chi^2 over the slabs (dof = slabs);
+// - DE against ED at each slab's own I, where inside ED's range: weighted
+//   means over those slabs of mu_DE/mu_ED(I_k) and phi_DE - phi_ED(I_k).
+//   Neighbouring slabs are correlated (gammadot's central difference shares
+//   their velocities), so each mean's error is scaled by sqrt(chi^2/dof)
+//   where that exceeds 1 and never falls below the bulk row's error (the
+//   slabs share the flow's slow fluctuations, which no scatter between them
+//   shows; the bulk's block error does).
+struct SlabEqualIRow {
+  const ChuteRun* run = nullptr;
+  int slabs = 0, inside = 0;  // bulk slabs read, and those inside ED's I range
+  double I_lo = 0, I_hi = 0, phi_lo = 0, phi_hi = 0;
+  Estimate mu;                // weighted mean of the slabs' stress ratios (error >= the bulk stress ratio's)
+  double balance_chi2 = 0;    // sum over slabs of ((mu_k - tan theta) / err_k)^2
+  Estimate mu_ratio, phi_diff;  // NaN without a slab inside ED's range
+};
+std::vector<SlabEqualIRow> slab_equal_i_rows(const Study& s);
+
 // The verdict of DE against ED at equal I at k_n = 2e5 and 2e8 (in verdicts()).
 Claim claim_equal_i(const Study& s);
 

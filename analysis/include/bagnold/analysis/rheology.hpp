@@ -5,8 +5,10 @@
 //
 // Units: m = d = 1, so rho_p = m / (pi d^3 / 6) = 6/pi. With P = B_yy
 // gammadot^2 every route gives I = sqrt(rho_p / B_yy) (no time unit is left):
-//   steady chute          mu = tan(theta) at its bulk I (momentum balance);
-//                         the measured B_xy/B_yy is kept beside it
+//   steady chute          mu = its measured bulk B_xy/B_yy at its bulk I
+//                         (tan theta beside it: the momentum balance's check);
+//                         slab by slab where its profile carries the slabs'
+//                         errors (local_points)
 //   homogeneous-shear ED  mu = B_xy / B_yy, one point per phi
 //   theory (ED's g_c)     mu = B_xy / B_yy of the Kumaran coefficients
 // Errors by the delta method: dI/I = (1/2) dB_yy/B_yy; B_xy/B_yy with the two
@@ -22,6 +24,7 @@
 //            (GDR MiDi, Eur. Phys. J. E 14, 341, 2004; da Cruz et al.,
 //            Phys. Rev. E 72, 021309, 2005); >= 2 points
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -84,11 +87,21 @@ struct RheologyPoint {
   Estimate stress_ratio;  // measured B_xy/B_yy (the chute's block ratio; = mu for ED and theory)
   const ChuteRun* chute = nullptr;
   const EdRun* ed = nullptr;
+  double slab_y = std::numeric_limits<double>::quiet_NaN();  // a local point's slab centre; NaN: a bulk point
 };
 // Every believed chute (each engine and stiffness), every usable sheared ED
 // state (seeds combined), and theory at each of those states' collision g_c
 // (its error from g_c's error, by a central difference).
 std::vector<RheologyPoint> rheology_points(const Study& s);
+// The local rheology: one point per bulk slab of each believed chute whose
+// profile carries its slabs' errors (Slab::local()): the slab's measured
+// stress ratio, I = sqrt(rho_p / B_yy) of the slab, and its phi, each with
+// its block error. Neighbouring slabs share velocity samples through
+// gammadot's central difference, so their errors are not independent.
+std::vector<RheologyPoint> local_points(const Study& s);
+// The points the fits use: rheology_points with each chute that has local
+// points replaced by them, the other chutes by their bulk point.
+std::vector<RheologyPoint> fit_points(const Study& s);
 
 // One route's fits: DE per (engine, geometry, k_n); ED and theory per N.
 struct RheologyFit {
@@ -99,6 +112,7 @@ struct RheologyFit {
   std::string label;  // e.g. "DE lammps narrow k_n = 2e+05", "ED N = 500"
   Fit mu, phi;
   double I_lo = 0, I_hi = 0;  // the I range of its points
+  int local_chutes = 0;       // chutes among its points read slab by slab
 };
 std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points);
 

@@ -39,6 +39,14 @@ struct Slab {
   double y = 0, phi = 0, gammadot = 0, ux = 0;
   double T = 0;  // granular temperature per component, tr(P_kin) / (3 n), n = 6 phi / pi
   double Pxx = 0, Pyy = 0, Pzz = 0, Pxy = 0;
+  // The slab's stress ratio -P_xy/P_yy and B_yy, with the block errors of
+  // phi, B_yy and the stress ratio: present in files whose profile carries
+  // them (NaN otherwise); the local rheology reads these slab by slab.
+  double mu = std::numeric_limits<double>::quiet_NaN(), mu_err = std::numeric_limits<double>::quiet_NaN();
+  double phi_err = std::numeric_limits<double>::quiet_NaN();
+  double Byy = std::numeric_limits<double>::quiet_NaN(), Byy_err = std::numeric_limits<double>::quiet_NaN();
+  // Whether the slab carries its own errors (mu, phi and B_yy all finite with errors).
+  bool local() const;
 };
 
 // One chute of a study: its result file's summary (schema::ChuteSummary;

@@ -131,6 +131,14 @@ class SlabAverager {
   std::vector<SlabProfile> profile() const;
   // Bulk values per completed block.
   std::vector<BulkValues> block_bulk() const;
+  // The block error of each slab's phi, gammadot, B_yy, B_xy and stress ratio
+  // -P_xy/P_yy (schema::block_estimate over the profiles of the completed
+  // blocks), for the local rheology slab by slab; NaN with fewer than 2
+  // blocks, and where a block's value is not finite (no shear).
+  struct SlabErrors {
+    double phi = 0, gammadot = 0, byy = 0, bxy = 0, stress_ratio = 0;
+  };
+  std::vector<SlabErrors> slab_errors() const;
   // Everything the averager keeps besides its grid, bulk and block size, for
   // checkpoints (restored, it continues bitwise as the original).
   struct State {
