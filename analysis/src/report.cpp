@@ -368,8 +368,8 @@ std::string rheology_section(const Study& s) {
   const auto slab_rows = slab_equal_i_rows(s);
   o << "\n### Local rheology slab by slab\n\n";
   if (slab_rows.empty()) {
-    o << "No steady chute's profile carries its slabs' block errors (result files written before the profile had "
-         "them read by their bulk only).\n";
+    o << "No steady chute's profile carries its slabs' block errors: files written before the profile had them are "
+         "read by their bulk only.\n";
   } else {
     o << "Each bulk slab of a chute whose profile carries its slabs' block errors: its measured stress ratio "
          "-P_xy/P_yy, I = sqrt(rho_p / B_yy) and phi. The momentum balance holds slab by slab in a steady chute "
@@ -601,7 +601,7 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
 }  // namespace
 
 ReportFiles write_report(const ReportOptions& options) {
-  const Study s = load_study(options.dir);
+  const Study s = load_study(options.dir, options.with);
   const auto th = theory_rows(s);
   const auto agree = agreements(s);
   const auto claims = verdicts(s);

@@ -189,10 +189,9 @@ Estimate ed_mu(const EdRun& e) {
   return std::isfinite(e.mu.mean) ? e.mu : friction_coefficient(e.Bxy, e.Byy);
 }
 
-Study load_study(const std::string& dir) {
+namespace {
+std::vector<fs::path> result_files_in(const std::string& dir) {
   if (!fs::is_directory(dir)) throw ResultFileError(dir + ": not a directory");
-  Study s;
-  s.dir = dir;
   std::vector<fs::path> files;
   try {
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -206,6 +205,22 @@ Study load_study(const std::string& dir) {
     throw ResultFileError(dir + ": cannot list the folder (" + e.code().message() + ")");
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+}  // namespace
+
+Study load_study(const std::string& dir, const std::vector<std::string>& with) {
+  Study s;
+  s.dir = dir;
+  std::vector<fs::path> files = result_files_in(dir);
+  // A file's name in the study: its file name in dir, its path relative to dir from another folder.
+  std::map<fs::path, std::string> names;
+  for (const auto& f : files) names[f] = f.filename().string();
+  for (const auto& other : with)
+    for (const auto& f : result_files_in(other)) {
+      files.push_back(f);
+      names[f] = fs::relative(f, dir).string();
+    }
   std::map<std::string, std::string> identities;  // run identity -> file
   for (const auto& path : files) {
     const auto r = ResultFile::read(path.string());
@@ -224,20 +239,20 @@ Study load_study(const std::string& dir) {
       else identity += std::get<std::string>(value);
     }
     if (r.kind() == "ed" || r.kind() == "chute" || r.kind() == "shear") {
-      const auto [it, fresh] = identities.emplace(identity, path.filename().string());
+      const auto [it, fresh] = identities.emplace(identity, names[path]);
       if (!fresh)
         throw ResultFileError(path.string() + ": the same run (kind and parameters) as " + it->second +
                               "; keep one of them");
     }
     if (r.kind() == "ed") {
-      s.ed_runs.push_back(ed_run_of(r, path.filename().string()));
+      s.ed_runs.push_back(ed_run_of(r, names[path]));
     } else if (r.kind() == "chute") {
-      auto run = chute_run_of(r, path.filename().string());
+      auto run = chute_run_of(r, names[path]);
       (run.state_fingerprint.empty() ? s.chute : s.from_state).push_back(std::move(run));
     } else if (r.kind() == "shear") {
       ShearRun run;
       static_cast<schema::ShearSummary&>(run) = read_summary(r, schema::shear_fields());
-      run.file = path.filename().string();
+      run.file = names[path];
       // Errors that hold, as bagnold shear makes them (hold_error over the blocks after the transient),
       // also for a file written before it did.
       auto kept = [&](const std::string& key) {

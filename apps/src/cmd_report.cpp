@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -17,24 +18,30 @@ namespace {
 
 struct ReportCliOptions {
   std::string dir;
+  std::vector<std::string> with;
   bool no_figures = false;
 };
 
 void run_report(const ReportCliOptions& o) {
   if (!std::filesystem::is_directory(o.dir))
     throw UsageError("DIR = '" + o.dir + "' is not a directory of result files");
+  for (const auto& w : o.with) {
+    if (!std::filesystem::is_directory(w)) throw UsageError("--with '" + w + "' is not a directory of result files");
+    if (std::filesystem::equivalent(w, o.dir)) throw UsageError("--with '" + w + "' is DIR itself");
+  }
   {
     // Checked before anything is written: a report of no runs would only litter the folder.
-    const auto study = analysis::load_study(o.dir);
+    const auto study = analysis::load_study(o.dir, o.with);
     if (study.ed.empty() && study.chute.empty())
       throw UsageError("DIR = '" + o.dir + "' holds no result files (<run>.h5 of kind ed or chute)");
   }
   analysis::ReportOptions opts;
   opts.dir = o.dir;
+  opts.with = o.with;
   opts.figures = !o.no_figures;
   opts.draw_figures = python_figures();
   const auto files = analysis::write_report(opts);
-  const auto study = analysis::load_study(o.dir);
+  const auto study = analysis::load_study(o.dir, o.with);
   fmt::print("report: {} ED runs, {} chute runs ({} ED states)\n", study.ed_runs.size(), study.chute.size(),
              study.ed.size());
   for (const auto& c : analysis::verdicts(study))
@@ -51,6 +58,9 @@ void register_report(CLI::App& app) {
   auto opts = std::make_shared<ReportCliOptions>();
   auto* cmd = app.add_subcommand("report", "Rebuild summary tables, figures and report.md from the result files in DIR");
   cmd->add_option("DIR", opts->dir, "folder of result files (*.h5), e.g. results/validate")->required();
+  cmd->add_option("--with", opts->with,
+                  "a further folder whose result files join DIR's (repeatable), e.g. a study run apart beside its "
+                  "campaign; its files are named by their path relative to DIR");
   cmd->add_flag("--no-figures", opts->no_figures, "skip the matplotlib figures");
   cmd->callback([opts] { run_report(*opts); });
 }

@@ -45,6 +45,9 @@ CHAINS = [
     ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 600),
     ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 600),
     ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 600),
+    # Further angles for the equal-I ruler at 2e8 (from below only: fig2's ladder chutes, which end close to steady).
+    ("de_theta21_kn2e8_below", 21, "de-stage", f"{FIG2_WORK}/chute_lammps_theta21_kn2e8_from2e7.restart", 30, 300),
+    ("de_theta23_kn2e8_below", 23, "de-stage", f"{FIG2_WORK}/chute_lammps_theta23_kn2e8_from2e7.restart", 30, 300),
     # The hard-sphere chute (TC of 2e12, docs/accuracy.md "ED chute: the reference"): from the deck's
     # estimate (below) and from above, 120 tau of equilibration, 60 tau windows.
     ("ed_theta24_tc2e12_below", 24, "ed", -1.0, 60, 1500),

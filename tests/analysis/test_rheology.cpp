@@ -567,3 +567,29 @@ TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
   EXPECT_NE(md.find("### Local rheology slab by slab"), std::string::npos);
   EXPECT_NE(md.find("1 chute slab by slab"), std::string::npos);
 }
+
+// A study read from its folder and a folder run apart (bagnold report
+// --with): the other folder's files join, named by their path relative to
+// the study's; one run in both folders is refused, naming both files.
+TEST_F(RheologyStudyTest, StudyWithAFolderRunApart) {
+  const fs::path main_dir = dir / "campaign", other = dir / "steady";
+  fs::create_directories(main_dir);
+  fs::create_directories(other);
+  write_ed(main_dir, 0.55, 50.0, 22.5, 0.01);
+  write_chute(main_dir, 22, 2e8, 0.578, 300, 6);
+  write_chute(other, 24, 2e8, 0.563, 100, 3);
+  const auto alone = a::load_study(main_dir.string());
+  EXPECT_EQ(alone.chute.size(), 1u);
+  const auto both = a::load_study(main_dir.string(), {other.string()});
+  ASSERT_EQ(both.chute.size(), 2u);
+  EXPECT_EQ(both.ed_runs.size(), 1u);
+  EXPECT_EQ(both.chute[1].file, "../steady/chute_24.000000_200000000.000000.h5");
+  write_chute(other, 22, 2e8, 0.578, 300, 6);
+  try {
+    a::load_study(main_dir.string(), {other.string()});
+    FAIL() << "one run in two folders was read twice";
+  } catch (const a::ResultFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("the same run"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(a::load_study(main_dir.string(), {(dir / "absent").string()}), a::ResultFileError);
+}

@@ -240,6 +240,10 @@ bagnold_cli_test(ed_resume_directory 2 "checkpoint '/tmp' is not a file"
                  ed --resume /tmp)
 bagnold_cli_test(report_empty_folder 2 "holds no result files"
                  report ${CMAKE_CURRENT_SOURCE_DIR}/presets)
+bagnold_cli_test(report_with_not_a_dir 2 "--with '/nonexistent/dir' is not a directory of result files"
+                 report ${CMAKE_CURRENT_SOURCE_DIR}/presets --with /nonexistent/dir)
+bagnold_cli_test(report_with_itself 2 "--with '${CMAKE_CURRENT_SOURCE_DIR}/presets' is DIR itself"
+                 report ${CMAKE_CURRENT_SOURCE_DIR}/presets --with ${CMAKE_CURRENT_SOURCE_DIR}/presets)
 # A preset and the command line accept the same values: every run of a preset
 # is checked by the command that will read it (one range per parameter).
 bagnold_cli_test(preset_range_phi063 2 "run 'ed_phi0.630_n500': phi = 0.63 is outside the valid range 0 < phi <= 0.62"

@@ -25,6 +25,7 @@ struct ReportOptions {
   std::string dir;
   bool figures = true;
   FigureDrawer draw_figures;
+  std::vector<std::string> with;  // further folders whose result files join dir's (load_study)
 };
 
 struct ReportFiles {

@@ -104,7 +104,10 @@ struct Study {
 
 // Reads every *.h5 in dir except summary.h5. A file that is not a bagnold
 // result, or of another format version, is an error naming it (ResultFileError).
-Study load_study(const std::string& dir);
+// With `with`: the result files of those folders too (a study run apart,
+// e.g. the steady chutes beside their campaign), each named by its path
+// relative to dir; one run in two folders is the same error as in one.
+Study load_study(const std::string& dir, const std::vector<std::string>& with = {});
 
 // The ED states every interpolation in ED uses: usable, sheared, N = 500
 // (the study's size) where there is one, sorted by phi.
