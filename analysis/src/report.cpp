@@ -341,7 +341,8 @@ std::string rheology_section(const Study& s) {
   o << "\n### DE against ED at equal I (no phi matching)\n\n"
        "ED's mu and phi at the chute's own I, interpolated linearly in I between the two ED states that bracket it "
        "(the ED curve of the other comparisons: N = 500 where present), not the ED fit; a chute beyond ED's I range ("
-    << num(range.first, 4) << "-" << num(range.second, 4)
+    << (std::isfinite(range.first) ? num(range.first, 4) + "-" + num(range.second, 4)
+                                   : std::string("none here: fewer than two usable ED states"))
     << ") is \"outside ED range\", never extrapolated. The ED errors carry the ED states' mu errors and the I "
        "errors of the chute and of the ED states through the local slope. At equal I the two have the same B_yy, so "
        "mu DE/ED is their B_xy ratio at equal normal stress, and phi DE - ED is the phi shift between them; the "
