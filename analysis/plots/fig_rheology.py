@@ -26,7 +26,7 @@ def fit_style(row):
     return ("k", "--") if route == ROUTE_ED else ("0.5", ":")
 
 
-def fig_mu_phi_of_I(rheo, fits, outdir, shear=None):
+def fig_mu_phi_of_I(rheo, fits, outdir, shear=None, local=None):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.6))
     fig.subplots_adjust(wspace=0.28)
     panels = [("mu", r"friction coefficient $\mu$ (dimensionless)"), ("phi", PHI_LABEL)]
@@ -54,6 +54,12 @@ def fig_mu_phi_of_I(rheo, fits, outdir, shear=None):
                 have_theory = True
                 errorbar(ax, rheo["I"][sel], rheo[key][sel], errors(rheo, key)[sel], xerr=errors(rheo, "I")[sel],
                          fmt="x", color="0.5", ms=7, capsize=2)
+        if local and len(local["route"]):
+            # The local rheology: one small dot per bulk slab of a chute whose profile has the slabs' errors.
+            for kn in sorted(set(local["kn"])):
+                sel = local["kn"] == kn
+                errorbar(ax, local["I"][sel], local[key][sel], errors(local, key)[sel], xerr=errors(local, "I")[sel],
+                         fmt=".", color=kn_colour(kn), ms=3, capsize=0, alpha=0.5)
         if shear and len(shear["phi"]):
             # DE in homogeneous shear: I = sqrt(rho_p / B_yy), mu = B_xy/B_yy, its own phi.
             for j in np.flatnonzero(shear["status"] == 0):
@@ -91,6 +97,8 @@ def fig_mu_phi_of_I(rheo, fits, outdir, shear=None):
         handles.append(marker_proxy(SHEAR_MARKER, "DE, homogeneous shear", "k", filled=False))
     if have_theory:
         handles.append(marker_proxy("x", "theory (Kumaran), ED $g_c$", "0.5"))
+    if local and len(local["route"]):
+        handles.append(marker_proxy(".", "chute slab by slab (bulk slabs)", "k", filled=True))
     title = None
     if stiffnesses:
         handles += [Patch(color=kn_colour(kn), label=f"DE, $k_n$ = {sci(kn)} mg/d") for kn in sorted(stiffnesses)]
@@ -101,5 +109,5 @@ def fig_mu_phi_of_I(rheo, fits, outdir, shear=None):
         fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.01), ncol=min(len(handles), 5),
                    fontsize=8, title=title, title_fontsize=8)
     fig.suptitle(r"$\mu(I)$ and $\phi(I)$: $I$ from $\sigma_{yy}$, $\rho_p = 6/\pi$ m/d$^3$; "
-                 r"every route $\mu = B_{xy}/B_{yy}$ measured (chutes: their bulk)")
+                 r"every route $\mu = B_{xy}/B_{yy}$ measured (chutes: their bulk, dots: their slabs)")
     save(fig, outdir, "fig_mu_phi_of_I.png")

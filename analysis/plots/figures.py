@@ -63,7 +63,7 @@ def main(argv):
             print(f"figures.py: {summary} is not a bagnold summary file", file=sys.stderr)
             return 1
         ed, chute, th, stiff = table(f, "ed"), table(f, "chute"), table(f, "theory"), table(f, "stiffness")
-        rheo, fits = table(f, "rheology"), table(f, "rheology_fits")
+        rheo, fits, local = table(f, "rheology"), table(f, "rheology_fits"), table(f, "local_rheology")
         profiles = table(f, "profiles")
         shear, shear_limits = table(f, "shear"), table(f, "shear_limits")
         ids, source_dir = chute_ids(f, len(chute["theta"]) if chute else 0)
@@ -73,7 +73,7 @@ def main(argv):
     fig_bagnold_vs_kn(stiff, outdir)
     fig_de_over_ed(stiff, outdir)
     fig_force_ratio(chute, outdir)
-    fig_mu_phi_of_I(rheo, fits, outdir, shear)
+    fig_mu_phi_of_I(rheo, fits, outdir, shear, local)
     fig_profiles_de_ed(chute, profiles, outdir)
     fig_per_chute(chute, profiles, ids, source_dir, outdir)
     helpers = types.SimpleNamespace(plt=plt, save=fig_common.save, not_measured=not_measured, log_axis=log_axis)

@@ -362,6 +362,7 @@ void write_summary_tables(const std::string& path, const std::string& source_dir
                              std::pair{"theory", theory_table(th)},
                              std::pair{"stiffness", stiffness_table(stiffness_rows(s, true))},
                              std::pair{"rheology", rheology_table(points)},
+                             std::pair{"local_rheology", rheology_table(local_points(s))},
                              std::pair{"rheology_fits", rheology_fit_table(rheology_fits(fit_points(s)))},
                              std::pair{"shear", shear_table(s)}, std::pair{"shear_limits", shear_limit_table(s)}})
     w.matrix(name, table.rows.size(), table.columns.size(), table.flat(), table.column_list());
