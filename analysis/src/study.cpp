@@ -232,7 +232,7 @@ Study load_study(const std::string& dir, const std::vector<std::string>& with) {
     // Two files of one run (same kind and parameters) would count it twice.
     std::string identity = r.kind();
     for (const auto& [key, value] : r.parameters()) {
-      if (key == "np" || key == "deck" || key == "restart_in" || key == "state_in") continue;  // how it ran, not what
+      if (key == "np" || key == "deck" || key == "restart_in" || key == "state_in" || key == "ed_state_in") continue;  // how it ran, not what
       identity += "|" + key + "=";
       if (const auto* d = std::get_if<double>(&value)) identity += fmt_g(*d, 15);
       else if (const auto* i = std::get_if<std::int64_t>(&value)) identity += std::to_string(*i);

@@ -144,7 +144,11 @@ void write_chute_parameters(analysis::ResultWriter& w, const ChuteOptions& o, co
     w.parameter("restart_in", fs::absolute(o.restart_in).string());
     w.parameter("restart_in_fingerprint", deck_fingerprint(o.restart_in));
   }
-  if (plan.from_state) {
+  if (plan.from_ed_state) {
+    // Not state_in_fingerprint: that names the engine cross-check's pairs, and this run is a chute of its own.
+    w.parameter("ed_state_in", fs::absolute(o.ed_state_in).string());
+    w.parameter("ed_state_in_fingerprint", deck_fingerprint(o.ed_state_in));
+  } else if (plan.from_state) {
     w.parameter("state_in", fs::absolute(o.state_in).string());
     w.parameter("state_in_fingerprint", deck_fingerprint(o.state_in));
   }

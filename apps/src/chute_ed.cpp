@@ -246,6 +246,28 @@ std::unique_ptr<EdChute> EdChute::continue_from(const std::string& path, const E
   return run;
 }
 
+EdChute::Spheres EdChute::spheres_in(const std::string& path) {
+  std::uint32_t version = 0;
+  const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);
+  ed::BinaryReader r(payload);
+  Spheres out;
+  try {
+    out.config = get_config(r);
+    r.get<double>();         // flow start
+    r.get<std::uint8_t>();   // stage
+    r.get<double>();         // rate window start
+    r.get<std::uint64_t>();  // rate window collisions
+    r.get<std::uint64_t>();  // collisions at the start
+    const auto engine = ed::ChuteEngine::load(r);
+    out.time = engine->time();
+    for (std::size_t i = 0; i < engine->size(); ++i)
+      out.spheres.push_back({engine->position(i), engine->velocity(i), engine->spin(i), engine->frozen(i)});
+  } catch (const ed::CheckpointError& e) {
+    throw ed::CheckpointError("checkpoint '" + path + "': " + e.what());
+  }
+  return out;
+}
+
 std::unique_ptr<EdChute> EdChute::resume(const std::string& path, const EdChuteConfig& expected) {
   std::uint32_t version = 0;
   const std::string payload = ed::read_checkpoint_file(path, kChuteCheckpoint, version);

@@ -62,6 +62,14 @@ class EdChute {
   // next.t_equil. The checkpoint must hold this chute: every parameter of
   // next but its lengths. Throws ed::CheckpointError naming the file.
   static std::unique_ptr<EdChute> continue_from(const std::string& path, const EdChuteConfig& next);
+  // The chute a checkpoint holds and its spheres (base first, frozen), for a
+  // DE chute started from them. Throws ed::CheckpointError naming the file.
+  struct Spheres {
+    EdChuteConfig config;
+    std::vector<ed::ChuteSphere> spheres;
+    double time = 0;  // the engine's time at the save
+  };
+  static Spheres spheres_in(const std::string& path);
   // The file format of save_checkpoint, for tools that build checkpoint files (tests/fuzz).
   static const ed::CheckpointKind& checkpoint_kind();
   void save_checkpoint(const std::string& path) const;

@@ -70,6 +70,8 @@ EdChuteConfig ed_chute_config(const ChuteOptions& o, const ChutePlan& plan) {
 ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
   plan.engine = ChuteEngine{"ed", "", "", ""};
   if (o.kn_start > 0) throw UsageError("--kn-start: an ED chute has no stiffness to ramp (--kn sets its TC duration)");
+  if (plan.from_ed_state)
+    throw UsageError("--ed-state-in starts a DE chute; an ED chute continues its own checkpoint with --resume");
   if (plan.from_state) throw UsageError("--state-in: an ED chute starts from a DE state with --restart-in and --kn-from");
   if (!o.deck.empty()) throw UsageError("--deck: an ED chute runs no deck");
   if (o.np != 1) throw UsageError(fmt::format("--np {}: the ED chute is serial (valid: 1)", o.np));

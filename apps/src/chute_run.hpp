@@ -94,6 +94,11 @@ struct ChuteOptions {
   // (--restart-out of a run at the same chute), read as a data file without
   // contact history by either DE engine (inputs/<engine>/chute_from_state.*).
   std::string state_in;
+  // A start from the other engine: the spheres of an ED chute's checkpoint
+  // (hard spheres, no overlap, so the contacts start at zero) read as the
+  // data file of the same decks; the run then is a chute of its own, not a
+  // cross-check.
+  std::string ed_state_in;
   bool calibrated = false;
   bool t_equil_given = false, t_sample_given = false;
   bool kn_given = false, u_surface_given = false;  // the ED chute's defaults differ (apply_engine_defaults)
@@ -118,6 +123,10 @@ struct ChuteOptions {
   } window;
 };
 
+// The base thickness of the DE decks (inputs/lammps/chute.lmp base_cut): the
+// slabs and the bulk are measured from it, in the ED chute too.
+inline constexpr double kDeckBaseCut = 2.0;
+
 struct Preset {
   double Lx, Lz, H, exclude, t_equil, t_sample, block_tau;
   double t_stage_equil;  // re-equilibration of a ladder stage after its k_n ramp
@@ -129,7 +138,8 @@ struct ChutePlan {
   OutputFormat format = OutputFormat::table;
   Preset preset{};
   bool stage = false, liggghts = false;
-  bool from_state = false;  // --state-in
+  bool from_state = false;     // --state-in or --ed-state-in: the deck that reads a data file
+  bool from_ed_state = false;  // --ed-state-in
   double t_equil = 0, t_sample = 0;
   ChuteEngine engine;
 };
@@ -204,6 +214,10 @@ std::string state_reader(const ChuteOptions& o);
 // restitution): the cross-check compares two engines from one state, so a
 // restart without the sidecar that names its chute is refused, not vouched for.
 void check_state_matches(const ChuteOptions& o);
+// --ed-state-in must hold this chute: an ED chute checkpoint at the same
+// angle, e_n, e_t and geometry (L_x, L_z, H, base) as --theta, --en, --et and
+// --preset; a mismatch or a file that is not one is refused, naming the values.
+void check_ed_state_matches(const ChuteOptions& o, const ChutePlan& plan);
 
 // Copies from to to through the checked atomic writer, so `to` is either
 // absent, the old file or the whole new one, never a part on a full disk.

@@ -156,6 +156,30 @@ void check_state_matches(const ChuteOptions& o) {
   }
 }
 
+void check_ed_state_matches(const ChuteOptions& o, const ChutePlan& plan) {
+  if (!fs::is_regular_file(o.ed_state_in))
+    throw UsageError(fmt::format("--ed-state-in {}: no such ED chute checkpoint", o.ed_state_in));
+  EdChute::Spheres s;
+  try {
+    s = EdChute::spheres_in(o.ed_state_in);
+  } catch (const ed::CheckpointError& e) {
+    throw UsageError(fmt::format("--ed-state-in: {} (expected an ED chute checkpoint: bagnold chute --engine ed "
+                                 "--checkpoint, or a window's w<k>.ckpt)",
+                                 e.what()));
+  }
+  const auto& c = s.config;
+  const Preset& p = plan.preset;
+  for (const auto& [key, flag, have, want] :
+       {std::tuple{"theta", "--theta", c.theta, o.theta}, std::tuple{"e_n", "--en", c.restitution.en, o.en},
+        std::tuple{"e_t", "--et", c.restitution.et, o.et}, std::tuple{"L_x", "--preset", c.geometry.Lx, p.Lx},
+        std::tuple{"L_z", "--preset", c.geometry.Lz, p.Lz}, std::tuple{"H", "--preset", c.geometry.H, p.H},
+        std::tuple{"the base thickness", "the decks' base_cut", c.geometry.base_cut, kDeckBaseCut}})
+    if (!(std::fabs(have - want) <= 1e-9 * std::fabs(want)))
+      throw UsageError(fmt::format("--ed-state-in {} holds an ED chute with {} = {:g}, not {:g} of {}", o.ed_state_in,
+                                   key, have, want, flag));
+  if (s.spheres.empty()) throw UsageError(fmt::format("--ed-state-in {} holds no spheres", o.ed_state_in));
+}
+
 // Copies from to to through the checked atomic writer, so `to` is either
 // absent, the old file or the whole new one, never a part on a full disk.
 void copy_atomically(const std::string& from, const std::string& to) {
@@ -186,13 +210,36 @@ std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& pl
 // base spheres type 2, frozen by the decks, the flowing spheres type 1 with
 // their velocities and spins; d = 1, m = 1. No contact history: a data file
 // has none, so both engines start their shear springs at zero.
+namespace {
+// The spheres of an ED chute checkpoint as the two groups of a DE state: the
+// box of its geometry along x and z, along y from below the lowest sphere to
+// above the highest (the decks' y boundary is shrink-wrapped above).
+std::pair<DumpSpheres, DumpSpheres> ed_state(const ChuteOptions& o) {
+  const auto s = EdChute::spheres_in(o.ed_state_in);
+  DumpSpheres base, flow;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& sp : s.spheres) {
+    (sp.frozen ? base : flow).spheres.push_back(sp);
+    lo = std::min(lo, sp.r[1]), hi = std::max(hi, sp.r[1]);
+  }
+  for (auto* d : {&base, &flow}) {
+    d->Lx = s.config.geometry.Lx;
+    d->Lz = s.config.geometry.Lz;
+    d->ylo = std::min(0.0, lo - 0.5);
+    d->yhi = hi + 0.5;
+  }
+  return {base, flow};
+}
+}  // namespace
+
 void write_state_data(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir) {
-  const auto [base, flow] = read_de_state(o, plan, dir, o.state_in, "--state-in");
+  const auto [base, flow] = plan.from_ed_state ? ed_state(o) : read_de_state(o, plan, dir, o.state_in, "--state-in");
   constexpr double kDensity = 6.0 / kPi;  // m = 1 for d = 1
   const std::size_t n = base.spheres.size() + flow.spheres.size();
-  std::string text = fmt::format("bagnold chute --state-in {} (base type 2, flow type 1)\n\n{} atoms\n2 atom types\n\n"
+  std::string text = fmt::format("bagnold chute {} {} (base type 2, flow type 1)\n\n{} atoms\n2 atom types\n\n"
                                  "0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms\n\n",
-                                 fs::absolute(o.state_in).string(), n, flow.Lx, flow.ylo, flow.yhi, flow.Lz);
+                                 plan.from_ed_state ? "--ed-state-in" : "--state-in",
+                                 fs::absolute(plan.from_ed_state ? o.ed_state_in : o.state_in).string(), n, flow.Lx, flow.ylo, flow.yhi, flow.Lz);
   std::size_t id = 0;
   for (const auto* d : {&base, &flow})
     for (const auto& s : d->spheres)

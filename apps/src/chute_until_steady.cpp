@@ -41,6 +41,7 @@ nlohmann::json run_identity(const ChuteOptions& o) {
           {"calibrated", o.calibrated}, {"u_surface", o.u_surface}, {"kn_start", o.kn_start},
           {"restart_in", o.restart_in.empty() ? "" : fs::absolute(o.restart_in).string()},
           {"kn_from", o.kn_from},   {"state_in", o.state_in.empty() ? "" : fs::absolute(o.state_in).string()},
+          {"ed_state_in", o.ed_state_in.empty() ? "" : fs::absolute(o.ed_state_in).string()},
           {"t_equil", o.t_equil_given ? o.t_equil : -1.0}, {"t_sample", o.t_sample_given ? o.t_sample : -1.0},
           {"deck", o.deck.empty() ? "" : fs::absolute(o.deck).string()}};
 }
@@ -79,6 +80,7 @@ std::string start_of(const ChuteOptions& o) {
   if (!o.restart_in.empty())
     return fmt::format("restart {} (k_n {:g})", fs::path(o.restart_in).filename().string(), o.kn_from);
   if (!o.state_in.empty()) return "state " + fs::path(o.state_in).filename().string();
+  if (!o.ed_state_in.empty()) return "ED state " + fs::absolute(o.ed_state_in).lexically_normal().string();
   std::string s = o.u_surface < 0 ? std::string("u_surface: the deck's estimate") : fmt::format("u_surface {:g}", o.u_surface);
   if (o.kn_start > 0) s += fmt::format(", built at k_n {:g}", o.kn_start);
   return s;
@@ -108,6 +110,7 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
       w.kn_from = o.kn;
       w.kn_start = 0;
       w.state_in.clear();
+      w.ed_state_in.clear();
       // A stage's own deck continues; a built chute continues with chute_continue.lmp beside its deck.
       if (o.restart_in.empty()) w.deck = o.deck.empty() ? std::string() : continue_deck_beside(o.deck).string();
     }

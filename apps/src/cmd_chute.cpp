@@ -76,7 +76,13 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
   } else if (o.kn_from > 0) {
     throw UsageError("--kn-from is the k_n of --restart-in: give both or neither");
   }
-  if (plan.from_state) {
+  if (plan.from_ed_state) {
+    if (!o.state_in.empty())
+      throw UsageError("--ed-state-in and --state-in: a chute starts from one state");
+    if (plan.stage || o.kn_start > 0)
+      throw UsageError("--ed-state-in starts from a state at --kn, not with --restart-in or --kn-start");
+    check_ed_state_matches(o, plan);
+  } else if (plan.from_state) {
     if (plan.stage || o.kn_start > 0)
       throw UsageError("--state-in starts from a state at --kn, not with --restart-in or --kn-start");
     check_state_matches(o);
@@ -93,7 +99,8 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.preset = preset_named(o.preset);
   validate_numbers(o, plan.preset);
   plan.stage = !o.restart_in.empty();
-  plan.from_state = !o.state_in.empty();
+  plan.from_ed_state = !o.ed_state_in.empty();
+  plan.from_state = !o.state_in.empty() || plan.from_ed_state;
   // A run from a state measures at once unless told otherwise: the state is the source run's steady end.
   plan.t_equil = o.t_equil_given   ? o.t_equil
                  : plan.stage      ? plan.preset.t_stage_equil
@@ -124,7 +131,7 @@ ChutePlan plan_chute(const ChuteOptions& o) {
     if (!fs::is_regular_file(o.plugin))
       throw UsageError(fmt::format("--plugin {}: no such file (bagnold_plugin.so of this build)", o.plugin));
   }
-  if (o.dump_given && !o.state_in.empty())
+  if (o.dump_given && plan.from_state)
     throw UsageError("--dump and --state-in: the decks that start from a state write no dump (the source run's dump shows "
                      "the same spheres)");
   check_continuation(o, plan);
@@ -274,6 +281,11 @@ void register_chute(CLI::App& app, bool check_only) {
                   "start from the spheres of this restart of the same chute (--restart-out), without contact history, "
                   "in either DE engine: the engine cross-check (inputs/<engine>/chute_from_state.*; --t-equil 0 "
                   "by default)");
+  cmd->add_option("--ed-state-in", o->ed_state_in,
+                  "start a DE chute from the spheres of this ED chute checkpoint (--checkpoint, or a window's "
+                  "w<k>.ckpt of --until-steady) of the same angle, restitution and geometry: hard spheres touch "
+                  "without overlap, so the contacts start at zero (the other engine's state as a start; "
+                  "inputs/<engine>/chute_from_state.*, --t-equil 0 by default)");
   cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
   cmd->add_option("--dump", o->dump_every,
                   "EVERY: write a LAMMPS text dump (id type x y z vx vy vz radius; base spheres type 2) beside --out "

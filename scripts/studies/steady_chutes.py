@@ -39,12 +39,15 @@ FIG2_WORK = "studies/fig2/work"
 
 # name, engine arguments (beside --theta), window tau, budget tau, the flow of window 0 and of each later one
 # (bagnold chute's planned flow: a DE stage 2 + t_equil + t_sample; a built DE chute 5.2 + t_equil + t_sample
-# + 14 with --kn-start; ED t_equil + t_sample).
+# + 14 with --kn-start; a DE chute from a state t_equil + t_sample; ED t_equil + t_sample).
 CHAINS = [
     ("de_theta24_kn2e8_below", 24, "de-stage", f"{FIG2_WORK}/chute_lammps_theta24_kn2e8_from2e7.restart", 30, 600),
     ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 600),
     ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 600),
     ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 600),
+    # The decisive start: DE 2e8 from the hard-sphere chute's steady state (its chain from above, ended steady).
+    ("de_theta24_kn2e8_fromed", 24, "de-ed-state", "studies/steady/ed_theta24_tc2e12_above.windows/w2.ckpt", 30, 600),
+    ("de_theta25_kn2e8_fromed", 25, "de-ed-state", "studies/steady/ed_theta25_tc2e12_above.windows/w18.ckpt", 30, 600),
     # Further angles for the equal-I ruler at 2e8 (from below only: fig2's ladder chutes, which end close to steady).
     ("de_theta21_kn2e8_below", 21, "de-stage", f"{FIG2_WORK}/chute_lammps_theta21_kn2e8_from2e7.restart", 30, 300),
     ("de_theta23_kn2e8_below", 23, "de-stage", f"{FIG2_WORK}/chute_lammps_theta23_kn2e8_from2e7.restart", 30, 300),
@@ -65,6 +68,9 @@ def command(bindir, out, chain, budget):
     if kind == "ed":
         return cmd + ["--engine", "ed", "--kn", "2e12", "--u-surface", f"{start:g}", "--t-equil", "120"]
     cmd += ["--kn", "2e8", "--dt-fraction", "20", "--lmp", str(bindir / "bagnold-lmp")]
+    if kind == "de-ed-state":
+        return cmd + ["--ed-state-in", str(HERE / start), "--t-equil", "0",
+                      "--deck", str(bindir / "inputs/lammps/chute_from_state.lmp")]
     if kind == "de-stage":
         return cmd + ["--restart-in", str(HERE / start), "--kn-from", "2e8", "--t-equil", "0",
                       "--deck", str(bindir / "inputs/lammps/chute_continue.lmp")]
@@ -80,7 +86,8 @@ def steady_windows(chain):
 def spans(chain):
     """The flow of window 0 and of each later window."""
     _, _, kind, _, window, _ = chain
-    first = {"de-stage": 2 + 0 + window, "de-built": 5.2 + 5 + window + 14, "ed": 120 + window}[kind]
+    first = {"de-stage": 2 + 0 + window, "de-built": 5.2 + 5 + window + 14, "de-ed-state": window,
+             "ed": 120 + window}[kind]
     later = 2 + window if kind.startswith("de") else window
     return first, later
 

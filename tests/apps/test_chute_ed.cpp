@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@
 #include "bagnold/ed/checkpoint_file.hpp"
 #include "bagnold/schema/estimate.hpp"
 #include "chute_ed.hpp"
+#include "chute_run.hpp"
+#include "cli_support.hpp"
+#include "de_launch.hpp"
 
 namespace bagnold::apps {
 namespace {
@@ -216,6 +220,105 @@ TEST(EdChute, ALayerAtRestStopsWithItsCollisionRate) {
   EXPECT_NE(run.reason().find("the collision rate exploded"), std::string::npos) << run.reason();
   EXPECT_NE(run.reason().find("limit 500"), std::string::npos) << run.reason();
   EXPECT_LT(run.time(), c.t_equil);
+}
+
+
+// A DE chute started from an ED chute's checkpoint (--ed-state-in): the data
+// file the DE decks read holds the checkpoint's spheres, the frozen base as
+// type 2 and the flowing spheres as type 1 in the checkpoint's order, with
+// their positions, velocities and spins to the last digit (17 significant),
+// in the box of its geometry; a checkpoint of another angle or geometry is
+// refused, naming the value.
+TEST(EdChute, CheckpointSpheresBecomeTheDeStateDataFile) {
+  namespace fs = std::filesystem;
+  const EdChuteConfig c = small_chute();
+  const fs::path dir = fs::temp_directory_path() / "bagnold_test_edstate";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "ed.ckpt").string();
+  EdChute a(c);
+  a.advance(6.0);
+  a.save_checkpoint(path);
+  const auto s = EdChute::spheres_in(path);
+  ASSERT_EQ(s.spheres.size(), a.engine().size());
+
+  chute::ChuteOptions o;
+  o.theta = c.theta;
+  o.en = c.restitution.en;
+  o.et = c.restitution.et;
+  o.ed_state_in = path;
+  o.preset = "small";
+  chute::ChutePlan plan;
+  plan.preset = {c.geometry.Lx, c.geometry.Lz, c.geometry.H, c.exclude, 0, 12, 3, 0};
+  plan.from_state = plan.from_ed_state = true;
+  chute::check_ed_state_matches(o, plan);
+  const RunDir run((dir / "run").string(), true, "x");
+  chute::write_state_data(o, plan, run);
+
+  std::ifstream in(dir / "run" / "state.data");
+  std::string line;
+  std::size_t atoms = 0;
+  double xhi = 0, zhi = 0;
+  while (std::getline(in, line) && line != "Atoms") {
+    if (line.find(" atoms") != std::string::npos) atoms = std::stoul(line);
+    if (line.find("xlo xhi") != std::string::npos) std::sscanf(line.c_str(), "%*f %lf", &xhi);
+    if (line.find("zlo zhi") != std::string::npos) std::sscanf(line.c_str(), "%*f %lf", &zhi);
+  }
+  ASSERT_EQ(atoms, s.spheres.size());
+  EXPECT_EQ(xhi, c.geometry.Lx);
+  EXPECT_EQ(zhi, c.geometry.Lz);
+  // Base first, then the flowing spheres, each group in the checkpoint's order.
+  std::vector<const ed::ChuteSphere*> order;
+  for (bool frozen : {true, false})
+    for (const auto& sp : s.spheres)
+      if (sp.frozen == frozen) order.push_back(&sp);
+  std::getline(in, line);  // blank
+  for (std::size_t k = 0; k < atoms; ++k) {
+    std::getline(in, line);
+    std::size_t id = 0;
+    int type = 0;
+    double diameter = 0, density = 0, x = 0, y = 0, z = 0;
+    std::sscanf(line.c_str(), "%zu %d %lf %lf %lf %lf %lf", &id, &type, &diameter, &density, &x, &y, &z);
+    ASSERT_EQ(id, k + 1);
+    EXPECT_EQ(type, order[k]->frozen ? 2 : 1);
+    EXPECT_EQ(diameter, 1.0);
+    EXPECT_EQ(x, order[k]->r[0]);
+    EXPECT_EQ(y, order[k]->r[1]);
+    EXPECT_EQ(z, order[k]->r[2]);
+  }
+  while (std::getline(in, line) && line != "Velocities") {
+  }
+  std::getline(in, line);  // blank
+  for (std::size_t k = 0; k < atoms; ++k) {
+    std::getline(in, line);
+    std::size_t id = 0;
+    double v[6] = {};
+    std::sscanf(line.c_str(), "%zu %lf %lf %lf %lf %lf %lf", &id, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(v[a], order[k]->v[a]) << "sphere " << id;
+      EXPECT_EQ(v[3 + a], order[k]->w[a]) << "sphere " << id;
+    }
+  }
+  chute::ChuteOptions other = o;
+  other.theta = 25;
+  try {
+    chute::check_ed_state_matches(other, plan);
+    FAIL() << "a checkpoint at 24 deg was taken for 25";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("theta = 24, not 25 of --theta"), std::string::npos) << e.what();
+  }
+  chute::ChutePlan deeper = plan;
+  deeper.preset.H = 20;
+  EXPECT_THROW(chute::check_ed_state_matches(o, deeper), UsageError);
+  chute::ChuteOptions foreign = o;
+  foreign.ed_state_in = (dir / "run" / "state.data").string();
+  try {
+    chute::check_ed_state_matches(foreign, plan);
+    FAIL() << "a data file was taken for a checkpoint";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected an ED chute checkpoint"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

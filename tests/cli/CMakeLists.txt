@@ -128,6 +128,14 @@ bagnold_cli_test(chute_state_in_ed 2 "--state-in: an ED chute starts from a DE s
                  chute --engine ed --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_state_in_stage 2 "--state-in starts from a state at --kn, not with --restart-in or --kn-start"
                  chute --kn 2e6 --kn-start 2e5 --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_ed_state_in_missing 2 "--ed-state-in /nonexistent/x.ckpt: no such ED chute checkpoint"
+                 chute --ed-state-in /nonexistent/x.ckpt --preset quick)
+bagnold_cli_test(chute_ed_state_in_foreign 2 "--ed-state-in: .*CMakeLists.txt. is not a bagnold ED chute checkpoint .expected an ED chute checkpoint"
+                 chute --ed-state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_ed_state_in_on_ed 2 "--ed-state-in starts a DE chute. an ED chute continues its own checkpoint with --resume"
+                 chute --engine ed --ed-state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
+bagnold_cli_test(chute_ed_state_in_and_state_in 2 "--ed-state-in and --state-in: a chute starts from one state"
+                 chute --ed-state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_bad_preset_names_narrow 2 "--preset wide: expected quick, narrow or paper"
                  chute --preset wide)
 bagnold_cli_test(preset_ladder_descending 2 "chute.ladder\\[0\\].kn\\[2\\] must be stiffer than the one before"
