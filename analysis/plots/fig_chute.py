@@ -134,6 +134,14 @@ def chute_ids(f, n):
     return [os.path.splitext(x)[0] for x in names], (src.decode() if isinstance(src, bytes) else src)
 
 
+def figure_id(cid):
+    """A chute id as part of a figure's file name: a file from a folder beside
+    the study's (bagnold report --with) is named by its path relative to it,
+    e.g. ../steady/de_x, and becomes steady_de_x."""
+    parts = [p for p in cid.replace("\\", "/").split("/") if p not in ("", ".", "..")]
+    return "_".join(parts)
+
+
 def steady_rows(chute):
     """Chutes steady by their own test (status 0, or 5: steady but not believed)."""
     if not chute:
@@ -176,7 +184,7 @@ def fig_profile(chute, profiles, j, cid, frame, outdir):
         for ax in axes:
             not_measured(ax, "no profile")
         fig.suptitle(title, fontsize=9)
-        save(fig, outdir, f"fig_profile_{cid}.png")
+        save(fig, outdir, f"fig_profile_{figure_id(cid)}.png")
         return
     y, phi, ux, T = profiles["y"][sel], profiles["phi"][sel], profiles["ux"][sel], profiles["T"][sel]
     pyy, pxy = profiles["Pyy"][sel], profiles["Pxy"][sel]
@@ -234,7 +242,7 @@ def fig_profile(chute, profiles, j, cid, frame, outdir):
         ax.set_ylim(base, max(surface + 3, base + 5) if np.isfinite(surface) else y.max())
     fig.suptitle(title + "\nbulk shaded; Bagnold fit over the bulk slabs, h = y - base, H from the free surface "
                  "(phi at half its maximum)", fontsize=9)
-    save(fig, outdir, f"fig_profile_{cid}.png")
+    save(fig, outdir, f"fig_profile_{figure_id(cid)}.png")
 
 
 def fig_snapshot(chute, j, cid, frame, outdir):
@@ -267,7 +275,7 @@ def fig_snapshot(chute, j, cid, frame, outdir):
     t = frame["time"]
     ax.set_title(f"{cid}: theta = {chute['theta'][j]:g} deg, last dump frame"
                  + (f" (t = {t:.4g} tau)" if np.isfinite(t) else "") + f", {len(x)} spheres, base grey", fontsize=9)
-    save(fig, outdir, f"fig_snapshot_{cid}.png")
+    save(fig, outdir, f"fig_snapshot_{figure_id(cid)}.png")
 
 
 def fig_per_chute(chute, profiles, ids, source_dir, outdir):

@@ -17,7 +17,8 @@ column left out) and on an empty one, and checks in every figure:
   - the profile figure has one column per angle with an event-driven chute,
     and in each panel the stiffest steady DE chute's profile and every ED
     chute's of that angle; the Z vs k_n figure draws each ED chute's nu_c t_c;
-  - every steady chute with a profile (and no other) gets fig_profile_<id>,
+  - every steady chute with a profile (and no other) gets fig_profile_<id>
+    (a file from a folder beside the study's, ../apart/c1, as apart_c1),
     and the one with a dump fig_snapshot_<id>; on chute 0, whose profile is an exact Bagnold profile
     with sigma_yy equal to the weight above and whose dump is a simple cubic
     lattice of spacing 0.98 d (6 overlapping neighbours inside, 5 at the
@@ -201,7 +202,8 @@ def synthetic_summary(path, empty=False):
                            ("shear", shear), ("shear_limits", shear_limits)):
             write_table(g, name, rows)
         p = f.create_group("parameters")
-        p.attrs["chute_files"] = "".join(f"c{j}.h5\n" for j in range(len(chute)))
+        # Odd rows as files of a folder beside the study's (bagnold report --with): named by their relative path.
+        p.attrs["chute_files"] = "".join(f"{'../apart/' if j % 2 else ''}c{j}.h5\n" for j in range(len(chute)))
         p.attrs["source_dir"] = os.path.dirname(path)
     if not empty:
         write_lattice_dump(os.path.join(os.path.dirname(path), "c0.dump"))
@@ -415,7 +417,8 @@ def run(summary, outdir, has_data):
     de_2e8 = [ANGLES.index(t) * len(KNS) + KNS.index(2e8) for t in ED_CHUTE_ANGLES]
     steady = [0] + de_2e8 + [n_de + 2 * k for k in range(len(ED_CHUTE_ANGLES))] if has_data else []
     # A snapshot only where there is a dump: chute 0's.
-    want = sorted([f"fig_profile_c{j}.png" for j in steady] + (["fig_snapshot_c0.png"] if has_data else []))
+    want = sorted([f"fig_profile_{'apart_' if j % 2 else ''}c{j}.png" for j in steady]
+                  + (["fig_snapshot_c0.png"] if has_data else []))
     got = sorted(d for d in drawn if per_chute_name(d))
     if got != want:
         problems.append(f"per-chute figures {got}, expected {want}")
