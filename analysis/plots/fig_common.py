@@ -37,8 +37,12 @@ def angle_colour(theta):
 def kn_colour(kn):
     # A fixed scale over the study's 2e5..2e8 (not the data's range), so 2e6
     # has one colour in every study.
+    # Stiffer than 2e8 (an ED chute's TC stiffness, 2e10-2e12) gets the scale's
+    # end colour, apart from 2e8's.
     x = (np.log10(kn) - np.log10(2e5)) / 3.0
-    return plt.cm.viridis(0.85 * min(max(x, 0.0), 1.0))
+    if x > 1.0 + 1e-9:
+        return plt.cm.viridis(1.0)
+    return plt.cm.viridis(0.85 * max(x, 0.0))
 
 
 def sci(v, plain=True):
