@@ -276,7 +276,7 @@ std::string rheology_section(const Study& s) {
        "dI/I = dB_yy/(2 B_yy); B_xy/B_yy with the two errors independent (for ED an upper bound: both stresses come "
        "from the same collisions). Believed chutes only (steady, B_xy/B_yy = tan theta).\n\n";
   if (points.empty()) return o.str() + "No steady chute and no usable ED run.\n";
-  o << "| route | at | phi | I | mu | B_xy/B_yy (measured) |\n|---|---|---|---|---|---|\n";
+  o << "| route | at | phi | I | mu (measured B_xy/B_yy) | tan theta (a chute's check) |\n|---|---|---|---|---|---|\n";
   for (const auto& p : points) {
     std::string at;
     if (p.route == Route::de)
@@ -285,8 +285,8 @@ std::string rheology_section(const Study& s) {
     else
       at = "phi=" + num(p.phi.mean, 4) + " N=" + std::to_string(p.n);
     o << "| " << to_string(p.route) << " | " << at << " | " << pm(p.phi, 4) << " | " << pm(p.I, 4) << " | "
-      << (p.route == Route::de ? num(p.mu.mean, 4) + " (tan theta)" : pm(p.mu, 4)) << " | "
-      << (p.route == Route::de ? pm(p.stress_ratio, 4) : std::string("= mu")) << " |\n";
+      << pm(p.mu, 4) << " | "
+      << (p.route == Route::de ? num(std::tan(p.theta * M_PI / 180.0), 4) : std::string("—")) << " |\n";
   }
   const auto fits = rheology_fits(fit_points(s));
   o << "\n### Fits\n\n"

@@ -367,7 +367,17 @@ std::vector<RheologyPoint> local_points(const Study& s) {
 }
 
 std::vector<RheologyPoint> fit_points(const Study& s) {
-  const auto local = local_points(s);
+  auto local = local_points(s);
+  // A chute's slabs share its slow fluctuations: read as independent, n slabs
+  // would weigh n times its bulk point. Each slab's errors are scaled by
+  // sqrt(n), so that together they weigh as one point while their spread in
+  // I still shapes the fit.
+  std::map<const ChuteRun*, int> slabs;
+  for (const auto& p : local) ++slabs[p.chute];
+  for (auto& p : local) {
+    const double f = std::sqrt(static_cast<double>(slabs[p.chute]));
+    for (Estimate* e : {&p.I, &p.mu, &p.phi, &p.stress_ratio}) e->error *= f;
+  }
   std::vector<RheologyPoint> out;
   for (const auto& p : rheology_points(s)) {
     const bool has_local =

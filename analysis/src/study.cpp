@@ -103,12 +103,14 @@ EdRun ed_run_of(const ResultFile& r, const std::string& file) {
 
 }  // namespace
 
+bool Slab::local() const {
+  return std::isfinite(mu) && mu_err > 0 && std::isfinite(mu_err) && phi_err >= 0 && std::isfinite(phi_err) && Byy > 0 &&
+         Byy_err > 0 && std::isfinite(Byy_err);
+}
+
 // A chute's summary; engine, geometry, restitutions and the starting
 // stiffness from its parameters (files of older versions lack them in the
 // summary).
-bool Slab::local() const {
-  return std::isfinite(mu) && std::isfinite(mu_err) && std::isfinite(phi_err) && Byy > 0 && std::isfinite(Byy_err);
-}
 
 ChuteRun chute_run_of(const ResultFile& r, const std::string& file) {
   ChuteRun c;

@@ -62,8 +62,8 @@ class EdChute {
   // next.t_equil. The checkpoint must hold this chute: every parameter of
   // next but its lengths. Throws ed::CheckpointError naming the file.
   static std::unique_ptr<EdChute> continue_from(const std::string& path, const EdChuteConfig& next);
-  // The chute a checkpoint holds and its spheres (base first, frozen), for a
-  // DE chute started from them. Throws ed::CheckpointError naming the file.
+  // The chute a checkpoint holds and its spheres in the engine's order (the
+  // base spheres flagged frozen), for a DE chute started from them. Throws ed::CheckpointError naming the file.
   struct Spheres {
     EdChuteConfig config;
     std::vector<ed::ChuteSphere> spheres;

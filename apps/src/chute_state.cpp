@@ -175,8 +175,8 @@ void check_ed_state_matches(const ChuteOptions& o, const ChutePlan& plan) {
         std::tuple{"L_z", "--preset", c.geometry.Lz, p.Lz}, std::tuple{"H", "--preset", c.geometry.H, p.H},
         std::tuple{"the base thickness", "the decks' base_cut", c.geometry.base_cut, kDeckBaseCut}})
     if (!(std::fabs(have - want) <= 1e-9 * std::fabs(want)))
-      throw UsageError(fmt::format("--ed-state-in {} holds an ED chute with {} = {:g}, not {:g} of {}", o.ed_state_in,
-                                   key, have, want, flag));
+      throw UsageError(fmt::format("--ed-state-in {} holds an ED chute with {} = {:g}, not {:g} of {}{}", o.ed_state_in,
+                                   key, have, want, flag, std::string(flag) == "--preset" ? " " + o.preset : ""));
   if (s.spheres.empty()) throw UsageError(fmt::format("--ed-state-in {} holds no spheres", o.ed_state_in));
 }
 

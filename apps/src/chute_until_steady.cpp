@@ -75,12 +75,17 @@ void claim_folder(const ChuteOptions& o, const fs::path& dir) {
 }
 
 // How the run's window 0 starts, in words a report can group by: a state
-// (a restart or --state-in, by file name) or a built chute's surface velocity.
+// (a restart or --state-in by file name, an ED state by its folder and file
+// name) or a built chute's surface velocity.
 std::string start_of(const ChuteOptions& o) {
   if (!o.restart_in.empty())
     return fmt::format("restart {} (k_n {:g})", fs::path(o.restart_in).filename().string(), o.kn_from);
   if (!o.state_in.empty()) return "state " + fs::path(o.state_in).filename().string();
-  if (!o.ed_state_in.empty()) return "ED state " + fs::absolute(o.ed_state_in).lexically_normal().string();
+  if (!o.ed_state_in.empty()) {
+    // A window's checkpoint is named w<k>.ckpt in every chain: its folder names the chain.
+    const fs::path p = fs::absolute(o.ed_state_in).lexically_normal();
+    return "ED state " + (p.parent_path().filename() / p.filename()).string();
+  }
   std::string s = o.u_surface < 0 ? std::string("u_surface: the deck's estimate") : fmt::format("u_surface {:g}", o.u_surface);
   if (o.kn_start > 0) s += fmt::format(", built at k_n {:g}", o.kn_start);
   return s;
@@ -134,7 +139,7 @@ double window_span(const ChuteOptions& w, const ChutePlan& plan, int k) {
   if (k == 0) return planned_flow_tau(w, plan);
   ChutePlan later = plan;
   later.stage = !is_ed(plan);
-  later.from_state = false;
+  later.from_state = later.from_ed_state = false;
   later.t_equil = 0;
   return planned_flow_tau(w, later);
 }

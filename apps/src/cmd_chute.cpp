@@ -101,11 +101,14 @@ ChutePlan plan_chute(const ChuteOptions& o) {
   plan.stage = !o.restart_in.empty();
   plan.from_ed_state = !o.ed_state_in.empty();
   plan.from_state = !o.state_in.empty() || plan.from_ed_state;
-  // A run from a state measures at once unless told otherwise: the state is the source run's steady end.
-  plan.t_equil = o.t_equil_given   ? o.t_equil
-                 : plan.stage      ? plan.preset.t_stage_equil
-                 : plan.from_state ? 0.0
-                                   : plan.preset.t_equil;
+  // A run from a state of the same engine measures at once unless told otherwise: the state is the source
+  // run's steady end. A state of the other engine is not this one's steady end (soft spheres at 2e5 pack
+  // ~0.01 denser than hard ones): it equilibrates as a built chute does.
+  plan.t_equil = o.t_equil_given      ? o.t_equil
+                 : plan.stage         ? plan.preset.t_stage_equil
+                 : plan.from_ed_state ? plan.preset.t_equil
+                 : plan.from_state    ? 0.0
+                                      : plan.preset.t_equil;
   plan.t_sample = o.t_sample_given ? o.t_sample : plan.preset.t_sample;
   if (o.engine != "lammps" && o.engine != "liggghts" && o.engine != "ed")
     throw UsageError(fmt::format("--engine {}: expected lammps, liggghts or ed", o.engine));
@@ -132,8 +135,9 @@ ChutePlan plan_chute(const ChuteOptions& o) {
       throw UsageError(fmt::format("--plugin {}: no such file (bagnold_plugin.so of this build)", o.plugin));
   }
   if (o.dump_given && plan.from_state)
-    throw UsageError("--dump and --state-in: the decks that start from a state write no dump (the source run's dump shows "
-                     "the same spheres)");
+    throw UsageError(fmt::format("--dump and {}: the decks that start from a state write no dump (the source run's dump "
+                                 "shows the same spheres)",
+                                 plan.from_ed_state ? "--ed-state-in" : "--state-in"));
   check_continuation(o, plan);
   // Outputs are checked before LAMMPS starts: a run must not be lost at its end.
   if (!o.out.empty()) check_writable_file("--out", o.out);
@@ -285,7 +289,7 @@ void register_chute(CLI::App& app, bool check_only) {
                   "start a DE chute from the spheres of this ED chute checkpoint (--checkpoint, or a window's "
                   "w<k>.ckpt of --until-steady) of the same angle, restitution and geometry: hard spheres touch "
                   "without overlap, so the contacts start at zero (the other engine's state as a start; "
-                  "inputs/<engine>/chute_from_state.*, --t-equil 0 by default)");
+                  "inputs/<engine>/chute_from_state.*; the preset's --t-equil by default)");
   cmd->add_option("--restart-out", o->restart_out, "keep the final state as this restart file (written atomically)");
   cmd->add_option("--dump", o->dump_every,
                   "EVERY: write a LAMMPS text dump (id type x y z vx vy vz radius; base spheres type 2) beside --out "

@@ -45,7 +45,7 @@ CHAINS = [
     ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 600),
     ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 600),
     ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 600),
-    # The decisive start: DE 2e8 from the hard-sphere chute's steady state (its chain from above, ended steady).
+    # The decisive start: DE 2e8 from the hard-sphere chute's steady state (the last window of its chain from above).
     ("de_theta24_kn2e8_fromed", 24, "de-ed-state", "studies/steady/ed_theta24_tc2e12_above.windows/w2.ckpt", 30, 600),
     ("de_theta25_kn2e8_fromed", 25, "de-ed-state", "studies/steady/ed_theta25_tc2e12_above.windows/w18.ckpt", 30, 600),
     # Further angles for the equal-I ruler at 2e8 (from below only: fig2's ladder chutes, which end close to steady).

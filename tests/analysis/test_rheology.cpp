@@ -546,8 +546,18 @@ TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
     if (p.route == a::Route::de) ++de, slabs += std::isfinite(p.slab_y);
   EXPECT_EQ(de, 7);
   EXPECT_EQ(slabs, 6);
+  int fits_2e8 = 0;
   for (const auto& f : a::rheology_fits(a::fit_points(s)))
-    if (f.route == a::Route::de && f.kn == 2e8) EXPECT_EQ(f.local_chutes, 1);
+    if (f.route == a::Route::de && f.kn == 2e8) {
+      ++fits_2e8;
+      EXPECT_EQ(f.local_chutes, 1);
+    }
+  EXPECT_EQ(fits_2e8, 1);
+  // In the fits each slab's errors are scaled by sqrt(6): together the six weigh as one point.
+  for (const auto& p : a::fit_points(s))
+    if (std::isfinite(p.slab_y)) {
+      EXPECT_NEAR(p.mu.error, std::sqrt(6.0) * (0.004 + 0.001 * (p.slab_y - 1.5)), 1e-12);
+    }
 
   const auto rows = a::slab_equal_i_rows(s);
   ASSERT_EQ(rows.size(), 1u);

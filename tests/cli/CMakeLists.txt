@@ -349,7 +349,7 @@ if(TARGET bagnold-lmp)
   add_test(NAME cli.chute_until_steady_lammps
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_until_steady_test.sh $<TARGET_FILE:bagnold> lammps)
   set_tests_properties(cli.chute_until_steady_lammps PROPERTIES LABELS lammps TIMEOUT 600)
-  # A DE chute from an ED chute's checkpoint (--ed-state-in), end to end (~40 s).
+  # A DE chute from an ED chute's checkpoint (--ed-state-in), end to end, and its second window (~30 s).
   add_test(NAME cli.chute_ed_state COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chute_ed_state_test.sh $<TARGET_FILE:bagnold>)
   set_tests_properties(cli.chute_ed_state PROPERTIES LABELS lammps TIMEOUT 600)
 endif()

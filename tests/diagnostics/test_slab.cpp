@@ -185,11 +185,11 @@ TEST(Profile, BulkRangeFromFreeSurfaceOrGiven) {
 
 namespace {
 // One globally summed sample of a uniformly sheared slab pack with bulk velocity offset u0.
-bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate, double force_scale = 1.0) {
+bd::SlabSums sheared_sample(const bd::SlabGrid& g, double u0, double rate, double force_scale = 1.0, double vy = 0.0) {
   std::vector<bd::Particle> ps;
   for (std::size_t s = 0; s < g.slabs; ++s)
     for (int k = 0; k < 4; ++k)
-      ps.push_back(particle(g.center(s), {u0 + rate * g.center(s) + (k % 2 ? 0.1 : -0.1), 0, 0}));
+      ps.push_back(particle(g.center(s), {u0 + rate * g.center(s) + (k % 2 ? 0.1 : -0.1), k % 2 ? vy : -vy, 0}));
   std::vector<bd::Contact> cs;
   for (std::size_t k = 0; k + 4 < ps.size(); ++k) {
     bd::Contact c;
@@ -231,7 +231,8 @@ TEST(SlabAverager, StatusSteadyAcceleratingNoFlow) {
 // gammadot^2). The estimate of an error from n blocks scatters by
 // 1/sqrt(2(n-1)) relative; the tolerance is 4 of those. phi is constant:
 // its error is 0. The stress ratio -P_xy/P_yy of a scaled force is constant
-// in f only up to the kinetic part: its error is finite and positive.
+// in f only up to the kinetic part: its error is |r'(1)| s / sqrt(N) to first
+// order in the block means' scatter.
 TEST(SlabAverager, SlabErrorsMatchTheClosedFormOfIndependentSamples) {
   const auto g = grid(10, 0.0, 10.0, 4.0);
   const double rate = 0.5, sd = 0.2;
@@ -239,9 +240,11 @@ TEST(SlabAverager, SlabErrorsMatchTheClosedFormOfIndependentSamples) {
   bd::SlabAverager avg(g, {2.0, 8.0}, block);
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> f(1.0, sd);
-  for (std::size_t k = 0; k < samples; ++k) avg.add(sheared_sample(g, 1.0, rate, f(rng)));
-  const auto one = bd::to_fields(g, sheared_sample(g, 1.0, rate, 1.0));
-  const auto zero = bd::to_fields(g, sheared_sample(g, 1.0, rate, 0.0));
+  // v_y = +-0.3 gives the slabs a kinetic P_yy, so that the stress ratio depends on f.
+  const double vy = 0.3;
+  for (std::size_t k = 0; k < samples; ++k) avg.add(sheared_sample(g, 1.0, rate, f(rng), vy));
+  const auto one = bd::to_fields(g, sheared_sample(g, 1.0, rate, 1.0, vy));
+  const auto zero = bd::to_fields(g, sheared_sample(g, 1.0, rate, 0.0, vy));
   const auto err = avg.slab_errors();
   ASSERT_EQ(err.size(), g.slabs);
   const double blocks = static_cast<double>(samples / block);
@@ -253,7 +256,14 @@ TEST(SlabAverager, SlabErrorsMatchTheClosedFormOfIndependentSamples) {
     EXPECT_NEAR(err[s].byy / expected, 1.0, tol) << "slab " << s;
     EXPECT_NEAR(err[s].phi, 0.0, 1e-12) << "slab " << s;
     EXPECT_NEAR(err[s].gammadot, 0.0, 1e-9) << "slab " << s;
-    EXPECT_GT(err[s].stress_ratio, 0.0) << "slab " << s;
+    // The stress ratio r(f) = -(k_xy + c_xy f) / (k_yy + c_yy f), k the f-free (kinetic) part: to first
+    // order its error is |r'(1)| s / sqrt(N).
+    const double kxy = zero[s].p_kin[3] + zero[s].p_con[3], kyy = zero[s].p_kin[1] + zero[s].p_con[1];
+    const double cxy = one[s].p_con[3] - zero[s].p_con[3];
+    const double dr = -(cxy * (kyy + c) - (kxy + cxy) * c) / ((kyy + c) * (kyy + c));
+    ASSERT_GT(std::fabs(dr), 0.0) << "slab " << s;
+    EXPECT_NEAR(err[s].stress_ratio / (std::fabs(dr) * sd / std::sqrt(static_cast<double>(samples))), 1.0, tol)
+        << "slab " << s;
   }
   bd::SlabAverager one_block(g, {2.0, 8.0}, 100);
   for (int k = 0; k < 100; ++k) one_block.add(sheared_sample(g, 1.0, rate));

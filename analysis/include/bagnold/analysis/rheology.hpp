@@ -100,7 +100,9 @@ std::vector<RheologyPoint> rheology_points(const Study& s);
 // gammadot's central difference, so their errors are not independent.
 std::vector<RheologyPoint> local_points(const Study& s);
 // The points the fits use: rheology_points with each chute that has local
-// points replaced by them, the other chutes by their bulk point.
+// points replaced by them (their errors times sqrt(the chute's slabs): the
+// slabs are correlated, and together weigh as one point), the other chutes
+// by their bulk point.
 std::vector<RheologyPoint> fit_points(const Study& s);
 
 // One route's fits: DE per (engine, geometry, k_n); ED and theory per N.

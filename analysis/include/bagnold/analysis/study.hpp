@@ -45,7 +45,7 @@ struct Slab {
   double mu = std::numeric_limits<double>::quiet_NaN(), mu_err = std::numeric_limits<double>::quiet_NaN();
   double phi_err = std::numeric_limits<double>::quiet_NaN();
   double Byy = std::numeric_limits<double>::quiet_NaN(), Byy_err = std::numeric_limits<double>::quiet_NaN();
-  // Whether the slab carries its own errors (mu, phi and B_yy all finite with errors).
+  // Whether the slab carries its own errors (mu and B_yy with positive errors, phi's finite).
   bool local() const;
 };
 
