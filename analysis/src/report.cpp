@@ -35,6 +35,12 @@ namespace {
 
 using namespace detail;
 
+// The first two cells of a chute's row: its angle and stiffness, marked when
+// the stiffness was reached by the ladder.
+std::string angle_stiffness_cells(const ChuteRun& c) {
+  return "| " + num(c.theta) + " | " + num(c.kn, 3) + (c.continued() ? " (ladder)" : "") + " | ";
+}
+
 
 
 std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
@@ -50,7 +56,7 @@ std::string stiff_end_section(const std::vector<StiffnessRow>& rows) {
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const ChuteRun& c = *r.run;
-    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.preset
+    o << angle_stiffness_cells(c) << c.preset
       << " | " << num(c.phi.mean, 4) << " ± " << num(c.phi.error, 1) << " (" << num(r.phi_spread, 2) << ") | " << pm(c.Z, 3)
       << " | " << num(r.t_c, 3) << " | " << pm(r.nu_chute, 3) << " | " << pm(r.nu_ed, 3) << " | "
       << pm(r.Z_binary_chute, 3) << " | " << pm(r.Z_binary_ed, 3) << " | " << num(r.kn_crossover_ed, 3) << " | "
@@ -356,7 +362,7 @@ std::string rheology_section(const Study& s) {
   });
   for (const auto& r : sorted) {
     const ChuteRun& c = *r.run;
-    o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.engine
+    o << angle_stiffness_cells(c) << c.engine
       << ", " << c.preset << " | " << pm(r.I, 4) << " | " << pm(r.mu_de, 4) << " | "
       << num(std::tan(c.theta * M_PI / 180.0), 4) << " | ";
     if (!r.inside) {
@@ -383,7 +389,7 @@ std::string rheology_section(const Study& s) {
          "slabs in ED range | mu DE/ED | phi DE - ED |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : slab_rows) {
       const ChuteRun& c = *r.run;
-      o << "| " << num(c.theta) << " | " << num(c.kn, 3) << (c.continued() ? " (ladder)" : "") << " | " << c.engine
+      o << angle_stiffness_cells(c) << c.engine
         << ", " << c.preset << " | " << r.slabs << " | " << num(r.I_lo, 3) << "-" << num(r.I_hi, 3) << " | "
         << num(r.phi_lo, 4) << "-" << num(r.phi_hi, 4) << " | " << pm(r.mu, 4) << " | "
         << num(std::tan(c.theta * M_PI / 180.0), 4) << " | " << num(r.balance_chi2 / r.slabs, 3) << " | "
@@ -541,8 +547,7 @@ std::string like_for_like_section(const Study& s) {
   o << "| theta | k_n | ED reference | DE/ED B_yy | DE/ED B_xy | DE/ED gammadot | phi DE - ED | I (DE) | mu'(I) (ED) "
        "| mu offset it equals |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
-    o << "| " << num(r.de->theta) << " | " << num(r.de->kn, 3) << (r.de->continued() ? " (ladder)" : "") << " | "
-      << r.ed->file << (r.ed_believed ? "" : " (not believed)") << " | " << percent(r.byy) << " | " << percent(r.bxy)
+    o << angle_stiffness_cells(*r.de) << r.ed->file << (r.ed_believed ? "" : " (not believed)") << " | " << percent(r.byy) << " | " << percent(r.bxy)
       << " | " << percent(r.gammadot) << " | " << pm(r.dphi, 2) << " | " << num(r.I, 3) << " | " << num(r.dmu_dI, 3)
       << " | " << pm(r.mu_offset, 2) << " |\n";
   o << "\nConditioning: at a fixed angle tan theta = mu(I) and B_yy = rho_p / I^2, so d ln B_yy / d mu = -2 / (I "

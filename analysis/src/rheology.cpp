@@ -282,23 +282,31 @@ const char* to_string(Route r) {
   return "?";
 }
 
+namespace {
+// A chute's point before its measurements: which run it is.
+RheologyPoint de_point(const ChuteRun& c) {
+  RheologyPoint p;
+  p.route = Route::de;
+  p.engine = c.engine;
+  p.geometry = c.preset;
+  p.theta = c.theta;
+  p.kn = c.kn;
+  p.chute = &c;
+  return p;
+}
+}  // namespace
+
 std::vector<RheologyPoint> rheology_points(const Study& s) {
   std::vector<RheologyPoint> out;
   for (const auto& c : s.chute) {
     if (!c.believed()) continue;
-    RheologyPoint p;
-    p.route = Route::de;
-    p.engine = c.engine;
-    p.geometry = c.preset;
-    p.theta = c.theta;
-    p.kn = c.kn;
+    RheologyPoint p = de_point(c);
     p.phi = c.phi;
     p.I = inertial_number(c.Byy);
     // mu is the measured stress ratio (SPEC: never set to tan theta, whose difference from it is how far
     // the flow is from steady; the report prints tan theta beside it as the check).
     p.stress_ratio = std::isfinite(c.stress_ratio.mean) ? c.stress_ratio : friction_coefficient(c.Bxy, c.Byy);
     p.mu = p.stress_ratio;
-    p.chute = &c;
     if (std::isfinite(p.I.mean)) out.push_back(p);
   }
   for (const auto& e : s.ed) {
@@ -348,17 +356,11 @@ std::vector<RheologyPoint> local_points(const Study& s) {
     if (!c.believed()) continue;
     for (const auto& sl : c.bulk_slabs) {
       if (!sl.local()) continue;
-      RheologyPoint p;
-      p.route = Route::de;
-      p.engine = c.engine;
-      p.geometry = c.preset;
-      p.theta = c.theta;
-      p.kn = c.kn;
+      RheologyPoint p = de_point(c);
       p.phi = {sl.phi, sl.phi_err};
       p.I = inertial_number({sl.Byy, sl.Byy_err});
       p.mu = {sl.mu, sl.mu_err};
       p.stress_ratio = p.mu;
-      p.chute = &c;
       p.slab_y = sl.y;
       if (std::isfinite(p.I.mean)) out.push_back(p);
     }

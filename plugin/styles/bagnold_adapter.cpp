@@ -2,8 +2,12 @@
 // against LAMMPS and once against LIGGGHTS.
 #include "bagnold_adapter.h"
 
+#include <mpi.h>
+
 #include "atom.h"
 #include "bagnold/diagnostics/engine_atoms.hpp"
+#include "bagnold/diagnostics/slab_json.hpp"
+#include "comm.h"
 #include "domain.h"
 #include "input.h"
 #include "lammps.h"
@@ -17,6 +21,14 @@ namespace bd = bagnold::diagnostics;
 void BagnoldAdapter::require_orthogonal(LAMMPS *lmp, const std::string &who)
 {
   if (lmp->domain->triclinic) fail(lmp, who + " requires an orthogonal simulation box");
+}
+
+void BagnoldAdapter::require_writable(LAMMPS *lmp, const std::string &who, const std::string &file)
+{
+  int writable = 1;
+  if (lmp->comm->me == 0) writable = bd::can_write_file_atomically(file) ? 1 : 0;
+  MPI_Bcast(&writable, 1, MPI_INT, 0, lmp->world);
+  if (!writable) fail(lmp, who + ": file = " + file + " cannot be written (missing folder or no permission)");
 }
 
 void BagnoldAdapter::gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts, std::vector<bd::Particle> &out)

@@ -51,6 +51,10 @@ void reverse_comm(LAMMPS *lmp, Compute *compute);
 
 // fail() unless the box is orthogonal.
 void require_orthogonal(LAMMPS *lmp, const std::string &who);
+// fail() on every rank unless rank 0 can write `file` atomically (its folder
+// exists and takes a new file), so that a style refuses at its definition,
+// not after the run that would fill the file.
+void require_writable(LAMMPS *lmp, const std::string &who, const std::string &file);
 // Owned atoms first (atom->nlocal of them), then ghosts when with_ghosts;
 // selected = in the group given by groupbit.
 void gather_particles(LAMMPS *lmp, int groupbit, bool with_ghosts,

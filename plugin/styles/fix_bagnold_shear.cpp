@@ -23,14 +23,7 @@ FixBagnoldShear::FixBagnoldShear(LAMMPS *lmp, int narg, char **arg) :
     recorder(BagnoldAdapter::parse_or_fail(
         lmp, [&] { return bd::parse_shear_fix_args(style_name, BagnoldAdapter::words(3, narg, arg)); }))
 {
-  if (!recorder.args().file.empty()) {
-    int writable = 1;
-    if (comm->me == 0) writable = bd::can_write_file_atomically(recorder.args().file) ? 1 : 0;
-    MPI_Bcast(&writable, 1, MPI_INT, 0, world);
-    if (!writable)
-      BagnoldAdapter::fail(lmp, style_name + ": file = " + recorder.args().file +
-                                    " cannot be written (missing folder or no permission)");
-  }
+  if (!recorder.args().file.empty()) BagnoldAdapter::require_writable(lmp, style_name, recorder.args().file);
   nevery = recorder.args().nevery;
   vector_flag = 1;
   size_vector = bd::ShearRecorder::kVector;

@@ -113,7 +113,8 @@ TEST(ShearDeck, RefusesABoxItCannotMeasure) {
   for (const auto& [kase, message] :
        {std::pair{"orthogonal", "requires a fully periodic triclinic box"},
         std::pair{"remap_x", "requires fix deform with remap v"},
-        std::pair{"rate", "gammadot = 2.000000 but the box shears at 1.000000"}}) {
+        std::pair{"rate", "gammadot = 2.000000 but the box shears at 1.000000"},
+        std::pair{"file", "fix bagnold/shear: file = /nonexistent/bagnold/shear.json cannot be written"}}) {
     const auto run = run_lmp(decks + "/shear_errors.lmp", {{"case", kase}});
     EXPECT_NE(run.exit_code, 0) << kase;
     EXPECT_NE(run.output.find(message), std::string::npos) << kase << ":\n" << run.output;
