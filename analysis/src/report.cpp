@@ -263,7 +263,7 @@ std::string first_cell(const Fit& f) {
 
 std::string chi2_cell(const Fit& f) {
   if (!f.ok) return "—";
-  return f.dof > 0 ? num(f.chi2 / f.dof, 3) : std::string("— (dof 0)");
+  return f.dof > 0 ? num(f.chi2 / f.dof, 3) : "— (dof " + num(f.dof, 2) + ")";
 }
 
 std::string fit_note(const char* what, const Fit& f) {
@@ -301,8 +301,11 @@ std::string rheology_section(const Study& s) {
        "2005; at least 2 points), by route: DE per engine, geometry and k_n, ED and theory per N. Weighted least "
        "squares with the errors of both coordinates (effective variance sigma_y^2 + f'(I)^2 sigma_I^2, iterated); "
        "a chute whose profile carries its slabs' errors enters slab by slab (the local rheology, below: the "
-       "points column counts its slabs), any other chute by its bulk point; parameter errors from the "
-       "covariance, times sqrt(chi^2/dof) where chi^2/dof > 1.\n\n"
+       "points column counts its slabs), any other chute by its bulk point. A chute's slabs share its slow "
+       "fluctuations: their errors are scaled so that together they weigh as its bulk point, and they count in "
+       "chi^2/dof as its effective number of independent slabs (its bulk error against what independent slabs "
+       "would give); a fit needs as many runs as parameters, a chute read slab by slab being one run. "
+       "Parameter errors from the covariance, times sqrt(chi^2/dof) where chi^2/dof > 1.\n\n"
        "| route | I range | points | mu_s | mu_2 | I_0 | chi^2/dof (mu) | phi_c | b | chi^2/dof (phi) | notes |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& f : fits) {

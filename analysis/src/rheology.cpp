@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -32,6 +33,12 @@ Fit no_fit(std::vector<std::string> names, int points, std::string reason) {
   f.reason = std::move(reason);
   f.chi2 = kNaN;
   return f;
+}
+
+double shares(const std::vector<DataPoint>& pts) {
+  double n = 0;
+  for (const auto& p : pts) n += p.share;
+  return n;
 }
 
 int distinct_x(const std::vector<DataPoint>& pts) {
@@ -99,6 +106,8 @@ void set_errors(Fit& f, const Eigen::MatrixXd& J, const std::vector<double>& w, 
     f.error_scale = std::sqrt(reduced);
   } else if (f.dof == 0) {
     f.note = "as many points as parameters: errors from the points' errors alone";
+  } else if (!(f.dof > 0)) {
+    f.note = "fewer independent points than parameters (correlated slabs): errors from the points' errors alone";
   }
   if (lu.rank() < J.cols()) {
     for (Eigen::Index k = 0; k < p.size(); ++k) f.params.push_back({p(k), kNaN});
@@ -153,7 +162,7 @@ Fit fit_phi_of_I(const std::vector<DataPoint>& in) {
   f.names = {"phi_c", "b"};
   f.points = n;
   f.chi2 = chi2;
-  f.dof = n - 2;
+  f.dof = shares(pts) - 2;
   Eigen::MatrixXd J(n, 2);
   for (int i = 0; i < n; ++i) J.row(i) << 1.0, -pts[i].x.mean;  // d phi / d(phi_c, b)
   Eigen::VectorXd q(2);
@@ -238,7 +247,7 @@ Fit fit_mu_of_I(const std::vector<DataPoint>& in) {
   f.names = names;
   f.points = n;
   f.chi2 = chi2;
-  f.dof = n - 3;
+  f.dof = shares(pts) - 3;
   Eigen::MatrixXd J(n, 3);
   for (int i = 0; i < n; ++i) {
     const double x = pts[i].x.mean, g = 1.0 / (1.0 + I0 / x);
@@ -370,21 +379,35 @@ std::vector<RheologyPoint> local_points(const Study& s) {
 
 std::vector<RheologyPoint> fit_points(const Study& s) {
   auto local = local_points(s);
-  // A chute's slabs share its slow fluctuations: read as independent, n slabs
-  // would weigh n times its bulk point. Each slab's errors are scaled by
-  // sqrt(n), so that together they weigh as one point while their spread in
-  // I still shapes the fit.
-  std::map<const ChuteRun*, int> slabs;
-  for (const auto& p : local) ++slabs[p.chute];
-  for (auto& p : local) {
-    const double f = std::sqrt(static_cast<double>(slabs[p.chute]));
-    for (Estimate* e : {&p.I, &p.mu, &p.phi, &p.stress_ratio}) e->error *= f;
-  }
   std::vector<RheologyPoint> out;
-  for (const auto& p : rheology_points(s)) {
+  std::map<const ChuteRun*, const RheologyPoint*> bulk;
+  const auto all = rheology_points(s);
+  for (const auto& p : all) {
     const bool has_local =
         p.chute != nullptr && std::any_of(local.begin(), local.end(), [&](const RheologyPoint& l) { return l.chute == p.chute; });
-    if (!has_local) out.push_back(p);
+    if (has_local) bulk[p.chute] = &p;
+    else out.push_back(p);
+  }
+  // f^2 = sigma_b^2 / sigma_ind^2 (at least 1) of one coordinate over a chute's slabs.
+  const auto inflation = [&](const ChuteRun* c, double bulk_error, Estimate RheologyPoint::*field) {
+    double inverse = 0;
+    for (const auto& p : local)
+      if (p.chute == c && (p.*field).error > 0) inverse += 1.0 / ((p.*field).error * (p.*field).error);
+    const double b = err0(bulk_error);
+    return inverse > 0 && b > 0 ? std::max(1.0, b * b * inverse) : 1.0;
+  };
+  std::map<const ChuteRun*, std::array<double, 3>> f2;
+  for (const auto& [c, b] : bulk)
+    f2[c] = {inflation(c, b->I.error, &RheologyPoint::I), inflation(c, b->mu.error, &RheologyPoint::mu),
+             inflation(c, b->phi.error, &RheologyPoint::phi)};
+  for (auto& p : local) {
+    const auto& [fI, fmu, fphi] = f2[p.chute];
+    p.I.error *= std::sqrt(fI);
+    p.mu.error *= std::sqrt(fmu);
+    p.stress_ratio.error *= std::sqrt(fmu);
+    p.phi.error *= std::sqrt(fphi);
+    p.share_mu = 1.0 / fmu;
+    p.share_phi = 1.0 / fphi;
   }
   out.insert(out.end(), local.begin(), local.end());
   return out;
@@ -416,15 +439,31 @@ std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points)
     std::vector<DataPoint> mu, phi;
     f.I_lo = INFINITY, f.I_hi = -INFINITY;
     std::vector<const ChuteRun*> local;
+    int bulk_points = 0;
     for (const auto* p : list) {
-      if (std::isfinite(p->slab_y) && std::find(local.begin(), local.end(), p->chute) == local.end()) local.push_back(p->chute);
+      if (std::isfinite(p->slab_y)) {
+        if (std::find(local.begin(), local.end(), p->chute) == local.end()) local.push_back(p->chute);
+      } else {
+        ++bulk_points;
+      }
       f.I_lo = std::min(f.I_lo, p->I.mean), f.I_hi = std::max(f.I_hi, p->I.mean);
-      mu.push_back({p->I, p->mu});
-      phi.push_back({p->I, p->phi});
+      mu.push_back({p->I, p->mu, p->share_mu});
+      phi.push_back({p->I, p->phi, p->share_phi});
     }
-    f.mu = fit_mu_of_I(mu);
-    f.phi = fit_phi_of_I(phi);
     f.local_chutes = static_cast<int>(local.size());
+    f.runs = bulk_points + f.local_chutes;
+    // The slabs of one chute span a range of I but sit at one angle: a curve
+    // needs as many runs as parameters, whatever their slabs. (Without local
+    // points every point is a run, and the fit's own count says so.)
+    const auto too_few = [&](int need) { return f.local_chutes > 0 && f.runs < need; };
+    const auto runs_note = [&](int need, const char* what) {
+      return "not enough runs (" + std::to_string(f.runs) + ", " + std::to_string(f.local_chutes) +
+             " of them slab by slab; " + what + " needs " + std::to_string(need) + ")";
+    };
+    f.mu = too_few(3) ? no_fit({"mu_s", "mu_2", "I_0"}, static_cast<int>(mu.size()), runs_note(3, "mu(I)"))
+                      : fit_mu_of_I(mu);
+    f.phi = too_few(2) ? no_fit({"phi_c", "b"}, static_cast<int>(phi.size()), runs_note(2, "phi(I)"))
+                       : fit_phi_of_I(phi);
     out.push_back(f);
   }
   return out;

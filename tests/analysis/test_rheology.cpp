@@ -229,6 +229,33 @@ TEST(Rheology, PhiOfIFitRecoversKnownParametersWithinTheirErrors) {
   EXPECT_NEAR(two.params[1].error, std::sqrt(2.0) * 0.001 / 0.2, 1e-12);
 }
 
+// Points that share their degrees of freedom (DataPoint::share; correlated
+// slabs of one chute): the same points and errors give the same parameters
+// and chi^2, but chi^2/dof counts the shares. Four points on a line with
+// scatter: chi^2 / (4 - 2) scales the errors; at share 0.75 each the dof is
+// 3 - 2 = 1 and the scale grows by sqrt(2).
+TEST(Rheology, SharedDegreesOfFreedomScaleTheErrors) {
+  std::vector<a::DataPoint> pts;
+  const double dy[4] = {0.003, -0.003, -0.003, 0.003};
+  for (int k = 0; k < 4; ++k) pts.push_back({{0.1 + 0.05 * k, 0.0}, {0.6 - 0.33 * (0.1 + 0.05 * k) + dy[k], 0.001}});
+  const a::Fit plain = a::fit_phi_of_I(pts);
+  for (auto& p : pts) p.share = 0.75;
+  const a::Fit shared = a::fit_phi_of_I(pts);
+  ASSERT_TRUE(plain.ok && shared.ok);
+  EXPECT_EQ(plain.dof, 2.0);
+  EXPECT_EQ(shared.dof, 1.0);
+  EXPECT_EQ(shared.chi2, plain.chi2);
+  EXPECT_GT(plain.chi2 / plain.dof, 1.0);  // the scatter is 3 sigma: errors are scaled
+  EXPECT_NEAR(shared.error_scale, std::sqrt(2.0) * plain.error_scale, 1e-12);
+  EXPECT_NEAR(shared.params[1].error, std::sqrt(2.0) * plain.params[1].error, 1e-12);
+  // Fewer independent points than parameters: no scale, and the note says why.
+  for (auto& p : pts) p.share = 0.25;
+  const a::Fit few = a::fit_phi_of_I(pts);
+  EXPECT_EQ(few.dof, -1.0);
+  EXPECT_EQ(few.error_scale, 1.0);
+  EXPECT_NE(few.note.find("fewer independent points than parameters"), std::string::npos) << few.note;
+}
+
 // Too few points give no number, with the reason; so does a set whose I_0
 // the data cannot fix (mu linear in I: the best I_0 runs off to infinity).
 TEST(Rheology, NotEnoughPointsGivesNoNumber) {
@@ -551,13 +578,42 @@ TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
     if (f.route == a::Route::de && f.kn == 2e8) {
       ++fits_2e8;
       EXPECT_EQ(f.local_chutes, 1);
+      EXPECT_EQ(f.runs, 1);
+      // Six slabs of one angle make no curve: a fit needs as many runs as parameters.
+      EXPECT_FALSE(f.mu.ok);
+      EXPECT_NE(f.mu.reason.find("not enough runs (1, 1 of them slab by slab; mu(I) needs 3)"), std::string::npos)
+          << f.mu.reason;
+      EXPECT_FALSE(f.phi.ok);
     }
   EXPECT_EQ(fits_2e8, 1);
-  // In the fits each slab's errors are scaled by sqrt(6): together the six weigh as one point.
+  // The slabs' weight in the fits. mu: the bulk's error 0.001 is below what
+  // six independent slabs give (1/sqrt(sum 1/err_k^2) = 0.0028), so the slabs
+  // keep their errors and count one each. phi: the bulk's 0.001 is above the
+  // independent 0.002/sqrt(6) = 0.00082, so each slab's error grows by
+  // f = sqrt(0.001^2 * 6 / 0.002^2) and together the six weigh as the bulk
+  // point (sum 1/err'^2 = 1/0.001^2), each counting 1/f^2 of a point. I: its
+  // bulk error 1.5 % of I against 1 % per slab.
+  const double f2_phi = 0.001 * 0.001 * 6 / (0.002 * 0.002);
+  const double I_bulk = std::sqrt(a::kParticleDensity / (a::kParticleDensity / std::pow(0.5 * (I55 + I57), 2)));
+  double inv_I = 0;
+  for (const auto& p : local) inv_I += 1 / (p.I.error * p.I.error);
+  const double f2_I = std::max(1.0, std::pow(0.015 * I_bulk, 2) * inv_I);
+  EXPECT_GT(f2_I, 1.0);
+  double weight_phi = 0, weight_I = 0, shares_phi = 0, shares_mu = 0;
   for (const auto& p : a::fit_points(s))
     if (std::isfinite(p.slab_y)) {
-      EXPECT_NEAR(p.mu.error, std::sqrt(6.0) * (0.004 + 0.001 * (p.slab_y - 1.5)), 1e-12);
+      EXPECT_EQ(p.mu.error, 0.004 + 0.001 * (p.slab_y - 1.5));
+      EXPECT_EQ(p.share_mu, 1.0);
+      EXPECT_NEAR(p.phi.error, 0.002 * std::sqrt(f2_phi), 1e-15);
+      EXPECT_NEAR(p.share_phi, 1 / f2_phi, 1e-12);
+      weight_phi += 1 / (p.phi.error * p.phi.error);
+      weight_I += 1 / (p.I.error * p.I.error);
+      shares_phi += p.share_phi, shares_mu += p.share_mu;
     }
+  EXPECT_NEAR(weight_phi, 1 / (0.001 * 0.001), 1e-6 / (0.001 * 0.001));
+  EXPECT_NEAR(weight_I, 1 / std::pow(0.015 * I_bulk, 2), 1e-9 / std::pow(0.015 * I_bulk, 2));
+  EXPECT_NEAR(shares_phi, 6 / f2_phi, 1e-12);
+  EXPECT_EQ(shares_mu, 6.0);
 
   const auto rows = a::slab_equal_i_rows(s);
   ASSERT_EQ(rows.size(), 1u);

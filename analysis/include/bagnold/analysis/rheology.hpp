@@ -42,9 +42,12 @@ Estimate inertial_number(const Estimate& Byy);
 Estimate friction_coefficient(const Estimate& Bxy, const Estimate& Byy);
 
 // One point of a curve y(x) with an error on each coordinate (a NaN error
-// counts as 0).
+// counts as 0). `share` is the point's share of the fit's degrees of
+// freedom: 1 for an independent point; less for one of a set of correlated
+// points that together carry fewer independent measurements than points.
 struct DataPoint {
   Estimate x, y;
+  double share = 1.0;
 };
 
 // A fit's outcome. `ok` false: `reason` says why there is no number (e.g.
@@ -56,7 +59,7 @@ struct Fit {
   std::vector<Estimate> params;
   int points = 0;
   double chi2 = 0;       // with the effective variances
-  int dof = 0;           // points - parameters
+  double dof = 0;        // the points' shares (their number when independent) - parameters
   double error_scale = 1;  // sqrt(chi2/dof) where > 1, else 1
   std::string note;      // how the errors were made where not the plain way
   double x_lo = 0, x_hi = 0;  // the range of the fitted x
@@ -88,6 +91,8 @@ struct RheologyPoint {
   const ChuteRun* chute = nullptr;
   const EdRun* ed = nullptr;
   double slab_y = std::numeric_limits<double>::quiet_NaN();  // a local point's slab centre; NaN: a bulk point
+  // Shares of the fits' degrees of freedom (DataPoint::share) of mu and phi.
+  double share_mu = 1.0, share_phi = 1.0;
 };
 // Every believed chute (each engine and stiffness), every usable sheared ED
 // state (seeds combined), and theory at each of those states' collision g_c
@@ -100,9 +105,16 @@ std::vector<RheologyPoint> rheology_points(const Study& s);
 // gammadot's central difference, so their errors are not independent.
 std::vector<RheologyPoint> local_points(const Study& s);
 // The points the fits use: rheology_points with each chute that has local
-// points replaced by them (their errors times sqrt(the chute's slabs): the
-// slabs are correlated, and together weigh as one point), the other chutes
-// by their bulk point.
+// points replaced by them, the other chutes by their bulk point. A chute's
+// slabs share its slow fluctuations, so together they may carry no more
+// than its bulk point: for each of I, mu and phi, with sigma_ind^2 =
+// 1 / sum_k 1/sigma_k^2 (what the bulk's error would be were the slabs
+// independent) and sigma_b the bulk point's block error, every slab's error
+// is scaled by f = sqrt(max(1, sigma_b^2 / sigma_ind^2)), so that the slabs
+// together weigh as the bulk point, and each slab's share of the degrees of
+// freedom is 1/f^2 (the chute's effective number of independent slabs
+// divided among them). Independent slabs keep their errors and count one
+// each; wholly correlated ones count as one point.
 std::vector<RheologyPoint> fit_points(const Study& s);
 
 // One route's fits: DE per (engine, geometry, k_n); ED and theory per N.
@@ -115,6 +127,7 @@ struct RheologyFit {
   Fit mu, phi;
   double I_lo = 0, I_hi = 0;  // the I range of its points
   int local_chutes = 0;       // chutes among its points read slab by slab
+  int runs = 0;               // the runs its points come from (a chute read slab by slab is one)
 };
 std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points);
 
