@@ -92,18 +92,22 @@ std::vector<EqualIRow> equal_i_rows(const Study& s) {
 }
 
 namespace {
-// Weighted mean of values with errors; the error scaled by sqrt(chi^2/dof)
-// where that exceeds 1 (the scatter of correlated or mis-estimated points).
+// Weighted mean of the values that carry an error (a value without one has
+// no weight to give); the error scaled by sqrt(chi^2/dof) over those values
+// where that exceeds 1: their scatter beyond their errors (slabs layered,
+// errors underestimated). Correlated values scatter less, not more: their
+// floor is the caller's.
 Estimate weighted_mean(const std::vector<Estimate>& v) {
   double w = 0, wx = 0;
+  int n = 0;
   for (const auto& e : v)
-    if (e.error > 0) w += 1 / (e.error * e.error), wx += e.mean / (e.error * e.error);
+    if (e.error > 0 && std::isfinite(e.mean)) w += 1 / (e.error * e.error), wx += e.mean / (e.error * e.error), ++n;
   if (!(w > 0)) return {kNaN, kNaN};
   const double mean = wx / w;
   double chi2 = 0;
   for (const auto& e : v)
-    if (e.error > 0) chi2 += std::pow((e.mean - mean) / e.error, 2);
-  const double scale = v.size() > 1 ? std::max(1.0, std::sqrt(chi2 / static_cast<double>(v.size() - 1))) : 1.0;
+    if (e.error > 0 && std::isfinite(e.mean)) chi2 += std::pow((e.mean - mean) / e.error, 2);
+  const double scale = n > 1 ? std::max(1.0, std::sqrt(chi2 / (n - 1))) : 1.0;
   return {mean, scale / std::sqrt(w)};
 }
 }  // namespace
@@ -138,6 +142,14 @@ std::vector<SlabEqualIRow> slab_equal_i_rows(const Study& s) {
     r.mu.error = std::max(r.mu.error, err0(c.stress_ratio.error));
     r.mu_ratio = weighted_mean(ratios);
     r.phi_diff = weighted_mean(diffs);
+    // The slabs share the chute's slow fluctuations: no mean over them is
+    // known better than the chute's bulk, whose block errors see those
+    // fluctuations (its relative error of the stress ratio, its phi error),
+    // nor better than the bulk row against ED where the bulk is in ED's range.
+    if (c.stress_ratio.mean != 0 && std::isfinite(c.stress_ratio.mean))
+      r.mu_ratio.error =
+          std::max(r.mu_ratio.error, std::fabs(r.mu_ratio.mean) * err0(c.stress_ratio.error) / std::fabs(c.stress_ratio.mean));
+    r.phi_diff.error = std::max(r.phi_diff.error, err0(c.phi.error));
     for (const auto& b : bulk) {
       if (b.run != &c || !b.inside) continue;
       r.mu_ratio.error = std::max(r.mu_ratio.error, err0(b.mu_ratio.error));

@@ -38,11 +38,13 @@ std::pair<double, double> ed_I_range(const Study& s);
 //   is compared with tan theta: chi^2 over the slabs (dof = slabs);
 // - DE against ED at each slab's own I, where inside ED's range: weighted
 //   means over those slabs of mu_DE/mu_ED(I_k) and phi_DE - phi_ED(I_k).
-//   Neighbouring slabs are correlated (gammadot's central difference shares
-//   their velocities), so each mean's error is scaled by sqrt(chi^2/dof)
-//   where that exceeds 1 and never falls below the bulk row's error (the
-//   slabs share the flow's slow fluctuations, which no scatter between them
-//   shows; the bulk's block error does).
+//   Each mean's error is scaled by sqrt(chi^2/dof) where that exceeds 1 (the
+//   slabs scatter beyond their errors) and never falls below the chute's
+//   bulk errors (its stress ratio's relative error, its phi error), nor
+//   below the bulk row's where the bulk is inside ED's range: the slabs
+//   share the flow's slow fluctuations, which no scatter between them shows
+//   (neighbours also share velocities through gammadot's central
+//   difference); the bulk's block error does.
 struct SlabEqualIRow {
   const ChuteRun* run = nullptr;
   int slabs = 0, inside = 0;  // bulk slabs read, and those inside ED's I range
