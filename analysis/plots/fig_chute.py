@@ -142,6 +142,21 @@ def figure_id(cid):
     return "_".join(parts)
 
 
+def figure_ids(ids):
+    """figure_id of every chute id, none twice: where flattening makes two ids
+    one (../steady/de_x beside a file steady_de_x.h5 of the study itself),
+    each but the first of them is followed by _<row> so that no figure
+    overwrites another's."""
+    out, seen = [], set()
+    for k, cid in enumerate(ids):
+        fid = figure_id(cid)
+        if fid in seen:
+            fid = f"{fid}_{k}"
+        seen.add(fid)
+        out.append(fid)
+    return out
+
+
 def steady_rows(chute):
     """Chutes steady by their own test (status 0, or 5: steady but not believed)."""
     if not chute:
@@ -160,7 +175,7 @@ def last_frame(dump):
     return frames[-1] if frames else None
 
 
-def fig_profile(chute, profiles, j, cid, frame, outdir):
+def fig_profile(chute, profiles, j, cid, fid, frame, outdir):
     """The six profiles of one steady chute, y vertical, the bulk shaded."""
     sel = profiles["chute"] == j if profiles else np.array([], dtype=bool)
     from matplotlib.ticker import MaxNLocator
@@ -184,7 +199,7 @@ def fig_profile(chute, profiles, j, cid, frame, outdir):
         for ax in axes:
             not_measured(ax, "no profile")
         fig.suptitle(title, fontsize=9)
-        save(fig, outdir, f"fig_profile_{figure_id(cid)}.png")
+        save(fig, outdir, f"fig_profile_{fid}.png")
         return
     y, phi, ux, T = profiles["y"][sel], profiles["phi"][sel], profiles["ux"][sel], profiles["T"][sel]
     pyy, pxy = profiles["Pyy"][sel], profiles["Pxy"][sel]
@@ -242,10 +257,10 @@ def fig_profile(chute, profiles, j, cid, frame, outdir):
         ax.set_ylim(base, max(surface + 3, base + 5) if np.isfinite(surface) else y.max())
     fig.suptitle(title + "\nbulk shaded; Bagnold fit over the bulk slabs, h = y - base, H from the free surface "
                  "(phi at half its maximum)", fontsize=9)
-    save(fig, outdir, f"fig_profile_{figure_id(cid)}.png")
+    save(fig, outdir, f"fig_profile_{fid}.png")
 
 
-def fig_snapshot(chute, j, cid, frame, outdir):
+def fig_snapshot(chute, j, cid, fid, frame, outdir):
     """The last frame from the side: circles of each sphere's radius in x-y,
     coloured by u_x, the base grey, nearer (larger z) on top."""
     from matplotlib.collections import EllipseCollection
@@ -275,17 +290,18 @@ def fig_snapshot(chute, j, cid, frame, outdir):
     t = frame["time"]
     ax.set_title(f"{cid}: theta = {chute['theta'][j]:g} deg, last dump frame"
                  + (f" (t = {t:.4g} tau)" if np.isfinite(t) else "") + f", {len(x)} spheres, base grey", fontsize=9)
-    save(fig, outdir, f"fig_snapshot_{figure_id(cid)}.png")
+    save(fig, outdir, f"fig_snapshot_{fid}.png")
 
 
 def fig_per_chute(chute, profiles, ids, source_dir, outdir):
     have = set(int(c) for c in profiles["chute"]) if profiles else set()
+    fids = figure_ids(ids)
     for j in steady_rows(chute):
         if j not in have:
             continue  # a result without a profile (written before profiles were kept)
         cid = ids[j]
         dump = os.path.join(source_dir or outdir, cid + ".dump")
         frame = last_frame(dump)
-        fig_profile(chute, profiles, j, cid, frame, outdir)
+        fig_profile(chute, profiles, j, cid, fids[j], frame, outdir)
         if frame is not None:  # no dump (a run without --dump): report.md says so
-            fig_snapshot(chute, j, cid, frame, outdir)
+            fig_snapshot(chute, j, cid, fids[j], frame, outdir)

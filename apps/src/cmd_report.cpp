@@ -25,9 +25,18 @@ struct ReportCliOptions {
 void run_report(const ReportCliOptions& o) {
   if (!std::filesystem::is_directory(o.dir))
     throw UsageError("DIR = '" + o.dir + "' is not a directory of result files");
-  for (const auto& w : o.with) {
+  for (std::size_t k = 0; k < o.with.size(); ++k) {
+    const auto& w = o.with[k];
     if (!std::filesystem::is_directory(w)) throw UsageError("--with '" + w + "' is not a directory of result files");
     if (std::filesystem::equivalent(w, o.dir)) throw UsageError("--with '" + w + "' is DIR itself");
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::filesystem::equivalent(w, o.with[j]))
+        throw UsageError("--with '" + w + "' names the folder of --with '" + o.with[j] + "' again");
+  }
+  for (const auto& w : o.with) {
+    const auto apart = analysis::load_study(w);
+    if (apart.ed.empty() && apart.chute.empty())
+      throw UsageError("--with '" + w + "' holds no result files (<run>.h5 of kind ed or chute)");
   }
   {
     // Checked before anything is written: a report of no runs would only litter the folder.

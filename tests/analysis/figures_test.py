@@ -95,7 +95,7 @@ def write_table(group, name, rows):
 
 def synthetic_summary(path, empty=False):
     ed, chute, stiff, theory, rheo, fits, profiles = [], [], [], [], [], [], []
-    shear, shear_limits = [], []
+    shear, shear_limits, local = [], [], []
     if not empty:
         for phi in (0.52, 0.54, 0.56, 0.58):
             b = 20 * np.exp(40 * (phi - 0.52))
@@ -171,6 +171,12 @@ def synthetic_summary(path, empty=False):
                 rheo.append(dict(route=2, engine=np.nan, theta=np.nan, kn=np.nan, n=n, geometry=np.nan, phi=phi,
                                  phi_err=0.0, I=0.9 * i, I_err=0.002, mu=0.445, mu_err=1e-5,
                                  stress_ratio=0.445, stress_ratio_err=1e-5))
+        # The local rheology: four bulk slabs of the 24 deg chute at 2e8, drawn as dots beside the bulk points.
+        for k in range(4):
+            i = 0.09 + 0.01 * k
+            local.append(dict(route=0, engine=0, theta=24, kn=2e8, n=np.nan, geometry=1, phi=0.6 - 0.3 * i,
+                              phi_err=0.002, I=i, I_err=0.01 * i, mu=0.445 + 0.002 * k, mu_err=0.006,
+                              stress_ratio=0.445 + 0.002 * k, stress_ratio_err=0.006))
         nan = np.nan
         for route, kn, n, ok in ((0, 2e5, nan, True), (0, 2e8, nan, False), (1, nan, 500, True)):
             v = (lambda x: x) if ok else (lambda x: nan)
@@ -198,7 +204,7 @@ def synthetic_summary(path, empty=False):
         f.attrs["kind"] = "summary"
         g = f.create_group("series")
         for name, rows in (("ed", ed), ("chute", chute), ("stiffness", stiff), ("theory", theory),
-                           ("rheology", rheo), ("rheology_fits", fits), ("profiles", profiles),
+                           ("rheology", rheo), ("local_rheology", local), ("rheology_fits", fits), ("profiles", profiles),
                            ("shear", shear), ("shear_limits", shear_limits)):
             write_table(g, name, rows)
         p = f.create_group("parameters")
@@ -317,17 +323,20 @@ def check_unsteady(name, fig, has_data, problems):
 
 def check_rheology(name, fig, has_data, problems):
     """Every rheology point drawn in each panel (20 DE + 6 ED + 6 theory + 8 DE
-    in homogeneous shear), and one fitted curve per fit with numbers (two of the
-    three)."""
+    in homogeneous shear + 4 chute slabs of the local rheology), the slabs in
+    the legend, and one fitted curve per fit with numbers (two of the three)."""
     if name != "fig_mu_phi_of_I.png" or not has_data:
         return
     for k, ax in enumerate(fig.axes):
         points = sum(len(c.lines[0].get_xdata()) for c in ax.containers if isinstance(c, ErrorbarContainer))
-        if points != 40:
-            problems.append(f"{name}, axes {k}: {points} points, expected 40")
+        if points != 44:
+            problems.append(f"{name}, axes {k}: {points} points, expected 44")
         curves = [ln for ln in ax.lines if ln.get_marker() in (None, "None", "none", "", " ") and len(ln.get_xdata()) == 100]
         if len(curves) != 2:
             problems.append(f"{name}, axes {k}: {len(curves)} fitted curves, expected 2")
+    labels = [t.get_text() for lg in fig.legends for t in lg.get_texts()]
+    if not any("slab by slab" in t for t in labels):
+        problems.append(f"{name}: no legend entry for the chute slabs, legend {labels}")
 
 
 def check_profiles(name, fig, has_data, problems):
@@ -434,6 +443,11 @@ def main():
         drawn, problems = run(path, work, has_data=not empty)
         print(f"{'empty' if empty else 'full'} summary: {len(drawn)} figures, {len(problems)} problems")
         failures += problems
+    # Figure names: a file of a folder beside the study's (../steady/x) and
+    # one of the study itself whose flattened names meet get two figures.
+    ids = sys.modules["fig_chute"].figure_ids(["../steady/x", "steady_x", "y", "./y", "z"])
+    if ids != ["steady_x", "steady_x_1", "y", "y_3", "z"]:
+        failures.append(f"figure_ids gave {ids}")
     for p in failures:
         print("FAIL", p)
     return 1 if failures else 0

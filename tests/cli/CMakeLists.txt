@@ -252,6 +252,10 @@ bagnold_cli_test(report_with_not_a_dir 2 "--with '/nonexistent/dir' is not a dir
                  report ${CMAKE_CURRENT_SOURCE_DIR}/presets --with /nonexistent/dir)
 bagnold_cli_test(report_with_itself 2 "--with '${CMAKE_CURRENT_SOURCE_DIR}/presets' is DIR itself"
                  report ${CMAKE_CURRENT_SOURCE_DIR}/presets --with ${CMAKE_CURRENT_SOURCE_DIR}/presets)
+bagnold_cli_test(report_with_no_results 2 "--with '${CMAKE_CURRENT_SOURCE_DIR}/presets' holds no result files"
+                 report ${CMAKE_CURRENT_BINARY_DIR} --with ${CMAKE_CURRENT_SOURCE_DIR}/presets)
+bagnold_cli_test(report_with_twice 2 "--with '${CMAKE_CURRENT_SOURCE_DIR}/presets/' names the folder of --with '${CMAKE_CURRENT_SOURCE_DIR}/presets' again"
+                 report ${CMAKE_CURRENT_BINARY_DIR} --with ${CMAKE_CURRENT_SOURCE_DIR}/presets --with ${CMAKE_CURRENT_SOURCE_DIR}/presets/)
 # A preset and the command line accept the same values: every run of a preset
 # is checked by the command that will read it (one range per parameter).
 bagnold_cli_test(preset_range_phi063 2 "run 'ed_phi0.630_n500': phi = 0.63 is outside the valid range 0 < phi <= 0.62"
