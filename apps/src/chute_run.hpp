@@ -101,7 +101,7 @@ struct ChuteOptions {
   std::string ed_state_in;
   bool calibrated = false;
   bool t_equil_given = false, t_sample_given = false;
-  bool kn_given = false, u_surface_given = false;  // the ED chute's defaults differ (apply_engine_defaults)
+  bool kn_given = false, u_surface_given = false, seed_given = false;  // the ED chute's defaults differ (apply_engine_defaults)
   // --dump: a LAMMPS text dump beside --out, a frame every dump_every tau of flow.
   double dump_every = 0;
   bool dump_given = false;

@@ -116,6 +116,8 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
       w.kn_start = 0;
       w.state_in.clear();
       w.ed_state_in.clear();
+      // The packing was built (or read) by the first window; later ones continue it.
+      w.u_surface_given = w.seed_given = false;
       // A stage's own deck continues; a built chute continues with chute_continue.lmp beside its deck.
       if (o.restart_in.empty()) w.deck = o.deck.empty() ? std::string() : continue_deck_beside(o.deck).string();
     }

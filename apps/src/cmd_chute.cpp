@@ -64,6 +64,13 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
       throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
                                    o.kn_start, o.kn));
   }
+  if ((plan.stage || plan.from_state) && (o.u_surface_given || o.seed_given))
+    throw UsageError(fmt::format("{}: {} a packing, and {} continues one",
+                                 o.u_surface_given && o.seed_given ? "--u-surface and --seed"
+                                 : o.u_surface_given               ? "--u-surface"
+                                                                   : "--seed",
+                                 o.u_surface_given && o.seed_given ? "they build" : "it builds",
+                                 plan.stage ? "--restart-in" : plan.from_ed_state ? "--ed-state-in" : "--state-in"));
   if (plan.stage) {
     if (plan.liggghts) throw UsageError("--restart-in: ladder stages exist only for the LAMMPS decks");
     if (o.kn_start > 0) throw UsageError("--restart-in and --kn-start: a stage continues a restart, it builds nothing");
@@ -273,7 +280,9 @@ void register_chute(CLI::App& app, bool check_only) {
                   "--engine ed's default: twice it, a start from above)")
       ->capture_default_str()
       ->each([o](const std::string&) { o->u_surface_given = true; });
-  cmd->add_option("--seed", o->seed, "random seed of the packing")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random seed of the packing")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_option("--kn-start", o->kn_start,
                   "stiffness continuation inside the run: equilibrate at this k_n, then ramp to --kn "
                   "(experimental: measured to dilate the flow, see inputs/README.md)");
