@@ -206,10 +206,6 @@ std::vector<ed::ChuteSphere> de_state(const ChuteOptions& o, const ChutePlan& pl
   return spheres;
 }
 
-// --state-in as the data file both DE engines read (dir/state.data): the
-// base spheres type 2, frozen by the decks, the flowing spheres type 1 with
-// their velocities and spins; d = 1, m = 1. No contact history: a data file
-// has none, so both engines start their shear springs at zero.
 namespace {
 // The spheres of an ED chute checkpoint as the two groups of a DE state: the
 // box of its geometry along x and z, along y from below the lowest sphere to
@@ -232,6 +228,12 @@ std::pair<DumpSpheres, DumpSpheres> ed_state(const ChuteOptions& o) {
 }
 }  // namespace
 
+// --state-in (a DE restart) or --ed-state-in (an ED chute checkpoint) as the
+// data file both DE engines read (dir/state.data): the base spheres type 2,
+// frozen by the decks, the flowing spheres type 1 with their velocities and
+// spins; d = 1, m = 1. No contact history: a data file has none, so both
+// engines start their shear springs at zero (hard spheres touch without
+// overlap, so from an ED state the contacts start at zero force too).
 void write_state_data(const ChuteOptions& o, const ChutePlan& plan, const RunDir& dir) {
   const auto [base, flow] = plan.from_ed_state ? ed_state(o) : read_de_state(o, plan, dir, o.state_in, "--state-in");
   constexpr double kDensity = 6.0 / kPi;  // m = 1 for d = 1

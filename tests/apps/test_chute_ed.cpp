@@ -9,6 +9,8 @@
 // fitted acceleration. Also: a resumed ED chute is bitwise the uninterrupted
 // one, and a region at rest stops the run with its numbers.
 #include <gtest/gtest.h>
+#include <fmt/core.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -232,7 +234,7 @@ TEST(EdChute, ALayerAtRestStopsWithItsCollisionRate) {
 TEST(EdChute, CheckpointSpheresBecomeTheDeStateDataFile) {
   namespace fs = std::filesystem;
   const EdChuteConfig c = small_chute();
-  const fs::path dir = fs::temp_directory_path() / "bagnold_test_edstate";
+  const fs::path dir = fs::temp_directory_path() / ("bagnold_test_edstate_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "ed.ckpt").string();
@@ -307,9 +309,27 @@ TEST(EdChute, CheckpointSpheresBecomeTheDeStateDataFile) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("theta = 24, not 25 of --theta"), std::string::npos) << e.what();
   }
-  chute::ChutePlan deeper = plan;
+  // Every other parameter the checkpoint fixes, each named with its flag.
+  const auto refused = [&](const chute::ChuteOptions& opt, const chute::ChutePlan& pl, const std::string& message) {
+    try {
+      chute::check_ed_state_matches(opt, pl);
+      ADD_FAILURE() << "not refused: " << message;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  chute::ChuteOptions en = o, et = o;
+  en.en = 0.8;
+  et.et = 0.7;
+  refused(en, plan, "e_n = 0.9, not 0.8 of --en");
+  refused(et, plan, "e_t = 0.9, not 0.7 of --et");
+  chute::ChutePlan deeper = plan, wider = plan, thicker = plan;
   deeper.preset.H = 20;
-  EXPECT_THROW(chute::check_ed_state_matches(o, deeper), UsageError);
+  wider.preset.Lx = c.geometry.Lx + 2;
+  thicker.preset.Lz = c.geometry.Lz + 1;
+  refused(o, deeper, "H = " + fmt::format("{:g}", c.geometry.H) + ", not 20 of --preset small");
+  refused(o, wider, "L_x = " + fmt::format("{:g}, not {:g}", c.geometry.Lx, c.geometry.Lx + 2));
+  refused(o, thicker, "L_z = " + fmt::format("{:g}, not {:g}", c.geometry.Lz, c.geometry.Lz + 1));
   chute::ChuteOptions foreign = o;
   foreign.ed_state_in = (dir / "run" / "state.data").string();
   try {
