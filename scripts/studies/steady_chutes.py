@@ -40,13 +40,15 @@ FIG2_WORK = "studies/fig2/work"
 # name, engine arguments (beside --theta), window tau, budget tau, the flow of window 0 and of each later one
 # (bagnold chute's planned flow: a DE stage 2 + t_equil + t_sample; a built DE chute 5.2 + t_equil + t_sample
 # + 14 with --kn-start; a DE chute from a state t_equil + t_sample; ED t_equil + t_sample).
+# The DE starts at 24 and 25 deg still drift after 600 tau (the hard-sphere chute took ~1000 tau from
+# below): their budget is 1200 tau, the ED chains' order.
 CHAINS = [
-    ("de_theta24_kn2e8_below", 24, "de-stage", f"{FIG2_WORK}/chute_lammps_theta24_kn2e8_from2e7.restart", 30, 600),
-    ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 600),
-    ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 600),
-    ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 600),
+    ("de_theta24_kn2e8_below", 24, "de-stage", f"{FIG2_WORK}/chute_lammps_theta24_kn2e8_from2e7.restart", 30, 1200),
+    ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 1200),
+    ("de_theta25_kn2e8_below", 25, "de-stage", f"{FIG2_WORK}/chute_lammps_theta25_kn2e8_from2e7.restart", 30, 1200),
+    ("de_theta25_kn2e8_above", 25, "de-built", 27.0, 30, 1200),
     # The decisive start: DE 2e8 from the hard-sphere chute's steady state (the last window of its chain from above).
-    ("de_theta24_kn2e8_fromed", 24, "de-ed-state", "studies/steady/ed_theta24_tc2e12_above.windows/w2.ckpt", 30, 600),
+    ("de_theta24_kn2e8_fromed", 24, "de-ed-state", "studies/steady/ed_theta24_tc2e12_above.windows/w2.ckpt", 30, 1200),
     ("de_theta25_kn2e8_fromed", 25, "de-ed-state", "studies/steady/ed_theta25_tc2e12_above.windows/w18.ckpt", 30, 600),
     # Further angles for the equal-I ruler at 2e8 (from below only: fig2's ladder chutes, which end close to steady).
     ("de_theta21_kn2e8_below", 21, "de-stage", f"{FIG2_WORK}/chute_lammps_theta21_kn2e8_from2e7.restart", 30, 300),
