@@ -71,6 +71,9 @@ def command(bindir, out, chain, budget):
         return cmd + ["--engine", "ed", "--kn", "2e12", "--u-surface", f"{start:g}", "--t-equil", "120"]
     cmd += ["--kn", "2e8", "--dt-fraction", "20", "--lmp", str(bindir / "bagnold-lmp")]
     if kind == "de-ed-state":
+        # No equilibration (bagnold chute's default from another engine's state is the preset's): the
+        # question is whether the soft spheres keep the hard spheres' flow, so the flow is watched from its
+        # first tau; the soft contacts' onset is in window 0, which SPEC's test judges like any other.
         return cmd + ["--ed-state-in", str(HERE / start), "--t-equil", "0",
                       "--deck", str(bindir / "inputs/lammps/chute_from_state.lmp")]
     if kind == "de-stage":
