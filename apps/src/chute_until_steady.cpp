@@ -14,6 +14,7 @@
 // w<k>.restart with its sidecar, ED w<k>.ckpt), the state first: a re-run
 // with the same options skips the landed windows and starts after the last
 // one, so a killed run loses at most the window it was in.
+#include "chute_deck.hpp"
 #include "chute_run.hpp"
 #include "bagnold/analysis/statistics.hpp"
 #include "bagnold/analysis/steady.hpp"
@@ -33,7 +34,8 @@ fs::path continue_deck_beside(const std::string& deck) {
 }
 
 // What defines the flow a folder of windows holds: a re-run with other
-// values must not continue it.
+// values must not continue it. The deck is named by its path and its physics
+// fingerprint (deck_physics_fingerprint); same_run compares by the latter.
 nlohmann::json run_identity(const ChuteOptions& o) {
   return {{"engine", o.engine},     {"theta", o.theta},         {"kn", o.kn},
           {"en", o.en},             {"et", o.et},               {"preset", o.preset},
@@ -43,7 +45,44 @@ nlohmann::json run_identity(const ChuteOptions& o) {
           {"kn_from", o.kn_from},   {"state_in", o.state_in.empty() ? "" : fs::absolute(o.state_in).string()},
           {"ed_state_in", o.ed_state_in.empty() ? "" : fs::absolute(o.ed_state_in).string()},
           {"t_equil", o.t_equil_given ? o.t_equil : -1.0}, {"t_sample", o.t_sample_given ? o.t_sample : -1.0},
-          {"deck", o.deck.empty() ? "" : fs::absolute(o.deck).string()}};
+          {"deck", o.deck.empty() ? "" : fs::absolute(o.deck).string()},
+          {"deck_physics", o.deck.empty() ? "" : deck_physics_fingerprint(o.deck)}};
+}
+
+// The keys in which a record `have` differs from `want`, as "key value (was
+// value)". A deck elsewhere with the same physics is the same deck (a study
+// whose engine and decks were copied to another folder continues); a record
+// that predates a key (absent) matches where that key is unused (""), as
+// every run before the key existed was.
+std::string identity_differences(const nlohmann::json& have, const nlohmann::json& want) {
+  std::string differ;
+  const auto add = [&](const std::string& key, const nlohmann::json& value) {
+    differ += fmt::format("{}{} {} (was {})", differ.empty() ? "" : ", ", key, value.dump(),
+                          have.contains(key) ? have[key].dump() : "absent");
+  };
+  for (auto it = want.begin(); it != want.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "deck_physics") continue;  // judged with "deck"
+    if (key == "deck") {
+      const std::string was = have.value("deck", std::string());
+      const std::string now = it.value().get<std::string>();
+      if (was == now) continue;
+      const std::string physics = want["deck_physics"].get<std::string>();
+      const std::string was_physics = have.contains("deck_physics")  ? have["deck_physics"].get<std::string>()
+                                      : fs::is_regular_file(was) ? deck_physics_fingerprint(was)
+                                                                     : std::string();
+      if (!was.empty() && !now.empty() && !physics.empty() && was_physics == physics) continue;
+      add(key, it.value());
+      continue;
+    }
+    if (!have.contains(key)) {
+      if (it.value().is_string() && it.value().get<std::string>().empty()) continue;
+      add(key, it.value());
+    } else if (have[key] != it.value()) {
+      add(key, it.value());
+    }
+  }
+  return differ;
 }
 
 void claim_folder(const ChuteOptions& o, const fs::path& dir) {
@@ -59,11 +98,12 @@ void claim_folder(const ChuteOptions& o, const fs::path& dir) {
                                    id.string(), dir.string()));
     }
     if (have != want) {
-      std::string differ;
-      for (auto it = want.begin(); it != want.end(); ++it)
-        if (!have.contains(it.key()) || have[it.key()] != it.value())
-          differ += fmt::format("{}{} {} (was {})", differ.empty() ? "" : ", ", it.key(), it.value().dump(),
-                                have.contains(it.key()) ? have[it.key()].dump() : "absent");
+      const std::string differ = identity_differences(have, want);
+      if (differ.empty()) {
+        // The same run, recorded by an earlier build or with its deck elsewhere: the record names it now.
+        analysis::write_file_atomically(id.string(), want.dump(1) + "\n");
+        return;
+      }
       throw UsageError(fmt::format("--until-steady: {} holds the windows of another run ({}); give another --out or "
                                    "remove the folder",
                                    dir.string(), differ));

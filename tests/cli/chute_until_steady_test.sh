@@ -124,6 +124,31 @@ rc=$?
 set -e
 [[ $rc -eq 2 && "$msg" == *"holds the windows of another run (theta 23"* ]] ||
   { echo "D: another run's folder not refused (exit $rc): $msg"; exit 1; }
+# A record written before a key existed (here ed_state_in, unused by this run)
+# is the same run: the command continues it and the record gains the key.
+"$py" - "$work/a.windows/run.json" <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+del d["ed_state_in"]
+json.dump(d, open(sys.argv[1], "w"))
+EOF2
+"$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/d.json" 2>"$work/d.err" ||
+  { echo "D: a record without ed_state_in was refused:"; cat "$work/d.err"; exit 1; }
+"$py" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["ed_state_in"] == "" else 1)' "$work/a.windows/run.json" ||
+  { echo "D: the record did not gain ed_state_in"; exit 1; }
+# A key the run uses, absent from the record, is another run.
+"$py" - "$work/a.windows/run.json" <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+del d["theta"]
+json.dump(d, open(sys.argv[1], "w"))
+EOF2
+set +e
+msg="$("$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" 2>&1)"
+rc=$?
+set -e
+[[ $rc -eq 2 && "$msg" == *"theta 24.0 (was absent)"* ]] ||
+  { echo "D: a record without theta was taken for this run (exit $rc): $msg"; exit 1; }
 
 fi
 
