@@ -43,6 +43,9 @@ with h5py.File(sys.argv[1], "r") as f:
 print(json.dumps(s, sort_keys=True))
 EOF
 }
+drop_key() {  # remove one key from a JSON record
+  "$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); del d[sys.argv[2]]; json.dump(d, open(sys.argv[1], "w"))' "$1" "$2"
+}
 param() {  # a result file's parameter
   "$py" -c 'import h5py,sys; v=h5py.File(sys.argv[1],"r")["parameters"].attrs[sys.argv[2]]; print(v.decode() if isinstance(v,bytes) else v)' "$1" "$2"
 }
@@ -126,23 +129,13 @@ set -e
   { echo "D: another run's folder not refused (exit $rc): $msg"; exit 1; }
 # A record written before a key existed (here ed_state_in, unused by this run)
 # is the same run: the command continues it and the record gains the key.
-"$py" - "$work/a.windows/run.json" <<'EOF2'
-import json, sys
-d = json.load(open(sys.argv[1]))
-del d["ed_state_in"]
-json.dump(d, open(sys.argv[1], "w"))
-EOF2
+drop_key "$work/a.windows/run.json" ed_state_in
 "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" >"$work/d.json" 2>"$work/d.err" ||
   { echo "D: a record without ed_state_in was refused:"; cat "$work/d.err"; exit 1; }
 "$py" -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["ed_state_in"] == "" else 1)' "$work/a.windows/run.json" ||
   { echo "D: the record did not gain ed_state_in"; exit 1; }
 # A key the run uses, absent from the record, is another run.
-"$py" - "$work/a.windows/run.json" <<'EOF2'
-import json, sys
-d = json.load(open(sys.argv[1]))
-del d["theta"]
-json.dump(d, open(sys.argv[1], "w"))
-EOF2
+drop_key "$work/a.windows/run.json" theta
 set +e
 msg="$("$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" 2>&1)"
 rc=$?
