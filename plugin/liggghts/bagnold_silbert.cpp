@@ -12,6 +12,7 @@
 #include "input.h"
 #include "lammps.h"
 #include "liggghts_adapter.h"
+#include "neighbor.h"
 #include "register_styles.h"
 #include "update.h"
 
@@ -20,6 +21,8 @@ namespace bd = bagnold::diagnostics;
 using BagnoldAdapter::format;
 
 namespace {
+
+constexpr double kContactDistanceFactor = 1.01;
 
 // "N v v ... v" (N^2 copies) for a peratomtypepair property.
 std::string per_type_pair(int ntypes, double value)
@@ -64,6 +67,15 @@ void BagnoldSilbert::command(int narg, char **arg)
                                "tangential_damping on limitForce ") +
                        (a.limit_damping ? "on" : "off"));
   run_command(lmp, "pair_coeff * *");
+  // The Silbert model (as gran/hooke/history) starts every contact with a
+  // zero tangential spring. LIGGGHTS zeroes a pair's spring (surfacesClose)
+  // only while the pair lies within contact_distance_factor (R_i + R_j) and
+  // does not touch; at its default factor 1 no pair ever does, so a contact
+  // that ends keeps its spring and a later contact of the same pair starts
+  // with it. At 1.01 a separating pair spends at least one step in that shell
+  // unless it moves 0.01 (R_i + R_j) in one step (a relative speed of
+  // 0.01 d/dt, ~100 d/tau at k_n = 2e5). Measured: docs/liggghts.md.
+  neighbor->register_contact_dist_factor(kContactDistanceFactor);
   if (a.set_timestep) run_command(lmp, format("timestep %.17g", dt));
   run_command(lmp, format("variable bagnold_tc equal %.17g", setup.t_c));
   run_command(lmp, format("variable bagnold_dt equal %.17g", dt));

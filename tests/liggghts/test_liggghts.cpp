@@ -325,6 +325,68 @@ TEST(LiggghtsChute, SameStateSameStatisticsInBothEnginesOnOneAndTwoRanks) {
   expect_statistically_equal(lmp2, lig2, "LAMMPS vs LIGGGHTS, 2 ranks");
 }
 
+// Every sphere's force, step by step, over the first steps from the chute
+// state (steps_body.in; k_n = 2e5, dt = t_c/50). Both engines read the same
+// positions, velocities and spins, and every spring starts at zero; the one
+// model difference, LIGGGHTS' lever arm R - delta/2 (delta/d ~ 1e-3 at this
+// k_n), makes the forces differ by ~2e-5 of the largest at steps 0 and 1
+// (the test allows 1e-4), and from there that difference grows smoothly
+// (measured: by at most 1.5x a step over steps 2-20). A contact that starts
+// with the spring of an earlier contact of the same pair (LIGGGHTS' default
+// contact_distance_factor 1; bagnold/silbert sets 1.01) jumps by k_t |xi|:
+// measured 390x in one step (step 14). The test allows 2x a step.
+std::map<long, std::vector<std::array<double, 4>>> force_frames(const fs::path& dump) {
+  std::map<long, std::vector<std::array<double, 4>>> out;  // step -> (id, fx, fy, fz), sorted by id
+  std::ifstream in(dump);
+  std::string line;
+  long step = -1;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+      std::getline(in, line);
+      step = std::stol(line);
+      continue;
+    }
+    if (line.rfind("ITEM:", 0) == 0 || step < 0) continue;
+    std::istringstream w(line);
+    double id, x, y, z, fx, fy, fz;
+    if (w >> id >> x >> y >> z >> fx >> fy >> fz) out[step].push_back({id, fx, fy, fz});
+  }
+  return out;
+}
+
+TEST(LiggghtsChute, SameStateSameForcesStepByStep) {
+  if (kLammps.empty()) GTEST_SKIP() << "bagnold-lmp not built";
+  constexpr int kSteps = 20;
+  std::map<std::string, std::map<long, std::vector<std::array<double, 4>>>> frames;
+  for (const std::string engine : {"lammps", "liggghts"}) {
+    const fs::path dir = scratch("steps_" + engine);
+    const EngineRun r = run_in(dir, (engine == "liggghts" ? kLiggghts : kLammps) + " -in " + kDecks + "/steps_" +
+                                        engine + ".in -log none -var body " + kDecks + "/steps_body.in -var state " +
+                                        chute_state().string() + " -var theta 24 -var kn 2e5 -var nsteps " +
+                                        std::to_string(kSteps) + " -var out forces.dump");
+    ASSERT_EQ(r.status, 0) << r.output;
+    frames[engine] = force_frames(dir / "forces.dump");
+    ASSERT_EQ(frames[engine].size(), static_cast<std::size_t>(kSteps + 1)) << engine;
+  }
+  double previous = 0;
+  int k = 0;
+  for (const auto& [step, a] : frames["lammps"]) {
+    const auto& b = frames["liggghts"].at(step);
+    ASSERT_EQ(a.size(), b.size());
+    double diff = 0, largest = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i][0], b[i][0]);
+      for (int c = 1; c <= 3; ++c)
+        diff = std::max(diff, std::fabs(a[i][c] - b[i][c])), largest = std::max(largest, std::fabs(a[i][c]));
+    }
+    std::printf("step +%2d: largest force difference %.3e (%.2e of the largest force)\n", k, diff, diff / largest);
+    if (k <= 1) EXPECT_LT(diff / largest, 1e-4) << "the engines' forces differ beyond the lever arm at step +" << k;
+    else EXPECT_LE(diff, 2 * previous) << "a force difference jumped at step +" << k;
+    previous = diff;
+    ++k;
+  }
+}
+
 // Each bad argument gets its own message naming the style, the argument and
 // its valid range, also on 2 ranks (where LIGGGHTS ends the job by MPI_Abort).
 TEST(LiggghtsStyles, BadArgumentsNameTheArgument) {
