@@ -145,13 +145,15 @@ def figure_id(cid):
 def figure_ids(ids):
     """figure_id of every chute id, none twice: where flattening makes two ids
     one (../steady/de_x beside a file steady_de_x.h5 of the study itself),
-    each but the first of them is followed by _<row> so that no figure
-    overwrites another's."""
+    each but the first of them is followed by _<row> (or the first free
+    _<n> after it) so that no figure overwrites another's."""
     out, seen = [], set()
     for k, cid in enumerate(ids):
-        fid = figure_id(cid)
-        if fid in seen:
-            fid = f"{fid}_{k}"
+        base = fid = figure_id(cid)
+        n = k
+        while fid in seen:
+            fid = f"{base}_{n}"
+            n += 1
         seen.add(fid)
         out.append(fid)
     return out

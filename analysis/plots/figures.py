@@ -19,7 +19,8 @@ Writes the analogues of the study's figures and prints 'wrote PATH' per file:
                             drawn over each route's fitted range (I = sqrt(rho_p/B_yy), rho_p = 6/pi)
   fig_shear_de_over_ed.png  homogeneous shear: DE/ED of B_yy, B_xy, mu, T vs t_c gammadot per phi, with
                             the fits to the k_n -> inf limit (analysis/plots/fig_shear.py)
-  fig_profile_<id>.png      per steady chute with a profile (<id>: its result file's name): phi(y); u_x(y) with
+  fig_profile_<id>.png      per steady chute with a profile (<id>: its result file's name, + _<row> where two
+                            names flatten to one): phi(y); u_x(y) with
                             the Bagnold fit u_0 + A [H^3/2 - (H - h)^3/2] over the bulk; T(y); Z(y)
                             of the dump's last frame (DE: overlapping pairs); sigma_yy(y) against
                             the weight above, rho_p g cos(theta) times phi integrated from y to

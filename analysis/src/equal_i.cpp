@@ -92,24 +92,6 @@ std::vector<EqualIRow> equal_i_rows(const Study& s) {
 }
 
 namespace {
-// Weighted mean of the values that carry an error (a value without one has
-// no weight to give); the error scaled by sqrt(chi^2/dof) over those values
-// where that exceeds 1: their scatter beyond their errors (slabs layered,
-// errors underestimated). Correlated values scatter less, not more: their
-// floor is the caller's.
-Estimate weighted_mean(const std::vector<Estimate>& v) {
-  double w = 0, wx = 0;
-  int n = 0;
-  for (const auto& e : v)
-    if (e.error > 0 && std::isfinite(e.mean)) w += 1 / (e.error * e.error), wx += e.mean / (e.error * e.error), ++n;
-  if (!(w > 0)) return {kNaN, kNaN};
-  const double mean = wx / w;
-  double chi2 = 0;
-  for (const auto& e : v)
-    if (e.error > 0 && std::isfinite(e.mean)) chi2 += std::pow((e.mean - mean) / e.error, 2);
-  const double scale = n > 1 ? std::max(1.0, std::sqrt(chi2 / (n - 1))) : 1.0;
-  return {mean, scale / std::sqrt(w)};
-}
 }  // namespace
 
 std::vector<SlabEqualIRow> slab_equal_i_rows(const Study& s) {

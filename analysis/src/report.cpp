@@ -386,8 +386,10 @@ std::string rheology_section(const Study& s) {
          "uniform in x (-P_xy/P_yy = tan theta at every height): chi^2 of the slabs' stress ratios against tan "
          "theta, per slab. DE/ED at each slab's own I (ED interpolated in I as above) where inside ED's range, "
          "as weighted means over those slabs; neighbouring slabs share velocities through gammadot's central "
-         "difference, so each mean's error is scaled by sqrt(chi^2/dof) where that exceeds 1 and is never below "
-         "the bulk row's. These chutes enter the mu(I) and phi(I) fits slab by slab.\n\n"
+         "difference, so each mean's error is scaled by sqrt(chi^2/dof) where that exceeds 1. It is never below "
+         "the chute's own bulk errors (its stress ratio's relative error, its phi error), nor below the bulk row's "
+         "where the bulk is inside ED's range: the slabs share the flow's slow fluctuations, which no scatter "
+         "between them shows. These chutes enter the mu(I) and phi(I) fits slab by slab.\n\n"
          "| theta | k_n | engine, geometry | slabs | I range | phi range | mu (slabs) | tan theta | balance chi^2/slab | "
          "slabs in ED range | mu DE/ED | phi DE - ED |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : slab_rows) {
@@ -610,7 +612,10 @@ std::string markdown(const Study& s, const std::vector<TheoryRow>& th, const std
 }  // namespace
 
 ReportFiles write_report(const ReportOptions& options) {
-  const Study s = load_study(options.dir, options.with);
+  return write_report(options, load_study(options.dir, options.with));
+}
+
+ReportFiles write_report(const ReportOptions& options, const Study& s) {
   const auto th = theory_rows(s);
   const auto agree = agreements(s);
   const auto claims = verdicts(s);

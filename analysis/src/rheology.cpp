@@ -102,10 +102,14 @@ void set_errors(Fit& f, const Eigen::MatrixXd& J, const std::vector<double>& w, 
     // No error on any point: the scatter about the fit is the only scale.
     f.error_scale = f.dof > 0 ? std::sqrt(reduced) : kNaN;
     f.note = "no point has an error: unweighted, parameter errors from the scatter about the fit";
-  } else if (f.dof > 0 && reduced > 1) {
+  } else if (f.dof >= 1 && reduced > 1) {
+    // chi^2/dof estimates the error scale only from at least one degree of freedom.
     f.error_scale = std::sqrt(reduced);
   } else if (f.dof == 0) {
     f.note = "as many points as parameters: errors from the points' errors alone";
+  } else if (f.dof > 0 && f.dof < 1) {
+    f.note = "less than one independent point beyond the parameters (correlated slabs): errors from the points' "
+             "errors alone";
   } else if (!(f.dof > 0)) {
     f.note = "fewer independent points than parameters (correlated slabs): errors from the points' errors alone";
   }
@@ -120,6 +124,16 @@ void set_errors(Fit& f, const Eigen::MatrixXd& J, const std::vector<double>& w, 
 }
 
 constexpr int kMaxIterations = 200;
+
+// The parameters of phi(I) = phi_c - b I and mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I), in fit order.
+const std::vector<std::string>& phi_of_I_names() {
+  static const std::vector<std::string> names = {"phi_c", "b"};
+  return names;
+}
+const std::vector<std::string>& mu_of_I_names() {
+  static const std::vector<std::string> names = {"mu_s", "mu_2", "I_0"};
+  return names;
+}
 
 }  // namespace
 
@@ -141,8 +155,8 @@ Fit fit_phi_of_I(const std::vector<DataPoint>& in) {
   for (const auto& p : in)
     if (std::isfinite(p.x.mean) && std::isfinite(p.y.mean)) pts.push_back(p);
   const int n = static_cast<int>(pts.size());
-  if (n < 2) return no_fit({"phi_c", "b"}, n, "not enough points (" + std::to_string(n) + "; phi(I) needs 2)");
-  if (distinct_x(pts) < 2) return no_fit({"phi_c", "b"}, n, "not enough points (one value of I)");
+  if (n < 2) return no_fit(phi_of_I_names(), n, "not enough points (" + std::to_string(n) + "; phi(I) needs 2)");
+  if (distinct_x(pts) < 2) return no_fit(phi_of_I_names(), n, "not enough points (one value of I)");
   // phi = phi_c + c I with c = -b; the effective variance needs the slope,
   // so start unweighted and iterate the weights with the fit.
   const auto g = [](double x) { return x; };
@@ -159,7 +173,7 @@ Fit fit_phi_of_I(const std::vector<DataPoint>& in) {
   }
   Fit f;
   f.ok = true;
-  f.names = {"phi_c", "b"};
+  f.names = phi_of_I_names();
   f.points = n;
   f.chi2 = chi2;
   f.dof = shares(pts) - 2;
@@ -175,7 +189,7 @@ Fit fit_phi_of_I(const std::vector<DataPoint>& in) {
 }
 
 Fit fit_mu_of_I(const std::vector<DataPoint>& in) {
-  const std::vector<std::string> names = {"mu_s", "mu_2", "I_0"};
+  const std::vector<std::string>& names = mu_of_I_names();
   std::vector<DataPoint> pts;
   for (const auto& p : in)
     if (std::isfinite(p.x.mean) && p.x.mean > 0 && std::isfinite(p.y.mean)) pts.push_back(p);
@@ -388,26 +402,41 @@ std::vector<RheologyPoint> fit_points(const Study& s) {
     if (has_local) bulk[p.chute] = &p;
     else out.push_back(p);
   }
-  // f^2 = sigma_b^2 / sigma_ind^2 (at least 1) of one coordinate over a chute's slabs.
-  const auto inflation = [&](const ChuteRun* c, double bulk_error, Estimate RheologyPoint::*field) {
+  // Per coordinate over a chute's slabs: f^2 = sigma_b^2 / sigma_ind^2 (at
+  // least 1), and the slabs with an error, n. Each slab's error is scaled by
+  // f, so the slabs together weigh as the bulk point; each counts 1/min(f^2, n)
+  // of a point, so the chute counts at least the one point its bulk is. A
+  // chute without a bulk point takes f^2 = n: its slabs weigh as one of them.
+  struct Inflation {
+    double f2 = 1, n = 0;
+  };
+  const auto inflation = [&](const ChuteRun* c, const RheologyPoint* b, Estimate RheologyPoint::*field) {
+    Inflation x;
     double inverse = 0;
     for (const auto& p : local)
-      if (p.chute == c && (p.*field).error > 0) inverse += 1.0 / ((p.*field).error * (p.*field).error);
-    const double b = err0(bulk_error);
-    return inverse > 0 && b > 0 ? std::max(1.0, b * b * inverse) : 1.0;
+      if (p.chute == c && (p.*field).error > 0) inverse += 1.0 / ((p.*field).error * (p.*field).error), x.n += 1;
+    const double be = b != nullptr ? err0((b->*field).error) : 0.0;
+    if (b == nullptr) x.f2 = std::max(1.0, x.n);
+    else if (inverse > 0 && be > 0) x.f2 = std::max(1.0, be * be * inverse);
+    return x;
   };
-  std::map<const ChuteRun*, std::array<double, 3>> f2;
-  for (const auto& [c, b] : bulk)
-    f2[c] = {inflation(c, b->I.error, &RheologyPoint::I), inflation(c, b->mu.error, &RheologyPoint::mu),
-             inflation(c, b->phi.error, &RheologyPoint::phi)};
+  std::map<const ChuteRun*, std::array<Inflation, 3>> f2;
+  for (const auto& p : local) {
+    if (f2.count(p.chute)) continue;
+    const auto b = bulk.find(p.chute);
+    const RheologyPoint* bp = b == bulk.end() ? nullptr : b->second;
+    f2[p.chute] = {inflation(p.chute, bp, &RheologyPoint::I), inflation(p.chute, bp, &RheologyPoint::mu),
+                   inflation(p.chute, bp, &RheologyPoint::phi)};
+  }
+  const auto share = [](const Inflation& x) { return 1.0 / std::max(1.0, std::min(x.f2, x.n)); };
   for (auto& p : local) {
-    const auto& [fI, fmu, fphi] = f2[p.chute];
-    p.I.error *= std::sqrt(fI);
-    p.mu.error *= std::sqrt(fmu);
-    p.stress_ratio.error *= std::sqrt(fmu);
-    p.phi.error *= std::sqrt(fphi);
-    p.share_mu = 1.0 / fmu;
-    p.share_phi = 1.0 / fphi;
+    const auto& [fI, fmu, fphi] = f2.at(p.chute);
+    p.I.error *= std::sqrt(fI.f2);
+    p.mu.error *= std::sqrt(fmu.f2);
+    p.stress_ratio.error *= std::sqrt(fmu.f2);
+    p.phi.error *= std::sqrt(fphi.f2);
+    p.share_mu = share(fmu);
+    p.share_phi = share(fphi);
   }
   out.insert(out.end(), local.begin(), local.end());
   return out;
@@ -460,9 +489,9 @@ std::vector<RheologyFit> rheology_fits(const std::vector<RheologyPoint>& points)
       return "not enough runs (" + std::to_string(f.runs) + ", " + std::to_string(f.local_chutes) +
              " of them slab by slab; " + what + " needs " + std::to_string(need) + ")";
     };
-    f.mu = too_few(3) ? no_fit({"mu_s", "mu_2", "I_0"}, static_cast<int>(mu.size()), runs_note(3, "mu(I)"))
+    f.mu = too_few(3) ? no_fit(mu_of_I_names(), static_cast<int>(mu.size()), runs_note(3, "mu(I)"))
                       : fit_mu_of_I(mu);
-    f.phi = too_few(2) ? no_fit({"phi_c", "b"}, static_cast<int>(phi.size()), runs_note(2, "phi(I)"))
+    f.phi = too_few(2) ? no_fit(phi_of_I_names(), static_cast<int>(phi.size()), runs_note(2, "phi(I)"))
                        : fit_phi_of_I(phi);
     out.push_back(f);
   }

@@ -71,4 +71,20 @@ LinearFit fit_line(const std::vector<std::pair<double, Estimate>>& points, doubl
   return f;
 }
 
+Estimate weighted_mean(const std::vector<Estimate>& v) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const auto weighs = [](const Estimate& e) { return e.error > 0 && std::isfinite(e.mean); };
+  double w = 0, wx = 0;
+  int n = 0;
+  for (const auto& e : v)
+    if (weighs(e)) w += 1 / (e.error * e.error), wx += e.mean / (e.error * e.error), ++n;
+  if (!(w > 0)) return {kNaN, kNaN};
+  const double mean = wx / w;
+  double chi2 = 0;
+  for (const auto& e : v)
+    if (weighs(e)) chi2 += std::pow((e.mean - mean) / e.error, 2);
+  const double scale = n > 1 ? std::max(1.0, std::sqrt(chi2 / (n - 1))) : 1.0;
+  return {mean, scale / std::sqrt(w)};
+}
+
 }  // namespace bagnold::analysis

@@ -81,6 +81,7 @@ ChutePlan plan_ed_chute(const ChuteOptions& o, ChutePlan plan) {
       throw UsageError(fmt::format("--restart-in {}: no such restart file", o.restart_in));
     if (!(o.kn_from > 0))
       throw UsageError("--restart-in needs --kn-from: the k_n of the DE state it holds");
+    refuse_packing_flags(o, "--restart-in");
     check_restart_matches(o);
     check_executable(o.lmp.empty() ? "the engine that reads --restart-in (not built? give --lmp)" : "--lmp",
                      o.lmp.empty() ? default_lmp() : o.lmp);

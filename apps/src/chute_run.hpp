@@ -207,6 +207,10 @@ std::string sidecar_of(const std::string& restart);
 
 void check_restart_matches(const ChuteOptions& o);
 
+// --u-surface and --seed build a packing; a run that continues one (named by
+// `start`, the option that gives it) refuses them rather than ignore them.
+void refuse_packing_flags(const ChuteOptions& o, const std::string& start);
+
 // The bagnold-lmp that reads a DE restart: --lmp unless that is another engine's.
 std::string state_reader(const ChuteOptions& o);
 

@@ -98,6 +98,14 @@ std::pair<DumpSpheres, DumpSpheres> read_de_state(const ChuteOptions& o, const C
 // k_n (the deck takes the box from the restart but the bulk from the preset).
 std::string sidecar_of(const std::string& restart) { return restart + ".json"; }
 
+void refuse_packing_flags(const ChuteOptions& o, const std::string& start) {
+  if (!o.u_surface_given && !o.seed_given) return;
+  const bool both = o.u_surface_given && o.seed_given;
+  throw UsageError(fmt::format("{}: {} a packing, and {} continues one",
+                               both ? "--u-surface and --seed" : o.u_surface_given ? "--u-surface" : "--seed",
+                               both ? "they build" : "it builds", start));
+}
+
 void check_restart_matches(const ChuteOptions& o) {
   std::ifstream in(sidecar_of(o.restart_in));
   if (!in) return;  // a restart from elsewhere: the user vouches for it

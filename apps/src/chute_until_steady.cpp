@@ -34,8 +34,9 @@ fs::path continue_deck_beside(const std::string& deck) {
 }
 
 // What defines the flow a folder of windows holds: a re-run with other
-// values must not continue it. The deck is named by its path and its physics
-// fingerprint (deck_physics_fingerprint); same_run compares by the latter.
+// values must not continue it. The deck is named by its path and by its
+// physics fingerprint (deck_physics_fingerprint): identity_differences judges
+// the deck by the fingerprint.
 nlohmann::json run_identity(const ChuteOptions& o) {
   return {{"engine", o.engine},     {"theta", o.theta},         {"kn", o.kn},
           {"en", o.en},             {"et", o.et},               {"preset", o.preset},
@@ -49,12 +50,21 @@ nlohmann::json run_identity(const ChuteOptions& o) {
           {"deck_physics", o.deck.empty() ? "" : deck_physics_fingerprint(o.deck)}};
 }
 
+// A recorded string value; an absent key is an unused one ("").
+std::string recorded_string(const nlohmann::json& have, const std::string& key, const fs::path& record) {
+  if (!have.contains(key)) return std::string();
+  if (!have[key].is_string())
+    throw UsageError(fmt::format("--until-steady: {} records {} as {}, not a string; remove {} to start afresh",
+                                 record.string(), key, have[key].dump(), record.parent_path().string()));
+  return have[key].get<std::string>();
+}
+
 // The keys in which a record `have` differs from `want`, as "key value (was
-// value)". A deck elsewhere with the same physics is the same deck (a study
-// whose engine and decks were copied to another folder continues); a record
-// that predates a key (absent) matches where that key is unused (""), as
-// every run before the key existed was.
-std::string identity_differences(const nlohmann::json& have, const nlohmann::json& want) {
+// value)". An absent key matches where this run leaves it unused (""). A
+// deck is the same deck when its physics is: a deck edited in place that
+// changes the physics is another run, and a study whose engine and decks
+// were copied to another folder continues.
+std::string identity_differences(const nlohmann::json& have, const nlohmann::json& want, const fs::path& record) {
   std::string differ;
   const auto add = [&](const std::string& key, const nlohmann::json& value) {
     differ += fmt::format("{}{} {} (was {})", differ.empty() ? "" : ", ", key, value.dump(),
@@ -64,15 +74,19 @@ std::string identity_differences(const nlohmann::json& have, const nlohmann::jso
     const std::string& key = it.key();
     if (key == "deck_physics") continue;  // judged with "deck"
     if (key == "deck") {
-      const std::string was = have.value("deck", std::string());
+      const std::string was = recorded_string(have, "deck", record);
       const std::string now = it.value().get<std::string>();
-      if (was == now) continue;
+      if (was.empty() || now.empty()) {
+        if (was != now) add(key, it.value());
+        continue;
+      }
       const std::string physics = want["deck_physics"].get<std::string>();
-      const std::string was_physics = have.contains("deck_physics")  ? have["deck_physics"].get<std::string>()
-                                      : fs::is_regular_file(was) ? deck_physics_fingerprint(was)
-                                                                     : std::string();
-      if (!was.empty() && !now.empty() && !physics.empty() && was_physics == physics) continue;
-      add(key, it.value());
+      std::string was_physics = recorded_string(have, "deck_physics", record);
+      if (was_physics.empty() && was == now) was_physics = physics;  // a record without the key: the path decides
+      if (was_physics.empty() && fs::is_regular_file(was)) was_physics = deck_physics_fingerprint(was);
+      if (was_physics != physics)
+        differ += fmt::format("{}deck {} of physics {} (was {} of physics {})", differ.empty() ? "" : ", ", now,
+                              physics, was, was_physics.empty() ? "unknown" : was_physics);
       continue;
     }
     if (!have.contains(key)) {
@@ -98,9 +112,13 @@ void claim_folder(const ChuteOptions& o, const fs::path& dir) {
                                    id.string(), dir.string()));
     }
     if (have != want) {
-      const std::string differ = identity_differences(have, want);
+      if (!have.is_object())
+        throw UsageError(fmt::format("--until-steady: {} is not a windows record (not a JSON object); remove {} to "
+                                     "start afresh",
+                                     id.string(), dir.string()));
+      const std::string differ = identity_differences(have, want, id);
       if (differ.empty()) {
-        // The same run, recorded by an earlier build or with its deck elsewhere: the record names it now.
+        // The same run under other names (keys it leaves unused, its deck in another folder): record today's.
         analysis::write_file_atomically(id.string(), want.dump(1) + "\n");
         return;
       }
@@ -156,13 +174,13 @@ ChuteOptions window_options(const ChuteOptions& o, const ChutePlan& plan, const 
       w.kn_start = 0;
       w.state_in.clear();
       w.ed_state_in.clear();
-      // The packing was built (or read) by the first window; later ones continue it.
-      w.u_surface_given = w.seed_given = false;
       // A stage's own deck continues; a built chute continues with chute_continue.lmp beside its deck.
       if (o.restart_in.empty()) w.deck = o.deck.empty() ? std::string() : continue_deck_beside(o.deck).string();
     }
   }
   if (k > 0) {
+    // The packing was built (or read) by the first window; later ones continue it.
+    w.u_surface_given = w.seed_given = false;
     w.t_equil = 0;
     w.t_equil_given = true;
     w.t_sample = plan.t_sample;

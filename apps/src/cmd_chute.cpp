@@ -64,13 +64,8 @@ void check_continuation(const ChuteOptions& o, const ChutePlan& plan) {
       throw UsageError(fmt::format("--kn-start = {:g} must be softer than --kn = {:g} (continuation goes stiffer)",
                                    o.kn_start, o.kn));
   }
-  if ((plan.stage || plan.from_state) && (o.u_surface_given || o.seed_given))
-    throw UsageError(fmt::format("{}: {} a packing, and {} continues one",
-                                 o.u_surface_given && o.seed_given ? "--u-surface and --seed"
-                                 : o.u_surface_given               ? "--u-surface"
-                                                                   : "--seed",
-                                 o.u_surface_given && o.seed_given ? "they build" : "it builds",
-                                 plan.stage ? "--restart-in" : plan.from_ed_state ? "--ed-state-in" : "--state-in"));
+  if (plan.stage || plan.from_state)
+    refuse_packing_flags(o, plan.stage ? "--restart-in" : plan.from_ed_state ? "--ed-state-in" : "--state-in");
   if (plan.stage) {
     if (plan.liggghts) throw UsageError("--restart-in: ladder stages exist only for the LAMMPS decks");
     if (o.kn_start > 0) throw UsageError("--restart-in and --kn-start: a stage continues a restart, it builds nothing");

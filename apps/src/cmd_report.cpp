@@ -33,24 +33,19 @@ void run_report(const ReportCliOptions& o) {
       if (std::filesystem::equivalent(w, o.with[j]))
         throw UsageError("--with '" + w + "' names the folder of --with '" + o.with[j] + "' again");
   }
-  for (const auto& w : o.with) {
-    const auto apart = analysis::load_study(w);
-    if (apart.ed.empty() && apart.chute.empty())
-      throw UsageError("--with '" + w + "' holds no result files (<run>.h5 of kind ed or chute)");
-  }
-  {
-    // Checked before anything is written: a report of no runs would only litter the folder.
-    const auto study = analysis::load_study(o.dir, o.with);
-    if (study.ed.empty() && study.chute.empty())
-      throw UsageError("DIR = '" + o.dir + "' holds no result files (<run>.h5 of kind ed or chute)");
-  }
+  // Checked before anything is written: a report of no runs would only litter the folder.
+  const auto require_runs = [](const analysis::Study& s, const std::string& what) {
+    if (s.ed.empty() && s.chute.empty()) throw UsageError(what + " holds no result files (<run>.h5 of kind ed or chute)");
+  };
+  for (const auto& w : o.with) require_runs(analysis::load_study(w), "--with '" + w + "'");
+  const auto study = analysis::load_study(o.dir, o.with);
+  require_runs(study, "DIR = '" + o.dir + "'");
   analysis::ReportOptions opts;
   opts.dir = o.dir;
   opts.with = o.with;
   opts.figures = !o.no_figures;
   opts.draw_figures = python_figures();
-  const auto files = analysis::write_report(opts);
-  const auto study = analysis::load_study(o.dir, o.with);
+  const auto files = analysis::write_report(opts, study);
   fmt::print("report: {} ED runs, {} chute runs ({} ED states)\n", study.ed_runs.size(), study.chute.size(),
              study.ed.size());
   for (const auto& c : analysis::verdicts(study))

@@ -448,6 +448,10 @@ def main():
     ids = sys.modules["fig_chute"].figure_ids(["../steady/x", "steady_x", "y", "./y", "z"])
     if ids != ["steady_x", "steady_x_1", "y", "y_3", "z"]:
         failures.append(f"figure_ids gave {ids}")
+    # A suffixed name that meets another id's own name takes the next free suffix.
+    ids = sys.modules["fig_chute"].figure_ids(["x_2", "x", "x"])
+    if ids != ["x_2", "x", "x_3"]:
+        failures.append(f"figure_ids gave {ids} (a suffix met a name)")
     for p in failures:
         print("FAIL", p)
     return 1 if failures else 0

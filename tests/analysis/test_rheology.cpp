@@ -501,50 +501,61 @@ TEST(TwoStarts, MeetWithinTheBandOrShowTwoBranches) {
   EXPECT_TRUE(a::start_groups(s).empty());
 }
 
+// A steady DE chute at 2e8 whose profile carries its slabs' errors: slabs
+// at y = 1.5 (outside the bulk 2-8) and 2.5 ... 7.5, each with mu_DE = 1.05
+// mu_ED(I_k) and phi_DE = phi_ED(I_k) - 0.003 for ED linear in I between
+// (I55: mu 0.45, phi 0.55) and (I57: mu 0.43, phi 0.57); slab errors mu
+// 0.004 + 0.001 k, phi 0.002, B_yy 2 %; the bulk's phi error phi_err_bulk.
+void write_slab_chute(const fs::path& file, double theta, double I55, double I57, double phi_err_bulk,
+                      bool bulk_byy = true) {
+  auto mu_ed = [&](double I) { return 0.43 + (I - I57) / (I55 - I57) * 0.02; };
+  auto phi_ed = [&](double I) { return 0.57 - (I - I57) / (I55 - I57) * 0.02; };
+  const double t = std::tan(theta * kPi / 180);
+  a::ResultWriter w(file.string(), "chute");
+  w.set_status(Status::steady);
+  w.parameter("engine", std::string("lammps"));
+  w.parameter("preset", std::string("narrow"));
+  w.parameter("theta", theta);
+  w.parameter("kn", 2e8);
+  const double byy_bulk = a::kParticleDensity / std::pow(0.5 * (I55 + I57), 2);
+  if (bulk_byy) w.summary("Byy", byy_bulk);
+  for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
+           {"phi", 0.56}, {"phi_err", phi_err_bulk}, {"gammadot", 0.3}, {"Byy_err", 0.03 * byy_bulk},
+           {"Bxx", byy_bulk}, {"Bxx_err", 0.03 * byy_bulk}, {"Bzz", byy_bulk}, {"Bzz_err", 0.03 * byy_bulk},
+           {"Bxy", t * byy_bulk}, {"Bxy_err", 0.03 * t * byy_bulk}, {"stress_ratio", t}, {"stress_ratio_err", 0.001},
+           {"tan_theta_check", 1.0}, {"tan_theta_check_err", 0.002}, {"bulk_lo", 2.0}, {"bulk_hi", 8.0}})
+    w.summary(k, v);
+  // Slabs at y = 1.5 (outside the bulk) and 2.5 ... 7.5, gammadot 0.3.
+  const std::string cols = "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy,Byy,mu,mu_err,phi_err,Byy_err";
+  std::vector<double> rows;
+  for (int k = 0; k < 7; ++k) {
+    const double y = 1.5 + k, I = I57 + (I55 - I57) * (0.1 + 0.12 * k), byy = a::kParticleDensity / (I * I);
+    const double pyy = byy * 0.09, mu = 1.05 * mu_ed(I);
+    for (double v : {y, phi_ed(I) - 0.003, 0.3, 0.0, pyy, 0.0, pyy, 0.0, pyy, 0.0, -mu * pyy, byy, mu,
+                     0.004 + 0.001 * k, 0.002, 0.02 * byy})
+      rows.push_back(v);
+  }
+  w.matrix("profile", 7, 16, rows, cols);
+  w.commit();
+}
+
 // The local rheology slab by slab: a chute whose profile carries its slabs'
 // block errors enters the fits one slab at a time and is compared with ED at
 // each slab's own I. Built so that every bulk slab has mu_DE = 1.05
 // mu_ED(I_k) and phi_DE = phi_ED(I_k) - 0.003 (ED linear in I between its
 // two states): the slab-by-slab ratio is 1.05 and the phi offset -0.003
 // exactly, with chi^2 0, so their errors are the weighted means' plain ones
-// 1/sqrt(sum 1/err_k^2) (or the bulk row's where larger). A slab outside the
+// 1/sqrt(sum 1/err_k^2), floored at the chute's own bulk errors (and the
+// bulk row's where the bulk is inside ED's range). A slab outside the
 // bulk is not read; a chute without the slabs' errors keeps its bulk point.
 TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
   write_ed(dir, 0.55, 50.0, 22.5, 0.01);
   write_ed(dir, 0.57, 125.0, 53.75, 0.01);
   const double I55 = std::sqrt(a::kParticleDensity / 50.0), I57 = std::sqrt(a::kParticleDensity / 125.0);
   auto mu_ed = [&](double I) { return 0.43 + (I - I57) / (I55 - I57) * 0.02; };
-  auto phi_ed = [&](double I) { return 0.57 - (I - I57) / (I55 - I57) * 0.02; };
   const double theta = 24, t = std::tan(theta * kPi / 180);
   write_chute(dir, 22, 2e5, 0.577, 1250, 90);  // no profile: its bulk point only
-  const fs::path file = dir / "chute_local.h5";
-  {
-    a::ResultWriter w(file.string(), "chute");
-    w.set_status(Status::steady);
-    w.parameter("engine", std::string("lammps"));
-    w.parameter("preset", std::string("narrow"));
-    w.parameter("theta", theta);
-    w.parameter("kn", 2e8);
-    const double byy_bulk = a::kParticleDensity / std::pow(0.5 * (I55 + I57), 2);
-    for (const auto& [k, v] : std::vector<std::pair<const char*, double>>{
-             {"phi", 0.56}, {"phi_err", 0.001}, {"gammadot", 0.3}, {"Byy", byy_bulk}, {"Byy_err", 0.03 * byy_bulk},
-             {"Bxx", byy_bulk}, {"Bxx_err", 0.03 * byy_bulk}, {"Bzz", byy_bulk}, {"Bzz_err", 0.03 * byy_bulk},
-             {"Bxy", t * byy_bulk}, {"Bxy_err", 0.03 * t * byy_bulk}, {"stress_ratio", t}, {"stress_ratio_err", 0.001},
-             {"tan_theta_check", 1.0}, {"tan_theta_check_err", 0.002}, {"bulk_lo", 2.0}, {"bulk_hi", 8.0}})
-      w.summary(k, v);
-    // Slabs at y = 1.5 (outside the bulk) and 2.5 ... 7.5, gammadot 0.3.
-    const std::string cols = "y,phi,gammadot,Pkin_xx,Pcon_xx,Pkin_yy,Pcon_yy,Pkin_zz,Pcon_zz,Pkin_xy,Pcon_xy,Byy,mu,mu_err,phi_err,Byy_err";
-    std::vector<double> rows;
-    for (int k = 0; k < 7; ++k) {
-      const double y = 1.5 + k, I = I57 + (I55 - I57) * (0.1 + 0.12 * k), byy = a::kParticleDensity / (I * I);
-      const double pyy = byy * 0.09, mu = 1.05 * mu_ed(I);
-      for (double v : {y, phi_ed(I) - 0.003, 0.3, 0.0, pyy, 0.0, pyy, 0.0, pyy, 0.0, -mu * pyy, byy, mu,
-                       0.004 + 0.001 * k, 0.002, 0.02 * byy})
-        rows.push_back(v);
-    }
-    w.matrix("profile", 7, 16, rows, cols);
-    w.commit();
-  }
+  write_slab_chute(dir / "chute_local.h5", theta, I55, I57, 0.001);
   const auto s = a::load_study(dir.string());
   const auto local = a::local_points(s);
   ASSERT_EQ(local.size(), 6u);  // y = 2.5 ... 7.5
@@ -632,6 +643,61 @@ TEST_F(RheologyStudyTest, LocalRheologySlabBySlab) {
   const std::string md = read(files.report_md);
   EXPECT_NE(md.find("### Local rheology slab by slab"), std::string::npos);
   EXPECT_NE(md.find("1 chute slab by slab"), std::string::npos);
+}
+
+// The slabs' share of the fits' degrees of freedom (analysis/src/rheology.cpp
+// fit_points). A chute whose bulk phi (0.003) is known worse than each of
+// its slabs' (0.002) counts as the one point its bulk is: each of its six
+// slabs' errors grows by f = sqrt(0.003^2 * 6 / 0.002^2) so that together
+// they weigh 1/0.003^2, and each counts 1/6 of a point, not 1/f^2 (their
+// shares would sum to 0.44). A chute whose bulk has no I (no B_yy) weighs
+// its slabs as one slab: errors times sqrt(6), shares 1/6.
+TEST_F(RheologyStudyTest, SlabsOfAChuteCountAtLeastItsBulkPoint) {
+  write_ed(dir, 0.55, 50.0, 22.5, 0.01);
+  write_ed(dir, 0.57, 125.0, 53.75, 0.01);
+  const double I55 = std::sqrt(a::kParticleDensity / 50.0), I57 = std::sqrt(a::kParticleDensity / 125.0);
+  write_slab_chute(dir / "chute_worse_bulk.h5", 24, I55, I57, 0.003);
+  write_slab_chute(dir / "chute_no_bulk.h5", 25, I55, I57, 0.001, false);
+  const auto s = a::load_study(dir.string());
+  std::map<double, int> slabs;
+  std::map<double, double> weight, shares;
+  int bulk_points = 0;
+  for (const auto& p : a::fit_points(s)) {
+    if (p.route != a::Route::de) continue;
+    if (!std::isfinite(p.slab_y)) {
+      ++bulk_points;
+      continue;
+    }
+    const double theta = p.chute->theta;
+    ++slabs[theta];
+    weight[theta] += 1 / (p.phi.error * p.phi.error);
+    shares[theta] += p.share_phi;
+    if (theta == 24) {
+      EXPECT_NEAR(p.phi.error, 0.002 * std::sqrt(0.003 * 0.003 * 6 / (0.002 * 0.002)), 1e-15);
+    } else {
+      EXPECT_NEAR(p.phi.error, 0.002 * std::sqrt(6.0), 1e-15);
+      EXPECT_NEAR(p.mu.error, (0.004 + 0.001 * (p.slab_y - 1.5)) * std::sqrt(6.0), 1e-15);
+    }
+    EXPECT_NEAR(p.share_phi, 1.0 / 6, 1e-15);
+    EXPECT_TRUE(std::isfinite(p.share_mu) && p.share_mu > 0) << p.share_mu;
+  }
+  EXPECT_EQ(bulk_points, 0);  // both chutes enter slab by slab
+  EXPECT_EQ(slabs[24], 6);
+  EXPECT_EQ(slabs[25], 6);
+  EXPECT_NEAR(weight[24], 1 / (0.003 * 0.003), 1e-6 / (0.003 * 0.003));
+  EXPECT_NEAR(shares[24], 1.0, 1e-12);
+  EXPECT_NEAR(shares[25], 1.0, 1e-12);
+  // The equal-I phi offset slab by slab: the six slabs' weighted mean (0.0012
+  // in the 25 deg chute, whose bulk phi is known to 0.001) would know phi
+  // better than the 24 deg chute's own bulk (0.003): floored there, at its
+  // bulk row's error (0.003 and ED's in quadrature; its bulk is inside ED's range).
+  double floored = 0, unfloored = 0, bulk_row = 0;
+  for (const auto& r : a::slab_equal_i_rows(s)) (r.run->theta == 24 ? floored : unfloored) = r.phi_diff.error;
+  for (const auto& b : a::equal_i_rows(s))
+    if (b.run->theta == 24) bulk_row = b.phi_diff.error;
+  EXPECT_LT(unfloored, 0.003);
+  EXPECT_GE(bulk_row, 0.003);
+  EXPECT_NEAR(floored, bulk_row, 1e-15);
 }
 
 // A study read from its folder and a folder run apart (bagnold report

@@ -53,6 +53,27 @@ TEST(SteadyTest, TrendsBeyondTwoPercentAndTheirErrors) {
   EXPECT_NE(t.why.find("bulk gammadot changes by"), std::string::npos) << t.why;
 }
 
+// analysis::weighted_mean: the inverse-variance mean (closed form). 1 +- 0.1
+// and 3 +- 0.1 give 2 with error 0.1/sqrt(2) scaled by sqrt(chi^2/dof) =
+// sqrt(200/1): 1.0. A value without an error or without a finite mean is
+// left out of the mean and of the count (dof stays 1). One value is itself;
+// none with an error gives NaN.
+TEST(WeightedMean, ValuesWithoutAnErrorGiveNoWeight) {
+  const a::Estimate m = a::weighted_mean({{1, 0.1}, {3, 0.1}});
+  EXPECT_NEAR(m.mean, 2.0, 1e-12);
+  EXPECT_NEAR(m.error, 1.0, 1e-12);
+  const double nan = std::nan("");
+  const a::Estimate same = a::weighted_mean({{1, 0.1}, {100, 0}, {3, 0.1}, {nan, 0.1}, {7, nan}});
+  EXPECT_EQ(same.mean, m.mean);
+  EXPECT_EQ(same.error, m.error);
+  const a::Estimate close = a::weighted_mean({{1, 1}, {1.5, 1}});  // chi^2/dof 0.125 < 1: not scaled
+  EXPECT_NEAR(close.error, 1 / std::sqrt(2.0), 1e-12);
+  const a::Estimate one = a::weighted_mean({{5, 0.2}, {9, 0}});
+  EXPECT_EQ(one.mean, 5);
+  EXPECT_EQ(one.error, 0.2);
+  EXPECT_TRUE(std::isnan(a::weighted_mean({{5, 0}, {6, 0}}).mean));
+}
+
 // analysis::hold_error (Flyvbjerg & Petersen): correlated block means (AR(1),
 // rho = 0.8, 512 blocks; true error of the mean sigma sqrt((1+rho)/(1-rho)/n)
 // = 3x the naive one) get their error raised from the naive one to within a

@@ -140,6 +140,8 @@ bagnold_cli_test(chute_state_in_seed 2 "--seed: it builds a packing, and --state
                  chute --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --seed 7 --preset quick)
 bagnold_cli_test(chute_restart_in_both 2 "--u-surface and --seed: they build a packing, and --restart-in continues one"
                  chute --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e5 --seed 7 --u-surface 3 --preset quick)
+bagnold_cli_test(chute_ed_restart_in_u_surface 2 "--u-surface: it builds a packing, and --restart-in continues one"
+                 chute --engine ed --restart-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --kn-from 2e8 --u-surface 5 --preset quick)
 bagnold_cli_test(chute_ed_state_in_and_state_in 2 "--ed-state-in and --state-in: a chute starts from one state"
                  chute --ed-state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --state-in ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --preset quick)
 bagnold_cli_test(chute_bad_preset_names_narrow 2 "--preset wide: expected quick, narrow or paper"

@@ -13,10 +13,14 @@
 #      re-run starts after them, and every window's summary equals the
 #      uninterrupted run's (a window continues the state file, killed or not).
 #   D. The same --out with another angle is refused: the folder holds
-#      another run's windows.
+#      another run's windows; a record missing a key this run leaves unused
+#      is this run, one missing a used key or holding a malformed value is not.
 #   E. DE (LAMMPS, quick, 12 tau windows, 30 deg: accelerating): window 1
 #      continues window 0's restart at the same k_n (a stage of
-#      chute_continue.lmp) without equilibration, and the budget stops a third.
+#      chute_continue.lmp) without equilibration, and the budget stops a third;
+#      --u-surface and --seed build window 0's packing only. Its decks moved to
+#      another folder, or given a comment, are the same decks; a deck edited in
+#      place that changes the physics is another run.
 set -euo pipefail
 bagnold="$1"
 part="${2:-ed}"  # ed: A-D (the ED chute); lammps: E (a LAMMPS chute, not under the sanitizers)
@@ -142,6 +146,15 @@ rc=$?
 set -e
 [[ $rc -eq 2 && "$msg" == *"theta 24.0 (was absent)"* ]] ||
   { echo "D: a record without theta was taken for this run (exit $rc): $msg"; exit 1; }
+# A record whose deck is no string is refused by name, not by a crash.
+"$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["deck"] = 5; json.dump(d, open(sys.argv[1], "w"))' \
+  "$work/a.windows/run.json"
+set +e
+msg="$("$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" 2>&1)"
+rc=$?
+set -e
+[[ $rc -eq 2 && "$msg" == *"records deck as 5, not a string"* ]] ||
+  { echo "D: a record with a numeric deck was not refused by name (exit $rc): $msg"; exit 1; }
 
 fi
 
@@ -149,16 +162,39 @@ fi
 # 30 deg accelerates (well beyond the flowing range): never steady, so the
 # budget of 33.7 tau holds window 0 (5.2 + 0.5 + 12) and window 1 (2 + 12), not a third.
 if [[ "$part" == lammps ]]; then
+  inputs="$(cd "$(dirname "$0")/../../inputs/lammps" && pwd)"
+  mkdir "$work/decks"
+  cp "$inputs/chute.lmp" "$inputs/chute_continue.lmp" "$work/decks/"
   de=(chute --theta 30 --kn 2e5 --preset quick --t-equil 0.5 --t-sample 12 --dt-fraction 20 --format json)
-  "$bagnold" "${de[@]}" --until-steady 33.7 --out "$work/e.h5" >"$work/e.json" 2>"$work/e.err" ||
-    { cat "$work/e.err"; exit 1; }
+  "$bagnold" "${de[@]}" --u-surface 3 --seed 7 --deck "$work/decks/chute.lmp" --until-steady 33.7 --out "$work/e.h5" \
+    >"$work/e.json" 2>"$work/e.err" || { cat "$work/e.err"; exit 1; }
   read -r n st < <("$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["until_steady"]["windows"], d["status"])' "$work/e.json")
   [[ $n -eq 2 && $st != steady ]] || { echo "E: a 30 deg chute gave $n windows, status $st (expected 2, not steady)"; exit 1; }
   [[ "$(param "$work/e.windows/w1.h5" restart_in)" == "$work/e.windows/w0.restart" ]] ||
     { echo "E: window 1 does not continue window 0's restart"; exit 1; }
   [[ "$(param "$work/e.windows/w1.h5" kn_from)" == "200000.0" ]] || { echo "E: window 1 ramps from another k_n"; exit 1; }
   [[ "$(param "$work/e.windows/w1.h5" t_equil)" == "0.0" ]] || { echo "E: window 1 equilibrates again"; exit 1; }
+  [[ "$(param "$work/e.windows/w1.h5" deck)" == "$work/decks/chute_continue.lmp" ]] ||
+    { echo "E: window 1 does not continue with the chute_continue.lmp beside --deck"; exit 1; }
   cmp "$work/e.h5" "$work/e.windows/w1.h5" || { echo "E: --out is not window 1's file"; exit 1; }
+  # The decks in another folder, one with a comment more: the same run, nothing runs again.
+  mv "$work/decks" "$work/decks2"
+  echo "# a comment changes no number" >>"$work/decks2/chute.lmp"
+  before="$(stat -c %Y "$work/e.windows/w1.h5")"
+  "$bagnold" "${de[@]}" --u-surface 3 --seed 7 --deck "$work/decks2/chute.lmp" --until-steady 33.7 --out "$work/e.h5" \
+    >"$work/e2.json" 2>"$work/e2.err" || { echo "E: the moved decks were refused:"; cat "$work/e2.err"; exit 1; }
+  [[ "$(stat -c %Y "$work/e.windows/w1.h5")" == "$before" ]] || { echo "E: the moved decks ran a window again"; exit 1; }
+  grep -q "decks2/chute.lmp" "$work/e.windows/run.json" || { echo "E: the record does not name the moved deck"; exit 1; }
+  # The same path, another physics (the Coulomb cap the deck defaults to): another run.
+  sed -i 's/^variable  xmu         index 1e4/variable  xmu         index 0.5/' "$work/decks2/chute.lmp"
+  grep -q "index 0.5" "$work/decks2/chute.lmp" || { echo "E: the deck edit did not apply"; exit 1; }
+  set +e
+  msg="$("$bagnold" "${de[@]}" --u-surface 3 --seed 7 --deck "$work/decks2/chute.lmp" --until-steady 33.7 \
+          --out "$work/e.h5" 2>&1)"
+  rc=$?
+  set -e
+  [[ $rc -eq 2 && "$msg" == *"holds the windows of another run (deck $work/decks2/chute.lmp of physics"* ]] ||
+    { echo "E: a deck edited in place was taken for the same run (exit $rc): $msg"; exit 1; }
 fi
 if [[ "$part" == ed ]]; then
   echo "until-steady: ED $windows windows (steady=$steady, flow $flow of $budget tau), resumed and refused as it should"

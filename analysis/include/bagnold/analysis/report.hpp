@@ -35,6 +35,8 @@ struct ReportFiles {
 };
 
 ReportFiles write_report(const ReportOptions& options);
+// The same from a study already loaded from options.dir and options.with.
+ReportFiles write_report(const ReportOptions& options, const Study& study);
 
 // Writes content to path via a temporary file in the same folder and rename();
 // throws schema::WriteError naming the file and the cause (schema/atomic_file.hpp).

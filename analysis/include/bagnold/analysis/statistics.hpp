@@ -14,6 +14,14 @@ using schema::Estimate;
 Estimate ratio(const Estimate& a, const Estimate& b);
 Estimate product(const Estimate& a, const Estimate& b);
 
+// Inverse-variance weighted mean of the values that carry an error (a value
+// without one, or without a finite mean, has no weight to give and is left
+// out of the count too); its error scaled by sqrt(chi^2/dof) over those
+// values where that exceeds 1: their scatter beyond their errors. Correlated
+// values scatter less, not more: a floor for them is the caller's. NaN where
+// no value has an error.
+Estimate weighted_mean(const std::vector<Estimate>& v);
+
 // An error that holds (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461, 1989):
 // e's error raised to the blocking plateau of its block means, or, where the
 // blocks reach no plateau, to the largest blocking level of >= 4 blocks;
