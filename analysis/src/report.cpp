@@ -304,8 +304,9 @@ std::string rheology_section(const Study& s) {
        "points column counts its slabs), any other chute by its bulk point. A chute's slabs share its slow "
        "fluctuations: their errors are scaled so that together they weigh as its bulk point, and they count in "
        "chi^2/dof as its effective number of independent slabs (its bulk error against what independent slabs "
-       "would give); a fit needs as many runs as parameters, a chute read slab by slab being one run. "
-       "Parameter errors from the covariance, times sqrt(chi^2/dof) where chi^2/dof > 1.\n\n"
+       "would give, and at least one point); a fit needs as many runs as parameters, a chute read slab by slab "
+       "being one run. Parameter errors from the covariance, times sqrt(chi^2/dof) where chi^2/dof > 1 over at "
+       "least one degree of freedom.\n\n"
        "| route | I range | points | mu_s | mu_2 | I_0 | chi^2/dof (mu) | phi_c | b | chi^2/dof (phi) | notes |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& f : fits) {

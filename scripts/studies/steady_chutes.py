@@ -40,8 +40,8 @@ FIG2_WORK = "studies/fig2/work"
 # name, engine arguments (beside --theta), window tau, budget tau, the flow of window 0 and of each later one
 # (bagnold chute's planned flow: a DE stage 2 + t_equil + t_sample; a built DE chute 5.2 + t_equil + t_sample
 # + 14 with --kn-start; a DE chute from a state t_equil + t_sample; ED t_equil + t_sample).
-# The DE starts at 24 and 25 deg still drift after 600 tau (the hard-sphere chute took ~1000 tau from
-# below): their budget is 1200 tau, the ED chains' order.
+# A DE start from below or above gets 1200 tau, the order the hard-sphere chute takes to settle from
+# below (~1000 tau); a start from the hard spheres' own steady state begins at that flow and gets 600.
 CHAINS = [
     ("de_theta24_kn2e8_below", 24, "de-stage", f"{FIG2_WORK}/chute_lammps_theta24_kn2e8_from2e7.restart", 30, 1200),
     ("de_theta24_kn2e8_above", 24, "de-built", 18.0, 30, 1200),
