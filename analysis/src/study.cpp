@@ -211,6 +211,10 @@ std::vector<fs::path> result_files_in(const std::string& dir) {
 }
 }  // namespace
 
+bool holds_runs(const Study& s) {
+  return !s.ed_runs.empty() || !s.chute.empty() || !s.from_state.empty() || !s.shear.empty();
+}
+
 Study load_study(const std::string& dir, const std::vector<std::string>& with) {
   Study s;
   s.dir = dir;

@@ -35,7 +35,8 @@ void run_report(const ReportCliOptions& o) {
   }
   // Checked before anything is written: a report of no runs would only litter the folder.
   const auto require_runs = [](const analysis::Study& s, const std::string& what) {
-    if (s.ed.empty() && s.chute.empty()) throw UsageError(what + " holds no result files (<run>.h5 of kind ed or chute)");
+    if (!analysis::holds_runs(s))
+      throw UsageError(what + " holds no result files (<run>.h5 of kind ed, chute or shear)");
   };
   for (const auto& w : o.with) require_runs(analysis::load_study(w), "--with '" + w + "'");
   const auto study = analysis::load_study(o.dir, o.with);

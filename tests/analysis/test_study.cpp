@@ -110,6 +110,27 @@ using StudyTest = bagnold::testing::TempDirTest;
 
 }  // namespace
 
+// A folder holding only an engine cross-check's pair (chutes from a state)
+// is a study: bagnold report reads it (its LIGGGHTS/LAMMPS table); an empty
+// folder is not.
+TEST_F(StudyTest, APairFromOneStateIsAStudy) {
+  EXPECT_FALSE(a::holds_runs(a::load_study(dir.string())));
+  {
+    a::ResultWriter w((dir / "lig_from_state.h5").string(), "chute");
+    w.set_status(bagnold::schema::Status::steady);
+    w.parameter("engine", std::string("liggghts"));
+    w.parameter("theta", 24.0);
+    w.parameter("kn", 2e5);
+    w.parameter("state_in_fingerprint", std::string("0123456789abcdef"));
+    w.summary("phi", 0.56);
+    w.commit();
+  }
+  const auto s = a::load_study(dir.string());
+  EXPECT_TRUE(s.chute.empty());
+  EXPECT_EQ(s.from_state.size(), 1u);
+  EXPECT_TRUE(a::holds_runs(s));
+}
+
 TEST_F(StudyTest, TheoryOverEdRatiosAndVerdicts) {
   write_ed(dir, 0.54, 60.0, 1.2);
   write_ed(dir, 0.56, 150.0, 1.2);

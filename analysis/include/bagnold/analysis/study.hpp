@@ -102,6 +102,10 @@ struct Study {
   std::vector<std::string> skipped;  // files that are not run results, with why
 };
 
+// True when the study holds a run of any kind (ED, chute, a chute from a
+// state, DE shear): a folder of only an engine cross-check's pair is a study.
+bool holds_runs(const Study& s);
+
 // Reads every *.h5 in dir except summary.h5. A file that is not a bagnold
 // result, or of another format version, is an error naming it (ResultFileError).
 // With `with`: the result files of those folders too (a study run apart,
