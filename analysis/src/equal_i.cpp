@@ -91,9 +91,6 @@ std::vector<EqualIRow> equal_i_rows(const Study& s) {
   return rows;
 }
 
-namespace {
-}  // namespace
-
 std::vector<SlabEqualIRow> slab_equal_i_rows(const Study& s) {
   const EdCurves ed = ed_curves(s);
   const auto bulk = equal_i_rows(s);

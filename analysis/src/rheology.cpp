@@ -35,10 +35,14 @@ Fit no_fit(std::vector<std::string> names, int points, std::string reason) {
   return f;
 }
 
+// The points' degrees of freedom: a sum of fractional shares (1/n of a
+// chute's n slabs), snapped to the whole number it rounds to where it lies
+// within 1e-9 of one, so that the dof tests (== 0, >= 1) see six sixths as 1.
 double shares(const std::vector<DataPoint>& pts) {
   double n = 0;
   for (const auto& p : pts) n += p.share;
-  return n;
+  const double whole = std::round(n);
+  return std::fabs(n - whole) < 1e-9 ? whole : n;
 }
 
 int distinct_x(const std::vector<DataPoint>& pts) {
@@ -406,7 +410,8 @@ std::vector<RheologyPoint> fit_points(const Study& s) {
   // least 1), and the slabs with an error, n. Each slab's error is scaled by
   // f, so the slabs together weigh as the bulk point; each counts 1/min(f^2, n)
   // of a point, so the chute counts at least the one point its bulk is. A
-  // chute without a bulk point takes f^2 = n: its slabs weigh as one of them.
+  // chute without a bulk point, or whose bulk or slabs carry no error, takes
+  // f^2 = n: its slabs weigh as one of them.
   struct Inflation {
     double f2 = 1, n = 0;
   };
@@ -416,8 +421,8 @@ std::vector<RheologyPoint> fit_points(const Study& s) {
     for (const auto& p : local)
       if (p.chute == c && (p.*field).error > 0) inverse += 1.0 / ((p.*field).error * (p.*field).error), x.n += 1;
     const double be = b != nullptr ? err0((b->*field).error) : 0.0;
-    if (b == nullptr) x.f2 = std::max(1.0, x.n);
-    else if (inverse > 0 && be > 0) x.f2 = std::max(1.0, be * be * inverse);
+    if (b == nullptr || !(be > 0) || !(inverse > 0)) x.f2 = std::max(1.0, x.n);
+    else x.f2 = std::max(1.0, be * be * inverse);
     return x;
   };
   std::map<const ChuteRun*, std::array<Inflation, 3>> f2;

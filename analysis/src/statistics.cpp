@@ -5,7 +5,6 @@
 
 #include "bagnold/schema/blocking.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace bagnold::analysis {
@@ -73,7 +72,7 @@ LinearFit fit_line(const std::vector<std::pair<double, Estimate>>& points, doubl
 
 Estimate weighted_mean(const std::vector<Estimate>& v) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  const auto weighs = [](const Estimate& e) { return e.error > 0 && std::isfinite(e.mean); };
+  const auto weighs = [](const Estimate& e) { return e.error > 0 && std::isfinite(e.error) && std::isfinite(e.mean); };
   double w = 0, wx = 0;
   int n = 0;
   for (const auto& e : v)

@@ -71,8 +71,8 @@ void BagnoldSilbert::command(int narg, char **arg)
   // zero tangential spring. LIGGGHTS zeroes a pair's spring (surfacesClose)
   // only while the pair lies within contact_distance_factor (R_i + R_j) and
   // does not touch; at its default factor 1 no pair ever does, so a contact
-  // that ends keeps its spring and a later contact of the same pair starts
-  // with it. At 1.01 a separating pair spends at least one step in that shell
+  // that ends keeps its spring, and a contact of the same pair before the
+  // next neighbour-list rebuild starts with it. At 1.01 a separating pair spends at least one step in that shell
   // unless it moves 0.01 (R_i + R_j) in one step (a relative speed of
   // 0.01 d/dt, ~100 d/tau at k_n = 2e5). Measured: docs/liggghts.md.
   neighbor->register_contact_dist_factor(kContactDistanceFactor);

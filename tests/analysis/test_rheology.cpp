@@ -254,6 +254,17 @@ TEST(Rheology, SharedDegreesOfFreedomScaleTheErrors) {
   EXPECT_EQ(few.dof, -1.0);
   EXPECT_EQ(few.error_scale, 1.0);
   EXPECT_NE(few.note.find("fewer independent points than parameters"), std::string::npos) << few.note;
+  // Eighteen slabs of 1/6 each (three chutes of six) are 3 points to the dof
+  // tests, not the 2.9999999999999991 their sum rounds to: dof 1, errors scaled.
+  std::vector<a::DataPoint> slabs;
+  for (int k = 0; k < 18; ++k) {
+    const double I = 0.1 + 0.01 * k;
+    slabs.push_back({{I, 0.0}, {0.6 - 0.33 * I + (k % 2 ? 0.003 : -0.003), 0.001}, 1.0 / 6});
+  }
+  const a::Fit sixths = a::fit_phi_of_I(slabs);
+  ASSERT_TRUE(sixths.ok);
+  EXPECT_EQ(sixths.dof, 1.0);
+  EXPECT_GT(sixths.error_scale, 1.0);
 }
 
 // Too few points give no number, with the reason; so does a set whose I_0

@@ -371,6 +371,7 @@ TEST(LiggghtsChute, SameStateSameForcesStepByStep) {
   double previous = 0;
   int k = 0;
   for (const auto& [step, a] : frames["lammps"]) {
+    ASSERT_TRUE(frames["liggghts"].count(step)) << "LIGGGHTS dumped no step " << step;
     const auto& b = frames["liggghts"].at(step);
     ASSERT_EQ(a.size(), b.size());
     double diff = 0, largest = 0;
