@@ -110,10 +110,13 @@ void expect_same_numbers(const std::vector<double>& a, const std::vector<double>
 
 // The state both engines start from: inputs/liggghts/chute.liggghts in a small
 // geometry (10 d x 5 d, H = 10 d, theta = 24 deg, k_n = 2e5), 5 tau of flow
-// from the Bagnold-shaped start, written as a data file (base = type 2).
+// from the Bagnold-shaped start, written as a data file (base = type 2). Each
+// test makes its own (the deck is deterministic: the same state), in a folder
+// named after the test, so that tests run at once do not remove each other's.
 const fs::path& chute_state() {
   static const fs::path state = [] {
-    const fs::path dir = scratch("chute_state");
+    const fs::path dir = scratch(std::string("chute_state_") +
+                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const EngineRun r = run_in(dir, kLiggghts + " -in " + kSource +
                                         "/inputs/liggghts/chute.liggghts -log none -var Lx 10 -var Lz 5 -var H 10 "
                                         "-var theta 24 -var kn 2e5 -var t_equil 5 -var t_sample 0.05 -var exclude 2 "

@@ -480,7 +480,9 @@ TEST_P(PluginMismatch, IsRefusedNamingBothVersions) {
     const auto begin = out.find("LIST begin");
     const auto end = out.find("LIST end");
     ASSERT_TRUE(begin != std::string::npos && end != std::string::npos) << out;
-    EXPECT_EQ(out.substr(begin, end - begin).find("bagnold/"), std::string::npos) << out;
+    // A listed style reads "<kind> style plugin bagnold/<name>"; the refusal
+    // itself may land inside the list when the ranks' output interleaves.
+    EXPECT_EQ(out.substr(begin, end - begin).find("style plugin bagnold/"), std::string::npos) << out;
     EXPECT_NE(out.find("Unknown command: bagnold/register"), std::string::npos) << out;
     EXPECT_EQ(out.find("DECK COMPLETED"), std::string::npos) << out;
   }
