@@ -50,6 +50,15 @@ EOF
 drop_key() {  # remove one key from a JSON record
   "$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); del d[sys.argv[2]]; json.dump(d, open(sys.argv[1], "w"))' "$1" "$2"
 }
+expect_refused() {  # WHAT NEEDLE CMD...: CMD exits 2 with NEEDLE in its output
+  local what="$1" needle="$2" out rc
+  shift 2
+  set +e
+  out="$("$@" 2>&1)"
+  rc=$?
+  set -e
+  [[ $rc -eq 2 && "$out" == *"$needle"* ]] || { echo "$what (exit $rc): $out"; exit 1; }
+}
 param() {  # a result file's parameter
   "$py" -c 'import h5py,sys; v=h5py.File(sys.argv[1],"r")["parameters"].attrs[sys.argv[2]]; print(v.decode() if isinstance(v,bytes) else v)' "$1" "$2"
 }
@@ -124,13 +133,9 @@ if [[ $windows -ge 2 ]]; then
 fi
 
 # ----- D -----
-set +e
-msg="$("$bagnold" chute --engine ed --theta 23 --kn 2e10 --preset quick --u-surface 6 --t-equil 2 --t-sample 12 \
-        --until-steady 60 --out "$work/a.h5" 2>&1)"
-rc=$?
-set -e
-[[ $rc -eq 2 && "$msg" == *"holds the windows of another run (theta 23"* ]] ||
-  { echo "D: another run's folder not refused (exit $rc): $msg"; exit 1; }
+expect_refused "D: another run's folder not refused" "holds the windows of another run (theta 23" \
+  "$bagnold" chute --engine ed --theta 23 --kn 2e10 --preset quick --u-surface 6 --t-equil 2 --t-sample 12 \
+  --until-steady 60 --out "$work/a.h5"
 # A record written before a key existed (here ed_state_in, unused by this run)
 # is the same run: the command continues it and the record gains the key.
 drop_key "$work/a.windows/run.json" ed_state_in
@@ -140,21 +145,13 @@ drop_key "$work/a.windows/run.json" ed_state_in
   { echo "D: the record did not gain ed_state_in"; exit 1; }
 # A key the run uses, absent from the record, is another run.
 drop_key "$work/a.windows/run.json" theta
-set +e
-msg="$("$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" 2>&1)"
-rc=$?
-set -e
-[[ $rc -eq 2 && "$msg" == *"theta 24.0 (was absent)"* ]] ||
-  { echo "D: a record without theta was taken for this run (exit $rc): $msg"; exit 1; }
+expect_refused "D: a record without theta was taken for this run" "theta 24.0 (was absent)" \
+  "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5"
 # A record whose deck is no string is refused by name, not by a crash.
 "$py" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["deck"] = 5; json.dump(d, open(sys.argv[1], "w"))' \
   "$work/a.windows/run.json"
-set +e
-msg="$("$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5" 2>&1)"
-rc=$?
-set -e
-[[ $rc -eq 2 && "$msg" == *"records deck as 5, not a string"* ]] ||
-  { echo "D: a record with a numeric deck was not refused by name (exit $rc): $msg"; exit 1; }
+expect_refused "D: a record with a numeric deck was not refused by name" "records deck as 5, not a string" \
+  "$bagnold" "${ed[@]}" --until-steady 60 --out "$work/a.h5"
 
 fi
 
@@ -188,13 +185,9 @@ if [[ "$part" == lammps ]]; then
   # The same path, another physics (the Coulomb cap the deck defaults to): another run.
   sed -i 's/^variable  xmu         index 1e4/variable  xmu         index 0.5/' "$work/decks2/chute.lmp"
   grep -q "index 0.5" "$work/decks2/chute.lmp" || { echo "E: the deck edit did not apply"; exit 1; }
-  set +e
-  msg="$("$bagnold" "${de[@]}" --u-surface 3 --seed 7 --deck "$work/decks2/chute.lmp" --until-steady 33.7 \
-          --out "$work/e.h5" 2>&1)"
-  rc=$?
-  set -e
-  [[ $rc -eq 2 && "$msg" == *"holds the windows of another run (deck $work/decks2/chute.lmp of physics"* ]] ||
-    { echo "E: a deck edited in place was taken for the same run (exit $rc): $msg"; exit 1; }
+  expect_refused "E: a deck edited in place was taken for the same run" \
+    "holds the windows of another run (deck $work/decks2/chute.lmp of physics" \
+    "$bagnold" "${de[@]}" --u-surface 3 --seed 7 --deck "$work/decks2/chute.lmp" --until-steady 33.7 --out "$work/e.h5"
 fi
 if [[ "$part" == ed ]]; then
   echo "until-steady: ED $windows windows (steady=$steady, flow $flow of $budget tau), resumed and refused as it should"
